@@ -1,0 +1,35 @@
+"""stmid: frequency-domain closed-loop identification of STM Z-axis control loops.
+
+Data flow: analyzer files -> :class:`FrequencyResponse` -> closed-loop division
+(:class:`Campaign`) -> fit -> :class:`ResonantModel` -> PI maps -> plots/CLI.
+See SPEC.md for the equations each function implements.
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from .errors import (
+    CampaignError,
+    DivisionError,
+    FormatError,
+    GridError,
+    InputError,
+    StmidError,
+)
+from .frd import FrequencyResponse, variance_from_coherence
+from .model import Pair, ResonantModel
+
+__all__ = [
+    "__version__",
+    "StmidError",
+    "InputError",
+    "FormatError",
+    "CampaignError",
+    "GridError",
+    "DivisionError",
+    "FrequencyResponse",
+    "variance_from_coherence",
+    "Pair",
+    "ResonantModel",
+]

@@ -1,0 +1,59 @@
+"""Command-line interface: ``stmid <command> ...``.
+
+Each sub-command lives in its own module of this package with two functions,
+``register(subparsers)`` (adds its argparse parser) and ``run(args) -> int``.
+The CLI only parses, calls the library and formats (STYLE rule 9). Any
+:class:`~stmid.errors.StmidError` becomes one line on stderr and its exit code
+(2 for bad input, 3 for a simulated tip crash); nothing else is caught, so an
+internal error shows its traceback and exits 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from .. import __version__
+from ..errors import StmidError
+
+__all__ = ["main"]
+
+#: Modules of this package that provide a sub-command, in help order.
+COMMANDS = ["convert", "fit"]
+
+
+class _Parser(argparse.ArgumentParser):
+    """ArgumentParser whose usage errors are one line and exit code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="stmid",
+        description="Closed-loop identification and PI tuning for STM Z-axis control loops.",
+    )
+    parser.add_argument("--version", action="version", version=f"stmid {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name in COMMANDS:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``stmid`` console script; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.run(args))
+    except StmidError as err:
+        print(f"stmid: error: {err}", file=sys.stderr)
+        return err.exit_code
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

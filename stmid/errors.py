@@ -1,0 +1,85 @@
+"""Exception hierarchy of stmid.
+
+Every error that bad input can cause is a :class:`StmidError`. Subclasses also
+derive from the matching built-in exception (``ValueError``, ``KeyError``...)
+so that generic ``except ValueError`` code keeps working, as python-control's
+``ControlArgument`` does.
+
+Errors raised while reading a file name the file, the 1-based line and what was
+expected; the CLI prints ``str(err)`` as its single line on stderr and exits 2.
+"""
+
+from __future__ import annotations
+
+import os
+
+__all__ = [
+    "StmidError",
+    "InputError",
+    "FormatError",
+    "CampaignError",
+    "GridError",
+    "DivisionError",
+]
+
+
+class StmidError(Exception):
+    """Base class of every error stmid raises on purpose."""
+
+    exit_code: int = 2
+
+
+class InputError(StmidError, ValueError):
+    """Invalid input data or arguments.
+
+    Parameters
+    ----------
+    message
+        What is wrong, phrased for the user.
+    path
+        File the problem was found in, if any.
+    line
+        1-based line number inside ``path``, if known.
+    expected
+        What would have been accepted, if it helps the user.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        path: str | os.PathLike[str] | None = None,
+        line: int | None = None,
+        expected: str | None = None,
+    ) -> None:
+        self.message = message
+        self.path = None if path is None else os.fspath(path)
+        self.line = line
+        self.expected = expected
+        super().__init__(self._format())
+
+    def _format(self) -> str:
+        where = ""
+        if self.path is not None:
+            where = self.path if self.line is None else f"{self.path}:{self.line}"
+            where += ": "
+        text = where + self.message
+        if self.expected:
+            text += f" (expected {self.expected})"
+        return text
+
+
+class FormatError(InputError):
+    """A file could not be parsed as a supported frequency-response export."""
+
+
+class CampaignError(InputError):
+    """A campaign directory or its ``campaign.toml`` is incomplete or invalid."""
+
+
+class GridError(InputError):
+    """Frequency grids that do not match, overlap or cannot be bridged."""
+
+
+class DivisionError(InputError, ArithmeticError):
+    """Division by a response that is zero or not finite at some frequency."""
