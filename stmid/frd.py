@@ -417,7 +417,7 @@ class FrequencyResponse:
         cls, sys: control.FrequencyResponseData, *, name: str | None = None
     ) -> FrequencyResponse:
         """From a SISO ``control.FrequencyResponseData`` (omega in rad/s)."""
-        fresp = np.asarray(sys.fresp)
+        fresp = np.asarray(sys.frdata if hasattr(sys, "frdata") else sys.fresp)
         if fresp.ndim == 3:
             if fresp.shape[:2] != (1, 1):
                 raise InputError(f"only SISO FRD can be converted, got shape {fresp.shape[:2]}")

@@ -1,0 +1,355 @@
+"""Campaign: the four closed-loop FRFs and the joint input-output division.
+
+SPEC §2, seed eqs. (3.5)-(3.12)::
+
+    G1 = u2y / u2w = z G      (3.9)        K1 = r2w / u2w = K   (3.11)
+    G2 = r2y / r2w = z G      (3.10)       K2 = r2y / u2y = K   (3.12)
+
+``z(s) = (1 - e^{-s Ts}) / (s Ts) * e^{-s n Ts}`` is the hold model of the
+A/D-D/A path with ``n`` extra samples of delay (SPEC §1); G1 and G2 are divided
+by it. The r-sweep (r2y, r2w) and the u-sweep (u2y, u2w) may come on different
+grids: :meth:`Campaign.aligned` brings all four onto one reference grid by
+interpolation in log-magnitude and unwrapped phase and says what it did.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .errors import GridError, InputError
+from .frd import FrequencyResponse, variance_from_coherence
+from .units import TWO_PI
+
+__all__ = [
+    "PATHS",
+    "Hold",
+    "PIController",
+    "Campaign",
+    "Alignment",
+    "PlantEstimate",
+    "ControllerEstimate",
+    "combine_responses",
+    "closed_loop_responses",
+]
+
+#: The four closed-loop paths, in the order of SPEC §2.
+PATHS = ("r2w", "r2y", "u2w", "u2y")
+
+Reference = Literal["u", "r"]
+
+
+@dataclass(frozen=True)
+class Hold:
+    """Sample-and-hold model of the A/D-D/A path (SPEC §1).
+
+    Parameters
+    ----------
+    fs_hz
+        Sampling frequency in Hz.
+    enabled
+        If False, ``z = 1`` (the analyzer already de-embedded it).
+    extra_delay_samples
+        Additional integer delay in samples, ``e^{-s n Ts}``.
+    """
+
+    fs_hz: float
+    enabled: bool = True
+    extra_delay_samples: int = 0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.fs_hz) and self.fs_hz > 0):
+            raise InputError(f"fs_hz must be finite and > 0, got {self.fs_hz!r}")
+        if self.extra_delay_samples < 0:
+            raise InputError(f"extra_delay_samples must be >= 0, got {self.extra_delay_samples}")
+
+    def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
+        """``z(j 2 pi f)``; exactly 1 when disabled."""
+        f = np.asarray(f_hz, dtype=float)
+        if not self.enabled:
+            return np.ones(f.shape, dtype=complex)
+        ts = 1.0 / self.fs_hz
+        s = 1j * TWO_PI * f
+        x = s * ts
+        # (1 - e^{-x}) / x, with the x -> 0 limit 1 handled by expm1.
+        with np.errstate(invalid="ignore", divide="ignore"):
+            zoh = np.where(np.abs(x) > 0, -np.expm1(-x) / np.where(x == 0, 1, x), 1.0)
+        return zoh * np.exp(-s * self.extra_delay_samples * ts)
+
+
+@dataclass(frozen=True)
+class PIController:
+    """The continuous PI of eq. (3.17), ``K(s) = ki (1/s + 1/wc)``.
+
+    ``ki`` is signed (1/s); ``wc_rad_s`` is the corner frequency (rad/s, > 0).
+    """
+
+    ki: float
+    wc_rad_s: float
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.ki) or self.ki == 0:
+            raise InputError(f"controller ki must be finite and non-zero, got {self.ki!r}")
+        if not (np.isfinite(self.wc_rad_s) and self.wc_rad_s > 0):
+            raise InputError(f"controller wc_rad_s must be finite and > 0, got {self.wc_rad_s!r}")
+
+    def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
+        """``K(j 2 pi f)``."""
+        s = 1j * TWO_PI * np.asarray(f_hz, dtype=float)
+        return self.ki * (1.0 / s + 1.0 / self.wc_rad_s)
+
+
+@dataclass(frozen=True)
+class Alignment:
+    """How the four FRFs were put on one grid.
+
+    Attributes
+    ----------
+    reference
+        Which sweep's grid is the common one (``"u"`` or ``"r"``).
+    identical_grids
+        True when all four FRFs already shared the grid (nothing interpolated).
+    interpolated
+        Names of the FRFs that were interpolated onto the reference grid.
+    n_points
+        Points on the common grid.
+    dropped_hz
+        Reference-grid frequencies dropped because another FRF could not be
+        interpolated there (outside its range, or a gap it cannot bridge).
+    """
+
+    reference: Reference
+    identical_grids: bool
+    interpolated: tuple[str, ...]
+    n_points: int
+    dropped_hz: tuple[float, ...] = ()
+
+    def describe(self) -> str:
+        """One line for reports."""
+        if self.identical_grids:
+            return f"all four FRFs on one grid ({self.n_points} points); no interpolation"
+        text = (
+            f"{', '.join(self.interpolated)} interpolated onto the {self.reference}-sweep grid "
+            f"(log-magnitude and unwrapped phase): {self.n_points} common points"
+        )
+        if self.dropped_hz:
+            text += (
+                f", {len(self.dropped_hz)} dropped ({min(self.dropped_hz):g}-"
+                f"{max(self.dropped_hz):g} Hz, not bridgeable)"
+            )
+        return text
+
+
+@dataclass(frozen=True)
+class PlantEstimate:
+    """Open-loop plant from the joint input-output division.
+
+    ``g1`` (3.9) and ``g2`` (3.10) are divided by the hold model; ``g`` is
+    their combination by ``rule``. ``delta_db``/``delta_deg`` are
+    ``G1/G2`` in dB and degrees; ``z_score`` is ``|G1 - G2| / sqrt(var1 + var2)``
+    where both variances are known (else None).
+    """
+
+    g: FrequencyResponse
+    g1: FrequencyResponse
+    g2: FrequencyResponse
+    rule: str
+    alignment: Alignment
+    delta_db: NDArray[np.float64]
+    delta_deg: NDArray[np.float64]
+    z_score: NDArray[np.float64] | None
+
+
+@dataclass(frozen=True)
+class ControllerEstimate:
+    """Controller from (3.11)-(3.12), with its deviation from the declared PI.
+
+    ``dev_db``/``dev_deg`` are ``K1/K_declared`` and ``K2/K_declared`` (rows 0
+    and 1) in dB and degrees, or None when the campaign declares no PI.
+    """
+
+    k1: FrequencyResponse
+    k2: FrequencyResponse
+    declared: PIController | None
+    dev_db: NDArray[np.float64] | None
+    dev_deg: NDArray[np.float64] | None
+
+
+def combine_responses(
+    a: FrequencyResponse, b: FrequencyResponse, *, name: str = "G"
+) -> tuple[FrequencyResponse, str]:
+    """Combine two estimates of the same response on one grid.
+
+    With both variances known: inverse-variance weighted mean, variance
+    ``1 / (1/va + 1/vb)``. Otherwise the unweighted mean ``(a + b) / 2``
+    without variance. Returns the combination and the rule used.
+    """
+    if not a.same_grid(b):
+        raise GridError(f"cannot combine {a.name} and {b.name}: different grids")
+    if a.variance is not None and b.variance is not None:
+        va = np.maximum(a.variance, np.finfo(float).tiny)
+        vb = np.maximum(b.variance, np.finfo(float).tiny)
+        wa, wb = 1.0 / va, 1.0 / vb
+        h = (wa * a.h + wb * b.h) / (wa + wb)
+        return (
+            FrequencyResponse(a.f_hz, h, 1.0 / (wa + wb), name=name),
+            f"inverse-variance weighted mean of {a.name} and {b.name}",
+        )
+    return (
+        FrequencyResponse(a.f_hz, 0.5 * (a.h + b.h), name=name),
+        f"unweighted mean of {a.name} and {b.name} (no variance or coherence known)",
+    )
+
+
+@dataclass(frozen=True)
+class Campaign:
+    """Four closed-loop FRFs of a swept-sine experiment (SPEC §2, §7).
+
+    Parameters
+    ----------
+    r2w, r2y, u2w, u2y
+        Closed-loop FRFs (W/r, Y/r, W/u, Y/u).
+    hold
+        The hold model (sampling frequency and ZOH settings).
+    declared_pi
+        The PI that was in the loop while measuring, if the campaign says.
+    n_averages
+        Averages behind each point, used to turn coherence into variance.
+    source
+        Directory the campaign was read from, for messages.
+    """
+
+    r2w: FrequencyResponse
+    r2y: FrequencyResponse
+    u2w: FrequencyResponse
+    u2y: FrequencyResponse
+    hold: Hold
+    declared_pi: PIController | None = None
+    n_averages: int | None = None
+    source: str | None = None
+    meta: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def fs_hz(self) -> float:
+        return self.hold.fs_hz
+
+    def frf(self, path: str) -> FrequencyResponse:
+        """One closed-loop FRF by name, with variance derived from coherence
+        (:func:`~stmid.frd.variance_from_coherence`) when it has only that."""
+        fr: FrequencyResponse = getattr(self, path)
+        if fr.variance is None and fr.coherence is not None:
+            ok = fr.coherence > 0
+            if ok.all():
+                var = variance_from_coherence(fr.h, fr.coherence, self.n_averages or 1)
+                fr = fr.with_(variance=var)
+        return fr.with_(name=path)
+
+    @property
+    def variance_basis(self) -> str:
+        """Where the per-point variances come from, for reports."""
+        frs = [getattr(self, p) for p in PATHS]
+        if all(f.variance is not None for f in frs):
+            return "variance columns"
+        if all(f.variance is not None or f.coherence is not None for f in frs):
+            if self.n_averages:
+                return f"coherence with {self.n_averages} averages (Bendat-Piersol)"
+            return "coherence with averages not declared (taken as 1: variances are relative)"
+        return "none"
+
+    # ------------------------------------------------------------ alignment
+    def aligned(self, *, reference: Reference = "u") -> tuple[dict[str, FrequencyResponse], Alignment]:
+        """The four FRFs on the grid of the ``reference`` sweep (``u2w``'s or
+        ``r2w``'s grid), cropped to where every FRF can be interpolated."""
+        frs = {p: self.frf(p) for p in PATHS}
+        ref_name = "u2w" if reference == "u" else "r2w"
+        f_ref = frs[ref_name].f_hz
+        if all(frs[p].same_grid(frs[ref_name]) for p in PATHS):
+            return frs, Alignment(reference, True, (), len(f_ref))
+        for p in PATHS:
+            fr = frs[p]
+            if fr.f_hz[-1] < f_ref[0] or fr.f_hz[0] > f_ref[-1]:
+                raise GridError(
+                    f"{p} ({fr.f_hz[0]:g}-{fr.f_hz[-1]:g} Hz) does not overlap "
+                    f"{ref_name} ({f_ref[0]:g}-{f_ref[-1]:g} Hz)",
+                    path=self.source,
+                )
+        keep = np.ones(f_ref.shape, dtype=bool)
+        moved = []
+        for p in PATHS:
+            if frs[p].same_grid(frs[ref_name]):
+                continue
+            moved.append(p)
+            keep &= frs[p].interpolation_mask(f_ref)
+        if not keep.any():
+            raise GridError(
+                "the r-sweep and u-sweep grids share no interpolable frequency range",
+                path=self.source,
+            )
+        f_common = f_ref[keep]
+        out = {}
+        for p in PATHS:
+            out[p] = frs[p].interpolate(f_common) if p in moved else frs[p].select(keep)
+        return out, Alignment(reference, False, tuple(moved), int(keep.sum()), tuple(f_ref[~keep]))
+
+    # -------------------------------------------------------------- division
+    def plant(self, *, reference: Reference = "u") -> PlantEstimate:
+        """G1 (3.9) and G2 (3.10) divided by the hold, and their combination."""
+        frs, al = self.aligned(reference=reference)
+        z = self.hold.response(frs["u2w"].f_hz)
+        g1 = ((frs["u2y"] / frs["u2w"]) / z).with_(name="G1")
+        g2 = ((frs["r2y"] / frs["r2w"]) / z).with_(name="G2")
+        g, rule = combine_responses(g1, g2, name="G")
+        if g1.variance is not None and "relative" in self.variance_basis:
+            rule += "; variances relative (averages not declared)"
+        ratio = g1.h / g2.h
+        z_score = None
+        if g1.variance is not None and g2.variance is not None:
+            z_score = np.abs(g1.h - g2.h) / np.sqrt(g1.variance + g2.variance + np.finfo(float).tiny)
+        return PlantEstimate(
+            g=g,
+            g1=g1,
+            g2=g2,
+            rule=rule,
+            alignment=al,
+            delta_db=20.0 * np.log10(np.abs(ratio)),
+            delta_deg=np.degrees(np.angle(ratio)),
+            z_score=z_score,
+        )
+
+    def controller(self, *, reference: Reference = "u") -> ControllerEstimate:
+        """K1 (3.11), K2 (3.12) and their deviation from the declared PI."""
+        frs, _ = self.aligned(reference=reference)
+        k1 = (frs["r2w"] / frs["u2w"]).with_(name="K1")
+        k2 = (frs["r2y"] / frs["u2y"]).with_(name="K2")
+        dev_db = dev_deg = None
+        if self.declared_pi is not None:
+            kd = self.declared_pi.response(k1.f_hz)
+            r = np.vstack([k1.h / kd, k2.h / kd])
+            dev_db = 20.0 * np.log10(np.abs(r))
+            dev_deg = np.degrees(np.angle(r))
+        return ControllerEstimate(k1, k2, self.declared_pi, dev_db, dev_deg)
+
+    def describe_source(self) -> str:
+        return os.fspath(self.source) if self.source else "campaign"
+
+
+def closed_loop_responses(
+    g: ArrayLike, k: ArrayLike, z: ArrayLike
+) -> dict[str, NDArray[np.complex128]]:
+    """The four closed-loop FRFs of SPEC §2 (eqs. 3.5-3.8) from G, K and z.
+
+    ``r2w = zKz/(1+KzG)``, ``r2y = zKzGz/(1+KzG)``, ``u2w = zz/(1+KzG)``,
+    ``u2y = zzGz/(1+KzG)``; arrays of equal shape, complex.
+    """
+    g, k, z = (np.asarray(a, dtype=complex) for a in (g, k, z))
+    den = 1.0 + k * z * g
+    return {
+        "r2w": z * k * z / den,
+        "r2y": z * k * z * g * z / den,
+        "u2w": z * z / den,
+        "u2y": z * z * g * z / den,
+    }

@@ -1,0 +1,111 @@
+"""Joint input-output division (SPEC §2, eqs. 3.9-3.12) against the generating loop."""
+
+import numpy as np
+import pytest
+
+from stmid import DivisionError, FrequencyResponse, GridError
+from stmid.loop import Campaign, Hold, PIController, closed_loop_responses, combine_responses
+from stmid.reference import omicron, pyadkin
+
+FS = 50_000.0
+
+
+def test_hold_closed_form():
+    f = np.array([100.0, 5000.0, 25000.0])
+    ts = 1 / FS
+    w = 2 * np.pi * f
+    # |z| = |sinc(w Ts / 2)|, phase = -w Ts / 2 (plus n samples)
+    z = Hold(FS).response(f)
+    np.testing.assert_allclose(np.abs(z), np.abs(np.sin(w * ts / 2) / (w * ts / 2)), rtol=1e-12)
+    np.testing.assert_allclose(np.angle(z), -w * ts / 2, atol=1e-12)
+    z2 = Hold(FS, extra_delay_samples=2).response(f)
+    np.testing.assert_allclose(z2 / z, np.exp(-1j * w * 2 * ts), rtol=1e-12)
+    np.testing.assert_array_equal(Hold(FS, enabled=False).response(f), 1.0)
+
+
+def test_pi_response():
+    k = PIController(2.0, 1e4).response([1000.0])
+    s = 2j * np.pi * 1000.0
+    assert k[0] == pytest.approx(2.0 / s + 2.0 / 1e4, rel=1e-15)
+
+
+def _campaign(model, pi, f_u, f_r=None, hold=Hold(FS), variance=None):
+    f_r = f_u if f_r is None else f_r
+    out = {}
+    for src, f in (("r", f_r), ("u", f_u)):
+        cl = closed_loop_responses(model.evaluate_s(2j * np.pi * f), pi.response(f), hold.response(f))
+        for ch in "yw":
+            name = f"{src}2{ch}"
+            var = None if variance is None else variance * np.abs(cl[name]) ** 2
+            out[name] = FrequencyResponse(f, cl[name], variance=var, name=name)
+    return Campaign(hold=hold, declared_pi=pi, **out)
+
+
+def test_division_recovers_plant_and_controller_exactly():
+    m, pi = pyadkin(), PIController(1.5, 1e4)
+    f = np.geomspace(10, 20000, 400)
+    c = _campaign(m, pi, f)
+    g = m.evaluate_s(2j * np.pi * f)
+    est = c.plant()
+    for fr in (est.g1, est.g2, est.g):
+        np.testing.assert_allclose(fr.h, g, rtol=1e-10)
+    assert est.alignment.identical_grids
+    assert "unweighted" in est.rule
+    np.testing.assert_allclose(est.delta_db, 0, atol=1e-9)
+    k = c.controller()
+    np.testing.assert_allclose(k.k1.h, pi.response(f), rtol=1e-10)
+    np.testing.assert_allclose(k.k2.h, pi.response(f), rtol=1e-10)
+    np.testing.assert_allclose(k.dev_db, 0, atol=1e-9)
+
+
+def test_division_with_different_grids_interpolates_and_reports():
+    m, pi = omicron(), PIController(-1.0, 1e4)
+    f_u = np.geomspace(10, 20000, 420)
+    f_r = np.geomspace(12, 15000, 361)
+    est = _campaign(m, pi, f_u, f_r).plant()
+    al = est.alignment
+    assert not al.identical_grids and set(al.interpolated) == {"r2y", "r2w"}
+    assert est.g.f_hz[0] >= 12 and est.g.f_hz[-1] <= 15000
+    assert al.n_points == int(np.sum((f_u >= 12) & (f_u <= 15000)))
+    g = m.evaluate_s(2j * np.pi * est.g.f_hz)
+    np.testing.assert_allclose(est.g1.h, g, rtol=1e-10)
+    # G2 went through interpolation of a smooth response on a ~2 % log grid
+    np.testing.assert_allclose(np.abs(est.g2.h / g), 1, atol=2e-3)
+    assert "interpolated" in al.describe()
+
+
+def test_non_overlapping_sweeps_refused():
+    m, pi = omicron(), PIController(-1.0, 1e4)
+    with pytest.raises(GridError, match="overlap"):
+        _campaign(m, pi, np.geomspace(10, 100, 50), np.geomspace(200, 2000, 50)).plant()
+
+
+def test_inverse_variance_weighting():
+    f = np.array([1.0, 2.0])
+    a = FrequencyResponse(f, [1.0, 1.0], variance=[1.0, 4.0], name="G1")
+    b = FrequencyResponse(f, [2.0, 2.0], variance=[1.0, 1.0], name="G2")
+    g, rule = combine_responses(a, b)
+    # weights 1:1 -> 1.5 ; weights 1/4:1 -> (0.25 + 2) / 1.25 = 1.8
+    np.testing.assert_allclose(g.h, [1.5, 1.8], rtol=1e-14)
+    np.testing.assert_allclose(g.variance, [0.5, 0.8], rtol=1e-14)
+    assert "inverse-variance" in rule
+
+
+def test_variance_propagates_through_division():
+    m, pi = pyadkin(), PIController(1.5, 1e4)
+    f = np.geomspace(10, 20000, 50)
+    c = _campaign(m, pi, f, variance=1e-4)  # 1 % relative std on every FRF
+    est = c.plant()
+    # G1 = u2y/u2w/z: relative variances add -> 2e-4 |G|^2
+    np.testing.assert_allclose(est.g1.variance, 2e-4 * np.abs(est.g1.h) ** 2, rtol=1e-9)
+    np.testing.assert_allclose(est.g.variance, 1e-4 * np.abs(est.g.h) ** 2, rtol=1e-9)
+    assert est.z_score is not None and np.all(est.z_score < 1e-6)
+
+
+def test_zero_divisor_refused_with_frequency():
+    f = np.array([10.0, 20.0, 30.0])
+    one = FrequencyResponse(f, np.ones(3))
+    zero = FrequencyResponse(f, [1.0, 0.0, 1.0])
+    c = Campaign(r2w=one, r2y=one, u2w=zero, u2y=one, hold=Hold(FS))
+    with pytest.raises(DivisionError, match="20 Hz"):
+        c.plant()

@@ -1,0 +1,122 @@
+"""ResonantModel: evaluation against closed forms, conversions, JSON contract."""
+
+import json
+
+import numpy as np
+import pytest
+
+from stmid import InputError, Pair, ResonantModel
+from stmid.reference import lyding, omicron, pyadkin, scanner
+
+F_HZ = np.array([1.0, 37.0, 468.0, 1000.0, 1880.0, 4100.0, 9110.0, 15000.0])
+
+
+def test_pyadkin_matches_eq_3_14_written_out():
+    m = pyadkin()
+    s = 2j * np.pi * F_HZ
+    c = 10 ** (56.9 / 20)
+
+    def q(f, z):
+        x = s / (2 * np.pi * f)
+        return x**2 + 2 * z * x + 1
+
+    truth = (
+        c * np.exp(-s * 70e-6) * (s / (2 * np.pi * 11e3) + 1) / (s / (2 * np.pi * 1.1e3) + 1)
+        * q(8.65e3, 0.0085) * q(9.69e3, 0.015) / (q(8.25e3, 0.005) * q(9.11e3, 0.0035) * q(12.2e3, 0.025))
+    )
+    np.testing.assert_allclose(m.evaluate_s(s), truth, rtol=1e-12)
+    assert m.dc_gain_db == pytest.approx(56.9, abs=1e-12)
+
+
+def test_omicron_from_eq_3_15():
+    m = omicron()
+    s = 2j * np.pi * F_HZ
+    truth = -7.57e8 * (s**2 - 64550 * s + 1.35e9) / ((s + 13270) * (s + 3135) * (s**2 + 2853 * s + 2.418e7))
+    np.testing.assert_allclose(m.evaluate_s(s), truth, rtol=1e-10)
+    assert m.dc_gain == pytest.approx(-7.57e8 * 1.35e9 / (13270 * 3135 * 2.418e7), rel=1e-10)
+    # right-half-plane zero pair: negative damping, omega_n = sqrt(1.35e9)
+    (zp,) = m.zero_pairs
+    assert zp.damping == pytest.approx(-64550 / (2 * np.sqrt(1.35e9)), rel=1e-10)
+    assert zp.hz == pytest.approx(np.sqrt(1.35e9) / (2 * np.pi), rel=1e-10)
+    assert m.delay_s == 0.0
+
+
+def test_lyding_table_3_1_values():
+    m = lyding()
+    assert [p.hz for p in m.pole_pairs] == [468, 1520, 1880, 2780, 4010]
+    assert [p.damping for p in m.zero_pairs] == [0.003, 0.010, 0.002, 0.001, 0.001]
+    assert m.response([1e-6]).h[0] == pytest.approx(213.0, rel=1e-6)
+
+
+@pytest.mark.parametrize("make", [lyding, pyadkin, omicron])
+def test_zpk_and_polynomials_reproduce_response(make):
+    m = make()
+    s = 2j * np.pi * F_HZ
+    z, p, k = m.zpk()
+    zpk_val = k * np.prod(s[:, None] - z[None, :], axis=1) / np.prod(s[:, None] - p[None, :], axis=1)
+    rational = m.rational_s(s)
+    np.testing.assert_allclose(zpk_val, rational, rtol=1e-9)
+    num, den = m.polynomials()
+    np.testing.assert_allclose(np.polyval(num, s) / np.polyval(den, s), rational, rtol=1e-7)
+
+
+@pytest.mark.parametrize("make", [lyding, pyadkin])
+def test_to_control_with_pade(make):
+    m = make()
+    tf = m.to_control(pade_order=8)
+    f = np.array([10.0, 100.0, 1000.0, 3000.0])
+    # a Pade of order 8 matches e^{-sT} closely while omega*T < ~6
+    np.testing.assert_allclose(tf(2j * np.pi * f), m.evaluate_s(2j * np.pi * f), rtol=1e-6)
+    with pytest.raises(InputError, match="pade_order"):
+        m.to_control(pade_order=0)
+
+
+def test_from_polynomials_round_trip():
+    m = pyadkin()
+    num, den = m.polynomials()
+    back = ResonantModel.from_polynomials(num, den, delay_s=m.delay_s)
+    for a, b in zip(back.pole_pairs, m.pole_pairs):
+        assert a.hz == pytest.approx(b.hz, rel=1e-9)
+        assert a.damping == pytest.approx(b.damping, rel=1e-6)
+    assert back.real_zeros_hz[0] == pytest.approx(11e3, rel=1e-9)
+    with pytest.raises(InputError, match="s = 0"):
+        ResonantModel.from_polynomials([1.0], [1.0, 0.0])
+
+
+@pytest.mark.parametrize("make", [lyding, pyadkin, omicron])
+def test_json_round_trip(make):
+    m = make()
+    d = json.loads(json.dumps(m.to_dict(fit={"n_points": 3})))
+    for key in ("stmid_model", "form", "dc_gain", "dc_gain_db", "delay_s", "real_poles_hz",
+                "real_zeros_hz", "pole_pairs", "zero_pairs", "fit", "uncertainty"):
+        assert key in d
+    assert d["uncertainty"] is None
+    assert [p["hz"] for p in d["pole_pairs"]] == sorted(p["hz"] for p in d["pole_pairs"])
+    assert ResonantModel.from_dict(d) == m
+
+
+def test_from_dict_errors():
+    d = pyadkin().to_dict()
+    with pytest.raises(InputError, match="stmid_model"):
+        ResonantModel.from_dict({**d, "stmid_model": 7})
+    bad = dict(d)
+    del bad["zero_pairs"]
+    with pytest.raises(InputError, match="zero_pairs"):
+        ResonantModel.from_dict(bad)
+    with pytest.raises(InputError, match="damping"):
+        ResonantModel.from_dict({**d, "pole_pairs": [{"hz": 10.0}]})
+    with pytest.raises(InputError, match="damping"):
+        Pair(100.0, 1.5)
+
+
+def test_with_dc_gain_db_keeps_sign_and_dynamics():
+    m = omicron().with_dc_gain_db(60.0)
+    assert m.dc_gain == pytest.approx(-1000.0, rel=1e-12)
+    ratio = m.evaluate_s(2j * np.pi * F_HZ) / omicron().evaluate_s(2j * np.pi * F_HZ)
+    np.testing.assert_allclose(ratio, 1000.0 / abs(omicron().dc_gain), rtol=1e-12)
+
+
+def test_scanner_lookup():
+    assert scanner("Pyadkin") == pyadkin()
+    with pytest.raises(InputError, match="lyding"):
+        scanner("binnig")
