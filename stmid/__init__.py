@@ -18,6 +18,8 @@ from .errors import (
     StmidError,
 )
 from .frd import FrequencyResponse, variance_from_coherence
+from .io.campaign import load_campaign
+from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
 
 __all__ = [
@@ -32,4 +34,8 @@ __all__ = [
     "variance_from_coherence",
     "Pair",
     "ResonantModel",
+    "Campaign",
+    "Hold",
+    "PIController",
+    "load_campaign",
 ]

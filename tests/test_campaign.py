@@ -1,0 +1,143 @@
+"""Campaign loading and the division on the example campaigns in data/.
+
+The truth is the generating model (stmid.reference) and the noise model of
+scripts/make_example_data.py: every point of G is checked against the model
+within its own stated uncertainty, and the best-measured points against
+absolute 1 % / 1 deg bounds.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from stmid import CampaignError, load_campaign
+from stmid.quality import agreement, controller_check
+from stmid.reference import scanner
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+@pytest.fixture(scope="module", params=["lyding", "pyadkin", "omicron"])
+def loaded(request):
+    camp = load_campaign(DATA / request.param)
+    return request.param, camp, camp.plant(), camp.controller()
+
+
+def _valid(name, f):
+    # Lyding's campaign has a documented low-frequency tip wander below 40 Hz that
+    # the variance does not contain (see scripts/make_example_data.py).
+    return f > 40.0 if name == "lyding" else np.ones(f.shape, bool)
+
+
+def test_g_agrees_with_model_within_noise(loaded):
+    name, camp, est, _ = loaded
+    g = est.g
+    truth = scanner(name).evaluate_s(2j * np.pi * g.f_hz)
+    ok = _valid(name, g.f_hz)
+    # |G - G_true|^2 / var is chi2 with 2 dof / 2: mean 1. Checks the variance too.
+    r = np.abs(g.h - truth) ** 2 / g.variance
+    assert np.mean(r[ok]) == pytest.approx(1.0, abs=0.15)
+    # points measured with SNR > 40 dB: 1 % and 1 deg for 99 % of them, median far below
+    snr_db = 10 * np.log10(np.abs(g.h) ** 2 / g.variance)
+    hi = ok & (snr_db > 40)
+    assert hi.sum() > 0.5 * len(g)
+    rel = np.abs(g.h[hi] / truth[hi] - 1)
+    dphi = np.abs(np.degrees(np.angle(g.h[hi] / truth[hi])))
+    assert np.percentile(rel, 99) < 0.01 and np.percentile(dphi, 99) < 1.0
+    assert np.median(rel) < 0.003
+
+
+def test_g1_g2_individually_consistent(loaded):
+    name, camp, est, _ = loaded
+    ok = _valid(name, est.g.f_hz)
+    truth = scanner(name).evaluate_s(2j * np.pi * est.g.f_hz)
+    for fr in (est.g1, est.g2):
+        r = np.abs(fr.h - truth) ** 2 / fr.variance
+        assert np.mean(r[ok]) == pytest.approx(1.0, abs=0.2)
+
+
+def test_controller_matches_declared_pi(loaded):
+    name, camp, _, ctl = loaded
+    assert camp.declared_pi is not None
+    kd = camp.declared_pi.response(ctl.k1.f_hz)
+    for k in (ctl.k1, ctl.k2):
+        r = np.abs(k.h - kd) ** 2 / k.variance
+        assert np.mean(r) == pytest.approx(1.0, abs=0.25)
+    chk = controller_check(ctl)
+    assert chk.median_db < 0.05 and chk.median_deg < 0.5
+
+
+def test_alignment_reported(loaded):
+    name, camp, est, _ = loaded
+    if name == "omicron":  # r-sweep generated on its own grid, 12 Hz - 20 kHz
+        assert not est.alignment.identical_grids
+        assert set(est.alignment.interpolated) == {"r2y", "r2w"}
+        assert est.g.f_hz[0] >= 12.0
+    else:
+        assert est.alignment.identical_grids
+    assert "inverse-variance" in est.rule
+
+
+def test_lyding_low_frequency_disagreement_flagged():
+    est = load_campaign(DATA / "lyding").plant()
+    a = agreement(est)
+    assert a.n_beyond and a.n_beyond > 5
+    lo, hi = a.beyond_hz
+    assert lo < 20.0 and hi < 60.0
+    # the other campaigns have no wander: disagreement beyond 3 sigma is rare (noise only)
+    for other in ("pyadkin", "omicron"):
+        b = agreement(load_campaign(DATA / other).plant())
+        assert b.n_beyond <= 0.02 * b.n_points
+
+
+def test_coherence_turns_into_variance_with_declared_averages():
+    camp = load_campaign(DATA / "pyadkin")
+    assert camp.n_averages == 20
+    assert "coherence with 20 averages" in camp.variance_basis
+    fr = camp.frf("u2y")
+    g2 = fr.coherence
+    np.testing.assert_allclose(fr.variance, np.abs(fr.h) ** 2 * (1 - g2) / (g2 * 20), rtol=1e-12)
+
+
+# --------------------------------------------------------------- bad input
+def _write_campaign(tmp_path, toml_text, files=("r2y", "r2w", "u2y", "u2w")):
+    src = DATA / "pyadkin"
+    for f in files:
+        (tmp_path / f"{f}.csv").write_bytes((src / f"{f}.csv").read_bytes())
+    (tmp_path / "campaign.toml").write_text(toml_text)
+    return tmp_path
+
+
+GOOD = 'fs_hz = 50000.0\n[files]\nr2y = "r2y.csv"\nr2w = "r2w.csv"\nu2y = "u2y.csv"\nu2w = "u2w.csv"\n'
+
+
+@pytest.mark.parametrize(
+    "text, match",
+    [
+        (GOOD.replace('u2w = "u2w.csv"\n', ""), "lacks u2w"),
+        (GOOD.replace("fs_hz = 50000.0\n", ""), "missing key fs_hz"),
+        (GOOD.replace("50000.0", "-1.0"), "fs_hz must be > 0"),
+        (GOOD + "[zoh]\nenabled = 1\n", "enabled must be true or false"),
+        (GOOD + "[controller]\nki = 1.0\n", r"missing key \[controller\] wc_rad_s"),
+        (GOOD + "[experiment]\naverages = 0\n", "averages must be an integer"),
+        (GOOD + "fsz = 3\n", "unknown key"),
+        (GOOD.replace('"u2w.csv"', '"nope.csv"'), "file not found"),
+    ],
+)
+def test_bad_manifest(tmp_path, text, match):
+    d = _write_campaign(tmp_path, text)
+    with pytest.raises(CampaignError, match=match) as exc:
+        load_campaign(d)
+    assert "campaign.toml" in str(exc.value)
+
+
+def test_unreadable_toml_names_line(tmp_path):
+    d = _write_campaign(tmp_path, GOOD + "[controller\nki = 2\n")
+    with pytest.raises(CampaignError, match=r"campaign.toml:7: invalid TOML"):
+        load_campaign(d)
+
+
+def test_missing_directory(tmp_path):
+    with pytest.raises(CampaignError, match="does not exist"):
+        load_campaign(tmp_path / "nothing")
