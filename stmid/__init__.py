@@ -18,6 +18,7 @@ from .errors import (
     StmidError,
 )
 from .frd import FrequencyResponse, variance_from_coherence
+from .io import read_frf, write_frf
 from .io.campaign import load_campaign
 from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
@@ -32,6 +33,8 @@ __all__ = [
     "DivisionError",
     "FrequencyResponse",
     "variance_from_coherence",
+    "read_frf",
+    "write_frf",
     "Pair",
     "ResonantModel",
     "Campaign",

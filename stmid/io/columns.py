@@ -1,0 +1,316 @@
+"""Column meanings: header words -> what a column holds, and ``columns=`` hints.
+
+A header cell such as ``Channel 2 Phase (*)``, ``TR1: Gain (Real)``,
+``Frequenz (kHz)``, ``S21(DB)`` or ``mag_db`` is split into
+
+* a *unit* (a trailing ``(...)``/``[...]`` group, ``/unit``, ``in unit``,
+  ``_unit`` or a last word, taken as a unit only when it is a known one),
+* *quantity words* (frequency, magnitude/gain/Betrag, phase, real, imaginary,
+  coherence, variance, in English and German), and
+* the rest, the *trace name* (``Channel 2``, ``TR1``, ``S21``), which groups the
+  columns of one measured trace and is what ``channel=`` matches.
+
+A meaning-bearing unit decides (Bode 100 writes ``Gain (Degree)`` for a phase);
+otherwise the quantity word does. Every dB-family unit (dB, dBm, dBV, dBr, dBu)
+is read as ``20 log10`` of an amplitude ratio: analyzers label ratio traces dBm
+(Moku's Math column), see docs/formats.md.
+
+Only :data:`HINT_NAMES` are accepted in a ``columns=`` hint (SPEC §7 names plus
+``freq_mhz`` and ``variance``).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from ..errors import InputError
+
+__all__ = [
+    "Meaning",
+    "HINT_NAMES",
+    "FREQ_SCALE",
+    "Column",
+    "classify",
+    "parse_hint",
+    "is_unit_cell",
+]
+
+#: What one column can hold. ``freq_*`` carry their unit; ``variance`` is the
+#: complex-value variance of stmid's convention (see stmid/frd.py).
+Meaning = Literal[
+    "freq_hz",
+    "freq_khz",
+    "freq_mhz",
+    "freq_ghz",
+    "freq_millihz",
+    "mag_db",
+    "mag_lin",
+    "phase_deg",
+    "phase_rad",
+    "phase",  # a phase column whose unit is missing or unknown: refused when used
+    "re",
+    "im",
+    "coherence",
+    "variance",
+    "ignore",
+]
+
+#: Names accepted in a ``columns=`` hint, one per file column (SPEC §7 + extras).
+HINT_NAMES: tuple[str, ...] = (
+    "freq_hz",
+    "freq_khz",
+    "freq_mhz",
+    "mag_db",
+    "mag_lin",
+    "phase_deg",
+    "phase_rad",
+    "re",
+    "im",
+    "coherence",
+    "variance",
+    "ignore",
+)
+
+#: Multiplier from a frequency column's unit to Hz.
+FREQ_SCALE: dict[str, float] = {
+    "freq_hz": 1.0,
+    "freq_khz": 1e3,
+    "freq_mhz": 1e6,
+    "freq_ghz": 1e9,
+    "freq_millihz": 1e-3,
+}
+
+# Quantity words (lower case, whole words) and the kind they announce.
+_WORDS: dict[str, str] = {}
+for _kind, _words in {
+    "freq": "frequency frequencies freq frq frequenz frequenzen frequence fréquence f",
+    "mag": (
+        "magnitude mag gain amplitude ampl abs betrag amplitudengang verstärkung "
+        "verstaerkung level pegel impedance impedanz modulus mod"
+    ),
+    "phase": "phase phasenwinkel phasengang winkel angle arg phi",
+    "re": "real re realteil",
+    "im": "imag imaginary im imaginärteil imaginaerteil imaginarteil",
+    "coherence": "coherence coh kohärenz kohaerenz koharenz",
+    "variance": "variance var varianz",
+    "part": "part teil",  # filler in "real part", "Imaginary Part"
+}.items():
+    for _w in _words.split():
+        _WORDS[_w] = _kind
+
+# Units (lower case) and the kind they announce. Frequency units are matched
+# case-sensitively first because mHz (milli) and MHz (mega) differ.
+_FREQ_UNITS_EXACT = {
+    "Hz": "freq_hz",
+    "kHz": "freq_khz",
+    "MHz": "freq_mhz",
+    "GHz": "freq_ghz",
+    "mHz": "freq_millihz",
+}
+_FREQ_UNITS_LOWER = {"hz": "freq_hz", "khz": "freq_khz", "mhz": "freq_mhz", "ghz": "freq_ghz"}
+_UNITS: dict[str, str] = {}
+for _kind, _units in {
+    "db": "db dbm dbv dbr dbu db20 dbvrms dbmv dbuv",
+    "lin": "lin linear mag magnitude abs ratio v/v a/a ohm ohms Ω ω w/w",
+    "deg": "deg degree degrees ° * grad grd",
+    "rad": "rad radian radians",
+    "re": "real re",
+    "im": "imag imaginary im",
+    "neutral": "- 1 unitless",
+}.items():
+    for _u in _units.split():
+        _UNITS[_u] = _kind
+
+_TOKEN = re.compile(r"[^\W_]+", re.UNICODE)
+
+
+@dataclass(frozen=True)
+class Column:
+    """Meaning of one file column.
+
+    Attributes
+    ----------
+    index
+        0-based column position in the data rows.
+    header
+        The header text as written (stripped), or the hint name.
+    meaning
+        What the column holds (:data:`Meaning`); ``"ignore"`` when not understood.
+    trace
+        Trace name that groups columns of one measurement (``""`` if none).
+    """
+
+    index: int
+    header: str
+    meaning: str
+    trace: str
+
+
+def _unit_kind(unit: str) -> str | None:
+    u = unit.strip()
+    if u in _FREQ_UNITS_EXACT:
+        return _FREQ_UNITS_EXACT[u]
+    low = u.lower().replace(" ", "")
+    if low in _FREQ_UNITS_LOWER:
+        return _FREQ_UNITS_LOWER[low]
+    return _UNITS.get(low)
+
+
+_TRAILING_GROUP = re.compile(r"^(?P<rest>.*?)\s*[(\[{](?P<unit>[^()\[\]{}]*)[)\]}]\s*$", re.S)
+_TRAILING_SEP = re.compile(
+    r"^(?P<rest>.*?)(?P<sep>\s*/\s*|\s+in\s+|_|\s+)(?P<unit>[^\s/_]+)\s*$", re.S
+)
+# After a bare blank or underscore only units that cannot be a trace label count
+# ("Phase deg", "mag_db"; not the "A" of "Channel A").
+_STRICT_KINDS = {"freq_hz", "freq_khz", "freq_mhz", "freq_ghz", "db", "deg", "rad", "re", "im"}
+
+
+def _split_unit(text: str) -> tuple[str, str | None]:
+    """Split ``text`` into (rest, unit kind) when it ends in a known unit."""
+    m = _TRAILING_GROUP.match(text)
+    if m:
+        kind = _unit_kind(m["unit"])
+        if kind is not None:
+            return m["rest"], kind
+    m = _TRAILING_SEP.match(text)
+    if m:
+        kind = _unit_kind(m["unit"])
+        strict = m["sep"].strip() in ("", "_")
+        if kind is not None and kind != "neutral" and (not strict or kind in _STRICT_KINDS):
+            return m["rest"], kind
+    return text, None
+
+
+def _meaning(word_kinds: list[str], unit: str | None) -> str:
+    """Combine quantity words and unit into a :data:`Meaning`."""
+    kinds = {k for k in word_kinds if k != "part"}
+    if unit is not None and unit.startswith("freq_"):
+        return unit if kinds <= {"freq"} else "ignore"
+    if unit in ("db", "lin", "deg", "rad", "re", "im"):
+        # A meaning-bearing unit decides; words may only confirm it or name the
+        # measured quantity ("Gain (Degree)", "Impedance (Ohm)").
+        allowed = {
+            "db": {"mag"},
+            "lin": {"mag", "re", "im"},
+            "deg": {"mag", "phase"},
+            "rad": {"mag", "phase"},
+            "re": {"mag", "re"},
+            "im": {"mag", "im"},
+        }[unit]
+        if not kinds <= allowed:
+            return "ignore"
+        if unit == "lin" and kinds & {"re", "im"}:
+            return "re" if "re" in kinds else "im"
+        return {
+            "db": "mag_db",
+            "lin": "mag_lin",
+            "deg": "phase_deg",
+            "rad": "phase_rad",
+            "re": "re",
+            "im": "im",
+        }[unit]
+    # No unit (or a neutral one): the quantity word decides, if exactly one.
+    if len(kinds) != 1:
+        return "ignore"
+    kind = next(iter(kinds))
+    return {
+        "freq": "freq_hz",
+        "mag": "mag_lin",
+        "phase": "phase",
+        "re": "re",
+        "im": "im",
+        "coherence": "coherence",
+        "variance": "variance",
+    }[kind]
+
+
+def _quantity_tokens(tokens: list[str]) -> list[str]:
+    """Tokens that are quantity words; a lone ``f`` counts only as the whole name."""
+    return [t for t in tokens if t.lower() in _WORDS and (t.lower() != "f" or len(tokens) == 1)]
+
+
+def _trace_name(rest: str, quantity: list[str]) -> str:
+    """Header text with quantity words removed: the trace it belongs to."""
+    out = rest
+    for tok in quantity:
+        out = re.sub(rf"(?<![^\W_]){re.escape(tok)}(?![^\W_])", " ", out, count=1)
+    out = re.sub(r"[(\[{]\s*[)\]}]", " ", out)
+    out = re.sub(r"\s+", " ", out).strip(" \t:-_,;/|.")
+    # A leftover unit we do not know ("Magnitude (V)") is not a trace label.
+    if re.fullmatch(r"[(\[{][^()\[\]{}]*[)\]}]", out):
+        return ""
+    return out
+
+
+def classify(index: int, header: str) -> Column:
+    """Classify one header cell.
+
+    Parameters
+    ----------
+    index
+        0-based column position.
+    header
+        Header cell text (quotes and surrounding blanks already removed).
+
+    Returns
+    -------
+    Column
+        Its meaning (``"ignore"`` if not understood) and trace name.
+    """
+    text = header.strip()
+    hint = text.lower()
+    if hint in HINT_NAMES or hint == "freq_ghz":
+        return Column(index, text, hint, "")
+    rest, unit = _split_unit(text)
+    quantity = _quantity_tokens(_TOKEN.findall(rest))
+    kinds = [_WORDS[t.lower()] for t in quantity]
+    if unit is None and not kinds:
+        # A cell that is only a unit ("Hz", "dB", "deg") means what the unit says.
+        kind = _unit_kind(text)
+        if kind is not None and kind != "neutral":
+            return Column(index, text, _meaning([], kind), "")
+    meaning = _meaning(kinds, unit)
+    trace = _trace_name(rest, quantity) if meaning != "ignore" else text
+    return Column(index, text, meaning, trace)
+
+
+def is_unit_cell(cell: str) -> bool:
+    """True when ``cell`` is empty or only a unit (a second header row of units)."""
+    c = cell.strip().strip("()[]{}").strip()
+    return c == "" or _unit_kind(c) is not None
+
+
+def parse_hint(columns: Sequence[str] | str) -> list[str]:
+    """Validate a ``columns=`` hint and return it as a list of names.
+
+    Parameters
+    ----------
+    columns
+        One :data:`HINT_NAMES` entry per file column, as a sequence or a
+        comma/whitespace separated string.
+
+    Raises
+    ------
+    InputError
+        For an unknown name or a duplicated meaning.
+    """
+    names = re.split(r"[,\s]+", columns.strip()) if isinstance(columns, str) else list(columns)
+    out: list[str] = []
+    for name in names:
+        if not isinstance(name, str) or name.strip().lower() not in HINT_NAMES:
+            raise InputError(
+                f"unknown column name {name!r} in columns= hint",
+                expected="one of " + ", ".join(HINT_NAMES),
+            )
+        out.append(name.strip().lower())
+    used = [n for n in out if n != "ignore"]
+    if len(used) != len(set(used)):
+        dup = next(n for n in used if used.count(n) > 1)
+        raise InputError(
+            f"columns= hint names {dup!r} twice", expected="each meaning at most once"
+        )
+    return out
+

@@ -1,0 +1,198 @@
+"""stmid's own FRF CSV: the normalised form ``stmid convert`` writes.
+
+Layout (UTF-8, LF line ends)::
+
+    # stmid-frf 1
+    # name: "u2y"
+    # meta: {"source": "lab/u2y.csv", "trace": "Channel 2"}
+    f_hz,re,im,variance,coherence
+    100.0,0.51,-0.25,1e-06,0.998
+    ...
+
+* Line 1 identifies the format and its version (``1``).
+* ``# name:`` and ``# meta:`` hold JSON (a string and an object) on one line;
+  meta values that JSON cannot hold are written as their ``str()``.
+* The header is ``f_hz,re,im`` followed by ``variance`` and/or ``coherence``
+  when the response has them (the complex-value variance ``E|dh|^2`` of
+  stmid/frd.py and the magnitude-squared coherence).
+* Each value is ``repr(float)``, the shortest text that reads back to the
+  same double, so ``f_hz``, ``h``, ``variance``, ``coherence`` and ``name``
+  round-trip bit for bit.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import FormatError
+from ..frd import FrequencyResponse
+from .table import check_finite, check_frequencies, check_range, complex_from_parts
+from .text import split_lines
+
+__all__ = ["MAGIC", "VERSION", "is_frfcsv", "format_frfcsv", "parse_frfcsv"]
+
+#: First line of every stmid FRF CSV, followed by a blank and the version.
+MAGIC = "# stmid-frf"
+VERSION = 1
+_OPTIONAL = ("variance", "coherence")
+
+
+def is_frfcsv(text: str) -> bool:
+    """True when ``text`` starts with the stmid FRF CSV magic line."""
+    return text.lstrip("\ufeff").startswith(MAGIC)
+
+
+def _json_safe(value: Any) -> Any:
+    if isinstance(value, dict) or hasattr(value, "items"):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _json_safe(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    if value is None or isinstance(value, (str, int, float, bool)):
+        if isinstance(value, float) and not np.isfinite(value):
+            return str(value)
+        return value
+    return str(value)
+
+
+def format_frfcsv(fr: FrequencyResponse) -> str:
+    """Text of ``fr`` in stmid FRF CSV (see module docstring)."""
+    cols = [fr.f_hz, fr.h.real, fr.h.imag]
+    names = ["f_hz", "re", "im"]
+    for attr in _OPTIONAL:
+        v = getattr(fr, attr)
+        if v is not None:
+            cols.append(v)
+            names.append(attr)
+    out = [
+        f"{MAGIC} {VERSION}",
+        "# name: " + json.dumps(fr.name, ensure_ascii=False),
+        "# meta: " + json.dumps(_json_safe(dict(fr.meta)), ensure_ascii=False),
+        ",".join(names),
+    ]
+    table = np.column_stack(cols).tolist()
+    out.extend(",".join(repr(x) for x in row) for row in table)
+    return "\n".join(out) + "\n"
+
+
+def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyResponse:
+    """Read stmid FRF CSV text written by :func:`format_frfcsv`.
+
+    Raises
+    ------
+    FormatError
+        Wrong version, bad JSON, unknown header, non-numeric or non-finite
+        values, bad frequencies, each with its 1-based line.
+    """
+    p = Path(path)
+    lines = split_lines(text.lstrip("\ufeff"))
+    first = lines[0].split() if lines else []
+    if len(first) != 3 or f"{first[0]} {first[1]}" != MAGIC or first[2] != str(VERSION):
+        raise FormatError(
+            f"unsupported stmid FRF CSV version line {lines[0]!r}" if lines else "file is empty",
+            path=p,
+            line=1,
+            expected=f"'{MAGIC} {VERSION}'",
+        )
+    name = ""
+    meta: dict[str, Any] = {}
+    k = 1
+    while k < len(lines) and lines[k].startswith("#"):
+        key, sep, value = lines[k][1:].partition(":")
+        key = key.strip()
+        if sep and key in ("name", "meta"):
+            try:
+                parsed = json.loads(value)
+            except json.JSONDecodeError as err:
+                raise FormatError(
+                    f"bad JSON after '# {key}:' ({err.msg})", path=p, line=k + 1,
+                    expected="JSON on one line",
+                ) from None
+            if key == "name" and isinstance(parsed, str):
+                name = parsed
+            elif key == "meta" and isinstance(parsed, dict):
+                meta = parsed
+            else:
+                raise FormatError(
+                    f"'# {key}:' holds {type(parsed).__name__}",
+                    path=p, line=k + 1,
+                    expected="a JSON string" if key == "name" else "a JSON object",
+                )
+        k += 1
+    if k >= len(lines):
+        raise FormatError(
+            "no header line", path=p, line=k, expected="'f_hz,re,im[,variance][,coherence]'"
+        )
+    header = [c.strip() for c in lines[k].split(",")]
+    extras = header[3:]
+    if header[:3] != ["f_hz", "re", "im"] or any(
+        c not in _OPTIONAL or extras.count(c) > 1 for c in extras
+    ):
+        raise FormatError(
+            f"unexpected header {lines[k]!r}", path=p, line=k + 1,
+            expected="'f_hz,re,im[,variance][,coherence]'",
+        )
+    header_line = k + 1
+    rows: list[list[float]] = []
+    linenos: list[int] = []
+    for i in range(k + 1, len(lines)):
+        if not lines[i].strip():
+            continue
+        cells = lines[i].split(",")
+        if len(cells) != len(header):
+            raise FormatError(
+                f"found {len(cells)} value(s) where the header has {len(header)}",
+                path=p, line=i + 1, expected=",".join(header),
+            )
+        try:
+            if "_" in lines[i]:
+                raise ValueError
+            rows.append([float(c) for c in cells])
+        except ValueError:
+            bad = next(c for c in cells if not _is_float(c))
+            raise FormatError(
+                f"non-numeric cell {bad.strip()!r}", path=p, line=i + 1, expected="a number"
+            ) from None
+        linenos.append(i + 1)
+    if not rows:
+        raise FormatError(
+            "header but no data rows after it", path=p, line=header_line,
+            expected="rows of numbers below the header",
+        )
+    v = np.array(rows, dtype=float)
+    at = np.array(linenos, dtype=int)
+    for j, col in enumerate(header):
+        check_finite(v[:, j], at, str(p), col)
+    check_frequencies(v[:, 0], at, str(p))
+    extra = {c: v[:, 3 + n] for n, c in enumerate(extras)}
+    if "origin" not in meta and "source" in meta:
+        meta["origin"] = meta["source"]
+    meta.update({"source": str(p), "format": "stmid-frf", "header_line": header_line})
+    for c, x in extra.items():
+        check_range(x, at, str(p), c, 0.0, 1.0 if c == "coherence" else np.inf)
+    return FrequencyResponse(
+        v[:, 0],
+        complex_from_parts(v[:, 1], v[:, 2]),
+        extra.get("variance"),
+        extra.get("coherence"),
+        name=name,
+        meta=meta,
+    )
+
+
+def _is_float(cell: str) -> bool:
+    if "_" in cell:
+        return False
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True

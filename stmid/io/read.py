@@ -1,0 +1,103 @@
+"""``read_frf`` / ``write_frf``: any supported export in, stmid FRF CSV out.
+
+Dispatch, by content and suffix (never by file name):
+
+1. suffix ``.sNp`` (any case) or ``.ts``: Touchstone (:mod:`stmid.io.touchstone`);
+2. first line ``# stmid-frf 1``: stmid's own CSV (:mod:`stmid.io.frfcsv`);
+3. anything else: delimited text (:mod:`stmid.io.text`), column meanings from
+   the header (:mod:`stmid.io.columns`) or from ``columns=``.
+
+See docs/formats.md for the dialects read and the error each bad input gives.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+from ..errors import FormatError
+from ..frd import FrequencyResponse
+from .atomic import atomic_write_text
+from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
+from .table import table_to_response
+from .text import parse_table, read_text
+from .touchstone import parse_touchstone, touchstone_ports
+
+__all__ = ["read_frf", "write_frf"]
+
+
+def read_frf(
+    path: str | os.PathLike[str],
+    *,
+    columns: Sequence[str] | str | None = None,
+    channel: str | None = None,
+) -> FrequencyResponse:
+    """Read a frequency-response export into a :class:`FrequencyResponse`.
+
+    Parameters
+    ----------
+    path
+        Analyzer export (delimited text with or without header, Touchstone
+        ``.sNp``) or an stmid FRF CSV.
+    columns
+        Meaning of each column, SPEC §7 names (``freq_hz``, ``freq_khz``,
+        ``mag_db``, ``mag_lin``, ``phase_deg``, ``phase_rad``, ``re``, ``im``,
+        ``coherence``, ``ignore``; also ``freq_mhz``, ``variance``), one per
+        column; a comma-separated string is accepted. Required for headerless
+        files; overrides a header (``channel`` is then not used). Not for
+        Touchstone or stmid CSV files.
+    channel
+        Case-insensitive substring of a column name choosing one trace when
+        several have a complete response (e.g. ``"Channel B"``, ``"Math"``);
+        for Touchstone the parameter, e.g. ``"S21"`` (default S11 for 1-port,
+        S21 for 2-port files).
+
+    Returns
+    -------
+    FrequencyResponse
+        ``f_hz`` in Hz (strictly increasing), complex ``h``, ``variance`` and
+        ``coherence`` when the file has them, ``name`` = file stem, ``meta``
+        with ``source``, ``format`` and dialect details.
+
+    Raises
+    ------
+    FormatError
+        The file cannot be read as a frequency response; the message names
+        the file, the 1-based line and what was expected.
+    InputError
+        Missing file or an invalid ``columns=`` hint.
+    """
+    p = Path(path)
+    text = read_text(p)
+    name = p.stem
+    ports = touchstone_ports(p)
+    if ports is not None:
+        if columns is not None:
+            raise FormatError(
+                "columns= does not apply to a Touchstone file", path=p, line=1,
+                expected="channel= such as 'S21' to pick the parameter",
+            )
+        return parse_touchstone(text, path=p, n_ports=ports, channel=channel, name=name)
+    if is_frfcsv(text):
+        if columns is not None or channel is not None:
+            raise FormatError(
+                "columns=/channel= do not apply to an stmid FRF CSV", path=p, line=1,
+                expected="no read hints for this file",
+            )
+        return parse_frfcsv(text, path=p)
+    table = parse_table(text, path=p)
+    return table_to_response(table, columns=columns, channel=channel, name=name)
+
+
+def write_frf(fr: FrequencyResponse, path: str | os.PathLike[str]) -> Path:
+    """Write ``fr`` as stmid FRF CSV, atomically (whole or not at all).
+
+    Returns
+    -------
+    Path
+        The written file. :func:`read_frf` reads it back bit for bit.
+    """
+    target = Path(path)
+    atomic_write_text(target, format_frfcsv(fr))
+    return target

@@ -1,0 +1,394 @@
+"""From a numeric table with header cells to one :class:`FrequencyResponse`.
+
+Steps: give every column a meaning (header words or a ``columns=`` hint),
+group them into traces, pick the trace that has a complete response
+(magnitude and phase, or real and imaginary; real/imaginary preferred when a
+trace has both), then check every used value with its 1-based file line before
+:class:`FrequencyResponse` sees it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import FormatError
+from ..frd import FrequencyResponse
+from ..units import mag_from_db, rad_from_deg
+from .columns import FREQ_SCALE, Column, classify, parse_hint
+
+__all__ = [
+    "Table",
+    "Trace",
+    "check_frequencies",
+    "check_finite",
+    "check_range",
+    "complex_from_parts",
+    "table_to_response",
+]
+
+_MAG = ("mag_db", "mag_lin")
+_PHASE = ("phase_deg", "phase_rad", "phase")
+_EXTRA = ("coherence", "variance")
+
+
+@dataclass(frozen=True)
+class Table:
+    """Numbers of a text export and where they came from.
+
+    Attributes
+    ----------
+    path
+        Source file (for messages).
+    values
+        Data, shape (rows, columns); non-finite spellings are stored as nan/inf.
+    lines
+        1-based file line of each row, shape (rows,).
+    header
+        Header cells, one per column, or None for a headerless file.
+    header_line
+        1-based line of the header, or None.
+    meta
+        Dialect and preamble information.
+    """
+
+    path: str
+    values: NDArray[np.float64]
+    lines: NDArray[np.int_]
+    header: tuple[str, ...] | None
+    header_line: int | None
+    meta: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_columns(self) -> int:
+        return int(self.values.shape[1])
+
+
+@dataclass
+class Trace:
+    """Columns sharing one trace name (``""`` when the header names none)."""
+
+    name: str
+    columns: list[Column] = field(default_factory=list)
+
+    def get(self, *meanings: str) -> list[Column]:
+        return [c for c in self.columns if c.meaning in meanings]
+
+    @property
+    def label(self) -> str:
+        return repr(self.name) if self.name else "(unnamed)"
+
+    def complete(self) -> bool:
+        """Has real and imaginary parts, or magnitude and phase."""
+        return bool((self.get("re") and self.get("im")) or (self.get(*_MAG) and self.get(*_PHASE)))
+
+
+def check_frequencies(f_hz: NDArray[np.float64], lines: NDArray[np.int_], path: str) -> None:
+    """Refuse non-finite, zero/negative, duplicate or non-increasing frequencies.
+
+    Raises
+    ------
+    FormatError
+        At the first offending line (1-based), naming the frequency.
+    """
+    problems: list[tuple[int, str, str]] = []
+    bad = np.flatnonzero(~np.isfinite(f_hz))
+    if bad.size:
+        problems.append((int(bad[0]), "frequency is not finite", "a finite frequency"))
+    nonpos = np.flatnonzero(np.isfinite(f_hz) & (f_hz <= 0))
+    if nonpos.size:
+        k = int(nonpos[0])
+        what = "zero" if f_hz[k] == 0 else "negative"
+        problems.append((k, f"frequency is {what} ({f_hz[k]:g} Hz)", "frequencies > 0 Hz"))
+    with np.errstate(invalid="ignore"):
+        d = np.diff(f_hz)
+    step = np.flatnonzero(d <= 0)
+    if step.size:
+        k = int(step[0]) + 1
+        if f_hz[k] == f_hz[k - 1]:
+            msg = f"duplicate frequency {f_hz[k]:.12g} Hz (also on line {lines[k - 1]})"
+        else:
+            msg = (
+                f"frequency {f_hz[k]:.12g} Hz is below {f_hz[k - 1]:.12g} Hz "
+                f"on line {lines[k - 1]}"
+            )
+        problems.append((k, msg, "strictly increasing frequencies"))
+    if problems:
+        k, msg, expected = min(problems)
+        raise FormatError(msg, path=path, line=int(lines[k]), expected=expected)
+
+
+def complex_from_parts(re: NDArray[np.float64], im: NDArray[np.float64]) -> NDArray[np.complex128]:
+    """``re + j im`` bit for bit (``re + 1j * im`` would turn -0.0 into 0.0)."""
+    h = np.empty(np.shape(re), dtype=complex)
+    h.real = re
+    h.imag = im
+    return h
+
+
+def check_finite(
+    values: NDArray[np.float64], lines: NDArray[np.int_], path: str, what: str
+) -> None:
+    """Refuse NaN/inf in a column that is used, at its line (FormatError)."""
+    bad = np.flatnonzero(~np.isfinite(values))
+    if bad.size:
+        k = int(bad[0])
+        raise FormatError(
+            f"{what} is {values[k]!r}", path=path, line=int(lines[k]), expected="a finite number"
+        )
+
+
+def check_range(
+    values: NDArray[np.float64],
+    lines: NDArray[np.int_],
+    path: str,
+    what: str,
+    lo: float,
+    hi: float,
+) -> None:
+    """Refuse values outside ``[lo, hi]``, at the first offending line (FormatError)."""
+    bad = np.flatnonzero((values < lo) | (values > hi))
+    if bad.size:
+        k = int(bad[0])
+        rng = f"in [{lo:g}, {hi:g}]" if np.isfinite(hi) else f">= {lo:g}"
+        raise FormatError(
+            f"{what} {values[k]:g} is out of range", path=path, line=int(lines[k]), expected=rng
+        )
+
+
+def _columns(table: Table, hint: Sequence[str] | str | None) -> tuple[list[Column], int | None]:
+    """Column meanings from the hint or the header, and the line to blame."""
+    first = int(table.lines[0])
+    n = table.n_columns
+    if hint is not None:
+        names = parse_hint(hint)
+        if len(names) != n:
+            raise FormatError(
+                f"columns= hint names {len(names)} column(s) but the data rows have {n}",
+                path=table.path,
+                line=first,
+                expected=f"{n} names in columns=",
+            )
+        return [Column(j, name, name, "") for j, name in enumerate(names)], first
+    if table.header is None:
+        if n >= 3:
+            example = ["freq_hz", "mag_db", "phase_deg"] + ["ignore"] * (n - 3)
+            tip = f"e.g. columns={example!r}"
+        else:
+            tip = "but 2 columns cannot hold a frequency plus magnitude and phase or re and im"
+        raise FormatError(
+            f"no header line names the {n} columns and the reader does not guess",
+            path=table.path,
+            line=first,
+            expected=f"a columns= hint with one name per column, {tip}",
+        )
+    return [classify(j, c) for j, c in enumerate(table.header)], table.header_line
+
+
+def _traces(cols: list[Column]) -> list[Trace]:
+    traces: dict[str, Trace] = {}
+    for c in cols:
+        if c.meaning == "ignore" or c.meaning in FREQ_SCALE:
+            continue
+        traces.setdefault(c.trace.lower(), Trace(c.trace)).columns.append(c)
+    return list(traces.values())
+
+
+def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Trace:
+    """The one trace to read; errors list the candidates."""
+    complete = [t for t in traces if t.complete()]
+    if channel is not None:
+        key = channel.strip().lower()
+        hits = [t for t in traces if any(key in c.header.lower() for c in t.columns)]
+        if len(hits) > 1:
+            exact = [t for t in hits if t.name.lower() == key]
+            hits = exact or [t for t in hits if t.complete()] or hits
+        if not hits:
+            names = ", ".join(t.label for t in traces) or "none"
+            raise FormatError(
+                f"no column matches channel={channel!r}",
+                expected=f"a substring of a column name; traces: {names}",
+                **where,
+            )
+        if len(hits) > 1:
+            raise FormatError(
+                f"channel={channel!r} matches several traces: "
+                + ", ".join(t.label for t in hits),
+                expected="a channel= substring that picks one",
+                **where,
+            )
+        chosen = hits[0]
+        if not chosen.complete():
+            raise _incomplete(chosen, where)
+        return chosen
+    if len(complete) == 1:
+        return complete[0]
+    if len(complete) > 1:
+        raise FormatError(
+            f"{len(complete)} traces qualify: " + ", ".join(t.label for t in complete),
+            expected="channel= naming one of them",
+            **where,
+        )
+    if not traces:
+        raise FormatError(
+            "no magnitude, phase, real or imaginary column in the header",
+            expected="columns such as 'Magnitude (dB)' and 'Phase (deg)', or a columns= hint",
+            **where,
+        )
+    raise _incomplete(traces[0], where)
+
+
+def _incomplete(t: Trace, where: dict[str, Any]) -> FormatError:
+    mag, phase = t.get(*_MAG), t.get(*_PHASE)
+    re_, im = t.get("re"), t.get("im")
+    if mag and not phase:
+        return FormatError(
+            f"column {mag[0].header!r} has a magnitude but no phase column "
+            "and there is no real/imaginary pair",
+            expected="a phase column (deg or rad) or real and imaginary columns",
+            **where,
+        )
+    if phase and not mag:
+        return FormatError(
+            f"column {phase[0].header!r} has a phase but no magnitude column",
+            expected="a magnitude column (dB or linear) or real and imaginary columns",
+            **where,
+        )
+    part = (re_ or im)[0].header if (re_ or im) else t.columns[0].header
+    return FormatError(
+        f"column {part!r} has no matching {'imaginary' if re_ else 'real'} part",
+        expected="both real and imaginary columns, or magnitude and phase",
+        **where,
+    )
+
+
+def _one(t: Trace, meanings: Sequence[str], where: dict[str, Any]) -> Column | None:
+    got = t.get(*meanings)
+    if len(got) > 1:
+        raise FormatError(
+            f"trace {t.label} has several {'/'.join(meanings)} columns: "
+            + ", ".join(repr(c.header) for c in got),
+            expected="one column per quantity; pass channel= or columns= to choose",
+            **where,
+        )
+    return got[0] if got else None
+
+
+def table_to_response(
+    table: Table,
+    *,
+    columns: Sequence[str] | str | None,
+    channel: str | None,
+    name: str,
+) -> FrequencyResponse:
+    """Build the response from a parsed table.
+
+    Parameters
+    ----------
+    table
+        Parsed numbers and header.
+    columns
+        Optional hint (SPEC §7 names, one per column); overrides the header.
+    channel
+        Optional case-insensitive substring of a column name picking a trace.
+    name
+        Name of the returned response.
+
+    Returns
+    -------
+    FrequencyResponse
+        ``h = re + j im`` or ``h = |h| exp(j phase)`` (wrapped or unwrapped phase
+        give the same ``h``), with coherence/variance when a column holds them.
+    """
+    cols, blame = _columns(table, columns)
+    where: dict[str, Any] = {"path": table.path, "line": blame}
+    freq = [c for c in cols if c.meaning in FREQ_SCALE]
+    if not freq:
+        raise FormatError(
+            "no frequency column among " + ", ".join(repr(c.header) for c in cols),
+            expected="a column such as 'Frequency (Hz)', 'Freq [kHz]', 'Frequenz (MHz)' "
+            "or a columns= hint with freq_hz",
+            **where,
+        )
+    if len(freq) > 1:
+        raise FormatError(
+            "several frequency columns: " + ", ".join(repr(c.header) for c in freq),
+            expected="one frequency column; pass columns= to choose",
+            **where,
+        )
+    traces = _traces(cols)
+    # With a columns= hint there is a single trace, so channel= has nothing to pick.
+    trace = _pick(traces, channel if columns is None else None, where)
+    v, lines, path = table.values, table.lines, table.path
+
+    f_col = freq[0]
+    f_raw = v[:, f_col.index]
+    check_finite(f_raw, lines, path, f"frequency in column {f_col.index + 1}")
+    f_hz = f_raw * FREQ_SCALE[f_col.meaning]
+    check_frequencies(f_hz, lines, path)
+
+    def col(c: Column) -> NDArray[np.float64]:
+        x = v[:, c.index]
+        check_finite(x, lines, path, f"{c.header!r} (column {c.index + 1})")
+        return x
+
+    used: list[Column] = [f_col]
+    re_c, im_c = _one(trace, ["re"], where), _one(trace, ["im"], where)
+    if re_c is not None and im_c is not None:
+        h = complex_from_parts(col(re_c), col(im_c))
+        used += [re_c, im_c]
+        form = "re/im"
+    else:
+        mag_c, ph_c = _one(trace, _MAG, where), _one(trace, _PHASE, where)
+        if mag_c is None or ph_c is None:  # pragma: no cover - _pick returns complete traces
+            raise _incomplete(trace, where)
+        if ph_c.meaning == "phase":
+            raise FormatError(
+                f"phase column {ph_c.header!r} does not state its unit",
+                expected="'(deg)', '(°)', '(*)' or '(rad)' in the header, or a columns= hint",
+                **where,
+            )
+        mag = col(mag_c)
+        if mag_c.meaning == "mag_db":
+            with np.errstate(over="ignore"):
+                mag = mag_from_db(mag)
+            check_finite(mag, lines, path, f"10**({mag_c.header!r}/20)")
+        else:
+            check_range(mag, lines, path, f"magnitude {mag_c.header!r}", 0.0, np.inf)
+        ph = col(ph_c)
+        ph_rad = rad_from_deg(ph) if ph_c.meaning == "phase_deg" else ph
+        h = mag * np.exp(1j * ph_rad)
+        used += [mag_c, ph_c]
+        form = f"{mag_c.meaning}/{ph_c.meaning}"
+    # Coherence/variance of the trace, else an unnamed shared one.
+    shared = next((t for t in traces if t.name == "" and t is not trace), None)
+    extras: dict[str, NDArray[np.float64] | None] = {}
+    for meaning in _EXTRA:
+        c = _one(trace, [meaning], where)
+        if c is None and shared is not None:
+            c = _one(shared, [meaning], where)
+        if c is None:
+            extras[meaning] = None
+            continue
+        x = col(c)
+        hi = 1.0 if meaning == "coherence" else np.inf
+        check_range(x, lines, path, f"{meaning} {c.header!r}", 0.0, hi)
+        extras[meaning] = x
+        used.append(c)
+    meta = dict(table.meta)
+    meta.update(
+        {
+            "trace": trace.name,
+            "form": form,
+            "columns": tuple(c.header for c in used),
+            "header_line": table.header_line,
+            "first_data_line": int(lines[0]),
+        }
+    )
+    return FrequencyResponse(
+        f_hz, h, extras["variance"], extras["coherence"], name=name, meta=meta
+    )

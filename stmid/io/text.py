@@ -1,0 +1,356 @@
+"""Delimited text exports: decoding, dialect, preamble, header and data rows.
+
+This module turns the text of an analyzer export into a :class:`~stmid.io.table.Table`
+(numbers plus the header cells and their line numbers); what the columns mean
+is decided later (:mod:`stmid.io.columns`, :mod:`stmid.io.table`). Nothing here
+is keyed to a vendor: the same rules read every dialect.
+
+Detection rules
+---------------
+* Text: UTF-8 (with or without BOM), UTF-16 with BOM, else Latin-1; CRLF, CR
+  or LF line ends.
+* Comment lines start with ``#``, ``%``, ``!`` or ``*`` (after blanks).
+* Data rows: the first run of lines in which every cell is a number under one
+  dialect, with the same number (>= 2) of cells, lasting to the end of the file
+  (blank and comment lines may interleave). Dialects, in order of preference:
+  tab, semicolon, comma (blanks after it allowed, so ``", "`` too) and runs of
+  whitespace, each with decimal point or decimal comma (not comma/comma).
+  Numbers may carry a ``+`` sign, a Unicode minus, and Fortran exponents
+  (``+3.0000000e+001``, ``1.0D+03``).
+* Header: the nearest non-blank line above the data, also when it is a
+  comment line (``% Frequency (Hz), ...``), if it splits into as many fields
+  as the data has columns. A line of units only (``Hz, dB, deg``) joins the
+  names line above it.
+* Everything above the header is the preamble: kept as text in ``meta``;
+  ``Key: Value`` lines also as a dict. Preamble values are never parsed as
+  numbers, so SI suffixes (``1M``) there are harmless.
+"""
+
+from __future__ import annotations
+
+import codecs
+import csv
+import os
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import FormatError, InputError
+from .columns import classify, is_unit_cell
+from .table import Table
+
+__all__ = ["read_text", "split_lines", "parse_number", "parse_table", "COMMENT_CHARS"]
+
+#: Characters that start a comment/preamble line.
+COMMENT_CHARS = "#%!*"
+
+_NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eEdD][+-]?\d+)?")
+_NONFINITE = re.compile(r"[+-]?(?:nan|inf|infinity|1\.#inf|1\.#qnan|1\.#ind)", re.IGNORECASE)
+_KEY_VALUE = re.compile(r"^\s*(?P<key>[^:=]{1,80}?)\s*[:=]\s*(?P<value>.*?)\s*$")
+
+
+@dataclass(frozen=True)
+class Dialect:
+    """How the data rows are written: field delimiter and decimal mark."""
+
+    name: str
+    delimiter: str | None  # None: runs of whitespace
+    decimal: str
+
+
+DIALECTS: tuple[Dialect, ...] = (
+    Dialect("tab", "\t", "."),
+    Dialect("tab", "\t", ","),
+    Dialect("semicolon", ";", "."),
+    Dialect("semicolon", ";", ","),
+    Dialect("comma", ",", "."),
+    Dialect("whitespace", None, "."),
+    Dialect("whitespace", None, ","),
+)
+
+
+def read_text(path: str | os.PathLike[str]) -> str:
+    """Read a text file as ``str`` (BOM-aware UTF-8/UTF-16, else Latin-1).
+
+    Raises
+    ------
+    InputError
+        If the file does not exist or cannot be read.
+    FormatError
+        If it is binary (contains NUL characters).
+    """
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise InputError("file not found", path=p, expected="an existing file") from None
+    except OSError as err:
+        raise InputError(f"cannot read file: {err.strerror}", path=p) from None
+    if raw.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        text = raw.decode("utf-16")
+    else:
+        try:
+            text = raw.decode("utf-8-sig")
+        except UnicodeDecodeError:
+            text = raw.decode("latin-1")
+    if "\x00" in text:
+        line = text[: text.index("\x00")].count("\n") + 1
+        raise FormatError("binary data in file", path=p, line=line, expected="a text export")
+    return text
+
+
+def split_lines(text: str) -> list[str]:
+    """Split on CRLF, CR or LF; a final line end does not make an extra line."""
+    lines = re.split(r"\r\n|\r|\n", text)
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
+
+
+def parse_number(cell: str, decimal: str = ".") -> float | None:
+    """Parse one cell as a float, or return None when it is not a number.
+
+    ``nan``/``inf`` spellings return ``nan``/``inf`` (they are numbers of the
+    row; whether they are allowed is checked where the column is used).
+    """
+    c = cell.replace("\u2212", "-")
+    if decimal == ",":
+        if "." in c:
+            return None
+        c = c.replace(",", ".")
+    if _NUMBER.fullmatch(c):
+        return float(c.replace("d", "e").replace("D", "e"))
+    if _NONFINITE.fullmatch(c):
+        low = c.lower()
+        if "nan" in low or "ind" in low.replace("inf", ""):
+            return float("nan")
+        return float("-inf") if low.startswith("-") else float("inf")
+    return None
+
+
+def _is_comment(line: str) -> bool:
+    s = line.lstrip()
+    return bool(s) and s[0] in COMMENT_CHARS
+
+
+def _strip_comment(line: str) -> str:
+    s = line.strip()
+    if s and s[0] in COMMENT_CHARS:
+        s = s.lstrip(s[0]).strip()
+    return s
+
+
+def _cells(line: str, dialect: Dialect) -> list[str]:
+    """Split a line into stripped, unquoted cells under ``dialect``."""
+    s = line.strip()
+    if dialect.delimiter is None:
+        return s.split()
+    d = dialect.delimiter
+    if s.endswith(d):
+        s = s[: -len(d)].rstrip()
+    if '"' in s:
+        cells = next(csv.reader([s], delimiter=d, skipinitialspace=True))
+    else:
+        cells = s.split(d)
+    return [c.strip().strip('"').strip() for c in cells]
+
+
+def _header_cells(line: str, dialect: Dialect, n: int) -> list[str]:
+    """Split a header line; whitespace headers try tab/2+ blanks before single blanks."""
+    s = _strip_comment(line)
+    if dialect.delimiter is not None:
+        return _cells(s, dialect)
+    wide = [c.strip().strip('"') for c in re.split(r"\t|\s{2,}", s.strip()) if c.strip()]
+    if len(wide) == n:
+        return wide
+    return [c.strip('"') for c in s.split()]
+
+
+def _row(line: str, dialect: Dialect) -> list[float] | None:
+    """Numbers of a data row, or None when some cell is not a number or < 2 cells."""
+    cells = _cells(line, dialect)
+    if len(cells) < 2:
+        return None
+    out = []
+    for c in cells:
+        v = parse_number(c, dialect.decimal)
+        if v is None:
+            return None
+        out.append(v)
+    return out
+
+
+def _bad_row(path: Path, lineno: int, line: str, dialect: Dialect, n: int, first: int) -> FormatError:
+    """Explain why a line inside the data block is not a data row."""
+    cells = _cells(line, dialect)
+    if len(cells) != n:
+        return FormatError(
+            f"found {len(cells)} column(s) where the data rows have {n}",
+            path=path,
+            line=lineno,
+            expected=f"{n} {dialect.name}-separated numbers as on line {first}",
+        )
+    for j, c in enumerate(cells, start=1):
+        if parse_number(c, dialect.decimal) is None:
+            what = "empty cell" if c == "" else f"non-numeric cell {c!r}"
+            mark = "decimal comma" if dialect.decimal == "," else "decimal point"
+            return FormatError(
+                f"{what} in column {j}", path=path, line=lineno, expected=f"a number ({mark})"
+            )
+    raise AssertionError("row parsed after all")  # pragma: no cover
+
+
+def _preamble(lines: Sequence[str]) -> dict[str, object]:
+    """Preamble text lines and their ``Key: Value`` pairs."""
+    text = tuple(s for s in (_strip_comment(x) for x in lines) if s)
+    pairs: dict[str, object] = {}
+    for s in text:
+        m = _KEY_VALUE.match(s)
+        if not m or not m["value"]:
+            continue
+        key, value = m["key"], m["value"]
+        if key in pairs:
+            prev = pairs[key]
+            pairs[key] = (*prev, value) if isinstance(prev, tuple) else (prev, value)
+        else:
+            pairs[key] = value
+    return {"preamble": text, "setup": pairs}
+
+
+def _mentions_frequency(line: str) -> bool:
+    """True when some field of ``line`` reads as a frequency column name."""
+    fields = re.split(r"[,;\t]|\s{2,}", _strip_comment(line))
+    return any(classify(j, c).meaning.startswith("freq") for j, c in enumerate(fields))
+
+
+def _find_data(lines: list[str]) -> tuple[int, Dialect, int] | None:
+    """(index of first data line, dialect, number of columns), or None."""
+    content = [i for i, x in enumerate(lines) if x.strip() and not _is_comment(x)]
+    parsed: dict[tuple[int, int], int | None] = {}
+
+    def ncols(i: int, k: int) -> int | None:
+        key = (i, k)
+        if key not in parsed:
+            r = _row(lines[i], DIALECTS[k])
+            parsed[key] = None if r is None else len(r)
+        return parsed[key]
+
+    for pos, i in enumerate(content):
+        best: tuple[int, int, int] | None = None  # (run, -k, n)
+        for k in range(len(DIALECTS)):
+            n = ncols(i, k)
+            if n is None:
+                continue
+            run = 1
+            while pos + run < len(content) and ncols(content[pos + run], k) == n:
+                run += 1
+            if best is None or (run, -k) > best[:2]:
+                best = (run, -k, n)
+        if best is None:
+            continue
+        run, negk, n = best
+        if run >= 2 or pos + run == len(content):
+            return i, DIALECTS[-negk], n
+    return None
+
+
+def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
+    """Parse a delimited text export into a :class:`Table`.
+
+    Parameters
+    ----------
+    text
+        Whole file content.
+    path
+        The file, for error messages and ``meta``.
+
+    Raises
+    ------
+    FormatError
+        Empty file, no data rows, a header without data, a row that is not
+        numeric or has the wrong number of cells (each with its 1-based line).
+    """
+    p = Path(path)
+    lines = split_lines(text)
+    if not any(x.strip() for x in lines):
+        raise FormatError(
+            "file is empty", path=p, line=1, expected="a header line and rows of numbers"
+        )
+    found = _find_data(lines)
+    if found is None:
+        last = max(i for i, x in enumerate(lines) if x.strip())
+        header_like = [i for i, x in enumerate(lines) if _mentions_frequency(x)]
+        if header_like:
+            h = header_like[-1]
+            raise FormatError(
+                "header but no data rows after it",
+                path=p,
+                line=h + 1,
+                expected="rows of numbers below the header",
+            )
+        raise FormatError(
+            "no rows of numbers found",
+            path=p,
+            line=last + 1,
+            expected="data rows of at least 2 numbers each",
+        )
+    start, dialect, n = found
+
+    rows: list[list[float]] = []
+    linenos: list[int] = []
+    for i in range(start, len(lines)):
+        x = lines[i]
+        if not x.strip() or _is_comment(x):
+            continue
+        r = _row(x, dialect)
+        if r is None or len(r) != n:
+            raise _bad_row(p, i + 1, x, dialect, n, start + 1)
+        rows.append(r)
+        linenos.append(i + 1)
+
+    header: list[str] | None = None
+    header_line: int | None = None
+    preamble_end = start
+    above = [i for i in range(start) if lines[i].strip()]
+    if above:
+        h = above[-1]
+        cells = _header_cells(lines[h], dialect, n)
+        numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
+        if len(cells) == n and numeric * 2 >= n and not _is_comment(lines[h]):
+            # A data row with a bad cell right above the first good one.
+            raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
+        if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
+            names = _header_cells(lines[above[-2]], dialect, n)
+            if len(names) == n:
+                cells = [f"{a} ({u.strip('()[]{} ')})" if u.strip("()[]{} ") else a
+                         for a, u in zip(names, cells)]
+                h = above[-2]
+        known = any(classify(j, c).meaning != "ignore" for j, c in enumerate(cells))
+        if len(cells) == n and (known or not _is_comment(lines[h])):
+            header, header_line, preamble_end = cells, h + 1, h
+        elif not _is_comment(lines[h]) and _mentions_frequency(lines[h]):
+            raise FormatError(
+                f"header has {len(cells)} field(s) but the data rows have {n} columns",
+                path=p,
+                line=h + 1,
+                expected=f"one header field per column ({dialect.name}-separated)",
+            )
+
+    meta: dict[str, object] = {
+        "source": str(p),
+        "format": "text",
+        "delimiter": dialect.name,
+        "decimal": dialect.decimal,
+    }
+    meta.update(_preamble(lines[:preamble_end]))
+    return Table(
+        path=str(p),
+        values=np.array(rows, dtype=float),
+        lines=np.array(linenos, dtype=int),
+        header=None if header is None else tuple(header),
+        header_line=header_line,
+        meta=meta,
+    )
