@@ -230,7 +230,7 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
     if len(complete) > 1:
         raise FormatError(
             f"{len(complete)} traces qualify: " + ", ".join(t.label for t in complete),
-            expected="channel= naming one of them",
+            expected="channel= (CLI: --channel) naming one of them",
             **where,
         )
     if not traces:

@@ -319,7 +319,8 @@ def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
         h = above[-1]
         cells = _header_cells(lines[h], dialect, n)
         numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
-        if len(cells) == n and numeric * 2 >= n and not _is_comment(lines[h]):
+        broken = bool(cells) and numeric * 2 >= n and parse_number(cells[0], dialect.decimal) is not None
+        if len(cells) == n and broken and not _is_comment(lines[h]):
             # A data row with a bad cell right above the first good one.
             raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
         if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
