@@ -20,6 +20,7 @@ __all__ = [
     "CampaignError",
     "GridError",
     "DivisionError",
+    "TipCrash",
 ]
 
 
@@ -83,3 +84,33 @@ class GridError(InputError):
 
 class DivisionError(InputError, ArithmeticError):
     """Division by a response that is zero or not finite at some frequency."""
+
+
+class TipCrash(StmidError):
+    """A simulated tip crash: the tip-sample gap fell below its floor.
+
+    Parameters
+    ----------
+    t_s
+        When: time (s) on the experiment's timeline at which the gap first
+        fell below the floor.
+    gap_a, floor_a
+        The gap reached and the floor (Å).
+    where
+        What the experiment was doing (e.g. the sweep point and injection).
+    why
+        The likely cause, phrased for the user.
+    """
+
+    exit_code = 3
+
+    def __init__(self, *, t_s: float, gap_a: float, floor_a: float, where: str, why: str) -> None:
+        self.t_s = float(t_s)
+        self.gap_a = float(gap_a)
+        self.floor_a = float(floor_a)
+        self.where = where
+        self.why = why
+        super().__init__(
+            f"tip crash at t = {self.t_s:.6g} s ({where}): gap {self.gap_a:.3g} Å below the "
+            f"{self.floor_a:.3g} Å floor; {why}"
+        )
