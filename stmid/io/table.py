@@ -138,7 +138,10 @@ def check_finite(
     if bad.size:
         k = int(bad[0])
         raise FormatError(
-            f"{what} is {values[k]!r}", path=path, line=int(lines[k]), expected="a finite number"
+            f"{what} is {float(values[k])!r}",
+            path=path,
+            line=int(lines[k]),
+            expected="a finite number",
         )
 
 

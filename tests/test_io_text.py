@@ -1,0 +1,236 @@
+"""Reader features on synthetic exports of vendors not in shared/data/real/.
+
+Each file is written here with known numbers; the truth is the number written
+(converted with the stated unit), so a test fails if the reader mis-detects the
+delimiter, decimal mark, preamble, header, unit or trace.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stmid import FormatError, read_frf
+
+RTOL = 1e-12
+
+F = np.array([10.0, 100.0, 1000.0, 10000.0])
+H = np.array([2.0 + 0.5j, -0.3 + 1.2j, -0.05 - 0.2j, 1e-3 - 4e-4j])
+DB = 20 * np.log10(np.abs(H))
+DEG = np.degrees(np.angle(H))
+# Python floats/complex for writing (repr of numpy scalars is not a plain number).
+FL, HL, DBL, DEGL = F.tolist(), H.tolist(), DB.tolist(), DEG.tolist()
+
+
+def _write(path, text, encoding="utf-8", newline="\n"):
+    path.write_bytes(text.replace("\n", newline).encode(encoding))
+    return path
+
+
+def _num(x, decimal=".", minus="-"):
+    s = repr(float(x)).replace("-", minus)
+    return s.replace(".", ",") if decimal == "," else s
+
+
+def _check(fr, f_hz=F, h=H):
+    np.testing.assert_allclose(fr.f_hz, f_hz, rtol=RTOL, atol=0)
+    np.testing.assert_allclose(fr.h, h, rtol=1e-11, atol=0)
+
+
+def test_german_semicolon_decimal_comma_khz_latin1_crlf(tmp_path):
+    rows = "\n".join(
+        f"{_num(f / 1e3, ',')};{_num(d, ',')};{_num(p, ',')}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    text = (
+        "# Messung: Frequenzgang Regelstrecke\n"
+        "# Datum: 12.12.2026\n"
+        "Frequenz (kHz);Betrag (dB);Phase (°)\n" + rows + "\n"
+    )
+    path = _write(tmp_path / "messung.csv", text, encoding="latin-1", newline="\r\n")
+    fr = read_frf(path)
+    _check(fr)
+    assert fr.meta["delimiter"] == "semicolon" and fr.meta["decimal"] == ","
+    assert fr.meta["setup"]["Datum"] == "12.12.2026"
+
+
+def test_decimal_comma_example_from_issue(tmp_path):
+    path = _write(tmp_path / "x.txt", "Frequenz/Hz;Betrag/dB;Phase/°\n1,5;−3,2;10\n2,5;−6,0;20\n")
+    fr = read_frf(path)
+    np.testing.assert_allclose(fr.f_hz, [1.5, 2.5], rtol=RTOL)
+    np.testing.assert_allclose(fr.mag_db, [-3.2, -6.0], rtol=RTOL)
+    np.testing.assert_allclose(fr.phase_deg, [10.0, 20.0], rtol=RTOL)
+
+
+def test_keysight_style_tab_separated_linear_magnitude(tmp_path):
+    rows = "\n".join(
+        f"{f:.10e}\t{abs(h)!r}\t{d!r}" for f, h, d in zip((F / 1e6).tolist(), HL, DEGL)
+    )
+    text = (
+        "!Keysight Technologies,E5061B,MY12345678,A.03.00\n"
+        "!Date: Saturday, December 12, 2026 08:00:00\n"
+        "!\n"
+        "Freq(MHz)\tS21(MAG)\tS21(DEG)\n" + rows + "\n"
+    )
+    fr = read_frf(_write(tmp_path / "trace1.prn", text))
+    _check(fr)
+    assert fr.meta["delimiter"] == "tab" and fr.meta["trace"] == "S21"
+
+
+def test_audio_precision_like_two_row_header_quoted(tmp_path):
+    rows = "\n".join(f'"{f!r}","{d!r}","{p!r}"' for f, d, p in zip(FL, DBL, DEGL))
+    text = (
+        '"APx500 Frequency Response"\n'
+        '"Measurement: Acoustic Response"\n'
+        "\n"
+        '"Frequency","Level Ch1","Phase Ch1"\n'
+        '"Hz","dBr","deg"\n' + rows + "\n"
+    )
+    fr = read_frf(_write(tmp_path / "apx.csv", text))
+    _check(fr)
+    assert fr.meta["trace"] == "Ch1"
+    assert fr.meta["columns"] == ("Frequency (Hz)", "Level Ch1 (dBr)", "Phase Ch1 (deg)")
+
+
+def test_headerless_whitespace_fortran_exponents_and_plus_signs(tmp_path):
+    def fortran(x):
+        m, e = f"{x:+.15e}".split("e")
+        return f"{m}D{int(e):+04d}"
+
+    rows = "\n".join(f"  {fortran(f)}  {fortran(d)}  {fortran(p)}" for f, d, p in zip(FL, DBL, DEGL))
+    path = _write(tmp_path / "sweep.dat", rows + "\n")
+    fr = read_frf(path, columns=["freq_hz", "mag_db", "phase_deg"])
+    _check(fr)
+
+
+def test_utf8_bom_and_utf16(tmp_path):
+    body = "Frequency (Hz),Real,Imag\n" + "\n".join(
+        f"{f!r},{h.real!r},{h.imag!r}" for f, h in zip(FL, HL)
+    ) + "\n"
+    _check(read_frf(_write(tmp_path / "bom.csv", "\ufeff" + body)))
+    _check(read_frf(_write(tmp_path / "u16.csv", "\ufeff" + body, encoding="utf-16-le",
+                           newline="\r\n")))
+
+
+def test_comment_header_and_comma_space(tmp_path):
+    body = "% Instrument X\n% Frequency (Hz), Magnitude (dB), Phase (rad)\n" + "\n".join(
+        f"{f:.17e}, {d:.17e}, {np.radians(p):.17e}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    fr = read_frf(_write(tmp_path / "x.csv", body))
+    _check(fr)
+    assert fr.meta["header_line"] == 2
+
+
+def test_whitespace_header_with_multiword_names(tmp_path):
+    body = "Frequency (Hz)    Magnitude (dB)    Phase (deg)\n" + "\n".join(
+        f"{f!r}    {d!r}    {p!r}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    _check(read_frf(_write(tmp_path / "x.txt", body)))
+
+
+def test_spec_names_as_header_and_coherence(tmp_path):
+    coh = np.array([0.5, 0.9, 0.99, 1.0])
+    body = "f_hz,mag_db,phase_deg,coherence\n" + "\n".join(
+        f"{f!r},{d!r},{p!r},{c!r}" for f, d, p, c in zip(FL, DBL, DEGL, coh.tolist())
+    )
+    fr = read_frf(_write(tmp_path / "x.csv", body))
+    _check(fr)
+    np.testing.assert_array_equal(fr.coherence, coh)
+
+
+def test_shared_coherence_and_variance_attach_to_the_trace(tmp_path):
+    var = np.array([1e-4, 2e-4, 3e-4, 4e-4])
+    body = "Frequency (Hz),Channel 2 Real,Channel 2 Imag,Coherence,Variance\n" + "\n".join(
+        f"{f!r},{h.real!r},{h.imag!r},0.75,{v!r}" for f, h, v in zip(FL, HL, var.tolist())
+    )
+    fr = read_frf(_write(tmp_path / "x.csv", body))
+    _check(fr)
+    np.testing.assert_array_equal(fr.coherence, 0.75)
+    np.testing.assert_array_equal(fr.variance, var)
+    assert fr.meta["trace"] == "Channel 2"
+
+
+def test_wrapped_and_unwrapped_phase_give_the_same_response(tmp_path):
+    ph = np.degrees(np.unwrap(np.angle(H))) - 720.0  # unwrapped and shifted by turns
+    wrapped = "Frequency (Hz),Gain (dB),Phase (deg)\n" + "\n".join(
+        f"{f!r},{d!r},{p!r}" for f, d, p in zip(FL, DBL, DEGL))
+    unwrapped = "Frequency (Hz),Gain (dB),Phase (deg)\n" + "\n".join(
+        f"{f!r},{d!r},{p!r}" for f, d, p in zip(FL, DBL, ph.tolist()))
+    a = read_frf(_write(tmp_path / "a.csv", wrapped))
+    b = read_frf(_write(tmp_path / "b.csv", unwrapped))
+    np.testing.assert_allclose(a.h, b.h, rtol=1e-11)
+    _check(b)
+
+
+def test_channel_picks_by_substring_exact_name_wins(tmp_path):
+    cols = "Frequency (Hz),Channel 1 Mag (dB),Channel 1 Phase (deg),Channel 10 Mag (dB)," \
+           "Channel 10 Phase (deg)"
+    body = cols + "\n" + "\n".join(
+        f"{f!r},{d!r},{p!r},{d + 6!r},{p + 90!r}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    path = _write(tmp_path / "x.csv", body)
+    _check(read_frf(path, channel="channel 1"))
+    ten = read_frf(path, channel="CHANNEL 10")
+    np.testing.assert_allclose(ten.h, H * 10 ** (6 / 20) * 1j, rtol=1e-11)
+    with pytest.raises(FormatError, match="2 traces qualify: 'Channel 1', 'Channel 10'"):
+        read_frf(path)
+
+
+def test_bode100_seven_column_export_two_traces(tmp_path):
+    hdr = ("Frequency (Hz),TR1: Gain (Real),TR1: Gain (Imag),TR1: Gain (dB),"
+           "TR2: Gain (Real),TR2: Gain (Imag),TR2: Gain (Degree)")
+    body = hdr + "\n" + "\n".join(
+        f"{f!r},{h.real!r},{h.imag!r},{d!r},{-h.real!r},{-h.imag!r},{p!r}"
+        for f, h, d, p in zip(FL, HL, DBL, DEGL)
+    )
+    path = _write(tmp_path / "bodeExport.csv", body)
+    with pytest.raises(FormatError, match="'TR1', 'TR2'"):
+        read_frf(path)
+    _check(read_frf(path, channel="TR1"))
+    _check(read_frf(path, channel="tr2"), h=-H)  # TR2 re/im preferred over its phase
+
+
+def test_columns_hint_overrides_header(tmp_path):
+    # Header claims dB/deg, but the columns really are re/im.
+    body = "Frequency (Hz),Magnitude (dB),Phase (deg),junk\n" + "\n".join(
+        f"{f!r},{h.real!r},{h.imag!r},7" for f, h in zip(FL, HL)
+    )
+    fr = read_frf(_write(tmp_path / "x.csv", body), columns=["freq_hz", "re", "im", "ignore"])
+    _check(fr)
+
+
+def test_frequency_units(tmp_path):
+    for unit, scale in (("Hz", 1.0), ("kHz", 1e3), ("MHz", 1e6), ("GHz", 1e9), ("mHz", 1e-3)):
+        body = f"Frequency [{unit}],Re,Im\n" + "\n".join(
+            f"{f / scale!r},{h.real!r},{h.imag!r}" for f, h in zip(FL, HL)
+        )
+        _check(read_frf(_write(tmp_path / f"{unit}.csv", body)))
+    body = "Frequenz in MHz;Realteil;Imaginärteil\n" + "\n".join(
+        f"{f / 1e6!r};{h.real!r};{h.imag!r}" for f, h in zip(FL, HL)
+    )
+    _check(read_frf(_write(tmp_path / "de.csv", body)))
+
+
+def test_linear_betrag_and_radians(tmp_path):
+    body = "Frequenz (Hz)\tBetrag\tPhase (rad)\n" + "\n".join(
+        f"{f!r}\t{abs(h)!r}\t{float(np.angle(h))!r}" for f, h in zip(FL, HL)
+    )
+    _check(read_frf(_write(tmp_path / "x.tsv", body)))
+
+
+def test_dashed_setup_block_and_vendor_title(tmp_path):
+    body = (
+        "ACME FRA-2000 Export\n"
+        "--- Setup ---------\n"
+        "Start Frequency: 10 Hz\n"
+        "Source Level: 100m\n"
+        "Input Impedance: 1M\n"
+        "-------------------\n"
+        "\n"
+        "Freq (Hz), Gain (dB), Phase (deg)\n"
+        + "\n".join(f"{f!r}, {d!r}, {p!r}" for f, d, p in zip(FL, DBL, DEGL))
+        + "\n\n"
+    )
+    fr = read_frf(_write(tmp_path / "acme.csv", body))
+    _check(fr)
+    assert fr.meta["setup"]["Source Level"] == "100m"
+    assert fr.meta["preamble"][0] == "ACME FRA-2000 Export"
