@@ -234,3 +234,20 @@ def test_dashed_setup_block_and_vendor_title(tmp_path):
     _check(fr)
     assert fr.meta["setup"]["Source Level"] == "100m"
     assert fr.meta["preamble"][0] == "ACME FRA-2000 Export"
+
+
+def test_single_space_header_with_units(tmp_path):
+    body = "Frequency (Hz) Magnitude (dB) Phase (deg)\n" + "\n".join(
+        f"{f!r} {d!r} {p!r}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    _check(read_frf(_write(tmp_path / "x.txt", body)))
+
+
+def test_split_display_traces_magnitude_and_phase(tmp_path):
+    # Bode Analyzer Suite style: trace 1 shows the magnitude, trace 2 the phase.
+    body = "Frequency (Hz);Trace 1: Gain Magnitude (dB);Trace 2: Gain Phase (°)\n" + "\n".join(
+        f"{_num(f, ',')};{_num(d, ',')};{_num(p, ',')}" for f, d, p in zip(FL, DBL, DEGL)
+    )
+    fr = read_frf(_write(tmp_path / "bas.csv", body))
+    _check(fr)
+    assert fr.meta["trace"] == "Trace 1 + Trace 2"

@@ -242,6 +242,19 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
             expected="columns such as 'Magnitude (dB)' and 'Phase (deg)', or a columns= hint",
             **where,
         )
+    # Split display traces (e.g. "Trace 1: Gain Magnitude (dB)", "Trace 2: Gain
+    # Phase (°)"): when the whole file has exactly one magnitude column, one
+    # phase column and no real/imaginary part, those two are the response.
+    mags = [t for t in traces if t.get(*_MAG)]
+    phases = [t for t in traces if t.get(*_PHASE)]
+    if (
+        len(mags) == 1
+        and len(phases) == 1
+        and len(mags[0].get(*_MAG)) == 1
+        and len(phases[0].get(*_PHASE)) == 1
+        and not any(t.get("re", "im") for t in traces)
+    ):
+        return Trace(f"{mags[0].name} + {phases[0].name}", mags[0].columns + phases[0].columns)
     raise _incomplete(traces[0], where)
 
 

@@ -166,7 +166,20 @@ def _header_cells(line: str, dialect: Dialect, n: int) -> list[str]:
     wide = [c.strip().strip('"') for c in re.split(r"\t|\s{2,}", s.strip()) if c.strip()]
     if len(wide) == n:
         return wide
-    return [c.strip('"') for c in s.split()]
+    words = [c.strip('"') for c in s.split()]
+    if len(words) == n:
+        return words
+    # "Frequency (Hz) Magnitude (dB) Phase (deg)": a bracketed unit closes a name.
+    names: list[str] = []
+    current: list[str] = []
+    for w in words:
+        current.append(w)
+        if re.fullmatch(r"[(\[{].*[)\]}]", w) or re.search(r"\w[(\[{][^()]*[)\]}]$", w):
+            names.append(" ".join(current))
+            current = []
+    if current:
+        names.append(" ".join(current))
+    return names if len(names) == n else words
 
 
 def _row(line: str, dialect: Dialect) -> list[float] | None:
