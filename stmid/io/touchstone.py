@@ -165,8 +165,9 @@ def parse_touchstone(
     in_data = True
     order21 = True
     comments: list[str] = []
-    tokens: list[tuple[str, int]] = []
-    starts: list[tuple[int, int]] = []  # (token index, line) where each line's numbers start
+    tokens: list[str] = []  # every number of the data lines, in order
+    data_lines: list[int] = []  # 1-based line of each data line
+    counts: list[int] = []  # how many numbers each data line holds
     for lineno, raw in enumerate(lines, start=1):
         body, _, comment = raw.partition("!")
         if comment.strip():
@@ -202,8 +203,10 @@ def parse_touchstone(
             continue
         if not in_data:
             continue
-        starts.append((len(tokens), lineno))
-        tokens.extend((t, lineno) for t in s.split())
+        cells = s.split()
+        tokens += cells
+        data_lines.append(lineno)
+        counts.append(len(cells))
     if option is None:
         raise FormatError(
             "no option line", path=p, line=1, expected="a line '# <unit> <param> <format> R <z0>'"
@@ -227,29 +230,30 @@ def parse_touchstone(
     else:
         pair = i * n_ports + j
 
-    values = np.empty(len(tokens))
-    for k, (t, lineno) in enumerate(tokens):
-        try:
-            if "_" in t:
-                raise ValueError
-            values[k] = float(t)
-        except ValueError:
-            raise FormatError(
-                f"non-numeric value {t!r}", path=p, line=lineno, expected="a number"
-            ) from None
+    token_line = np.repeat(np.array(data_lines, dtype=int), counts)
+    try:
+        if "_" in " ".join(tokens):  # float() would accept "1_0"
+            raise ValueError
+        values = np.array(list(map(float, tokens)), dtype=float)
+    except ValueError:
+        k = next(k for k, t in enumerate(tokens) if "_" in t or not _is_float(t))
+        raise FormatError(
+            f"non-numeric value {tokens[k]!r}", path=p, line=int(token_line[k]),
+            expected="a number",
+        ) from None
     # Cut off v1 two-port noise parameters: a line starting at a record boundary
     # whose frequency does not increase and that holds 5 numbers.
     end = len(tokens)
     if n_ports == 2 and not v2:
-        for a, (start, lineno) in enumerate(starts):
+        starts = np.cumsum([0] + counts[:-1])
+        for start, count in zip(starts.tolist(), counts):
             if start % width or start == 0:
                 continue
-            stop = starts[a + 1][0] if a + 1 < len(starts) else len(tokens)
-            if stop - start == 5 and values[start] <= values[start - width]:
+            if count == 5 and values[start] <= values[start - width]:
                 end = start
                 break
     if end % width:
-        last = tokens[end - 1][1]
+        last = int(token_line[end - 1])
         raise FormatError(
             f"incomplete record: {end % width} of {width} numbers",
             path=p,
@@ -257,7 +261,7 @@ def parse_touchstone(
             expected=f"frequency plus {n_ports * n_ports} value pairs per record",
         )
     rec = values[:end].reshape(-1, width)
-    rec_lines = np.array([tokens[k][1] for k in range(0, end, width)], dtype=int)
+    rec_lines = token_line[0:end:width]
     f_raw = rec[:, 0]
     check_finite(f_raw, rec_lines, str(p), "frequency")
     f_hz = f_raw * scale
@@ -284,3 +288,11 @@ def parse_touchstone(
         "first_data_line": int(rec_lines[0]),
     }
     return FrequencyResponse(f_hz, h, name=name, meta=meta)
+
+
+def _is_float(token: str) -> bool:
+    try:
+        float(token)
+    except ValueError:
+        return False
+    return True
