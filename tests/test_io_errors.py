@@ -55,6 +55,10 @@ def test_non_numeric_cell_in_first_data_row(tmp_path):
     _fails(path, 2, "non-numeric cell 'x2' in column 3")
 
 
+def test_bad_last_of_two_rows(tmp_path):
+    _fails(_file(tmp_path, HDR + "10,1,2\n20,,2\n"), 3, "empty cell in column 2")
+
+
 def test_empty_cell_and_wrong_column_count(tmp_path):
     _fails(_file(tmp_path, HDR + "10,1,2\n20,,2\n30,1,2\n"), 3, "empty cell in column 2")
     _fails(_file(tmp_path, HDR + "10,1,2\n20,1,2\n30,1\n", "short.csv"), 4,
@@ -163,17 +167,18 @@ def test_bad_hints(tmp_path):
     path = _file(tmp_path, "10 1 2\n20 1 2\n", "sweep.dat")
     _fails(path, 1, "columns= hint names 2 column(s) but the data rows have 3",
            columns=["freq_hz", "mag_db"])
-    with pytest.raises(InputError, match="unknown column name 'magnitude'"):
+    with pytest.raises(InputError, match="unknown column name 'magnitude'") as exc:
         read_frf(path, columns=["freq_hz", "magnitude", "phase_deg"])
+    assert str(exc.value).startswith(f"{path}: ")
     with pytest.raises(InputError, match="names 'mag_db' twice"):
         read_frf(path, columns=["freq_hz", "mag_db", "mag_db"])
 
 
 def test_out_of_range_coherence_and_negative_linear_magnitude(tmp_path):
     _fails(_file(tmp_path, "f_hz,re,im,coherence\n1,1,0,0.5\n2,1,0,1.5\n"), 3,
-           "coherence 'coherence' 1.5 is out of range", "expected in [0, 1]")
+           "coherence 'coherence' (column 4) value 1.5 is out of range", "expected in [0, 1]")
     _fails(_file(tmp_path, "f_hz,mag_lin,phase_deg\n1,1,0\n2,-1,0\n", "neg.csv"), 3,
-           "magnitude 'mag_lin' -1 is out of range")
+           "magnitude 'mag_lin' (column 2) value -1 is out of range")
 
 
 def test_header_field_count_mismatch(tmp_path):

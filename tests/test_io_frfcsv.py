@@ -102,7 +102,7 @@ def test_frfcsv_errors(tmp_path):
     with pytest.raises(FormatError, match=r"x.csv:4: frequency 1 Hz is below 2 Hz on line 3"):
         read_frf(p)
     p.write_text("# stmid-frf 1\nf_hz,re,im,variance\n1,1,0,-1\n")
-    with pytest.raises(FormatError, match=r"x.csv:3: variance -1 is out of range"):
+    with pytest.raises(FormatError, match=r"x.csv:3: variance value -1 is out of range"):
         read_frf(p)
     p.write_text("# stmid-frf 1\nf_hz,re,im\n")
     with pytest.raises(FormatError, match=r"x.csv:2: header but no data rows"):

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import FormatError
+from ..errors import FormatError, InputError
 from ..frd import FrequencyResponse
 from ..units import mag_from_db, rad_from_deg
 from .columns import FREQ_SCALE, Column, classify, parse_hint
@@ -159,7 +159,10 @@ def check_range(
         k = int(bad[0])
         rng = f"in [{lo:g}, {hi:g}]" if np.isfinite(hi) else f">= {lo:g}"
         raise FormatError(
-            f"{what} {values[k]:g} is out of range", path=path, line=int(lines[k]), expected=rng
+            f"{what} value {values[k]:g} is out of range",
+            path=path,
+            line=int(lines[k]),
+            expected=rng,
         )
 
 
@@ -168,7 +171,10 @@ def _columns(table: Table, hint: Sequence[str] | str | None) -> tuple[list[Colum
     first = int(table.lines[0])
     n = table.n_columns
     if hint is not None:
-        names = parse_hint(hint)
+        try:
+            names = parse_hint(hint)
+        except InputError as err:
+            raise InputError(err.message, path=table.path, expected=err.expected) from None
         if len(names) != n:
             raise FormatError(
                 f"columns= hint names {len(names)} column(s) but the data rows have {n}",
@@ -374,7 +380,8 @@ def table_to_response(
                 mag = mag_from_db(mag)
             check_finite(mag, lines, path, f"10**({mag_c.header!r}/20)")
         else:
-            check_range(mag, lines, path, f"magnitude {mag_c.header!r}", 0.0, np.inf)
+            check_range(mag, lines, path, f"magnitude {mag_c.header!r} (column {mag_c.index + 1})",
+                        0.0, np.inf)
         ph = col(ph_c)
         ph_rad = rad_from_deg(ph) if ph_c.meaning == "phase_deg" else ph
         h = mag * np.exp(1j * ph_rad)
@@ -392,7 +399,7 @@ def table_to_response(
             continue
         x = col(c)
         hi = 1.0 if meaning == "coherence" else np.inf
-        check_range(x, lines, path, f"{meaning} {c.header!r}", 0.0, hi)
+        check_range(x, lines, path, f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, hi)
         extras[meaning] = x
         used.append(c)
     meta = dict(table.meta)

@@ -32,7 +32,7 @@ import codecs
 import csv
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -251,6 +251,21 @@ def _find_data(lines: list[str]) -> tuple[int, Dialect, int] | None:
             parsed[key] = None if r is None else len(r)
         return parsed[key]
 
+    for strict in (True, False):
+        found = _first_run(content, ncols, strict)
+        if found is not None:
+            return found
+    return None
+
+
+def _first_run(
+    content: list[int], ncols: Callable[[int, int], int | None], strict: bool
+) -> tuple[int, Dialect, int] | None:
+    """First numeric line that starts a run of >= 2 such lines or reaches the end.
+
+    With ``strict=False`` any numeric line will do: used only when no proper
+    data block exists, so that the error points at the first broken data row.
+    """
     for pos, i in enumerate(content):
         best: tuple[int, int, int] | None = None  # (run, -k, n)
         for k in range(len(DIALECTS)):
@@ -265,7 +280,7 @@ def _find_data(lines: list[str]) -> tuple[int, Dialect, int] | None:
         if best is None:
             continue
         run, negk, n = best
-        if run >= 2 or pos + run == len(content):
+        if run >= 2 or pos + run == len(content) or not strict:
             return i, DIALECTS[-negk], n
     return None
 
