@@ -10,8 +10,8 @@ Measurement model (what a swept-sine analyzer with ``N_AVERAGES`` averages sees)
 -------------------------------------------------------------------------------
 * Truth: eqs. (3.5)-(3.8) with the scanner model G, the PI in the loop K
   (eq. 3.17) and the hold z(s) of SPEC §1 at fs = 50 kHz.
-* Injection amplitude per band (as the seed does to stay linear): in every band
-  the amplitude is set so that the largest |y| in that band is ``Y_TARGET``,
+* Injection amplitude per band (as the seed does to stay linear): bands are the
+  decades of the log grid and each zoom window; in every band the amplitude is set so that the largest |y| in that band is ``Y_TARGET``,
   capped at ``R_MAX`` (r, log-setpoint units) or ``U_MAX`` (u, volts).
 * Channel noise: complex circular noise of per-average standard deviation
   ``sigma_y(f)`` on y (ln of current, rising below 20 Hz) and ``SIGMA_W`` on w
@@ -21,7 +21,7 @@ Measurement model (what a swept-sine analyzer with ``N_AVERAGES`` averages sees)
   stmid's coherence-to-variance rule recovers the variance used here.
 * Lyding only: the tip is slightly unstable (SPEC §3, Fig. 3.8): below ~40 Hz
   the plant's magnitude and phase wander independently in each sweep
-  (0.5 dB rms at 10 Hz, falling as 1/f^2), which makes G1 and G2 disagree there
+  (1.5 dB rms at 10 Hz, falling as 1/f^2), which makes G1 and G2 disagree there
   beyond their variance.
 * Frequency grid: a log grid plus zoom windows (+-3 %, 0.1 % steps) around the
   resonances, as an experimenter adds after a coarse first sweep. Omicron's
@@ -55,13 +55,13 @@ N_AVERAGES = 20
 Y_TARGET = 0.1  # largest |y| per band (ln units)
 R_MAX = 1.0  # largest r amplitude (ln units)
 U_MAX = 0.02  # largest u amplitude (V)
-SIGMA_W = 2e-6  # w-channel noise per average (V)
+SIGMA_W = 1e-6  # w-channel noise per average (V)
 BAND_EDGES_HZ = (10.0, 100.0, 1000.0, 5000.0, 25000.0)
 
 
 def sigma_y(f_hz: np.ndarray) -> np.ndarray:
     """y-channel noise per average (ln units), rising below 20 Hz."""
-    return 2e-3 * (1.0 + 20.0 / f_hz)
+    return 1e-3 * (1.0 + 20.0 / f_hz)
 
 
 @dataclass(frozen=True)
@@ -77,31 +77,49 @@ class Scenario:
     seed: int = 0
 
 
+def zoom_windows(model: ResonantModel, f_max: float) -> list[tuple[float, float]]:
+    """Merged +-3 % windows around every pole and zero pair below ``f_max``."""
+    spans = sorted((p.hz * 0.97, p.hz * 1.03) for p in model.pole_pairs + model.zero_pairs if p.hz < f_max)
+    merged: list[tuple[float, float]] = []
+    for lo, hi in spans:
+        if merged and lo <= merged[-1][1]:
+            merged[-1] = (merged[-1][0], max(hi, merged[-1][1]))
+        else:
+            merged.append((lo, hi))
+    return merged
+
+
 def grid(model: ResonantModel, f_min: float, f_max: float, n_log: int) -> np.ndarray:
-    """Log grid plus +-3 % zoom windows at 0.1 % steps around every pair."""
+    """Log grid plus the zoom windows at 0.1 % steps."""
     parts = [np.geomspace(f_min, f_max, n_log)]
-    for p in model.pole_pairs + model.zero_pairs:
-        if p.hz < f_max:
-            parts.append(p.hz * 1.001 ** np.arange(-30, 31))
+    for lo, hi in zoom_windows(model, f_max):
+        parts.append(np.exp(np.arange(np.log(lo), np.log(hi), np.log(1.001))))
     f = np.unique(np.concatenate(parts))
     f = f[(f >= f_min) & (f <= f_max)]
     keep = np.concatenate([[True], np.diff(np.log(f)) > 2e-4])
     return f[keep]
 
 
-def band_amplitudes(f_hz: np.ndarray, to_y: np.ndarray, cap: float) -> np.ndarray:
+def bands(model: ResonantModel, f_hz: np.ndarray) -> np.ndarray:
+    """Band label of every point: each zoom window is a band, the rest by decade."""
+    label = np.digitize(f_hz, BAND_EDGES_HZ)
+    for k, (lo, hi) in enumerate(zoom_windows(model, f_hz[-1] * 1.03)):
+        label[(f_hz >= lo) & (f_hz <= hi)] = 100 + k
+    return label
+
+
+def band_amplitudes(label: np.ndarray, to_y: np.ndarray, cap: float) -> np.ndarray:
     """Per-band injection amplitude: largest |y| in the band = Y_TARGET, capped."""
-    amp = np.empty(f_hz.shape)
-    idx = np.digitize(f_hz, BAND_EDGES_HZ)
-    for b in np.unique(idx):
-        sel = idx == b
+    amp = np.empty(label.shape)
+    for b in np.unique(label):
+        sel = label == b
         amp[sel] = min(cap, Y_TARGET / np.max(np.abs(to_y[sel])))
     return amp
 
 
 def wander_factor(f_hz: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     """Multiplicative low-frequency plant wander of an unstable tip."""
-    rms_db = 0.5 * (10.0 / f_hz) ** 2
+    rms_db = 1.5 * (10.0 / f_hz) ** 2
     a = rng.normal(size=f_hz.shape) * rms_db / (20 / np.log(10))
     b = rng.normal(size=f_hz.shape) * rms_db / (20 / np.log(10))
     return np.exp(a + 1j * b)
@@ -109,6 +127,7 @@ def wander_factor(f_hz: np.ndarray, rng: np.random.Generator) -> np.ndarray:
 
 def measure_sweep(
     f_hz: np.ndarray,
+    label: np.ndarray,
     g: np.ndarray,
     k: np.ndarray,
     z: np.ndarray,
@@ -118,7 +137,7 @@ def measure_sweep(
     """Noisy averaged estimates of (source)2y and (source)2w, with coherence."""
     cl = closed_loop_responses(g, k, z)
     hy, hw = cl[f"{source}2y"], cl[f"{source}2w"]
-    amp = band_amplitudes(f_hz, hy, R_MAX if source == "r" else U_MAX)
+    amp = band_amplitudes(label, hy, R_MAX if source == "r" else U_MAX)
     out = {}
     for ch, h, sig in (("y", hy, sigma_y(f_hz)), ("w", hw, np.full(f_hz.shape, SIGMA_W))):
         std = sig / (amp * np.sqrt(N_AVERAGES))  # complex std of the averaged estimate
@@ -163,7 +182,7 @@ def make_campaign(name: str, sc: Scenario, out: Path) -> None:
         g = sc.model.evaluate_s(2j * np.pi * f)
         if sc.wander:
             g = g * wander_factor(f, rng)
-        frs.update(measure_sweep(f, g, sc.pi.response(f), hold.response(f), source, rng))
+        frs.update(measure_sweep(f, bands(sc.model, f), g, sc.pi.response(f), hold.response(f), source, rng))
     out.mkdir(parents=True, exist_ok=True)
     files = {}
     for path in ("r2y", "r2w", "u2y", "u2w"):

@@ -253,7 +253,9 @@ class FrequencyResponse:
         frequency is at most ``max_gap_factor`` times the median log spacing
         and the unwrapped phase changes by at most ``max_phase_step_deg``
         across it (a larger step makes the unwrap ambiguous, e.g. across a
-        lightly damped resonance sampled too coarsely).
+        lightly damped resonance sampled too coarsely) or, where the variance
+        is known, by no more than three standard deviations of the phase
+        difference (a step the noise explains).
 
         Returns
         -------
@@ -264,7 +266,14 @@ class FrequencyResponse:
         dlog = np.diff(np.log(self.f_hz))
         med = float(np.median(dlog))
         dph = np.abs(np.diff(self.phase_deg_unwrapped))
-        return (dlog <= max_gap_factor * med * (1 + 1e-9)) & (dph <= max_phase_step_deg)
+        smooth = dph <= max_phase_step_deg
+        if self.variance is not None:
+            # A step that the phase noise of the two points explains (3 sigma) is
+            # not a structural ambiguity: the interpolated value stays within the
+            # variance it carries.
+            sd = np.minimum(self.phase_deg_std, 180.0)
+            smooth |= 3.0 * np.hypot(sd[:-1], sd[1:]) >= dph
+        return (dlog <= max_gap_factor * med * (1 + 1e-9)) & smooth
 
     def interpolate(
         self,
@@ -276,7 +285,9 @@ class FrequencyResponse:
         """Interpolate onto another grid, linear in log-frequency.
 
         Log-magnitude and unwrapped phase are interpolated separately (SPEC §2),
-        variance relative to ``|h|^2`` and coherence linearly. Target points
+        coherence linearly. The variance is propagated to first order assuming
+        independent neighbours: with weights ``1 - t`` and ``t`` the relative
+        variance is ``(1 - t)^2 v_k + t^2 v_{k+1}``. Target points
         equal to source points (rtol 1e-9) are copied. Points outside the
         source range, or inside an interval that :meth:`bridgeable` rejects,
         raise :class:`GridError` naming the first such frequency; use
@@ -299,8 +310,12 @@ class FrequencyResponse:
         h_new = np.exp(logmag + 1j * ph)
         var = None
         if self.variance is not None:
+            # Independent neighbours weighted (1 - t) and t: relative variance
+            # (1 - t)^2 rel_k + t^2 rel_k+1 (first order, in log-magnitude/phase).
             rel = self.variance / np.abs(self.h) ** 2
-            var = np.interp(xn, x, rel) * np.abs(h_new) ** 2
+            k = np.clip(np.searchsorted(x, xn, side="right") - 1, 0, len(self) - 2)
+            t = np.clip((xn - x[k]) / (x[k + 1] - x[k]), 0.0, 1.0)
+            var = ((1 - t) ** 2 * rel[k] + t**2 * rel[k + 1]) * np.abs(h_new) ** 2
         coh = None if self.coherence is None else np.interp(xn, x, self.coherence)
         # Copy exact values where the grids coincide (no rounding through log/exp).
         idx = np.searchsorted(self.f_hz, f_new)

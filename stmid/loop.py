@@ -117,16 +117,21 @@ class Alignment:
         Names of the FRFs that were interpolated onto the reference grid.
     n_points
         Points on the common grid.
-    dropped_hz
-        Reference-grid frequencies dropped because another FRF could not be
-        interpolated there (outside its range, or a gap it cannot bridge).
+    outside_hz
+        Reference-grid frequencies dropped because they lie outside the range
+        of another FRF.
+    unbridged_hz
+        Reference-grid frequencies dropped inside the common range because
+        another FRF has a gap or phase step there that interpolation cannot
+        bridge (see :meth:`FrequencyResponse.bridgeable`).
     """
 
     reference: Reference
     identical_grids: bool
     interpolated: tuple[str, ...]
     n_points: int
-    dropped_hz: tuple[float, ...] = ()
+    outside_hz: tuple[float, ...] = ()
+    unbridged_hz: tuple[float, ...] = ()
 
     def describe(self) -> str:
         """One line for reports."""
@@ -136,10 +141,12 @@ class Alignment:
             f"{', '.join(self.interpolated)} interpolated onto the {self.reference}-sweep grid "
             f"(log-magnitude and unwrapped phase): {self.n_points} common points"
         )
-        if self.dropped_hz:
+        if self.outside_hz:
+            text += f", {len(self.outside_hz)} outside the common range dropped"
+        if self.unbridged_hz:
             text += (
-                f", {len(self.dropped_hz)} dropped ({min(self.dropped_hz):g}-"
-                f"{max(self.dropped_hz):g} Hz, not bridgeable)"
+                f", {len(self.unbridged_hz)} dropped where a gap or phase step could not be bridged "
+                f"({min(self.unbridged_hz):g}-{max(self.unbridged_hz):g} Hz)"
             )
         return text
 
@@ -278,12 +285,14 @@ class Campaign:
                     path=self.source,
                 )
         keep = np.ones(f_ref.shape, dtype=bool)
+        inside = np.ones(f_ref.shape, dtype=bool)
         moved = []
         for p in PATHS:
             if frs[p].same_grid(frs[ref_name]):
                 continue
             moved.append(p)
             keep &= frs[p].interpolation_mask(f_ref)
+            inside &= frs[p].interpolation_mask(f_ref, max_gap_factor=np.inf, max_phase_step_deg=np.inf)
         if not keep.any():
             raise GridError(
                 "the r-sweep and u-sweep grids share no interpolable frequency range",
@@ -293,7 +302,14 @@ class Campaign:
         out = {}
         for p in PATHS:
             out[p] = frs[p].interpolate(f_common) if p in moved else frs[p].select(keep)
-        return out, Alignment(reference, False, tuple(moved), int(keep.sum()), tuple(f_ref[~keep]))
+        return out, Alignment(
+            reference,
+            False,
+            tuple(moved),
+            int(keep.sum()),
+            tuple(f_ref[~inside]),
+            tuple(f_ref[inside & ~keep]),
+        )
 
     # -------------------------------------------------------------- division
     def plant(self, *, reference: Reference = "u") -> PlantEstimate:

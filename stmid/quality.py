@@ -13,10 +13,12 @@ import numpy as np
 
 from .loop import ControllerEstimate, PlantEstimate
 
-__all__ = ["Agreement", "ControllerCheck", "agreement", "controller_check", "Z_SCORE_LIMIT"]
+__all__ = ["Agreement", "ControllerCheck", "agreement", "controller_check", "Z_SCORE_LIMIT", "SNR_MIN_DB"]
 
 #: G1 and G2 "disagree beyond their variance" where |G1 - G2| / sqrt(v1 + v2) exceeds this.
 Z_SCORE_LIMIT = 3.0
+#: The dB/deg statistics use only points where both G1 and G2 have at least this SNR.
+SNR_MIN_DB = 20.0
 
 
 @dataclass(frozen=True)
@@ -25,11 +27,15 @@ class Agreement:
 
     ``median_db``/``p95_db`` are the median and 95th percentile of
     ``|20 log10 |G1/G2||``; likewise ``*_deg`` for the phase difference.
-    ``n_beyond`` counts points with z-score above :data:`Z_SCORE_LIMIT`
-    (None without variances) and ``beyond_hz`` gives their frequency span.
+    Where variances are known these use only the ``n_used`` points at which
+    both G1 and G2 have an SNR of at least :data:`SNR_MIN_DB`.
+    ``n_beyond`` counts points (of all) with z-score above
+    :data:`Z_SCORE_LIMIT` (None without variances) and ``beyond_hz`` gives
+    their frequency span.
     """
 
     n_points: int
+    n_used: int
     median_db: float
     p95_db: float
     median_deg: float
@@ -42,6 +48,8 @@ class Agreement:
             f"G1 vs G2: median |diff| {self.median_db:.3f} dB / {self.median_deg:.2f} deg, "
             f"95th percentile {self.p95_db:.3f} dB / {self.p95_deg:.2f} deg"
         )
+        if self.n_used < self.n_points:
+            text += f" (over the {self.n_used} points with SNR >= {SNR_MIN_DB:g} dB in both)"
         if self.n_beyond is None:
             text += " (no variances: significance unknown)"
         elif self.n_beyond:
@@ -57,7 +65,9 @@ class Agreement:
 
 @dataclass(frozen=True)
 class ControllerCheck:
-    """K1/K2 against the declared PI: median and largest deviation in dB/deg."""
+    """K1/K2 against the declared PI: median and largest deviation in dB/deg,
+    over the points where K1 (K2) has an SNR of at least :data:`SNR_MIN_DB`
+    when its variance is known."""
 
     median_db: float
     max_db: float
@@ -67,13 +77,21 @@ class ControllerCheck:
     def describe(self) -> str:
         return (
             f"K1, K2 vs declared PI: median |dev| {self.median_db:.3f} dB / {self.median_deg:.2f} deg, "
-            f"largest {self.max_db:.2f} dB / {self.max_deg:.1f} deg"
+            f"largest {self.max_db:.2f} dB / {self.max_deg:.1f} deg (points with SNR >= {SNR_MIN_DB:g} dB)"
         )
 
 
 def agreement(est: PlantEstimate) -> Agreement:
     """Summarise :attr:`PlantEstimate.delta_db`, ``delta_deg`` and ``z_score``."""
-    adb, adeg = np.abs(est.delta_db), np.abs(est.delta_deg)
+    use = np.ones(len(est.g), dtype=bool)
+    if est.g1.variance is not None and est.g2.variance is not None:
+        snr_min = 10.0 ** (SNR_MIN_DB / 10.0)
+        use = (np.abs(est.g1.h) ** 2 >= snr_min * est.g1.variance) & (
+            np.abs(est.g2.h) ** 2 >= snr_min * est.g2.variance
+        )
+        if not use.any():
+            use[:] = True
+    adb, adeg = np.abs(est.delta_db[use]), np.abs(est.delta_deg[use])
     n_beyond = beyond = None
     if est.z_score is not None:
         sel = est.z_score > Z_SCORE_LIMIT
@@ -83,6 +101,7 @@ def agreement(est: PlantEstimate) -> Agreement:
             beyond = (float(f.min()), float(f.max()))
     return Agreement(
         n_points=len(est.g),
+        n_used=int(use.sum()),
         median_db=float(np.median(adb)),
         p95_db=float(np.percentile(adb, 95)),
         median_deg=float(np.median(adeg)),
@@ -96,7 +115,13 @@ def controller_check(ctl: ControllerEstimate) -> ControllerCheck | None:
     """Deviation of K1 and K2 from the declared PI, or None if none is declared."""
     if ctl.dev_db is None or ctl.dev_deg is None:
         return None
-    adb, adeg = np.abs(ctl.dev_db), np.abs(ctl.dev_deg)
+    use = np.ones(ctl.dev_db.shape, dtype=bool)
+    for row, k in enumerate((ctl.k1, ctl.k2)):
+        if k.variance is not None:
+            use[row] = np.abs(k.h) ** 2 >= 10.0 ** (SNR_MIN_DB / 10.0) * k.variance
+    if not use.any():
+        use[:] = True
+    adb, adeg = np.abs(ctl.dev_db[use]), np.abs(ctl.dev_deg[use])
     return ControllerCheck(
         median_db=float(np.median(adb)),
         max_db=float(adb.max()),

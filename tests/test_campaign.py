@@ -24,35 +24,42 @@ def loaded(request):
     return request.param, camp, camp.plant(), camp.controller()
 
 
-def _valid(name, f):
-    # Lyding's campaign has a documented low-frequency tip wander below 40 Hz that
-    # the variance does not contain (see scripts/make_example_data.py).
-    return f > 40.0 if name == "lyding" else np.ones(f.shape, bool)
+def _valid(name, fr, f_min_lyding=60.0):
+    """Points where first-order statistics apply: SNR > 20 dB and, for Lyding,
+    above its documented low-frequency tip wander (not contained in the
+    variance; see scripts/make_example_data.py)."""
+    ok = np.abs(fr.h) ** 2 / fr.variance > 100.0
+    return ok & (fr.f_hz > f_min_lyding) if name == "lyding" else ok
 
 
 def test_g_agrees_with_model_within_noise(loaded):
     name, camp, est, _ = loaded
     g = est.g
     truth = scanner(name).evaluate_s(2j * np.pi * g.f_hz)
-    ok = _valid(name, g.f_hz)
+    ok = _valid(name, g)
     # |G - G_true|^2 / var is chi2 with 2 dof / 2: mean 1. Checks the variance too.
     r = np.abs(g.h - truth) ** 2 / g.variance
     assert np.mean(r[ok]) == pytest.approx(1.0, abs=0.15)
-    # points measured with SNR > 40 dB: 1 % and 1 deg for 99 % of them, median far below
+    # every point within 4.5 sigma (P(exceed) = exp(-20.25) per point)
+    assert np.all(r[ok] < 4.5**2)
+    # absolute bounds: the median point with SNR > 40 dB is within 0.3 %, and every
+    # point with SNR > 52 dB (where 1 % is 4 sigma) within 1 % and 1 deg
     snr_db = 10 * np.log10(np.abs(g.h) ** 2 / g.variance)
     hi = ok & (snr_db > 40)
-    assert hi.sum() > 0.5 * len(g)
-    rel = np.abs(g.h[hi] / truth[hi] - 1)
-    dphi = np.abs(np.degrees(np.angle(g.h[hi] / truth[hi])))
-    assert np.percentile(rel, 99) < 0.01 and np.percentile(dphi, 99) < 1.0
-    assert np.median(rel) < 0.003
+    assert hi.sum() > 0.4 * len(g)
+    assert np.median(np.abs(g.h[hi] / truth[hi] - 1)) < 0.003
+    best = ok & (snr_db > 52)
+    assert best.sum() > 10
+    ratio = g.h[best] / truth[best]
+    assert np.all(np.abs(np.abs(ratio) - 1) < 0.01)
+    assert np.all(np.abs(np.degrees(np.angle(ratio))) < 1.0)
 
 
 def test_g1_g2_individually_consistent(loaded):
     name, camp, est, _ = loaded
-    ok = _valid(name, est.g.f_hz)
     truth = scanner(name).evaluate_s(2j * np.pi * est.g.f_hz)
     for fr in (est.g1, est.g2):
+        ok = _valid(name, fr)
         r = np.abs(fr.h - truth) ** 2 / fr.variance
         assert np.mean(r[ok]) == pytest.approx(1.0, abs=0.2)
 
@@ -62,8 +69,11 @@ def test_controller_matches_declared_pi(loaded):
     assert camp.declared_pi is not None
     kd = camp.declared_pi.response(ctl.k1.f_hz)
     for k in (ctl.k1, ctl.k2):
+        # K1 = r2w/u2w also sees the plant change between the two sweeps where the
+        # loop gain is high, so Lyding's wander reaches it up to ~100 Hz.
+        ok = _valid(name, k, f_min_lyding=100.0)
         r = np.abs(k.h - kd) ** 2 / k.variance
-        assert np.mean(r) == pytest.approx(1.0, abs=0.25)
+        assert np.mean(r[ok]) == pytest.approx(1.0, abs=0.2)
     chk = controller_check(ctl)
     assert chk.median_db < 0.05 and chk.median_deg < 0.5
 
@@ -84,7 +94,7 @@ def test_lyding_low_frequency_disagreement_flagged():
     a = agreement(est)
     assert a.n_beyond and a.n_beyond > 5
     lo, hi = a.beyond_hz
-    assert lo < 20.0 and hi < 60.0
+    assert lo < 15.0 and hi < 60.0
     # the other campaigns have no wander: disagreement beyond 3 sigma is rare (noise only)
     for other in ("pyadkin", "omicron"):
         b = agreement(load_campaign(DATA / other).plant())

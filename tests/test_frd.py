@@ -208,3 +208,13 @@ def test_phase_unwrap_property(freqs, delay_ms):
     d = np.diff(fr.phase_deg_unwrapped)
     assert np.all(np.abs(d) <= 180 + 1e-9)
     np.testing.assert_allclose(np.mod(fr.phase_deg_unwrapped - fr.phase_deg + 180, 360) - 180, 0, atol=1e-9)
+
+
+def test_noise_explained_phase_step_is_bridgeable():
+    f = np.geomspace(10, 20, 11)
+    h = np.where(np.arange(11) == 5, -1.0, 1.0) + 0j
+    quiet = FrequencyResponse(f, h, variance=np.full(11, 1e-6))
+    noisy = FrequencyResponse(f, h, variance=np.full(11, 2.0))  # phase std ~ 57 deg each
+    target = [np.sqrt(f[4] * f[5])]
+    assert not quiet.interpolation_mask(target)[0]
+    assert noisy.interpolation_mask(target)[0]

@@ -26,6 +26,7 @@ so that a typo does not silently fall back to a default)::
 from __future__ import annotations
 
 import os
+import re
 import tomllib
 from collections.abc import Mapping
 from pathlib import Path
@@ -82,8 +83,12 @@ def _read_toml(path: Path) -> dict[str, Any]:
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        line = getattr(exc, "lineno", None)
-        msg = getattr(exc, "msg", str(exc))
+        # Python < 3.14 puts the position only in the message: "... (at line 7, column 12)".
+        msg = str(exc)
+        m = re.search(r"\s*\(at line (\d+), column \d+\)$", msg)
+        line = getattr(exc, "lineno", None) or (int(m.group(1)) if m else None)
+        if m:
+            msg = msg[: m.start()]
         raise CampaignError(f"invalid TOML: {msg}", path=path, line=line) from None
 
 

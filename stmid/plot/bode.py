@@ -45,7 +45,8 @@ def plot_bode(
     ax_m, ax_p = axes
     f = fr.f_hz
     (line,) = ax_m.plot(f, fr.mag_db, label=label or fr.name, **line_kw)
-    ax_p.plot(f, fr.phase_deg_unwrapped, color=line.get_color(), **line_kw)
+    phase_kw = {k: v for k, v in line_kw.items() if k != "color"}
+    ax_p.plot(f, fr.phase_deg_unwrapped, color=line.get_color(), **phase_kw)
     if band_sigma and fr.mag_db_std is not None:
         s_db, s_deg = band_sigma * fr.mag_db_std, band_sigma * fr.phase_deg_std
         ax_m.fill_between(f, fr.mag_db - s_db, fr.mag_db + s_db, color=line.get_color(), alpha=0.2, lw=0)

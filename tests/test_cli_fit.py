@@ -1,0 +1,93 @@
+"""`stmid fit` nonparametric stage through the CLI entry point."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from stmid.cli import main
+from stmid.reference import pyadkin
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def _read_plant_csv(path):
+    lines = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
+    head = lines[0].split(",")
+    rows = np.array([[float(c) if c else np.nan for c in ln.split(",")] for ln in lines[1:]])
+    return head, rows
+
+
+def test_fit_campaign_writes_table_and_plot(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["fit", str(DATA / "pyadkin"), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "G1 vs G2" in printed and "K1, K2 vs declared PI" in printed
+    assert (out / "bode.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    head, rows = _read_plant_csv(out / "plant_frf.csv")
+    assert head[:5] == ["f_hz", "G1_mag_db", "G1_phase_deg", "G1_mag_db_std", "G1_phase_deg_std"]
+    f = rows[:, 0]
+    truth = pyadkin().response(f)
+    i = head.index("G_mag_db")
+    err_db = rows[:, i] - truth.mag_db
+    std_db = rows[:, head.index("G_mag_db_std")]
+    # within 4 sigma everywhere and the standardized error has unit spread
+    assert np.all(np.abs(err_db) < 5 * std_db)
+    assert np.std(err_db / std_db) == pytest.approx(1.0, abs=0.15)
+    # unwrapped phase agrees with the model's unwrapped phase modulo 360
+    dphi = rows[:, head.index("G_phase_deg")] - truth.phase_deg_unwrapped
+    dphi = (dphi + 180) % 360 - 180
+    assert np.median(np.abs(dphi)) < 0.5
+
+
+def test_fit_plant_file(tmp_path, capsys):
+    src = tmp_path / "g.csv"
+    f = np.geomspace(10, 1e4, 50)
+    g = pyadkin().response(f)
+    src.write_text("Frequency (Hz),Magnitude (dB),Phase (deg)\n" + "".join(
+        f"{a:.17g},{b:.17g},{c:.17g}\n" for a, b, c in zip(f, g.mag_db, g.phase_deg)))
+    out = tmp_path / "o"
+    assert main(["fit", "--plant", str(src), "--out", str(out)]) == 0
+    head, rows = _read_plant_csv(out / "plant_frf.csv")
+    np.testing.assert_allclose(rows[:, head.index("G_mag_db")], g.mag_db, rtol=0, atol=1e-9)
+    assert "50 points" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        (["fit", "--out", "X"], "exactly one"),
+        (["fit", "DATA/pyadkin", "--plant", "f.csv", "--out", "X"], "exactly one"),
+        (["fit", "nowhere", "--out", "X"], "does not exist"),
+    ],
+)
+def test_fit_usage_errors(tmp_path, capsys, args, match):
+    args = [a.replace("DATA", str(DATA)).replace("X", str(tmp_path / "out")) for a in args]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert match in err and err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_bad_campaign_leaves_existing_output_untouched(tmp_path, capsys):
+    camp = tmp_path / "camp"
+    camp.mkdir()
+    for p in ("r2y", "r2w", "u2y", "u2w"):
+        (camp / f"{p}.csv").write_bytes((DATA / "pyadkin" / f"{p}.csv").read_bytes())
+    # u2w has a zero-magnitude point: the division must refuse it at its frequency
+    lines = (camp / "u2w.csv").read_text(encoding="utf-8").splitlines()
+    i = next(k for k, ln in enumerate(lines) if ln.startswith("Frequenz")) + 5
+    cells = lines[i].split(";")
+    lines[i] = ";".join([cells[0], "-inf"] + cells[2:])
+    (camp / "u2w.csv").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    (camp / "campaign.toml").write_text((DATA / "pyadkin" / "campaign.toml").read_text())
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "plant_frf.csv").write_text("previous result\n")
+    before = sorted(p.name for p in out.iterdir())
+    assert main(["fit", str(camp), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "u2w.csv" in err
+    assert sorted(p.name for p in out.iterdir()) == before
+    assert (out / "plant_frf.csv").read_text() == "previous result\n"
+    assert not list(tmp_path.glob(".out.*"))
