@@ -14,7 +14,6 @@ interpolation in log-magnitude and unwrapped phase and says what it did.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -242,6 +241,7 @@ class Campaign:
 
     @property
     def fs_hz(self) -> float:
+        """Sampling frequency of the loop in Hz."""
         return self.hold.fs_hz
 
     def frf(self, path: str) -> FrequencyResponse:
@@ -348,9 +348,6 @@ class Campaign:
             dev_db = 20.0 * np.log10(np.abs(r))
             dev_deg = np.degrees(np.angle(r))
         return ControllerEstimate(k1, k2, self.declared_pi, dev_db, dev_deg)
-
-    def describe_source(self) -> str:
-        return os.fspath(self.source) if self.source else "campaign"
 
 
 def closed_loop_responses(
