@@ -251,3 +251,28 @@ def test_split_display_traces_magnitude_and_phase(tmp_path):
     fr = read_frf(_write(tmp_path / "bas.csv", body))
     _check(fr)
     assert fr.meta["trace"] == "Trace 1 + Trace 2"
+
+
+def test_std_columns_become_variance(tmp_path):
+    """Std columns map to the complex variance so that frd.py's mag_db_std /
+    phase_deg_std / std (its own formulas) give the column values back."""
+    s_db = np.array([0.1, 0.2, 0.05, 1.0])
+    s_deg = np.degrees(s_db / (20 / np.log(10)))  # same relative size as s_db
+    rows = list(zip(FL, DBL, DEGL, s_db.tolist(), s_deg.tolist()))
+    both = "Frequency (Hz),Ch2 Magnitude (dB),Ch2 Phase (deg),Ch2 Magnitude Std (dB)," \
+           "Ch2 Phase Std Dev (deg)\n" + "\n".join(",".join(map(repr, r)) for r in rows)
+    fr = read_frf(_write(tmp_path / "both.csv", both))
+    _check(fr)
+    np.testing.assert_allclose(fr.mag_db_std, s_db, rtol=1e-12)
+    np.testing.assert_allclose(fr.phase_deg_std, s_deg, rtol=1e-12)
+    only_mag = "Frequency (Hz),Magnitude (dB),Phase (deg),Standard deviation (dB)\n" + "\n".join(
+        ",".join(map(repr, r[:4])) for r in rows)
+    np.testing.assert_allclose(read_frf(_write(tmp_path / "m.csv", only_mag)).mag_db_std, s_db,
+                               rtol=1e-12)
+    only_phase = "Frequency (Hz),Magnitude (dB),Phase (deg),Phase Sigma (deg)\n" + "\n".join(
+        ",".join(map(repr, r[:3] + (r[4] * 3,))) for r in rows)
+    np.testing.assert_allclose(read_frf(_write(tmp_path / "p.csv", only_phase)).phase_deg_std,
+                               3 * s_deg, rtol=1e-12)
+    cplx = "f_hz,re,im,Std\n" + "\n".join(
+        f"{f!r},{h.real!r},{h.imag!r},{s!r}" for f, h, s in zip(FL, HL, s_db.tolist()))
+    np.testing.assert_allclose(read_frf(_write(tmp_path / "c.csv", cplx)).std, s_db, rtol=1e-15)

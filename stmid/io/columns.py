@@ -55,6 +55,11 @@ Meaning = Literal[
     "im",
     "coherence",
     "variance",
+    "std",  # standard deviation of the complex value, sqrt(variance)
+    "mag_db_std",
+    "mag_lin_std",
+    "phase_deg_std",
+    "phase_rad_std",
     "ignore",
 ]
 
@@ -96,7 +101,8 @@ for _kind, _words in {
     "im": "imag imaginary im imaginärteil imaginaerteil imaginarteil",
     "coherence": "coherence coh kohärenz kohaerenz koharenz",
     "variance": "variance var varianz",
-    "part": "part teil",  # filler in "real part", "Imaginary Part"
+    "std": "std stdev stddev sigma deviation standardabweichung uncertainty unsicherheit",
+    "part": "part teil standard",  # filler: "real part", "Imaginary Part", "standard deviation"
 }.items():
     for _w in _words.split():
         _WORDS[_w] = _kind
@@ -184,9 +190,28 @@ def _split_unit(text: str) -> tuple[str, str | None]:
     return text, None
 
 
+_STD_OF = {
+    "mag_db": "mag_db_std",
+    "mag_lin": "mag_lin_std",
+    "phase_deg": "phase_deg_std",
+    "phase_rad": "phase_rad_std",
+}
+
+
 def _meaning(word_kinds: list[str], unit: str | None) -> str:
     """Combine quantity words and unit into a :data:`Meaning`."""
     kinds = {k for k in word_kinds if k != "part"}
+    if "std" in kinds:
+        # "Magnitude Std (dB)", "Phase Std Dev (deg)"; a bare "Std" is complex.
+        rest = kinds - {"std"}
+        if not rest and unit in (None, "neutral"):
+            return "std"
+        return _STD_OF.get(_plain_meaning(rest, unit), "ignore")
+    return _plain_meaning(kinds, unit)
+
+
+def _plain_meaning(kinds: set[str], unit: str | None) -> str:
+    """Meaning of a column that is not a standard deviation."""
     if unit is not None and unit.startswith("freq_"):
         return unit if kinds <= {"freq"} else "ignore"
     if unit in ("db", "lin", "deg", "rad", "re", "im"):

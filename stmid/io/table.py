@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from ..errors import FormatError, InputError
 from ..frd import FrequencyResponse
-from ..units import mag_from_db, rad_from_deg
+from ..units import DB_PER_NEPER, mag_from_db, rad_from_deg
 from .columns import FREQ_SCALE, Column, classify, parse_hint
 
 __all__ = [
@@ -28,12 +28,14 @@ __all__ = [
     "check_finite",
     "check_range",
     "complex_from_parts",
+    "variance_from_std",
     "table_to_response",
 ]
 
 _MAG = ("mag_db", "mag_lin")
 _PHASE = ("phase_deg", "phase_rad", "phase")
 _EXTRA = ("coherence", "variance")
+_STD = ("std", "mag_db_std", "mag_lin_std", "phase_deg_std", "phase_rad_std")
 
 
 @dataclass(frozen=True)
@@ -85,6 +87,50 @@ class Trace:
     def complete(self) -> bool:
         """Has real and imaginary parts, or magnitude and phase."""
         return bool((self.get("re") and self.get("im")) or (self.get(*_MAG) and self.get(*_PHASE)))
+
+
+def variance_from_std(
+    h: NDArray[np.complex128], stds: Mapping[str, NDArray[np.float64]]
+) -> NDArray[np.float64] | None:
+    """Complex-value variance from standard-deviation columns, or None.
+
+    Parameters
+    ----------
+    h
+        The response, shape (N,).
+    stds
+        Any of ``std`` (of the complex value), ``mag_db_std`` (dB),
+        ``mag_lin_std`` (linear), ``phase_deg_std`` / ``phase_rad_std``.
+
+    Returns
+    -------
+    ndarray or None
+        ``std**2``; otherwise, to first order, the radial part
+        ``a = (|h| sigma_ln)**2`` (``sigma_ln = mag_db_std / (20/ln 10)`` or
+        ``mag_lin_std / |h|``) and the tangential part ``b = (|h| sigma_phase)**2``
+        give ``variance = a + b``. With only one of them the noise is taken as
+        circular (stmid/frd.py), ``variance = 2 a`` or ``2 b``, so that
+        ``FrequencyResponse.mag_db_std`` / ``phase_deg_std`` give the column back.
+    """
+    if "std" in stds:
+        return stds["std"] ** 2
+    mag = np.abs(h)
+    radial = tangential = None
+    if "mag_db_std" in stds:
+        radial = (mag * stds["mag_db_std"] / DB_PER_NEPER) ** 2
+    elif "mag_lin_std" in stds:
+        radial = stds["mag_lin_std"] ** 2
+    if "phase_deg_std" in stds:
+        tangential = (mag * rad_from_deg(stds["phase_deg_std"])) ** 2
+    elif "phase_rad_std" in stds:
+        tangential = (mag * stds["phase_rad_std"]) ** 2
+    if radial is not None and tangential is not None:
+        return radial + tangential
+    if radial is not None:
+        return 2.0 * radial
+    if tangential is not None:
+        return 2.0 * tangential
+    return None
 
 
 def check_frequencies(f_hz: NDArray[np.float64], lines: NDArray[np.int_], path: str) -> None:
@@ -402,6 +448,18 @@ def table_to_response(
         check_range(x, lines, path, f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, hi)
         extras[meaning] = x
         used.append(c)
+    if extras["variance"] is None:
+        stds: dict[str, NDArray[np.float64]] = {}
+        for meaning in _STD:
+            c = _one(trace, [meaning], where)
+            if c is None and shared is not None:
+                c = _one(shared, [meaning], where)
+            if c is not None:
+                stds[meaning] = col(c)
+                check_range(stds[meaning], lines, path,
+                            f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, np.inf)
+                used.append(c)
+        extras["variance"] = variance_from_std(h, stds)
     meta = dict(table.meta)
     meta.update(
         {
