@@ -265,6 +265,15 @@ def test_std_columns_become_variance(tmp_path):
     _check(fr)
     np.testing.assert_allclose(fr.mag_db_std, s_db, rtol=1e-12)
     np.testing.assert_allclose(fr.phase_deg_std, s_deg, rtol=1e-12)
+    assert fr.meta["columns"][-2:] == ("Ch2 Magnitude Std (dB)", "Ch2 Phase Std Dev (deg)")
+    # Different radial and tangential parts: frd.py reports their RMS for both.
+    unequal = both.replace(",Ch2 Phase Std Dev (deg)", ",Ch2 Phase StdDev (rad)")
+    lines = unequal.splitlines()
+    lines[1:] = [",".join(x.split(",")[:4] + ["0.3"]) for x in lines[1:]]
+    fr2 = read_frf(_write(tmp_path / "unequal.csv", "\n".join(lines)))
+    dpn = 20 / np.log(10)
+    np.testing.assert_allclose(fr2.mag_db_std, np.sqrt((s_db**2 + (dpn * 0.3) ** 2) / 2),
+                               rtol=1e-12)
     only_mag = "Frequency (Hz),Magnitude (dB),Phase (deg),Standard deviation (dB)\n" + "\n".join(
         ",".join(map(repr, r[:4])) for r in rows)
     np.testing.assert_allclose(read_frf(_write(tmp_path / "m.csv", only_mag)).mag_db_std, s_db,

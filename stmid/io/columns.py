@@ -101,7 +101,7 @@ for _kind, _words in {
     "im": "imag imaginary im imaginärteil imaginaerteil imaginarteil",
     "coherence": "coherence coh kohärenz kohaerenz koharenz",
     "variance": "variance var varianz",
-    "std": "std stdev stddev sigma deviation standardabweichung uncertainty unsicherheit",
+    "std": "std stdev stddev dev sigma deviation standardabweichung uncertainty unsicherheit",
     "part": "part teil standard",  # filler: "real part", "Imaginary Part", "standard deviation"
 }.items():
     for _w in _words.split():
