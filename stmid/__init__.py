@@ -22,6 +22,7 @@ from .io import read_frf, write_frf
 from .io.campaign import load_campaign
 from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
+from .pimap import PIMap, pi_map
 
 __all__ = [
     "__version__",
@@ -37,6 +38,8 @@ __all__ = [
     "write_frf",
     "Pair",
     "ResonantModel",
+    "PIMap",
+    "pi_map",
     "Campaign",
     "Hold",
     "PIController",

@@ -1,0 +1,160 @@
+"""``stmid pimap``: PI parameter-space map of a model or a measured plant FRF (SPEC §5)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+
+import numpy as np
+
+from ..errors import InputError
+
+__all__ = ["register", "run", "parse_range"]
+
+
+def parse_range(text: str, *, what: str) -> tuple[float, float]:
+    """``"A:B"`` -> ``(A, B)`` floats; refuses anything else."""
+    parts = text.split(":")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        lo, hi = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise InputError(f"{what} {text!r} is not a range", expected="A:B, e.g. 48:60") from None
+    if not (math.isfinite(lo) and math.isfinite(hi)) or hi < lo:
+        raise InputError(f"{what} {text!r} is empty or inverted", expected="A:B with A <= B")
+    return lo, hi
+
+
+def add_plant_options(p: argparse.ArgumentParser) -> None:
+    """Options shared with ``stmid design`` for reading measured FRFs."""
+    p.add_argument("--columns", nargs="+", metavar="NAME", help="column hint for FRF files (SPEC 7 names)")
+    p.add_argument("--channel", help="trace to take from a multi-trace FRF file (e.g. G of plant_frf.csv)")
+    p.add_argument("--frf-dc-gain", type=float, metavar="C",
+                   help="signed DC gain of measured FRFs (default: their lowest-frequency point)")
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "pimap",
+        help="PI parameter-space map: stability, bandwidth and ringing curves",
+        description=(
+            "Curves ki_stability, ki_bandwidth, ki_ringing and ki_conventional over a grid of "
+            "corner frequencies wc for K = ki (1/s + 1/wc) (SPEC 5), for a model.json or a "
+            "measured plant FRF; optional DC-gain family and robust region."
+        ),
+    )
+    p.add_argument("model", nargs="?", metavar="MODEL.json", help="plant model (SPEC 7 model JSON)")
+    p.add_argument("--frf", metavar="FILE", help="measured plant FRF instead of a model")
+    p.add_argument("--out", metavar="PNG", help="plot file")
+    p.add_argument("--json", metavar="FILE", help="pimap.json (SPEC 7)")
+    p.add_argument("--wc-min", type=float, default=1e2, help="smallest wc, rad/s (default 1e2)")
+    p.add_argument("--wc-max", type=float, default=1e6, help="largest wc, rad/s (default 1e6)")
+    p.add_argument("--n-wc", type=int, default=161, help="number of wc values, log-spaced (default 161)")
+    p.add_argument("--bandwidth-hz", type=float, default=200.0, help="required bandwidth, Hz (default 200)")
+    p.add_argument("--ringing-db", type=float, default=5.0, help="ringing threshold, dB (default 5)")
+    p.add_argument("--tuning-db", type=float, default=None,
+                   help="threshold of the conventional tuning model, dB (default: --ringing-db)")
+    p.add_argument("--back-off", type=float, default=0.5, help="conventional tuning back-off factor (default 0.5)")
+    p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to map, dB")
+    p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range for the robust region, dB")
+    p.add_argument("--n-dc-gains", type=int, default=5, help="gains in --dc-gain-range, ends included (default 5)")
+    p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
+    p.add_argument("--fs", type=float, default=50_000.0, help="sampling frequency for --sampled, Hz (default 50000)")
+    p.add_argument("--discretisation", choices=["backward_euler", "tustin"], default="backward_euler",
+                   help="integrator of the digital PI (default backward_euler)")
+    p.add_argument("--extra-delay-samples", type=int, default=0, help="extra whole-sample delay (--sampled)")
+    add_plant_options(p)
+    p.set_defaults(run=run)
+
+
+def load_plant(path: str, *, frf: bool, columns: list[str] | None, channel: str | None):
+    """A model (``.json``) or a measured FRF, read through :mod:`stmid.io`."""
+    if frf:
+        from ..io import read_frf
+
+        return read_frf(path, columns=columns, channel=channel)
+    from ..io.modelfile import read_model
+
+    return read_model(path)
+
+
+def dc_gains(args: argparse.Namespace) -> list[float] | None:
+    from ..pimap import dc_gain_grid
+
+    gains: list[float] = list(args.dc_gain_db or [])
+    if args.dc_gain_range:
+        lo, hi = parse_range(args.dc_gain_range, what="--dc-gain-range")
+        gains += [float(g) for g in dc_gain_grid(lo, hi, n=args.n_dc_gains)]
+    return sorted(set(gains)) if gains else None
+
+
+def summary(m) -> list[str]:
+    """Text lines: per map, the largest admissible ki and where; then the robust region."""
+    lines = []
+    rows = [(f"C = {c.dc_gain_db:6.2f} dB ({c.plant}{', sign absorbed' if c.sign_absorbed < 0 else ''})", i)
+            for i, c in enumerate(m.maps)]
+    if len(m.maps) > 1:
+        rows.append(("robust (all maps)", None))
+    for label, i in rows:
+        up, lo = m.upper(i), m.lower(i)
+        ok = np.isfinite(lo) & (lo < up)
+        if not ok.any():
+            lines.append(f"{label}: no admissible (ki, wc) on the wc grid")
+            continue
+        ki_best = np.where(ok & np.isfinite(up), up, -np.inf)
+        k = int(np.argmax(ki_best))
+        wc_ok = m.wc_rad_s[ok]
+        lines.append(
+            f"{label}: admissible for wc {wc_ok[0]:.4g}-{wc_ok[-1]:.4g} rad/s; "
+            f"largest ki {up[k]:.4g} 1/s at wc = {m.wc_rad_s[k]:.4g} rad/s (ki_bandwidth there {lo[k]:.4g})"
+        )
+    return lines
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..io.atomic import atomic_path, atomic_write_text
+    from ..pimap import pi_map, wc_grid
+
+    if (args.model is None) == (args.frf is None):
+        raise InputError("give either MODEL.json or --frf FILE (exactly one)")
+    if args.out is None and args.json is None:
+        raise InputError("nothing to write: give --out PNG and/or --json FILE")
+    if args.frf is None and (args.columns or args.channel or args.frf_dc_gain is not None):
+        raise InputError("--columns/--channel/--frf-dc-gain apply to --frf")
+    fmt = _fmt(args.out) if args.out else None
+    plant = load_plant(args.frf or args.model, frf=args.frf is not None, columns=args.columns, channel=args.channel)
+    m = pi_map(
+        plant,
+        wc_rad_s=wc_grid(args.wc_min, args.wc_max, args.n_wc),
+        dc_gain_db=dc_gains(args),
+        bandwidth_hz=args.bandwidth_hz,
+        ringing_db=args.ringing_db,
+        tuning_db=args.ringing_db if args.tuning_db is None else args.tuning_db,
+        back_off=args.back_off,
+        analysis="sampled" if args.sampled else "continuous",
+        fs_hz=args.fs if args.sampled else None,
+        discretisation=args.discretisation,
+        extra_delay_samples=args.extra_delay_samples,
+        frd_dc_gain=args.frf_dc_gain,
+    )
+    text = json.dumps(m.to_dict(), indent=1, allow_nan=False) + "\n"
+    if args.out:
+        from ..plot.pimap import plot_pi_map
+
+        fig = plot_pi_map(m)
+        with atomic_path(args.out) as tmp:
+            fig.savefig(tmp, dpi=120, format=fmt)
+    if args.json:
+        atomic_write_text(args.json, text)
+    print("\n".join(summary(m)))
+    print("wrote " + " and ".join(x for x in (args.out, args.json) if x))
+    return 0
+
+
+def _fmt(path: str) -> str:
+    ext = path.rsplit(".", 1)[-1].lower() if "." in path else "png"
+    if ext not in ("png", "pdf", "svg"):
+        raise InputError(f"plot file {path!r} must end in .png, .pdf or .svg")
+    return ext

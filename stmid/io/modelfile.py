@@ -1,0 +1,72 @@
+"""``model.json`` files (SPEC §7): read and write a :class:`~stmid.ResonantModel`."""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+from ..model import ResonantModel
+from .atomic import atomic_write_text
+
+__all__ = ["read_model", "write_model", "read_json"]
+
+
+def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
+    """Parse a JSON file; errors name the file and the 1-based line."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError("no such file", path=p) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read {what}: {exc}", path=p) from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"malformed {what}: {exc.msg} (column {exc.colno})", path=p, line=exc.lineno) from None
+
+
+def read_model(path: str | os.PathLike[str]) -> ResonantModel:
+    """Read a ``model.json`` (SPEC §7) into a :class:`~stmid.ResonantModel`.
+
+    Raises
+    ------
+    InputError
+        Missing file, malformed JSON (with its line) or a document that is not
+        an stmid model; the message names the file.
+    """
+    d = read_json(path, what="model JSON")
+    if not isinstance(d, Mapping):
+        raise InputError("model JSON must be an object", path=path, line=1, expected='{"stmid_model": 1, ...}')
+    try:
+        return ResonantModel.from_dict(d)
+    except InputError as exc:
+        raise InputError(exc.message, path=path, expected=exc.expected) from None
+
+
+def write_model(
+    model: ResonantModel,
+    path: str | os.PathLike[str],
+    *,
+    fit: Mapping[str, Any] | None = None,
+    uncertainty: Mapping[str, Any] | None = None,
+) -> None:
+    """Write ``model`` as ``model.json`` (SPEC §7), atomically; non-finite
+    numbers in ``fit``/``uncertainty`` are written as null."""
+    text = json.dumps(_finite(model.to_dict(fit=fit, uncertainty=uncertainty)), indent=2, allow_nan=False)
+    atomic_write_text(path, text + "\n")
+
+
+def _finite(v: Any) -> Any:
+    """Replace NaN/inf floats by None, recursively (JSON has no NaN)."""
+    if isinstance(v, float):
+        return v if v == v and abs(v) != float("inf") else None
+    if isinstance(v, Mapping):
+        return {k: _finite(x) for k, x in v.items()}
+    if isinstance(v, list | tuple):
+        return [_finite(x) for x in v]
+    return v

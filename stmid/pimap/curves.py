@@ -1,0 +1,371 @@
+"""Exact per-frequency computation of the PI map curves (SPEC §5, seed §3.4).
+
+For ``K = ki P(jw; wc)`` (``P = 1/s + 1/wc`` in the seed, eq. 3.17), the loop
+is ``L = ki G_lp`` with ``G_lp = P G`` (eq. 3.18) and the imaging function is
+``G_img = C K / (1 + K G)`` (eq. 3.19), ``G_img(0) = 1``.
+
+Threshold sets
+    At one frequency ``|G_img| > gamma`` reads ``ki^2 |C P|^2 > gamma^2
+    |1 + ki G_lp|^2``, i.e. ``A ki^2 + B ki + D > 0`` with
+    ``A = |C P|^2 - gamma^2 |G_lp|^2``, ``B = -2 gamma^2 Re G_lp`` and
+    ``D = -gamma^2 < 0``. Its positive solutions form ``(r, inf)`` when
+    ``A > 0``, a bounded interval ``(r1, r2)`` when ``A < 0``, ``B > 0`` and
+    the discriminant is positive, and nothing otherwise. Over a frequency
+    grid these per-point sets give the curves in closed form, vectorised over
+    ``wc`` and ``w`` (no search over ``ki``).
+
+``ki_ring(wc)``
+    ``inf {ki > 0 : max_grid |G_img(jw)| > gamma}``: the union of the per-point
+    sets need not be an interval starting at a threshold (a peak may rise above
+    ``gamma`` and fall again as ``ki`` grows), so the curve is defined as the
+    infimum of that union, ``min_w r(w)``. At that ``ki`` the peak equals
+    ``gamma`` and any slightly larger ``ki`` exceeds it.
+
+``ki_bw(wc)``
+    ``inf {ki > 0 : |G_img(jw)| >= 1/sqrt(2) for every grid w <= w_bw}``, i.e.
+    the smallest ``ki`` whose first -3 dB crossing is at or above the requested
+    bandwidth (the grid must contain ``w_bw``). Missing when that set is empty.
+
+``ki_stab(wc)``
+    ``min 1/|G_lp(jw_k)|`` over every crossing ``w_k`` of the unwrapped loop
+    phase through ``-180 deg (mod 360)``; crossings are located between grid
+    points by linear interpolation of phase and log-magnitude in log-frequency
+    (measured data) or refined to machine precision by bisection on the exact
+    model phase (models). Missing when the phase never reaches -180 deg.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InputError
+from ..units import TWO_PI
+from .controller import ControllerShape
+from .plant import PlantGrid
+
+__all__ = [
+    "PIMapWarning",
+    "SparseGridWarning",
+    "threshold_sets",
+    "stability_curve",
+    "ringing_curve",
+    "bandwidth_curve",
+    "StabilityCurve",
+    "RingingCurve",
+]
+
+#: A crossing whose bracket spans a larger phase step (deg) is flagged as unresolved.
+MAX_PHASE_STEP_DEG = 45.0
+_BISECT_ITER = 60
+#: Cap on complex elements per chunk of the (n_wc, N) work arrays.
+_CHUNK = 1_500_000
+
+
+class PIMapWarning(UserWarning):
+    """A PI-map result is suspect (see the message)."""
+
+
+class SparseGridWarning(PIMapWarning):
+    """Measured data too sparse to resolve a -180 deg crossing."""
+
+
+def threshold_sets(
+    cp2: NDArray[np.float64], glp: NDArray[np.complex128], gamma: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Per-frequency sets ``{ki > 0 : |G_img| > gamma}`` as ``(lower, upper)``.
+
+    Parameters
+    ----------
+    cp2
+        ``|C P(jw)|^2``, any shape.
+    glp
+        ``G_lp(jw) = P G``, same shape.
+    gamma
+        Threshold on ``|G_img|`` (linear, > 0).
+
+    Returns
+    -------
+    lower, upper
+        The set is the open interval ``(lower, upper)``; ``upper = inf`` when
+        unbounded; ``lower = inf`` and ``upper = -inf`` when the set is empty.
+    """
+    g2 = gamma * gamma
+    a = cp2 - g2 * (glp.real**2 + glp.imag**2)
+    b = -2.0 * g2 * glp.real
+    disc = b * b + 4.0 * a * g2
+    ok = (a > 0) | ((b > 0) & (disc >= 0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sq = np.sqrt(np.maximum(disc, 0.0))
+        q = -0.5 * (b + np.copysign(sq, b))
+        ra = -g2 / q
+        rb = q / a
+        lo_open = np.where(a > 0, np.maximum(ra, rb), np.minimum(ra, rb))
+        hi_b = np.where(a > 0, np.inf, np.maximum(ra, rb))
+    lower = np.where(ok, lo_open, np.inf)
+    upper = np.where(ok, hi_b, -np.inf)
+    # A == 0 exactly: linear, ki > gamma^2 / B (ra), unbounded above.
+    lin = ok & (a == 0)
+    upper = np.where(lin, np.inf, upper)
+    lower = np.where(lin, ra, lower)
+    return lower, upper
+
+
+def _chunks(n_wc: int, n_w: int) -> list[slice]:
+    step = max(1, _CHUNK // max(n_w, 1))
+    return [slice(i, min(i + step, n_wc)) for i in range(0, n_wc, step)]
+
+
+def _lower_at(
+    plant: PlantGrid, shape: ControllerShape, w: NDArray[np.float64], wc: NDArray[np.float64], gamma: float
+) -> NDArray[np.float64]:
+    """Lower end of the per-frequency threshold set at arbitrary ``w`` (models)."""
+    g, _ = plant.exact(w)
+    p, _ = shape.response(w, wc)
+    lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma)
+    return lower
+
+
+def _golden_min(fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = 60) -> NDArray[np.float64]:
+    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w)."""
+    r = (math.sqrt(5.0) - 1.0) / 2.0
+    c, d = b - r * (b - a), a + r * (b - a)
+    fc, fd = fun(c), fun(d)
+    for _ in range(iters):
+        left = fc < fd  # minimum in [a, d]
+        a, b = np.where(left, a, c), np.where(left, d, b)
+        c_next = np.where(left, b - r * (b - a), d)
+        d_next = np.where(left, c, a + r * (b - a))
+        f_new = fun(np.where(left, c_next, d_next))
+        fc, fd = np.where(left, f_new, fd), np.where(left, fc, f_new)
+        c, d = c_next, d_next
+    return 0.5 * (a + b)
+
+
+@dataclass(frozen=True)
+class RingingCurve:
+    """``ki`` where ``max |G_img|`` first exceeds ``gamma`` and the peak frequency."""
+
+    ki: NDArray[np.float64]
+    f_peak_hz: NDArray[np.float64]
+
+
+#: Local minima of the per-frequency lower ends refined off the grid (models).
+_N_REFINE = 3
+
+
+def ringing_curve(
+    plant: PlantGrid, shape: ControllerShape, wc_rad_s: NDArray[np.float64], gamma: float
+) -> RingingCurve:
+    """``ki_ring(wc)`` (module doc), NaN where no ``ki`` rings.
+
+    On measured data the infimum is over the grid. With a model, the
+    ``_N_REFINE`` smallest local minima of ``r(w)`` in each row are refined
+    between their neighbouring grid points by golden-section search on the
+    exact model, so that closed-loop peaks sharper than the grid are not
+    under-estimated.
+
+    Parameters
+    ----------
+    plant
+        Plant grid (N points).
+    shape
+        Controller shape ``P``.
+    wc_rad_s
+        Corner frequencies, shape (M,), rad/s.
+    gamma
+        Threshold on ``|G_img|`` relative to its DC value 1 (linear).
+    """
+    w = plant.w_rad_s
+    lw = np.log(w)
+    ki = np.full(wc_rad_s.shape, np.nan)
+    fpk = np.full(wc_rad_s.shape, np.nan)
+    for sl in _chunks(wc_rad_s.size, w.size):
+        wc = wc_rad_s[sl]
+        p, _ = shape.response(w[None, :], wc[:, None])
+        cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
+        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma)
+        rows = np.arange(lower.shape[0])
+        k = np.argmin(lower, axis=1)
+        best = lower[rows, k]
+        wbest = w[k]
+        if plant.model is not None and w.size >= 3:
+            inner = lower[:, 1:-1]
+            loc = (inner <= lower[:, :-2]) & (inner <= lower[:, 2:]) & np.isfinite(inner)
+            vals = np.where(loc, inner, np.inf)
+            n = min(_N_REFINE, vals.shape[1])
+            cand = np.argpartition(vals, n - 1, axis=1)[:, :n] + 1
+            rr = np.repeat(rows, n)
+            cc = cand.ravel()
+            use = np.isfinite(lower[rr, cc])
+            rr, cc = rr[use], cc[use]
+            if rr.size:
+                wcr = wc[rr]
+                x = _golden_min(
+                    lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma), lw[cc - 1], lw[cc + 1]
+                )
+                val = _lower_at(plant, shape, np.exp(x), wcr, gamma)
+                better = val < best[rr]
+                for r_, v_, x_ in zip(rr[better], val[better], x[better]):
+                    if v_ < best[r_]:
+                        best[r_], wbest[r_] = v_, math.exp(x_)
+        found = np.isfinite(best)
+        ki[sl] = np.where(found, best, np.nan)
+        fpk[sl] = np.where(found, wbest / TWO_PI, np.nan)
+    return RingingCurve(ki, fpk)
+
+
+def bandwidth_curve(
+    plant: PlantGrid, shape: ControllerShape, wc_rad_s: NDArray[np.float64], bandwidth_hz: float
+) -> NDArray[np.float64]:
+    """``ki_bw(wc)`` (module doc), NaN where the bandwidth is unreachable.
+
+    ``plant`` must contain ``bandwidth_hz`` as a grid point
+    (:meth:`PlantGrid.with_point`).
+    """
+    if not np.any(np.isclose(plant.f_hz, bandwidth_hz, rtol=1e-12, atol=0.0)):
+        raise InputError(f"the plant grid must contain the bandwidth frequency {bandwidth_hz:g} Hz")
+    keep = plant.f_hz <= bandwidth_hz * (1 + 1e-12)
+    w = plant.w_rad_s[keep]
+    g = plant.g[keep]
+    out = np.full(wc_rad_s.shape, np.nan)
+    gamma = 1.0 / math.sqrt(2.0)
+    for sl in _chunks(wc_rad_s.size, w.size):
+        p, _ = shape.response(w[None, :], wc_rad_s[sl, None])
+        cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
+        lower, upper = threshold_sets(cp2, p * g[None, :], gamma)
+        lo = lower.max(axis=1)
+        hi = upper.min(axis=1)
+        out[sl] = np.where(np.isfinite(lo) & (lo <= hi), lo, np.nan)
+    return out
+
+
+@dataclass(frozen=True)
+class StabilityCurve:
+    """``ki_stab(wc)``, the critical crossing frequency and unresolved crossings."""
+
+    ki: NDArray[np.float64]
+    f_crossing_hz: NDArray[np.float64]
+    unresolved_hz: NDArray[np.float64]
+
+
+def _crossings(phase: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64], NDArray[np.intp]]:
+    """Brackets ``(row, j)`` where the phase crosses ``-pi + 2 pi m`` between
+    columns ``j`` and ``j+1``; returns rows, columns, target phases, count of
+    multiples crossed in the bracket."""
+    n = np.floor((phase + np.pi) / TWO_PI)
+    dn = np.diff(n, axis=1)
+    rows, cols = np.nonzero(dn)
+    m = np.maximum(n[rows, cols], n[rows, cols + 1])
+    return rows, cols, TWO_PI * m - np.pi, np.abs(dn[rows, cols]).astype(np.intp)
+
+
+def _refine(
+    plant: PlantGrid,
+    shape: ControllerShape,
+    wc: NDArray[np.float64],
+    w_lo: NDArray[np.float64],
+    w_hi: NDArray[np.float64],
+    target: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    """Bisection in log w on the exact model phase; returns the crossing w."""
+    model = plant.model
+    assert model is not None
+
+    def f(w: NDArray[np.float64]) -> NDArray[np.float64]:
+        _, php = shape.response(w, wc)
+        from .plant import model_phase_rad
+
+        return model_phase_rad(model, w) + php - target
+
+    a, b = np.log(w_lo), np.log(w_hi)
+    fa = f(w_lo)
+    for _ in range(_BISECT_ITER):
+        mid = 0.5 * (a + b)
+        fm = f(np.exp(mid))
+        left = np.sign(fm) == np.sign(fa)
+        a = np.where(left, mid, a)
+        fa = np.where(left, fm, fa)
+        b = np.where(left, b, mid)
+    return np.exp(0.5 * (a + b))
+
+
+def stability_curve(
+    plant: PlantGrid, shape: ControllerShape, wc_rad_s: NDArray[np.float64]
+) -> StabilityCurve:
+    """``ki_stab(wc)``: gain margin of ``G_lp`` over all -180 deg crossings.
+
+    Parameters
+    ----------
+    plant
+        Plant grid; with a model attached, crossings are refined exactly.
+    shape
+        Controller shape ``P``.
+    wc_rad_s
+        Corner frequencies, shape (M,), rad/s.
+
+    Notes
+    -----
+    For measured data, crossings whose bracket spans more than
+    ``MAX_PHASE_STEP_DEG`` of phase (or several multiples of 360 deg) and that
+    decide ``ki_stab`` are returned in ``unresolved_hz``.
+    """
+    w = plant.w_rad_s
+    lw = np.log(w)
+    ki = np.full(wc_rad_s.shape, np.nan)
+    fx = np.full(wc_rad_s.shape, np.nan)
+    unresolved: list[float] = []
+    for sl in _chunks(wc_rad_s.size, w.size):
+        wc = wc_rad_s[sl]
+        p, php = shape.response(w[None, :], wc[:, None])
+        phase = plant.phase_rad[None, :] + php
+        rows, cols, target, mult = _crossings(phase)
+        if rows.size == 0:
+            continue
+        if plant.model is not None:
+            wx = _refine(plant, shape, wc[rows], w[cols], w[cols + 1], target)
+            gx, _ = plant.exact(wx)
+            px, _ = shape.response(wx, wc[rows])
+            mag = np.abs(gx * px)
+        else:
+            ph0, ph1 = phase[rows, cols], phase[rows, cols + 1]
+            t = (target - ph0) / (ph1 - ph0)
+            glp = np.abs(p * plant.g[None, :])
+            lm = np.log(glp[rows, cols]) + t * (np.log(glp[rows, cols + 1]) - np.log(glp[rows, cols]))
+            wx = np.exp(lw[cols] + t * (lw[cols + 1] - lw[cols]))
+            mag = np.exp(lm)
+        cand = 1.0 / mag
+        # Smallest candidate of each row: sort by (row, candidate), keep the first.
+        order = np.lexsort((cand, rows))
+        first = np.ones(order.size, dtype=bool)
+        first[1:] = rows[order][1:] != rows[order][:-1]
+        sel = order[first]
+        ki_c = np.full(wc.shape, np.nan)
+        fx_c = np.full(wc.shape, np.nan)
+        ki_c[rows[sel]] = cand[sel]
+        fx_c[rows[sel]] = wx[sel] / TWO_PI
+        ki[sl], fx[sl] = ki_c, fx_c
+        if plant.model is None:
+            step = np.abs(phase[rows[sel], cols[sel] + 1] - phase[rows[sel], cols[sel]])
+            bad = (step > math.radians(MAX_PHASE_STEP_DEG)) | (mult[sel] > 1)
+            unresolved.extend((wx[sel][bad] / TWO_PI).tolist())
+    return StabilityCurve(ki, fx, np.unique(np.asarray(unresolved, dtype=float)))
+
+
+def warn_unresolved(name: str, unresolved_hz: NDArray[np.float64], *, stacklevel: int) -> None:
+    """Issue one :class:`SparseGridWarning` listing unresolved crossings."""
+    if unresolved_hz.size == 0:
+        return
+    shown = ", ".join(f"{f:.4g}" for f in unresolved_hz[:5])
+    more = f" and {unresolved_hz.size - 5} more" if unresolved_hz.size > 5 else ""
+    warnings.warn(
+        f"{name}: data too sparse to resolve the -180 deg crossing near {shown} Hz{more} "
+        f"(phase step > {MAX_PHASE_STEP_DEG:g} deg between neighbouring points); "
+        "ki_stability there is interpolated",
+        SparseGridWarning,
+        stacklevel=stacklevel + 1,
+    )

@@ -1,0 +1,289 @@
+"""PI maps for plants, DC-gain families and robust regions (SPEC §5, Figs. 3.9-3.11)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..model import Pair, ResonantModel
+from ..units import TWO_PI, mag_from_db
+from .controller import Analysis, ControllerShape, Discretisation
+from .curves import bandwidth_curve, ringing_curve, stability_curve, warn_unresolved
+from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
+from .result import PICurves, PIMap
+
+__all__ = [
+    "pi_map",
+    "map_curves",
+    "wc_grid",
+    "dc_gain_grid",
+    "ki_crit_vs_dc_gain",
+    "KiCritCurve",
+    "resonance_variants",
+    "DEFAULT_WC_RAD_S",
+]
+
+#: Default corner-frequency grid: 1e2 to 1e6 rad/s, 40 points per decade.
+DEFAULT_WC_RAD_S = (1e2, 1e6, 161)
+
+Plant = ResonantModel | FrequencyResponse
+
+
+def wc_grid(wc_min_rad_s: float, wc_max_rad_s: float, n_wc: int) -> NDArray[np.float64]:
+    """Log-spaced corner frequencies (rad/s); refuses empty or inverted ranges."""
+    if n_wc < 1:
+        raise InputError(f"n_wc must be >= 1, got {n_wc}")
+    if not (math.isfinite(wc_min_rad_s) and math.isfinite(wc_max_rad_s) and wc_min_rad_s > 0):
+        raise InputError(f"wc range must be finite and > 0 rad/s, got {wc_min_rad_s!r}:{wc_max_rad_s!r}")
+    if n_wc == 1:
+        if wc_max_rad_s != wc_min_rad_s:
+            raise InputError("n_wc = 1 needs wc_min = wc_max")
+        return np.array([float(wc_min_rad_s)])
+    if not wc_max_rad_s > wc_min_rad_s:
+        raise InputError(
+            f"wc range is empty or inverted: {wc_min_rad_s:g} to {wc_max_rad_s:g} rad/s",
+            expected="wc_min < wc_max",
+        )
+    return np.geomspace(wc_min_rad_s, wc_max_rad_s, n_wc)
+
+
+def dc_gain_grid(lo_db: float, hi_db: float, *, n: int = 5) -> NDArray[np.float64]:
+    """``n`` DC gains from ``lo_db`` to ``hi_db`` inclusive (dB)."""
+    if not (math.isfinite(lo_db) and math.isfinite(hi_db)) or hi_db < lo_db:
+        raise InputError(f"DC-gain range {lo_db!r}:{hi_db!r} dB is empty or inverted", expected="A <= B")
+    if n < 2 and hi_db != lo_db:
+        raise InputError("a DC-gain range needs n >= 2")
+    return np.linspace(lo_db, hi_db, n) if hi_db > lo_db else np.array([float(lo_db)])
+
+
+def _check_settings(bandwidth_hz: float, ringing_db: float, tuning_db: float, back_off: float) -> None:
+    for name, v in (("bandwidth_hz", bandwidth_hz), ("ringing_db", ringing_db), ("tuning_db", tuning_db)):
+        if not (math.isfinite(v) and v > 0):
+            raise InputError(f"{name} must be > 0, got {v!r}")
+    if not (math.isfinite(back_off) and 0 < back_off <= 1):
+        raise InputError(f"back_off must be in (0, 1], got {back_off!r}")
+
+
+def _check_wc(wc: NDArray[np.float64]) -> None:
+    if wc.ndim != 1 or wc.size == 0:
+        raise InputError("wc_rad_s must be a non-empty 1-D grid")
+    if not np.all(np.isfinite(wc)) or np.any(wc <= 0):
+        raise InputError("wc_rad_s must be finite and > 0 rad/s")
+    if np.any(np.diff(wc) <= 0):
+        raise InputError("wc_rad_s must be strictly increasing", expected="wc_min < wc_max")
+
+
+def map_curves(
+    plant: PlantGrid,
+    shape: ControllerShape,
+    wc_rad_s: NDArray[np.float64],
+    *,
+    bandwidth_hz: float,
+    ringing_db: float,
+    tuning_db: float,
+    back_off: float,
+    stacklevel: int = 2,
+) -> PICurves:
+    """The four curves of one plant grid (already at its DC gain).
+
+    The grid is cut below the Nyquist frequency for sampled analysis and the
+    bandwidth frequency is inserted as a grid point; see
+    :mod:`stmid.pimap.curves` for the definitions.
+    """
+    if bandwidth_hz >= shape.nyquist_hz:
+        raise InputError(
+            f"bandwidth {bandwidth_hz:g} Hz is at or above the Nyquist frequency "
+            f"{shape.nyquist_hz:g} Hz of fs = {shape.fs_hz:g} Hz"
+        )
+    if not plant.f_hz[0] < bandwidth_hz < plant.f_hz[-1]:
+        raise InputError(
+            f"bandwidth {bandwidth_hz:g} Hz is outside the data range of {plant.name} "
+            f"({plant.f_hz[0]:g}-{plant.f_hz[-1]:g} Hz)"
+        )
+    pg = plant.below(shape.nyquist_hz) if math.isfinite(shape.nyquist_hz) else plant
+    pg = pg.with_point(bandwidth_hz)
+    st = stability_curve(pg, shape, wc_rad_s)
+    warn_unresolved(pg.name, st.unresolved_hz, stacklevel=stacklevel + 1)
+    rg = ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(ringing_db)))
+    if tuning_db == ringing_db:
+        conv = back_off * rg.ki
+    else:
+        conv = back_off * ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(tuning_db))).ki
+    bw = bandwidth_curve(pg, shape, wc_rad_s, bandwidth_hz)
+    return PICurves(
+        pg.dc_gain_db, st.ki, bw, rg.ki, conv,
+        plant=pg.name, sign_absorbed=pg.sign, f_crossing_hz=st.f_crossing_hz, f_peak_hz=rg.f_peak_hz,
+    )
+
+
+def pi_map(
+    plant: Plant | Sequence[Plant],
+    *,
+    wc_rad_s: ArrayLike | None = None,
+    dc_gain_db: Sequence[float] | None = None,
+    bandwidth_hz: float = 200.0,
+    ringing_db: float = 5.0,
+    tuning_db: float = 5.0,
+    back_off: float = 0.5,
+    analysis: Analysis = "continuous",
+    fs_hz: float | None = None,
+    discretisation: Discretisation = "backward_euler",
+    extra_delay_samples: int = 0,
+    f_hz: ArrayLike | None = None,
+    frd_dc_gain: float | None = None,
+    points_per_bandwidth: int = DEFAULT_POINTS_PER_BANDWIDTH,
+) -> PIMap:
+    """PI parameter-space map(s) for ``K = ki (1/s + 1/wc)`` (SPEC §5, seed §3.4).
+
+    Parameters
+    ----------
+    plant
+        A :class:`~stmid.ResonantModel`, a measured
+        :class:`~stmid.FrequencyResponse` of ``G``, or a sequence of them (a
+        plant set, e.g. :func:`resonance_variants`).
+    wc_rad_s
+        Corner frequencies (rad/s), strictly increasing; default
+        :data:`DEFAULT_WC_RAD_S` (1e2-1e6 rad/s, 161 points).
+    dc_gain_db
+        DC gains ``20 log10 |C|`` to map each plant at (dynamics fixed, sign
+        kept); default: each plant's own. Use :func:`dc_gain_grid` for a range.
+    bandwidth_hz
+        Requested closed-loop bandwidth (default 200 Hz, Table 4.1).
+    ringing_db
+        Ringing threshold above the DC value of ``G_img`` (default 5 dB, Fig. 3.9).
+    tuning_db, back_off
+        Conventional tuning ``ki_conv = back_off * ki_ring(tuning_db)``
+        (defaults 5 dB and 0.5).
+    analysis, fs_hz, discretisation, extra_delay_samples
+        Continuous analysis (default) or sampled-data at ``fs_hz``
+        (:class:`~stmid.pimap.controller.ControllerShape`).
+    f_hz
+        Analysis grid for models (Hz); default an automatic grid
+        (:func:`~stmid.pimap.plant.model_grid`).
+    frd_dc_gain
+        Signed DC gain of measured plants (default: their lowest-frequency point).
+    points_per_bandwidth
+        Automatic model grid density at complex pairs.
+
+    Returns
+    -------
+    PIMap
+        One :class:`PICurves` per (plant, DC gain), plants outermost.
+
+    Warns
+    -----
+    SparseGridWarning
+        Measured data too sparse at a crossing that sets ``ki_stability``.
+    """
+    _check_settings(bandwidth_hz, ringing_db, tuning_db, back_off)
+    shape = ControllerShape(analysis, fs_hz, discretisation, extra_delay_samples)
+    wc = np.asarray(wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else wc_rad_s, dtype=float)
+    wc = np.atleast_1d(wc)
+    _check_wc(wc)
+    plants = [plant] if isinstance(plant, ResonantModel | FrequencyResponse) else list(plant)
+    if not plants:
+        raise InputError("no plant given")
+    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI)
+    maps = []
+    for p in plants:
+        grid = plant_grid(
+            p, f_hz=f_hz, dc_gain=frd_dc_gain if isinstance(p, FrequencyResponse) else None,
+            extra_hz=extra, points_per_bandwidth=points_per_bandwidth,
+        )
+        if math.isfinite(shape.nyquist_hz) and grid.model is not None and f_hz is None:
+            grid = grid.below(shape.nyquist_hz)
+        gains = [grid.dc_gain_db] if dc_gain_db is None else [float(g) for g in dc_gain_db]
+        for gdb in gains:
+            g = grid if gdb == grid.dc_gain_db else grid.with_dc_gain_db(gdb)
+            maps.append(
+                map_curves(
+                    g, shape, wc, bandwidth_hz=bandwidth_hz, ringing_db=ringing_db,
+                    tuning_db=tuning_db, back_off=back_off, stacklevel=3,
+                )
+            )
+    return PIMap(wc, float(bandwidth_hz), float(ringing_db), float(tuning_db), float(back_off), shape, tuple(maps))
+
+
+@dataclass(frozen=True, eq=False)
+class KiCritCurve:
+    """Critical ``ki`` versus DC gain at a fixed ``wc`` (Fig. 3.11).
+
+    Attributes
+    ----------
+    dc_gain_db
+        DC gains, dB, shape (K,).
+    ki_ringing, ki_stability
+        Critical integrator gains (1/s), shape (K,), NaN where missing.
+    wc_rad_s, ringing_db
+        The fixed corner frequency and the ringing threshold.
+    plant
+        Plant label.
+    """
+
+    dc_gain_db: NDArray[np.float64]
+    ki_ringing: NDArray[np.float64]
+    ki_stability: NDArray[np.float64]
+    wc_rad_s: float
+    ringing_db: float
+    plant: str = ""
+
+
+def ki_crit_vs_dc_gain(
+    plant: Plant,
+    *,
+    dc_gain_db: ArrayLike,
+    wc_rad_s: float = 1e4,
+    ringing_db: float = 10.0,
+    analysis: Analysis = "continuous",
+    fs_hz: float | None = None,
+) -> KiCritCurve:
+    """``ki_ring`` and ``ki_stab`` at one ``wc`` for several DC gains (Fig. 3.11:
+    ``wc = 10 krad/s``, 10 dB threshold)."""
+    gains = np.atleast_1d(np.asarray(dc_gain_db, dtype=float))
+    m = pi_map(
+        plant, wc_rad_s=[float(wc_rad_s)], dc_gain_db=list(gains), ringing_db=ringing_db,
+        tuning_db=ringing_db, analysis=analysis, fs_hz=fs_hz,
+        bandwidth_hz=_safe_bandwidth(plant, fs_hz),
+    )
+    return KiCritCurve(
+        gains,
+        np.array([c.ki_ringing[0] for c in m.maps]),
+        np.array([c.ki_stability[0] for c in m.maps]),
+        float(wc_rad_s),
+        float(ringing_db),
+        m.maps[0].plant,
+    )
+
+
+def _safe_bandwidth(plant: Plant, fs_hz: float | None) -> float:
+    """A bandwidth inside the data range (the Fig. 3.11 curve does not use it)."""
+    if isinstance(plant, FrequencyResponse):
+        return float(math.sqrt(plant.f_hz[0] * plant.f_hz[min(2, len(plant) - 1)]))
+    return 200.0 if fs_hz is None else min(200.0, 0.1 * fs_hz)
+
+
+def resonance_variants(
+    model: ResonantModel, *, spread: float = 0.1, n: int = 3
+) -> tuple[ResonantModel, ...]:
+    """Copies of ``model`` with every complex pair's frequency scaled together
+    by factors ``linspace(1 - spread, 1 + spread, n)`` (SPEC §3: resonances move
+    up to +-10 %); a one-parameter family, not every combination."""
+    if not (0 <= spread < 1) or n < 1:
+        raise InputError(f"need 0 <= spread < 1 and n >= 1, got {spread!r}, {n!r}")
+    out = []
+    for k in np.linspace(1 - spread, 1 + spread, n) if n > 1 else [1.0]:
+        out.append(
+            replace(
+                model,
+                pole_pairs=tuple(Pair(p.hz * k, p.damping) for p in model.pole_pairs),
+                zero_pairs=tuple(Pair(p.hz * k, p.damping) for p in model.zero_pairs),
+                name=f"{model.name or 'model'} x{k:.3g}",
+            )
+        )
+    return tuple(out)

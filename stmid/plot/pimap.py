@@ -1,0 +1,155 @@
+"""PI parameter-space plots like the seed's Figs. 3.9-3.11 (compute and draw separate).
+
+Layout follows the seed: integrator gain ``ki`` on the horizontal axis (the
+stability and ringing curves bound the admissible region on the left, the
+bandwidth curve on the right) and the corner frequency ``wc`` vertically,
+both logarithmic. matplotlib is imported inside the functions and figures are
+built with ``matplotlib.figure.Figure`` (no pyplot state).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..pimap import KiCritCurve, PIMap
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = ["plot_pi_map", "plot_ki_crit"]
+
+_COLORS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown", "tab:cyan", "tab:olive"]
+
+
+def _new_axes(ax: Axes | None, size: tuple[float, float] = (7.0, 5.5)) -> tuple[Figure, Axes]:
+    if ax is not None:
+        return ax.figure, ax
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=size, layout="constrained")
+    return fig, fig.add_subplot(1, 1, 1)
+
+
+def _ki_limits(m: PIMap, indices: Sequence[int]) -> tuple[float, float]:
+    vals = np.concatenate(
+        [np.concatenate([c.ki_stability, c.ki_bandwidth, c.ki_ringing, c.ki_conventional]) for c in (m.maps[i] for i in indices)]
+    )
+    vals = vals[np.isfinite(vals) & (vals > 0)]
+    if vals.size == 0:
+        return 1e-3, 1e3
+    return float(vals.min()) / 2.0, float(vals.max()) * 2.0
+
+
+def plot_pi_map(
+    m: PIMap,
+    *,
+    ax: Axes | None = None,
+    index: int | None = None,
+    shade: bool = True,
+    title: str | None = None,
+) -> Figure:
+    """Draw the stability, bandwidth, ringing and conventional-tuning curves.
+
+    Parameters
+    ----------
+    m
+        The map (:func:`stmid.pimap.pi_map`).
+    ax
+        Axes to draw into (default: a new figure).
+    index
+        Draw only map ``index``; None overlays every map (DC-gain family,
+        Fig. 3.9a/b and 3.10), one colour per map.
+    shade
+        Shade the admissible region: of map ``index``, or the robust region
+        (admissible for every drawn map) when overlaying.
+    title
+        Title; default states the plant, DC gain(s), bandwidth, ringing
+        threshold, conventional-tuning settings and the analysis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = _new_axes(ax)
+    indices = list(range(len(m.maps))) if index is None else [index]
+    lo_lim, hi_lim = _ki_limits(m, indices)
+    wc = m.wc_rad_s
+    several = len(indices) > 1
+    for n, i in enumerate(indices):
+        c = m.maps[i]
+        col = _COLORS[n % len(_COLORS)] if several else "tab:blue"
+        tag = f" ({c.dc_gain_db:.1f} dB)" if several else ""
+        ax.plot(c.ki_stability, wc, "-", color=col, lw=1.8, label=f"stability $k_{{i,stab}}$" + tag)
+        ax.plot(c.ki_ringing, wc, "--", color=col, lw=1.5, label=f"ringing {m.ringing_db:g} dB" + tag)
+        ax.plot(c.ki_bandwidth, wc, ":", color=col, lw=1.8, label=f"bandwidth {m.bandwidth_hz:g} Hz" + tag)
+        ax.plot(
+            c.ki_conventional, wc, "-.", color="black" if not several else col, lw=1.2,
+            label=f"conventional ({m.back_off:g} x ring {m.tuning_db:g} dB)" + tag,
+        )
+    if shade:
+        sel = None if several else indices[0]
+        up = np.minimum(m.upper(sel), hi_lim)
+        lo = np.maximum(np.where(np.isfinite(m.lower(sel)), m.lower(sel), np.nan), lo_lim)
+        ok = np.isfinite(lo) & (lo < up)
+        ax.fill_betweenx(
+            wc, lo, up, where=ok, color="gold", alpha=0.35, lw=0,
+            label="robust admissible region" if several else "admissible region",
+        )
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(lo_lim, hi_lim)
+    if wc.size > 1:
+        ax.set_ylim(wc[0], wc[-1])
+    ax.set_xlabel(r"integrator gain $k_i$ (1/s)")
+    ax.set_ylabel(r"PI corner frequency $\omega_c$ (rad/s)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    if title is None:
+        gains = ", ".join(f"{m.maps[i].dc_gain_db:.1f}" for i in indices)
+        plants = sorted({m.maps[i].plant for i in indices})
+        sign = " (sign of C absorbed)" if any(m.maps[i].sign_absorbed < 0 for i in indices) else ""
+        title = (
+            f"{', '.join(plants)}: C = {gains} dB{sign}\n"
+            f"bandwidth {m.bandwidth_hz:g} Hz, ringing {m.ringing_db:g} dB, conventional "
+            f"{m.back_off:g} x ki_ring({m.tuning_db:g} dB); {m.controller.describe()}"
+        )
+    ax.set_title(title, fontsize=9)
+    return fig
+
+
+def plot_ki_crit(
+    curves: KiCritCurve | Sequence[KiCritCurve],
+    *,
+    ax: Axes | None = None,
+    stability: bool = True,
+) -> Figure:
+    """Critical ``ki`` versus DC gain at fixed ``wc`` (Fig. 3.11).
+
+    Parameters
+    ----------
+    curves
+        One or several :class:`~stmid.pimap.KiCritCurve`.
+    ax
+        Axes to draw into (default: a new figure).
+    stability
+        Also draw ``ki_stab`` (marginal stability).
+    """
+    fig, ax = _new_axes(ax, (6.0, 4.5))
+    items = [curves] if isinstance(curves, KiCritCurve) else list(curves)
+    for n, c in enumerate(items):
+        col = _COLORS[n % len(_COLORS)]
+        ax.plot(c.dc_gain_db, c.ki_ringing, "-o", color=col, ms=3,
+                label=f"{c.plant}: ringing {c.ringing_db:g} dB at wc = {c.wc_rad_s:g} rad/s")
+        if stability:
+            ax.plot(c.dc_gain_db, c.ki_stability, "--", color=col, label=f"{c.plant}: stability")
+    ax.set_yscale("log")
+    ax.set_xlabel("DC gain C (dB)")
+    ax.set_ylabel(r"critical integrator gain $k_i$ (1/s)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Critical integrator gain versus DC gain", fontsize=10)
+    return fig

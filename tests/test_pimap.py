@@ -1,0 +1,333 @@
+"""PI map curves against independent truth (SPEC §5, seed §3.4).
+
+Truths used here, none of which calls the closed forms of stmid.pimap.curves:
+
+* brute force: bisection on ki with direct evaluation of
+  ``G_img = C K / (1 + K G)`` on a 20 000-point grid (ringing, bandwidth) and
+  the Nyquist winding number of ``1 + K G`` on the same grid (stability);
+* exact 1/|C| scaling of every curve for fixed dynamics;
+* python-control's stability_margins on a delay-free low-order model;
+* a first-order plant with delay, whose gain margin is a scalar root.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from stmid import FrequencyResponse, ResonantModel
+from stmid.errors import InputError
+from stmid.pimap import PIMap, SparseGridWarning, pi_map, wc_grid
+from stmid.reference import lyding, omicron, pyadkin
+
+TWO_PI = 2 * math.pi
+N_TRUTH = 20_000
+RTOL = 1e-3
+BW_HZ = 200.0
+
+
+# --------------------------------------------------------------- brute force
+def truth_grid(model: ResonantModel, *, f_min=0.01, f_max=1e6) -> np.ndarray:
+    """20 000 points: 2 000 log-spaced plus uniform windows of f (1 +- 15 zeta)
+    (at most +-30 %) around every complex pair, built here independently of
+    stmid.pimap.model_grid (about 120 points per half-power bandwidth)."""
+    pairs = list(model.pole_pairs) + list(model.zero_pairs)
+    n_log = 2000 if pairs else N_TRUTH
+    n_pair = (N_TRUTH - n_log) // len(pairs) if pairs else 0
+    parts = [np.geomspace(f_min, f_max, n_log - 1), [BW_HZ]]
+    for p in pairs:
+        h = min(0.3, 15 * abs(p.damping))
+        parts.append(np.linspace(p.hz * (1 - h), p.hz * (1 + h), n_pair))
+    f = np.unique(np.concatenate(parts))
+    k = 1
+    while f.size < N_TRUTH:  # top up duplicates of overlapping windows
+        extra = np.geomspace(f_min * (1 + 1e-4 * k), f_max / (1 + 1e-4 * k), N_TRUTH - f.size)
+        f = np.unique(np.concatenate([f, extra]))
+        k += 1
+    return f
+
+
+class Brute:
+    """Direct evaluation of the loop on a fixed grid (G evaluated once)."""
+
+    def __init__(self, model, f):
+        self.f = f
+        self.s = 1j * TWO_PI * f
+        self.sign = float(np.sign(model.dc_gain))
+        self.c = abs(model.dc_gain)
+        self.g = self.sign * model.evaluate_s(self.s)
+
+    def g_img(self, ki, wc, sel=slice(None)):
+        k = ki * (1 / self.s[sel] + 1 / wc)
+        return self.c * k / (1 + k * self.g[sel])
+
+    def ring(self, wc, gamma):
+        return first_true(lambda k: np.max(np.abs(self.g_img(k, wc))) > gamma)
+
+    def bw(self, wc, f_bw):
+        sel = self.f <= f_bw
+        assert np.any(self.f == f_bw)
+        return first_true(lambda k: np.all(np.abs(self.g_img(k, wc, sel)) >= 1 / math.sqrt(2)))
+
+    def unstable(self, ki, wc):
+        """Winding of 1 + L over the grid: the stable total arg change is in
+        (0, pi/2); each unstable closed-loop pole pair subtracts 2 pi."""
+        ang = np.unwrap(np.angle(1 + ki * (1 / self.s + 1 / wc) * self.g))
+        return (ang[-1] - ang[0]) < -math.pi / 2
+
+    def stab(self, wc):
+        return first_true(lambda k: self.unstable(k, wc))
+
+
+def first_true(pred, lo=1e-4, hi=1e4, n=160, iters=50):
+    """Smallest ki on a log scan where pred turns True, refined by bisection."""
+    prev = None
+    for k in np.geomspace(lo, hi, n):
+        if pred(k):
+            if prev is None:
+                return k
+            a, b = prev, k
+            for _ in range(iters):
+                m = math.sqrt(a * b)
+                a, b = (a, m) if pred(m) else (m, b)
+            return math.sqrt(a * b)
+        prev = k
+    return math.nan
+
+
+WC_CHECK = np.array([3e2, 3e3, 1e4, 3e4, 2e5, 1e6])
+
+
+@pytest.fixture(scope="module")
+def cases():
+    return {
+        "pyadkin53": pyadkin().with_dc_gain_db(53.1),
+        "pyadkin59": pyadkin().with_dc_gain_db(59.1),
+        "lyding": lyding(),
+    }
+
+
+@pytest.mark.parametrize("name", ["pyadkin53", "pyadkin59", "lyding"])
+def test_curves_match_brute_force(cases, name):
+    """Model on its automatic grid vs brute force on an independent 20 000-point
+    grid, rtol 1e-3; the model sampled on that same grid as an FRD agrees to
+    rtol 1e-7 for ringing and bandwidth (exact to the grid) and 1e-3 for
+    stability (log-polar vs the winding number's chord interpolation)."""
+    model = cases[name]
+    f = truth_grid(model)
+    assert f.size == N_TRUTH
+    m_auto = pi_map(model, wc_rad_s=WC_CHECK).maps[0]
+    # The same grid as measured data: exact to the grid (no off-grid refinement).
+    m_grid = pi_map(model.response(f), wc_rad_s=WC_CHECK, frd_dc_gain=model.dc_gain).maps[0]
+    gamma = 10 ** (5 / 20)
+    brute = Brute(model, f)
+    for i, wc in enumerate(WC_CHECK):
+        ring = brute.ring(wc, gamma)
+        bw = brute.bw(wc, BW_HZ)
+        stab = brute.stab(wc)
+        assert m_auto.ki_ringing[i] == pytest.approx(ring, rel=RTOL), (name, wc, "ring")
+        assert m_auto.ki_bandwidth[i] == pytest.approx(bw, rel=RTOL), (name, wc, "bw")
+        assert m_auto.ki_stability[i] == pytest.approx(stab, rel=RTOL), (name, wc, "stab")
+        assert m_auto.ki_conventional[i] == pytest.approx(0.5 * ring, rel=RTOL)
+        assert m_grid.ki_ringing[i] == pytest.approx(ring, rel=1e-7)
+        assert m_grid.ki_bandwidth[i] == pytest.approx(bw, rel=1e-7)
+        assert m_grid.ki_stability[i] == pytest.approx(stab, rel=RTOL)
+
+
+def test_frd_path_matches_brute_force(cases):
+    """A measured FRD (the model sampled on the 20 000 grid) gives the same curves."""
+    model = cases["pyadkin53"]
+    f = truth_grid(model)
+    frd = model.response(f)
+    m = pi_map(frd, wc_rad_s=WC_CHECK).maps[0]
+    gamma = 10 ** (5 / 20)
+    brute = Brute(model, f)
+    for i, wc in enumerate(WC_CHECK):
+        assert m.ki_ringing[i] == pytest.approx(brute.ring(wc, gamma), rel=1e-6)
+        assert m.ki_stability[i] == pytest.approx(brute.stab(wc), rel=RTOL)
+
+
+def test_one_over_c_scaling():
+    """Curves scale exactly as 1/|C| for fixed dynamics (closed-form truth)."""
+    base = pyadkin()
+    wc = wc_grid(1e3, 1e6, 31)
+    lo = pi_map(base.with_dc_gain_db(48.0), wc_rad_s=wc).maps[0]
+    hi = pi_map(base.with_dc_gain_db(60.0), wc_rad_s=wc).maps[0]
+    ratio = 10 ** (12 / 20)
+    for key in ("ki_stability", "ki_ringing", "ki_bandwidth", "ki_conventional"):
+        np.testing.assert_allclose(getattr(lo, key), ratio * getattr(hi, key), rtol=1e-9, err_msg=key)
+
+
+def test_fig_3_9_shrinkage():
+    """Fig. 3.9: 6 dB more DC gain shrinks the admissible region, and gains
+    admissible at 53.1 dB ring or go unstable at 59.1 dB."""
+    wc = wc_grid(1e3, 1e6, 61)
+    pm = pi_map(pyadkin(), wc_rad_s=wc, dc_gain_db=[53.1, 59.1])
+    a53, a59 = pm.region_area(0), pm.region_area(1)
+    assert a53 > 0
+    assert a59 < a53
+    # With all curves scaling as 1/C the linear-ki area scales by 10^(-6/20) exactly.
+    assert a59 == pytest.approx(a53 * 10 ** (-6 / 20), rel=1e-9)
+    k = 20  # wc = 1e4 rad/s
+    assert wc[k] == pytest.approx(1e4)
+    ki = 0.9 * pm.upper(0)[k]
+    assert pm.admissible(ki, wc[k], index=0)
+    assert not pm.admissible(ki, wc[k], index=1)
+    assert not pm.admissible(ki, wc[k])  # robust over both
+
+
+def test_stability_vs_python_control():
+    """Delay-free third-order loop: python-control's gain margin is exact."""
+    control = pytest.importorskip("control")
+    model = ResonantModel(300.0, 0.0, (800.0,), (), ((3000.0, 0.3),), ())
+    wc_list = np.array([1e3, 1e4, 1e5])
+    m = pi_map(model, wc_rad_s=wc_list).maps[0]
+    g = model.to_control()
+    s = control.tf("s")
+    for i, wc in enumerate(wc_list):
+        gm, _, _, _ = control.stability_margins((1 / s + 1 / wc) * g)[:4]
+        assert m.ki_stability[i] == pytest.approx(gm, rel=1e-7)
+
+
+def test_first_order_with_delay_closed_form():
+    """G = C e^{-sT}/(1 + s/p): crossing solves -atan(wc/w) - wT - atan(w/p) = -pi."""
+    c, t, p_hz = 400.0, 50e-6, 2000.0
+    model = ResonantModel(c, t, (p_hz,))
+    p = TWO_PI * p_hz
+    wc_list = np.array([5e2, 5e3, 5e4, 5e5])
+    m = pi_map(model, wc_rad_s=wc_list).maps[0]
+    for i, wc in enumerate(wc_list):
+        w = brentq(lambda w: math.atan(wc / w) + w * t + math.atan(w / p) - math.pi, 1.0, math.pi / t)
+        glp = math.hypot(1 / w, 1 / wc) * c / math.hypot(1.0, w / p)
+        assert m.ki_stability[i] == pytest.approx(1 / glp, rel=1e-9)
+        assert m.f_crossing_hz[i] == pytest.approx(w / TWO_PI, rel=1e-9)
+
+
+def test_negative_dc_gain_absorbed():
+    """Omicron (C < 0): the map equals that of -G with the sign reported."""
+    om = omicron()
+    flipped = ResonantModel(-om.dc_gain, om.delay_s, om.real_poles_hz, om.real_zeros_hz, om.pole_pairs, om.zero_pairs)
+    wc = wc_grid(1e3, 1e5, 9)
+    a = pi_map(om, wc_rad_s=wc).maps[0]
+    b = pi_map(flipped, wc_rad_s=wc).maps[0]
+    assert a.sign_absorbed == -1 and b.sign_absorbed == 1
+    np.testing.assert_allclose(a.ki_stability, b.ki_stability, rtol=1e-12)
+    np.testing.assert_allclose(a.ki_ringing, b.ki_ringing, rtol=1e-12)
+    # And against brute force (ringing) for the signed plant.
+    brute = Brute(om, truth_grid(om, f_max=1e5))
+    for i in (0, 4, 8):
+        assert a.ki_ringing[i] == pytest.approx(brute.ring(wc[i], 10 ** 0.25), rel=RTOL)
+
+
+def test_sampled_matches_discrete_pi_brute_force():
+    """Sampled analysis: ringing ki vs brute force with python-control's discrete
+    PI (backward Euler) evaluated on the unit circle, times the hold."""
+    control = pytest.importorskip("control")
+    fs = 50_000.0
+    ts = 1 / fs
+    model = pyadkin().with_dc_gain_db(53.1)
+    wc_list = np.array([3e3, 3e4])
+    m = pi_map(model, wc_rad_s=wc_list, analysis="sampled", fs_hz=fs).maps[0]
+    f = np.geomspace(1.0, 0.4999 * fs, N_TRUTH)
+    s = 1j * TWO_PI * f
+    hold = (1 - np.exp(-s * ts)) / (s * ts)
+    g = model.evaluate_s(s)
+    for i, wc in enumerate(wc_list):
+        kd = control.tf([ts, 0], [1, -1], ts) + control.tf([1 / wc], [1], ts)
+        kz = kd(np.exp(s * ts)) * hold
+
+        def rings(ki):
+            gi = model.dc_gain * ki * kz / (1 + ki * kz * g)
+            return np.max(np.abs(gi)) > 10 ** 0.25
+
+        assert m.ki_ringing[i] == pytest.approx(first_true(rings), rel=2e-3)
+    # Nearly continuous at a very high fs.
+    fast = pi_map(model, wc_rad_s=wc_list, analysis="sampled", fs_hz=5e7).maps[0]
+    cont = pi_map(model, wc_rad_s=wc_list).maps[0]
+    np.testing.assert_allclose(fast.ki_stability, cont.ki_stability, rtol=2e-3)
+    np.testing.assert_allclose(fast.ki_ringing, cont.ki_ringing, rtol=2e-3)
+
+
+def test_missing_values_are_nan_and_null():
+    """Values that do not exist are NaN (null in JSON), confirmed by brute force."""
+    # A delay-free first-order plant never reaches -180 deg: no ki_stability.
+    model = ResonantModel(100.0, 0.0, (500.0,))
+    pm = pi_map(model, wc_rad_s=wc_grid(1e3, 1e5, 5))
+    assert np.all(np.isnan(pm.maps[0].ki_stability))
+    assert pm.to_dict()["maps"][0]["ki_stability"] == [None] * 5
+    # A 100 Hz resonance 34 dB above DC: G_img cannot stay above -3 dB up to 200 Hz.
+    res = ResonantModel(300.0, 20e-6, (), (), ((100.0, 0.01),), ())
+    wc = np.array([1e3, 1e4, 1e5])
+    m = pi_map(res, wc_rad_s=wc).maps[0]
+    assert np.all(np.isnan(m.ki_bandwidth))
+    f = np.unique(np.concatenate([np.geomspace(0.01, 1e6, 19_999), [BW_HZ]]))
+    brute = Brute(res, f)
+    for k in wc:
+        assert math.isnan(brute.bw(k, BW_HZ))
+    assert pi_map(res, wc_rad_s=wc).to_dict()["maps"][0]["ki_bandwidth"] == [None] * 3
+
+
+def test_json_contract_roundtrip(tmp_path):
+    pm = pi_map(pyadkin(), wc_rad_s=wc_grid(1e3, 1e6, 7), dc_gain_db=[53.1, 59.1])
+    d = pm.to_dict()
+    for key in ("stmid_pimap", "bandwidth_hz", "ringing_db", "wc_rad_s", "maps"):
+        assert key in d
+    assert d["stmid_pimap"] == 1
+    assert set(d["maps"][0]) >= {"dc_gain_db", "ki_stability", "ki_bandwidth", "ki_ringing", "ki_conventional"}
+    import json
+
+    back = PIMap.from_dict(json.loads(json.dumps(d, allow_nan=False)))
+    for a, b in zip(pm.maps, back.maps):
+        np.testing.assert_array_equal(a.ki_stability, b.ki_stability)
+        np.testing.assert_array_equal(a.ki_ringing, b.ki_ringing)
+    assert back.wc_rad_s.tolist() == pm.wc_rad_s.tolist()
+    with pytest.raises(InputError, match="stmid_pimap"):
+        PIMap.from_dict({"maps": []})
+
+
+def test_bad_input():
+    model = pyadkin()
+    with pytest.raises(InputError, match="inverted"):
+        wc_grid(1e5, 1e3, 10)
+    with pytest.raises(InputError, match="strictly increasing"):
+        pi_map(model, wc_rad_s=[1e4, 1e3])
+    with pytest.raises(InputError, match="ringing_db"):
+        pi_map(model, ringing_db=0.0)
+    with pytest.raises(InputError, match="bandwidth_hz"):
+        pi_map(model, bandwidth_hz=-1.0)
+    with pytest.raises(InputError, match="Nyquist"):
+        pi_map(model, analysis="sampled", fs_hz=300.0)
+    frd = model.response(np.geomspace(10, 150, 50))
+    with pytest.raises(InputError, match="data range"):
+        pi_map(frd)
+    unstable = ResonantModel(100.0, 0.0, (-500.0,))
+    with pytest.raises(InputError, match="unstable for every small ki"):
+        pi_map(unstable)
+
+
+def test_sparse_frd_warns_with_frequency():
+    """An FRD that steps over the crossing in large phase steps warns, naming it."""
+    model = pyadkin().with_dc_gain_db(53.1)
+    frd = model.response(np.geomspace(20, 40_000, 60))
+    with pytest.warns(SparseGridWarning, match=r"Hz"):
+        pi_map(frd, wc_rad_s=[1e4])
+
+
+def test_admissible_semantics():
+    pm = pi_map(pyadkin().with_dc_gain_db(53.1), wc_rad_s=wc_grid(1e3, 1e6, 31))
+    c = pm.maps[0]
+    k = 15
+    wc = pm.wc_rad_s[k]
+    lo, up = c.ki_bandwidth[k], min(c.ki_stability[k], c.ki_ringing[k])
+    assert lo < up
+    assert pm.admissible(math.sqrt(lo * up), wc)
+    assert not pm.admissible(0.99 * lo, wc)
+    assert not pm.admissible(1.01 * up, wc)
+    assert not pm.admissible(math.sqrt(lo * up), 10.0)  # outside the wc grid
+    # Between grid points: log-log interpolation of the curves.
+    wc_mid = math.sqrt(pm.wc_rad_s[k] * pm.wc_rad_s[k + 1])
+    up_mid = math.sqrt(pm.upper()[k] * pm.upper()[k + 1])
+    assert pm.admissible(0.999 * up_mid, wc_mid) and not pm.admissible(1.001 * up_mid, wc_mid)

@@ -1,0 +1,117 @@
+"""``stmid pimap`` end to end: files in, plot and SPEC §7 JSON out, bad input exits 2."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from stmid.cli import main
+from stmid.io import write_frf
+from stmid.io.modelfile import write_model
+from stmid.reference import lyding, pyadkin
+from test_pimap import Brute, truth_grid
+
+
+@pytest.fixture()
+def model_file(tmp_path):
+    path = tmp_path / "model.json"
+    write_model(pyadkin(), path)
+    return path
+
+
+def test_model_family_json_and_plot(tmp_path, model_file, capsys):
+    out, js = tmp_path / "pimap.png", tmp_path / "pimap.json"
+    rc = main([
+        "pimap", str(model_file), "--out", str(out), "--json", str(js),
+        "--wc-min", "1e3", "--wc-max", "1e5", "--n-wc", "5", "--dc-gain-range", "48:60", "--n-dc-gains", "3",
+    ])
+    assert rc == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    d = json.loads(js.read_text())
+    assert d["stmid_pimap"] == 1 and d["bandwidth_hz"] == 200.0 and d["ringing_db"] == 5.0
+    assert [m["dc_gain_db"] for m in d["maps"]] == pytest.approx([48.0, 54.0, 60.0])
+    np.testing.assert_allclose(d["wc_rad_s"], np.geomspace(1e3, 1e5, 5), rtol=1e-12)
+    # Values against brute force at C = 48 dB, wc = 1e4 rad/s.
+    m48 = pyadkin().with_dc_gain_db(48.0)
+    f = np.unique(np.concatenate([np.geomspace(0.01, 1e6, 4000), *[
+        np.linspace(p.hz * (1 - min(0.3, 15 * p.damping)), p.hz * (1 + min(0.3, 15 * p.damping)), 3200)
+        for p in m48.pole_pairs + m48.zero_pairs]]))
+    ring = Brute(m48, f).ring(1e4, 10 ** 0.25)
+    assert d["maps"][0]["ki_ringing"][2] == pytest.approx(ring, rel=1e-3)
+    # Robust region: lower from the lowest gain, upper from the highest (1/C scaling).
+    assert d["robust"]["ki_lower"] == d["maps"][0]["ki_bandwidth"]
+    up60 = [min(a, b) for a, b in zip(d["maps"][2]["ki_stability"], d["maps"][2]["ki_ringing"])]
+    assert d["robust"]["ki_upper"] == pytest.approx(up60, rel=1e-12)
+    assert "robust (all maps)" in capsys.readouterr().out
+
+
+def test_frf_input(tmp_path):
+    f = truth_grid(lyding(), f_min=5.0, f_max=40_000.0)
+    frf = tmp_path / "plant.csv"
+    write_frf(lyding().response(f, name="G"), frf)
+    js = tmp_path / "p.json"
+    rc = main(["pimap", "--frf", str(frf), "--json", str(js), "--wc-min", "1e3", "--wc-max", "1e5", "--n-wc", "3"])
+    assert rc == 0
+    d = json.loads(js.read_text())
+    assert d["maps"][0]["dc_gain_db"] == pytest.approx(lyding().dc_gain_db, abs=1e-3)
+    ref = Brute(lyding(), f)
+    assert d["maps"][0]["ki_ringing"][1] == pytest.approx(ref.ring(1e4, 10 ** 0.25), rel=1e-3)
+
+
+def test_sampled_option(tmp_path, model_file):
+    js = tmp_path / "s.json"
+    rc = main(["pimap", str(model_file), "--json", str(js), "--n-wc", "3", "--wc-min", "1e3", "--wc-max", "1e5",
+               "--sampled", "--fs", "50000"])
+    assert rc == 0
+    d = json.loads(js.read_text())
+    assert d["controller"]["analysis"] == "sampled" and d["controller"]["fs_hz"] == 50000.0
+    assert all(math.isfinite(v) for v in d["maps"][0]["ki_stability"])
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["--wc-min", "1e5", "--wc-max", "1e3"], "inverted"),
+        (["--ringing-db", "0"], "ringing_db must be > 0"),
+        (["--bandwidth-hz", "-5"], "bandwidth_hz must be > 0"),
+        (["--sampled", "--fs", "300"], "Nyquist"),
+        (["--dc-gain-range", "60:48"], "inverted"),
+        (["--dc-gain-range", "abc"], "not a range"),
+    ],
+)
+def test_bad_arguments_exit_2_and_write_nothing(tmp_path, model_file, capsys, argv, needle):
+    js = tmp_path / "p.json"
+    rc = main(["pimap", str(model_file), "--json", str(js), *argv])
+    err = capsys.readouterr().err
+    assert rc == 2 and needle in err and len(err.strip().splitlines()) == 1
+    assert not js.exists()
+
+
+def test_malformed_model_json(tmp_path, capsys):
+    bad = tmp_path / "m.json"
+    bad.write_text('{"stmid_model": 1,\n "dc_gain": }\n')
+    js = tmp_path / "p.json"
+    rc = main(["pimap", str(bad), "--json", str(js)])
+    err = capsys.readouterr().err
+    assert rc == 2 and f"{bad}:2:" in err and "malformed model JSON" in err
+    assert not js.exists()
+    assert bad.read_text() == '{"stmid_model": 1,\n "dc_gain": }\n'  # input untouched
+
+
+def test_sparse_frf_warns_on_stderr(tmp_path, capsys):
+    frf = tmp_path / "sparse.csv"
+    write_frf(lyding().response(np.geomspace(5.0, 40_000.0, 3000), name="G"), frf)
+    with pytest.warns(UserWarning, match="too sparse to resolve the -180 deg crossing near 1877 Hz"):
+        rc = main(["pimap", "--frf", str(frf), "--json", str(tmp_path / "p.json"), "--n-wc", "3",
+                   "--wc-min", "1e3", "--wc-max", "1e5"])
+    assert rc == 0
+
+
+def test_bandwidth_above_data_range(tmp_path, capsys):
+    frf = tmp_path / "short.csv"
+    write_frf(pyadkin().response(np.geomspace(1.0, 150.0, 100), name="G"), frf)
+    rc = main(["pimap", "--frf", str(frf), "--json", str(tmp_path / "p.json")])
+    assert rc == 2 and "outside the data range" in capsys.readouterr().err

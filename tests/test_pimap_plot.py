@@ -1,0 +1,58 @@
+"""PI-map plots draw the computed curves on labelled log axes (Figs. 3.9-3.11)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+import pytest
+
+from stmid.pimap import ki_crit_vs_dc_gain, pi_map, wc_grid
+from stmid.plot.pimap import plot_ki_crit, plot_pi_map
+from stmid.reference import pyadkin
+
+
+@pytest.fixture(scope="module")
+def family():
+    return pi_map(pyadkin(), wc_rad_s=wc_grid(1e3, 1e6, 25), dc_gain_db=[53.1, 59.1])
+
+
+def test_single_map_plot(family):
+    fig = plot_pi_map(family, index=0)
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    assert "(1/s)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
+    title = ax.get_title()
+    for text in ("53.1 dB", "200 Hz", "ringing 5 dB", "0.5 x ki_ring(5 dB)"):
+        assert text in title
+    c = family.maps[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    np.testing.assert_array_equal(lines["stability $k_{i,stab}$"].get_xdata(), c.ki_stability)
+    np.testing.assert_array_equal(lines["ringing 5 dB"].get_xdata(), c.ki_ringing)
+    np.testing.assert_array_equal(lines["bandwidth 200 Hz"].get_xdata(), c.ki_bandwidth)
+    np.testing.assert_array_equal(lines["bandwidth 200 Hz"].get_ydata(), family.wc_rad_s)
+    # The shaded polygon lies inside [ki_bandwidth, min(ki_stability, ki_ringing)].
+    poly = [p for p in ax.collections if p.get_label() == "admissible region"][0]
+    verts = np.concatenate([path.vertices for path in poly.get_paths()])
+    up = np.interp(np.log(verts[:, 1]), np.log(family.wc_rad_s), family.upper(0))
+    lo = np.interp(np.log(verts[:, 1]), np.log(family.wc_rad_s), family.lower(0))
+    assert np.all(verts[:, 0] <= up * (1 + 1e-9)) and np.all(verts[:, 0] >= lo * (1 - 1e-9))
+    assert {t.get_text() for t in ax.get_legend().get_texts()} >= {"admissible region", "ringing 5 dB"}
+
+
+def test_family_overlay_and_ki_crit(family):
+    fig = plot_pi_map(family)
+    ax = fig.axes[0]
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert "stability $k_{i,stab}$ (53.1 dB)" in labels and "stability $k_{i,stab}$ (59.1 dB)" in labels
+    assert any(p.get_label() == "robust admissible region" for p in ax.collections)
+    kc = ki_crit_vs_dc_gain(pyadkin(), dc_gain_db=np.arange(44.0, 61.0, 4.0))
+    fig2 = plot_ki_crit(kc)
+    ax2 = fig2.axes[0]
+    np.testing.assert_array_equal(ax2.get_lines()[0].get_ydata(), kc.ki_ringing)
+    assert "dB" in ax2.get_xlabel() and "(1/s)" in ax2.get_ylabel()
+    # Fig. 3.11: ki_crit * C is constant (1/C scaling), a straight line of slope -1/20 per dB.
+    c = 10 ** (kc.dc_gain_db / 20)
+    np.testing.assert_allclose(kc.ki_ringing * c, kc.ki_ringing[0] * c[0], rtol=1e-9)
