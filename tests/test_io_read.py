@@ -142,7 +142,8 @@ def test_hand_read_values():
                                                                           "phase_deg"])
     assert z.f_hz[-1] == 20000.0 and abs(z.h[-1]) == pytest.approx(27.1868, rel=1e-12)
     assert z.phase_deg[-1] == pytest.approx(48.1256, abs=1e-10)
-    s = read_frf(REAL / "sr785_ligo40m_cm_servo_olg.dat", columns=["freq_hz", "mag_db", "phase_deg"])
+    s = read_frf(REAL / "sr785_ligo40m_cm_servo_olg.dat",
+                 columns=["freq_hz", "mag_db", "phase_deg"])
     assert s.f_hz[0] == 30.0 and s.mag_db[0] == pytest.approx(35.266682, abs=1e-10)
     assert s.phase_deg[0] == pytest.approx(145.36272, abs=1e-9)
     b = read_frf(REAL / "bode100_lc_filter_gain.csv")

@@ -54,7 +54,8 @@ def test_german_semicolon_decimal_comma_khz_latin1_crlf(tmp_path):
 
 
 def test_decimal_comma_example_from_issue(tmp_path):
-    path = _write(tmp_path / "x.txt", "Frequenz/Hz;Betrag/dB;Phase/°\n1,5;−3,2;10\n2,5;−6,0;20\n")
+    text = "Frequenz/Hz;Betrag/dB;Phase/°\n1,5;−3,2;10\n2,5;−6,0;20\n"
+    path = _write(tmp_path / "x.txt", text)
     fr = read_frf(path)
     np.testing.assert_allclose(fr.f_hz, [1.5, 2.5], rtol=RTOL)
     np.testing.assert_allclose(fr.mag_db, [-3.2, -6.0], rtol=RTOL)
@@ -96,7 +97,9 @@ def test_headerless_whitespace_fortran_exponents_and_plus_signs(tmp_path):
         m, e = f"{x:+.15e}".split("e")
         return f"{m}D{int(e):+04d}"
 
-    rows = "\n".join(f"  {fortran(f)}  {fortran(d)}  {fortran(p)}" for f, d, p in zip(FL, DBL, DEGL))
+    rows = "\n".join(
+        f"  {fortran(f)}  {fortran(d)}  {fortran(p)}" for f, d, p in zip(FL, DBL, DEGL)
+    )
     path = _write(tmp_path / "sweep.dat", rows + "\n")
     fr = read_frf(path, columns=["freq_hz", "mag_db", "phase_deg"])
     _check(fr)

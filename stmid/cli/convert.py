@@ -56,7 +56,9 @@ def run(args: argparse.Namespace) -> int:
 
     src, out = Path(args.input), Path(args.out)
     if _same_file(src, out):
-        raise InputError("refusing to overwrite the input file", path=out, expected="--out another file")
+        raise InputError(
+            "refusing to overwrite the input file", path=out, expected="--out another file"
+        )
     columns = ",".join(args.columns) if args.columns else None
     fr = read_frf(src, columns=columns, channel=args.channel)
     write_frf(fr, out)

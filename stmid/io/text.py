@@ -196,7 +196,9 @@ def _row(line: str, dialect: Dialect) -> list[float] | None:
     return out
 
 
-def _bad_row(path: Path, lineno: int, line: str, dialect: Dialect, n: int, first: int) -> FormatError:
+def _bad_row(
+    path: Path, lineno: int, line: str, dialect: Dialect, n: int, first: int
+) -> FormatError:
     """Explain why a line inside the data block is not a data row."""
     cells = _cells(line, dialect)
     if len(cells) != n:
@@ -285,6 +287,44 @@ def _first_run(
     return None
 
 
+def _header(
+    lines: list[str], start: int, dialect: Dialect, n: int, p: Path
+) -> tuple[list[str] | None, int | None, int]:
+    """Header cells, their 1-based line and where the preamble ends (index).
+
+    The header is the nearest non-blank line above the data row ``start``
+    when it has ``n`` fields (a comment line only if some field has a known
+    meaning); a row of units joins the names row above it.
+    """
+    above = [i for i in range(start) if lines[i].strip()]
+    if not above:
+        return None, None, start
+    h = above[-1]
+    cells = _header_cells(lines[h], dialect, n)
+    if len(cells) == n and not _is_comment(lines[h]):
+        numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
+        if numeric * 2 >= n and parse_number(cells[0], dialect.decimal) is not None:
+            # A data row with a bad cell right above the first good one.
+            raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
+    if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
+        names = _header_cells(lines[above[-2]], dialect, n)
+        if len(names) == n:
+            units = [u.strip("()[]{} ") for u in cells]
+            cells = [f"{a} ({u})" if u else a for a, u in zip(names, units)]
+            h = above[-2]
+    known = any(classify(j, c).meaning != "ignore" for j, c in enumerate(cells))
+    if len(cells) == n and (known or not _is_comment(lines[h])):
+        return cells, h + 1, h
+    if not _is_comment(lines[h]) and _mentions_frequency(lines[h]):
+        raise FormatError(
+            f"header has {len(cells)} field(s) but the data rows have {n} columns",
+            path=p,
+            line=h + 1,
+            expected=f"one header field per column ({dialect.name}-separated)",
+        )
+    return None, None, start
+
+
 def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
     """Parse a delimited text export into a :class:`Table`.
 
@@ -339,34 +379,7 @@ def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
         rows.append(r)
         linenos.append(i + 1)
 
-    header: list[str] | None = None
-    header_line: int | None = None
-    preamble_end = start
-    above = [i for i in range(start) if lines[i].strip()]
-    if above:
-        h = above[-1]
-        cells = _header_cells(lines[h], dialect, n)
-        numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
-        broken = bool(cells) and numeric * 2 >= n and parse_number(cells[0], dialect.decimal) is not None
-        if len(cells) == n and broken and not _is_comment(lines[h]):
-            # A data row with a bad cell right above the first good one.
-            raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
-        if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
-            names = _header_cells(lines[above[-2]], dialect, n)
-            if len(names) == n:
-                cells = [f"{a} ({u.strip('()[]{} ')})" if u.strip("()[]{} ") else a
-                         for a, u in zip(names, cells)]
-                h = above[-2]
-        known = any(classify(j, c).meaning != "ignore" for j, c in enumerate(cells))
-        if len(cells) == n and (known or not _is_comment(lines[h])):
-            header, header_line, preamble_end = cells, h + 1, h
-        elif not _is_comment(lines[h]) and _mentions_frequency(lines[h]):
-            raise FormatError(
-                f"header has {len(cells)} field(s) but the data rows have {n} columns",
-                path=p,
-                line=h + 1,
-                expected=f"one header field per column ({dialect.name}-separated)",
-            )
+    header, header_line, preamble_end = _header(lines, start, dialect, n, p)
 
     meta: dict[str, object] = {
         "source": str(p),

@@ -86,7 +86,9 @@ def _option_line(text: str, path: Path, line: int) -> tuple[float, str, str, flo
     return _FREQ_UNITS[unit], param, fmt, z0
 
 
-def _channel_index(channel: str | None, param: str, n: int, path: Path, line: int) -> tuple[int, int]:
+def _channel_index(
+    channel: str | None, param: str, n: int, path: Path, line: int
+) -> tuple[int, int]:
     if channel is None:
         if n == 1:
             return 0, 0
@@ -158,7 +160,9 @@ def parse_touchstone(
     p = Path(path)
     lines = split_lines(text)
     if not any(x.strip() for x in lines):
-        raise FormatError("file is empty", path=p, line=1, expected="a Touchstone option line and data")
+        raise FormatError(
+            "file is empty", path=p, line=1, expected="a Touchstone option line and data"
+        )
     option: tuple[float, str, str, float] | None = None
     option_line = 0
     v2 = False
