@@ -12,7 +12,8 @@
 
 Defaults follow Table 4.1 of the seed where it gives them (0.2 nA set-point,
 2.5 V bias); the rest are typical STM values stated here: 1 V/nA gain, 10 V
-saturation, 7 Å set-point gap, 2 Å crash floor, 50 fA/sqrt(Hz) input noise.
+saturation, 7 Å set-point gap, 2 Å crash floor, 5 fA/sqrt(Hz) input noise (a
+commercial 1 V/nA current amplifier has 4.3 fA/sqrt(Hz) and 1.1 kHz bandwidth).
 """
 
 from __future__ import annotations
@@ -107,7 +108,7 @@ class PreAmp:
     gain_v_per_a: float = 1e9
     pole_hz: float | None = None
     saturation_v: float = 10.0
-    noise_a_per_rthz: float = 50e-15
+    noise_a_per_rthz: float = 5e-15
 
     def __post_init__(self) -> None:
         _positive("pre-amplifier gain", self.gain_v_per_a)

@@ -114,12 +114,12 @@ class StmLoop:
         preamp_gain_v_per_a: float = 1e9,
         preamp_pole_hz: float | None = None,
         preamp_saturation_v: float = 10.0,
-        preamp_noise_a_per_rthz: float = 50e-15,
+        preamp_noise_a_per_rthz: float = 5e-15,
         adc: Adc | None = None,
         a_h: float = A_H_DEFAULT,
         phi_nominal_ev: float = 4.0,
         w_limit_v: float = 10.0,
-        drift_a_per_s: float = 0.02,
+        drift_a_per_s: float = 0.005,
         topography_a: float = 0.0,
         topography_hz: float = 0.0,
     ) -> StmLoop:
@@ -459,7 +459,8 @@ def run_block(
                 f, s, v = st.f, st.s, st.v
             if quantise:
                 y = np.rint(v * inv_lsb)
-                np.clip(y, 1.0, qmax, out=y)
+                np.maximum(y, 1.0, out=y)
+                np.minimum(y, qmax, out=y)
             else:
                 y = np.maximum(v * inv_lsb, 1.0)
             np.log(y, out=y)
@@ -469,7 +470,8 @@ def run_block(
             w += s
             w *= ki
             w += command[i]
-            np.clip(w, -wlim, wlim, out=w)
+            np.maximum(w, -wlim, out=w)
+            np.minimum(w, wlim, out=w)
             s = s + ts * err
             f[:, iw] = w
             out = f @ m
@@ -481,7 +483,8 @@ def run_block(
             v_new = arg @ w_r
             v_new += a_pre * v
             v_new += noise_v[i]
-            np.clip(v_new, -vsat, vsat, out=v_new)
+            np.maximum(v_new, -vsat, out=v_new)
+            np.minimum(v_new, vsat, out=v_new)
             v = v_new
             y_out[i] = y
             w_out[i] = w

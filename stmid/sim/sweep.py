@@ -1,0 +1,486 @@
+"""Simulated swept-sine experiment: plan -> runs -> lock-in -> four FRFs (SPEC §6).
+
+What the instrument does, point by point (once injecting at r, then at u):
+switch the sine on (it fades in with a raised cosine over the first half of
+the settling time), wait the settling time, then record ``averages`` windows
+of whole periods each and demodulate ``y`` and ``w`` in every window
+(lock-in over whole periods: the frequency is set so that a whole number of
+periods spans a whole number of samples, within 1e-4 of the plan's
+frequency, so the demodulation has no leakage). Each window gives a complex
+ratio ``H_b``; the point's value is their mean, its variance the complex-value
+variance of that mean, and its coherence ``|sum Y_b|^2 / (n sum |Y_b|^2)``.
+
+Every point starts from the loop's equilibrium at its own place on the
+experiment's timeline (drift included) with its own noise stream seeded by
+``(seed, point)``: results do not depend on how the points are executed.
+For speed the points run side by side as lanes of :func:`~.loop.run_block`
+(longest first onto the least loaded lane); the experiment's physical
+duration is the sum of the points' durations, as on the instrument.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InputError, TipCrash
+from ..frd import FrequencyResponse
+from ..units import TWO_PI
+from .loop import StmLoop, run_block
+from .plan import Band, SweepPlan
+
+__all__ = ["Job", "build_jobs", "SweepResult", "run_sweep", "default_plan", "FREQ_RTOL", "experiment_time_s"]
+
+#: Largest relative move of a plan frequency to fit whole periods in whole samples.
+FREQ_RTOL = 1e-4
+INJECTIONS = ("r", "u")
+
+
+#: Longest simulated run (s): a point whose settling plus averages take longer
+#: is simulated as several runs, each with its own settling, that together
+#: give its averages (statistically the same windows; they run in parallel).
+SPLIT_S = 0.25
+
+
+@dataclass(frozen=True)
+class Job:
+    """One simulated run: averaging windows ``block0 .. block0 + blocks - 1``
+    of one frequency point of one sweep (injection ``"r"`` or ``"u"``).
+
+    ``t_start_s`` is the run's start on the experiment's timeline: the
+    point's start plus ``block0`` windows, so that its windows sit where the
+    instrument would record them.
+    """
+
+    index: int
+    injection: str
+    point: int
+    band: int
+    f_hz: float
+    amplitude: float
+    periods: int
+    n_block: int
+    n_settle: int
+    block0: int
+    blocks: int
+    averages: int
+    t_start_s: float
+
+    @property
+    def n_total(self) -> int:
+        return self.n_settle + self.blocks * self.n_block
+
+
+def _coherent(f_hz: float, fs_hz: float, periods: int) -> tuple[int, int]:
+    """(P, N): ``P >= periods`` whole periods in ``N`` samples, ``P fs / N``
+    within ``FREQ_RTOL`` of ``f_hz`` (best rational approximation)."""
+    x = f_hz / fs_hz
+    d = max(2, int(math.ceil(periods / x)))
+    while True:
+        fr = Fraction(x).limit_denominator(d)
+        if fr.numerator > 0 and abs(fr - Fraction(x)) <= FREQ_RTOL * x:
+            break
+        d *= 2
+    p, n = fr.numerator, fr.denominator
+    k = max(1, math.ceil(periods / p))
+    return p * k, n * k
+
+
+def build_jobs(plan: SweepPlan, fs_hz: float) -> list[Job]:
+    """Frequency points of both sweeps, in instrument order (r sweep, then u).
+
+    Raises
+    ------
+    InputError
+        A frequency at or above Nyquist, or two points on the same frequency.
+    """
+    nyq = fs_hz / 2.0
+    pts: list[tuple[float, int, int, Band, int, int]] = []
+    for bi, band in enumerate(plan.bands):
+        if band.f_stop_hz >= nyq:
+            raise InputError(
+                f"band {band.label or bi + 1}: f_stop_hz {band.f_stop_hz:g} Hz is at or above Nyquist "
+                f"({nyq:g} Hz at fs = {fs_hz:g} Hz)",
+                path=plan.source,
+            )
+        for k, f in enumerate(band.frequencies_hz()):
+            p, n = _coherent(float(f), fs_hz, band.periods)
+            pts.append((p * fs_hz / n, bi, k, band, p, n))
+    pts.sort(key=lambda t: t[0])
+    for a, b in zip(pts, pts[1:]):
+        if b[0] <= a[0] * (1 + 1e-12):
+            raise InputError(
+                f"band {a[3].label} point {a[2] + 1} and band {b[3].label} point {b[2] + 1} both land on "
+                f"{a[0]:.6g} Hz",
+                path=plan.source,
+                expected="distinct frequencies (fewer points or non-overlapping bands)",
+            )
+    jobs: list[Job] = []
+    t = 0.0
+    a = plan.averages
+    for inj in INJECTIONS:
+        for ip, (f, bi, k, band, p, n) in enumerate(pts):
+            settle = int(math.ceil(max(band.settle_periods * fs_hz / f, band.settle_min_s * fs_hz)))
+            amp = band.amplitude_r if inj == "r" else band.amplitude_u
+            per_run = max(1, min(a, int((SPLIT_S * fs_hz - settle) // n)))
+            for b0 in range(0, a, per_run):
+                nb = min(per_run, a - b0)
+                jobs.append(Job(len(jobs), inj, ip, bi, f, amp, p, n, settle, b0, nb, a, t + b0 * n / fs_hz))
+            t += (settle + a * n) / fs_hz
+    return jobs
+
+
+def experiment_time_s(jobs: list[Job], fs_hz: float) -> float:
+    """Physical duration of the plan on the instrument (s): per point its
+    settling once plus all its averaging windows back to back."""
+    return sum((j.n_settle if j.block0 == 0 else 0) + j.blocks * j.n_block for j in jobs) / fs_hz
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """Outcome of :func:`run_sweep`.
+
+    Attributes
+    ----------
+    frfs
+        ``{"r2y", "r2w", "u2y", "u2w"}`` -> :class:`~stmid.FrequencyResponse`
+        (with ``variance`` and ``coherence``).
+    simulated_time_s
+        Physical duration of the experiment on the instrument (s).
+    wall_time_s
+        Wall-clock time of the simulation (s).
+    samples
+        Loop samples simulated for the experiment.
+    averages
+        Averages per point.
+    """
+
+    frfs: dict[str, FrequencyResponse]
+    simulated_time_s: float
+    wall_time_s: float
+    samples: int
+    averages: int
+    jobs: tuple[Job, ...] = field(repr=False, default=())
+
+
+class _JobData:
+    """Inputs and recordings of a running job."""
+
+    def __init__(self, loop: StmLoop, job: Job, seed: int | None) -> None:
+        n = job.n_total
+        ts = loop.ts_s
+        idx = np.arange(n)
+        env = np.ones(n)
+        ramp = job.n_settle // 2
+        if ramp > 1:
+            env[:ramp] = 0.5 * (1.0 - np.cos(np.pi * idx[:ramp] / ramp))
+        sig = job.amplitude * env * np.sin(TWO_PI * job.f_hz * ts * idx)
+        self.setpoint = loop.log_setpoint + (sig if job.injection == "r" else 0.0) + np.zeros(n)
+        self.command = sig if job.injection == "u" else np.zeros(n)
+        t = job.t_start_s + idx * ts
+        self.dist = loop.junction.k_per_a * loop.disturbance_a(t)
+        self.w0 = float(loop.equilibrium_command_v(loop.disturbance_a(np.array([job.t_start_s])))[0])
+        std = loop._engine["noise_std_v"]
+        if std > 0:
+            rng = np.random.default_rng(None if seed is None else [int(seed), job.index])
+            self.noise = rng.standard_normal(n) * std
+        else:
+            self.noise = np.zeros(n)
+        self.y = np.empty(n)
+        self.w = np.empty(n)
+
+
+def _demodulate(job: Job, y: NDArray[np.float64], w: NDArray[np.float64], ts: float) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    n0, nb, a = job.n_settle, job.n_block, job.blocks
+    arg = TWO_PI * job.f_hz * ts * (n0 + np.arange(nb))
+    basis = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)  # (nb, 2): Re, Im of exp(-j arg)
+    ref = -1j * job.amplitude  # phasor of amplitude * sin
+    yb = y[n0:n0 + a * nb].reshape(a, nb) @ basis
+    wb = w[n0:n0 + a * nb].reshape(a, nb) @ basis
+    return (yb[:, 0] + 1j * yb[:, 1]) / ref, (wb[:, 0] + 1j * wb[:, 1]) / ref
+
+
+def _stats(hb: NDArray[np.complex128]) -> tuple[complex, float, float]:
+    a = hb.size
+    m = hb.mean()
+    var = float(np.sum(np.abs(hb - m) ** 2) / (a * (a - 1)))
+    den = a * float(np.sum(np.abs(hb) ** 2))
+    coh = float(abs(hb.sum()) ** 2 / den) if den > 0 else 0.0
+    return complex(m), var, min(coh, 1.0)
+
+
+def run_sweep(
+    loop: StmLoop,
+    plan: SweepPlan,
+    *,
+    seed: int | None = 0,
+    max_lanes: int = 256,
+    chunk: int = 2048,
+    progress: Callable[[float], None] | None = None,
+) -> SweepResult:
+    """Run the swept-sine experiment ``plan`` on ``loop``.
+
+    Parameters
+    ----------
+    loop
+        Simulated loop.
+    plan
+        Bands, amplitudes, periods, settling, averages.
+    seed
+        Seed of the noise (``None``: fresh entropy each run).
+    max_lanes
+        Points simulated side by side (speed only; results do not change).
+    chunk
+        Samples per block of lanes (speed only).
+    progress
+        Called with the fraction of work done (0..1) after each block.
+
+    Raises
+    ------
+    TipCrash
+        If any point drives the gap below the floor: the earliest crash on
+        the experiment's timeline is reported (when, which point, why) and no
+        result is returned.
+    InputError
+        Invalid plan for this loop (see :func:`build_jobs`).
+    """
+    t_wall = time.perf_counter()
+    jobs = build_jobs(plan, loop.fs_hz)
+    ts = loop.ts_s
+    n_lanes = max(1, min(int(max_lanes), len(jobs)))
+    # longest processing time first onto the least loaded lane
+    heap = [(0, i) for i in range(n_lanes)]
+    queues: list[list[Job]] = [[] for _ in range(n_lanes)]
+    for job in sorted(jobs, key=lambda j: -j.n_total):
+        load, i = heapq.heappop(heap)
+        queues[i].append(job)
+        heapq.heappush(heap, (load + job.n_total, i))
+    total_work = sum(j.n_total for j in jobs)
+    crash_limit = loop.junction.crash_log_ratio
+    crash: tuple[float, Job, float] | None = None
+    results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
+
+    rows = np.arange(n_lanes)  # lane of each state row
+    pos = [0] * n_lanes  # position in the current job
+    qi = [0] * n_lanes  # index into the lane's queue
+    data: dict[int, _JobData] = {}
+
+    def current(lane: int) -> Job | None:
+        while qi[lane] < len(queues[lane]):
+            job = queues[lane][qi[lane]]
+            if crash is None or job.t_start_s < crash[0]:
+                return job
+            qi[lane] += 1
+            pos[lane] = 0
+        return None
+
+    first = [current(i) for i in range(n_lanes)]
+    for i, job in enumerate(first):
+        if job is not None:
+            data[job.index] = _JobData(loop, job, seed)
+    st = loop.new_lanes(np.array([data[j.index].w0 if j is not None else 0.0 for j in first]))
+    done_work = 0
+    while True:
+        active = [r for r, lane in enumerate(rows) if current(int(lane)) is not None]
+        if not active:
+            break
+        if len(active) < 0.5 * rows.size:  # compact: drop finished lanes
+            keep = np.array(active)
+            rows = rows[keep]
+            st.f, st.s, st.v = st.f[keep], st.s[keep], st.v[keep]
+        c = chunk
+        nr = rows.size
+        sp = np.full((c, nr), loop.log_setpoint)
+        cmd = np.zeros((c, nr))
+        dist = np.zeros((c, nr))
+        noise = np.zeros((c, nr))
+        resets: dict[int, tuple[list[int], list[float]]] = {}
+        segments: list[tuple[int, int, Job, int, int]] = []
+        for r, lane in enumerate(rows):
+            lane = int(lane)
+            filled = 0
+            while filled < c:
+                job = current(lane)
+                if job is None:
+                    break
+                if job.index not in data:
+                    data[job.index] = _JobData(loop, job, seed)
+                    resets.setdefault(filled, ([], []))
+                    resets[filled][0].append(r)
+                    resets[filled][1].append(data[job.index].w0)
+                d = data[job.index]
+                p = pos[lane]
+                m = min(c - filled, job.n_total - p)
+                sp[filled:filled + m, r] = d.setpoint[p:p + m]
+                cmd[filled:filled + m, r] = d.command[p:p + m]
+                dist[filled:filled + m, r] = d.dist[p:p + m]
+                noise[filled:filled + m, r] = d.noise[p:p + m]
+                segments.append((r, filled, job, p, m))
+                filled += m
+                pos[lane] = p + m
+                if pos[lane] == job.n_total:
+                    qi[lane] += 1
+                    pos[lane] = 0
+        out = run_block(
+            loop, st, setpoint=sp, command=cmd, disturbance_log=dist, noise_v=noise,
+            resets={k: (np.array(v[0]), np.array(v[1])) for k, v in resets.items()},
+        )
+        for r, filled, job, p, m in segments:
+            d = data.get(job.index)
+            if d is None:
+                continue
+            pk = out.peak_log_ratio[filled:filled + m, r]
+            bad = ~(pk <= crash_limit)
+            if bad.any():
+                i = int(np.argmax(bad))
+                t_crash = job.t_start_s + (p + i) * ts
+                if crash is None or t_crash < crash[0]:
+                    crash = (t_crash, job, float(pk[i]))
+                del data[job.index]
+                continue
+            d.y[p:p + m] = out.y[filled:filled + m, r]
+            d.w[p:p + m] = out.w[filled:filled + m, r]
+            done_work += m
+            if p + m == job.n_total:
+                results[job.index] = _demodulate(job, d.y, d.w, ts)
+                del data[job.index]
+        if progress is not None:
+            progress(min(1.0, done_work / total_work))
+    if crash is not None:
+        raise _crash_error(loop, plan, *crash)
+    frfs = _assemble(jobs, results)
+    sim_time = experiment_time_s(jobs, loop.fs_hz)
+    return SweepResult(frfs, sim_time, time.perf_counter() - t_wall, total_work, plan.averages, tuple(jobs))
+
+
+def _crash_error(loop: StmLoop, plan: SweepPlan, t_s: float, job: Job, peak: float) -> TipCrash:
+    band = plan.bands[job.band]
+    unit = "Np" if job.injection == "r" else "V"
+    gap = float(loop.gap_a(peak)) if math.isfinite(peak) else float("-inf")
+    return TipCrash(
+        t_s=t_s,
+        gap_a=gap,
+        floor_a=loop.junction.crash_gap_a,
+        where=f"{job.injection} sweep, {job.f_hz:.6g} Hz, band {band.label}, "
+        f"{job.amplitude:g} {unit} injection, {t_s - job.t_start_s:.4g} s into the point",
+        why=f"the injection is too large for this band: lower amplitude_{job.injection} of band {band.label}",
+    )
+
+
+def _assemble(jobs: list[Job], results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]]) -> dict[str, FrequencyResponse]:
+    frfs = {}
+    for inj in INJECTIONS:
+        points: dict[int, list[Job]] = {}
+        for j in jobs:
+            if j.injection == inj:
+                points.setdefault(j.point, []).append(j)
+        sel = [sorted(points[p], key=lambda j: j.block0) for p in sorted(points)]
+        f = np.array([runs[0].f_hz for runs in sel])
+        for k, out in ((0, "y"), (1, "w")):
+            stats = [_stats(np.concatenate([results[j.index][k] for j in runs])) for runs in sel]
+            name = f"{inj}2{out}"
+            frfs[name] = FrequencyResponse(
+                f,
+                np.array([s[0] for s in stats]),
+                variance=np.array([s[1] for s in stats]),
+                coherence=np.array([s[2] for s in stats]),
+                name=name,
+                meta={"source": "stmid simulate", "averages": sel[0][0].averages},
+            )
+    return frfs
+
+
+# ---------------------------------------------------------------- default plan
+def _round_down_125(x: float) -> float:
+    e = math.floor(math.log10(x))
+    for m in (5, 2, 1):
+        if m * 10.0**e <= x * (1 + 1e-12):
+            return float(f"{m}e{e}")
+    return float(f"5e{e - 1}")
+
+
+def default_plan(
+    loop: StmLoop,
+    *,
+    f_min_hz: float = 10.0,
+    f_max_hz: float | None = None,
+    gap_excursion_np: float = 0.1,
+    averages: int = 8,
+) -> SweepPlan:
+    """A sensible swept-sine plan for ``loop`` designed from its model.
+
+    * log-spaced broad bands from ``f_min_hz`` to ``f_max_hz`` (default
+      1.5 x the highest model feature, at most 0.3 fs), half a decade wide
+      below 1 kHz so that the amplitudes follow the loop's rejection;
+    * a narrow linear band of 9 points across every lightly damped pole or
+      zero pair (``|zeta| < 0.05``), width +-4 zeta, so that the peaks are
+      sampled;
+    * injection amplitudes per band such that the predicted peak excursion of
+      ``ln i`` (the gap in nepers, before the pre-amplifier) stays at
+      ``gap_excursion_np`` (0.1 Np = 0.05 Å at 4 eV: linear within 0.2 %),
+      rounded down to 1-2-5 steps; r amplitudes at most 1 Np;
+    * settling of at least 4 decay times of the slowest pole pair in or near
+      (+-10 %) each band.
+    """
+    model = loop.model
+    fs = loop.fs_hz
+    feats = [p.hz for p in model.pole_pairs] + [p.hz for p in model.zero_pairs]
+    feats += [abs(f) for f in model.real_poles_hz + model.real_zeros_hz]
+    if f_max_hz is None:
+        f_max_hz = min(0.3 * fs, max(1.5 * max(feats, default=1000.0), 2000.0))
+    if not (0 < f_min_hz < f_max_hz < fs / 2):
+        raise InputError(f"default plan needs 0 < f_min_hz < f_max_hz < Nyquist, got {f_min_hz:g}, {f_max_hz:g}")
+    edges = [f_min_hz]
+    for e in (10.0**1.5, 100.0, 10.0**2.5, 1000.0):
+        if f_min_hz < e < f_max_hz:
+            edges.append(e)
+    edges.append(f_max_hz)
+    pole_tau = [(p.hz, 1.0 / (abs(p.damping) * TWO_PI * p.hz)) for p in model.pole_pairs if p.damping != 0]
+
+    def settle_for(lo: float, hi: float) -> float:
+        taus = [tau for f, tau in pole_tau if 0.9 * lo <= f <= 1.1 * hi]
+        return max([0.02] + [4.0 * t for t in taus])
+
+    specs = []
+    for i, (lo, hi) in enumerate(zip(edges, edges[1:])):
+        # (periods per average, settling periods, points per decade) by decade
+        periods, settle, per_decade = (4, 3.0, 12) if lo < 99 else (10, 5.0, 20) if lo < 999 else (20, 10.0, 40)
+        n = max(4, int(round(per_decade * math.log10(hi / lo))))
+        # bands after the first start one log step above the shared edge
+        start = lo if i == 0 else lo * (hi / lo) ** (1.0 / n)
+        specs.append(dict(f_start_hz=start, f_stop_hz=hi, points=n, spacing="log", periods=periods,
+                          settle_periods=settle, settle_min_s=settle_for(start, hi), label=f"broad{i + 1}"))
+    pairs = [(p, "pole") for p in model.pole_pairs] + [(p, "zero") for p in model.zero_pairs]
+    for p, kind in sorted(pairs, key=lambda t: t[0].hz):
+        z = abs(p.damping)
+        if not (0 < z < 0.05) or p.hz * (1 + 4 * z) >= f_max_hz or p.hz * (1 - 4 * z) <= f_min_hz:
+            continue
+        lo, hi = p.hz * (1 - 4 * z), p.hz * (1 + 4 * z)
+        specs.append(dict(f_start_hz=lo, f_stop_hz=hi, points=9, spacing="lin", periods=20, settle_periods=10.0,
+                          settle_min_s=settle_for(lo, hi), label=f"{kind}{p.hz:.0f}Hz"))
+    bands = []
+    for spec in specs:
+        f = Band(amplitude_r=1.0, amplitude_u=1.0, **spec).frequencies_hz()
+        fr = loop.linear_frfs(f)
+        pre = np.ones_like(f) if loop.preamp.pole_hz is None else np.abs(1.0 / (1.0 + 1j * f / loop.preamp.pole_hz))
+        x_r = np.max(np.abs(fr["r2y"]) / pre)
+        x_u = np.max(np.abs(fr["u2y"]) / pre)
+        a_r = min(1.0, _round_down_125(gap_excursion_np / x_r))
+        a_u = _round_down_125(gap_excursion_np / x_u)
+        bands.append(Band(amplitude_r=a_r, amplitude_u=a_u, **spec))
+    for _ in range(20):
+        plan = SweepPlan(tuple(bands), averages, name=f"default for {model.name or 'model'}")
+        try:
+            build_jobs(plan, fs)
+            return plan
+        except InputError:
+            # a narrow band's point coincides with a broad one: shift the broad grids by one point
+            bands = [Band(**{**b.__dict__, "points": b.points + 1}) if b.label.startswith("broad") else b for b in bands]
+    raise InputError("could not build a default plan without coinciding points")
