@@ -288,3 +288,20 @@ def test_std_columns_become_variance(tmp_path):
     cplx = "f_hz,re,im,Std\n" + "\n".join(
         f"{f!r},{h.real!r},{h.imag!r},{s!r}" for f, h, s in zip(FL, HL, s_db.tolist()))
     np.testing.assert_allclose(read_frf(_write(tmp_path / "c.csv", cplx)).std, s_db, rtol=1e-15)
+
+
+def test_rew_style_star_comment_header(tmp_path):
+    # Room EQ Wizard / ARTA style: the header is a '*' comment, blank-separated.
+    body = "* Measurement data measured by REW V5.20\n* Freq(Hz) SPL(dB) Phase(degrees)\n" + \
+        "\n".join(f"{f:.6f} {d!r} {p!r}" for f, d, p in zip(FL, DBL, DEGL))
+    fr = read_frf(_write(tmp_path / "rew.txt", body))
+    _check(fr)
+    assert fr.meta["trace"] == "" and fr.meta["header_line"] == 2
+
+
+def test_rohde_schwarz_style_prefixed_re_im(tmp_path):
+    body = "freq[Hz];re:Trc1_S21;im:Trc1_S21\n" + "\n".join(
+        f"{f!r};{h.real!r};{h.imag!r}" for f, h in zip(FL, HL))
+    fr = read_frf(_write(tmp_path / "zna.csv", body))
+    _check(fr)
+    assert fr.meta["trace"] == "Trc1_S21"

@@ -94,7 +94,7 @@ for _kind, _words in {
     "freq": "frequency frequencies freq frq frequenz frequenzen frequence fréquence f",
     "mag": (
         "magnitude mag gain amplitude ampl abs betrag amplitudengang verstärkung "
-        "verstaerkung level pegel impedance impedanz modulus mod"
+        "verstaerkung level pegel spl impedance impedanz modulus mod"
     ),
     "phase": "phase phasenwinkel phasengang winkel angle arg phi",
     "re": "real re realteil",

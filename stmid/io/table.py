@@ -306,7 +306,8 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
         and len(phases[0].get(*_PHASE)) == 1
         and not any(t.get("re", "im") for t in traces)
     ):
-        return Trace(f"{mags[0].name} + {phases[0].name}", mags[0].columns + phases[0].columns)
+        label = " + ".join(t.name for t in (mags[0], phases[0]) if t.name)
+        return Trace(label, mags[0].columns + phases[0].columns)
     raise _incomplete(traces[0], where)
 
 
