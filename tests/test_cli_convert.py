@@ -91,6 +91,13 @@ def test_convert_refuses_to_overwrite_input(tmp_path, capsys):
     assert src.read_text() == GOOD
 
 
+def test_convert_refuses_a_directory_as_output(tmp_path, capsys):
+    src = tmp_path / "in.csv"
+    src.write_text(GOOD)
+    assert main(["convert", str(src), "--out", str(tmp_path)]) == 2
+    _one_error_line(capsys, "output is a directory")
+
+
 def test_convert_existing_output_untouched_on_error(tmp_path, capsys):
     src = tmp_path / "in.csv"
     src.write_text("")

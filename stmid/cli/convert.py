@@ -59,6 +59,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(
             "refusing to overwrite the input file", path=out, expected="--out another file"
         )
+    if out.is_dir():
+        raise InputError("output is a directory", path=out, expected="--out a file name")
     columns = ",".join(args.columns) if args.columns else None
     fr = read_frf(src, columns=columns, channel=args.channel)
     write_frf(fr, out)
