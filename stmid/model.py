@@ -225,6 +225,63 @@ class ResonantModel:
         rp, pp = _split_roots(np.roots(den), imag_tol)
         return cls(c, delay_s, tuple(rp), tuple(rz), tuple(pp), tuple(pz), name=name)
 
+    # ----------------------------------------------------------------- table
+    def format_table(self, *, uncertainty: Mapping[str, Any] | None = None) -> str:
+        """Parameter table in the layout of the seed's Tables 3.1/3.2.
+
+        A header line with C (linear and dB) and the delay, the real poles and
+        zeros, then one column per pair index ``i`` and rows: pole-pair
+        frequency (Hz), pole damping, zero-pair frequency (Hz), zero damping.
+        With ``uncertainty`` (standard deviations keyed and ordered like
+        :meth:`to_dict`), every value is printed ``value ± std``, rounded to
+        two significant digits of the std.
+        """
+        u = uncertainty or {}
+
+        def sd(key: str, idx: int | None = None, sub: str | None = None) -> float | None:
+            v = u.get(key)
+            if v is None:
+                return None
+            if idx is not None:
+                v = v[idx] if idx < len(v) else None
+                if v is not None and sub is not None:
+                    v = v.get(sub)
+            return None if v is None else float(v)
+
+        title = self.name or "model"
+        head = (
+            f"{title}: C = {_pm(self.dc_gain, sd('dc_gain'))} "
+            f"({_pm(self.dc_gain_db, sd('dc_gain_db'))} dB), "
+            f"T = {_pm(self.delay_s * 1e6, None if sd('delay_s') is None else sd('delay_s') * 1e6)} us"
+        )
+        lines = [head]
+        for label, key, vals in (
+            ("real poles (Hz)", "real_poles_hz", self.real_poles_hz),
+            ("real zeros (Hz)", "real_zeros_hz", self.real_zeros_hz),
+        ):
+            text = ", ".join(_pm(v, sd(key, k)) for k, v in enumerate(vals)) or "-"
+            lines.append(f"{label}: {text}")
+        n = max(len(self.pole_pairs), len(self.zero_pairs))
+        if n:
+            rows = [["i"] + [str(k + 1) for k in range(n)]]
+            for label, key, pairs, attr in (
+                ("pole pair (Hz)", "pole_pairs", self.pole_pairs, "hz"),
+                ("pole damping", "pole_pairs", self.pole_pairs, "damping"),
+                ("zero pair (Hz)", "zero_pairs", self.zero_pairs, "hz"),
+                ("zero damping", "zero_pairs", self.zero_pairs, "damping"),
+            ):
+                row = [label]
+                for k in range(n):
+                    if k < len(pairs):
+                        row.append(_pm(getattr(pairs[k], attr), sd(key, k, attr)))
+                    else:
+                        row.append("-")
+                rows.append(row)
+            widths = [max(len(r[c]) for r in rows) for c in range(n + 1)]
+            for r in rows:
+                lines.append("  ".join(cell.rjust(w) if c else cell.ljust(w) for c, (cell, w) in enumerate(zip(r, widths))))
+        return "\n".join(lines)
+
     # ------------------------------------------------------------------ JSON
     def to_dict(
         self,
@@ -296,3 +353,15 @@ def _split_roots(roots: NDArray[np.complex128], imag_tol: float) -> tuple[list[f
             wn = abs(r)
             pairs.append(Pair(wn / TWO_PI, -r.real / wn))
     return reals, pairs
+
+
+def _pm(value: float, std: float | None) -> str:
+    """``value ± std`` with the value rounded to two significant digits of the
+    std (5 significant digits without a std)."""
+    if std is None or not math.isfinite(std) or std <= 0:
+        return f"{value:.5g}"
+    digits = max(0, 1 - int(math.floor(math.log10(std))))
+    if digits > 12:
+        return f"{value:.4g} ± {std:.2g}"
+    return f"{value:.{digits}f} ± {std:.{digits}f}" if digits else f"{value:.0f} ± {std:.2g}"
+

@@ -1,0 +1,39 @@
+"""Parametric fitting of plant responses (SPEC §4).
+
+One job per module: :mod:`.delay` (delay estimation), :mod:`.vectfit`
+(vector fitting), :mod:`.lstsq` (Levy / Sanathanan-Koerner least squares),
+:mod:`.structured` (nonlinear refinement of the resonant model),
+:mod:`.order` (order-selection statistics), :mod:`.uncertainty` (covariance
+from the Jacobian), :mod:`.guard` (band, masks, G1/G2 low-frequency guard),
+:mod:`.result` (:class:`FitResult`, :class:`FitWarning`), :mod:`.pipeline`
+(:func:`fit_plant`, all steps together) and :mod:`.report` (model.json,
+fit.png, report.md).
+"""
+
+from __future__ import annotations
+
+from .delay import DelayEstimate, delay_from_phase_slope, estimate_delay
+from .guard import GuardResult, g1_g2_guard, select_band
+from .pipeline import fit_plant
+from .result import FitResult, FitWarning
+from .structured import StructuredFit, refine_structured
+from .uncertainty import model_uncertainty, parameter_covariance
+from .vectfit import VectorFitResult, vector_fit
+
+__all__ = [
+    "DelayEstimate",
+    "delay_from_phase_slope",
+    "estimate_delay",
+    "GuardResult",
+    "g1_g2_guard",
+    "select_band",
+    "fit_plant",
+    "FitResult",
+    "FitWarning",
+    "StructuredFit",
+    "refine_structured",
+    "model_uncertainty",
+    "parameter_covariance",
+    "VectorFitResult",
+    "vector_fit",
+]

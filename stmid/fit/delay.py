@@ -1,0 +1,227 @@
+"""Delay estimation (SPEC §4: "phase slope after removing the rational part,
+or joint fit").
+
+Two estimators, each returning a :class:`DelayEstimate`:
+
+* :func:`delay_from_phase_slope` - weighted straight-line fit
+  ``arg(h / R) = phi_0 - omega T`` of the unwrapped phase once a rational part
+  ``R`` (e.g. a vector fit or a structured model without delay) is divided out;
+  with no ``R`` it uses the top of the band, where a plant whose dynamics lie
+  below the band has constant phase.
+* :func:`estimate_delay` - joint: the ``T`` that minimises the weighted
+  residual of a vector fit of ``h e^{sT}`` of a given order (bounded scalar
+  search, poles warm-started from the neighbouring ``T``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.optimize
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..units import TWO_PI
+from .vectfit import Asymptote, VectorFitResult, vector_fit
+
+__all__ = ["DelayEstimate", "delay_from_phase_slope", "estimate_delay", "default_max_delay_s"]
+
+DelayMethod = Literal["phase_slope", "joint"]
+
+
+@dataclass(frozen=True)
+class DelayEstimate:
+    """A delay estimate.
+
+    Attributes
+    ----------
+    delay_s
+        Estimated delay ``T`` in seconds (>= 0 for ``joint``; the phase-slope
+        estimate may be negative, meaning phase lead).
+    std_s
+        Standard deviation of ``delay_s`` in seconds, or None when unknown.
+    method
+        ``"phase_slope"`` or ``"joint"``.
+    n_points
+        Points used.
+    rms_rel
+        Relative rms residual of the fit that determined ``T`` (dimensionless;
+        phase rms in radians for ``phase_slope``).
+    vector_fit
+        For ``joint``: the vector fit at the optimum, else None.
+    """
+
+    delay_s: float
+    std_s: float | None
+    method: DelayMethod
+    n_points: int
+    rms_rel: float
+    vector_fit: VectorFitResult | None = None
+
+
+def default_max_delay_s(f_max_hz: float) -> float:
+    """Upper bound of the delay search: ten periods of the highest frequency."""
+    return 10.0 / f_max_hz
+
+
+def delay_from_phase_slope(
+    g: FrequencyResponse,
+    *,
+    rational_h: ArrayLike | None = None,
+    f_min_hz: float | None = None,
+) -> DelayEstimate:
+    """Delay from the slope of the unwrapped phase of ``g / rational_h``.
+
+    Parameters
+    ----------
+    g
+        Measured response.
+    rational_h
+        Delay-free rational part on ``g.f_hz`` to divide out (complex, shape
+        (N,)); None fits the raw phase.
+    f_min_hz
+        Use only ``f >= f_min_hz``; default: the whole band when
+        ``rational_h`` is given, else the upper half of the band in linear
+        frequency (where the phase of a plant with in-band dynamics below it
+        is nearly constant).
+
+    Returns
+    -------
+    DelayEstimate
+        ``T = -d(phase)/d(omega)``, weighted by the phase variance when ``g``
+        has variances; ``std_s`` from the weighted regression.
+    """
+    h = np.asarray(g.h, complex)
+    if rational_h is not None:
+        r = np.asarray(rational_h, complex)
+        if r.shape != h.shape:
+            raise InputError(f"rational_h has shape {r.shape}, expected {h.shape}")
+        if np.any(r == 0) or not np.all(np.isfinite(r)):
+            raise InputError("rational_h must be finite and non-zero")
+        h = h / r
+    f = g.f_hz
+    if f_min_hz is None:
+        f_min_hz = float(f[0]) if rational_h is not None else 0.5 * float(f[-1])
+    keep = f >= f_min_hz
+    if np.count_nonzero(keep) < 3:
+        raise InputError(f"phase-slope delay needs >= 3 points above {f_min_hz:g} Hz")
+    w_rad = TWO_PI * f[keep]
+    ph = np.unwrap(np.angle(h[keep]))
+    if g.variance is not None:
+        sig = np.sqrt(g.variance[keep] / 2.0) / np.abs(g.h[keep])
+        wt = 1.0 / np.maximum(sig, 1e-12)
+    else:
+        wt = np.ones(w_rad.size)
+    a = np.column_stack([np.ones_like(w_rad), -w_rad]) * wt[:, None]
+    coef, *_ = np.linalg.lstsq(a, ph * wt, rcond=None)
+    resid = ph - (coef[0] - coef[1] * w_rad)
+    dof = max(w_rad.size - 2, 1)
+    cov = np.linalg.pinv(a.T @ a)
+    if g.variance is None:
+        cov = cov * float(np.sum(resid**2) / dof)
+    return DelayEstimate(
+        delay_s=float(coef[1]),
+        std_s=float(np.sqrt(max(cov[1, 1], 0.0))),
+        method="phase_slope",
+        n_points=int(w_rad.size),
+        rms_rel=float(np.sqrt(np.mean(resid**2))),
+    )
+
+
+def estimate_delay(
+    g: FrequencyResponse,
+    *,
+    n_poles: int,
+    weights: ArrayLike | None = None,
+    max_delay_s: float | None = None,
+    asymptote: Asymptote = "constant",
+    n_grid: int = 21,
+    initial_poles_rad_s: ArrayLike | None = None,
+) -> DelayEstimate:
+    """Joint delay: minimise the weighted vector-fit residual of ``h e^{sT}``
+    over ``0 <= T <= max_delay_s``.
+
+    A grid of ``n_grid`` delays (poles warm-started from the previous grid
+    point) brackets the minimum; bounded Brent search refines it.
+
+    Parameters
+    ----------
+    g
+        Response to fit.
+    n_poles
+        Vector-fitting order used for the rational part.
+    weights
+        Per-point weights for :func:`~stmid.fit.vectfit.vector_fit`
+        (default ``1/sigma`` when ``g`` has variances, else ``1/|h|``).
+    max_delay_s
+        Upper bound; default :func:`default_max_delay_s`.
+    asymptote
+        Passed to :func:`~stmid.fit.vectfit.vector_fit`.
+    n_grid
+        Grid size of the bracketing scan (>= 3).
+    initial_poles_rad_s
+        Starting poles for the first grid point.
+
+    Returns
+    -------
+    DelayEstimate
+        ``std_s`` is None (see the structured fit for a delay uncertainty).
+    """
+    if n_grid < 3:
+        raise InputError(f"n_grid must be >= 3, got {n_grid}")
+    f = g.f_hz
+    if weights is None:
+        weights = default_weights(g)
+    t_max = default_max_delay_s(float(f[-1])) if max_delay_s is None else float(max_delay_s)
+    if not t_max > 0:
+        raise InputError(f"max_delay_s must be > 0, got {max_delay_s!r}")
+    state: dict[str, NDArray[np.complex128] | None] = {
+        "poles": None if initial_poles_rad_s is None else np.asarray(initial_poles_rad_s, complex)
+    }
+
+    def run(t: float) -> VectorFitResult:
+        vf = vector_fit(
+            f,
+            g.h,
+            n_poles=n_poles,
+            weights=weights,
+            delay_s=t,
+            asymptote=asymptote,
+            initial_poles_rad_s=state["poles"],
+            max_iterations=10,
+            tol=1e-4,
+        )
+        state["poles"] = vf.poles_rad_s
+        return vf
+
+    grid = np.linspace(0.0, t_max, n_grid)
+    costs = np.array([run(t).rms for t in grid])
+    k = int(np.argmin(costs))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
+    state["poles"] = run(grid[k]).poles_rad_s
+    opt = scipy.optimize.minimize_scalar(
+        lambda t: run(t).rms, bounds=(lo, hi), method="bounded", options={"xatol": 1e-4 * t_max}
+    )
+    t_best = float(opt.x) if opt.fun <= costs[k] else float(grid[k])
+    vf = run(t_best)
+    return DelayEstimate(
+        delay_s=t_best,
+        std_s=None,
+        method="joint",
+        n_points=int(f.size),
+        rms_rel=vf.rms_rel,
+        vector_fit=vf,
+    )
+
+
+def default_weights(g: FrequencyResponse) -> NDArray[np.float64]:
+    """Vector-fitting weights: ``1/sigma`` (sigma = sqrt(variance)) when ``g``
+    has variances, else ``1/|h|`` (relative error)."""
+    if g.variance is not None:
+        sig = np.sqrt(g.variance)
+        floor = 1e-6 * np.abs(g.h)
+        return 1.0 / np.maximum(sig, np.maximum(floor, 1e-300))
+    return 1.0 / np.maximum(np.abs(g.h), 1e-300)

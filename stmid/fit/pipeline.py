@@ -1,0 +1,510 @@
+"""`fit_plant`: from a measured plant response to a structured model (SPEC §4).
+
+Steps, each a function of its own module:
+
+1. band selection and masking, and the G1/G2 low-frequency guard
+   (:mod:`stmid.fit.guard`);
+2. joint delay and vector fit (:mod:`stmid.fit.delay`, :mod:`stmid.fit.vectfit`)
+   for each candidate number of pole pairs ("modes"), with 0-3 extra real poles;
+   the order with the lowest BIC among those with the wanted pair count seeds
+   the structured model (poles/zeros grouped into pairs, zeros beyond
+   ``2 f_max`` dropped - they are indistinguishable from delay);
+3. nonlinear refinement of every parameter (:mod:`stmid.fit.structured`);
+4. order selection: modes are added while the refined fit improves
+   significantly (:mod:`stmid.fit.order`: chi-square drop or F-test,
+   ``alpha``), looking one order ahead; ``modes=N`` forces N;
+5. uncertainty from the Jacobian (:mod:`stmid.fit.uncertainty`).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, replace
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..model import ResonantModel
+from ..units import DB_PER_NEPER
+from .delay import default_max_delay_s, default_weights, estimate_delay
+from .guard import g1_g2_guard, select_band
+from .noise import residual_variance, scatter_variance
+from .order import OrderStep, bic, improvement_p_value
+from .result import FitResult, FitWarning, fit_figures
+from .structured import ResidualKind, StructuredFit, refine_structured
+from .uncertainty import model_uncertainty, parameter_covariance
+from .vectfit import VectorFitResult, vector_fit
+
+__all__ = ["fit_plant", "FitMethod"]
+
+FitMethod = Literal["structured", "vectfit"]
+
+#: Extra real poles tried next to the 2N poles of N pairs.
+_EXTRA_REAL_POLES = (0, 1, 2, 3)
+#: Zeros beyond this multiple of f_max are dropped from the seed.
+_ZERO_KEEP_FACTOR = 2.0
+#: Poles beyond this multiple of f_max (or below f_min / it) are dropped.
+_POLE_KEEP_FACTOR = 10.0
+#: Relative residual drop required without variances (on top of the F-test).
+_MIN_REL_DROP = 0.02
+#: A pole and a zero closer than this (relative distance of the roots) cancel.
+_CANCEL_RTOL = 1e-3
+
+
+@dataclass(frozen=True)
+class _Options:
+    t_max: float
+    residual: ResidualKind
+    method: FitMethod
+    max_nfev: int
+
+
+@dataclass(frozen=True)
+class _Candidate:
+    modes: int
+    seed: ResonantModel
+    vf: VectorFitResult
+    fit: StructuredFit | None
+
+
+def fit_plant(
+    g: FrequencyResponse,
+    *,
+    modes: int | Literal["auto"] = "auto",
+    band: tuple[float, float] | None = None,
+    method: FitMethod = "structured",
+    g1: FrequencyResponse | None = None,
+    g2: FrequencyResponse | None = None,
+    exclude: ArrayLike | None = None,
+    residual: ResidualKind = "log",
+    max_modes: int = 10,
+    alpha: float = 1e-3,
+    max_delay_s: float | None = None,
+    guard: bool = True,
+    max_iterations: int = 400,
+) -> FitResult:
+    """Fit the structured plant model of SPEC §3 to ``g``.
+
+    Parameters
+    ----------
+    g
+        Plant response (z de-embedded), with ``variance`` if known.
+    modes
+        Number of pole pairs, or ``"auto"`` (order selection).
+    band
+        ``(f_min_hz, f_max_hz)`` to fit, inclusive; None for all points.
+    method
+        ``"structured"`` (vector fit then nonlinear refinement, with
+        uncertainties) or ``"vectfit"`` (the vector fit grouped into the
+        structured form, no refinement, no uncertainties).
+    g1, g2
+        The two plant estimates (eqs. 3.9-3.10) on ``g``'s grid; with
+        ``guard`` they drive the low-frequency guard.
+    exclude
+        Bool mask over ``g``: True drops a point.
+    residual
+        ``"log"`` or ``"complex"`` residuals of the refinement.
+    max_modes
+        Upper limit of the automatic order search.
+    alpha
+        Significance level for adding a mode.
+    max_delay_s
+        Upper bound of the delay (default ten periods of the top frequency).
+    guard
+        Apply the G1/G2 guard when ``g1`` and ``g2`` are given.
+    max_iterations
+        Function-evaluation budget of each structured refinement (a fit that
+        exhausts it is flagged not converged).
+
+    Returns
+    -------
+    FitResult
+
+    Raises
+    ------
+    InputError
+        Empty band, everything masked, too few points for the order, bad options.
+
+    Warns
+    -----
+    FitWarning
+        Non-convergence, parameters on bounds, chi2/dof far from 1, masked
+        points (each also listed in ``FitResult.warnings``).
+    """
+    if method not in ("structured", "vectfit"):
+        raise InputError(f"unknown fit method {method!r}", expected="structured | vectfit")
+    if residual not in ("log", "complex"):
+        raise InputError(f"unknown residual {residual!r}", expected="log | complex")
+    if modes != "auto" and (not isinstance(modes, (int, np.integer)) or isinstance(modes, bool) or modes < 0):
+        raise InputError(f"modes must be 'auto' or an integer >= 0, got {modes!r}")
+    if max_modes < 0:
+        raise InputError(f"max_modes must be >= 0, got {max_modes}")
+    notes: list[str] = []
+    found: list[str] = []
+    work = g
+    if g1 is not None and g2 is not None and guard:
+        for other, label in ((g1, "G1"), (g2, "G2")):
+            if not other.same_grid(g):
+                raise InputError(f"{label} is not on the grid of the plant response")
+        gr = g1_g2_guard(g1, g2, variance=g.variance)
+        if gr.variance is not None:
+            work = g.with_(variance=gr.variance)
+        exclude = gr.masked if exclude is None else (np.asarray(exclude, bool) | gr.masked)
+        if gr.message():
+            found.append(gr.message())
+    data, keep = select_band(work, band, exclude=exclude)
+    f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
+    if f_max <= f_min:
+        raise InputError("the fit band holds a single frequency; need a range")
+    t_max = default_max_delay_s(f_max) if max_delay_s is None else float(max_delay_s)
+    n_obs = 2 * len(data)
+    if max_iterations < 1:
+        raise InputError(f"max_iterations must be >= 1, got {max_iterations}")
+    opts = _Options(t_max, residual, method, int(max_iterations))
+    if modes != "auto" and _params_for(int(modes)) >= n_obs:
+        raise InputError(
+            f"{len(data)} points are too few for {modes} modes "
+            f"(about {_params_for(int(modes))} parameters)"
+        )
+    known = data.variance is not None
+    if known:
+        chosen, steps = _select(data, modes, max_modes, alpha, opts)
+    else:
+        # No variances: weight by the noise estimated from the data's own
+        # scatter, then again from the residual of that first fit.
+        first_var = scatter_variance(data)
+        chosen, steps = _select(data.with_(variance=first_var), modes, max_modes, alpha, opts)
+        first_model = chosen.fit.model if chosen.fit is not None else chosen.seed
+        n_par = chosen.fit.layout.size if chosen.fit is not None else 2 * chosen.vf.n_poles + 2
+        var = residual_variance(data, first_model.response(data.f_hz).h, n_params=n_par)
+        chosen, steps = _select(data.with_(variance=var), modes, max_modes, alpha, opts)
+        noise_db = float(np.median(DB_PER_NEPER * np.sqrt(var / 2.0) / np.abs(data.h)))
+        notes.append(
+            "no variances given: noise estimated from the fit residual "
+            f"(15-point running median), median {noise_db:.3g} dB / {np.degrees(noise_db / DB_PER_NEPER):.3g} deg rms"
+        )
+        if chosen.fit is not None:
+            chosen = replace(chosen, fit=replace(chosen.fit, known_variance=False))
+    data_used = data if known else data.with_(variance=None)
+
+    if method == "structured":
+        sf = chosen.fit
+        assert sf is not None
+        model = sf.model
+        cov = parameter_covariance(sf.jacobian, chi2=sf.chi2, dof=sf.dof, known_variance=sf.known_variance)
+        unc = model_uncertainty(sf, cov)
+        chi2 = sf.chi2 if known else None
+        dof = sf.dof
+        converged = sf.converged
+        iterations = sf.nfev
+        if not sf.converged:
+            found.append(f"structured refinement did not converge: {sf.message}")
+        if sf.at_bound:
+            found.append("parameters on their bounds: " + ", ".join(sf.at_bound))
+    else:
+        model = chosen.seed
+        unc = None
+        vf = chosen.vf
+        err = vf.response_h(data.f_hz) - data.h
+        if known:
+            chi2 = float(np.sum(np.abs(err) ** 2 / np.maximum(data.variance / 2.0, 1e-300)))
+        else:
+            chi2 = None
+        dof = n_obs - (2 * vf.n_poles + 2)
+        converged = vf.converged
+        iterations = vf.iterations
+        if not vf.converged:
+            found.append(f"vector fitting did not converge in {vf.iterations} iterations")
+    model = replace(model, name=g.name or model.name)
+    figs = fit_figures(data, model.response(data.f_hz).h, chi2=chi2, dof=dof)
+    c = figs["chi2_per_dof"]
+    if c is not None and not (0.5 <= c <= 2.0):
+        found.append(
+            f"chi2/dof = {c:.3g}: the residual is {'above' if c > 1 else 'below'} the stated noise "
+            "(model structure or variances suspect)"
+        )
+    if not model_is_stable(model):  # pragma: no cover - bounds keep poles stable
+        found.append("the fitted model has unstable poles")
+    for msg in found:
+        warnings.warn(msg, FitWarning, stacklevel=2)
+    return FitResult(
+        model=model,
+        uncertainty=unc,
+        fit=figs,
+        converged=converged,
+        iterations=iterations,
+        warnings=tuple(found),
+        method=method,
+        modes=len(model.pole_pairs),
+        data=data_used,
+        full=g,
+        keep=keep,
+        g1=g1,
+        g2=g2,
+        order_steps=tuple(steps),
+        residual=residual,
+        notes=tuple(notes),
+    )
+
+
+def _select(
+    data: FrequencyResponse, modes: int | str, max_modes: int, alpha: float, opts: _Options
+) -> tuple[_Candidate, tuple[OrderStep, ...]]:
+    """Automatic or forced order on ``data`` (which carries variances)."""
+    weights = default_weights(data)
+    if modes == "auto":
+        limit = min(max_modes, _max_modes_for(len(data)))
+        chosen, steps = _auto_order(data, weights, limit, alpha, opts)
+        return chosen, tuple(steps)
+    return _forced_order(data, weights, int(modes), opts), ()
+
+
+def model_is_stable(model: ResonantModel) -> bool:
+    """All poles in the open left half-plane."""
+    return all(p > 0 for p in model.real_poles_hz) and all(p.damping > 0 for p in model.pole_pairs)
+
+
+def _params_for(modes: int) -> int:
+    """Rough parameter count of a model with ``modes`` pole and zero pairs."""
+    return 4 * modes + 4
+
+
+def _max_modes_for(n_points: int) -> int:
+    return max(0, (2 * n_points - 8) // 12)
+
+
+def _count_pairs(model: ResonantModel) -> int:
+    return len(model.pole_pairs)
+
+
+def _seed_from_vf(vf: VectorFitResult, f_min: float, f_max: float) -> ResonantModel | None:
+    try:
+        m = vf.to_resonant(f_keep_max_hz=_POLE_KEEP_FACTOR * f_max, f_keep_min_hz=f_min / _POLE_KEEP_FACTOR)
+    except InputError:
+        return None
+    real_zeros = [z for z in m.real_zeros_hz if abs(z) <= _ZERO_KEEP_FACTOR * f_max]
+    zero_pairs = [p for p in m.zero_pairs if p.hz <= _ZERO_KEEP_FACTOR * f_max]
+    pole_pairs = list(m.pole_pairs)
+    real_poles = list(m.real_poles_hz)
+    # A pole and a zero closer than _CANCEL_RTOL (relative, in the s-plane)
+    # cancel: noise fitted by a doublet, not a mode.
+    for pp in list(pole_pairs):
+        r = pp.roots_rad_s()[0]
+        near = [zp for zp in zero_pairs if abs(zp.roots_rad_s()[0] - r) < _CANCEL_RTOL * abs(r)]
+        if near:
+            pole_pairs.remove(pp)
+            zero_pairs.remove(near[0])
+    for p in list(real_poles):
+        near = [z for z in real_zeros if abs(z - p) < _CANCEL_RTOL * abs(p)]
+        if near:
+            real_poles.remove(p)
+            real_zeros.remove(near[0])
+    return ResonantModel(m.dc_gain, m.delay_s, tuple(real_poles), tuple(real_zeros), tuple(pole_pairs), tuple(zero_pairs))
+
+
+def _candidate(
+    data: FrequencyResponse,
+    weights: np.ndarray,
+    modes: int,
+    opts: _Options,
+    *,
+    delay_hint_s: float | None,
+) -> _Candidate | None:
+    """Best seed with ``modes`` pole pairs (BIC over 0-3 extra real poles),
+    refined if ``method == "structured"``."""
+    f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
+    n_obs = 2 * len(data)
+    known = data.variance is not None
+    best: tuple[float, ResonantModel, VectorFitResult] | None = None
+    orders = [2 * modes + e for e in _EXTRA_REAL_POLES if 0 < 2 * modes + e and 2 * (2 * modes + e) + 3 < n_obs]
+    if not orders:
+        return None
+    # The delay: from the previous (smaller) refined model when there is one,
+    # else jointly with a vector fit at the order with one real pole. A joint
+    # search at a high order is flat (extra poles and zeros mimic delay), so
+    # the ladder carries the refined delay upwards.
+    if delay_hint_s is None:
+        n_delay = min(orders, key=lambda n: abs(n - (2 * modes + 1)))
+        try:
+            de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
+        except InputError:
+            return None
+        delay_s, vf_at_delay = de.delay_s, (n_delay, de.vector_fit)
+    else:
+        delay_s, vf_at_delay = float(delay_hint_s), (-1, None)
+    for n in orders:
+        if n == vf_at_delay[0] and vf_at_delay[1] is not None:
+            vf = vf_at_delay[1]
+        else:
+            try:
+                vf = vector_fit(data.f_hz, data.h, n_poles=n, weights=weights, delay_s=delay_s)
+            except InputError:
+                continue
+        seed = _seed_from_vf(vf, f_min, f_max)
+        if seed is None or _count_pairs(seed) != modes:
+            continue
+        err = vf.response_h(data.f_hz) - data.h
+        chi2 = float(np.sum((weights * np.abs(err)) ** 2)) * (2.0 if known else 1.0)
+        score = bic(chi2, 2 * n + 2, n_obs, known_variance=known)
+        if best is None or score < best[0]:
+            best = (score, seed, vf)
+    if best is None:
+        return None
+    _, seed, vf = best
+    fit = None
+    if opts.method == "structured":
+        fit = _prune(data, _refine(data, seed, opts), opts)
+    return _Candidate(modes, seed, vf, fit)
+
+
+def _removal_candidates(fit: StructuredFit, f_min: float, f_max: float) -> list[ResonantModel]:
+    """Models with one doubtful factor removed: a real pole/zero or zero pair
+    outside the band, or one whose frequency is uncertain by more than 20 %.
+    Pole pairs are the order search's business and are never removed here."""
+    m = fit.model
+    cov = parameter_covariance(fit.jacobian, chi2=fit.chi2, dof=fit.dof, known_variance=fit.known_variance)
+    unc = model_uncertainty(fit, cov)
+
+    def doubtful(f_hz: float, sd: float) -> bool:
+        return not (f_min <= abs(f_hz) <= f_max) or sd > 0.2 * abs(f_hz)
+
+    out: list[ResonantModel] = []
+    for k, (z, sd) in enumerate(zip(m.real_zeros_hz, unc["real_zeros_hz"])):
+        if doubtful(z, sd):
+            out.append(replace(m, real_zeros_hz=m.real_zeros_hz[:k] + m.real_zeros_hz[k + 1 :]))
+    for k, (p, sd) in enumerate(zip(m.real_poles_hz, unc["real_poles_hz"])):
+        if doubtful(p, sd):
+            out.append(replace(m, real_poles_hz=m.real_poles_hz[:k] + m.real_poles_hz[k + 1 :]))
+    for k, (p, sd) in enumerate(zip(m.zero_pairs, unc["zero_pairs"])):
+        if doubtful(p.hz, sd["hz"]):
+            out.append(replace(m, zero_pairs=m.zero_pairs[:k] + m.zero_pairs[k + 1 :]))
+    return out
+
+
+def _prune(data: FrequencyResponse, fit: StructuredFit, opts: _Options, alpha: float = 0.05) -> StructuredFit:
+    """Drop doubtful real factors and zero pairs while the fit does not get
+    significantly worse (p-value of the chi-square rise >= ``alpha``)."""
+    f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
+    while True:
+        trials = []
+        for m in _removal_candidates(fit, f_min, f_max):
+            try:
+                trials.append(_refine(data, m, opts))
+            except InputError:
+                continue
+        if not trials:
+            return fit
+        best = min(trials, key=lambda r: r.chi2)
+        p = improvement_p_value(
+            best.chi2, best.layout.size, fit.chi2, fit.layout.size, dof_large=fit.dof, known_variance=fit.known_variance
+        )
+        if p < alpha:
+            return fit
+        fit = best
+
+
+def _refine(data: FrequencyResponse, seed: ResonantModel, opts: _Options) -> StructuredFit:
+    """Refine in complex residuals first (bounded, no phase wrapping, robust
+    far from the optimum), then, for ``residual="log"``, polish in log
+    residuals from there."""
+    first = refine_structured(data, seed, residual="complex", max_delay_s=opts.t_max, max_nfev=opts.max_nfev)
+    if opts.residual == "complex":
+        return first
+    second = refine_structured(data, first.model, residual="log", max_delay_s=opts.t_max, max_nfev=opts.max_nfev)
+    if not first.converged:
+        return replace(second, converged=False, message=first.message)
+    return second
+
+
+def _score(c: _Candidate, data: FrequencyResponse, weights: np.ndarray) -> tuple[float, int, int]:
+    """(chi2, n_params, dof) of a candidate."""
+    if c.fit is not None:
+        return c.fit.chi2, c.fit.layout.size, c.fit.dof
+    vf = c.vf
+    err = vf.response_h(data.f_hz) - data.h
+    known = data.variance is not None
+    chi2 = float(np.sum((weights * np.abs(err)) ** 2)) * (2.0 if known else 1.0)
+    n_par = 2 * vf.n_poles + 2
+    return chi2, n_par, 2 * len(data) - n_par
+
+
+def _delay_of(c: _Candidate) -> float:
+    """Best delay estimate a candidate offers (refined if available)."""
+    return c.fit.model.delay_s if c.fit is not None else c.seed.delay_s
+
+
+def _forced_order(
+    data: FrequencyResponse,
+    weights: np.ndarray,
+    modes: int,
+    opts: _Options,
+) -> _Candidate:
+    """Exactly ``modes`` pole pairs; smaller orders are fitted first only to
+    carry their refined delay upwards (see :func:`_candidate`)."""
+    hint: float | None = None
+    last: _Candidate | None = None
+    for n_modes in range(min(1, modes), modes + 1):
+        cand = _candidate(data, weights, n_modes, opts, delay_hint_s=hint)
+        if cand is not None:
+            hint, last = _delay_of(cand), cand
+        elif n_modes == modes:
+            last = None
+    if last is None or len(last.seed.pole_pairs) != modes:
+        f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
+        raise InputError(
+            f"no vector fit of the data has {modes} resonant pole pairs in "
+            f"{f_min:g}-{f_max:g} Hz; try fewer modes or a wider band"
+        )
+    return last
+
+
+def _auto_order(
+    data: FrequencyResponse,
+    weights: np.ndarray,
+    limit: int,
+    alpha: float,
+    opts: _Options,
+) -> tuple[_Candidate, list[OrderStep]]:
+    """Add modes while the improvement is significant (one order look-ahead)."""
+    known = data.variance is not None
+    steps: list[OrderStep] = []
+    best: _Candidate | None = None
+    best_score: tuple[float, int, int] | None = None
+    misses = 0
+    for n_modes in range(0, limit + 1):
+        hint = None if best is None else _delay_of(best)
+        cand = _candidate(data, weights, n_modes, opts, delay_hint_s=hint)
+        if cand is None:
+            misses += 1
+            if best is not None and misses >= 2:
+                break
+            continue
+        chi2, n_par, dof = _score(cand, data, weights)
+        if best is None or best_score is None:
+            best, best_score = cand, (chi2, n_par, dof)
+            steps.append(OrderStep(n_modes, n_par, chi2, dof, None, True))
+            continue
+        p = improvement_p_value(
+            best_score[0], best_score[1], chi2, n_par, dof_large=dof, known_variance=known
+        )
+        rel_drop = (best_score[0] - chi2) / max(best_score[0], 1e-300)
+        ok = p < alpha and (known or rel_drop >= _MIN_REL_DROP)
+        steps.append(OrderStep(n_modes, n_par, chi2, dof, p, ok))
+        if ok:
+            best, best_score = cand, (chi2, n_par, dof)
+            misses = 0
+        else:
+            misses += 1
+            if misses >= 2:
+                break
+        if known and best_score[0] / max(best_score[2], 1) < 1.0 and misses >= 1:
+            break
+    if best is None:
+        raise InputError(
+            f"no model could be fitted to the {len(data)} points "
+            f"({data.f_hz[0]:g}-{data.f_hz[-1]:g} Hz)"
+        )
+    return best, steps

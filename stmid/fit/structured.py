@@ -1,0 +1,376 @@
+"""Nonlinear refinement of the structured resonant model (SPEC §3-4).
+
+All parameters of :class:`~stmid.ResonantModel` are refined together with
+:func:`scipy.optimize.least_squares` (trust-region reflective, bounds):
+
+* ``ln|C|`` (the sign of C is kept from the start model),
+* the delay ``T`` in microseconds (``0 <= T <= max_delay``),
+* real poles as ``ln p`` (stable, ``p > 0``),
+* real zeros as ``nu = f_ref / z`` (either sign, so a zero may cross to the
+  right half-plane through infinity),
+* pole pairs as ``(ln f, zeta)`` with ``0 < zeta < 1``, zero pairs as
+  ``(ln f, zeta)`` with ``-1 < zeta < 1`` (right-half-plane pairs allowed).
+
+Residuals (each real and imaginary part is one residual):
+
+* ``"log"``: ``ln(G(s_k)/h_k) / sigma_ln,k`` with ``sigma_ln = sqrt(var/2)/|h|``
+  (log-magnitude in nepers and phase in radians);
+* ``"complex"``: ``(G(s_k) - h_k) / sqrt(var_k/2)``.
+
+With no variances ``sigma_ln = 1`` (log) or ``sqrt(var/2) = |h|`` (complex,
+i.e. relative error). With known variances the weighted sum of squares is the
+chi-square of the fit. The Jacobian is analytic (derivatives of ``ln G``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.optimize
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..model import Pair, ResonantModel
+from ..units import TWO_PI
+
+__all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
+
+ResidualKind = Literal["log", "complex"]
+
+#: Bounds of the damping ratios.
+POLE_DAMPING_BOUNDS = (1e-6, 0.999)
+ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
+
+
+@dataclass(frozen=True)
+class ParameterLayout:
+    """How a parameter vector maps onto a :class:`~stmid.ResonantModel`.
+
+    Vector order: ``ln|C|, T_us, ln p_k..., nu_j..., (ln f, zeta) per pole
+    pair..., (ln f, zeta) per zero pair...``.
+    """
+
+    sign: float
+    f_ref_hz: float
+    n_real_poles: int
+    n_real_zeros: int
+    n_pole_pairs: int
+    n_zero_pairs: int
+    fit_delay: bool = True
+
+    @property
+    def size(self) -> int:
+        return 2 + self.n_real_poles + self.n_real_zeros + 2 * (self.n_pole_pairs + self.n_zero_pairs)
+
+    def slices(self) -> dict[str, slice]:
+        i = 2
+        out = {"lnc": slice(0, 1), "delay": slice(1, 2)}
+        out["rp"] = slice(i, i + self.n_real_poles)
+        i += self.n_real_poles
+        out["rz"] = slice(i, i + self.n_real_zeros)
+        i += self.n_real_zeros
+        out["pp"] = slice(i, i + 2 * self.n_pole_pairs)
+        i += 2 * self.n_pole_pairs
+        out["zp"] = slice(i, i + 2 * self.n_zero_pairs)
+        return out
+
+    @classmethod
+    def of(cls, model: ResonantModel, *, f_ref_hz: float, fit_delay: bool = True) -> ParameterLayout:
+        return cls(
+            sign=float(np.sign(model.dc_gain)),
+            f_ref_hz=float(f_ref_hz),
+            n_real_poles=len(model.real_poles_hz),
+            n_real_zeros=len(model.real_zeros_hz),
+            n_pole_pairs=len(model.pole_pairs),
+            n_zero_pairs=len(model.zero_pairs),
+            fit_delay=fit_delay,
+        )
+
+    def pack(self, model: ResonantModel) -> NDArray[np.float64]:
+        """Parameter vector of ``model``."""
+        x = [np.log(abs(model.dc_gain)), model.delay_s * 1e6]
+        x += [np.log(p) for p in model.real_poles_hz]
+        x += [self.f_ref_hz / z for z in model.real_zeros_hz]
+        for p in model.pole_pairs:
+            x += [np.log(p.hz), p.damping]
+        for p in model.zero_pairs:
+            x += [np.log(p.hz), p.damping]
+        return np.array(x, dtype=float)
+
+    def unpack(self, x: NDArray[np.float64], *, name: str = "") -> ResonantModel:
+        """Model of a parameter vector (lists sorted as the model sorts them)."""
+        sl = self.slices()
+        pp = x[sl["pp"]].reshape(-1, 2)
+        zp = x[sl["zp"]].reshape(-1, 2)
+        return ResonantModel(
+            dc_gain=self.sign * float(np.exp(x[0])),
+            delay_s=max(float(x[1]) * 1e-6, 0.0),
+            real_poles_hz=tuple(float(np.exp(v)) for v in x[sl["rp"]]),
+            real_zeros_hz=tuple(self.f_ref_hz / float(v) for v in x[sl["rz"]]),
+            pole_pairs=tuple(Pair(float(np.exp(a)), float(b)) for a, b in pp),
+            zero_pairs=tuple(Pair(float(np.exp(a)), float(b)) for a, b in zp),
+            name=name,
+        )
+
+    def log_response_and_jacobian(
+        self, x: NDArray[np.float64], s: NDArray[np.complex128]
+    ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """``ln G(s)`` (principal value not taken: a sum of factor logs) and
+        ``d ln G / d x``, shape (N,) and (N, size)."""
+        sl = self.slices()
+        jac = np.zeros((s.size, self.size), dtype=complex)
+        lng = np.full(s.size, x[0], dtype=complex) + (np.log(self.sign + 0j))
+        jac[:, 0] = 1.0
+        lng += -s * x[1] * 1e-6
+        jac[:, 1] = -s * 1e-6 if self.fit_delay else 0.0
+        for k, v in zip(range(sl["rp"].start, sl["rp"].stop), x[sl["rp"]]):
+            y = s / (TWO_PI * np.exp(v))
+            lng -= np.log1p(y)
+            jac[:, k] = y / (1.0 + y)
+        s_ref = s / (TWO_PI * self.f_ref_hz)
+        for k, v in zip(range(sl["rz"].start, sl["rz"].stop), x[sl["rz"]]):
+            lng += np.log1p(v * s_ref)
+            jac[:, k] = s_ref / (1.0 + v * s_ref)
+        for sign, key in ((-1.0, "pp"), (1.0, "zp")):
+            start = sl[key].start
+            vals = x[sl[key]].reshape(-1, 2)
+            for m, (u, zeta) in enumerate(vals):
+                xx = s / (TWO_PI * np.exp(u))
+                q = xx * xx + 2.0 * zeta * xx + 1.0
+                lng += sign * np.log(q)
+                jac[:, start + 2 * m] = sign * (-(2.0 * xx * xx + 2.0 * zeta * xx) / q)
+                jac[:, start + 2 * m + 1] = sign * (2.0 * xx / q)
+        return lng, jac
+
+    def bounds(self, f_min_hz: float, f_max_hz: float, max_delay_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Lower and upper bounds: corner and pair frequencies within a decade
+        of the band, dampings as in the module docstring, ``0 <= T <= max_delay_s``."""
+        sl = self.slices()
+        lo = np.full(self.size, -np.inf)
+        hi = np.full(self.size, np.inf)
+        lo[1], hi[1] = 0.0, max(max_delay_s * 1e6, 1e-9)
+        if not self.fit_delay:
+            lo[1], hi[1] = -1e-12, 1e-12
+        f_lo, f_hi = np.log(f_min_hz / 10.0), np.log(f_max_hz * 10.0)
+        lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / 100.0), f_hi
+        nu_max = self.f_ref_hz / (f_min_hz / 100.0)
+        lo[sl["rz"]], hi[sl["rz"]] = -nu_max, nu_max
+        for key, (dlo, dhi) in (("pp", POLE_DAMPING_BOUNDS), ("zp", ZERO_DAMPING_BOUNDS)):
+            idx = np.arange(sl[key].start, sl[key].stop)
+            lo[idx[0::2]], hi[idx[0::2]] = f_lo, f_hi
+            lo[idx[1::2]], hi[idx[1::2]] = dlo, dhi
+        return lo, hi
+
+
+@dataclass(frozen=True)
+class StructuredFit:
+    """Result of :func:`refine_structured`.
+
+    Attributes
+    ----------
+    model
+        Refined model.
+    layout, x
+        Parameter layout and optimal vector (see :class:`ParameterLayout`).
+    jacobian
+        Weighted residual Jacobian at the optimum, shape (2N, size).
+    chi2
+        Weighted sum of squared residuals (a chi-square when variances are known).
+    dof
+        ``2N - size``.
+    known_variance
+        Whether the weights came from measured variances.
+    residual
+        ``"log"`` or ``"complex"``.
+    nfev
+        Function evaluations.
+    converged
+        ``least_squares`` reported convergence (status > 0).
+    message
+        Optimiser message.
+    at_bound
+        Names of parameters that ended on a bound.
+    """
+
+    model: ResonantModel
+    layout: ParameterLayout
+    x: NDArray[np.float64]
+    jacobian: NDArray[np.float64]
+    chi2: float
+    dof: int
+    known_variance: bool
+    residual: ResidualKind
+    nfev: int
+    converged: bool
+    message: str
+    at_bound: tuple[str, ...]
+
+    @property
+    def chi2_per_dof(self) -> float:
+        return self.chi2 / max(self.dof, 1)
+
+
+def residual_sigma(g: FrequencyResponse, kind: ResidualKind) -> NDArray[np.float64]:
+    """Per-point standard deviation of each real residual component of ``kind``
+    (before weighting): see the module docstring."""
+    mag = np.abs(g.h)
+    if g.variance is None:
+        return np.ones(len(g)) if kind == "log" else mag
+    sig = np.sqrt(g.variance / 2.0)
+    sig = np.maximum(sig, 1e-9 * mag)
+    return sig / mag if kind == "log" else sig
+
+
+def refine_structured(
+    g: FrequencyResponse,
+    initial: ResonantModel,
+    *,
+    residual: ResidualKind = "log",
+    weights: ArrayLike | None = None,
+    fit_delay: bool = True,
+    max_delay_s: float | None = None,
+    max_nfev: int = 400,
+    f_ref_hz: float | None = None,
+) -> StructuredFit:
+    """Refine every parameter of ``initial`` against ``g``.
+
+    Parameters
+    ----------
+    g
+        Measured response (its ``variance``, if any, weights the residuals).
+    initial
+        Start model, e.g. a vector fit grouped into pairs; fixes the structure
+        (numbers of real poles/zeros and pairs) and the sign of C.
+    residual
+        ``"log"`` (log-magnitude and phase) or ``"complex"`` (complex error
+        relative to the noise), see module docstring.
+    weights
+        Extra per-point multipliers of the residuals (e.g. 0 to mask), shape (N,).
+    fit_delay
+        Refine the delay (else it stays at ``initial.delay_s``).
+    max_delay_s
+        Upper bound of the delay; default ten periods of ``f_max``.
+    max_nfev
+        Function-evaluation budget of the optimiser.
+    f_ref_hz
+        Scale of the real-zero parameter ``nu = f_ref/z``; default ``f_max``.
+
+    Returns
+    -------
+    StructuredFit
+    """
+    f = g.f_hz
+    s = 1j * TWO_PI * f
+    f_ref = float(f[-1]) if f_ref_hz is None else float(f_ref_hz)
+    layout = ParameterLayout.of(initial, f_ref_hz=f_ref, fit_delay=fit_delay)
+    if 2 * len(g) <= layout.size:
+        raise InputError(
+            f"{len(g)} points are too few for a model with {layout.size} parameters "
+            f"(need more than {layout.size // 2})"
+        )
+    t_max = 10.0 / float(f[-1]) if max_delay_s is None else float(max_delay_s)
+    lo, hi = layout.bounds(float(f[0]), float(f[-1]), max(t_max, initial.delay_s))
+    x0 = layout.pack(initial)
+    if not fit_delay:
+        x0[1] = 0.0
+        fixed_delay = initial.delay_s
+    else:
+        fixed_delay = 0.0
+    span = hi - lo
+    eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
+    x0 = np.clip(x0, lo + eps, hi - eps)
+    sig = residual_sigma(g, residual)
+    wt = 1.0 / sig
+    if weights is not None:
+        extra = np.asarray(weights, dtype=float)
+        if extra.shape != f.shape or np.any(extra < 0) or not np.all(np.isfinite(extra)):
+            raise InputError("weights must be finite, >= 0 and one per frequency")
+        wt = wt * extra
+    ln_h = np.log(g.h.astype(complex))
+    delay_factor = -s * fixed_delay
+
+    def fun_and_jac(x):
+        lng, dj = layout.log_response_and_jacobian(x, s)
+        lng = lng + delay_factor
+        if residual == "log":
+            d = lng - ln_h
+            d = d.real + 1j * np.angle(np.exp(1j * d.imag))
+            r = wt * d
+            j = wt[:, None] * dj
+        else:
+            gm = np.exp(lng)
+            r = wt * (gm - g.h)
+            j = (wt * gm)[:, None] * dj
+        return np.concatenate([r.real, r.imag]), np.vstack([j.real, j.imag])
+
+    cache: dict[str, tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]]] = {}
+
+    def cached(x):
+        key = "last"
+        if key in cache and np.array_equal(cache[key][0], x):
+            return cache[key][1]
+        out = fun_and_jac(x)
+        cache[key] = (x.copy(), out)
+        return out
+
+    sol = scipy.optimize.least_squares(
+        lambda x: cached(x)[0],
+        x0,
+        jac=lambda x: cached(x)[1],
+        bounds=(lo, hi),
+        method="trf",
+        x_scale="jac",
+        max_nfev=max_nfev,
+        xtol=1e-10,
+        ftol=1e-10,
+        gtol=1e-10,
+    )
+    r, jac = fun_and_jac(sol.x)
+    names = parameter_names(layout)
+    # A delay on its lower bound (zero) is physical, not a symptom.
+    at_bound = tuple(
+        n for n, a in zip(names, sol.active_mask) if a != 0 and not (n == "delay_s" and (a < 0 or not fit_delay))
+    )
+    model = layout.unpack(sol.x, name=initial.name)
+    if not fit_delay:
+        model = _with_delay(model, fixed_delay)
+    n_free = layout.size - (0 if fit_delay else 1)
+    n_used = int(np.count_nonzero(wt > 0))
+    if not fit_delay:
+        jac = jac.copy()
+        jac[:, 1] = 0.0
+    return StructuredFit(
+        model=model,
+        layout=layout,
+        x=sol.x,
+        jacobian=jac,
+        chi2=float(r @ r),
+        dof=2 * n_used - n_free,
+        known_variance=g.variance is not None,
+        residual=residual,
+        nfev=int(sol.nfev),
+        converged=bool(sol.status > 0),
+        message=str(sol.message),
+        at_bound=at_bound,
+    )
+
+
+def _with_delay(model: ResonantModel, delay_s: float) -> ResonantModel:
+    from dataclasses import replace
+
+    return replace(model, delay_s=delay_s)
+
+
+def parameter_names(layout: ParameterLayout) -> list[str]:
+    """Readable names of the parameter vector entries, in layout order."""
+    names = ["ln_abs_dc_gain", "delay_s"]
+    names += [f"real_pole_{k}" for k in range(layout.n_real_poles)]
+    names += [f"real_zero_{k}" for k in range(layout.n_real_zeros)]
+    for k in range(layout.n_pole_pairs):
+        names += [f"pole_pair_{k}_hz", f"pole_pair_{k}_damping"]
+    for k in range(layout.n_zero_pairs):
+        names += [f"zero_pair_{k}_hz", f"zero_pair_{k}_damping"]
+    return names

@@ -1,0 +1,165 @@
+"""fit_plant end to end on synthetic closed-loop-like data (issue 3 accuracy)."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+from stmid.errors import InputError
+from stmid.fit import FitWarning, fit_plant
+from stmid.reference import lyding, omicron, pyadkin
+
+from _fit_data import log_grid, moved, noisy_response
+
+#: Issue 3 tolerances.
+F_RTOL = 0.005
+DAMPING_RTOL = 0.15
+DC_DB_ATOL = 0.2
+DELAY_ATOL_S = 3e-6
+
+
+def _check_accuracy(result, truth):
+    m, u = result.model, result.uncertainty
+    assert len(m.pole_pairs) == len(truth.pole_pairs)
+    assert len(m.zero_pairs) == len(truth.zero_pairs)
+    assert len(m.real_poles_hz) == len(truth.real_poles_hz)
+    assert len(m.real_zeros_hz) == len(truth.real_zeros_hz)
+    assert np.sign(m.dc_gain) == np.sign(truth.dc_gain)
+    assert abs(m.dc_gain_db - truth.dc_gain_db) <= DC_DB_ATOL
+    assert abs(m.delay_s - truth.delay_s) <= DELAY_ATOL_S
+    for key in ("pole_pairs", "zero_pairs"):
+        for k, (p, q) in enumerate(zip(getattr(m, key), getattr(truth, key))):
+            assert p.hz == pytest.approx(q.hz, rel=F_RTOL), (key, k)
+            # within 15 %, or within 3 sigma of the stated uncertainty
+            sd = u[key][k]["damping"]
+            assert abs(p.damping - q.damping) <= max(DAMPING_RTOL * abs(q.damping), 3 * sd), (key, k)
+            assert np.sign(p.damping) == np.sign(q.damping)
+    for key in ("real_poles_hz", "real_zeros_hz"):
+        for p, q in zip(getattr(m, key), getattr(truth, key)):
+            assert p == pytest.approx(q, rel=0.02)
+    assert 0.7 <= result.chi2_per_dof <= 1.5
+
+
+@pytest.mark.parametrize("factory,seed", [(lyding, 1), (pyadkin, 2), (omicron, 3)])
+def test_reference_plants_auto_order(factory, seed):
+    truth = factory()
+    g = noisy_response(truth, seed=seed)
+    r = fit_plant(g)
+    assert r.converged and r.warnings == ()
+    _check_accuracy(r, truth)
+    assert r.modes == len(truth.pole_pairs)
+
+
+def test_omicron_right_half_plane_zero_pair_sign():
+    truth = omicron()
+    r = fit_plant(noisy_response(truth, seed=8))
+    assert r.model.dc_gain < 0
+    assert r.model.zero_pairs[0].damping < -0.8
+    assert r.model.delay_s < DELAY_ATOL_S
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "factory,factor,c_db,seed",
+    [
+        (lyding, 0.9, 60.0, 21),
+        (lyding, 1.1, 48.0, 22),
+        (pyadkin, 0.9, 48.0, 23),
+        (pyadkin, 1.1, 60.0, 24),
+        (omicron, 0.9, 54.0, 25),
+        (omicron, 1.1, 48.0, 26),
+    ],
+)
+def test_moved_resonances_and_dc_gain_no_tuning(factory, factor, c_db, seed):
+    truth = moved(factory(), factor, c_db)
+    r = fit_plant(noisy_response(truth, seed=seed))
+    assert r.converged and r.warnings == ()
+    _check_accuracy(r, truth)
+
+
+def test_forced_modes():
+    truth = pyadkin()
+    g = noisy_response(truth, seed=9)
+    with pytest.warns(FitWarning, match="chi2/dof"):
+        r2 = fit_plant(g, modes=2)
+    assert r2.modes == 2 and r2.order_steps == ()
+    r3 = fit_plant(g, modes=3)
+    _check_accuracy(r3, truth)
+    # the forced under-order is flagged: residual far above the noise
+    assert r2.chi2_per_dof > 10
+
+
+def test_under_ordered_fit_warns_and_lists_warning():
+    g = noisy_response(pyadkin(), seed=9)
+    with pytest.warns(FitWarning, match="chi2/dof"):
+        r = fit_plant(g, modes=1)
+    assert any("chi2/dof" in w for w in r.warnings)
+
+
+def test_without_variances_chi2_is_none_and_fit_is_good():
+    truth = omicron()
+    g = noisy_response(truth, seed=4, with_variance=False)
+    r = fit_plant(g)
+    assert r.chi2_per_dof is None
+    assert r.modes == 1
+    assert r.model.zero_pairs[0].hz == pytest.approx(5848.0, rel=0.01)
+    # rms residual at the noise level: about 0.5-2 % relative -> < 0.1 dB, < 0.6 deg
+    assert r.rms_db < 0.1 and r.rms_deg < 0.6
+    assert r.uncertainty is not None and r.uncertainty["delay_s"] > 0
+
+
+def test_band_selection():
+    truth = pyadkin()
+    g = noisy_response(truth, seed=12)
+    r = fit_plant(g, band=(100.0, 15000.0))
+    assert r.fit["f_min_hz"] >= 100.0 and r.fit["f_max_hz"] <= 15000.0
+    assert r.fit["n_points"] == int(np.count_nonzero((g.f_hz >= 100) & (g.f_hz <= 15000)))
+    assert r.keep.sum() == r.fit["n_points"]
+
+
+def test_vectfit_method_has_no_uncertainty_but_a_good_model():
+    truth = omicron()
+    r = fit_plant(noisy_response(truth, seed=6), method="vectfit")
+    assert r.uncertainty is None and r.method == "vectfit"
+    assert r.model.pole_pairs[0].hz == pytest.approx(782.6, rel=0.005)
+
+
+def test_to_dict_is_the_spec_7_contract():
+    r = fit_plant(noisy_response(omicron(), seed=3))
+    d = r.to_dict()
+    for key in ("stmid_model", "form", "dc_gain", "dc_gain_db", "delay_s", "real_poles_hz",
+                "real_zeros_hz", "pole_pairs", "zero_pairs", "fit", "uncertainty"):
+        assert key in d
+    assert set(d["fit"]) >= {"f_min_hz", "f_max_hz", "n_points", "rms_db", "rms_deg", "chi2_per_dof"}
+    assert set(d["uncertainty"]) >= {"dc_gain", "delay_s", "real_poles_hz", "real_zeros_hz", "pole_pairs", "zero_pairs"}
+    assert len(d["uncertainty"]["real_poles_hz"]) == len(d["real_poles_hz"])
+    assert len(d["uncertainty"]["zero_pairs"]) == len(d["zero_pairs"])
+
+
+def test_bad_input():
+    g = noisy_response(omicron(), seed=1)
+    with pytest.raises(InputError, match="empty"):
+        fit_plant(g, band=(5000.0, 100.0))
+    with pytest.raises(InputError, match="no point"):
+        fit_plant(g, band=(30000.0, 40000.0))
+    with pytest.raises(InputError, match="masked"):
+        fit_plant(g, exclude=np.ones(len(g), bool))
+    with pytest.raises(InputError, match="too few"):
+        fit_plant(g.select(np.arange(len(g)) < 8), modes=3)
+    with pytest.raises(InputError, match="modes"):
+        fit_plant(g, modes=-1)
+    with pytest.raises(InputError, match="method"):
+        fit_plant(g, method="magic")  # type: ignore[arg-type]
+
+
+def test_non_convergence_is_flagged_with_fitwarning():
+    g = noisy_response(lyding(), seed=1)
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        r = fit_plant(g, modes=5, max_iterations=2)
+    assert not r.converged
+    assert any(issubclass(w.category, FitWarning) and "converge" in str(w.message) for w in rec)
+    assert any("converge" in w for w in r.warnings)
+    assert "NOT CONVERGED" in r.report()
