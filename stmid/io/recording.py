@@ -1,0 +1,174 @@
+"""Time-series recordings for LBH processing (SPEC §7).
+
+A CSV file with one header row naming the columns ``t_s`` (seconds), ``y``
+(natural log of the current) and ``w`` (command, V), optionally ``r`` and ``u``
+(the injected signals); other columns are ignored. ``#`` lines before the
+header are comments. Sampling must be uniform.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import FormatError
+from .atomic import atomic_write_text
+
+__all__ = ["Recording", "read_recording", "format_columns", "write_columns", "UNIFORM_RTOL"]
+
+REQUIRED = ("t_s", "y", "w")
+OPTIONAL = ("r", "u")
+#: Largest relative deviation of a time step from the median step.
+UNIFORM_RTOL = 1e-3
+
+
+@dataclass(frozen=True, eq=False)
+class Recording:
+    """A uniformly sampled recording: ``t_s``, ``y``, ``w`` (+ ``r``, ``u``)."""
+
+    t_s: NDArray[np.float64]
+    y: NDArray[np.float64]
+    w: NDArray[np.float64]
+    fs_hz: float
+    r: NDArray[np.float64] | None = None
+    u: NDArray[np.float64] | None = None
+    path: str | None = None
+
+    def __len__(self) -> int:
+        return int(self.t_s.size)
+
+    @property
+    def duration_s(self) -> float:
+        """Time span covered, ``N / fs`` seconds."""
+        return len(self) / self.fs_hz
+
+
+def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) -> Recording:
+    """Read and validate a recording.
+
+    Parameters
+    ----------
+    path
+        CSV file (SPEC §7 time-series format).
+    fs_hz
+        Expected sampling frequency; if given, ``1 / median(diff(t_s))`` must
+        agree with it to 0.1 %.
+
+    Raises
+    ------
+    FormatError
+        Missing file or columns, non-numeric or non-finite cells, fewer than two
+        samples, non-increasing or non-uniform time (naming the line).
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise FormatError("recording not found", path=p) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FormatError(f"cannot read recording: {exc}", path=p) from None
+    lines = text.splitlines()
+    k = 0
+    while k < len(lines) and (not lines[k].strip() or lines[k].lstrip().startswith("#")):
+        k += 1
+    if k == len(lines):
+        raise FormatError("recording is empty", path=p, expected="a header row t_s,y,w,...")
+    header = [c.strip() for c in lines[k].split(",")]
+    missing = [c for c in REQUIRED if c not in header]
+    if missing:
+        raise FormatError(
+            f"header lacks column(s) {', '.join(missing)}; found {', '.join(header)}",
+            path=p,
+            line=k + 1,
+            expected="columns t_s, y, w (optional r, u)",
+        )
+    idx = {c: header.index(c) for c in REQUIRED + OPTIONAL if c in header}
+    rows: list[list[float]] = []
+    line_no: list[int] = []
+    for j in range(k + 1, len(lines)):
+        raw = lines[j].strip()
+        if not raw or raw.startswith("#"):
+            continue
+        cells = raw.split(",")
+        if len(cells) < len(header):
+            raise FormatError(
+                f"row has {len(cells)} cells, header has {len(header)}", path=p, line=j + 1
+            )
+        try:
+            vals = [float(cells[i]) for i in idx.values()]
+        except ValueError:
+            bad = next(cells[i] for i in idx.values() if not _is_float(cells[i]))
+            raise FormatError(f"non-numeric cell {bad.strip()!r}", path=p, line=j + 1, expected="a number") from None
+        if not all(np.isfinite(vals)):
+            raise FormatError("NaN or infinite value", path=p, line=j + 1, expected="finite numbers")
+        rows.append(vals)
+        line_no.append(j + 1)
+    if len(rows) < 2:
+        raise FormatError("recording needs at least two samples", path=p, line=k + 1)
+    data = np.array(rows)
+    cols = {c: data[:, n] for n, c in enumerate(idx)}
+    t = cols["t_s"]
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        j = int(np.argmax(dt <= 0)) + 1
+        raise FormatError(
+            f"time must increase: t_s = {t[j]!r} after {t[j - 1]!r}", path=p, line=line_no[j]
+        )
+    med = float(np.median(dt))
+    off = np.abs(dt - med) > UNIFORM_RTOL * med
+    if off.any():
+        j = int(np.argmax(off)) + 1
+        raise FormatError(
+            f"non-uniform sampling: step {dt[j - 1]:.6g} s, the median step is {med:.6g} s",
+            path=p,
+            line=line_no[j],
+            expected=f"uniform time steps (within {UNIFORM_RTOL:g} relative)",
+        )
+    fs = 1.0 / med
+    if fs_hz is not None and abs(fs - fs_hz) > 1e-3 * fs_hz:
+        raise FormatError(
+            f"sampling frequency from t_s is {fs:.6g} Hz, not the {fs_hz:g} Hz given", path=p
+        )
+    return Recording(
+        t_s=t,
+        y=cols["y"],
+        w=cols["w"],
+        fs_hz=float(fs_hz) if fs_hz is not None else fs,
+        r=cols.get("r"),
+        u=cols.get("u"),
+        path=os.fspath(p),
+    )
+
+
+def _is_float(s: str) -> bool:
+    try:
+        float(s)
+    except ValueError:
+        return False
+    return True
+
+
+def format_columns(columns: Mapping[str, NDArray[np.float64]], *, comments: tuple[str, ...] = ()) -> str:
+    """CSV text with ``#`` comments, one header row and ``repr`` floats."""
+    names = list(columns)
+    arrays = [np.asarray(columns[n], float) for n in names]
+    n = arrays[0].size
+    out = [f"# {c}" for c in comments]
+    out.append(",".join(names))
+    out.extend(",".join(repr(float(a[i])) for a in arrays) for i in range(n))
+    return "\n".join(out) + "\n"
+
+
+def write_columns(
+    path: str | os.PathLike[str],
+    columns: Mapping[str, NDArray[np.float64]],
+    *,
+    comments: tuple[str, ...] = (),
+) -> None:
+    """Write :func:`format_columns` atomically (recordings, lbh.csv, ...)."""
+    atomic_write_text(path, format_columns(columns, comments=comments))

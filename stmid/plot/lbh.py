@@ -1,0 +1,37 @@
+"""Time plots of the dither estimates (Fig. 4.4 style)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+    from ..lbh.estimate import DitherEstimate
+
+__all__ = ["plot_dither_estimate"]
+
+
+def plot_dither_estimate(est: DitherEstimate, *, title: str = "") -> Figure:
+    """RY, RW, C~ (and the LBH if known) against time; the settling time shaded."""
+    from matplotlib.figure import Figure
+
+    panels = [
+        (est.ry, "RY (ln units)"),
+        (est.rw, "RW (V)"),
+        (est.ctilde, "C~ = RY/RW (1/V)"),
+    ]
+    if est.lbh_ev is not None:
+        panels.append((est.lbh_ev, "LBH φ (eV)"))
+    fig = Figure(figsize=(9, 2.2 * len(panels) + 0.6), layout="constrained")
+    axes = fig.subplots(len(panels), 1, sharex=True)
+    t0 = est.t_s[0]
+    for ax, (v, label) in zip(axes, panels):
+        ax.plot(est.t_s, v, lw=0.8)
+        ax.set_ylabel(label)
+        ax.axvspan(t0, t0 + est.settle_s, color="0.85", lw=0, label="estimator settling")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("Time (s)")
+    fig.suptitle(title or f"Dither estimates ({est.method})")
+    return fig
