@@ -135,6 +135,9 @@ def pi_map(
     fs_hz: float | None = None,
     discretisation: Discretisation = "backward_euler",
     extra_delay_samples: int = 0,
+    notch_hz: Sequence[float] = (),
+    notch_damping: float = 0.1,
+    notch_depth_db: float = 20.0,
     f_hz: ArrayLike | None = None,
     frd_dc_gain: float | None = None,
     points_per_bandwidth: int = DEFAULT_POINTS_PER_BANDWIDTH,
@@ -163,6 +166,9 @@ def pi_map(
     analysis, fs_hz, discretisation, extra_delay_samples
         Continuous analysis (default) or sampled-data at ``fs_hz``
         (:class:`~stmid.pimap.controller.ControllerShape`).
+    notch_hz, notch_damping, notch_depth_db
+        Fixed notch filters in series with the PI (maps of ``K = ki (1/s + 1/wc) N(s)``,
+        :class:`~stmid.pimap.Notch`); none by default (the seed's maps).
     f_hz
         Analysis grid for models (Hz); default an automatic grid
         (:func:`~stmid.pimap.plant.model_grid`).
@@ -182,14 +188,17 @@ def pi_map(
         Measured data too sparse at a crossing that sets ``ki_stability``.
     """
     _check_settings(bandwidth_hz, ringing_db, tuning_db, back_off)
-    shape = ControllerShape(analysis, fs_hz, discretisation, extra_delay_samples)
+    shape = ControllerShape.make(
+        analysis=analysis, fs_hz=fs_hz, discretisation=discretisation, extra_delay_samples=extra_delay_samples,
+        notch_hz=notch_hz, notch_damping=notch_damping, notch_depth_db=notch_depth_db,
+    )
     wc = np.asarray(wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else wc_rad_s, dtype=float)
     wc = np.atleast_1d(wc)
     _check_wc(wc)
     plants = [plant] if isinstance(plant, ResonantModel | FrequencyResponse) else list(plant)
     if not plants:
         raise InputError("no plant given")
-    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI)
+    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *notch_hz)
     maps = []
     for p in plants:
         grid = plant_grid(

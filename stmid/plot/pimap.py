@@ -25,7 +25,7 @@ __all__ = ["plot_pi_map", "plot_ki_crit"]
 _COLORS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown", "tab:cyan", "tab:olive"]
 
 
-def _new_axes(ax: Axes | None, size: tuple[float, float] = (7.0, 5.5)) -> tuple[Figure, Axes]:
+def _new_axes(ax: Axes | None, size: tuple[float, float] = (10.0, 5.5)) -> tuple[Figure, Axes]:
     if ax is not None:
         return ax.figure, ax
     from matplotlib.figure import Figure
@@ -51,6 +51,8 @@ def plot_pi_map(
     index: int | None = None,
     shade: bool = True,
     title: str | None = None,
+    mark: tuple[float, float] | None = None,
+    mark_label: str = "design",
 ) -> Figure:
     """Draw the stability, bandwidth, ringing and conventional-tuning curves.
 
@@ -69,6 +71,10 @@ def plot_pi_map(
     title
         Title; default states the plant, DC gain(s), bandwidth, ringing
         threshold, conventional-tuning settings and the analysis.
+    mark
+        Optional ``(ki, wc_rad_s)`` point to mark (e.g. a designed PI).
+    mark_label
+        Legend label of the marked point.
 
     Returns
     -------
@@ -99,6 +105,8 @@ def plot_pi_map(
             wc, lo, up, where=ok, color="gold", alpha=0.35, lw=0,
             label="robust admissible region" if several else "admissible region",
         )
+    if mark is not None:
+        ax.plot([mark[0]], [mark[1]], "k*", ms=12, label=f"{mark_label}: ki = {mark[0]:.4g} 1/s, wc = {mark[1]:.4g} rad/s")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(lo_lim, hi_lim)
@@ -107,7 +115,8 @@ def plot_pi_map(
     ax.set_xlabel(r"integrator gain $k_i$ (1/s)")
     ax.set_ylabel(r"PI corner frequency $\omega_c$ (rad/s)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
+    # Outside the axes: inside, the legend would hide part of the region.
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     if title is None:
         gains = ", ".join(f"{m.maps[i].dc_gain_db:.1f}" for i in indices)
         plants = sorted({m.maps[i].plant for i in indices})
