@@ -81,3 +81,68 @@ def test_default_ki_is_stable_with_margin():
         assert np.abs(loop.closed_loop_poles()).max() < 1
         assert np.abs(loop.with_pi(ki=2 * loop.pi.ki, wc_rad_s=loop.pi.wc_rad_s).closed_loop_poles()).max() < 1
         assert np.sign(loop.pi.ki) == np.sign(make().dc_gain)
+
+
+def _smooth_step(n, start, ramp, height):
+    u = np.zeros(n)
+    u[start:start + ramp] = 0.5 * (1 - np.cos(np.pi * np.arange(ramp) / ramp))
+    u[start + ramp:] = 1.0
+    return u * height
+
+
+def test_preamp_saturation_limits_the_integrator_rate():
+    """A 3 Å approach saturates the pre-amplifier (10 V = 50 x the 0.2 V
+    set-point): y sticks at ln(10 V) and the PI integrates the clipped error,
+    so the command ramps at exactly ki (ln V_set - ln V_sat); recovery is
+    slower than with an unsaturated amplifier."""
+    import math
+
+    out = {}
+    for sat in (10.0, 1e4):
+        loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0,
+                                  preamp_saturation_v=sat, adc=Adc(bits=None, full_scale_v=1.024 * sat))
+        u = _smooth_step(20000, 1000, 20, 3.0 / loop.mech_gain_a_per_v)
+        out[sat] = (loop, simulate(loop, u=u))
+    loop, rec = out[10.0]
+    pinned = np.isclose(rec.y, math.log(10.0), rtol=0, atol=1e-12)
+    assert pinned.sum() >= 10
+    idx = np.flatnonzero(pinned)
+    sl = slice(idx[0] + 3, idx[-1] - 3)
+    slope = np.polyfit(rec.t_s[sl], rec.w[sl], 1)[0]
+    assert slope == pytest.approx(loop.pi.ki * (loop.log_setpoint - math.log(10.0)), rel=1e-6)
+    last = {s: np.flatnonzero(np.abs(r.y - lp.log_setpoint) > 0.5)[-1] for s, (lp, r) in out.items()}
+    assert last[10.0] > last[1e4]
+    assert out[1e4][1].y.max() > math.log(10.0) + 0.5  # without saturation the current overshoots
+
+
+def test_harmonics_grow_as_volterra_orders():
+    """Large gap excursions at 2 kHz (above the pre-amplifier pole, where ln of
+    the filtered exponential is not linear): the 2nd harmonic of y grows as
+    the amplitude, the 3rd as its square."""
+    loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
+    n_blk, settle = 1000, 20000
+    t = np.arange(settle + n_blk)
+    ratios = []
+    for a in (0.1, 0.2):
+        u = a * 3.0 / abs(loop.model.dc_gain) * np.sin(2 * np.pi * 40 * t / n_blk)  # 2 kHz, 40 periods
+        spec = np.fft.rfft(simulate(loop, u=u).y[settle:])
+        ratios.append((abs(spec[80]) / abs(spec[40]), abs(spec[120]) / abs(spec[40])))
+    (h2a, h3a), (h2b, h3b) = ratios
+    assert h2a > 0.02  # harmonics do appear
+    assert h2b / h2a == pytest.approx(2.0, rel=0.05)
+    assert h3b / h3a == pytest.approx(4.0, rel=0.1)
+
+
+def test_crash_is_reported_with_time_and_gap():
+    """Pushing the tip 6 Å toward the sample (gap 7 Å, floor 2 Å) is a crash."""
+    from stmid.errors import TipCrash
+
+    loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0)
+    u = _smooth_step(4000, 1000, 5, 6.0 / loop.mech_gain_a_per_v)
+    with pytest.raises(TipCrash) as info:
+        simulate(loop, u=u)
+    err = info.value
+    assert err.exit_code == 3
+    assert err.gap_a < err.floor_a == 2.0
+    assert 1000 / 50e3 < err.t_s < 1100 / 50e3
+    assert "\n" not in str(err)

@@ -253,7 +253,8 @@ def parse_plan(text: str, *, path: str | os.PathLike[str] | None = None) -> Swee
         try:
             bands.append(Band(**merged))
         except InputError as exc:
-            key = next((k for k in _BAND_KEYS if k in exc.message), "")
+            found = [(exc.message.find(k), k) for k in _BAND_KEYS if k in exc.message]
+            key = min(found)[1] if found else ""
             raise InputError(f"{where}: {exc.message}", path=src, line=_line_of(text, key, i)) from None
     averages = doc.get("averages", 8)
     name = doc.get("name", "")

@@ -1,0 +1,112 @@
+"""Writing a simulated swept-sine campaign directory (SPEC §7).
+
+Files written, all at once through :func:`~stmid.io.atomic.atomic_output_dir`
+(a crash or any error leaves the target untouched):
+
+* ``r2y.csv``, ``r2w.csv``, ``u2y.csv``, ``u2w.csv`` — analyzer-style exports
+  (``---Measurement Setup---`` block, then
+  ``Frequency (Hz),Magnitude (dB),Phase (deg),Coherence``);
+* ``campaign.toml`` — ``fs_hz``, ``[files]``, ``[zoh]`` (enabled, 0 extra
+  samples: the recorded ratios are ``G_d ~ z G``), ``[controller]`` (the PI in
+  the loop), ``[experiment]`` (``simulated_time_s``, ``averages``, ``seed``,
+  ``scanner``, ``plan``);
+* ``plan.toml`` — the plan that was run;
+* ``truth_model.json`` — the small-signal plant the simulator was built from
+  (model JSON of SPEC §7), to compare fits with.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..model import ResonantModel
+from .atomic import atomic_output_dir
+from .campaign import MANIFEST, campaign_toml
+from .dialects import format_analyzer_text
+
+__all__ = ["write_simulated_campaign", "read_plan", "FRF_FILES"]
+
+FRF_FILES = {"r2y": "r2y.csv", "r2w": "r2w.csv", "u2y": "u2y.csv", "u2w": "u2w.csv"}
+
+
+def read_plan(path: str | os.PathLike[str]):
+    """Read a swept-sine plan TOML file (see :func:`stmid.sim.plan.parse_plan`)."""
+    from ..sim.plan import parse_plan
+
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError("no such plan file", path=p) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read plan: {exc}", path=p) from None
+    return parse_plan(text, path=p)
+
+
+def write_simulated_campaign(
+    out_dir: str | os.PathLike[str],
+    *,
+    frfs: Mapping[str, FrequencyResponse],
+    fs_hz: float,
+    ki: float,
+    wc_rad_s: float,
+    simulated_time_s: float,
+    averages: int,
+    plan_toml: str,
+    truth: ResonantModel,
+    scanner: str,
+    seed: int | None,
+    setup: Mapping[str, object],
+) -> Path:
+    """Write the campaign directory ``out_dir``; returns its path.
+
+    Parameters
+    ----------
+    out_dir
+        Target directory (created; existing files of the same names replaced).
+    frfs
+        The four closed-loop FRFs (with coherence).
+    fs_hz, ki, wc_rad_s
+        Loop sampling frequency (Hz) and PI gains (1/s, rad/s) for the manifest.
+    simulated_time_s, averages
+        Physical duration of the experiment (s) and averages per point.
+    plan_toml
+        Text of the plan (written as ``plan.toml``).
+    truth
+        Small-signal plant of the simulated loop.
+    scanner, seed
+        Provenance for ``[experiment]``.
+    setup
+        ``Key: Value`` lines for each file's measurement-setup block.
+    """
+    experiment: dict[str, object] = {
+        "simulated_time_s": float(simulated_time_s),
+        "averages": int(averages),
+        "scanner": scanner,
+        "plan": "plan.toml",
+    }
+    if seed is not None:
+        experiment["seed"] = int(seed)
+    manifest = campaign_toml(
+        fs_hz=fs_hz,
+        files=FRF_FILES,
+        zoh={"enabled": True, "extra_delay_samples": 0},
+        controller={"ki": float(ki), "wc_rad_s": float(wc_rad_s)},
+        experiment=experiment,
+        description=f"simulated swept-sine campaign ({scanner}) written by stmid simulate",
+    )
+    with atomic_output_dir(out_dir) as stage:
+        for key, name in FRF_FILES.items():
+            head = {"Device": "stmid simulate", "Measurement": key, **setup}
+            (stage / name).write_text(format_analyzer_text(frfs[key], dialect="setup-block", setup=head),
+                                      encoding="utf-8", newline="\n")
+        (stage / "plan.toml").write_text(plan_toml, encoding="utf-8", newline="\n")
+        (stage / "truth_model.json").write_text(json.dumps(truth.to_dict(), indent=2) + "\n", encoding="utf-8",
+                                                newline="\n")
+        (stage / MANIFEST).write_text(manifest, encoding="utf-8", newline="\n")
+    return Path(out_dir)
