@@ -115,3 +115,31 @@ def test_bandwidth_above_data_range(tmp_path, capsys):
     write_frf(pyadkin().response(np.geomspace(1.0, 150.0, 100), name="G"), frf)
     rc = main(["pimap", "--frf", str(frf), "--json", str(tmp_path / "p.json")])
     assert rc == 2 and "outside the data range" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("scanner_name", ["pyadkin", "omicron"])
+def test_example_campaign_end_to_end(tmp_path, scanner_name):
+    """data/<scanner> campaign -> stmid fit -> plant_frf.csv -> stmid pimap --frf:
+    the curves from the measured (simulated, noisy, 400-600 point) plant agree with
+    the generating model's: stability within 1 %, ringing and bandwidth within 7 %
+    (the measured grid samples the resonance peaks coarsely)."""
+    from pathlib import Path
+
+    from stmid.reference import scanner
+
+    root = Path(__file__).resolve().parents[1]
+    fit_dir = tmp_path / "fit"
+    assert main(["fit", str(root / "data" / scanner_name), "--out", str(fit_dir)]) == 0
+    js, png = tmp_path / "p.json", tmp_path / "p.png"
+    assert main(["pimap", "--frf", str(fit_dir / "plant_frf.csv"), "--channel", "G", "--json", str(js),
+                 "--out", str(png), "--wc-min", "1e3", "--wc-max", "1e5", "--n-wc", "3"]) == 0
+    d = json.loads(js.read_text())["maps"][0]
+    model = scanner(scanner_name)
+    from stmid.pimap import pi_map
+
+    ref = pi_map(model, wc_rad_s=np.geomspace(1e3, 1e5, 3)).maps[0]
+    assert d["sign_absorbed"] == (1 if model.dc_gain > 0 else -1)
+    np.testing.assert_allclose(d["ki_stability"], ref.ki_stability, rtol=0.01)
+    np.testing.assert_allclose(d["ki_ringing"], ref.ki_ringing, rtol=0.07)
+    np.testing.assert_allclose(d["ki_bandwidth"], ref.ki_bandwidth, rtol=0.07)
+    assert png.stat().st_size > 10_000
