@@ -45,6 +45,7 @@ inside the requested ones.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Any
@@ -62,13 +63,17 @@ from .pimap.plant import PlantGrid, plant_grid
 from .pimap.result import PIMap
 from .units import TWO_PI, mag_from_db
 
-__all__ = ["robust_pi_design", "RobustDesign", "PlantCheck", "DesignError", "loop_figures"]
+__all__ = ["robust_pi_design", "RobustDesign", "PlantCheck", "DesignError", "DesignWarning", "loop_figures"]
 
 Plant = ResonantModel | FrequencyResponse
 
 
 class DesignError(StmidError, ArithmeticError):
-    """The convex design could not start or did not produce an admissible controller."""
+    """The convex design could not start or a convex step failed."""
+
+
+class DesignWarning(UserWarning):
+    """The final design is not admissible for every plant (see its checks)."""
 
 
 @dataclass(frozen=True)
@@ -443,8 +448,14 @@ def robust_pi_design(
     Raises
     ------
     DesignError
-        No stabilising start, solver failure, or a design still not verified
-        after ``max_rounds``.
+        No stabilising start or a solver failure.
+
+    Warns
+    -----
+    DesignWarning
+        The design is still not admissible for every plant after ``max_rounds``
+        (e.g. the bandwidth is unreachable at the lowest DC gain); the result
+        says which plants fail.
     """
     for name, v in (("ringing_db", ringing_db), ("max_sensitivity_db", max_sensitivity_db), ("bandwidth_hz", bandwidth_hz)):
         if not (math.isfinite(v) and v > 0):
@@ -516,13 +527,21 @@ def robust_pi_design(
         if rnd == max_rounds:
             break
         coarse = [_refined(coarse[i], full[i], shape, x, wc_d) if i in bad else coarse[i] for i in range(len(coarse))]
-    return RobustDesign(
+    result = RobustDesign(
         ki=float(x[0]), kp=float(x[1]), wc_rad_s=float(x[0] / x[1]), controller=shape,
         checks=tuple(checks), iterations=iterations, converged=converged, history_ki=tuple(history),
         rounds=rnd, ringing_db=float(ringing_db), max_sensitivity_db=float(max_sensitivity_db),
         bandwidth_hz=float(bandwidth_hz), margin_db=float(margin_db),
         sign_absorbed=tuple(g.sign for g in full),
     )
+    if not result.admissible:
+        failed = ", ".join(f"{c.plant} at {c.dc_gain_db:.1f} dB" for c in result.checks if not (c.admissible and c.sensitivity_ok))
+        warnings.warn(
+            f"robust design is not admissible for {failed} after {rnd} verification round(s)",
+            DesignWarning,
+            stacklevel=2,
+        )
+    return result
 
 
 def _thinned(plant: PlantGrid, n_max: int) -> PlantGrid:

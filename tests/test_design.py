@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from stmid.cli import main
-from stmid.design import robust_pi_design
+from stmid.design import DesignWarning, robust_pi_design
 from stmid.errors import InputError
 from stmid.io import write_frf
 from stmid.io.modelfile import write_model
@@ -116,6 +116,16 @@ def test_measured_plant_set_resonances_plus_minus_10_percent(tmp_path):
     for v, frd in zip(variants, frds):
         lp = Loop(v, truth_grid(v), d.ki, d.kp)
         assert lp.stable() and lp.peak_db() <= 5.0 + 0.01 and lp.s_db() <= 6.0 + 0.01
+
+
+def test_unreachable_bandwidth_warns():
+    """Asking 3 kHz of bandwidth at 48 dB: the best robust PI cannot give it;
+    the result says so per plant and a DesignWarning is raised."""
+    with pytest.warns(DesignWarning, match="not admissible for pyadkin at 48.0 dB"):
+        d = robust_pi_design(pyadkin(), dc_gain_db=[48.0, 60.0], bandwidth_hz=3000.0)
+    low, high = d.checks
+    assert not low.admissible and low.bandwidth_hz < 3000.0 and low.ki_bandwidth > d.ki
+    assert high.admissible and high.bandwidth_hz >= 3000.0
 
 
 def test_design_bad_input():

@@ -312,8 +312,11 @@ def test_sparse_frd_warns_with_frequency():
     """An FRD that steps over the crossing in large phase steps warns, naming it."""
     model = pyadkin().with_dc_gain_db(53.1)
     frd = model.response(np.geomspace(20, 40_000, 60))
-    with pytest.warns(SparseGridWarning, match=r"Hz"):
-        pi_map(frd, wc_rad_s=[1e4])
+    with pytest.warns(SparseGridWarning, match=r"crossing near 1\.346e\+04 Hz") as rec:
+        m = pi_map(frd, wc_rad_s=[1e4]).maps[0]
+    assert rec[0].filename == __file__  # stacklevel points at the caller
+    # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it at 13.46 kHz.
+    assert m.f_crossing_hz[0] == pytest.approx(13460, rel=1e-3)
 
 
 def test_admissible_semantics():
@@ -331,3 +334,25 @@ def test_admissible_semantics():
     wc_mid = math.sqrt(pm.wc_rad_s[k] * pm.wc_rad_s[k + 1])
     up_mid = math.sqrt(pm.upper()[k] * pm.upper()[k + 1])
     assert pm.admissible(0.999 * up_mid, wc_mid) and not pm.admissible(1.001 * up_mid, wc_mid)
+
+
+@pytest.mark.parametrize("model", [lyding(), pyadkin().with_dc_gain_db(59.1)], ids=["lyding", "pyadkin59"])
+def test_model_curves_are_exact_off_grid(model):
+    """With a model, crossings and peaks are refined off the grid: at
+    (ki_stab, f_crossing) the loop passes through -1 (|1 + L| ~ 0), and at
+    (ki_ring, f_peak) |G_img| equals the threshold while no frequency of the
+    independent 20 000-point grid exceeds it."""
+    wc = np.array([1e3, 1e4, 1e5])
+    m = pi_map(model, wc_rad_s=wc).maps[0]
+    f = truth_grid(model)
+    brute = Brute(model, f)
+    gamma = 10 ** 0.25
+    for i, k in enumerate(wc):
+        s = 1j * TWO_PI * m.f_crossing_hz[i]
+        lp = np.sign(model.dc_gain) * m.ki_stability[i] * (1 / s + 1 / k) * model.evaluate_s(s)
+        assert abs(1 + lp) < 1e-9
+        sp = np.array([1j * TWO_PI * m.f_peak_hz[i]])
+        kk = m.ki_ringing[i] * (1 / sp + 1 / k)
+        peak = abs(model.dc_gain * kk / (1 + np.sign(model.dc_gain) * kk * model.evaluate_s(sp)))[0]
+        assert peak == pytest.approx(gamma, rel=1e-9)
+        assert np.max(np.abs(brute.g_img(m.ki_ringing[i], k))) <= gamma * (1 + 1e-9)

@@ -85,6 +85,6 @@ def run(args: argparse.Namespace) -> int:
             fig.savefig(tmp, dpi=120, format=Path(args.out).suffix.lower()[1:])
     atomic_write_text(args.json, text)
     print(d.report())
-    print(f"{'ADMISSIBLE for every plant' if d.admissible else 'NOT admissible for every plant (see table)'}")
+    print("ADMISSIBLE for every plant" if d.admissible else "NOT admissible for every plant (see the table)")
     print("wrote " + " and ".join(x for x in (args.json, args.out) if x))
-    return 0 if d.admissible else 1
+    return 0

@@ -46,7 +46,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..units import TWO_PI
 from .controller import ControllerShape
-from .plant import PlantGrid
+from .plant import PlantGrid, model_phase_rad
 
 __all__ = [
     "PIMapWarning",
@@ -278,8 +278,6 @@ def _refine(
 
     def f(w: NDArray[np.float64]) -> NDArray[np.float64]:
         _, php = shape.response(w, wc)
-        from .plant import model_phase_rad
-
         return model_phase_rad(model, w) + php - target
 
     a, b = np.log(w_lo), np.log(w_hi)

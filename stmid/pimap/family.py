@@ -109,7 +109,7 @@ def map_curves(
     pg = plant.below(shape.nyquist_hz) if math.isfinite(shape.nyquist_hz) else plant
     pg = pg.with_point(bandwidth_hz)
     st = stability_curve(pg, shape, wc_rad_s)
-    warn_unresolved(pg.name, st.unresolved_hz, stacklevel=stacklevel + 1)
+    warn_unresolved(pg.name, st.unresolved_hz, stacklevel=stacklevel)
     rg = ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(ringing_db)))
     if tuning_db == ringing_db:
         conv = back_off * rg.ki
