@@ -22,6 +22,7 @@ from .io import read_frf, write_frf
 from .io.campaign import load_campaign
 from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
+from .design import RobustDesign, robust_pi_design
 from .pimap import PIMap, pi_map
 
 __all__ = [
@@ -40,6 +41,8 @@ __all__ = [
     "ResonantModel",
     "PIMap",
     "pi_map",
+    "robust_pi_design",
+    "RobustDesign",
     "Campaign",
     "Hold",
     "PIController",

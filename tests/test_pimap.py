@@ -356,3 +356,27 @@ def test_model_curves_are_exact_off_grid(model):
         peak = abs(model.dc_gain * kk / (1 + np.sign(model.dc_gain) * kk * model.evaluate_s(sp)))[0]
         assert peak == pytest.approx(gamma, rel=1e-9)
         assert np.max(np.abs(brute.g_img(m.ki_ringing[i], k))) <= gamma * (1 + 1e-9)
+
+
+def test_controller_shapes_closed_forms():
+    """Notch: unit gain at DC and far above, depth_db attenuation at its centre;
+    Tustin digital PI equals python-control's tustin-discretised PI on the unit circle."""
+    control = pytest.importorskip("control")
+    from stmid.pimap import ControllerShape, Notch
+
+    n = Notch(8250.0, damping=0.1, depth_db=20.0)
+    w = TWO_PI * np.array([1e-3, 8250.0, 1e8])
+    h, ph = n.response(w)
+    np.testing.assert_allclose(np.abs(h), [1.0, 0.1, 1.0], rtol=1e-6)
+    np.testing.assert_allclose(ph, np.angle(h), atol=1e-12)
+    fs, wc = 50_000.0, 2e4
+    f = np.geomspace(10.0, 0.49 * fs, 50)
+    wgrid = TWO_PI * f
+    for method, name in (("tustin", "tustin"), ("backward_euler", "backward_diff")):
+        shape = ControllerShape("sampled", fs, method)
+        p, php = shape.response(wgrid, wc)
+        kd = control.c2d(control.tf([1.0, wc], [wc, 0.0]), 1 / fs, method=name)
+        zoh = np.sinc(f / fs) * np.exp(-1j * wgrid / (2 * fs))
+        ref = kd(np.exp(1j * wgrid / fs)) * zoh
+        np.testing.assert_allclose(p, ref, rtol=1e-9)
+        np.testing.assert_allclose(np.exp(1j * php), ref / np.abs(ref), atol=1e-9)
