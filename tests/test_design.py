@@ -118,6 +118,24 @@ def test_measured_plant_set_resonances_plus_minus_10_percent(tmp_path):
         assert lp.stable() and lp.peak_db() <= 5.0 + 0.01 and lp.s_db() <= 6.0 + 0.01
 
 
+def test_sampled_design_verified_with_discrete_pi():
+    """Sampled-data design at 50 kHz, checked with python-control's digital PI
+    (backward Euler) times the hold on an independent grid below Nyquist."""
+    control = pytest.importorskip("control")
+    fs = 50_000.0
+    d = robust_pi_design(pyadkin(), dc_gain_db=[48.0, 60.0], analysis="sampled", fs_hz=fs)
+    assert d.admissible
+    f = np.geomspace(1.0, 0.4999 * fs, 20_000)
+    s = 1j * TWO_PI * f
+    kd = control.tf([d.ki / fs + d.kp, -d.kp], [1.0, -1.0], 1 / fs)  # ki Ts z/(z-1) + kp
+    k = kd(np.exp(s / fs)) * (1 - np.exp(-s / fs)) / (s / fs)
+    for gdb in (48.0, 54.0, 60.0):
+        m = pyadkin().with_dc_gain_db(gdb)
+        loop = k * m.evaluate_s(s)
+        assert 20 * np.log10(np.max(np.abs(m.dc_gain * k / (1 + loop)))) <= 5.0 + 1e-3
+        assert 20 * np.log10(np.max(np.abs(1 / (1 + loop)))) <= 6.0 + 1e-3
+
+
 def test_unreachable_bandwidth_warns():
     """Asking 3 kHz of bandwidth at 48 dB: the best robust PI cannot give it;
     the result says so per plant and a DesignWarning is raised."""

@@ -244,6 +244,13 @@ def test_sampled_matches_discrete_pi_brute_force():
             return np.max(np.abs(gi)) > 10 ** 0.25
 
         assert m.ki_ringing[i] == pytest.approx(first_true(rings), rel=2e-3)
+        # Stability: the -180 deg crossings of the same loop, located by sign
+        # changes of Im L on the grid with Re L < 0 (chord interpolation).
+        lu = kz * g
+        j = np.nonzero((np.sign(lu.imag[:-1]) != np.sign(lu.imag[1:])) & (lu.real[:-1] < 0))[0]
+        t = lu.imag[j] / (lu.imag[j] - lu.imag[j + 1])
+        x = lu.real[j] + t * (lu.real[j + 1] - lu.real[j])
+        assert m.ki_stability[i] == pytest.approx(np.min(-1 / x), rel=1e-4)
     # Nearly continuous at a very high fs.
     fast = pi_map(model, wc_rad_s=wc_list, analysis="sampled", fs_hz=5e7).maps[0]
     cont = pi_map(model, wc_rad_s=wc_list).maps[0]
