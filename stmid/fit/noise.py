@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..frd import FrequencyResponse
 
-__all__ = ["scatter_variance"]
+__all__ = ["scatter_variance", "residual_variance", "point_leverage"]
 
 
 def scatter_variance(g: FrequencyResponse, *, window: int = 15) -> NDArray[np.float64]:
@@ -51,20 +51,52 @@ def scatter_variance(g: FrequencyResponse, *, window: int = 15) -> NDArray[np.fl
 
 
 def residual_variance(
-    g: FrequencyResponse, model_h: NDArray[np.complex128], *, window: int = 15, n_params: int = 0
+    g: FrequencyResponse,
+    model_h: NDArray[np.complex128],
+    *,
+    window: int = 15,
+    leverage: NDArray[np.float64] | None = None,
 ) -> NDArray[np.float64]:
     """Complex-value variance per point from the residual of a fitted model.
 
-    ``|h_k - G_k|^2`` is exponentially distributed with mean ``var_k`` when
-    the model fits to the noise; its running median over ``window`` points
-    divided by ``ln 2``, times ``2N / (2N - n_params)`` for the fitted
-    parameters, estimates ``var_k``.
+    The relative residual ``e_k = |h_k - G_k|^2 / |h_k|^2`` of a least-squares
+    fit has mean ``(1 - l_k) var_k / |h_k|^2`` with the leverage ``l_k`` of the
+    point (the diagonal of the hat matrix; points near a resonance, which fix
+    its parameters, have residuals shrunk by the fit). ``e_k / (1 - l_k)`` is
+    exponentially distributed; its running median over ``window`` points
+    divided by ``ln 2``, times ``|h_k|^2``, estimates ``var_k``.
+
+    Parameters
+    ----------
+    g
+        Data.
+    model_h
+        Fitted response on ``g.f_hz``.
+    window
+        Running-median window (points).
+    leverage
+        Per-point leverage in [0, 1), shape (N,); None means 0.
     """
     if window < 3:
         raise InputError(f"window must be >= 3, got {window}")
-    r2 = np.abs(np.asarray(model_h) - g.h) ** 2
+    mag2 = np.abs(g.h) ** 2
+    e = np.abs(np.asarray(model_h) - g.h) ** 2 / mag2
+    if leverage is not None:
+        lev = np.clip(np.asarray(leverage, dtype=float), 0.0, 0.95)
+        e = e / (1.0 - lev)
     n = len(g)
     size = min(window | 1, n if n % 2 else n - 1)
-    med = scipy.ndimage.median_filter(r2, size=max(size, 1), mode="nearest") / np.log(2.0)
-    med *= 2 * n / max(2 * n - n_params, 1)
-    return np.maximum(med, 1e-16 * np.abs(g.h) ** 2)
+    med = scipy.ndimage.median_filter(e, size=max(size, 1), mode="nearest") / np.log(2.0)
+    return np.maximum(med, 1e-16) * mag2
+
+
+def point_leverage(jacobian: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Leverage per complex point from a weighted residual Jacobian whose
+    rows are the N real parts then the N imaginary parts: the mean of the two
+    diagonal entries of the hat matrix ``J (J^T J)^+ J^T``."""
+    j = np.asarray(jacobian, dtype=float)
+    u, sv, _ = np.linalg.svd(j, full_matrices=False)
+    keep = sv > sv[0] * 1e-12 if sv.size else sv > 0
+    h = np.sum(u[:, keep] ** 2, axis=1)
+    n = j.shape[0] // 2
+    return 0.5 * (h[:n] + h[n:])

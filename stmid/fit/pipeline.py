@@ -18,6 +18,7 @@ Steps, each a function of its own module:
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass, replace
 from typing import Literal
@@ -28,13 +29,13 @@ from numpy.typing import ArrayLike
 from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
-from ..units import DB_PER_NEPER
+from ..units import DB_PER_NEPER, TWO_PI
 from .delay import default_max_delay_s, default_weights, estimate_delay
 from .guard import g1_g2_guard, select_band
-from .noise import residual_variance, scatter_variance
+from .noise import point_leverage, residual_variance, scatter_variance
 from .order import OrderStep, bic, improvement_p_value
 from .result import FitResult, FitWarning, fit_figures
-from .structured import ResidualKind, StructuredFit, refine_structured
+from .structured import PAIR_MAX_FACTOR, ParameterLayout, ResidualKind, StructuredFit, refine_structured
 from .uncertainty import model_uncertainty, parameter_covariance
 from .vectfit import VectorFitResult, vector_fit
 
@@ -50,8 +51,15 @@ _ZERO_KEEP_FACTOR = 2.0
 _POLE_KEEP_FACTOR = 10.0
 #: Relative residual drop required without variances (on top of the F-test).
 _MIN_REL_DROP = 0.02
+#: A zero pair with |damping| above this is tried as a double real zero.
+_DOUBLE_REAL_DAMPING = 0.98
+#: Evaluation budget of each trial refinement while pruning.
+_PRUNE_NFEV = 100
 #: A pole and a zero closer than this (relative distance of the roots) cancel.
 _CANCEL_RTOL = 1e-3
+#: A real pole and a real zero within this relative distance cancel (their
+#: ratio differs from 1 by at most this much anywhere).
+_CANCEL_REAL_RTOL = 0.05
 
 
 @dataclass(frozen=True)
@@ -177,9 +185,12 @@ def fit_plant(
         # scatter, then again from the residual of that first fit.
         first_var = scatter_variance(data)
         chosen, steps = _select(data.with_(variance=first_var), modes, max_modes, alpha, opts)
-        first_model = chosen.fit.model if chosen.fit is not None else chosen.seed
-        n_par = chosen.fit.layout.size if chosen.fit is not None else 2 * chosen.vf.n_poles + 2
-        var = residual_variance(data, first_model.response(data.f_hz).h, n_params=n_par)
+        if chosen.fit is not None:
+            first_h = chosen.fit.model.response(data.f_hz).h
+            lev = point_leverage(chosen.fit.jacobian)
+        else:
+            first_h, lev = chosen.vf.response_h(data.f_hz), None
+        var = residual_variance(data, first_h, leverage=lev)
         chosen, steps = _select(data.with_(variance=var), modes, max_modes, alpha, opts)
         noise_db = float(np.median(DB_PER_NEPER * np.sqrt(var / 2.0) / np.abs(data.h)))
         notes.append(
@@ -287,7 +298,7 @@ def _seed_from_vf(vf: VectorFitResult, f_min: float, f_max: float) -> ResonantMo
         return None
     real_zeros = [z for z in m.real_zeros_hz if abs(z) <= _ZERO_KEEP_FACTOR * f_max]
     zero_pairs = [p for p in m.zero_pairs if p.hz <= _ZERO_KEEP_FACTOR * f_max]
-    pole_pairs = list(m.pole_pairs)
+    pole_pairs = [p for p in m.pole_pairs if p.hz <= PAIR_MAX_FACTOR * f_max]
     real_poles = list(m.real_poles_hz)
     # A pole and a zero closer than _CANCEL_RTOL (relative, in the s-plane)
     # cancel: noise fitted by a doublet, not a mode.
@@ -298,11 +309,24 @@ def _seed_from_vf(vf: VectorFitResult, f_min: float, f_max: float) -> ResonantMo
             pole_pairs.remove(pp)
             zero_pairs.remove(near[0])
     for p in list(real_poles):
-        near = [z for z in real_zeros if abs(z - p) < _CANCEL_RTOL * abs(p)]
+        near = [z for z in real_zeros if abs(z - p) < _CANCEL_REAL_RTOL * abs(p)]
         if near:
             real_poles.remove(p)
             real_zeros.remove(near[0])
-    return ResonantModel(m.dc_gain, m.delay_s, tuple(real_poles), tuple(real_zeros), tuple(pole_pairs), tuple(zero_pairs))
+    # Far roots dropped above the band act like delay: (1 - s/z) ~ e^{-s/z},
+    # 1/(1 - s/p) ~ e^{s/p}; move their first-order phase into the delay.
+    f_cut = _ZERO_KEEP_FACTOR * f_max
+    zeros = vf.zeros_rad_s()
+    far_z = zeros[np.abs(zeros) / TWO_PI > f_cut]
+    poles = vf.poles_rad_s
+    far_p = poles[
+        ((np.abs(poles) / TWO_PI > PAIR_MAX_FACTOR * f_max) & (poles.imag != 0))
+        | ((np.abs(poles) / TWO_PI > _POLE_KEEP_FACTOR * f_max) & (poles.imag == 0))
+    ]
+    delay = m.delay_s + float(np.sum(np.real(1.0 / far_z))) - float(np.sum(np.real(1.0 / far_p)))
+    return ResonantModel(
+        m.dc_gain, max(delay, 0.0), tuple(real_poles), tuple(real_zeros), tuple(pole_pairs), tuple(zero_pairs)
+    )
 
 
 def _candidate(
@@ -326,29 +350,35 @@ def _candidate(
     # else jointly with a vector fit at the order with one real pole. A joint
     # search at a high order is flat (extra poles and zeros mimic delay), so
     # the ladder carries the refined delay upwards.
-    if delay_hint_s is None:
-        n_delay = min(orders, key=lambda n: abs(n - (2 * modes + 1)))
-        try:
-            de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
-        except InputError:
-            return None
-        delay_s, vf_at_delay = de.delay_s, (n_delay, de.vector_fit)
-    else:
-        delay_s, vf_at_delay = float(delay_hint_s), (-1, None)
-    for n in orders:
-        if n == vf_at_delay[0] and vf_at_delay[1] is not None:
-            vf = vf_at_delay[1]
-        else:
+    n_delay = min(orders, key=lambda n: abs(n - (2 * modes + 1)))
+    vfs: list[tuple[int, VectorFitResult]] = []
+    try:
+        de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
+    except InputError:
+        de = None
+    delays = [] if de is None else [de.delay_s]
+    if de is not None and de.vector_fit is not None:
+        vfs.append((n_delay, de.vector_fit))
+    if delay_hint_s is not None:
+        delays.append(float(delay_hint_s))
+    for delay_s in delays:
+        for n in orders:
+            if any(k == n and v.delay_s == delay_s for k, v in vfs):
+                continue
             try:
-                vf = vector_fit(data.f_hz, data.h, n_poles=n, weights=weights, delay_s=delay_s)
+                vfs.append((n, vector_fit(data.f_hz, data.h, n_poles=n, weights=weights, delay_s=delay_s)))
             except InputError:
                 continue
+    for n, vf in vfs:
         seed = _seed_from_vf(vf, f_min, f_max)
         if seed is None or _count_pairs(seed) != modes:
             continue
-        err = vf.response_h(data.f_hz) - data.h
+        # Score the seed itself (what the refinement starts from), with its
+        # own parameter count, so that dropped factors count against it.
+        err = seed.response(data.f_hz).h - data.h
         chi2 = float(np.sum((weights * np.abs(err)) ** 2)) * (2.0 if known else 1.0)
-        score = bic(chi2, 2 * n + 2, n_obs, known_variance=known)
+        n_seed = ParameterLayout.of(seed, f_ref_hz=f_max).size
+        score = bic(chi2, n_seed, n_obs, known_variance=known)
         if best is None or score < best[0]:
             best = (score, seed, vf)
     if best is None:
@@ -381,29 +411,66 @@ def _removal_candidates(fit: StructuredFit, f_min: float, f_max: float) -> list[
     for k, (p, sd) in enumerate(zip(m.zero_pairs, unc["zero_pairs"])):
         if doubtful(p.hz, sd["hz"]):
             out.append(replace(m, zero_pairs=m.zero_pairs[:k] + m.zero_pairs[k + 1 :]))
+    for k, p in enumerate(m.zero_pairs):
+        # A zero pair at |damping| -> 1 is a double real zero (same parameter count).
+        if abs(p.damping) >= _DOUBLE_REAL_DAMPING:
+            z = math.copysign(p.hz, p.damping)
+            out.append(
+                replace(m, zero_pairs=m.zero_pairs[:k] + m.zero_pairs[k + 1 :], real_zeros_hz=m.real_zeros_hz + (z, z))
+            )
+    for i, p in enumerate(m.real_poles_hz):
+        for k, z in enumerate(m.real_zeros_hz):
+            if abs(z - p) < 0.2 * abs(p):
+                out.append(
+                    replace(
+                        m,
+                        real_poles_hz=m.real_poles_hz[:i] + m.real_poles_hz[i + 1 :],
+                        real_zeros_hz=m.real_zeros_hz[:k] + m.real_zeros_hz[k + 1 :],
+                    )
+                )
     return out
 
 
 def _prune(data: FrequencyResponse, fit: StructuredFit, opts: _Options, alpha: float = 0.05) -> StructuredFit:
     """Drop doubtful real factors and zero pairs while the fit does not get
-    significantly worse (p-value of the chi-square rise >= ``alpha``)."""
+    significantly worse (p-value of the chi-square rise >= ``alpha``).
+
+    Trials are short complex-residual refinements (``_PRUNE_NFEV``
+    evaluations); the pruned model, if any, is refined fully at the end."""
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
+    if not _removal_candidates(fit, f_min, f_max):
+        return fit
+
+    def quick(m: ResonantModel) -> StructuredFit:
+        return refine_structured(
+            data, m, residual="complex", max_delay_s=opts.t_max, max_nfev=min(opts.max_nfev, _PRUNE_NFEV)
+        )
+
+    cur = quick(fit.model)
+    pruned = False
     while True:
         trials = []
-        for m in _removal_candidates(fit, f_min, f_max):
+        for m in _removal_candidates(cur, f_min, f_max):
             try:
-                trials.append(_refine(data, m, opts))
+                trials.append(quick(m))
             except InputError:
                 continue
         if not trials:
-            return fit
+            break
         best = min(trials, key=lambda r: r.chi2)
-        p = improvement_p_value(
-            best.chi2, best.layout.size, fit.chi2, fit.layout.size, dof_large=fit.dof, known_variance=fit.known_variance
-        )
-        if p < alpha:
-            return fit
-        fit = best
+        if best.layout.size >= cur.layout.size:
+            # same parameter count (a pair turned into two real zeros): take it
+            # unless it fits worse by more than chance
+            if best.chi2 > cur.chi2 + 2.0:
+                break
+        else:
+            p = improvement_p_value(
+                best.chi2, best.layout.size, cur.chi2, cur.layout.size, dof_large=cur.dof, known_variance=cur.known_variance
+            )
+            if p < alpha:
+                break
+        cur, pruned = best, True
+    return _refine(data, cur.model, opts) if pruned else fit
 
 
 def _refine(data: FrequencyResponse, seed: ResonantModel, opts: _Options) -> StructuredFit:

@@ -40,6 +40,9 @@ __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structure
 
 ResidualKind = Literal["log", "complex"]
 
+#: Pair frequencies are bounded to ``[f_min/10, PAIR_MAX_FACTOR * f_max]``:
+#: a pair far above the band is indistinguishable from delay and gain.
+PAIR_MAX_FACTOR = 2.0
 #: Bounds of the damping ratios.
 POLE_DAMPING_BOUNDS = (1e-6, 0.999)
 ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
@@ -146,16 +149,17 @@ class ParameterLayout:
         return lng, jac
 
     def bounds(self, f_min_hz: float, f_max_hz: float, max_delay_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Lower and upper bounds: corner and pair frequencies within a decade
-        of the band, dampings as in the module docstring, ``0 <= T <= max_delay_s``."""
+        """Lower and upper bounds: real corners within [f_min/100, 10 f_max],
+        pairs within [f_min/10, PAIR_MAX_FACTOR f_max], dampings as in the
+        module docstring, ``0 <= T <= max_delay_s``."""
         sl = self.slices()
         lo = np.full(self.size, -np.inf)
         hi = np.full(self.size, np.inf)
         lo[1], hi[1] = 0.0, max(max_delay_s * 1e6, 1e-9)
         if not self.fit_delay:
             lo[1], hi[1] = -1e-12, 1e-12
-        f_lo, f_hi = np.log(f_min_hz / 10.0), np.log(f_max_hz * 10.0)
-        lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / 100.0), f_hi
+        f_lo, f_hi = np.log(f_min_hz / 10.0), np.log(f_max_hz * PAIR_MAX_FACTOR)
+        lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / 100.0), np.log(f_max_hz * 10.0)
         nu_max = self.f_ref_hz / (f_min_hz / 100.0)
         lo[sl["rz"]], hi[sl["rz"]] = -nu_max, nu_max
         for key, (dlo, dhi) in (("pp", POLE_DAMPING_BOUNDS), ("zp", ZERO_DAMPING_BOUNDS)):
