@@ -209,10 +209,14 @@ def ringing_curve(
                     lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma), lw[cc - 1], lw[cc + 1]
                 )
                 val = _lower_at(plant, shape, np.exp(x), wcr, gamma)
-                better = val < best[rr]
-                for r_, v_, x_ in zip(rr[better], val[better], x[better]):
-                    if v_ < best[r_]:
-                        best[r_], wbest[r_] = v_, math.exp(x_)
+                row_min = np.full(rows.size, np.inf)
+                np.minimum.at(row_min, rr, val)
+                at_min = val == row_min[rr]
+                x_min = np.full(rows.size, np.nan)
+                x_min[rr[at_min]] = x[at_min]
+                upd = row_min < best
+                best = np.where(upd, row_min, best)
+                wbest = np.where(upd, np.exp(x_min), wbest)
         found = np.isfinite(best)
         ki[sl] = np.where(found, best, np.nan)
         fpk[sl] = np.where(found, wbest / TWO_PI, np.nan)
