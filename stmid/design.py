@@ -20,9 +20,13 @@ design grid::
           |C_i K| <= gamma |1 + L_i|        (||G_img||_inf <= gamma)
 
 Both constraints are non-convex; they are replaced by the standard inner
-convex approximation around the previous iterate ``L0`` (Karimi & Galdic,
-"Data-driven fixed-structure H-infinity controller design", and
-Karimi & Kammer, 2017), using ``|z| >= Re{conj(z0) z} / |z0|``::
+convex approximation around the previous iterate ``L0`` (the frequency-domain
+data-driven approach of A. Karimi and G. Galdos, "Fixed-order H-infinity
+controller design for nonparametric models by convex optimization",
+Automatica 2010; A. Karimi and Y. Zhu, "Robust H-infinity controller design
+using frequency-domain data", IFAC 2014; A. Karimi and C. Kammer, Automatica
+2017), using
+``|z| >= Re{conj(z0) z} / |z0|``::
 
     Re{conj(1 + L0)(1 + L)} / |1 + L0| >= 1 / S_max              (linear)
     |C_i K| <= gamma Re{conj(1 + L0)(1 + L)} / |1 + L0|           (second-order cone)
