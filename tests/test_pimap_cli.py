@@ -48,6 +48,17 @@ def test_model_family_json_and_plot(tmp_path, model_file, capsys):
     assert "robust (all maps)" in capsys.readouterr().out
 
 
+def test_resonance_spread_plant_set(tmp_path, model_file):
+    js = tmp_path / "p.json"
+    rc = main(["pimap", str(model_file), "--json", str(js), "--n-wc", "3", "--wc-min", "1e3", "--wc-max", "1e5",
+               "--resonance-spread", "0.1", "--dc-gain-db", "53.1"])
+    assert rc == 0
+    d = json.loads(js.read_text())
+    assert [m["plant"] for m in d["maps"]] == ["pyadkin x0.9", "pyadkin x1", "pyadkin x1.1"]
+    ups = np.array([[min(a, b) for a, b in zip(m["ki_stability"], m["ki_ringing"])] for m in d["maps"]])
+    np.testing.assert_allclose(d["robust"]["ki_upper"], ups.min(axis=0), rtol=1e-12)
+
+
 def test_frf_input(tmp_path):
     f = truth_grid(lyding(), f_min=5.0, f_max=40_000.0)
     frf = tmp_path / "plant.csv"
