@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from stmid import FrequencyResponse, ResonantModel
@@ -387,3 +389,26 @@ def test_controller_shapes_closed_forms():
         ref = kd(np.exp(1j * wgrid / fs)) * zoh
         np.testing.assert_allclose(p, ref, rtol=1e-9)
         np.testing.assert_allclose(np.exp(1j * php), ref / np.abs(ref), atol=1e-9)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    cp=st.floats(1e-3, 1e3),
+    re=st.floats(-1e3, 1e3),
+    im=st.floats(-1e3, 1e3),
+    gamma=st.floats(0.2, 10.0),
+)
+def test_threshold_sets_against_direct_evaluation(cp, re, im, gamma):
+    """The per-frequency set {ki > 0 : |C ki P| > gamma |1 + ki G_lp|} from the
+    quadratic equals the set found by evaluating the inequality directly."""
+    from stmid.pimap.curves import threshold_sets
+
+    glp = complex(re, im)
+    lo, hi = threshold_sets(np.array([cp * cp]), np.array([glp]), gamma)
+    lo, hi = float(lo[0]), float(hi[0])
+    ks = np.geomspace(1e-6, 1e6, 2001)
+    inside = ks * cp > gamma * np.abs(1 + ks * glp)
+    claimed = (ks > lo) & (ks < hi)
+    # Points within 1e-7 (relative) of an end can go either way in floating point.
+    near = np.isclose(ks, lo, rtol=1e-7) | np.isclose(ks, hi, rtol=1e-7)
+    assert np.array_equal(inside[~near], claimed[~near])
