@@ -85,10 +85,11 @@ def plot_pi_map(
     lo_lim, hi_lim = _ki_limits(m, indices)
     wc = m.wc_rad_s
     several = len(indices) > 1
+    named = len({m.maps[i].plant for i in indices}) > 1
     for n, i in enumerate(indices):
         c = m.maps[i]
         col = _COLORS[n % len(_COLORS)] if several else "tab:blue"
-        tag = f" ({c.dc_gain_db:.1f} dB)" if several else ""
+        tag = (f" ({c.plant}, {c.dc_gain_db:.1f} dB)" if named else f" ({c.dc_gain_db:.1f} dB)") if several else ""
         ax.plot(c.ki_stability, wc, "-", color=col, lw=1.8, label=f"stability $k_{{i,stab}}$" + tag)
         ax.plot(c.ki_ringing, wc, "--", color=col, lw=1.5, label=f"ringing {m.ringing_db:g} dB" + tag)
         ax.plot(c.ki_bandwidth, wc, ":", color=col, lw=1.8, label=f"bandwidth {m.bandwidth_hz:g} Hz" + tag)
