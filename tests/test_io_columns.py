@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from stmid import InputError
@@ -18,6 +19,11 @@ CASES = [
     ("f/Hz", "freq_hz", ""),
     ("f_hz", "freq_hz", ""),
     ("Frequency", "freq_hz", ""),
+    ("Frequency (rad/s)", "freq_rad_s", ""),
+    ("omega [rad/sec]", "freq_rad_s", ""),
+    ("Frequency (cycles)", "ignore", "Frequency (cycles)"),
+    ("Magnitude (dB SPL)", "mag_db", ""),
+    ("Level (dBFS)", "mag_db", ""),
     ("TR1: Gain (Real)", "re", "TR1"),
     ("TR1: Gain (Imag)", "im", "TR1"),
     ("TR1: Gain (dB)", "mag_db", "TR1"),
@@ -69,7 +75,8 @@ def test_classify(header, meaning, trace):
 
 def test_frequency_scales():
     assert FREQ_SCALE == {
-        "freq_hz": 1.0, "freq_khz": 1e3, "freq_mhz": 1e6, "freq_ghz": 1e9, "freq_millihz": 1e-3
+        "freq_hz": 1.0, "freq_khz": 1e3, "freq_mhz": 1e6, "freq_ghz": 1e9, "freq_millihz": 1e-3,
+        "freq_rad_s": 1 / (2 * np.pi),
     }
 
 

@@ -305,3 +305,11 @@ def test_rohde_schwarz_style_prefixed_re_im(tmp_path):
     fr = read_frf(_write(tmp_path / "zna.csv", body))
     _check(fr)
     assert fr.meta["trace"] == "Trc1_S21"
+
+
+def test_angular_frequency_column(tmp_path):
+    body = "Frequency (rad/s)\tMagnitude (dB)\tPhase (deg)\n" + "\n".join(
+        f"{2 * np.pi * f!r}\t{d!r}\t{p!r}" for f, d, p in zip(FL, DBL, DEGL))
+    _check(read_frf(_write(tmp_path / "matlab.txt", body)))
+    headerless = "\n".join(f"{2 * np.pi * f!r} {h.real!r} {h.imag!r}" for f, h in zip(FL, HL))
+    _check(read_frf(_write(tmp_path / "w.dat", headerless), columns="freq_rad_s,re,im"))

@@ -16,11 +16,12 @@ is read as ``20 log10`` of an amplitude ratio: analyzers label ratio traces dBm
 (Moku's Math column), see docs/formats.md.
 
 Only :data:`HINT_NAMES` are accepted in a ``columns=`` hint (SPEC §7 names plus
-``freq_mhz`` and ``variance``).
+``freq_mhz``, ``freq_rad_s`` and ``variance``).
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -46,6 +47,7 @@ Meaning = Literal[
     "freq_mhz",
     "freq_ghz",
     "freq_millihz",
+    "freq_rad_s",
     "mag_db",
     "mag_lin",
     "phase_deg",
@@ -68,6 +70,7 @@ HINT_NAMES: tuple[str, ...] = (
     "freq_hz",
     "freq_khz",
     "freq_mhz",
+    "freq_rad_s",
     "mag_db",
     "mag_lin",
     "phase_deg",
@@ -86,12 +89,14 @@ FREQ_SCALE: dict[str, float] = {
     "freq_mhz": 1e6,
     "freq_ghz": 1e9,
     "freq_millihz": 1e-3,
+    "freq_rad_s": 1.0 / (2.0 * math.pi),
 }
 
 # Quantity words (lower case, whole words) and the kind they announce.
 _WORDS: dict[str, str] = {}
 for _kind, _words in {
-    "freq": "frequency frequencies freq frq frequenz frequenzen frequence fréquence f",
+    "freq": "frequency frequencies freq frq frequenz frequenzen frequence fréquence f omega "
+    "kreisfrequenz",
     "mag": (
         "magnitude mag gain amplitude ampl abs betrag amplitudengang verstärkung "
         "verstaerkung level pegel spl impedance impedanz modulus mod"
@@ -162,6 +167,10 @@ def _unit_kind(unit: str) -> str | None:
     low = u.lower().replace(" ", "")
     if low in _FREQ_UNITS_LOWER:
         return _FREQ_UNITS_LOWER[low]
+    if low in ("rad/s", "rad/sec", "rad·s^-1", "rad*s^-1", "rads^-1", "rad/s."):
+        return "freq_rad_s"
+    if low.startswith("db"):  # "dB SPL", "dBFS", "dB re 1 V"
+        return "db"
     return _UNITS.get(low)
 
 
@@ -171,7 +180,9 @@ _TRAILING_SEP = re.compile(
 )
 # After a bare blank or underscore only units that cannot be a trace label count
 # ("Phase deg", "mag_db"; not the "A" of "Channel A").
-_STRICT_KINDS = {"freq_hz", "freq_khz", "freq_mhz", "freq_ghz", "db", "deg", "rad", "re", "im"}
+_STRICT_KINDS = {
+    "freq_hz", "freq_khz", "freq_mhz", "freq_ghz", "freq_millihz", "db", "deg", "rad", "re", "im"
+}
 
 
 def _split_unit(text: str) -> tuple[str, str | None]:
@@ -298,6 +309,9 @@ def classify(index: int, header: str) -> Column:
         if kind is not None and kind != "neutral":
             return Column(index, text, _meaning([], kind), "")
     meaning = _meaning(kinds, unit)
+    if meaning == "freq_hz" and unit is None and _TRAILING_GROUP.match(text):
+        # "Frequency (cycles)": a unit we do not know is not silently Hz.
+        meaning = "ignore"
     trace = _trace_name(rest, quantity) if meaning != "ignore" else text
     return Column(index, text, meaning, trace)
 

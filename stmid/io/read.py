@@ -43,7 +43,7 @@ def read_frf(
     columns
         Meaning of each column, SPEC §7 names (``freq_hz``, ``freq_khz``,
         ``mag_db``, ``mag_lin``, ``phase_deg``, ``phase_rad``, ``re``, ``im``,
-        ``coherence``, ``ignore``; also ``freq_mhz``, ``variance``), one per
+        ``coherence``, ``ignore``; also ``freq_mhz``, ``freq_rad_s``, ``variance``), one per
         column; a comma-separated string is accepted. Required for headerless
         files; overrides a header (``channel`` is then not used). Not for
         Touchstone or stmid CSV files.
