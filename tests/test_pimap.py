@@ -412,3 +412,19 @@ def test_threshold_sets_against_direct_evaluation(cp, re, im, gamma):
     # Points within 1e-7 (relative) of an end can go either way in floating point.
     near = np.isclose(ks, lo, rtol=1e-7) | np.isclose(ks, hi, rtol=1e-7)
     assert np.array_equal(inside[~near], claimed[~near])
+
+
+def test_frd_low_frequency_phase_warns_and_override_silences():
+    """An FRD starting where the phase has already turned 60 deg: its DC gain
+    is not its first point; the user is warned and can pass it."""
+    model = ResonantModel(300.0, 0.0, (5.0,), (), ((3000.0, 0.2),))
+    f = np.geomspace(8.66, 5e4, 2000)  # atan(8.66/5) = 60 deg at the first point
+    frd = model.response(f)
+    with pytest.warns(UserWarning, match="60 deg from the real axis") as rec:
+        pi_map(frd, wc_rad_s=[1e3, 1e4])
+    assert rec[0].filename == __file__
+    a = pi_map(frd, wc_rad_s=[1e3, 1e4], frd_dc_gain=300.0).maps[0]
+    b = pi_map(model, wc_rad_s=[1e3, 1e4]).maps[0]
+    # (Ringing differs: this plant's G_img peaks near 5 Hz, below the data.)
+    np.testing.assert_allclose(a.ki_stability, b.ki_stability, rtol=1e-4)
+    np.testing.assert_allclose(a.ki_bandwidth, b.ki_bandwidth, rtol=1e-6)

@@ -46,7 +46,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..units import TWO_PI
 from .controller import ControllerShape
-from .plant import PlantGrid, model_phase_rad
+from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad
 
 __all__ = [
     "PIMapWarning",
@@ -64,14 +64,6 @@ MAX_PHASE_STEP_DEG = 45.0
 _BISECT_ITER = 60
 #: Cap on complex elements per chunk of the (n_wc, N) work arrays.
 _CHUNK = 1_500_000
-
-
-class PIMapWarning(UserWarning):
-    """A PI-map result is suspect (see the message)."""
-
-
-class SparseGridWarning(PIMapWarning):
-    """Measured data too sparse to resolve a -180 deg crossing."""
 
 
 def threshold_sets(

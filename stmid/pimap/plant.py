@@ -21,6 +21,7 @@ map is for ``sign(C) K``; :attr:`PlantGrid.sign` reports which sign was absorbed
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -33,6 +34,8 @@ from ..model import ResonantModel
 from ..units import TWO_PI, mag_from_db
 
 __all__ = [
+    "PIMapWarning",
+    "SparseGridWarning",
     "PlantGrid",
     "plant_grid",
     "model_grid",
@@ -40,6 +43,17 @@ __all__ = [
     "DEFAULT_POINTS_PER_DECADE",
     "DEFAULT_POINTS_PER_BANDWIDTH",
 ]
+
+class PIMapWarning(UserWarning):
+    """A PI-map input or result is suspect (see the message)."""
+
+
+class SparseGridWarning(PIMapWarning):
+    """Measured data too sparse to resolve a -180 deg crossing."""
+
+
+#: Lowest-frequency phase (deg) beyond which the sign of an FRD's DC gain is doubtful.
+MAX_DC_PHASE_DEG = 45.0
 
 #: Base density of the automatic model grid (log-spaced points per decade).
 DEFAULT_POINTS_PER_DECADE = 200
@@ -292,6 +306,15 @@ def plant_grid(
         if dc_gain is None:
             c = abs(h0)
             sign = 1 if h0.real >= 0 else -1
+            ph0 = math.degrees(math.atan2(sign * h0.imag, sign * h0.real))
+            if abs(ph0) > MAX_DC_PHASE_DEG:
+                warnings.warn(
+                    f"{plant.name or 'FRD'}: phase at the lowest frequency {plant.f_hz[0]:g} Hz is "
+                    f"{ph0:.0f} deg from the real axis, so the DC gain taken from it "
+                    f"({sign * c:.4g}) is doubtful; give the DC gain explicitly (frd_dc_gain)",
+                    PIMapWarning,
+                    stacklevel=3,
+                )
         else:
             if not (math.isfinite(dc_gain) and dc_gain != 0):
                 raise InputError(f"dc_gain must be finite and non-zero, got {dc_gain!r}")
