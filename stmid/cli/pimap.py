@@ -54,8 +54,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n-wc", type=int, default=161, help="number of wc values, log-spaced (default 161)")
     p.add_argument("--bandwidth-hz", type=float, default=200.0, help="required bandwidth, Hz (default 200)")
     p.add_argument("--ringing-db", type=float, default=5.0, help="ringing threshold, dB (default 5)")
-    p.add_argument("--tuning-db", type=float, default=None,
-                   help="threshold of the conventional tuning model, dB (default: --ringing-db)")
+    p.add_argument("--tuning-db", type=float, default=5.0,
+                   help="ringing threshold of the conventional tuning model, dB (default 5, SPEC 5)")
     p.add_argument("--back-off", type=float, default=0.5, help="conventional tuning back-off factor (default 0.5)")
     p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to map, dB")
     p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range for the robust region, dB")
@@ -140,7 +140,7 @@ def run(args: argparse.Namespace) -> int:
         dc_gain_db=dc_gains(args),
         bandwidth_hz=args.bandwidth_hz,
         ringing_db=args.ringing_db,
-        tuning_db=args.ringing_db if args.tuning_db is None else args.tuning_db,
+        tuning_db=args.tuning_db,
         back_off=args.back_off,
         analysis="sampled" if args.sampled else "continuous",
         fs_hz=args.fs if args.sampled else None,
