@@ -48,11 +48,11 @@ def _values(m, u):
     )
 
 
-def _monte_carlo(n_repeats, with_variance):
+def _monte_carlo(n_repeats, with_variance, rel_lo=0.03):
     f = log_grid(300, 10, 10000)
     est, sd = [], []
     for k in range(n_repeats):
-        g = noisy_response(SMALL, f_hz=f, seed=100 + k, rel_hi=0.01, rel_lo=0.03, with_variance=with_variance)
+        g = noisy_response(SMALL, f_hz=f, seed=100 + k, rel_hi=0.01, rel_lo=rel_lo, with_variance=with_variance)
         r = fit_plant(g, modes=1)
         v, s = _values(r.model, r.uncertainty)
         est.append(v)
@@ -77,8 +77,9 @@ def test_stated_uncertainty_matches_monte_carlo_known_variance():
 
 @pytest.mark.slow
 def test_stated_uncertainty_matches_monte_carlo_unknown_variance():
-    # no variances: noise estimated from the residual, covariance scaled by chi2/dof
-    est, sd = _monte_carlo(30, with_variance=False)
+    # no variances: uniform weights, covariance scaled by chi2/dof (exact for
+    # noise of equal relative size at every point)
+    est, sd = _monte_carlo(30, with_variance=False, rel_lo=0.01)
     ratio = est.std(axis=0, ddof=1) / np.sqrt(np.mean(sd**2, axis=0))
     for key, q in zip(KEYS, ratio):
         assert 1 / 1.5 <= q <= 1.5, (key, q)

@@ -32,7 +32,7 @@ from ..model import ResonantModel
 from ..units import DB_PER_NEPER, TWO_PI
 from .delay import default_max_delay_s, default_weights, estimate_delay
 from .guard import g1_g2_guard, select_band
-from .noise import point_leverage, residual_variance, scatter_variance
+from .noise import scatter_variance
 from .order import OrderStep, bic, improvement_p_value
 from .result import FitResult, FitWarning, fit_figures
 from .structured import PAIR_MAX_FACTOR, ParameterLayout, ResidualKind, StructuredFit, refine_structured
@@ -53,6 +53,9 @@ _POLE_KEEP_FACTOR = 10.0
 _MIN_REL_DROP = 0.02
 #: A zero pair with |damping| above this is tried as a double real zero.
 _DOUBLE_REAL_DAMPING = 0.98
+#: Without variances, stop adding modes once the residual rms is below this
+#: multiple of the scatter noise estimate.
+_NOISE_STOP = 1.2
 #: Evaluation budget of each trial refinement while pruning.
 _PRUNE_NFEV = 100
 #: A pole and a zero closer than this (relative distance of the roots) cancel.
@@ -179,27 +182,20 @@ def fit_plant(
         )
     known = data.variance is not None
     if known:
-        chosen, steps = _select(data, modes, max_modes, alpha, opts)
+        chosen, steps = _select(data, modes, max_modes, alpha, opts, noise_rms=None)
     else:
-        # No variances: weight by the noise estimated from the data's own
-        # scatter, then again from the residual of that first fit.
-        first_var = scatter_variance(data)
-        chosen, steps = _select(data.with_(variance=first_var), modes, max_modes, alpha, opts)
-        if chosen.fit is not None:
-            first_h = chosen.fit.model.response(data.f_hz).h
-            lev = point_leverage(chosen.fit.jacobian)
-        else:
-            first_h, lev = chosen.vf.response_h(data.f_hz), None
-        var = residual_variance(data, first_h, leverage=lev)
-        chosen, steps = _select(data.with_(variance=var), modes, max_modes, alpha, opts)
-        noise_db = float(np.median(DB_PER_NEPER * np.sqrt(var / 2.0) / np.abs(data.h)))
+        # No variances: uniform weights in log-magnitude and phase, the
+        # F-test for orders, and the noise level from the data's own
+        # point-to-point scatter to stop adding modes once the residual is
+        # down at it (SPEC §4 "stop before fitting noise").
+        noise_rel = float(np.median(np.sqrt(scatter_variance(data) / 2.0) / np.abs(data.h)))
+        chosen, steps = _select(data, modes, max_modes, alpha, opts, noise_rms=noise_rel)
         notes.append(
-            "no variances given: noise estimated from the fit residual "
-            f"(15-point running median), median {noise_db:.3g} dB / {np.degrees(noise_db / DB_PER_NEPER):.3g} deg rms"
+            "no variances given: noise estimated from the point-to-point scatter "
+            f"(second differences, 15-point running median): {DB_PER_NEPER * noise_rel:.3g} dB / "
+            f"{np.degrees(noise_rel):.3g} deg rms"
         )
-        if chosen.fit is not None:
-            chosen = replace(chosen, fit=replace(chosen.fit, known_variance=False))
-    data_used = data if known else data.with_(variance=None)
+    data_used = data
 
     if method == "structured":
         sf = chosen.fit
@@ -262,13 +258,20 @@ def fit_plant(
 
 
 def _select(
-    data: FrequencyResponse, modes: int | str, max_modes: int, alpha: float, opts: _Options
+    data: FrequencyResponse,
+    modes: int | str,
+    max_modes: int,
+    alpha: float,
+    opts: _Options,
+    *,
+    noise_rms: float | None,
 ) -> tuple[_Candidate, tuple[OrderStep, ...]]:
-    """Automatic or forced order on ``data`` (which carries variances)."""
+    """Automatic or forced order on ``data``; ``noise_rms`` is the per-component
+    noise of ``ln h`` when ``data`` has no variances."""
     weights = default_weights(data)
     if modes == "auto":
         limit = min(max_modes, _max_modes_for(len(data)))
-        chosen, steps = _auto_order(data, weights, limit, alpha, opts)
+        chosen, steps = _auto_order(data, weights, limit, alpha, opts, noise_rms=noise_rms)
         return chosen, tuple(steps)
     return _forced_order(data, weights, int(modes), opts), ()
 
@@ -498,6 +501,13 @@ def _score(c: _Candidate, data: FrequencyResponse, weights: np.ndarray) -> tuple
     return chi2, n_par, 2 * len(data) - n_par
 
 
+def _rms_of(c: _Candidate) -> float:
+    """rms of the log residual per component (nepers / radians), unweighted fits."""
+    if c.fit is not None:
+        return math.sqrt(c.fit.chi2 / max(c.fit.jacobian.shape[0], 1))
+    return c.vf.rms_rel / math.sqrt(2.0)
+
+
 def _delay_of(c: _Candidate) -> float:
     """Best delay estimate a candidate offers (refined if available)."""
     return c.fit.model.delay_s if c.fit is not None else c.seed.delay_s
@@ -534,6 +544,8 @@ def _auto_order(
     limit: int,
     alpha: float,
     opts: _Options,
+    *,
+    noise_rms: float | None = None,
 ) -> tuple[_Candidate, list[OrderStep]]:
     """Add modes while the improvement is significant (one order look-ahead)."""
     known = data.variance is not None
@@ -568,6 +580,8 @@ def _auto_order(
             if misses >= 2:
                 break
         if known and best_score[0] / max(best_score[2], 1) < 1.0 and misses >= 1:
+            break
+        if noise_rms is not None and ok and _rms_of(best) <= _NOISE_STOP * noise_rms:
             break
     if best is None:
         raise InputError(

@@ -110,7 +110,7 @@ class ParameterLayout:
         zp = x[sl["zp"]].reshape(-1, 2)
         return ResonantModel(
             dc_gain=self.sign * float(np.exp(x[0])),
-            delay_s=max(float(x[1]) * 1e-6, 0.0),
+            delay_s=float(x[1]) * 1e-6 if x[1] > 1e-9 else 0.0,
             real_poles_hz=tuple(float(np.exp(v)) for v in x[sl["rp"]]),
             real_zeros_hz=tuple(self.f_ref_hz / float(v) for v in x[sl["rz"]]),
             pole_pairs=tuple(Pair(float(np.exp(a)), float(b)) for a, b in pp),
