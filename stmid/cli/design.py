@@ -34,6 +34,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--notch-depth-db", type=float, default=20.0, help="notch depth, dB (default 20)")
     p.add_argument("--ringing-db", type=float, default=5.0, help="bound on ||G_img|| above DC, dB (default 5)")
     p.add_argument("--max-sensitivity-db", type=float, default=6.0, help="bound on ||S||, dB (default 6)")
+    p.add_argument("--margin-db", type=float, default=0.05,
+                   help="tightening of both bounds inside the design, dB (default 0.05; raise it for noisy data)")
     p.add_argument("--bandwidth-hz", type=float, default=200.0, help="bandwidth to report against, Hz (default 200)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
     p.add_argument("--fs", type=float, default=50_000.0, help="sampling frequency for --sampled, Hz")
@@ -67,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
     )
     d = robust_pi_design(
         plants, dc_gain_db=gains, ringing_db=args.ringing_db, max_sensitivity_db=args.max_sensitivity_db,
-        bandwidth_hz=args.bandwidth_hz, **common,
+        bandwidth_hz=args.bandwidth_hz, margin_db=args.margin_db, **common,
     )
     out = d.to_dict()
     out["inputs"] = [str(p) for p in args.plants]
