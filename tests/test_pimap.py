@@ -20,7 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq
 
-from stmid import FrequencyResponse, ResonantModel
+from stmid import ResonantModel
 from stmid.errors import InputError
 from stmid.pimap import PIMap, SparseGridWarning, pi_map, wc_grid
 from stmid.reference import lyding, omicron, pyadkin
