@@ -12,7 +12,6 @@ from stmid.reference import pyadkin
 from stmid.sim.campaign import simulate_campaign
 from stmid.sim.loop import StmLoop
 from stmid.sim.plan import Band, SweepPlan
-from stmid.units import TWO_PI
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +26,7 @@ def test_campaign_reads_back_unchanged(pyadkin_campaign):
     camp = load_campaign(out)
     assert camp.fs_hz == 50_000.0
     assert camp.n_averages == res.averages == 8
-    assert camp.hold.enabled and camp.hold.extra_delay_samples == 0
+    assert camp.hold.enabled is False and camp.hold.extra_delay_samples == 0
     loop = StmLoop.from_model(pyadkin())
     assert camp.declared_pi.ki == pytest.approx(loop.pi.ki, rel=1e-15)
     assert camp.meta["simulated_time_s"] == pytest.approx(res.simulated_time_s, rel=1e-15)
@@ -39,30 +38,43 @@ def test_campaign_reads_back_unchanged(pyadkin_campaign):
 
 
 def test_joint_division_reproduces_the_model(pyadkin_campaign):
-    """G1 = u2y/u2w from the written files, divided by z, against the truth:
-    above 40 Hz it equals the exact sampled-data plant G_d / z within the
-    reported noise (rms z-score < 2; below 40 Hz the default 0.005 Å/s drift
-    biases w by up to 2 %, deterministic in every window, as drift does on the
-    instrument: the seed masks < 40 Hz), and the model G of eq. (3.14) within 1 % (median)
-    and 5 % (90th percentile) up to 12.5 kHz, where aliasing is < 0.2 %."""
+    """G1 = u2y/u2w computed here from the written files against the truth.
+
+    The default campaign is recorded as an analyzer would (D/A output and
+    pre-amplifier output), so G1 is G itself ([zoh] disabled). Above 40 Hz
+    it equals G of eq. (3.14) within the reported noise (rms z-score < 2;
+    below 40 Hz the default 0.005 Å/s drift biases w by up to 2 %, the same
+    in every window, as drift does on the instrument: the seed masks
+    < 40 Hz); median error < 1 %, 90th percentile < 5 %."""
     out, _ = pyadkin_campaign
     u2y, u2w = read_frf(out / "u2y.csv"), read_frf(out / "u2w.csv")
     f = u2y.f_hz
-    s = 1j * TWO_PI * f
-    z = (1 - np.exp(-s / 50e3)) / (s / 50e3)
-    g1 = u2y.h / u2w.h / z
-    loop = StmLoop.from_model(pyadkin())
-    gd_over_z = loop.plant_discrete_response(f) / z
+    g1 = u2y.h / u2w.h
+    truth = pyadkin().response(f).h
     camp = load_campaign(out)
-    g1_var = camp.plant().g1.variance
-    zscore = np.abs(g1 - gd_over_z) / np.sqrt(g1_var)
+    assert camp.hold.enabled is False
+    est = camp.plant()
+    np.testing.assert_allclose(est.g1.h, g1, rtol=1e-9)  # the workbench's division agrees
+    zscore = np.abs(g1 - truth) / np.sqrt(est.g1.variance)
     assert np.sqrt(np.mean(zscore[f > 40.0] ** 2)) < 2.0
-    band = f <= 12500.0
-    rel = np.abs(g1[band] / pyadkin().response(f[band]).h - 1)
+    rel = np.abs(g1 / truth - 1)
     assert np.median(rel) < 0.01
     assert np.quantile(rel, 0.9) < 0.05
-    # the lead's division gives the same G1
-    np.testing.assert_allclose(camp.plant().g1.h, g1, rtol=1e-9)
+
+
+def test_digital_recording_gives_g_d(tmp_path):
+    """Recording the controller's sequences: u2y/u2w = G_d (exact ZOH
+    discretisation, ~ z G), and the campaign enables the hold."""
+    plan = SweepPlan((Band(f_start_hz=500.0, f_stop_hz=12000.0, points=6, amplitude_r=0.05, amplitude_u=2e-5,
+                           periods=20),), averages=6)
+    simulate_campaign(tmp_path / "d", scanner="pyadkin", plan=plan, record="digital", seed=2)
+    camp = load_campaign(tmp_path / "d")
+    assert camp.hold.enabled is True
+    g1 = camp.u2y.h / camp.u2w.h
+    gd = StmLoop.from_model(pyadkin()).plant_discrete_response(camp.u2y.f_hz)
+    est = camp.plant()  # divides by z: compare on that scale with its variance
+    sd = np.sqrt(est.g1.variance) * np.abs(g1 / est.g1.h)
+    assert np.all(np.abs(g1 - gd) < 5 * sd + 1e-3 * np.abs(gd)), (np.abs(g1 - gd) / sd)
 
 
 def test_simulated_time_is_the_plan_duration(pyadkin_campaign):

@@ -31,14 +31,21 @@ PLAN = SweepPlan(
 
 def test_noise_free_sweep_equals_linear_truth():
     """Without noise, drift or quantisation the lock-in over whole periods gives
-    the linear closed-loop FRFs (SPEC §2, sampled-data form) within 0.3 %
-    and 0.2 deg; the 20 Hz point is simulated as several runs (split averages)."""
+    the linear closed-loop FRFs (SPEC §2, sampled-data form, analog and
+    digital recording) within 0.3 % and 0.2 deg; the 20 Hz point is
+    simulated as several runs (split averages)."""
     loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
     jobs = build_jobs(PLAN, loop.fs_hz)
     assert sum(1 for j in jobs if j.injection == "r" and j.point == 0) == 3  # 0.2 s windows + settling > 0.25 s
-    res = run_sweep(loop, PLAN, seed=None)
+    for record in ("analog", "digital"):
+        res = run_sweep(loop, PLAN, seed=None, record=record)
+        _check_truth(loop, res, record)
+
+
+def _check_truth(loop, res, record):
+    assert res.record == record
     for name, fr in res.frfs.items():
-        truth = loop.linear_frfs(fr.f_hz)[name]
+        truth = loop.linear_frfs(fr.f_hz, record=record)[name]
         ratio = fr.h / truth
         np.testing.assert_allclose(np.abs(ratio), 1.0, rtol=0, atol=3e-3, err_msg=name)
         np.testing.assert_allclose(np.degrees(np.angle(ratio)), 0.0, rtol=0, atol=0.2, err_msg=name)
@@ -72,7 +79,7 @@ def test_reported_variance_matches_the_errors():
     res = run_sweep(loop, plan, seed=3)
     z = []
     for name, fr in res.frfs.items():
-        truth = loop.linear_frfs(fr.f_hz)[name]
+        truth = loop.linear_frfs(fr.f_hz, record="analog")[name]
         z.append(np.abs(fr.h - truth) ** 2 / fr.variance)
         # coherence and variance describe the same scatter: var ~ |h|^2 (1-g2)/(g2 n) * n/(n-1)
         n = 6

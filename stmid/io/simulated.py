@@ -6,8 +6,9 @@ Files written, all at once through :func:`~stmid.io.atomic.atomic_output_dir`
 * ``r2y.csv``, ``r2w.csv``, ``u2y.csv``, ``u2w.csv`` — analyzer-style exports
   (``---Measurement Setup---`` block, then
   ``Frequency (Hz),Magnitude (dB),Phase (deg),Coherence``);
-* ``campaign.toml`` — ``fs_hz``, ``[files]``, ``[zoh]`` (enabled, 0 extra
-  samples: the recorded ratios are ``G_d ~ z G``), ``[controller]`` (the PI in
+* ``campaign.toml`` — ``fs_hz``, ``[files]``, ``[zoh]`` (disabled for analog
+  recordings, whose ratios are ``G`` itself; enabled with 0 extra samples
+  for digital ones, whose ratios are ``G_d ~ z G``), ``[controller]`` (the PI in
   the loop), ``[experiment]`` (``simulated_time_s``, ``averages``, ``seed``,
   ``scanner``, ``plan``);
 * ``plan.toml`` — the plan that was run;
@@ -62,6 +63,7 @@ def write_simulated_campaign(
     scanner: str,
     seed: int | None,
     setup: Mapping[str, object],
+    hold_enabled: bool = False,
 ) -> Path:
     """Write the campaign directory ``out_dir``; returns its path.
 
@@ -83,6 +85,9 @@ def write_simulated_campaign(
         Provenance for ``[experiment]``.
     setup
         ``Key: Value`` lines for each file's measurement-setup block.
+    hold_enabled
+        ``[zoh] enabled``: False for analog recordings (``u2y/u2w = G``),
+        True for the controller's sequences (``u2y/u2w = G_d ~ z G``).
     """
     experiment: dict[str, object] = {
         "simulated_time_s": float(simulated_time_s),
@@ -95,7 +100,7 @@ def write_simulated_campaign(
     manifest = campaign_toml(
         fs_hz=fs_hz,
         files=FRF_FILES,
-        zoh={"enabled": True, "extra_delay_samples": 0},
+        zoh={"enabled": bool(hold_enabled), "extra_delay_samples": 0},
         controller={"ki": float(ki), "wc_rad_s": float(wc_rad_s)},
         experiment=experiment,
         description=f"simulated swept-sine campaign ({scanner}) written by stmid simulate",

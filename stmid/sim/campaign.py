@@ -13,7 +13,7 @@ from ..model import ResonantModel
 from ..reference import scanner as reference_scanner
 from .loop import StmLoop
 from .plan import SweepPlan, plan_to_toml
-from .sweep import SweepResult, default_plan, run_sweep
+from .sweep import Record, SweepResult, default_plan, run_sweep
 
 __all__ = ["simulate_campaign"]
 
@@ -25,6 +25,7 @@ def simulate_campaign(
     plan: SweepPlan | None = None,
     loop: StmLoop | None = None,
     seed: int | None = 0,
+    record: Record = "analog",
     progress: Callable[[float], None] | None = None,
 ) -> SweepResult:
     """Simulate the swept-sine campaign of ``scanner`` and write ``out_dir``.
@@ -42,6 +43,10 @@ def simulate_campaign(
         with all defaults (phi = 4 eV, PI from :func:`~.loop.default_ki`).
     seed
         Noise seed (``None``: fresh entropy).
+    record
+        ``"analog"`` (analyzer on the D/A and pre-amplifier outputs; the
+        campaign's hold is disabled) or ``"digital"`` (the controller's
+        sequences; hold enabled). See :func:`~.sweep.run_sweep`.
     progress
         Called with the fraction done (0..1) while simulating.
 
@@ -56,7 +61,7 @@ def simulate_campaign(
     name = scanner if isinstance(scanner, str) else (model.name or "model")
     loop = loop or StmLoop.from_model(model)
     plan = plan or default_plan(loop)
-    result = run_sweep(loop, plan, seed=seed, progress=progress)
+    result = run_sweep(loop, plan, seed=seed, record=record, progress=progress)
     setup = {
         "Scanner": name,
         "Sampling Frequency (Hz)": f"{loop.fs_hz:g}",
@@ -65,6 +70,8 @@ def simulate_campaign(
         "Averages": result.averages,
         "Points": len(result.frfs["u2y"]),
         "Seed": "none" if seed is None else seed,
+        "Recorded": "D/A output and pre-amplifier output (analog)" if record == "analog"
+        else "controller sequences y[n], w[n] (digital)",
     }
     write_simulated_campaign(
         out_dir,
@@ -79,5 +86,6 @@ def simulate_campaign(
         scanner=name,
         seed=seed,
         setup=setup,
+        hold_enabled=record == "digital",
     )
     return result

@@ -10,7 +10,7 @@ One sample ``n`` of the loop, in order:
    path exactly (:func:`.plant.sample_path`); the tip displacement is
    evaluated at Gauss nodes, the junction (eq. 3.1) turns each into a
    current, and the pre-amplifier's first-order filter integrates the current
-   with the same quadrature (3 nodes on each side of the delay's step) to give
+   with the same quadrature (4 Gauss nodes on each side of the delay's step) to give
    ``V[n+1]``, plus input noise, clipped at saturation.
 
 The small-signal linearisation of these steps is the exact zero-order-hold
@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,7 +50,7 @@ from .plant import (
     split_preamp_pole,
 )
 
-__all__ = ["StmLoop", "LaneState", "run_block", "default_ki", "BlockOutput", "Recording", "simulate"]
+__all__ = ["StmLoop", "LaneState", "run_block", "default_ki", "BlockOutput", "Recording", "simulate", "zoh_response"]
 
 #: Loop bandwidth aimed at by :func:`default_ki` (Table 4.1: ~200 Hz).
 DEFAULT_BANDWIDTH_HZ = 200.0
@@ -229,21 +230,36 @@ class StmLoop:
         a, b, c = self._plant_discrete()
         return discrete_response(a, b, c, np.asarray(f_hz, dtype=float), self.ts_s)
 
-    def linear_frfs(self, f_hz: NDArray[np.float64]) -> dict[str, NDArray[np.complex128]]:
+    def linear_frfs(
+        self, f_hz: NDArray[np.float64], *, record: Literal["digital", "analog"] = "digital"
+    ) -> dict[str, NDArray[np.complex128]]:
         """Small-signal closed-loop responses of the simulated loop (SPEC §2).
 
-        The simulator injects and records digital sequences, so the outer
-        conversions of SPEC's formulas are absent and its ``z K z`` / ``z G``
-        are the sampled-data ``K_d`` and ``G_d``:
-        ``r2w = K_d/(1+K_d G_d)``, ``r2y = K_d G_d/(1+K_d G_d)``,
-        ``u2w = 1/(1+K_d G_d)``, ``u2y = G_d/(1+K_d G_d)``.
-        Hence ``u2y/u2w = G_d ~ z G`` as in eq. (3.9).
+        The injections r and u are digital sequences added inside the
+        controller. With ``record="digital"`` y and w are recorded as the
+        controller's sequences, so SPEC's ``z K z`` and ``z G`` are the
+        sampled-data ``K_d`` and ``G_d`` and the outer conversions are 1:
+        ``r2w = K_d S``, ``r2y = K_d G_d S``, ``u2w = S``, ``u2y = G_d S`` with
+        ``S = 1/(1 + K_d G_d)``; then ``u2y/u2w = G_d ~ z G`` (eq. 3.9, up to
+        aliasing).
+
+        With ``record="analog"`` an analyzer records the held D/A output (its
+        component at ``w`` is ``z(jw)`` times the sequence's) and the
+        pre-amplifier output normalised by its DC level (``G(jw)`` times the
+        analog command): ``r2w = z K_d S``, ``r2y = G z K_d S``,
+        ``u2w = z S``, ``u2y = G z S``; then ``u2y/u2w = G`` exactly.
         """
         f = np.asarray(f_hz, dtype=float)
         g = self.plant_discrete_response(f)
         k = self.pi.response(f)
         s = 1.0 / (1.0 + k * g)
-        return {"r2w": k * s, "r2y": k * g * s, "u2w": s, "u2y": g * s}
+        if record == "digital":
+            return {"r2w": k * s, "r2y": k * g * s, "u2w": s, "u2y": g * s}
+        if record != "analog":
+            raise InputError(f"record must be 'digital' or 'analog', got {record!r}")
+        z = zoh_response(f, self.ts_s)
+        gc = self.plant_model.response(f).h
+        return {"r2w": z * k * s, "r2y": gc * z * k * s, "u2w": z * s, "u2y": gc * z * s}
 
     def closed_loop_poles(self) -> NDArray[np.complex128]:
         """Eigenvalues of the linearised discrete closed loop (stable if all |.| < 1)."""
@@ -294,6 +310,12 @@ class StmLoop:
         st.f[lanes] = np.outer(w0_v, e["f_unit"])
         st.s[lanes] = w0_v / self.pi.ki
         st.v[lanes] = e["v_set"]
+
+
+def zoh_response(f_hz: NDArray[np.float64], ts_s: float) -> NDArray[np.complex128]:
+    """SPEC §1 hold model ``z(jw) = (1 - exp(-jw Ts)) / (jw Ts)``."""
+    x = 1j * TWO_PI * np.asarray(f_hz, dtype=float) * ts_s
+    return (1.0 - np.exp(-x)) / x
 
 
 def _without_delay(m: ResonantModel) -> ResonantModel:
@@ -354,6 +376,7 @@ class BlockOutput:
     y: NDArray[np.float64]
     w: NDArray[np.float64]
     peak_log_ratio: NDArray[np.float64]
+    current_phasor: NDArray[np.complex128] | None = None
 
 
 def _engine_matrices(loop: StmLoop) -> dict:
@@ -412,6 +435,8 @@ def run_block(
     disturbance_log: NDArray[np.float64],
     noise_v: NDArray[np.float64],
     resets: dict[int, tuple[NDArray[np.intp], NDArray[np.float64]]] | None = None,
+    node_phasor: NDArray[np.complex128] | None = None,
+    phasor_resets: dict[int, tuple[NDArray[np.intp], NDArray[np.complex128]]] | None = None,
 ) -> BlockOutput:
     """Advance ``L`` lanes by ``C`` samples in place.
 
@@ -432,11 +457,19 @@ def run_block(
     resets
         ``{c: (lanes, w0)}``: before step ``c`` put ``lanes`` at equilibrium
         for commands ``w0`` (a new run starting in those lanes).
+    node_phasor
+        Optional (L, q + 1) complex weights ``c_q``; when given, each step
+        also records ``sum_q c_q i(t_n + sigma_q) / i_d`` per lane (used for
+        the analog lock-in of the current, see :mod:`.sweep`). Updated in
+        place by ``phasor_resets``.
+    phasor_resets
+        ``{c: (lanes, rows)}``: before step ``c`` set those lanes' weights.
 
     Returns
     -------
     BlockOutput
-        ``y``, ``w`` and the interval peak of ``ln(i/i_d)``, each (C, L).
+        ``y``, ``w`` and the interval peak of ``ln(i/i_d)``, each (C, L),
+        and the current phasor sums (C, L) when ``node_phasor`` is given.
     """
     e = loop._engine
     m, nf, iw, w_r, a_pre = e["m"], e["nf"], e["iw"], e["w_r"], e["a_pre"]
@@ -450,6 +483,8 @@ def run_block(
     w_out = np.empty((n_steps, n_lanes))
     pk_out = np.empty((n_steps, n_lanes))
     resets = resets or {}
+    phasor_resets = phasor_resets or {}
+    cur_out = None if node_phasor is None else np.empty((n_steps, n_lanes), dtype=complex)
     f, s, v = st.f, st.s, st.v
     with np.errstate(over="ignore", invalid="ignore"):
         for i in range(n_steps):
@@ -457,6 +492,9 @@ def run_block(
                 st.f, st.s, st.v = f, s, v
                 loop.reset_lanes(st, *resets[i])
                 f, s, v = st.f, st.s, st.v
+            if i in phasor_resets:
+                lanes_i, rows_i = phasor_resets[i]
+                node_phasor[lanes_i] = rows_i
             if quantise:
                 y = np.rint(v * inv_lsb)
                 np.maximum(y, 1.0, out=y)
@@ -480,6 +518,8 @@ def run_block(
             arg += disturbance_log[i][:, None]
             pk_out[i] = arg.max(axis=1)
             np.exp(arg, out=arg)
+            if cur_out is not None:
+                cur_out[i] = (arg * node_phasor).sum(axis=1)
             v_new = arg @ w_r
             v_new += a_pre * v
             v_new += noise_v[i]
@@ -489,7 +529,7 @@ def run_block(
             y_out[i] = y
             w_out[i] = w
     st.f, st.s, st.v = f, s, v
-    return BlockOutput(y_out, w_out, pk_out)
+    return BlockOutput(y_out, w_out, pk_out, cur_out)
 
 
 @dataclass(frozen=True)

@@ -321,7 +321,7 @@ def _phi_gamma(a: NDArray[np.float64], b: NDArray[np.float64], t: float) -> tupl
     return e[:n, :n], e[:n, n]
 
 
-def sample_path(ss: StateSpace, *, delay_s: float, ts_s: float, nodes_per_part: int = 3) -> SampledPath:
+def sample_path(ss: StateSpace, *, delay_s: float, ts_s: float, nodes_per_part: int = 4) -> SampledPath:
     """Exact ZOH discretisation of ``ss`` with input delay ``delay_s``.
 
     Parameters

@@ -26,6 +26,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,7 +34,7 @@ from numpy.typing import NDArray
 from ..errors import InputError, TipCrash
 from ..frd import FrequencyResponse
 from ..units import TWO_PI
-from .loop import StmLoop, run_block
+from .loop import StmLoop, run_block, zoh_response
 from .plan import Band, SweepPlan
 
 __all__ = ["Job", "build_jobs", "SweepResult", "run_sweep", "default_plan", "FREQ_RTOL", "experiment_time_s"]
@@ -41,6 +42,9 @@ __all__ = ["Job", "build_jobs", "SweepResult", "run_sweep", "default_plan", "FRE
 #: Largest relative move of a plan frequency to fit whole periods in whole samples.
 FREQ_RTOL = 1e-4
 INJECTIONS = ("r", "u")
+#: What the analyzer records: the controller's sequences, or the analog
+#: D/A output and pre-amplifier output (see :meth:`StmLoop.linear_frfs`).
+Record = Literal["analog", "digital"]
 
 
 #: Longest simulated run (s): a point whose settling plus averages take longer
@@ -160,6 +164,8 @@ class SweepResult:
         Loop samples simulated for the experiment.
     averages
         Averages per point.
+    record
+        What was recorded (``"analog"`` or ``"digital"``).
     """
 
     frfs: dict[str, FrequencyResponse]
@@ -167,6 +173,7 @@ class SweepResult:
     wall_time_s: float
     samples: int
     averages: int
+    record: Record = "analog"
     jobs: tuple[Job, ...] = field(repr=False, default=())
 
 
@@ -195,16 +202,47 @@ class _JobData:
             self.noise = np.zeros(n)
         self.y = np.empty(n)
         self.w = np.empty(n)
+        self.cur = np.empty(n, dtype=complex)
+        p = loop.path
+        row = np.zeros(p.sigma_s.size + 1, dtype=complex)
+        row[:-1] = p.weights_s / ts * np.exp(-1j * TWO_PI * job.f_hz * p.sigma_s)
+        self.phasor_row = row
 
 
-def _demodulate(job: Job, y: NDArray[np.float64], w: NDArray[np.float64], ts: float) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """Per-window ratios (Y_b / R, W_b / R) of a finished run, shape (blocks,) each.
+
+    Digital: lock-in of the sequences ``y[n]``, ``w[n]``. Analog: the held
+    command's continuous lock-in is ``z(jw)`` times the sequence's; the
+    analog ``y`` is the log of the pre-amplifier output, whose component is
+    taken as the sequence's, ``Y_d``, times the ratio of the continuous to the
+    sampled lock-in of the pre-amplifier output ``V``: ``Y = Y_d V_a / V_d``
+    with ``V_a = P0(jw)`` times the continuous lock-in of ``i(t)/i_d`` (Gauss
+    nodes of every interval). In the small-signal limit this is exactly
+    ``V_a / V_set`` (``u2y/u2w = G``); for large signals it keeps the
+    logarithm's linearity and removes only the sampling's aliasing.
+    """
+    ts = loop.ts_s
     n0, nb, a = job.n_settle, job.n_block, job.blocks
+    sl = slice(n0, n0 + a * nb)
     arg = TWO_PI * job.f_hz * ts * (n0 + np.arange(nb))
     basis = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)  # (nb, 2): Re, Im of exp(-j arg)
     ref = -1j * job.amplitude  # phasor of amplitude * sin
-    yb = y[n0:n0 + a * nb].reshape(a, nb) @ basis
-    wb = w[n0:n0 + a * nb].reshape(a, nb) @ basis
-    return (yb[:, 0] + 1j * yb[:, 1]) / ref, (wb[:, 0] + 1j * wb[:, 1]) / ref
+
+    def lockin(x: NDArray[np.float64]) -> NDArray[np.complex128]:
+        p = x[sl].reshape(a, nb) @ basis
+        return p[:, 0] + 1j * p[:, 1]
+
+    yb, wb = lockin(d.y) / ref, lockin(d.w) / ref
+    if record == "digital":
+        return yb, wb
+    v_set = loop._engine["v_set"]
+    v_d = lockin(np.exp(d.y) / v_set)
+    ph = np.exp(-1j * arg) * (2.0 / nb)
+    v_a = d.cur[sl].reshape(a, nb) @ ph
+    if loop.preamp.pole_hz is not None:
+        v_a = v_a / (1.0 + 1j * job.f_hz / loop.preamp.pole_hz)
+    return yb * (v_a / v_d), wb * complex(zoh_response(np.array([job.f_hz]), ts)[0])
 
 
 def _stats(hb: NDArray[np.complex128]) -> tuple[complex, float, float]:
@@ -223,6 +261,7 @@ def run_sweep(
     seed: int | None = 0,
     max_lanes: int = 256,
     chunk: int = 2048,
+    record: Record = "analog",
     progress: Callable[[float], None] | None = None,
 ) -> SweepResult:
     """Run the swept-sine experiment ``plan`` on ``loop``.
@@ -239,6 +278,12 @@ def run_sweep(
         Points simulated side by side (speed only; results do not change).
     chunk
         Samples per block of lanes (speed only).
+    record
+        ``"analog"`` (default): the analyzer records the D/A output and the
+        pre-amplifier output, so ``u2y/u2w = G`` and the campaign's hold is
+        disabled; ``"digital"``: the controller's sequences, ``u2y/u2w = G_d``
+        (``~ z G`` with aliasing), hold enabled. See
+        :meth:`~.loop.StmLoop.linear_frfs`.
     progress
         Called with the fraction of work done (0..1) after each block.
 
@@ -285,7 +330,14 @@ def run_sweep(
     for i, job in enumerate(first):
         if job is not None:
             data[job.index] = _JobData(loop, job, seed)
+    if record not in ("analog", "digital"):
+        raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
     st = loop.new_lanes(np.array([data[j.index].w0 if j is not None else 0.0 for j in first]))
+    nq = loop.path.sigma_s.size + 1
+    phasor = np.zeros((n_lanes, nq), dtype=complex)
+    for i, job in enumerate(first):
+        if job is not None:
+            phasor[i] = data[job.index].phasor_row
     done_work = 0
     while True:
         active = [r for r, lane in enumerate(rows) if current(int(lane)) is not None]
@@ -295,6 +347,7 @@ def run_sweep(
             keep = np.array(active)
             rows = rows[keep]
             st.f, st.s, st.v = st.f[keep], st.s[keep], st.v[keep]
+            phasor = phasor[keep]
         c = chunk
         nr = rows.size
         sp = np.full((c, nr), loop.log_setpoint)
@@ -302,6 +355,7 @@ def run_sweep(
         dist = np.zeros((c, nr))
         noise = np.zeros((c, nr))
         resets: dict[int, tuple[list[int], list[float]]] = {}
+        presets: dict[int, tuple[list[int], list[NDArray[np.complex128]]]] = {}
         segments: list[tuple[int, int, Job, int, int]] = []
         for r, lane in enumerate(rows):
             lane = int(lane)
@@ -315,6 +369,9 @@ def run_sweep(
                     resets.setdefault(filled, ([], []))
                     resets[filled][0].append(r)
                     resets[filled][1].append(data[job.index].w0)
+                    presets.setdefault(filled, ([], []))
+                    presets[filled][0].append(r)
+                    presets[filled][1].append(data[job.index].phasor_row)
                 d = data[job.index]
                 p = pos[lane]
                 m = min(c - filled, job.n_total - p)
@@ -331,6 +388,8 @@ def run_sweep(
         out = run_block(
             loop, st, setpoint=sp, command=cmd, disturbance_log=dist, noise_v=noise,
             resets={k: (np.array(v[0]), np.array(v[1])) for k, v in resets.items()},
+            node_phasor=phasor if record == "analog" else None,
+            phasor_resets={k: (np.array(v[0]), np.array(v[1])) for k, v in presets.items()},
         )
         for r, filled, job, p, m in segments:
             d = data.get(job.index)
@@ -347,9 +406,11 @@ def run_sweep(
                 continue
             d.y[p:p + m] = out.y[filled:filled + m, r]
             d.w[p:p + m] = out.w[filled:filled + m, r]
+            if out.current_phasor is not None:
+                d.cur[p:p + m] = out.current_phasor[filled:filled + m, r]
             done_work += m
             if p + m == job.n_total:
-                results[job.index] = _demodulate(job, d.y, d.w, ts)
+                results[job.index] = _demodulate(loop, job, d, record)
                 del data[job.index]
         if progress is not None:
             progress(min(1.0, done_work / total_work))
@@ -357,7 +418,7 @@ def run_sweep(
         raise _crash_error(loop, plan, *crash)
     frfs = _assemble(jobs, results)
     sim_time = experiment_time_s(jobs, loop.fs_hz)
-    return SweepResult(frfs, sim_time, time.perf_counter() - t_wall, total_work, plan.averages, tuple(jobs))
+    return SweepResult(frfs, sim_time, time.perf_counter() - t_wall, total_work, plan.averages, record, tuple(jobs))
 
 
 def _crash_error(loop: StmLoop, plan: SweepPlan, t_s: float, job: Job, peak: float) -> TipCrash:
@@ -417,24 +478,27 @@ def default_plan(
     """A sensible swept-sine plan for ``loop`` designed from its model.
 
     * log-spaced broad bands from ``f_min_hz`` to ``f_max_hz`` (default
-      1.5 x the highest model feature, at most 0.3 fs), half a decade wide
+      0.4 fs = 20 kHz), half a decade wide
       below 1 kHz so that the amplitudes follow the loop's rejection;
     * a narrow linear band of 9 points across every lightly damped pole or
       zero pair (``|zeta| < 0.05``), width +-4 zeta, so that the peaks are
       sampled;
-    * injection amplitudes per band such that the predicted peak excursion of
-      ``ln i`` (the gap in nepers, before the pre-amplifier) stays at
-      ``gap_excursion_np`` (0.1 Np = 0.05 Å at 4 eV: linear within 0.2 %),
-      rounded down to 1-2-5 steps; r amplitudes at most 1 Np;
-    * settling of at least 4 decay times of the slowest pole pair in or near
-      (+-10 %) each band.
+    * injection amplitudes per band such that the predicted excursion of
+      ``ln i`` (the gap in nepers) stays below ``gap_excursion_np`` (0.1 Np =
+      0.05 Å at 4 eV: linear within about 0.2 %), counting the command at the
+      injected frequency and its hold images at ``f + k fs`` (|k| <= 4), which
+      a mechanical model with direct feed-through (Lyding) passes to the
+      gap; rounded down to 1-2-5 steps; r amplitudes at most 1 Np;
+    * settling of at least 8 decay times of the slowest closed-loop mode in
+      or near (+-10 %) each band (at least 20 ms); the sine fades in over
+      the first half of it.
     """
     model = loop.model
     fs = loop.fs_hz
     feats = [p.hz for p in model.pole_pairs] + [p.hz for p in model.zero_pairs]
     feats += [abs(f) for f in model.real_poles_hz + model.real_zeros_hz]
     if f_max_hz is None:
-        f_max_hz = min(0.3 * fs, max(1.5 * max(feats, default=1000.0), 2000.0))
+        f_max_hz = 0.4 * fs
     if not (0 < f_min_hz < f_max_hz < fs / 2):
         raise InputError(f"default plan needs 0 < f_min_hz < f_max_hz < Nyquist, got {f_min_hz:g}, {f_max_hz:g}")
     edges = [f_min_hz]
@@ -442,11 +506,15 @@ def default_plan(
         if f_min_hz < e < f_max_hz:
             edges.append(e)
     edges.append(f_max_hz)
-    pole_tau = [(p.hz, 1.0 / (abs(p.damping) * TWO_PI * p.hz)) for p in model.pole_pairs if p.damping != 0]
+    # decay times of the closed loop's modes (linearised, sampled-data)
+    lam = loop.closed_loop_poles()
+    lam = lam[(np.abs(lam) > 0) & (np.abs(lam) < 1)]
+    mode_f = np.abs(np.angle(lam)) * fs / TWO_PI
+    mode_tau = -loop.ts_s / np.log(np.abs(lam))
 
     def settle_for(lo: float, hi: float) -> float:
-        taus = [tau for f, tau in pole_tau if 0.9 * lo <= f <= 1.1 * hi]
-        return max([0.02] + [4.0 * t for t in taus])
+        near = (mode_f >= 0.9 * lo) & (mode_f <= 1.1 * hi)
+        return float(max(0.02, 8.0 * mode_tau[near].max())) if near.any() else 0.02
 
     specs = []
     for i, (lo, hi) in enumerate(zip(edges, edges[1:])):
@@ -466,12 +534,18 @@ def default_plan(
         specs.append(dict(f_start_hz=lo, f_stop_hz=hi, points=9, spacing="lin", periods=20, settle_periods=10.0,
                           settle_min_s=settle_for(lo, hi), label=f"{kind}{p.hz:.0f}Hz"))
     bands = []
+    k_j = loop.junction.k_per_a
     for spec in specs:
         f = Band(amplitude_r=1.0, amplitude_u=1.0, **spec).frequencies_hz()
-        fr = loop.linear_frfs(f)
-        pre = np.ones_like(f) if loop.preamp.pole_hz is None else np.abs(1.0 / (1.0 + 1j * f / loop.preamp.pole_hz))
-        x_r = np.max(np.abs(fr["r2y"]) / pre)
-        x_u = np.max(np.abs(fr["u2y"]) / pre)
+        fr = loop.linear_frfs(f, record="digital")
+        # gap excursion (nepers) per unit command: the held command's images at
+        # f + k fs reach the junction through the mechanics too
+        images = sum(
+            np.abs(loop.mechanics.ss.frequency_response(np.abs(f + kk * fs)) * zoh_response(np.abs(f + kk * fs), loop.ts_s))
+            for kk in range(-4, 5)
+        ) * k_j
+        x_r = np.max(np.abs(fr["r2w"]) * images)
+        x_u = np.max(np.abs(fr["u2w"]) * images)
         a_r = min(1.0, _round_down_125(gap_excursion_np / x_r))
         a_u = _round_down_125(gap_excursion_np / x_u)
         bands.append(Band(amplitude_r=a_r, amplitude_u=a_u, **spec))
