@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq
 
@@ -398,6 +398,7 @@ def test_controller_shapes_closed_forms():
     im=st.floats(-1e3, 1e3),
     gamma=st.floats(0.2, 10.0),
 )
+@example(cp=1.0, re=5e-324, im=1.0, gamma=1.0)  # A = 0 with a subnormal B: no overflow warning
 def test_threshold_sets_against_direct_evaluation(cp, re, im, gamma):
     """The per-frequency set {ki > 0 : |C ki P| > gamma |1 + ki G_lp|} from the
     quadratic equals the set found by evaluating the inequality directly."""

@@ -91,7 +91,7 @@ def threshold_sets(
     b = -2.0 * g2 * glp.real
     disc = b * b + 4.0 * a * g2
     ok = (a > 0) | ((b > 0) & (disc >= 0))
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         sq = np.sqrt(np.maximum(disc, 0.0))
         q = -0.5 * (b + np.copysign(sq, b))
         ra = -g2 / q
