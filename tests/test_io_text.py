@@ -313,3 +313,16 @@ def test_angular_frequency_column(tmp_path):
     _check(read_frf(_write(tmp_path / "matlab.txt", body)))
     headerless = "\n".join(f"{2 * np.pi * f!r} {h.real!r} {h.imag!r}" for f, h in zip(FL, HL))
     _check(read_frf(_write(tmp_path / "w.dat", headerless), columns="freq_rad_s,re,im"))
+
+
+def test_spice_style_polar_cells(tmp_path):
+    # LTspice AC export: "Freq." and one "(<mag>dB,<phase>°)" cell per trace, Latin-1 degree.
+    rows = "\n".join(f"{f:.14e}\t({d:.14e}dB,{p:.14e}°)\t({d - 6:.14e}dB,{p:.14e}°)"
+                     for f, d, p in zip(FL, DBL, DEGL))
+    path = _write(tmp_path / "ac.txt", "Freq.\tV(out)\tV(n002)\n" + rows + "\n", encoding="latin-1")
+    fr = read_frf(path, channel="V(out)")
+    _check(fr)
+    assert fr.meta["trace"] == "V(out)"
+    np.testing.assert_allclose(read_frf(path, channel="n002").h, H / 10 ** (6 / 20), rtol=1e-11)
+    with pytest.raises(FormatError, match=r"ac.txt:1: 2 traces qualify: 'V\(out\)', 'V\(n002\)'"):
+        read_frf(path)

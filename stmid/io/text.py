@@ -235,6 +235,49 @@ def _preamble(lines: Sequence[str]) -> dict[str, object]:
     return {"preamble": text, "setup": pairs}
 
 
+_POLAR_CELL = re.compile(
+    r"\(\s*(?P<mag>[^,()]+?)\s*dB\s*,\s*(?P<phase>[^,()]+?)\s*(?:°|deg)?\s*\)"
+)
+
+
+def _expand_polar_cells(lines: list[str]) -> list[str]:
+    """Split tab-separated cells like ``(-6.02e+000dB,-9.0e+001°)`` in two.
+
+    SPICE-style AC exports (LTspice: ``Freq.<TAB>V(out)``) write magnitude in
+    dB and phase in degrees inside one cell. Each such cell becomes two cells
+    and its header name ``X`` becomes ``X Magnitude (dB)`` and ``X Phase (deg)``.
+    Line numbers are unchanged; files without such cells are returned as they are.
+    """
+    def has_polar(x: str) -> bool:
+        return "dB" in x and "\t" in x and any(
+            _POLAR_CELL.fullmatch(c.strip()) for c in x.split("\t")
+        )
+
+    first = next((i for i, x in enumerate(lines) if has_polar(x)), None)
+    if first is None:
+        return lines
+    polar = [bool(_POLAR_CELL.fullmatch(c.strip())) for c in lines[first].split("\t")]
+    out = list(lines)
+    for i in range(first, len(lines)):
+        cells = lines[i].split("\t")
+        if len(cells) != len(polar):
+            continue
+        for j, is_polar in enumerate(polar):
+            m = _POLAR_CELL.fullmatch(cells[j].strip()) if is_polar else None
+            if m:
+                cells[j] = f"{m['mag']}\t{m['phase']}"
+        out[i] = "\t".join(cells)
+    above = [i for i in range(first) if lines[i].strip()]
+    if above:
+        names = lines[above[-1]].split("\t")
+        if len(names) == len(polar):
+            out[above[-1]] = "\t".join(
+                f"{n.strip()} Magnitude (dB)\t{n.strip()} Phase (deg)" if is_polar else n
+                for n, is_polar in zip(names, polar)
+            )
+    return out
+
+
 def _mentions_frequency(line: str) -> bool:
     """True when some field of ``line`` reads as a frequency column name."""
     fields = re.split(r"[,;\t]|\s{2,}", _strip_comment(line))
@@ -342,7 +385,7 @@ def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
         numeric or has the wrong number of cells (each with its 1-based line).
     """
     p = Path(path)
-    lines = split_lines(text)
+    lines = _expand_polar_cells(split_lines(text))
     if not any(x.strip() for x in lines):
         raise FormatError(
             "file is empty", path=p, line=1, expected="a header line and rows of numbers"
