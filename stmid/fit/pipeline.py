@@ -56,6 +56,9 @@ _DOUBLE_REAL_DAMPING = 0.98
 #: Without variances, stop adding modes once the residual rms is below this
 #: multiple of the scatter noise estimate.
 _NOISE_STOP = 1.2
+#: A previous fit with chi2/dof below this (times the noise variance when
+#: variances are unknown) passes its delay on without a new joint search.
+_GOOD_HINT_CHI2 = 10.0
 #: Evaluation budget of each trial refinement while pruning.
 _PRUNE_NFEV = 100
 #: A pole and a zero closer than this (relative distance of the roots) cancel.
@@ -339,6 +342,7 @@ def _candidate(
     opts: _Options,
     *,
     delay_hint_s: float | None,
+    hint_is_good: bool = False,
 ) -> _Candidate | None:
     """Best seed with ``modes`` pole pairs (BIC over 0-3 extra real poles),
     refined if ``method == "structured"``."""
@@ -349,16 +353,18 @@ def _candidate(
     orders = [2 * modes + e for e in _EXTRA_REAL_POLES if 0 < 2 * modes + e and 2 * (2 * modes + e) + 3 < n_obs]
     if not orders:
         return None
-    # The delay: from the previous (smaller) refined model when there is one,
-    # else jointly with a vector fit at the order with one real pole. A joint
-    # search at a high order is flat (extra poles and zeros mimic delay), so
-    # the ladder carries the refined delay upwards.
+    # The delay: from the previous (smaller) refined model when it fits well
+    # (hint_is_good), else also jointly with a vector fit at the order with one
+    # real pole. A joint search at a high order is flat (extra poles and zeros
+    # mimic delay), so the ladder carries the refined delay upwards.
     n_delay = min(orders, key=lambda n: abs(n - (2 * modes + 1)))
     vfs: list[tuple[int, VectorFitResult]] = []
-    try:
-        de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
-    except InputError:
-        de = None
+    de = None
+    if delay_hint_s is None or not hint_is_good:
+        try:
+            de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
+        except InputError:
+            de = None
     delays = [] if de is None else [de.delay_s]
     if de is not None and de.vector_fit is not None:
         vfs.append((n_delay, de.vector_fit))
@@ -555,7 +561,10 @@ def _auto_order(
     misses = 0
     for n_modes in range(0, limit + 1):
         hint = None if best is None else _delay_of(best)
-        cand = _candidate(data, weights, n_modes, opts, delay_hint_s=hint)
+        good = best_score is not None and best_score[0] / max(best_score[2], 1) < _GOOD_HINT_CHI2 * (
+            1.0 if known else (noise_rms or 0.0) ** 2
+        )
+        cand = _candidate(data, weights, n_modes, opts, delay_hint_s=hint, hint_is_good=good)
         if cand is None:
             misses += 1
             if best is not None and misses >= 2:

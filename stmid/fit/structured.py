@@ -138,14 +138,15 @@ class ParameterLayout:
             lng += np.log1p(v * s_ref)
             jac[:, k] = s_ref / (1.0 + v * s_ref)
         for sign, key in ((-1.0, "pp"), (1.0, "zp")):
-            start = sl[key].start
             vals = x[sl[key]].reshape(-1, 2)
-            for m, (u, zeta) in enumerate(vals):
-                xx = s / (TWO_PI * np.exp(u))
-                q = xx * xx + 2.0 * zeta * xx + 1.0
-                lng += sign * np.log(q)
-                jac[:, start + 2 * m] = sign * (-(2.0 * xx * xx + 2.0 * zeta * xx) / q)
-                jac[:, start + 2 * m + 1] = sign * (2.0 * xx / q)
+            if vals.size == 0:
+                continue
+            xx = s[:, None] / (TWO_PI * np.exp(vals[:, 0]))[None, :]
+            zeta = vals[:, 1][None, :]
+            q = xx * xx + 2.0 * zeta * xx + 1.0
+            lng += sign * np.log(q).sum(axis=1)
+            jac[:, sl[key].start : sl[key].stop : 2] = sign * (-(2.0 * xx * xx + 2.0 * zeta * xx) / q)
+            jac[:, sl[key].start + 1 : sl[key].stop : 2] = sign * (2.0 * xx / q)
         return lng, jac
 
     def bounds(self, f_min_hz: float, f_max_hz: float, max_delay_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

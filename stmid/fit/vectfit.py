@@ -229,21 +229,22 @@ def starting_poles(
 
 
 def _basis(s: NDArray[np.complex128], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Columns of the real-coefficient basis for ``poles`` at ``s``, shape (N, n)."""
+    """Columns of the real-coefficient basis for ``poles`` at ``s``, shape (N, n).
+
+    ``poles`` are ordered as :func:`_order_poles` leaves them: complex pairs
+    ``a, conj(a)`` first, then real poles.
+    """
     n = poles.size
     phi = np.empty((s.size, n), dtype=complex)
-    i = 0
-    while i < n:
-        p = poles[i]
-        if p.imag == 0:
-            phi[:, i] = 1.0 / (s - p.real)
-            i += 1
-        else:
-            g1 = 1.0 / (s - p)
-            g2 = 1.0 / (s - np.conj(p))
-            phi[:, i] = g1 + g2
-            phi[:, i + 1] = 1j * g1 - 1j * g2
-            i += 2
+    n_pair_cols = 2 * int(np.count_nonzero(poles.imag > 0))
+    up = poles[0:n_pair_cols:2]
+    if up.size:
+        g1 = 1.0 / (s[:, None] - up[None, :])
+        g2 = 1.0 / (s[:, None] - np.conj(up)[None, :])
+        phi[:, 0:n_pair_cols:2] = g1 + g2
+        phi[:, 1:n_pair_cols:2] = 1j * (g1 - g2)
+    if n > n_pair_cols:
+        phi[:, n_pair_cols:] = 1.0 / (s[:, None] - poles[None, n_pair_cols:].real)
     return phi
 
 
@@ -407,41 +408,59 @@ def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> fl
 
 
 def _relocate(s, h, w, poles, n_extra, relaxed) -> NDArray[np.complex128]:
-    """One pole-relocation step: zeros of the scaling function sigma(s)."""
+    """One pole-relocation step: zeros of the scaling function sigma(s).
+
+    The f-part unknowns (c, d, e) are eliminated by a QR factorisation of the
+    whole real system (fast relaxed VF, Deschrijvers et al., IEEE MWCL 18(6),
+    2008): only the trailing block ``R22`` of ``R`` multiplies ``c~, d~``, and
+    the small problem ``[R22; constraint] x = [0; N]`` gives them.
+    """
     n = poles.size
+    n_s = s.size
     phi = _basis(s, poles)
-    a_f = _model_columns(s, phi, n_extra)
-    wc = w[:, None]
+    nf = n + n_extra
+    m = np.empty((2 * n_s, nf + n + 1))
+    wphi = w[:, None] * phi
+    m[:n_s, :n], m[n_s:, :n] = wphi.real, wphi.imag
+    if n_extra >= 1:
+        m[:n_s, n], m[n_s:, n] = w, 0.0
+    if n_extra == 2:
+        m[:n_s, n + 1], m[n_s:, n + 1] = 0.0, w * s.imag
+    wh = w * h
+    whphi = -wh[:, None] * phi
+    m[:n_s, nf : nf + n], m[n_s:, nf : nf + n] = whphi.real, whphi.imag
+    m[:n_s, -1], m[n_s:, -1] = -wh.real, -wh.imag
+    scale = np.linalg.norm(m, axis=0)
+    scale[scale == 0] = 1.0
+    r = np.linalg.qr(m / scale, mode="r")
+    r22 = r[nf:, nf:]
+    sc = scale[nf:]
     if relaxed:
-        a_sig = -h[:, None] * np.hstack([phi, np.ones((s.size, 1))])
-        a_c = wc * np.hstack([a_f, a_sig])
-        a = np.vstack([a_c.real, a_c.imag])
+        # Relaxed non-triviality: Re sum_k sigma(s_k) = N, weighted like the data rows.
+        row = np.concatenate([phi.real.sum(axis=0), [float(n_s)]]) / sc
+        beta = np.linalg.norm(wh) / n_s
+        a = np.vstack([r22, beta * row])
         b = np.zeros(a.shape[0])
-        # Relaxed non-triviality: Re sum_k sigma(s_k) = N, scaled like the data rows.
-        row = np.zeros(a.shape[1])
-        row[a_f.shape[1] :] = np.real(np.hstack([phi, np.ones((s.size, 1))]).sum(axis=0))
-        scale = np.linalg.norm(w * h) / s.size
-        a = np.vstack([a, scale * row])
-        b = np.concatenate([b, [scale * s.size]])
-        x = _solve_real(a, b)
-        ct = x[a_f.shape[1] : a_f.shape[1] + n]
-        dt = x[-1]
+        b[-1] = beta * n_s
+        y, *_ = np.linalg.lstsq(a, b, rcond=None)
+        x = y / sc
+        ct, dt = x[:n], x[-1]
         if abs(dt) < _D_TILDE_MIN:
             dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            ct = _fixed_dt(s, h, w, phi, a_f, dt)
+            ct = _fixed_dt(r22, sc, dt)
     else:
-        ct = _fixed_dt(s, h, w, phi, a_f, 1.0)
         dt = 1.0
+        ct = _fixed_dt(r22, sc, dt)
     # The basis coefficients are exactly the c row of the block state space.
     a_mat, b_vec, _, _ = _real_state_space(poles, _residue_coefficients(ct, poles), 0.0)
     return np.linalg.eigvals(a_mat - np.outer(b_vec, ct) / dt)
 
 
-def _fixed_dt(s, h, w, phi, a_f, dt) -> NDArray[np.float64]:
-    """Non-relaxed step with ``d~`` fixed: solve for ``c, d, e, c~``."""
-    a_c = w[:, None] * np.hstack([a_f, -h[:, None] * phi])
-    x = _solve(a_c, w * h * dt)
-    return x[a_f.shape[1] :]
+def _fixed_dt(r22, sc, dt) -> NDArray[np.float64]:
+    """``c~`` with ``d~`` fixed: least squares of the reduced block."""
+    y_d = dt * sc[-1]
+    y, *_ = np.linalg.lstsq(r22[:, :-1], -r22[:, -1] * y_d, rcond=None)
+    return y / sc[:-1]
 
 
 def _fit_residues(s, h, w, poles, n_extra) -> NDArray[np.float64]:
