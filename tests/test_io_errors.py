@@ -148,6 +148,10 @@ def test_several_frequency_columns(tmp_path):
 def test_no_response_columns(tmp_path):
     path = _file(tmp_path, "Frequency (Hz),Temperature (K),Humidity\n1,1,0\n2,1,0\n")
     _fails(path, 1, "no magnitude, phase, real or imaginary column")
+    only_coh = _file(tmp_path, "Frequency (Hz),Coherence\n1,1\n2,1\n", "coh.csv")
+    _fails(only_coh, 1, "no magnitude, phase, real or imaginary column")
+    coh_and_mag = _file(tmp_path, "Frequency (Hz),Coherence,Gain (dB)\n1,1,0\n2,1,0\n", "cm.csv")
+    _fails(coh_and_mag, 1, "column 'Gain (dB)' has a magnitude but no phase")
 
 
 def test_phase_without_unit(tmp_path):

@@ -288,7 +288,8 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
             expected="channel= (CLI: --channel) naming one of them",
             **where,
         )
-    if not traces:
+    responses = [t for t in traces if t.get(*_MAG, *_PHASE, "re", "im")]
+    if not responses:
         raise FormatError(
             "no magnitude, phase, real or imaginary column in the header",
             expected="columns such as 'Magnitude (dB)' and 'Phase (deg)', or a columns= hint",
@@ -308,7 +309,7 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
     ):
         label = " + ".join(t.name for t in (mags[0], phases[0]) if t.name)
         return Trace(label, mags[0].columns + phases[0].columns)
-    raise _incomplete(traces[0], where)
+    raise _incomplete(responses[0], where)
 
 
 def _incomplete(t: Trace, where: dict[str, Any]) -> FormatError:
