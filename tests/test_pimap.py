@@ -391,7 +391,7 @@ def test_controller_shapes_closed_forms():
         np.testing.assert_allclose(np.exp(1j * php), ref / np.abs(ref), atol=1e-9)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(
     cp=st.floats(1e-3, 1e3),
     re=st.floats(-1e3, 1e3),
