@@ -48,8 +48,9 @@ Record = Literal["analog", "digital"]
 
 
 #: Longest simulated run (s): a point whose settling plus averages take longer
-#: is simulated as several runs, each with its own settling, that together
-#: give its averages (statistically the same windows; they run in parallel).
+#: (and longer than 4 x its settling) is simulated as several runs, each with
+#: its own settling, that together give its averages (statistically the same
+#: windows; they run in parallel).
 SPLIT_S = 0.25
 
 
@@ -133,7 +134,8 @@ def build_jobs(plan: SweepPlan, fs_hz: float) -> list[Job]:
         for ip, (f, bi, k, band, p, n) in enumerate(pts):
             settle = int(math.ceil(max(band.settle_periods * fs_hz / f, band.settle_min_s * fs_hz)))
             amp = band.amplitude_r if inj == "r" else band.amplitude_u
-            per_run = max(1, min(a, int((SPLIT_S * fs_hz - settle) // n)))
+            budget = max(SPLIT_S * fs_hz, 4 * settle)  # never spend more than 1/4 of a run settling again
+            per_run = max(1, min(a, int((budget - settle) // n)))
             for b0 in range(0, a, per_run):
                 nb = min(per_run, a - b0)
                 jobs.append(Job(len(jobs), inj, ip, bi, f, amp, p, n, settle, b0, nb, a, t + b0 * n / fs_hz))
@@ -474,6 +476,7 @@ def default_plan(
     f_max_hz: float | None = None,
     gap_excursion_np: float = 0.1,
     averages: int = 8,
+    density: float = 1.0,
 ) -> SweepPlan:
     """A sensible swept-sine plan for ``loop`` designed from its model.
 
@@ -492,6 +495,9 @@ def default_plan(
     * settling of at least 8 decay times of the slowest closed-loop mode in
       or near (+-10 %) each band (at least 20 ms); the sine fades in over
       the first half of it.
+
+    ``density`` scales the broad bands' points per decade (12 below 100 Hz,
+    20 up to 1 kHz, 40 above, at ``density = 1``).
     """
     model = loop.model
     fs = loop.fs_hz
@@ -520,7 +526,7 @@ def default_plan(
     for i, (lo, hi) in enumerate(zip(edges, edges[1:])):
         # (periods per average, settling periods, points per decade) by decade
         periods, settle, per_decade = (4, 3.0, 12) if lo < 99 else (10, 5.0, 20) if lo < 999 else (20, 10.0, 40)
-        n = max(4, int(round(per_decade * math.log10(hi / lo))))
+        n = max(4, int(round(density * per_decade * math.log10(hi / lo))))
         # bands after the first start one log step above the shared edge
         start = lo if i == 0 else lo * (hi / lo) ** (1.0 / n)
         specs.append(dict(f_start_hz=start, f_stop_hz=hi, points=n, spacing="log", periods=periods,
