@@ -492,7 +492,7 @@ def run_block(
                 st.f, st.s, st.v = f, s, v
                 loop.reset_lanes(st, *resets[i])
                 f, s, v = st.f, st.s, st.v
-            if i in phasor_resets:
+            if node_phasor is not None and i in phasor_resets:
                 lanes_i, rows_i = phasor_resets[i]
                 node_phasor[lanes_i] = rows_i
             if quantise:
