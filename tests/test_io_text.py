@@ -326,3 +326,16 @@ def test_spice_style_polar_cells(tmp_path):
     np.testing.assert_allclose(read_frf(path, channel="n002").h, H / 10 ** (6 / 20), rtol=1e-11)
     with pytest.raises(FormatError, match=r"ac.txt:1: 2 traces qualify: 'V\(out\)', 'V\(n002\)'"):
         read_frf(path)
+
+
+def test_underscore_names_with_std_suffix(tmp_path):
+    # Header in SPEC-style names per trace, e.g. stmid's own plant table.
+    s_db = [0.1, 0.2, 0.3, 0.4]
+    s_deg = [float(np.degrees(x / (20 / np.log(10)))) for x in s_db]
+    body = "f_hz,G1_mag_db,G1_phase_deg,G1_mag_db_std,G1_phase_deg_std,K1_mag_db,K1_phase_deg\n"
+    body += "\n".join(",".join(map(repr, (f, d, p, sd, sp, 0.0, 0.0)))
+                      for f, d, p, sd, sp in zip(FL, DBL, DEGL, s_db, s_deg))
+    fr = read_frf(_write(tmp_path / "plant.csv", body), channel="G1")
+    _check(fr)
+    np.testing.assert_allclose(fr.mag_db_std, s_db, rtol=1e-12)
+    np.testing.assert_allclose(fr.phase_deg_std, s_deg, rtol=1e-12)

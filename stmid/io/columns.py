@@ -201,6 +201,7 @@ def _split_unit(text: str) -> tuple[str, str | None]:
     return text, None
 
 
+_STD_SUFFIX = re.compile(r"^(?P<base>.+?)[\s_-]+(?:std|stdev|stddev|std[\s_]dev|sigma)$", re.I)
 _STD_OF = {
     "mag_db": "mag_db_std",
     "mag_lin": "mag_lin_std",
@@ -300,6 +301,12 @@ def classify(index: int, header: str) -> Column:
     hint = text.lower()
     if hint in HINT_NAMES or hint == "freq_ghz":
         return Column(index, text, hint, "")
+    m = _STD_SUFFIX.match(text)
+    if m:
+        # "G1_mag_db_std", "Phase (deg) Sigma": the deviation of the column before it.
+        base = classify(index, m["base"])
+        if base.meaning in _STD_OF:
+            return Column(index, text, _STD_OF[base.meaning], base.trace)
     rest, unit = _split_unit(text)
     quantity = _quantity_tokens(_TOKEN.findall(rest))
     kinds = [_WORDS[t.lower()] for t in quantity]
