@@ -158,7 +158,7 @@ def test_non_convergence_is_flagged_with_fitwarning():
     g = noisy_response(lyding(), seed=1)
     with warnings.catch_warnings(record=True) as rec:
         warnings.simplefilter("always")
-        r = fit_plant(g, modes=5, max_iterations=2)
+        r = fit_plant(g, modes=5, max_iterations=1)
     assert not r.converged
     assert any(issubclass(w.category, FitWarning) and "converge" in str(w.message) for w in rec)
     assert any("converge" in w for w in r.warnings)

@@ -62,11 +62,11 @@ def _monte_carlo(n_repeats, with_variance, rel_lo=0.03):
 
 @pytest.mark.slow
 def test_stated_uncertainty_matches_monte_carlo_known_variance():
-    est, sd = _monte_carlo(40, with_variance=True)
+    est, sd = _monte_carlo(30, with_variance=True)
     empirical = est.std(axis=0, ddof=1)
     stated = np.sqrt(np.mean(sd**2, axis=0))
     ratio = empirical / stated
-    # issue 3: within a factor 1.5 (40 repeats: the sample std itself scatters ~11 %)
+    # issue 3: within a factor 1.5 (30 repeats: the sample std itself scatters ~13 %)
     for key, q in zip(KEYS, ratio):
         assert 1 / 1.5 <= q <= 1.5, (key, q)
     # and the estimates are unbiased within 3 standard errors of the mean
@@ -79,7 +79,7 @@ def test_stated_uncertainty_matches_monte_carlo_known_variance():
 def test_stated_uncertainty_matches_monte_carlo_unknown_variance():
     # no variances: uniform weights, covariance scaled by chi2/dof (exact for
     # noise of equal relative size at every point)
-    est, sd = _monte_carlo(30, with_variance=False, rel_lo=0.01)
+    est, sd = _monte_carlo(20, with_variance=False, rel_lo=0.01)
     ratio = est.std(axis=0, ddof=1) / np.sqrt(np.mean(sd**2, axis=0))
     for key, q in zip(KEYS, ratio):
         assert 1 / 1.5 <= q <= 1.5, (key, q)

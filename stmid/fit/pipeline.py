@@ -59,6 +59,8 @@ _NOISE_STOP = 1.2
 #: A previous fit with chi2/dof below this (times the noise variance when
 #: variances are unknown) passes its delay on without a new joint search.
 _GOOD_HINT_CHI2 = 10.0
+#: Restarts of a refinement that exhausted its evaluation budget.
+_RESTARTS = 2
 #: Evaluation budget of each trial refinement while pruning.
 _PRUNE_NFEV = 100
 #: A pole and a zero closer than this (relative distance of the roots) cancel.
@@ -357,17 +359,19 @@ def _candidate(
     # (hint_is_good), else also jointly with a vector fit at the order with one
     # real pole. A joint search at a high order is flat (extra poles and zeros
     # mimic delay), so the ladder carries the refined delay upwards.
-    n_delay = min(orders, key=lambda n: abs(n - (2 * modes + 1)))
     vfs: list[tuple[int, VectorFitResult]] = []
-    de = None
+    delays: list[float] = []
     if delay_hint_s is None or not hint_is_good:
-        try:
-            de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
-        except InputError:
-            de = None
-    delays = [] if de is None else [de.delay_s]
-    if de is not None and de.vector_fit is not None:
-        vfs.append((n_delay, de.vector_fit))
+        # joint searches at one and two extra real poles: too low an order
+        # biases the delay, too high flattens its minimum
+        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in (1, 2)}):
+            try:
+                de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
+            except InputError:
+                continue
+            delays.append(de.delay_s)
+            if de.vector_fit is not None:
+                vfs.append((n_delay, de.vector_fit))
     if delay_hint_s is not None:
         delays.append(float(delay_hint_s))
     for delay_s in delays:
@@ -490,7 +494,13 @@ def _refine(data: FrequencyResponse, seed: ResonantModel, opts: _Options) -> Str
     if opts.residual == "complex":
         return first
     second = refine_structured(data, first.model, residual="log", max_delay_s=opts.t_max, max_nfev=opts.max_nfev)
-    if not first.converged:
+    # A budget exhausted on a long, curved valley: restart the trust region
+    # from where it stopped, at most _RESTARTS times.
+    for _ in range(_RESTARTS):
+        if second.converged:
+            break
+        second = refine_structured(data, second.model, residual="log", max_delay_s=opts.t_max, max_nfev=opts.max_nfev)
+    if not first.converged and not second.converged:
         return replace(second, converged=False, message=first.message)
     return second
 
