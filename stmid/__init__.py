@@ -16,6 +16,7 @@ from .errors import (
     GridError,
     InputError,
     StmidError,
+    TipCrash,
 )
 from .frd import FrequencyResponse, variance_from_coherence
 from .io import read_frf, write_frf
@@ -24,6 +25,7 @@ from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
 from .design import RobustDesign, robust_pi_design
 from .pimap import PIMap, pi_map
+from .sim import StmLoop, SweepPlan, simulate_campaign
 
 __all__ = [
     "__version__",
@@ -47,4 +49,8 @@ __all__ = [
     "Hold",
     "PIController",
     "load_campaign",
+    "TipCrash",
+    "StmLoop",
+    "SweepPlan",
+    "simulate_campaign",
 ]

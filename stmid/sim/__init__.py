@@ -1,1 +1,40 @@
-"""Time-domain simulator of the STM Z loop and simulated swept-sine campaigns (SPEC §6)."""
+"""Time-domain simulator of the STM Z loop and simulated swept-sine campaigns (SPEC §6).
+
+Modules, in data-flow order: :mod:`.plant` (mechanical path, exact sampled
+form), :mod:`.junction` (tunneling junction, pre-amplifier, A/D),
+:mod:`.controller` (digital PI), :mod:`.loop` (time stepping, linear truth),
+:mod:`.plan` (swept-sine plans), :mod:`.sweep` (the experiment, lock-in),
+:mod:`.campaign` (simulate and write a campaign), :mod:`.scalar` (per-sample
+reference loop), :mod:`.crash` (:class:`TipCrash`).
+"""
+
+from __future__ import annotations
+
+from .campaign import simulate_campaign
+from .controller import DigitalPI
+from .crash import TipCrash
+from .junction import Adc, Junction, PreAmp
+from .loop import Recording, StmLoop, default_ki, simulate
+from .plan import Band, SweepPlan, parse_plan, plan_to_toml
+from .sweep import SweepResult, build_jobs, default_plan, run_sweep
+
+__all__ = [
+    "Adc",
+    "Band",
+    "DigitalPI",
+    "Junction",
+    "PreAmp",
+    "Recording",
+    "StmLoop",
+    "SweepPlan",
+    "SweepResult",
+    "TipCrash",
+    "build_jobs",
+    "default_ki",
+    "default_plan",
+    "parse_plan",
+    "plan_to_toml",
+    "run_sweep",
+    "simulate",
+    "simulate_campaign",
+]

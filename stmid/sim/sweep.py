@@ -239,9 +239,10 @@ def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[N
     if record == "digital":
         return yb, wb
     v_set = loop._engine["v_set"]
-    v_d = lockin(np.exp(d.y) / v_set)
-    ph = np.exp(-1j * arg) * (2.0 / nb)
-    v_a = d.cur[sl].reshape(a, nb) @ ph
+    v_d = lockin(np.exp(d.y - math.log(v_set)))
+    cur = d.cur[sl].reshape(a, nb)
+    re, im = cur.real @ basis, cur.imag @ basis  # (a, 2) each; basis holds Re, Im of exp(-j arg)
+    v_a = (re[:, 0] - im[:, 1]) + 1j * (re[:, 1] + im[:, 0])
     if loop.preamp.pole_hz is not None:
         v_a = v_a / (1.0 + 1j * job.f_hz / loop.preamp.pole_hz)
     return yb * (v_a / v_d), wb * complex(zoh_response(np.array([job.f_hz]), ts)[0])
