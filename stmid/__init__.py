@@ -24,6 +24,7 @@ from .io.campaign import load_campaign
 from .loop import Campaign, Hold, PIController
 from .model import Pair, ResonantModel
 from .design import RobustDesign, robust_pi_design
+from .fit import FitResult, FitWarning, fit_plant
 from .pimap import PIMap, pi_map
 from .sim import StmLoop, SweepPlan, simulate_campaign
 
@@ -53,4 +54,7 @@ __all__ = [
     "StmLoop",
     "SweepPlan",
     "simulate_campaign",
+    "fit_plant",
+    "FitResult",
+    "FitWarning",
 ]
