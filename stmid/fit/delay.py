@@ -203,7 +203,7 @@ def estimate_delay(
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     state["poles"] = run(grid[k]).poles_rad_s
     opt = scipy.optimize.minimize_scalar(
-        lambda t: run(t).rms, bounds=(lo, hi), method="bounded", options={"xatol": 1e-4 * t_max}
+        lambda t: run(t).rms, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3 * t_max}
     )
     t_best = float(opt.x) if opt.fun <= costs[k] else float(grid[k])
     vf = run(t_best)

@@ -364,9 +364,10 @@ def _candidate(
     if delay_hint_s is None or not hint_is_good:
         # joint searches at one and two extra real poles: too low an order
         # biases the delay, too high flattens its minimum
-        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in (1, 2)}):
+        extras = (1, 2) if delay_hint_s is None or modes <= 1 else (1,)
+        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in extras}):
             try:
-                de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=13)
+                de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.t_max, n_grid=11)
             except InputError:
                 continue
             delays.append(de.delay_s)
