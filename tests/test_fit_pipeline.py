@@ -11,7 +11,7 @@ from stmid.errors import InputError
 from stmid.fit import FitWarning, fit_plant
 from stmid.reference import lyding, omicron, pyadkin
 
-from _fit_data import log_grid, moved, noisy_response
+from _fit_data import moved, noisy_response
 
 #: Issue 3 tolerances.
 F_RTOL = 0.005

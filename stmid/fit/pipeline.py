@@ -4,16 +4,29 @@ Steps, each a function of its own module:
 
 1. band selection and masking, and the G1/G2 low-frequency guard
    (:mod:`stmid.fit.guard`);
-2. joint delay and vector fit (:mod:`stmid.fit.delay`, :mod:`stmid.fit.vectfit`)
-   for each candidate number of pole pairs ("modes"), with 0-3 extra real poles;
-   the order with the lowest BIC among those with the wanted pair count seeds
-   the structured model (poles/zeros grouped into pairs, zeros beyond
-   ``2 f_max`` dropped - they are indistinguishable from delay);
-3. nonlinear refinement of every parameter (:mod:`stmid.fit.structured`);
+2. for each candidate number of pole pairs ("modes"): the delay, jointly with
+   a vector fit (:mod:`stmid.fit.delay`) or carried over from the refined
+   model with one mode less, then vector fits (:mod:`stmid.fit.vectfit`)
+   with 0-3 extra real poles on the delay-free data. Each is grouped into
+   the structured form - poles and zeros into real factors and pairs; roots
+   beyond ``2 f_max`` dropped with their first-order phase moved into the
+   delay (they cannot be told from it); pole/zero doublets that cancel
+   dropped - and the seed with the lowest BIC wins;
+3. nonlinear refinement of every parameter (:mod:`stmid.fit.structured`),
+   first with complex residuals (robust far from the optimum), then with the
+   requested ones; doubtful factors (outside the band, or with a frequency
+   uncertain by > 20 %) are dropped while the fit does not get
+   significantly worse;
 4. order selection: modes are added while the refined fit improves
-   significantly (:mod:`stmid.fit.order`: chi-square drop or F-test,
-   ``alpha``), looking one order ahead; ``modes=N`` forces N;
-5. uncertainty from the Jacobian (:mod:`stmid.fit.uncertainty`).
+   significantly (:mod:`stmid.fit.order`: chi-square drop with variances,
+   F-test without, level ``alpha``), looking one order ahead; without
+   variances also stopping once the residual is down at the noise level
+   estimated from the data's scatter (:mod:`stmid.fit.noise`);
+   ``modes=N`` forces N;
+5. uncertainty from the Jacobian (:mod:`stmid.fit.uncertainty`);
+6. checks that become :class:`~stmid.fit.FitWarning` s and
+   ``FitResult.warnings``: non-convergence, parameters on bounds,
+   chi2/dof outside 0.5-2, points masked by the guard.
 """
 
 from __future__ import annotations
@@ -383,7 +396,7 @@ def _candidate(
                 vfs.append((n, vector_fit(data.f_hz, data.h, n_poles=n, weights=weights, delay_s=delay_s)))
             except InputError:
                 continue
-    for n, vf in vfs:
+    for _, vf in vfs:
         seed = _seed_from_vf(vf, f_min, f_max)
         if seed is None or _count_pairs(seed) != modes:
             continue
