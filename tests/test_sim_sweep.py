@@ -36,8 +36,9 @@ def test_noise_free_sweep_equals_linear_truth():
     simulated as several runs (split averages)."""
     loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
     jobs = build_jobs(PLAN, loop.fs_hz)
-    # 20 Hz: 0.1 s settling + 3 windows of 0.15 s > 0.4 s: runs of 2 windows, then 1
-    assert [j.blocks for j in jobs if j.injection == "r" and j.point == 0] == [2, 1]
+    # 20 Hz: 0.1 s settling + 3 windows of 0.15 s is longer than the plan's
+    # longest run (0.25 s): simulated as 3 runs of one window each
+    assert [j.blocks for j in jobs if j.injection == "r" and j.point == 0] == [1, 1, 1]
     for record in ("analog", "digital"):
         res = run_sweep(loop, PLAN, seed=None, record=record)
         _check_truth(loop, res, record)

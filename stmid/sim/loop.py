@@ -369,14 +369,20 @@ class LaneState:
 
 @dataclass(frozen=True)
 class BlockOutput:
-    """Recorded signals of a block, shape (C, L) each: ``y`` (ln V), ``w``
-    (command, V) and ``peak_log_ratio``, the largest ``ln(i/i_d)`` over the
-    sampling interval (for crash detection)."""
+    """Recorded signals of a block: ``y`` (ln V) and ``w`` (command, V),
+    shape (C, L), and ``nodes`` (L, C, q + 1), the current ``i/i_d`` at the
+    Gauss nodes of each sampling interval and at its end (for crash
+    detection and the analog lock-in)."""
 
     y: NDArray[np.float64]
     w: NDArray[np.float64]
-    peak_log_ratio: NDArray[np.float64]
-    current_phasor: NDArray[np.complex128] | None = None
+    nodes: NDArray[np.float64]
+
+    @property
+    def peak_log_ratio(self) -> NDArray[np.float64]:
+        """(C, L) largest ``ln(i/i_d)`` over each sampling interval."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.log(self.nodes.max(axis=2)).T
 
 
 def _engine_matrices(loop: StmLoop) -> dict:
@@ -435,8 +441,6 @@ def run_block(
     disturbance_log: NDArray[np.float64],
     noise_v: NDArray[np.float64],
     resets: dict[int, tuple[NDArray[np.intp], NDArray[np.float64]]] | None = None,
-    node_phasor: NDArray[np.complex128] | None = None,
-    phasor_resets: dict[int, tuple[NDArray[np.intp], NDArray[np.complex128]]] | None = None,
 ) -> BlockOutput:
     """Advance ``L`` lanes by ``C`` samples in place.
 
@@ -457,19 +461,10 @@ def run_block(
     resets
         ``{c: (lanes, w0)}``: before step ``c`` put ``lanes`` at equilibrium
         for commands ``w0`` (a new run starting in those lanes).
-    node_phasor
-        Optional (L, q + 1) complex weights ``c_q``; when given, each step
-        also records ``sum_q c_q i(t_n + sigma_q) / i_d`` per lane (used for
-        the analog lock-in of the current, see :mod:`.sweep`). Updated in
-        place by ``phasor_resets``.
-    phasor_resets
-        ``{c: (lanes, rows)}``: before step ``c`` set those lanes' weights.
-
     Returns
     -------
     BlockOutput
-        ``y``, ``w`` and the interval peak of ``ln(i/i_d)``, each (C, L),
-        and the current phasor sums (C, L) when ``node_phasor`` is given.
+        ``y``, ``w`` (C, L) and the node currents (L, C, q + 1).
     """
     e = loop._engine
     m, nf, iw, w_r, a_pre = e["m"], e["nf"], e["iw"], e["w_r"], e["a_pre"]
@@ -481,10 +476,8 @@ def run_block(
     wlim, vsat = loop.w_limit_v, loop.preamp.saturation_v
     y_out = np.empty((n_steps, n_lanes))
     w_out = np.empty((n_steps, n_lanes))
-    pk_out = np.empty((n_steps, n_lanes))
+    nodes_out = np.empty((n_lanes, n_steps, m.shape[1] - nf))
     resets = resets or {}
-    phasor_resets = phasor_resets or {}
-    cur_out = None if node_phasor is None else np.empty((n_steps, n_lanes), dtype=complex)
     f, s, v = st.f, st.s, st.v
     with np.errstate(over="ignore", invalid="ignore"):
         for i in range(n_steps):
@@ -492,9 +485,6 @@ def run_block(
                 st.f, st.s, st.v = f, s, v
                 loop.reset_lanes(st, *resets[i])
                 f, s, v = st.f, st.s, st.v
-            if node_phasor is not None and i in phasor_resets:
-                lanes_i, rows_i = phasor_resets[i]
-                node_phasor[lanes_i] = rows_i
             if quantise:
                 y = np.rint(v * inv_lsb)
                 np.maximum(y, 1.0, out=y)
@@ -516,10 +506,8 @@ def run_block(
             f = out[:, :nf]
             arg = out[:, nf:]
             arg += disturbance_log[i][:, None]
-            pk_out[i] = arg.max(axis=1)
             np.exp(arg, out=arg)
-            if cur_out is not None:
-                cur_out[i] = (arg * node_phasor).sum(axis=1)
+            nodes_out[:, i] = arg
             v_new = arg @ w_r
             v_new += a_pre * v
             v_new += noise_v[i]
@@ -529,7 +517,7 @@ def run_block(
             y_out[i] = y
             w_out[i] = w
     st.f, st.s, st.v = f, s, v
-    return BlockOutput(y_out, w_out, pk_out, cur_out)
+    return BlockOutput(y_out, w_out, nodes_out)
 
 
 @dataclass(frozen=True)
@@ -609,10 +597,11 @@ def simulate(
             disturbance_log=np.repeat((k * dist[i0:i1])[:, None], lanes, axis=1),
             noise_v=noise,
         )
-        bad = ~(out.peak_log_ratio <= crash)
+        peak = out.peak_log_ratio
+        bad = ~(peak <= crash)
         if bad.any():
             step, lane = np.unravel_index(int(np.argmax(bad)), bad.shape)
-            pk = out.peak_log_ratio[step, lane]
+            pk = peak[step, lane]
             raise TipCrash(
                 t_s=float(t[i0 + step]),
                 gap_a=float(loop.gap_a(pk)) if np.isfinite(pk) else float("-inf"),
@@ -622,7 +611,7 @@ def simulate(
             )
         ys.append(out.y)
         ws.append(out.w)
-        gs.append(loop.gap_a(out.peak_log_ratio))
+        gs.append(loop.gap_a(peak))
     y, w, g = (np.concatenate(a) for a in (ys, ws, gs))
     if squeeze:
         y, w, g = y[:, 0], w[:, 0], g[:, 0]

@@ -47,11 +47,12 @@ INJECTIONS = ("r", "u")
 Record = Literal["analog", "digital"]
 
 
-#: Longest simulated run (s): a point whose settling plus averages take longer
-#: (and longer than 4 x its settling) is simulated as several runs, each with
-#: its own settling, that together give its averages (statistically the same
-#: windows; they run in parallel).
+#: A point longer than the plan's nominal makespan (its work spread over
+#: NOMINAL_LANES lanes, at least SPLIT_S seconds) is simulated as several runs,
+#: each with its own settling, that together give its averages (statistically
+#: the same windows; they run in parallel). See :func:`build_jobs`.
 SPLIT_S = 0.25
+NOMINAL_LANES = 256
 
 
 @dataclass(frozen=True)
@@ -127,15 +128,29 @@ def build_jobs(plan: SweepPlan, fs_hz: float) -> list[Job]:
                 path=plan.source,
                 expected="distinct frequencies (fewer points or non-overlapping bands)",
             )
+    a = plan.averages
+    settles = [
+        int(math.ceil(max(band.settle_periods * fs_hz / f, band.settle_min_s * fs_hz)))
+        for f, _, _, band, _, _ in pts
+    ]
+    # Longest run worth simulating: the makespan of the whole work on
+    # NOMINAL_LANES lanes, or the longest single window plus its settling.
+    # Longer points are split into runs of at most that length (a plan
+    # property: results do not depend on the lanes actually used).
+    work = sum(st + a * n for st, (_, _, _, _, _, n) in zip(settles, pts))
+    longest = max(
+        max(work / NOMINAL_LANES, SPLIT_S * fs_hz),
+        max(st + n for st, (_, _, _, _, _, n) in zip(settles, pts)),
+    )
     jobs: list[Job] = []
     t = 0.0
-    a = plan.averages
     for inj in INJECTIONS:
-        for ip, (f, bi, k, band, p, n) in enumerate(pts):
-            settle = int(math.ceil(max(band.settle_periods * fs_hz / f, band.settle_min_s * fs_hz)))
+        for ip, ((f, bi, k, band, p, n), settle) in enumerate(zip(pts, settles)):
             amp = band.amplitude_r if inj == "r" else band.amplitude_u
-            budget = max(SPLIT_S * fs_hz, 4 * settle)  # never spend more than 1/4 of a run settling again
-            per_run = max(1, min(a, int((budget - settle) // n)))
+            whole = settle + a * n
+            per_run = a if whole <= longest else max(1, int((longest - settle) // n))
+            if math.ceil(a / per_run) * settle + a * n > 2 * whole:
+                per_run = a  # settling again would more than double the work: keep it whole
             for b0 in range(0, a, per_run):
                 nb = min(per_run, a - b0)
                 jobs.append(Job(len(jobs), inj, ip, bi, f, amp, p, n, settle, b0, nb, a, t + b0 * n / fs_hz))
@@ -336,11 +351,7 @@ def run_sweep(
     if record not in ("analog", "digital"):
         raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
     st = loop.new_lanes(np.array([data[j.index].w0 if j is not None else 0.0 for j in first]))
-    nq = loop.path.sigma_s.size + 1
-    phasor = np.zeros((n_lanes, nq), dtype=complex)
-    for i, job in enumerate(first):
-        if job is not None:
-            phasor[i] = data[job.index].phasor_row
+
     done_work = 0
     while True:
         active = [r for r, lane in enumerate(rows) if current(int(lane)) is not None]
@@ -350,7 +361,7 @@ def run_sweep(
             keep = np.array(active)
             rows = rows[keep]
             st.f, st.s, st.v = st.f[keep], st.s[keep], st.v[keep]
-            phasor = phasor[keep]
+
         c = chunk
         nr = rows.size
         sp = np.full((c, nr), loop.log_setpoint)
@@ -358,7 +369,7 @@ def run_sweep(
         dist = np.zeros((c, nr))
         noise = np.zeros((c, nr))
         resets: dict[int, tuple[list[int], list[float]]] = {}
-        presets: dict[int, tuple[list[int], list[NDArray[np.complex128]]]] = {}
+
         segments: list[tuple[int, int, Job, int, int]] = []
         for r, lane in enumerate(rows):
             lane = int(lane)
@@ -372,9 +383,7 @@ def run_sweep(
                     resets.setdefault(filled, ([], []))
                     resets[filled][0].append(r)
                     resets[filled][1].append(data[job.index].w0)
-                    presets.setdefault(filled, ([], []))
-                    presets[filled][0].append(r)
-                    presets[filled][1].append(data[job.index].phasor_row)
+
                 d = data[job.index]
                 p = pos[lane]
                 m = min(c - filled, job.n_total - p)
@@ -391,14 +400,14 @@ def run_sweep(
         out = run_block(
             loop, st, setpoint=sp, command=cmd, disturbance_log=dist, noise_v=noise,
             resets={k: (np.array(v[0]), np.array(v[1])) for k, v in resets.items()},
-            node_phasor=phasor if record == "analog" else None,
-            phasor_resets={k: (np.array(v[0]), np.array(v[1])) for k, v in presets.items()},
         )
         for r, filled, job, p, m in segments:
             d = data.get(job.index)
             if d is None:
                 continue
-            pk = out.peak_log_ratio[filled:filled + m, r]
+            seg_nodes = out.nodes[r, filled:filled + m]  # contiguous (m, q + 1)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                pk = np.log(seg_nodes.max(axis=1))
             bad = ~(pk <= crash_limit)
             if bad.any():
                 i = int(np.argmax(bad))
@@ -409,8 +418,9 @@ def run_sweep(
                 continue
             d.y[p:p + m] = out.y[filled:filled + m, r]
             d.w[p:p + m] = out.w[filled:filled + m, r]
-            if out.current_phasor is not None:
-                d.cur[p:p + m] = out.current_phasor[filled:filled + m, r]
+            if record == "analog":
+                row = d.phasor_row
+                d.cur[p:p + m] = seg_nodes @ row.real + 1j * (seg_nodes @ row.imag)
             done_work += m
             if p + m == job.n_total:
                 results[job.index] = _demodulate(loop, job, d, record)
