@@ -410,10 +410,14 @@ def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> fl
 def _relocate(s, h, w, poles, n_extra, relaxed) -> NDArray[np.complex128]:
     """One pole-relocation step: zeros of the scaling function sigma(s).
 
-    The f-part unknowns (c, d, e) are eliminated by a QR factorisation of the
-    whole real system (fast relaxed VF, Deschrijvers et al., IEEE MWCL 18(6),
-    2008): only the trailing block ``R22`` of ``R`` multiplies ``c~, d~``, and
-    the small problem ``[R22; constraint] x = [0; N]`` gives them.
+    The f-part unknowns (c, d, e) are eliminated (fast relaxed VF,
+    Deschrijvers et al., IEEE MWCL 18(6), 2008): only the trailing block
+    ``R22`` of the triangular factor of the whole real system multiplies
+    ``c~, d~``. ``R22^T R22`` is the Schur complement ``S`` of the
+    column-scaled Gram matrix, formed with one matrix product and a Cholesky
+    solve; the small problem ``min |R22 x|^2 + beta^2 (row x - N)^2`` then
+    gives ``c~, d~``. If the Gram block of the f-part is numerically not
+    positive definite the QR factorisation is used instead.
     """
     n = poles.size
     n_s = s.size
@@ -430,36 +434,48 @@ def _relocate(s, h, w, poles, n_extra, relaxed) -> NDArray[np.complex128]:
     whphi = -wh[:, None] * phi
     m[:n_s, nf : nf + n], m[n_s:, nf : nf + n] = whphi.real, whphi.imag
     m[:n_s, -1], m[n_s:, -1] = -wh.real, -wh.imag
-    scale = np.linalg.norm(m, axis=0)
-    scale[scale == 0] = 1.0
-    r = np.linalg.qr(m / scale, mode="r")
-    r22 = r[nf:, nf:]
-    sc = scale[nf:]
+    s22, sc = _sigma_block(m, nf)
     if relaxed:
         # Relaxed non-triviality: Re sum_k sigma(s_k) = N, weighted like the data rows.
         row = np.concatenate([phi.real.sum(axis=0), [float(n_s)]]) / sc
-        beta = np.linalg.norm(wh) / n_s
-        a = np.vstack([r22, beta * row])
-        b = np.zeros(a.shape[0])
-        b[-1] = beta * n_s
-        y, *_ = np.linalg.lstsq(a, b, rcond=None)
+        beta2 = (np.linalg.norm(wh) / n_s) ** 2
+        y = np.linalg.solve(s22 + beta2 * np.outer(row, row), beta2 * n_s * row)
         x = y / sc
         ct, dt = x[:n], x[-1]
         if abs(dt) < _D_TILDE_MIN:
             dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            ct = _fixed_dt(r22, sc, dt)
+            ct = _fixed_dt(s22, sc, dt)
     else:
         dt = 1.0
-        ct = _fixed_dt(r22, sc, dt)
+        ct = _fixed_dt(s22, sc, dt)
     # The basis coefficients are exactly the c row of the block state space.
     a_mat, b_vec, _, _ = _real_state_space(poles, _residue_coefficients(ct, poles), 0.0)
     return np.linalg.eigvals(a_mat - np.outer(b_vec, ct) / dt)
 
 
-def _fixed_dt(r22, sc, dt) -> NDArray[np.float64]:
-    """``c~`` with ``d~`` fixed: least squares of the reduced block."""
+def _sigma_block(m: NDArray[np.float64], nf: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``S = R22^T R22`` for the trailing columns of ``m`` after eliminating the
+    first ``nf`` (column-scaled), and the column scales of the trailing block."""
+    g = m.T @ m
+    d = np.sqrt(np.diag(g))
+    d[d == 0] = 1.0
+    g = g / np.outer(d, d)
+    try:
+        c = scipy.linalg.cho_factor(g[:nf, :nf], check_finite=False)
+        s22 = g[nf:, nf:] - g[:nf, nf:].T @ scipy.linalg.cho_solve(c, g[:nf, nf:], check_finite=False)
+        if np.all(np.isfinite(s22)) and np.all(np.diag(s22) > 1e-13):
+            return s22, d[nf:]
+    except np.linalg.LinAlgError:
+        pass
+    r = np.linalg.qr(m / d, mode="r")
+    r22 = r[nf:, nf:]
+    return r22.T @ r22, d[nf:]
+
+
+def _fixed_dt(s22, sc, dt) -> NDArray[np.float64]:
+    """``c~`` with ``d~`` fixed: normal equations of the reduced block."""
     y_d = dt * sc[-1]
-    y, *_ = np.linalg.lstsq(r22[:, :-1], -r22[:, -1] * y_d, rcond=None)
+    y = np.linalg.lstsq(s22[:-1, :-1], -s22[:-1, -1] * y_d, rcond=None)[0]
     return y / sc[:-1]
 
 
