@@ -250,15 +250,23 @@ def _basis(s: NDArray[np.complex128], poles: NDArray[np.complex128]) -> NDArray[
 
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0."""
-    poles = _conjugate_clean(np.asarray(poles, complex))
-    poles = np.where(poles.real > 0, -poles.real + 1j * poles.imag, poles)
-    real = sorted([p for p in poles if p.imag == 0], key=lambda p: abs(p))
-    up = sorted([p for p in poles if p.imag > 0], key=lambda p: abs(p))
-    out: list[complex] = []
-    for p in up:
-        out.extend([p, np.conj(p)])
-    out.extend(real)
-    return np.array(out, dtype=complex)
+    p = np.asarray(poles, complex)
+    near_real = np.abs(p.imag) <= 1e-7 * np.maximum(np.abs(p), 1e-300)
+    up, low = p[~near_real & (p.imag > 0)], p[~near_real & (p.imag < 0)]
+    if up.size == low.size and np.allclose(np.sort_complex(np.conj(low)), np.sort_complex(up), rtol=1e-9, atol=0):
+        # eigenvalues of a real matrix: pairs are already exact conjugates
+        real = p[near_real].real + 0j
+    else:
+        p = _conjugate_clean(p)
+        real, up = p[p.imag == 0], p[p.imag > 0]
+    up = up[np.argsort(np.abs(up), kind="stable")]
+    up = np.where(up.real > 0, -up.real + 1j * up.imag, up)
+    real = np.sort(-np.abs(real.real)) [::-1] + 0j
+    out = np.empty(2 * up.size + real.size, dtype=complex)
+    out[0 : 2 * up.size : 2] = up
+    out[1 : 2 * up.size : 2] = np.conj(up)
+    out[2 * up.size :] = real
+    return out
 
 
 def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
