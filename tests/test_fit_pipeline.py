@@ -152,6 +152,10 @@ def test_bad_input():
         fit_plant(g, modes=-1)
     with pytest.raises(InputError, match="method"):
         fit_plant(g, method="magic")  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="exactly zero"):
+        fit_plant(g.with_(h=np.where(np.arange(len(g)) == 5, 0, g.h)))
+    with pytest.raises(InputError, match="single frequency"):
+        fit_plant(g.select(np.arange(len(g)) == 3), modes=0)
 
 
 def test_non_convergence_is_flagged_with_fitwarning():
@@ -163,3 +167,10 @@ def test_non_convergence_is_flagged_with_fitwarning():
     assert any(issubclass(w.category, FitWarning) and "converge" in str(w.message) for w in rec)
     assert any("converge" in w for w in r.warnings)
     assert "NOT CONVERGED" in r.report()
+
+
+def test_complex_residuals_end_to_end():
+    truth = omicron()
+    r = fit_plant(noisy_response(truth, seed=13), residual="complex")
+    assert r.residual == "complex"
+    _check_accuracy(r, truth)

@@ -185,6 +185,12 @@ def fit_plant(
         if gr.message():
             found.append(gr.message())
     data, keep = select_band(work, band, exclude=exclude)
+    zero = np.abs(data.h) == 0
+    if zero.any():
+        raise InputError(
+            f"response is exactly zero at {data.f_hz[np.argmax(zero)]:g} Hz; the fit needs non-zero values "
+            "(exclude such points)"
+        )
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
     if f_max <= f_min:
         raise InputError("the fit band holds a single frequency; need a range")
