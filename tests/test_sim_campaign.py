@@ -101,3 +101,20 @@ def test_crash_writes_nothing(tmp_path):
         simulate_campaign(old, scanner="pyadkin", plan=plan)
     assert sorted(p.name for p in old.iterdir()) == ["campaign.toml"]
     assert (old / "campaign.toml").read_text() == "keep me\n"
+
+
+def test_too_large_amplitude_is_flagged_as_g1_not_g2(tmp_path):
+    """Issue 5 item 3: at 2 mV on the command (gap excursion ~1 Np at
+    1-3 kHz) the junction is nonlinear; r and u sweeps see it differently, so
+    the workbench's G1/G2 comparison flags every point (z > 3), while at
+    20 uV all points agree."""
+    from stmid.quality import agreement
+
+    out = {}
+    for a_u in (2e-5, 2e-3):
+        plan = SweepPlan((Band(f_start_hz=1000.0, f_stop_hz=3000.0, points=8, amplitude_r=0.05, amplitude_u=a_u,
+                               periods=20),), averages=8)
+        simulate_campaign(tmp_path / str(a_u), scanner="pyadkin", plan=plan, seed=1)
+        out[a_u] = agreement(load_campaign(tmp_path / str(a_u)).plant())
+    assert out[2e-5].n_beyond == 0 and out[2e-5].median_db < 0.01
+    assert out[2e-3].n_beyond == 8 and out[2e-3].median_db > 1.0
