@@ -103,14 +103,17 @@ class FitResult:
 
     @property
     def chi2_per_dof(self) -> float | None:
+        """Weighted residual per degree of freedom, or None without variances."""
         return self.fit["chi2_per_dof"]
 
     @property
     def rms_db(self) -> float:
+        """rms of the magnitude residual in dB over the fitted points."""
         return float(self.fit["rms_db"])
 
     @property
     def rms_deg(self) -> float:
+        """rms of the phase residual in degrees over the fitted points."""
         return float(self.fit["rms_deg"])
 
     def to_dict(self) -> dict[str, Any]:

@@ -66,9 +66,11 @@ class ParameterLayout:
 
     @property
     def size(self) -> int:
+        """Length of the parameter vector."""
         return 2 + self.n_real_poles + self.n_real_zeros + 2 * (self.n_pole_pairs + self.n_zero_pairs)
 
     def slices(self) -> dict[str, slice]:
+        """Slices of the groups ``lnc``, ``delay``, ``rp``, ``rz``, ``pp``, ``zp``."""
         i = 2
         out = {"lnc": slice(0, 1), "delay": slice(1, 2)}
         out["rp"] = slice(i, i + self.n_real_poles)
@@ -82,6 +84,7 @@ class ParameterLayout:
 
     @classmethod
     def of(cls, model: ResonantModel, *, f_ref_hz: float, fit_delay: bool = True) -> ParameterLayout:
+        """Layout with the structure of ``model`` (its counts and the sign of C)."""
         return cls(
             sign=float(np.sign(model.dc_gain)),
             f_ref_hz=float(f_ref_hz),
@@ -215,6 +218,7 @@ class StructuredFit:
 
     @property
     def chi2_per_dof(self) -> float:
+        """``chi2 / dof``."""
         return self.chi2 / max(self.dof, 1)
 
 
