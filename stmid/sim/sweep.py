@@ -344,12 +344,12 @@ def run_sweep(
             pos[lane] = 0
         return None
 
+    if record not in ("analog", "digital"):
+        raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
     first = [current(i) for i in range(n_lanes)]
     for i, job in enumerate(first):
         if job is not None:
             data[job.index] = _JobData(loop, job, seed)
-    if record not in ("analog", "digital"):
-        raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
     st = loop.new_lanes(np.array([data[j.index].w0 if j is not None else 0.0 for j in first]))
 
     done_work = 0
@@ -415,6 +415,10 @@ def run_sweep(
                 if crash is None or t_crash < crash[0]:
                     crash = (t_crash, job, float(pk[i]))
                 del data[job.index]
+                lane = int(rows[r])
+                if p + m < job.n_total:  # abandon the rest of the crashed run
+                    qi[lane] += 1
+                    pos[lane] = 0
                 continue
             d.y[p:p + m] = out.y[filled:filled + m, r]
             d.w[p:p + m] = out.w[filled:filled + m, r]
