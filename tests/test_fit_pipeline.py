@@ -174,3 +174,17 @@ def test_complex_residuals_end_to_end():
     r = fit_plant(noisy_response(truth, seed=13), residual="complex")
     assert r.residual == "complex"
     _check_accuracy(r, truth)
+
+
+def test_select_order_alone_finds_the_modes_and_stops():
+    from stmid.fit import select_order
+
+    sel = select_order(noisy_response(pyadkin(), seed=31))
+    assert sel.modes == 3 and sel.noise_rms is None
+    accepted = [s.modes for s in sel.steps if s.accepted]
+    assert accepted[-1] == 3
+    # the orders after the last accepted one were tried and rejected: either
+    # insignificant or no seed with that many in-band pole pairs exists
+    after = [s for s in sel.steps if s.modes > 3]
+    assert after and all(not s.accepted and (s.p_value is None or s.p_value > 1e-3) for s in after)
+    assert 0.7 < sel.fit.chi2_per_dof < 1.5

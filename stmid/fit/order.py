@@ -33,7 +33,8 @@ class OrderStep:
     n_params
         Free parameters.
     chi2
-        Weighted sum of squares (chi-square with known variances).
+        Weighted sum of squares (chi-square with known variances); ``inf``
+        when no vector fit gave a seed with this many in-band pole pairs.
     dof
         Degrees of freedom.
     p_value

@@ -52,7 +52,7 @@ from .structured import PAIR_MAX_FACTOR, ParameterLayout, ResidualKind, Structur
 from .uncertainty import model_uncertainty, parameter_covariance
 from .vectfit import VectorFitResult, vector_fit
 
-__all__ = ["fit_plant", "FitMethod"]
+__all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
 
 FitMethod = Literal["structured", "vectfit"]
 
@@ -298,6 +298,66 @@ def _select(
         chosen, steps = _auto_order(data, weights, limit, alpha, opts, noise_rms=noise_rms)
         return chosen, tuple(steps)
     return _forced_order(data, weights, int(modes), opts), ()
+
+
+@dataclass(frozen=True)
+class OrderSelection:
+    """Result of :func:`select_order`.
+
+    Attributes
+    ----------
+    modes
+        Number of pole pairs chosen.
+    steps
+        Every candidate tried, with its chi2, dof, p-value and verdict.
+    model
+        The chosen model (refined for ``method="structured"``, else the
+        vector-fit seed).
+    fit
+        The structured fit of the chosen order, or None for ``"vectfit"``.
+    vector_fit
+        The vector fit that seeded it.
+    noise_rms
+        Without variances: the per-component noise of ``ln h`` estimated from
+        the scatter (nepers = radians), else None.
+    """
+
+    modes: int
+    steps: tuple[OrderStep, ...]
+    model: ResonantModel
+    fit: StructuredFit | None
+    vector_fit: VectorFitResult
+    noise_rms: float | None
+
+
+def select_order(
+    g: FrequencyResponse,
+    *,
+    max_modes: int = 10,
+    alpha: float = 1e-3,
+    residual: ResidualKind = "log",
+    method: FitMethod = "structured",
+    max_delay_s: float | None = None,
+    max_iterations: int = 400,
+) -> OrderSelection:
+    """Automatic order selection on ``g`` (already band-limited and masked).
+
+    Modes are added while the fit improves significantly (chi-square drop
+    against ``chi2(dp)`` with variances, F-test without, level ``alpha``),
+    with one order of look-ahead; without variances the search also stops
+    once the rms residual is within 1.2 times the noise estimated from the
+    data's point-to-point scatter (:func:`stmid.fit.noise.scatter_variance`).
+    """
+    if max_modes < 0:
+        raise InputError(f"max_modes must be >= 0, got {max_modes}")
+    t_max = default_max_delay_s(float(g.f_hz[-1])) if max_delay_s is None else float(max_delay_s)
+    opts = _Options(t_max, residual, method, int(max_iterations))
+    noise = None
+    if g.variance is None:
+        noise = float(np.median(np.sqrt(scatter_variance(g) / 2.0) / np.abs(g.h)))
+    chosen, steps = _select(g, "auto", max_modes, alpha, opts, noise_rms=noise)
+    model = chosen.fit.model if chosen.fit is not None else chosen.seed
+    return OrderSelection(chosen.modes, steps, model, chosen.fit, chosen.vf, noise)
 
 
 def model_is_stable(model: ResonantModel) -> bool:
@@ -596,6 +656,8 @@ def _auto_order(
         )
         cand = _candidate(data, weights, n_modes, opts, delay_hint_s=hint, hint_is_good=good)
         if cand is None:
+            # no vector fit gave a seed with this many in-band pole pairs
+            steps.append(OrderStep(n_modes, 0, math.inf, 0, None, False))
             misses += 1
             if best is not None and misses >= 2:
                 break

@@ -47,6 +47,9 @@ def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.
     if result.order_steps:
         lines += ["## Order search", "", "| modes | parameters | chi2 | dof | p-value | accepted |", "|---|---|---|---|---|---|"]
         for s in result.order_steps:
+            if s.chi2 == float("inf"):
+                lines.append(f"| {s.modes} | - | no seed with {s.modes} in-band pole pairs | - | - | no |")
+                continue
             p = "-" if s.p_value is None else f"{s.p_value:.3g}"
             lines.append(f"| {s.modes} | {s.n_params} | {s.chi2:.6g} | {s.dof} | {p} | {'yes' if s.accepted else 'no'} |")
         lines.append("")
