@@ -81,7 +81,7 @@ def main() -> None:
     logging.getLogger("skrf").setLevel(logging.ERROR)
     logging.disable(logging.WARNING)
     print(f"{'case':10s} {'fitter':24s} {'time ms':>9s} {'iter':>5s} {'model err':>10s} {'residual':>10s}")
-    ratios = []
+    ratios, ratios_w = [], []
     for model, seed, n_real, n_cmplx in ((lyding(), 1, 1, 5), (pyadkin(), 2, 1, 3)):
         f, h, truth, var = _data(model, seed)
         n = n_real + 2 * n_cmplx
@@ -96,11 +96,16 @@ def main() -> None:
         ):
             print(f"{model.name:10s} {label:24s} {1e3 * t:9.2f} {it:5d} {e[0]:10.3e} {e[1]:10.3e}")
         ratios.append(t_k / t_s)
+        ratios_w.append(t_k / t_w)
         print(
-            f"{model.name:10s} speed ratio scikit-rf/stmid = {t_k / t_s:.1f}x; "
-            f"model error stmid/scikit-rf = {e_s[0] / e_k[0]:.3f} (unweighted), {e_w[0] / e_k[0]:.3f} (weighted)"
+            f"{model.name:10s} speed ratio scikit-rf/stmid = {t_k / t_s:.1f}x same criterion, "
+            f"{t_k / t_w:.1f}x stmid weighted; model error stmid/scikit-rf = {e_s[0] / e_k[0]:.3f} "
+            f"(same criterion), {e_w[0] / e_k[0]:.3f} (stmid weighted)"
         )
-    print(f"geometric-mean speed ratio: {np.exp(np.mean(np.log(ratios))):.1f}x")
+    print(
+        f"geometric-mean speed ratio: {np.exp(np.mean(np.log(ratios))):.1f}x (same criterion), "
+        f"{np.exp(np.mean(np.log(ratios_w))):.1f}x (stmid weighted, lower error)"
+    )
 
 
 if __name__ == "__main__":
