@@ -43,7 +43,7 @@ def test_joint_division_reproduces_the_model(pyadkin_campaign):
     The default campaign is recorded as an analyzer would (D/A output and
     pre-amplifier output), so G1 is G itself ([zoh] disabled). Above 40 Hz
     it equals G of eq. (3.14) within the reported noise (rms z-score < 2;
-    below 40 Hz the default 0.005 Å/s drift biases w by up to 2 %, the same
+    below 40 Hz the default 0.002 Å/s drift biases w by up to 1 %, the same
     in every window, as drift does on the instrument: the seed masks
     < 40 Hz); median error < 1 %, 90th percentile < 5 %."""
     out, _ = pyadkin_campaign

@@ -120,7 +120,7 @@ class StmLoop:
         a_h: float = A_H_DEFAULT,
         phi_nominal_ev: float = 4.0,
         w_limit_v: float = 10.0,
-        drift_a_per_s: float = 0.005,
+        drift_a_per_s: float = 0.002,
         topography_a: float = 0.0,
         topography_hz: float = 0.0,
     ) -> StmLoop:
