@@ -59,6 +59,12 @@ def test_bad_last_of_two_rows(tmp_path):
     _fails(_file(tmp_path, HDR + "10,1,2\n20,,2\n"), 3, "empty cell in column 2")
 
 
+def test_short_first_data_row_is_not_dropped(tmp_path):
+    path = _file(tmp_path, HDR + "10,1\n20,1,2\n30,1,2\n")
+    _fails(path, 2, "found 2 column(s) where the data rows have 3")
+    _fails(path, 2, "found 2 column(s)", columns=["freq_hz", "mag_db", "phase_deg"])
+
+
 def test_empty_cell_and_wrong_column_count(tmp_path):
     _fails(_file(tmp_path, HDR + "10,1,2\n20,,2\n30,1,2\n"), 3, "empty cell in column 2")
     _fails(_file(tmp_path, HDR + "10,1,2\n20,1,2\n30,1\n", "short.csv"), 4,

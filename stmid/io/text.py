@@ -344,10 +344,14 @@ def _header(
         return None, None, start
     h = above[-1]
     cells = _header_cells(lines[h], dialect, n)
-    if len(cells) == n and not _is_comment(lines[h]):
+    if not _is_comment(lines[h]):
         numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
-        if numeric * 2 >= n and parse_number(cells[0], dialect.decimal) is not None:
-            # A data row with a bad cell right above the first good one.
+        bad_cell = len(cells) == n and numeric * 2 >= n and (
+            parse_number(cells[0], dialect.decimal) is not None
+        )
+        if bad_cell or _row(lines[h], dialect) is not None:
+            # A data row with a bad cell, or all numbers but a different count,
+            # right above the first good row: never drop it silently.
             raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
     if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
         names = _header_cells(lines[above[-2]], dialect, n)
