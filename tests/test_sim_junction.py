@@ -47,11 +47,8 @@ def test_adc_lsb():
 def test_tustin_pi_recursion_matches_closed_form():
     """The state recursion of the PI gives K_d(e^{jwTs}) = ki (Ts/2 (z+1)/(z-1) + 1/wc)."""
     pi = DigitalPI(2.0, 1e4, 5e4)
-    f = 1234.0
-    n_per = 50e3 / f
-    periods = 81  # 81 periods = 3281.7 samples: use a coherent 5e4/f? take N with whole periods
-    n = np.arange(int(round(periods * n_per * 10)))
-    fe = 50e3 * 810 / n.size  # whole periods in n.size samples
+    n = np.arange(40500)
+    fe = 5e4 * 1000 / n.size  # 1234.6 Hz: exactly 1000 periods in the record
     e = np.cos(2 * np.pi * fe * n / 5e4)
     s, v = 0.0, np.empty(n.size)
     for i, ei in enumerate(e):
