@@ -98,6 +98,15 @@ def test_convert_refuses_a_directory_as_output(tmp_path, capsys):
     _one_error_line(capsys, "output is a directory")
 
 
+def test_convert_unwritable_output_is_one_line_error(tmp_path, capsys):
+    src = tmp_path / "in.csv"
+    src.write_text(GOOD)
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["convert", str(src), "--out", str(blocker / "out.csv")]) == 2
+    _one_error_line(capsys, "cannot write")
+
+
 def test_convert_existing_output_untouched_on_error(tmp_path, capsys):
     src = tmp_path / "in.csv"
     src.write_text("")
