@@ -26,10 +26,10 @@ import numpy as np
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 
-__all__ = ["Dialect", "DIALECTS", "format_analyzer_text", "write_analyzer_file"]
+__all__ = ["ExportDialect", "DIALECTS", "format_analyzer_text", "write_analyzer_file"]
 
-Dialect = Literal["setup-block", "german", "tab-reim-khz"]
-DIALECTS: tuple[Dialect, ...] = ("setup-block", "german", "tab-reim-khz")
+ExportDialect = Literal["setup-block", "german", "tab-reim-khz"]
+DIALECTS: tuple[ExportDialect, ...] = ("setup-block", "german", "tab-reim-khz")
 
 
 def _fmt(x: float) -> str:
@@ -37,7 +37,7 @@ def _fmt(x: float) -> str:
 
 
 def format_analyzer_text(
-    fr: FrequencyResponse, *, dialect: Dialect, setup: Mapping[str, object] | None = None
+    fr: FrequencyResponse, *, dialect: ExportDialect, setup: Mapping[str, object] | None = None
 ) -> str:
     """Text of ``fr`` in an analyzer-style ``dialect`` (see module docstring).
 
@@ -76,7 +76,7 @@ def write_analyzer_file(
     fr: FrequencyResponse,
     path: str | os.PathLike[str],
     *,
-    dialect: Dialect,
+    dialect: ExportDialect,
     setup: Mapping[str, object] | None = None,
 ) -> None:
     """Write ``fr`` atomically in an analyzer-style dialect."""
