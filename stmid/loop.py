@@ -40,6 +40,14 @@ __all__ = [
 PATHS = ("r2w", "r2y", "u2w", "u2y")
 
 Reference = Literal["u", "r"]
+#: How the errors of the four FRFs relate (SPEC §2 propagation):
+#: ``"independent"`` — each FRF's error independent of the others (the plain
+#: first-order rule, conservative when the errors are in fact correlated);
+#: ``"output"`` — noise and disturbances enter at the plant output y (current
+#: noise, drift), as in an STM: they reach w through the loop, so within one
+#: sweep the errors of the y and w FRFs are fully correlated.
+NoiseModel = Literal["independent", "output"]
+NOISE_MODELS: tuple[NoiseModel, ...] = ("independent", "output")
 
 
 @dataclass(frozen=True)
@@ -225,6 +233,9 @@ class Campaign:
         The PI that was in the loop while measuring, if the campaign says.
     n_averages
         Averages behind each point, used to turn coherence into variance.
+    noise_model
+        How the FRF errors relate (:data:`NoiseModel`); decides how variance
+        propagates into G1 and G2.
     source
         Directory the campaign was read from, for messages.
     """
@@ -236,8 +247,13 @@ class Campaign:
     hold: Hold
     declared_pi: PIController | None = None
     n_averages: int | None = None
+    noise_model: NoiseModel = "independent"
     source: str | None = None
     meta: dict = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.noise_model not in NOISE_MODELS:
+            raise InputError(f"unknown noise model {self.noise_model!r}", expected=" or ".join(NOISE_MODELS))
 
     @property
     def fs_hz(self) -> float:
@@ -313,12 +329,28 @@ class Campaign:
 
     # -------------------------------------------------------------- division
     def plant(self, *, reference: Reference = "u") -> PlantEstimate:
-        """G1 (3.9) and G2 (3.10) divided by the hold, and their combination."""
+        """G1 (3.9) and G2 (3.10) divided by the hold, and their combination.
+
+        Variance propagation depends on :attr:`noise_model`. ``"independent"``:
+        first order with independent FRF errors. ``"output"``: a noise ``v``
+        at y acts like a set-point injection ``-v``, so within a sweep
+        ``dY = (1 - r2y) v`` and ``dW = -r2w v``; to first order
+        ``dG1 = v / u2w`` and ``dG2 = v / r2w`` exactly, giving::
+
+            var(G1) = var(u2y) / (|1 - r2y|^2 |u2w|^2)
+            var(G2) = var(r2y) / (|1 - r2y|^2 |r2w|^2)
+
+        (each divided by ``|z|^2`` with the hold).
+        """
         frs, al = self.aligned(reference=reference)
         z = self.hold.response(frs["u2w"].f_hz)
         g1 = ((frs["u2y"] / frs["u2w"]) / z).with_(name="G1")
         g2 = ((frs["r2y"] / frs["r2w"]) / z).with_(name="G2")
+        if self.noise_model == "output":
+            g1, g2 = self._output_noise_variances(frs, z, g1, g2)
         g, rule = combine_responses(g1, g2, name="G")
+        if self.noise_model == "output":
+            rule += " (G1, G2 variances for noise entering at the output y)"
         if g1.variance is not None and "relative" in self.variance_basis:
             rule += "; variances relative (averages not declared)"
         ratio = g1.h / g2.h
@@ -335,6 +367,22 @@ class Campaign:
             delta_deg=np.degrees(np.angle(ratio)),
             z_score=z_score,
         )
+
+    @staticmethod
+    def _output_noise_variances(
+        frs: dict[str, FrequencyResponse],
+        z: NDArray[np.complex128],
+        g1: FrequencyResponse,
+        g2: FrequencyResponse,
+    ) -> tuple[FrequencyResponse, FrequencyResponse]:
+        """G1, G2 with the variances of the output-noise model (see :meth:`plant`)."""
+        u2y, u2w, r2y, r2w = frs["u2y"], frs["u2w"], frs["r2y"], frs["r2w"]
+        if u2y.variance is None or r2y.variance is None:
+            return g1, g2
+        sens2 = np.abs(1.0 - r2y.h) ** 2 * np.abs(z) ** 2
+        v1 = u2y.variance / (sens2 * np.abs(u2w.h) ** 2)
+        v2 = r2y.variance / (sens2 * np.abs(r2w.h) ** 2)
+        return g1.with_(variance=v1), g2.with_(variance=v2)
 
     def controller(self, *, reference: Reference = "u") -> ControllerEstimate:
         """K1 (3.11), K2 (3.12) and their deviation from the declared PI."""

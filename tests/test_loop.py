@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from stmid import DivisionError, FrequencyResponse, GridError
+from stmid import DivisionError, FrequencyResponse, GridError, InputError
 from stmid.loop import Campaign, Hold, PIController, closed_loop_responses, combine_responses
 from stmid.reference import omicron, pyadkin
 
@@ -109,3 +109,48 @@ def test_zero_divisor_refused_with_frequency():
     c = Campaign(r2w=one, r2y=one, u2w=zero, u2y=one, hold=Hold(FS))
     with pytest.raises(DivisionError, match="20 Hz"):
         c.plant()
+
+
+def _output_noise_campaign(noise_model, sigma=1e-3, seed=3):
+    """Closed loop with noise v entering at y (like an r injection of -v): within a
+    sweep dY = (1 - r2y) v and dW = -r2w v (hold disabled)."""
+    m, pi = pyadkin(), PIController(1.5, 1e4)
+    f = np.geomspace(10, 20000, 400)
+    hold = Hold(FS, enabled=False)
+    cl = closed_loop_responses(m.evaluate_s(2j * np.pi * f), pi.response(f), hold.response(f))
+    rng = np.random.default_rng(seed)
+    s = 1 - cl["r2y"]
+    frs = {}
+    for src in "ru":
+        v = (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)) * sigma / np.sqrt(2)
+        frs[f"{src}2y"] = FrequencyResponse(f, cl[f"{src}2y"] + s * v, variance=np.abs(s) ** 2 * sigma**2)
+        frs[f"{src}2w"] = FrequencyResponse(f, cl[f"{src}2w"] - cl["r2w"] * v, variance=np.abs(cl["r2w"]) ** 2 * sigma**2)
+    return Campaign(hold=hold, declared_pi=pi, noise_model=noise_model, **frs), m.evaluate_s(2j * np.pi * f), s
+
+
+def test_output_noise_model_variances_match_the_scatter():
+    camp, g_true, s = _output_noise_campaign("output")
+    est = camp.plant()
+    for fr in (est.g1, est.g2):
+        r = np.abs(fr.h - g_true) ** 2 / fr.variance
+        assert np.mean(r) == pytest.approx(1.0, abs=0.15)
+    # closed form of the exact first-order error: dG1 = v / u2w -> var = sigma^2 / |u2w|^2
+    # (to the noise level: the rule evaluates 1 - r2y on measured data)
+    np.testing.assert_allclose(est.g1.variance, 1e-6 / np.abs(camp.u2w.h) ** 2, rtol=2e-2)
+    assert "output y" in est.rule
+
+
+def test_independent_rule_overestimates_correlated_noise():
+    ind, _, s = _output_noise_campaign("independent")
+    out, _, _ = _output_noise_campaign("output")
+    ratio = ind.plant().g1.variance / out.plant().g1.variance
+    # independent / exact = |S|^2 + |T|^2 with T = 1 - S (hold disabled)
+    np.testing.assert_allclose(ratio, np.abs(s) ** 2 + np.abs(1 - s) ** 2, rtol=2e-2)  # noisy data in both
+    assert ratio.max() > 1.15  # near crossover, where |S| and |T| are both near 1
+
+
+def test_unknown_noise_model_refused():
+    f = np.array([1.0, 2.0])
+    one = FrequencyResponse(f, np.ones(2))
+    with pytest.raises(InputError, match="noise model"):
+        Campaign(r2w=one, r2y=one, u2w=one, u2y=one, hold=Hold(FS), noise_model="pink")

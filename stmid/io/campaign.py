@@ -21,6 +21,8 @@ so that a typo does not silently fall back to a default)::
     [experiment]                   # optional; written by the simulator
     simulated_time_s = 95.2
     averages = 20                  # averages per point: turns coherence into variance
+    noise = "output"               # "independent" (default) or "output": how FRF errors
+                                   # relate, i.e. how variance propagates into G1, G2
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import CampaignError, StmidError
-from ..loop import PATHS, Campaign, Hold, PIController
+from ..loop import NOISE_MODELS, PATHS, Campaign, Hold, PIController
 
 __all__ = ["load_campaign", "campaign_toml", "MANIFEST"]
 
@@ -45,7 +47,7 @@ _ALLOWED = {
     "zoh": {"enabled", "extra_delay_samples"},
     "controller": {"ki", "wc_rad_s"},
     "format": {"columns", "channel"},
-    "experiment": {"simulated_time_s", "averages", "plan", "seed", "scanner", "notes"},
+    "experiment": {"simulated_time_s", "averages", "noise", "plan", "seed", "scanner", "notes"},
 }
 
 
@@ -157,6 +159,12 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
     if n_avg is not None and (isinstance(n_avg, bool) or not isinstance(n_avg, int) or n_avg < 1):
         raise CampaignError(f"[experiment] averages must be an integer >= 1, got {n_avg!r}", path=manifest)
 
+    noise = exp.get("noise", "independent")
+    if noise not in NOISE_MODELS:
+        raise CampaignError(
+            f"[experiment] noise = {noise!r} is not a noise model", path=manifest, expected=" or ".join(repr(m) for m in NOISE_MODELS)
+        )
+
     frs = {}
     for key in PATHS:
         rel = files[key]
@@ -175,6 +183,7 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         hold=hold,
         declared_pi=declared,
         n_averages=n_avg,
+        noise_model=noise,
         source=os.fspath(root),
         meta={k: v for k, v in exp.items()},
     )
