@@ -1,0 +1,31 @@
+"""The lane-vectorised tracker equals the scalar band-pass + Lyapunov chain lane by lane."""
+
+import numpy as np
+import pytest
+
+from stmid.errors import InputError
+from stmid.lbh import AmplitudeTracker
+from stmid.lbh.lanes import LaneTracker
+
+
+def test_lane_tracker_matches_scalar_tracker_per_lane():
+    fs, om = 50_000.0, 4000.0
+    rng = np.random.default_rng(3)
+    n, lanes = 3000, 3
+    t = np.arange(n) / fs
+    amp = np.array([0.5, 1.0, 2.0])
+    x = amp * np.sin(2 * np.pi * om * t[:, None] + np.array([0.0, 1.0, 2.0])) + 0.3 + 0.05 * rng.standard_normal((n, lanes))
+    lt = LaneTracker(n_lanes=lanes, fs_hz=fs, dither_hz=om, gamma=1000.0, bandpass_width_hz=400.0)
+    got = np.vstack([lt.process(x[:1500]), lt.process(x[1500:])])
+    for j in range(lanes):
+        ref = AmplitudeTracker(fs_hz=fs, dither_hz=om, gamma=1000.0, bandpass_width_hz=400.0).process(x[:, j])
+        np.testing.assert_allclose(got[:, j], ref, rtol=1e-10, atol=1e-13)
+    # and it tracks the amplitudes (settled: 10/gamma + band-pass), within 5 %
+    np.testing.assert_allclose(got[-500:].mean(axis=0), amp, rtol=0.05)
+
+
+def test_lane_tracker_refuses_a_dither_outside_the_band():
+    with pytest.raises(InputError):
+        LaneTracker(n_lanes=2, fs_hz=10_000.0, dither_hz=4900.0, bandpass_width_hz=400.0)
+    with pytest.raises(InputError):
+        LaneTracker(n_lanes=2, fs_hz=50_000.0, dither_hz=4000.0, gamma=-1.0)

@@ -1,0 +1,157 @@
+"""Self-tuning PI (4.16) and a varying LBH in the simulated loop; Fig. 4.4 demonstration."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from stmid.cli import main
+from stmid.errors import InputError
+from stmid.io.recording import write_columns
+from stmid.lbh import gap_modulation_lbh
+from stmid.lbh.lanes import LaneTracker
+from stmid.reference import pyadkin
+from stmid.sim.junction import Junction
+from stmid.sim.loop import StmLoop, run_block
+from stmid.sim.selftune import Dither, SelfTuning, ctilde_truth, dither_amplitude, run_tuned, run_tuned_block
+
+FS = 50_000.0
+
+
+@pytest.fixture(scope="module")
+def loop():
+    return StmLoop.from_model(pyadkin(), fs_hz=FS)
+
+
+def test_inverted_or_bad_saturation_limits_are_refused():
+    with pytest.raises(InputError, match="inverted"):
+        SelfTuning(factor_min=2.0, factor_max=0.5)
+    with pytest.raises(InputError, match="inverted"):
+        SelfTuning(factor_min=1.0, factor_max=1.0)
+    with pytest.raises(InputError):
+        SelfTuning(factor_min=0.0)
+    with pytest.raises(InputError):
+        SelfTuning(gamma=0.0)
+
+
+def test_unit_factor_and_constant_lbh_reproduce_run_block(loop):
+    n, lanes = 600, 2
+    rng = np.random.default_rng(0)
+    sp = loop.log_setpoint + 0.02 * np.sin(2 * np.pi * 1000 * np.arange(n) / FS)[:, None] * np.ones(lanes)
+    u = np.zeros((n, lanes))
+    d = np.zeros((n, lanes))
+    noise = rng.standard_normal((n, lanes)) * 1e-4
+    a = run_block(loop, loop.new_lanes(np.zeros(lanes)), setpoint=sp, command=u, disturbance_log=d, noise_v=noise)
+    b = run_tuned_block(loop, loop.new_lanes(np.zeros(lanes)), setpoint=sp, command=u, disturbance_log=d,
+                        k_ratio=None, noise_v=noise)
+    np.testing.assert_allclose(b.w, a.w, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(b.y, a.y, rtol=1e-12, atol=1e-15)
+
+
+def test_per_sample_lbh_equals_a_junction_built_at_that_lbh(loop):
+    # phi = 9 eV through k_ratio must equal a loop whose junction has phi = 9 eV
+    # (its engine has k = 1.025 * 3 built in); same mechanics (phi_nominal 4 eV).
+    other = StmLoop.from_model(pyadkin(), fs_hz=FS, junction=Junction(phi_ev=9.0))
+    n = 800
+    t = np.arange(n) / FS
+    r = 0.02 * np.sin(2 * np.pi * 1000 * t)
+    dist = 0.3 * np.sin(2 * np.pi * 50 * t)
+    a = run_tuned(other, n_steps=n, r=r, disturbance_a=dist, seed=4)
+    b = run_tuned(loop, n_steps=n, r=r, disturbance_a=dist, phi_ev=np.full(n, 9.0), seed=4)
+    np.testing.assert_allclose(b.w, a.w, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.gap_min_a, a.gap_min_a, rtol=1e-9)
+
+
+def test_a_factor_step_moves_w_by_the_proportional_part_only(loop):
+    # g steps 1 -> 2.5 at sample n0: w[n0] differs from the run without the step by
+    # exactly (g1 - g0) ki c1 e[n0]; the integrator state is not rescaled.
+    n, n0 = 400, 250
+    t = np.arange(n) / FS
+    r = 0.05 * np.sin(2 * np.pi * 700 * t)
+    g_a = np.ones(n)
+    g_b = np.where(np.arange(n) >= n0, 2.5, 1.0)
+    held = np.full(n, 2.0)  # a 2 Å offset: the integrator holds a sizeable command
+    a = run_tuned(loop, n_steps=n, r=r, disturbance_a=held, factor=g_a, seed=9)
+    b = run_tuned(loop, n_steps=n, r=r, disturbance_a=held, factor=g_b, seed=9)
+    np.testing.assert_array_equal(a.w[:n0], b.w[:n0])
+    e = loop.log_setpoint + r[n0] - a.y[n0, 0]
+    expected = (2.5 - 1.0) * loop.pi.ki * loop.pi.direct_gain * e
+    assert abs(e) > 1e-3
+    assert b.w[n0, 0] - a.w[n0, 0] == pytest.approx(expected, rel=1e-9, abs=1e-15)
+    # a bumped integrator (ki s rescaled by 2.5) would jump by 1.5 * w[n0], far larger
+    assert abs(expected) < 0.05 * abs(1.5 * a.w[n0, 0])
+
+
+def test_self_tuning_factor_converges_to_ctilde_d_over_ctilde(loop):
+    # phi = 9 eV: C~ = 1.5 x its value at 4 eV, so the factor -> 1/1.5
+    n = 15000
+    t = np.arange(n) / FS
+    tun = SelfTuning()
+    r0 = dither_amplitude(loop, Dither(), width_hz=tun.bandpass_width_hz)
+    rec = run_tuned(loop, n_steps=n, n_lanes=4, r=r0 * np.sin(2 * np.pi * 4000 * t),
+                    phi_ev=np.full(n, 9.0), tuning=tun, dither_hz=4000.0, seed=2)
+    c0 = ctilde_truth(loop, 4000.0)
+    assert np.all(rec.factor[: int(tun.hold_s * FS)] == 1.0)
+    late = slice(n // 2, n)
+    assert np.nanmean(rec.ctilde[late]) == pytest.approx(1.5 * c0, rel=0.03)
+    assert np.mean(rec.factor[late]) == pytest.approx(1 / 1.5, rel=0.03)
+    # a tighter saturation clips it
+    tight = replace(tun, factor_min=0.9)
+    rec2 = run_tuned(loop, n_steps=4000, r=r0 * np.sin(2 * np.pi * 4000 * t[:4000]),
+                     phi_ev=np.full(4000, 9.0), tuning=tight, dither_hz=4000.0, seed=2)
+    assert rec2.factor[-1000:].min() >= 0.9 and np.mean(rec2.factor[-1000:] == 0.9) > 0.9
+
+
+def test_fig_4_4_ki_step_moves_ry_rw_not_ctilde_but_moves_gap_modulation(loop):
+    # Fig. 4.4 setting of seed §4.3/4.6.1: Omega = 1 kHz, 300 Hz band-pass, gamma = 100.
+    # ki doubles at mid-run (applied bumplessly as a factor 2 on both gains).
+    om, n, lanes = 1000.0, 40_000, 8
+    tun = SelfTuning(enabled=False, gamma=100.0, bandpass_width_hz=300.0)
+    r0 = dither_amplitude(loop, Dither(hz=om), width_hz=300.0)
+    t = np.arange(n) / FS
+    fac = np.where(np.arange(n) < n // 2, 1.0, 2.0)
+    rec = run_tuned(loop, n_steps=n, n_lanes=lanes, r=r0 * np.sin(2 * np.pi * om * t),
+                    tuning=tun, dither_hz=om, factor=fac, seed=5)
+
+    def amps(x):
+        return LaneTracker(n_lanes=lanes, fs_hz=FS, dither_hz=om, gamma=100.0, bandpass_width_hz=300.0).process(x)
+
+    before, after = slice(n // 2 - 8000, n // 2), slice(n - 8000, n)
+
+    def change(q):
+        return q[after].mean() / q[before].mean() - 1.0
+
+    ry, rw = amps(rec.y), amps(rec.w)
+    assert change(ry) > 0.20 and change(rw) > 0.20
+    assert abs(change(rec.ctilde)) < 0.02
+    assert rec.ctilde[before].mean() == pytest.approx(ctilde_truth(loop, om), rel=0.02)
+    # conventional gap modulation: dither on the piezo command, commanded gap amplitude
+    u0 = 2e-4
+    rec_u = run_tuned(loop, n_steps=n, n_lanes=lanes, u=u0 * np.sin(2 * np.pi * om * t), factor=fac, seed=6)
+    phi_gm = gap_modulation_lbh(amps(rec_u.y), gap_amplitude_a=u0 * abs(loop.mech_gain_a_per_v))
+    assert abs(change(phi_gm)) > 0.10
+
+
+def _read_csv(path):
+    lines = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
+    return lines[0].split(","), np.array([[float(c) for c in ln.split(",")] for ln in lines[1:]])
+
+
+def test_stmid_lbh_on_a_simulated_recording_returns_the_plant_gain(loop, tmp_path):
+    om, n = 1000.0, 75_000
+    t = np.arange(n) / FS
+    r0 = dither_amplitude(loop, Dither(hz=om), width_hz=300.0)
+    rec = run_tuned(loop, n_steps=n, r=r0 * np.sin(2 * np.pi * om * t), seed=8)
+    path = tmp_path / "sim.csv"
+    write_columns(path, {"t_s": rec.t_s, "y": rec.y[:, 0], "w": rec.w[:, 0]}, comments=("simulated pyadkin loop",))
+    out = tmp_path / "out"
+    assert main(["lbh", str(path), "--fs", "50000", "--dither-hz", "1000", "--gamma", "100", "--out", str(out)]) == 0
+    head, data = _read_csv(out / "lbh.csv")
+    c = data[:, head.index("ctilde")]
+    ts = data[:, head.index("t_s")]
+    truth = ctilde_truth(loop, om)  # |G_d(j Omega)| of the simulated (sampled) plant
+    assert np.mean(c[ts > 0.3]) == pytest.approx(truth, rel=0.02)
+    # and the continuous |G(j Omega)| differs from it only by the hold (sinc, ~0.07 % at 1 kHz)
+    g_cont = abs(loop.plant_model.response(np.array([om])).h[0])
+    assert truth == pytest.approx(g_cont * math.sin(math.pi * om / FS) / (math.pi * om / FS), rel=5e-3)
