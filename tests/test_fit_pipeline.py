@@ -188,3 +188,14 @@ def test_select_order_alone_finds_the_modes_and_stops():
     after = [s for s in sel.steps if s.modes > 3]
     assert after and all(not s.accepted and (s.p_value is None or s.p_value > 1e-3) for s in after)
     assert 0.7 < sel.fit.chi2_per_dof < 1.5
+
+
+def test_plant_without_resonances_gets_zero_modes():
+    from stmid.model import ResonantModel
+
+    truth = ResonantModel(-50.0, 20e-6, (300.0, 5000.0), (2000.0,))
+    r = fit_plant(noisy_response(truth, seed=1))
+    assert r.modes == 0 and r.model.pole_pairs == () and r.model.zero_pairs == ()
+    np.testing.assert_allclose(r.model.real_poles_hz, [300.0, 5000.0], rtol=0.01)
+    np.testing.assert_allclose(r.model.real_zeros_hz, [2000.0], rtol=0.01)
+    assert abs(r.model.delay_s - 20e-6) < 0.5e-6 and r.model.dc_gain < 0
