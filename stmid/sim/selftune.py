@@ -46,11 +46,7 @@ __all__ = [
 ]
 
 
-def _finite_positive(name: str, v: float) -> float:
-    v = float(v)
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be finite and > 0, got {v!r}")
-    return v
+from .junction import _positive as _finite_positive
 
 
 @dataclass(frozen=True)
@@ -95,7 +91,11 @@ class SelfTuning:
     factor_min, factor_max
         Saturation of the factor (``0 < factor_min < factor_max``).
     gamma
-        Lyapunov adaptive gain (1/s); 1000 as in seed §4.6.3 (``zeta = 1000``).
+        Lyapunov adaptive gain (1/s). Default 300 (tracker time constant
+        ``2 / gamma`` = 6.7 ms, 0.4 nm at 60 nm/s), inside the seed's range
+        30-1000: with 1000 (seed §4.6.3 at 1 kHz) and Table 4.1's 10 dB SNR the
+        factor's noise, fed back through the gains, biased C~ upwards by ~20 %
+        on a 2.25x LBH patch in our scans.
     bandpass_width_hz
         Band-pass width (Hz); Table 4.1's LBH estimation bandwidth, 400 Hz.
     hold_s
@@ -106,7 +106,7 @@ class SelfTuning:
     ctilde_d: float | None = None
     factor_min: float = 0.25
     factor_max: float = 4.0
-    gamma: float = 1000.0
+    gamma: float = 300.0
     bandpass_width_hz: float = 400.0
     hold_s: float = 0.02
 
