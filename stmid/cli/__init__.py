@@ -21,7 +21,7 @@ from ..errors import StmidError
 __all__ = ["main"]
 
 #: Modules of this package that provide a sub-command, in help order.
-COMMANDS = ["convert", "fit", "pimap", "design", "simulate", "lbh", "litho"]
+COMMANDS = ["convert", "fit", "pimap", "design", "simulate", "lbh", "litho", "scan"]
 
 
 class _Parser(argparse.ArgumentParser):

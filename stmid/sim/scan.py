@@ -36,7 +36,7 @@ from .loop import StmLoop
 from .selftune import Dither, SelfTuning, ctilde_truth, dither_amplitude, run_tuned
 from .surface import Surface
 
-__all__ = ["ScanSettings", "ScanResult", "run_scan", "SERIES_COLUMNS", "ringing_ratio"]
+__all__ = ["ScanSettings", "ScanResult", "run_scan", "scan_timeline", "SERIES_COLUMNS", "ringing_ratio"]
 
 #: Columns of the scan's time series (SPEC §6 / issue 6).
 SERIES_COLUMNS = ("t_s", "x_nm", "y_line", "y_err", "w", "ctilde", "gain_factor")
@@ -148,6 +148,14 @@ class ScanResult:
         }
 
 
+def scan_timeline(settings: ScanSettings, *, width_nm: float, fs_hz: float) -> tuple[int, int, float]:
+    """``(n_settle, n_trace, line_period_s)``: samples of a line's hold and trace,
+    and the time (s) from one line's start to the next (hold + trace + retrace)."""
+    n_settle = int(round(settings.settle_s * fs_hz))
+    n_trace = int(math.ceil(width_nm / settings.speed_nm_s * fs_hz))
+    return n_settle, n_trace, (n_settle + 2 * n_trace) / fs_hz
+
+
 def _pixel_reduce(x: NDArray[np.float64], starts: NDArray[np.intp], *, rms: bool = False) -> NDArray[np.float64]:
     """(N, L) -> (L, P): mean (or rms) over the sample ranges starting at ``starts``."""
     counts = np.diff(np.append(starts, x.shape[0]))
@@ -184,14 +192,12 @@ def run_scan(
     s = settings or ScanSettings()
     fs, ts = loop.fs_hz, loop.ts_s
     width = surface.width_nm
-    n_settle = int(round(s.settle_s * fs))
-    n_trace = int(math.ceil(width / s.speed_nm_s * fs))
+    n_settle, n_trace, line_period = scan_timeline(s, width_nm=width, fs_hz=fs)
     if n_trace < s.pixels:
         raise InputError(f"a {width:g} nm line at {s.speed_nm_s:g} nm/s has fewer samples than {s.pixels} pixels")
     n = n_settle + n_trace
     k = np.arange(n)
     x = np.clip((k - n_settle + 1) * ts * s.speed_nm_s, 0.0, width)
-    line_period = (n_settle + 2 * n_trace) * ts
     y_nm = (np.arange(s.lines) + 0.5) * surface.height_nm / s.lines
     t = k[:, None] * ts + np.arange(s.lines)[None, :] * line_period
     h, phi = surface.sample(x[:, None], y_nm[None, :], t)
