@@ -36,6 +36,7 @@ def test_scan_writes_images_and_series(tmp_path, capsys):
         (["--surface", "no-such-surface"], "unknown surface"),
         (["--scanner", "nosuch"], "unknown scanner"),
         (["--speed-nm-s", "0"], "speed"),
+        (["--dither-hz", "30000"], "Nyquist"),
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, capsys, extra, match):

@@ -5,7 +5,9 @@ form), :mod:`.junction` (tunneling junction, pre-amplifier, A/D),
 :mod:`.controller` (digital PI), :mod:`.loop` (time stepping, linear truth),
 :mod:`.plan` (swept-sine plans), :mod:`.sweep` (the experiment, lock-in),
 :mod:`.campaign` (simulate and write a campaign), :mod:`.scalar` (per-sample
-reference loop), :mod:`.crash` (:class:`TipCrash`).
+reference loop), :mod:`.crash` (:class:`TipCrash`); chapter 4: :mod:`.selftune`
+(varying LBH, C~ estimators, self-tuning PI), :mod:`.surface` (topography + LBH
+maps), :mod:`.scan` (raster scans).
 """
 
 from __future__ import annotations
@@ -16,25 +18,38 @@ from .crash import TipCrash
 from .junction import Adc, Junction, PreAmp
 from .loop import Recording, StmLoop, default_ki, simulate
 from .plan import Band, SweepPlan, parse_plan, plan_to_toml
+from .scan import ScanResult, ScanSettings, run_scan
+from .selftune import Dither, SelfTuning, TunedRecording, run_tuned
+from .surface import Surface, builtin_surface, read_surface
 from .sweep import SweepResult, build_jobs, default_plan, run_sweep
 
 __all__ = [
     "Adc",
     "Band",
     "DigitalPI",
+    "Dither",
     "Junction",
     "PreAmp",
     "Recording",
+    "ScanResult",
+    "ScanSettings",
+    "SelfTuning",
     "StmLoop",
+    "Surface",
     "SweepPlan",
     "SweepResult",
     "TipCrash",
+    "TunedRecording",
     "build_jobs",
+    "builtin_surface",
     "default_ki",
     "default_plan",
     "parse_plan",
     "plan_to_toml",
+    "read_surface",
+    "run_scan",
     "run_sweep",
+    "run_tuned",
     "simulate",
     "simulate_campaign",
 ]

@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..lbh.estimate import lbh_from_ctilde
 from .loop import StmLoop
-from .selftune import Dither, SelfTuning, ctilde_truth, dither_amplitude, run_tuned
+from .selftune import Dither, OnCrash, SelfTuning, ctilde_truth, dither_amplitude, run_tuned
 from .surface import Surface
 
 __all__ = ["ScanSettings", "ScanResult", "run_scan", "scan_timeline", "SERIES_COLUMNS", "ringing_ratio"]
@@ -170,7 +170,7 @@ def run_scan(
     *,
     settings: ScanSettings | None = None,
     seed: int | None = 0,
-    on_crash: str = "raise",
+    on_crash: OnCrash = "raise",
 ) -> ScanResult:
     """Raster ``surface`` with ``loop`` (module docstring for the approximation).
 

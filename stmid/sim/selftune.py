@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -42,7 +43,7 @@ from .loop import LaneState, StmLoop
 
 __all__ = [
     "SelfTuning", "Dither", "LaneTuner", "TunedBlock", "TunedRecording",
-    "run_tuned_block", "run_tuned", "dither_amplitude", "ctilde_truth",
+    "run_tuned_block", "run_tuned", "dither_amplitude", "ctilde_truth", "OnCrash",
 ]
 
 
@@ -337,6 +338,10 @@ class TunedRecording:
     crash_index: NDArray[np.intp]
 
 
+#: What :func:`run_tuned` does at a tip crash.
+OnCrash = Literal["raise", "record"]
+
+
 def _lanes(x: NDArray[np.float64] | None, n: int, lanes: int, fill: float) -> NDArray[np.float64]:
     if x is None:
         return np.full((n, lanes), fill)
@@ -358,7 +363,7 @@ def run_tuned(
     factor: NDArray[np.float64] | None = None,
     seed: int | None = 0,
     chunk: int = 2048,
-    on_crash: str = "raise",
+    on_crash: OnCrash = "raise",
 ) -> TunedRecording:
     """Run ``n_lanes`` lanes from equilibrium with varying LBH and (optionally) self-tuning.
 
