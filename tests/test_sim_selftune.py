@@ -155,3 +155,18 @@ def test_stmid_lbh_on_a_simulated_recording_returns_the_plant_gain(loop, tmp_pat
     # and the continuous |G(j Omega)| differs from it only by the hold (sinc, ~0.07 % at 1 kHz)
     g_cont = abs(loop.plant_model.response(np.array([om])).h[0])
     assert truth == pytest.approx(g_cont * math.sin(math.pi * om / FS) / (math.pi * om / FS), rel=5e-3)
+
+
+def test_dither_amplitude_gives_the_requested_snr_in_y(loop):
+    # measured: noise power of y at the band-pass output (no dither) vs (|T_d| r0)^2 / 2
+    from stmid.lbh import BandPass
+
+    r0 = dither_amplitude(loop, Dither(hz=4000.0, snr_db=10.0), width_hz=400.0)
+    rec = run_tuned(loop, n_steps=30_000, n_lanes=4, seed=1)
+    noise = np.var(np.stack([BandPass(FS, 4000.0, 400.0).process(rec.y[:, j]) for j in range(4)])[:, 3000:])
+    f = np.array([4000.0])
+    lg = loop.pi.response(f) * loop.plant_discrete_response(f)
+    t_abs = abs(lg / (1 + lg))[0]
+    snr_db = 10 * math.log10((t_abs * r0) ** 2 / 2 / noise)
+    assert snr_db == pytest.approx(10.0, abs=0.5)
+    assert dither_amplitude(loop, Dither(amplitude_nepers=0.01), width_hz=400.0) == 0.01

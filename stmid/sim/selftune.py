@@ -137,8 +137,9 @@ def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float
 
     SNR here is the power of the dither's Omega-component in ``y``,
     ``(|T_d| r0)^2 / 2`` with ``T_d = K_d G_d / (1 + K_d G_d)``, over the power of
-    the pre-amplifier noise in ``y`` within the band-pass (``width_hz`` wide
-    around Omega), from the linearised loop.
+    the pre-amplifier noise in ``y`` at the output of the band-pass (``width_hz``
+    wide around Omega; a 2nd-order Butterworth band-pass passes white noise over
+    ``pi/2`` times its -3 dB width), from the linearised loop.
     """
     if dither.amplitude_nepers is not None:
         return float(dither.amplitude_nepers)
@@ -151,7 +152,7 @@ def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float
     zinv = np.exp(-2j * math.pi * dither.hz / loop.fs_hz)
     pre = abs(1.0 / (1.0 - e["a_pre"] * zinv))
     sigma = e["noise_std_v"] / e["v_set"] * pre * abs(s)
-    noise_power = 2.0 * width_hz / loop.fs_hz * sigma**2
+    noise_power = 2.0 * (math.pi / 2.0) * width_hz / loop.fs_hz * sigma**2
     if noise_power == 0.0:
         raise InputError("the loop has no noise: give the dither amplitude instead of an SNR")
     return float(math.sqrt(2.0 * 10.0 ** (dither.snr_db / 10.0) * noise_power) / abs(t))
