@@ -138,23 +138,40 @@ def _read_csv(path):
     return lines[0].split(","), np.array([[float(c) for c in ln.split(",")] for ln in lines[1:]])
 
 
-def test_stmid_lbh_on_a_simulated_recording_returns_the_plant_gain(loop, tmp_path):
-    om, n = 1000.0, 75_000
+@pytest.mark.parametrize("om, gamma, width, n", [(1000.0, 100.0, 300.0, 75_000), (4000.0, 300.0, 400.0, 150_000)])
+def test_stmid_lbh_on_a_simulated_recording_returns_the_plant_gain(loop, tmp_path, om, gamma, width, n):
+    # seed §4.3 setting (1 kHz) and Table 4.1's (4 kHz, 400 Hz band-pass), 10 dB SNR; at 4 kHz
+    # the mean over a 1.2 s recording scatters by ~0.9 % (1 sigma) over noise seeds, hence 3 s
     t = np.arange(n) / FS
-    r0 = dither_amplitude(loop, Dither(hz=om), width_hz=300.0)
+    r0 = dither_amplitude(loop, Dither(hz=om), width_hz=width)
     rec = run_tuned(loop, n_steps=n, r=r0 * np.sin(2 * np.pi * om * t), seed=8)
     path = tmp_path / "sim.csv"
     write_columns(path, {"t_s": rec.t_s, "y": rec.y[:, 0], "w": rec.w[:, 0]}, comments=("simulated pyadkin loop",))
     out = tmp_path / "out"
-    assert main(["lbh", str(path), "--fs", "50000", "--dither-hz", "1000", "--gamma", "100", "--out", str(out)]) == 0
+    argv = ["lbh", str(path), "--fs", "50000", "--dither-hz", str(om), "--gamma", str(gamma),
+            "--bandpass-width-hz", str(width), "--out", str(out)]
+    assert main(argv) == 0
     head, data = _read_csv(out / "lbh.csv")
     c = data[:, head.index("ctilde")]
     ts = data[:, head.index("t_s")]
     truth = ctilde_truth(loop, om)  # |G_d(j Omega)| of the simulated (sampled) plant
     assert np.mean(c[ts > 0.3]) == pytest.approx(truth, rel=0.02)
-    # and the continuous |G(j Omega)| differs from it only by the hold (sinc, ~0.07 % at 1 kHz)
+    # and the continuous |G(j Omega)| differs from it by the hold's sinc (0.07 % at 1 kHz, 1 % at 4 kHz)
     g_cont = abs(loop.plant_model.response(np.array([om])).h[0])
     assert truth == pytest.approx(g_cont * math.sin(math.pi * om / FS) / (math.pi * om / FS), rel=5e-3)
+
+
+def test_a_crash_is_raised_or_recorded(loop):
+    from stmid.errors import TipCrash
+
+    n = 600
+    cliff = np.where(np.arange(n) >= 200, 6.0, 0.0)  # 6 Å step: set-point gap 7 Å, floor 2 Å
+    with pytest.raises(TipCrash):
+        run_tuned(loop, n_steps=n, disturbance_a=cliff)
+    rec = run_tuned(loop, n_steps=n, n_lanes=2, disturbance_a=np.stack([cliff, np.zeros(n)], axis=1),
+                    on_crash="record")
+    assert rec.crash_index[1] == -1 and 200 <= rec.crash_index[0] <= 202
+    assert np.all(np.isnan(rec.w[rec.crash_index[0]:, 0])) and np.all(np.isfinite(rec.w[:, 1]))
 
 
 def test_dither_amplitude_gives_the_requested_snr_in_y(loop):
