@@ -31,6 +31,10 @@ File dialects (stmid.io.dialects): Lyding all ``setup-block``; Pyadkin r-sweep
 ``setup-block`` and u-sweep ``german`` (semicolons, decimal commas); Omicron
 ``tab-reim-khz`` (real/imag, frequency in kHz).
 
+The script also runs the time-domain simulator (``stmid.simulate_campaign``,
+SPEC §6) for each scanner with its default plan and seed ``SIM_SEED`` and
+writes ``<OUT_DIR>/simulated/<scanner>/`` exactly as ``stmid simulate`` does.
+
 Usage: ``python scripts/make_example_data.py [OUT_DIR]`` (default ``data``).
 """
 
@@ -208,10 +212,23 @@ def make_campaign(name: str, sc: Scenario, out: Path) -> None:
     print(f"{name}: {len(f_u)} u-sweep points, {len(f_r)} r-sweep points -> {out}")
 
 
+SIM_SEED = 7
+
+
+def make_simulated(name: str, out: Path) -> None:
+    """The simulator's campaign for ``name`` (default plan, seed ``SIM_SEED``)."""
+    from stmid.sim.campaign import simulate_campaign
+
+    res = simulate_campaign(out, scanner=name, seed=SIM_SEED)
+    print(f"{name} (simulated): {res.simulated_time_s:.1f} s of experiment -> {out}")
+
+
 def main(argv: list[str]) -> int:
     root = Path(argv[1]) if len(argv) > 1 else Path(__file__).resolve().parents[1] / "data"
     for name, sc in SCENARIOS.items():
         make_campaign(name, sc, root / name)
+    for name in SCENARIOS:
+        make_simulated(name, root / "simulated" / name)
     return 0
 
 
