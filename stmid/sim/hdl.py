@@ -1,0 +1,368 @@
+"""Hydrogen depassivation lithography (HDL) in the simulated loop (seed chapter 5).
+
+The tip moves at ``speed_nm_s`` along a row of H-passivated dimers spaced
+``lattice_nm`` (0.384 nm, H:Si(100)-2x1). Site ``j`` occupies
+``[j a, (j + 1) a)`` of the path; the tip "sees" the site it is over.
+
+**Speed.** Default 75 nm/s. The seed quotes 7.5 nm/s (§5.2, §5.4) but also
+spikes about 5 ms apart, one per 0.384 nm dimer (§5.3, Fig. 5.12), which needs
+0.384 nm / 5 ms = 77 nm/s; at 7.5 nm/s the spikes would be 51 ms apart. We keep
+the spacing, which the recordings show, and default to 75 nm/s (5.12 ms per
+dimer).
+
+**Operating point.** ``+4 V`` bias and ``1.5 nA`` set-point (§5.2), through
+:func:`hdl_loop`; 1 V/nA pre-amplifier saturating at 10 V, i.e. 10 nA, so a
+jump of ``ln(10 / 1.5) = 1.9`` in ``ln i`` clips.
+
+**Depassivation.** While the tip is within ``reach_nm`` (0.1 nm) of a
+passivated site's centre and the tunneling current exceeds that site's
+threshold, the H leaves at random with rate ``rate_per_s`` (a Poisson process;
+probability ``1 - exp(-rate Ts)`` per sample). Thresholds are drawn per site
+from a log-normal distribution: median ``threshold_a`` = 1.0 nA, ``ln``-spread
+``threshold_ln_sd`` = 0.1. Why these: the seed sees no depassivation at 10 % of
+1.5 nA and writing resume during the ramp "after the current passes a certain
+threshold" (Fig. 5.10), so the threshold lies between 0.15 nA and 1.5 nA; at
+1.0 nA it is four spreads below the set-point (nearly every site writes) yet
+above the ~0.7 i_d dip that follows a spike. The reach (an atomically sharp
+tip's footprint, a quarter of the spacing on either side) keeps a spike that
+comes late over one dimer from also removing the next one's H. The rate,
+2000/s, makes the wait after the threshold is crossed 0.5 ms on average (10 % of
+a dimer's 5.12 ms): the seed's spikes "sometimes earlier or later than 5 ms".
+
+**Junction change.** A removed H turns the W-H junction into W-Si (§5.3): that
+site's LBH drops from ``phi_h_ev`` = 4.0 eV (the loop junction's) by
+``phi_drop_ev`` = 1.2 eV (normal spread ``phi_drop_sd_ev`` = 0.2 eV per site).
+The LBH under the tip is linear between site centres. Unlike the slope-only
+LBH of :mod:`.selftune`, here the barrier acts on the absolute gap (eq. 3.1):
+``ln(i / i_d) = k_H delta_set - k delta`` with ``k = 1.025 sqrt(phi)``, so with
+the tip over a bare site at the 7 Å set-point gap ``ln i`` is higher by
+``1.025 * 7 * (2 - sqrt(2.8)) = 2.35``, against a head-room of 1.9 to the
+pre-amplifier limit: spikes of the larger drops saturate it (Figs. 5.4, 5.12),
+the rest do not. The loop pulls the tip back; as the tip moves on to the next
+(passivated) site the LBH recovers, the loop approaches again, and the pattern
+repeats every dimer. A spike that saturates winds the integrator up and can
+make the tip miss the next site (the seed's "some H atoms are likely missed").
+
+**Setpoint programs** (:mod:`stmid.litho.program`) multiply the set-point
+current sample by sample; an :class:`~stmid.litho.online.ExactCount` procedure
+computes that factor in real time from its causal spike counter instead.
+**Self-tuning** (eq. 4.16) comes from :mod:`.selftune`: a 4 kHz set-point
+dither (10 dB SNR) is always applied, so runs with the law on and off see the
+same signals; only the gain factor differs. Each sample is one
+:func:`.selftune.run_tuned_block` step, since depassivation depends on the
+current just computed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
+from ..litho.online import ExactCount
+from ..model import ResonantModel
+from .junction import Junction
+from .loop import StmLoop
+from .selftune import (
+    Dither,
+    LaneTuner,
+    OnCrash,
+    SelfTuning,
+    ctilde_truth,
+    dither_amplitude,
+    run_tuned_block,
+)
+
+__all__ = ["HdlSettings", "HdlRun", "hdl_loop", "simulate_hdl", "HDL_BIAS_V", "HDL_SETPOINT_A"]
+
+#: Lithography bias (V) and set-point current (A), seed §5.2.
+HDL_BIAS_V = 4.0
+HDL_SETPOINT_A = 1.5e-9
+
+
+def _pos(name: str, v: float) -> float:
+    if not (math.isfinite(v) and v > 0):
+        raise InputError(f"{name} must be finite and > 0, got {v!r}")
+    return float(v)
+
+
+def _nonneg(name: str, v: float) -> float:
+    if not (math.isfinite(v) and v >= 0):
+        raise InputError(f"{name} must be finite and >= 0, got {v!r}")
+    return float(v)
+
+
+@dataclass(frozen=True)
+class HdlSettings:
+    """The dimer row and its depassivation physics (module docstring for the defaults).
+
+    Parameters
+    ----------
+    lattice_nm
+        Dimer spacing along the path (nm).
+    speed_nm_s
+        Tip speed (nm/s).
+    phi_drop_ev, phi_drop_sd_ev
+        Mean and standard deviation of a site's LBH drop on depassivation (eV).
+    threshold_a, threshold_ln_sd
+        Median and ``ln``-standard deviation of the per-site current threshold (A).
+    rate_per_s
+        Depassivation rate above the threshold (1/s).
+    dither
+        Set-point dither for the C~ estimate (self-tuning on or off).
+    tuning
+        Self-tuning settings (:class:`~.selftune.SelfTuning`); ``enabled`` switches the law.
+    """
+
+    lattice_nm: float = 0.384
+    speed_nm_s: float = 75.0
+    phi_drop_ev: float = 1.2
+    phi_drop_sd_ev: float = 0.2
+    threshold_a: float = 1.0e-9
+    threshold_ln_sd: float = 0.1
+    rate_per_s: float = 2000.0
+    reach_nm: float = 0.1
+    dither: Dither = field(default_factory=Dither)
+    tuning: SelfTuning = field(default_factory=SelfTuning)
+
+    def __post_init__(self) -> None:
+        _pos("lattice constant (nm)", self.lattice_nm)
+        _pos("tip speed (nm/s)", self.speed_nm_s)
+        _pos("LBH drop (eV)", self.phi_drop_ev)
+        _nonneg("LBH drop spread (eV)", self.phi_drop_sd_ev)
+        _pos("depassivation threshold (A)", self.threshold_a)
+        _nonneg("threshold spread", self.threshold_ln_sd)
+        _pos("depassivation rate (1/s)", self.rate_per_s)
+        _pos("depassivation reach (nm)", self.reach_nm)
+
+    @property
+    def dimer_time_s(self) -> float:
+        """Time the tip spends over one dimer (s)."""
+        return self.lattice_nm / self.speed_nm_s
+
+
+def hdl_loop(model: ResonantModel, *, phi_ev: float = 4.0, bias_v: float = HDL_BIAS_V,
+             setpoint_a: float = HDL_SETPOINT_A, ki: float | None = None, fs_hz: float = 50_000.0) -> StmLoop:
+    """The loop of ``model`` at the lithography operating point (+4 V, 1.5 nA, W-H LBH ``phi_ev``)."""
+    return StmLoop.from_model(
+        model, ki=ki, fs_hz=fs_hz, phi_nominal_ev=phi_ev,
+        junction=Junction(phi_ev=phi_ev, bias_v=bias_v, current_setpoint_a=setpoint_a),
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class HdlRun:
+    """Result of :func:`simulate_hdl`. Per-sample arrays are (N, L).
+
+    Attributes
+    ----------
+    t_s, x_nm
+        (N,) sample times (s) and tip position along the path (nm).
+    y, w
+        ``ln`` of the pre-amplifier output (ln V) and the command (V).
+    setpoint_factor
+        Factor applied to the set-point current at each sample.
+    gain_factor, ctilde
+        Self-tuning gain factor and the C~ estimate (1/V).
+    phi_ev
+        LBH under the tip (eV).
+    current_a
+        Largest tunneling current over each sampling interval (A).
+    depassivated_at
+        (L, S) sample index at which each site lost its H (-1: kept it).
+    site_x_nm
+        (S,) start of each site along the path (nm).
+    crash_index
+        (L,) first sample with a gap below the crash floor (-1: none).
+    saturation_y
+        ``y`` at the pre-amplifier limit (ln V).
+    log_setpoint
+        ``ln(R i_d)`` at factor 1.
+    """
+
+    t_s: NDArray[np.float64]
+    x_nm: NDArray[np.float64]
+    y: NDArray[np.float64]
+    w: NDArray[np.float64]
+    setpoint_factor: NDArray[np.float64]
+    gain_factor: NDArray[np.float64]
+    ctilde: NDArray[np.float64]
+    phi_ev: NDArray[np.float64]
+    current_a: NDArray[np.float64]
+    depassivated_at: NDArray[np.intp]
+    site_x_nm: NDArray[np.float64]
+    crash_index: NDArray[np.intp]
+    saturation_y: float
+    log_setpoint: float
+    settings: HdlSettings
+
+    @property
+    def count(self) -> NDArray[np.intp]:
+        """(L,) number of depassivated sites per lane."""
+        return (self.depassivated_at >= 0).sum(axis=1)
+
+    def depassivation_times_s(self, lane: int = 0) -> NDArray[np.float64]:
+        """Sorted times (s) of the depassivations in ``lane``."""
+        k = np.sort(self.depassivated_at[lane][self.depassivated_at[lane] >= 0])
+        return self.t_s[k]
+
+
+def _program(factor: ArrayLike | None, n: int, lanes: int) -> NDArray[np.float64] | None:
+    if factor is None:
+        return None
+    f = np.asarray(factor, dtype=float)
+    if f.ndim == 1:
+        f = f[:, None]
+    if f.ndim != 2 or f.shape[0] != n or f.shape[1] not in (1, lanes):
+        raise InputError(f"setpoint factor must have shape ({n},) or ({n}, {lanes}), got {np.shape(factor)}")
+    if not np.all(np.isfinite(f) & (f > 0)):
+        raise InputError("setpoint factor must be finite and > 0 everywhere")
+    return np.broadcast_to(f, (n, lanes))
+
+
+def simulate_hdl(
+    loop: StmLoop,
+    *,
+    duration_s: float,
+    settings: HdlSettings | None = None,
+    n_lanes: int = 1,
+    setpoint_factor: ArrayLike | None = None,
+    procedure: ExactCount | None = None,
+    seed: int | None = 0,
+    on_crash: OnCrash = "raise",
+) -> HdlRun:
+    """Write a line of dimers with ``loop`` for ``duration_s`` (module docstring for the model).
+
+    Parameters
+    ----------
+    loop
+        The loop (:func:`hdl_loop`); its junction's LBH is the passivated sites'.
+    duration_s
+        Length of the run (s); the path is ``speed * duration`` long and holds
+        ``ceil(path / a)`` sites.
+    settings
+        :class:`HdlSettings`.
+    n_lanes
+        Independent lines run in parallel (own noise, thresholds, drops and random
+        depassivation; same program).
+    setpoint_factor
+        (N,) or (N, L) factor on the set-point current (a setpoint program
+        sampled at the loop's ``fs``); default 1. Exclusive with ``procedure``.
+    procedure
+        Real-time exact-count procedure that sets the factor from its spike counter.
+    seed
+        Seed of noise, site draws and depassivation.
+    on_crash
+        ``"raise"`` :class:`~stmid.errors.TipCrash`, or ``"record"`` (``crash_index``;
+        the lane's later samples are NaN).
+
+    Notes
+    -----
+    Each lane starts at equilibrium at its first factor (current ``i_d f[0]``)
+    with the tip at the start of site 0. The dither for C~ runs in every lane.
+    """
+    from ..errors import TipCrash
+
+    s = settings or HdlSettings()
+    if on_crash not in ("raise", "record"):
+        raise InputError(f"on_crash must be 'raise' or 'record', got {on_crash!r}")
+    _pos("duration (s)", duration_s)
+    if int(n_lanes) != n_lanes or n_lanes < 1:
+        raise InputError(f"n_lanes must be an integer >= 1, got {n_lanes!r}")
+    fs, ts, lanes = loop.fs_hz, loop.ts_s, int(n_lanes)
+    n = int(round(duration_s * fs))
+    if n < 2:
+        raise InputError(f"duration {duration_s!r} s is shorter than two samples")
+    if setpoint_factor is not None and procedure is not None:
+        raise InputError("give a setpoint program or an exact-count procedure, not both")
+    prog = _program(setpoint_factor, n, lanes)
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * ts
+    x = t * s.speed_nm_s
+    n_sites = int(math.floor(x[-1] / s.lattice_nm)) + 1
+    site_of = np.minimum((x / s.lattice_nm).astype(np.intp), n_sites - 1)
+    near = np.abs(x - (site_of + 0.5) * s.lattice_nm) <= s.reach_nm
+    j = loop.junction
+    phi_h = j.phi_ev
+    drop = np.clip(s.phi_drop_ev + s.phi_drop_sd_ev * rng.standard_normal((lanes, n_sites)), 0.0, 0.95 * phi_h)
+    thr_ratio = s.threshold_a * np.exp(s.threshold_ln_sd * rng.standard_normal((lanes, n_sites))) / j.current_setpoint_a
+    p_event = -math.expm1(-s.rate_per_s * ts)
+    k_h = j.k_per_a
+    gap_set = j.gap_setpoint_a
+    floor = j.crash_gap_a
+
+    r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
+    dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
+    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else ctilde_truth(loop, s.dither.hz)
+    tuner = LaneTuner(replace(s.tuning, ctilde_d=cd), n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd)
+    state = procedure.start(n_lanes=lanes, fs_hz=fs) if procedure is not None else None
+
+    f0 = prog[0] if prog is not None else (state.factor if state is not None else np.ones(lanes))
+    drift = loop.drift_a_per_s * t
+    # equilibrium at factor f0: displacement ln(f0)/k towards the sample less the drift
+    w0 = loop.equilibrium_command_v(np.full(lanes, drift[0])) + np.log(f0) / k_h / loop.mech_gain_a_per_v
+    st = loop.new_lanes(w0)
+    st.v = st.v * f0
+    std = loop._engine["noise_std_v"]
+    noise = rng.standard_normal((n, lanes)) * std
+    u_event = rng.random((n, lanes))
+
+    depass = np.full((lanes, n_sites), -1, dtype=np.intp)
+    out = {k: np.full((n, lanes), np.nan) for k in ("y", "w", "factor", "g", "c", "phi", "i")}
+    crash = np.full(lanes, -1, dtype=np.intp)
+    zeros = np.zeros((1, lanes))
+    lane_idx = np.arange(lanes)
+    alive = np.ones(lanes, dtype=bool)
+    # LBH under the tip: linear between site centres (sites -1 and n_sites: passivated)
+    u = x / s.lattice_nm - 0.5
+    left = np.floor(u).astype(np.intp)
+    frac = u - left
+    lowered = np.zeros((lanes, n_sites + 2))  # LBH drop of each bare site, column j + 1 for site j
+    for i in range(n):
+        site = site_of[i]
+        bare = depass[:, site] >= 0
+        phi = phi_h - lowered[:, left[i] + 1] * (1.0 - frac[i]) - lowered[:, left[i] + 2] * frac[i]
+        kr = np.sqrt(phi / phi_h)
+        k = k_h * kr
+        fac = prog[i] if prog is not None else (state.factor if state is not None else np.ones(lanes))
+        sp = loop.log_setpoint + np.log(fac) + dither[i]
+        blk = run_tuned_block(
+            loop, st,
+            setpoint=sp[None, :], command=zeros,
+            disturbance_log=(k * drift[i] + (k_h - k) * gap_set)[None, :],
+            k_ratio=kr[None, :], noise_v=noise[i][None, :], tuner=tuner,
+        )
+        gap_true = blk.gap_min_a[0] + (k_h / k - 1.0) * gap_set
+        ratio = np.exp(k_h * gap_set - k * gap_true)  # peak i / i_d over the interval
+        y = blk.y[0]
+        out["y"][i], out["w"][i], out["factor"][i] = y, blk.w[0], fac
+        out["g"][i], out["c"][i], out["phi"][i], out["i"][i] = blk.factor[0], blk.ctilde[0], phi, ratio * j.current_setpoint_a
+        if state is not None:
+            state.update(y - (loop.log_setpoint + np.log(fac)))
+        fire = near[i] & alive & ~bare & (ratio > thr_ratio[:, site]) & (u_event[i] < p_event)
+        depass[lane_idx[fire], site] = i
+        lowered[fire, site + 1] = drop[fire, site]
+        bad = alive & ~(gap_true >= floor)
+        if bad.any():
+            lane = int(np.argmax(bad))
+            if on_crash == "raise":
+                raise TipCrash(
+                    t_s=float(t[i]), gap_a=float(gap_true[lane]), floor_a=floor,
+                    where=f"lane {lane}, x = {x[i]:.3f} nm, sample {i}",
+                    why="a depassivation spike saturated the pre-amplifier and the wound-up integrator drove the tip in",
+                )
+            crash[bad] = i
+            alive &= ~bad
+    for lane in np.flatnonzero(crash >= 0):
+        for v in out.values():
+            v[crash[lane]:, lane] = np.nan
+    sat_y = math.log(loop.adc.lsb_v * min(loop.adc.max_code, round(loop.preamp.saturation_v / loop.adc.lsb_v)))
+    return HdlRun(
+        t_s=t, x_nm=x, y=out["y"], w=out["w"], setpoint_factor=out["factor"], gain_factor=out["g"],
+        ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,
+        site_x_nm=np.arange(n_sites) * s.lattice_nm, crash_index=crash, saturation_y=sat_y,
+        log_setpoint=loop.log_setpoint, settings=s,
+    )
