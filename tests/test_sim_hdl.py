@@ -1,0 +1,77 @@
+"""HDL in the simulator (seed ch. 5): detector count and spacing, pause gap, exact count.
+
+Truth is the simulator's own record of which site lost its H and when
+(``HdlRun.depassivated_at``), independent of the detectors under test.
+"""
+
+import numpy as np
+import pytest
+
+from stmid.errors import InputError
+from stmid.litho.events import LATTICE_NM, analyze_events
+from stmid.litho.online import ExactCount, SpikeCounter
+from stmid.litho.program import pause_program
+from stmid.reference import pyadkin
+from stmid.sim.hdl import HdlSettings, hdl_loop, simulate_hdl
+from stmid.sim.selftune import SelfTuning
+
+OFF = HdlSettings(tuning=SelfTuning(enabled=False))
+
+
+@pytest.fixture(scope="module")
+def loop():
+    return hdl_loop(pyadkin())
+
+
+def test_line_count_and_spacing(loop):
+    run = simulate_hdl(loop, duration_s=30 * OFF.dimer_time_s, settings=OFF, seed=1)
+    true = int(run.count[0])
+    assert true >= 28  # of 30 sites
+    res = analyze_events(run.t_s, run.y[:, 0], fs_hz=loop.fs_hz, speed_nm_s=OFF.speed_nm_s)
+    assert abs(res.count - true) <= 1
+    assert res.summary()["spacing_nm_mean"] == pytest.approx(LATTICE_NM, rel=0.03)
+    # detected times lag the true depassivations by the pre-amplifier (0.14 ms time constant)
+    # and the rise to the detector's onset: within 0.5 ms (a tenth of the spacing)
+    t_true = run.depassivation_times_s(0)
+    t_det = np.array([s.t_s for s in res.spikes])
+    assert np.max(np.min(np.abs(t_det[:, None] - t_true[None, :]), axis=1)) < 5e-4
+
+
+def test_pause_gap(loop):
+    start, hold, v = 0.04, 0.03, OFF.speed_nm_s
+    prog = pause_program(fs_hz=loop.fs_hz, start_s=start, hold_s=hold, slope_per_s=300.0, after_s=0.04)
+    run = simulate_hdl(loop, duration_s=prog.t_s.size / loop.fs_hz, settings=OFF, setpoint_factor=prog.factor, seed=3)
+    t = run.depassivation_times_s(0)
+    low = prog.factor <= 0.1 + 1e-12
+    t_low0, t_low1 = prog.t_s[low][0], prog.t_s[low][-1]
+    assert not np.any((t > t_low0 + 1e-3) & (t <= t_low1))  # none once the current has fallen
+    before, after = t[t <= t_low0 + 1e-3], t[t > t_low1]
+    assert before.size >= 6 and after.size >= 6  # writing resumes after the ramp
+    gap_nm = (after[0] - before[-1]) * v - LATTICE_NM  # unwritten length between the two spikes
+    assert gap_nm == pytest.approx(hold * v, abs=LATTICE_NM)
+
+
+def test_exact_count_three(loop):
+    run = simulate_hdl(loop, duration_s=0.045, settings=OFF, n_lanes=100, procedure=ExactCount(n_dimers=3),
+                       seed=7, on_crash="record")
+    assert np.all(run.crash_index < 0)
+    assert int(np.sum(run.count == 3)) >= 95
+
+
+def test_spike_counter_hysteresis():
+    c = SpikeCounter(n_lanes=1, on_nepers=0.5, off_nepers=0.2, refractory_samples=2)
+    e = [0, 0.6, 0.7, 0.4, 0.6, 0.1, 0.1, 0.6, 0.0]  # one spike with a bump, then a second spike
+    hits = [bool(c.update([x])[0]) for x in e]
+    assert hits == [False, True, False, False, False, False, False, True, False]
+    assert int(c.count[0]) == 2
+
+
+@pytest.mark.parametrize("kwargs", [{"n_dimers": 0}, {"slope_per_s": 0.0}, {"low": 1.0}])
+def test_exact_count_bad_input(kwargs):
+    with pytest.raises(InputError):
+        ExactCount(**kwargs)
+
+
+def test_bad_program(loop):
+    with pytest.raises(InputError, match="shape"):
+        simulate_hdl(loop, duration_s=0.01, settings=OFF, setpoint_factor=np.ones(3))
