@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["register", "run_analyze", "run_program"]
+__all__ = ["register", "run_analyze", "run_program", "run_simulate"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -48,6 +48,24 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--lattice-nm", type=float, default=0.384)
     g.add_argument("--out", required=True, metavar="PROGRAM.csv")
     g.set_defaults(run=run_program)
+
+    m = lsub.add_parser(
+        "simulate",
+        help="simulate writing a line of dimers (HDL, +4 V, 1.5 nA) with a scanner's loop",
+        description="Writes OUT/recording.csv (t_s, y, w, ...; SPEC 7), OUT/truth.json (true depassivations) "
+                    "and OUT/hdl.png. Default tip speed 75 nm/s: the seed's 7.5 nm/s contradicts its 5 ms / "
+                    "0.384 nm spike spacing.",
+    )
+    m.add_argument("--scanner", required=True, metavar="NAME|MODEL.json", help="lyding, pyadkin, omicron, or a model.json")
+    m.add_argument("--dimers", type=int, required=True, help="dimers along the line (sets the run length)")
+    m.add_argument("--selftune", choices=("on", "off"), default="off", help="self-tuning PI (4.16) (default off)")
+    m.add_argument("--program", metavar="PROGRAM.csv", help="setpoint program t_s,setpoint_factor (stmid litho program)")
+    m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
+    m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
+    m.add_argument("--threshold-na", type=float, default=1.0, help="median depassivation threshold (default 1.0 nA)")
+    m.add_argument("--phi-drop-ev", type=float, default=1.2, help="mean LBH drop W-H -> W-Si (default 1.2 eV)")
+    m.add_argument("--out", required=True, metavar="DIR")
+    m.set_defaults(run=run_simulate)
 
 
 def run_analyze(args: argparse.Namespace) -> int:
@@ -109,4 +127,82 @@ def run_program(args: argparse.Namespace) -> int:
                              low=args.low)
     write_columns(args.out, {"t_s": prog.t_s, "setpoint_factor": prog.factor}, comments=(prog.description,))
     print(f"{prog.description}: {prog.t_s.size} samples, {prog.t_s[-1]:.4g} s -> {args.out}")
+    return 0
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from ..io.atomic import atomic_output_dir
+    from ..io.modelfile import read_model
+    from ..io.program import read_program
+    from ..io.recording import write_columns
+    from ..plot.hdl import plot_hdl_run
+    from ..reference import SCANNERS, scanner
+    from ..sim.hdl import HdlSettings, hdl_loop, simulate_hdl
+
+    name = args.scanner
+    if name.lower() in SCANNERS:
+        model = scanner(name)
+    elif name.lower().endswith(".json") or Path(name).exists():
+        model = read_model(name)
+    else:
+        raise InputError(f"unknown scanner {name!r}", expected=" | ".join(SCANNERS) + " | a model.json file")
+    if args.dimers < 1:
+        raise InputError(f"number of dimers must be >= 1, got {args.dimers}")
+    settings = HdlSettings(speed_nm_s=args.speed_nm_s, threshold_a=args.threshold_na * 1e-9,
+                           phi_drop_ev=args.phi_drop_ev)
+    settings = replace(settings, tuning=replace(settings.tuning, enabled=args.selftune == "on"))
+    loop = hdl_loop(model)
+    duration = args.dimers * settings.dimer_time_s
+    n = int(round(duration * loop.fs_hz))
+    factor = None
+    if args.program is not None:
+        prog = read_program(args.program)
+        if prog.t_s[-1] - prog.t_s[0] > duration + 1e-9:
+            raise InputError(
+                f"program lasts {prog.t_s[-1] - prog.t_s[0]:.4g} s, longer than the {args.dimers}-dimer line "
+                f"({duration:.4g} s at {args.speed_nm_s:g} nm/s)", path=args.program,
+                expected="more --dimers or a shorter program",
+            )
+        factor = np.interp(np.arange(n) / loop.fs_hz, prog.t_s - prog.t_s[0], prog.factor)
+    run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed)
+    times = run.depassivation_times_s(0)
+    order = np.argsort(run.depassivated_at[0][run.depassivated_at[0] >= 0])
+    sites = np.flatnonzero(run.depassivated_at[0] >= 0)[order]
+    truth = {
+        "count": int(run.count[0]),
+        "times_s": [float(v) for v in times],
+        "sites": [int(v) for v in sites],
+        "n_sites": int(run.site_x_nm.size),
+        "lattice_nm": settings.lattice_nm,
+        "speed_nm_s": settings.speed_nm_s,
+        "selftune": args.selftune,
+        "seed": args.seed,
+        "threshold_a": settings.threshold_a,
+        "phi_h_ev": loop.junction.phi_ev,
+        "phi_drop_ev": settings.phi_drop_ev,
+        "saturation_y": run.saturation_y,
+        "bias_v": loop.junction.bias_v,
+        "setpoint_a": loop.junction.current_setpoint_a,
+    }
+    comments = (
+        f"stmid litho simulate: {model.name or name}, {args.dimers} dimers at {settings.lattice_nm:g} nm, "
+        f"{settings.speed_nm_s:g} nm/s, self-tuning {args.selftune}, seed {args.seed}",
+        f"+{loop.junction.bias_v:g} V, {loop.junction.current_setpoint_a * 1e9:g} nA; y = ln of the pre-amplifier "
+        f"output (V), w = command (V); fs = {loop.fs_hz:g} Hz",
+    )
+    with atomic_output_dir(args.out) as stage:
+        write_columns(
+            stage / "recording.csv",
+            {"t_s": run.t_s, "y": run.y[:, 0], "w": run.w[:, 0], "x_nm": run.x_nm,
+             "setpoint_factor": run.setpoint_factor[:, 0], "gain_factor": run.gain_factor[:, 0]},
+            comments=comments,
+        )
+        (stage / "truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
+        plot_hdl_run(run, title=f"{model.name or name}: {args.dimers} dimers, self-tuning {args.selftune}").savefig(
+            stage / "hdl.png", dpi=110)
+    print(f"{truth['count']} of {truth['n_sites']} dimers depassivated in {run.t_s.size / loop.fs_hz:.4g} s "
+          f"(self-tuning {args.selftune}, seed {args.seed})")
+    print(f"wrote {Path(args.out)}: recording.csv, truth.json, hdl.png")
     return 0

@@ -1,0 +1,67 @@
+"""`stmid litho simulate`, and `stmid litho analyze` on what it writes."""
+
+import json
+
+import numpy as np
+import pytest
+
+from stmid.cli import main
+from stmid.errors import TipCrash
+from stmid.io.recording import read_recording, write_columns
+
+
+def test_simulate_then_analyze(tmp_path, capsys):
+    sim = tmp_path / "sim"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "30", "--seed", "1", "--out", str(sim)]) == 0
+    truth = json.loads((sim / "truth.json").read_text())
+    assert truth["n_sites"] == 30 and truth["count"] >= 28
+    rec = read_recording(sim / "recording.csv")
+    assert rec.fs_hz == pytest.approx(50_000.0, rel=1e-9)
+    assert rec.duration_s == pytest.approx(30 * 0.384 / 75.0, abs=2e-5)
+    assert (sim / "hdl.png").stat().st_size > 0
+    out = tmp_path / "ev"
+    assert main(["litho", "analyze", str(sim / "recording.csv"), "--speed-nm-s", "75", "--out", str(out)]) == 0
+    summ = json.loads((out / "summary.json").read_text())
+    assert abs(summ["count"] - truth["count"]) <= 1
+    assert summ["spacing_nm_mean"] == pytest.approx(0.384, rel=0.03)
+    assert "dimers depassivated" in capsys.readouterr().out
+
+
+def test_simulate_with_pause_program(tmp_path):
+    prog = tmp_path / "p.csv"
+    assert main(["litho", "program", "pause", "--start-s", "0.04", "--hold-s", "0.03", "--slope-per-s", "300",
+                 "--out", str(prog)]) == 0
+    sim = tmp_path / "sim"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "40", "--seed", "3", "--program", str(prog),
+                 "--out", str(sim)]) == 0
+    t = np.array(json.loads((sim / "truth.json").read_text())["times_s"])
+    assert not np.any((t > 0.041) & (t <= 0.07))  # nothing while the factor is at 10 %
+    assert np.sum(t > 0.07) >= 10
+
+
+def test_simulate_bad_program(tmp_path, capsys):
+    prog = tmp_path / "up.csv"
+    t = np.arange(100) / 50_000.0
+    write_columns(prog, {"t_s": t, "setpoint_factor": np.where(t < 1e-3, 0.1, 1.0)})
+    out = tmp_path / "o"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "5", "--program", str(prog),
+                 "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "up.csv" in err and "steps the setpoint up" in err and err.count("\n") == 1
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "0", "--out", str(out)]) == 2
+    assert ">= 1" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_simulate_crash_exit_3(tmp_path, capsys, monkeypatch):
+    import stmid.sim.hdl as hdl
+
+    def crash(*args, **kwargs):
+        raise TipCrash(t_s=0.01, gap_a=1.5, floor_a=2.0, where="lane 0", why="test")
+
+    monkeypatch.setattr(hdl, "simulate_hdl", crash)
+    out = tmp_path / "o"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "5", "--out", str(out)]) == 3
+    err = capsys.readouterr().err
+    assert "tip crash" in err and err.count("\n") == 1
+    assert not out.exists()
