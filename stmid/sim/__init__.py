@@ -7,7 +7,7 @@ form), :mod:`.junction` (tunneling junction, pre-amplifier, A/D),
 :mod:`.campaign` (simulate and write a campaign), :mod:`.scalar` (per-sample
 reference loop), :mod:`.crash` (:class:`TipCrash`); chapter 4: :mod:`.selftune`
 (varying LBH, C~ estimators, self-tuning PI), :mod:`.surface` (topography + LBH
-maps), :mod:`.scan` (raster scans).
+maps), :mod:`.scan` (raster scans); chapter 5: :mod:`.hdl` (lithography lines).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from .campaign import simulate_campaign
 from .controller import DigitalPI
 from .crash import TipCrash
 from .junction import Adc, Junction, PreAmp
+from .hdl import HdlRun, HdlSettings, hdl_loop, simulate_hdl
 from .loop import Recording, StmLoop, default_ki, simulate
 from .plan import Band, SweepPlan, parse_plan, plan_to_toml
 from .scan import ScanResult, ScanSettings, run_scan
@@ -27,6 +28,8 @@ __all__ = [
     "Adc",
     "Band",
     "DigitalPI",
+    "HdlRun",
+    "HdlSettings",
     "Dither",
     "Junction",
     "PreAmp",
@@ -44,6 +47,7 @@ __all__ = [
     "builtin_surface",
     "default_ki",
     "default_plan",
+    "hdl_loop",
     "parse_plan",
     "plan_to_toml",
     "read_surface",
@@ -52,4 +56,5 @@ __all__ = [
     "run_tuned",
     "simulate",
     "simulate_campaign",
+    "simulate_hdl",
 ]

@@ -51,6 +51,18 @@ dither (10 dB SNR) is always applied, so runs with the law on and off see the
 same signals; only the gain factor differs. Each sample is one
 :func:`.selftune.run_tuned_block` step, since depassivation depends on the
 current just computed.
+
+**What self-tuning does here (measured, not the seed's result).** The seed
+(§5.3) reports shorter spikes with the law on. In this simulation, with Table
+4.1's estimator settings, the spikes' own content in the 4 kHz band dominates
+the dither's (a set-point dither reaches ``y`` only through ``|T(j Omega)|``,
+~0.05 at 4 kHz), and for a disturbance at the output ``RY / RW`` reads
+``1 / |K(j Omega)|`` (5.2e3 1/V for pyadkin's default PI) instead of
+``|G(j Omega)|`` (231 1/V): the factor sits at ``factor_min`` and the spikes get
+longer (30-40-dimer lines, seeds 1-3: mean half-height width 1.03-1.11 ms off,
+2.2-2.6 ms on; saturations 1-5 off, 5-6 on). A slow estimator (``gamma`` = 30,
+``r0`` = 0.2 nepers) reads C~ within ~10 % of the truth but is too slow to raise
+the gain during a spike.
 """
 
 from __future__ import annotations
