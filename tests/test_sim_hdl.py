@@ -24,31 +24,39 @@ def loop():
 
 
 def test_line_count_and_spacing(loop):
-    run = simulate_hdl(loop, duration_s=30 * OFF.dimer_time_s, settings=OFF, seed=1)
-    true = int(run.count[0])
-    assert true >= 28  # of 30 sites
-    res = analyze_events(run.t_s, run.y[:, 0], fs_hz=loop.fs_hz, speed_nm_s=OFF.speed_nm_s)
-    assert abs(res.count - true) <= 1
-    assert res.summary()["spacing_nm_mean"] == pytest.approx(LATTICE_NM, rel=0.03)
-    # detected times lag the true depassivations by the pre-amplifier (0.14 ms time constant)
-    # and the rise to the detector's onset: within 0.5 ms (a tenth of the spacing)
-    t_true = run.depassivation_times_s(0)
-    t_det = np.array([s.t_s for s in res.spikes])
-    assert np.max(np.min(np.abs(t_det[:, None] - t_true[None, :]), axis=1)) < 5e-4
+    # 20 independent 30-dimer lines (own noise, thresholds and drops); measured: 20 of 20 pass
+    run = simulate_hdl(loop, duration_s=30 * OFF.dimer_time_s, settings=OFF, n_lanes=20, seed=11)
+    passed = 0
+    for lane in range(20):
+        true = int(run.count[lane])
+        assert true >= 28  # of 30 sites
+        res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=OFF.speed_nm_s)
+        spacing = res.summary()["spacing_nm_mean"]
+        passed += abs(res.count - true) <= 1 and abs(spacing / LATTICE_NM - 1) <= 0.03
+        if lane == 0:
+            # detected times lag the true depassivations by the pre-amplifier (0.14 ms time
+            # constant) and the rise to the detector's onset: within 0.5 ms (a tenth of the spacing)
+            t_true = run.depassivation_times_s(0)
+            t_det = np.array([s.t_s for s in res.spikes])
+            assert np.max(np.min(np.abs(t_det[:, None] - t_true[None, :]), axis=1)) < 5e-4
+    assert passed >= 19
 
 
 def test_pause_gap(loop):
     start, hold, v = 0.04, 0.03, OFF.speed_nm_s
     prog = pause_program(fs_hz=loop.fs_hz, start_s=start, hold_s=hold, slope_per_s=300.0, after_s=0.04)
-    run = simulate_hdl(loop, duration_s=prog.t_s.size / loop.fs_hz, settings=OFF, setpoint_factor=prog.factor, seed=3)
-    t = run.depassivation_times_s(0)
+    run = simulate_hdl(loop, duration_s=prog.t_s.size / loop.fs_hz, settings=OFF, setpoint_factor=prog.factor,
+                       n_lanes=20, seed=3)
     low = prog.factor <= 0.1 + 1e-12
     t_low0, t_low1 = prog.t_s[low][0], prog.t_s[low][-1]
-    assert not np.any((t > t_low0 + 1e-3) & (t <= t_low1))  # none once the current has fallen
-    before, after = t[t <= t_low0 + 1e-3], t[t > t_low1]
-    assert before.size >= 6 and after.size >= 6  # writing resumes after the ramp
-    gap_nm = (after[0] - before[-1]) * v - LATTICE_NM  # unwritten length between the two spikes
-    assert gap_nm == pytest.approx(hold * v, abs=LATTICE_NM)
+    for lane in range(20):
+        t = run.depassivation_times_s(lane)
+        assert not np.any((t > t_low0 + 1e-3) & (t <= t_low1))  # none once the current has fallen (1 ms)
+        before, after = t[t <= t_low0 + 1e-3], t[t > t_low1]
+        assert before.size >= 6 and after.size >= 6  # writing resumes after the ramp
+        gap_nm = (after[0] - before[-1]) * v - LATTICE_NM  # unwritten length between the two spikes
+        # measured: 0.00-0.08 nm longer than hold x speed (the ramp to the threshold)
+        assert gap_nm == pytest.approx(hold * v, abs=LATTICE_NM)
 
 
 def test_exact_count_three(loop):
@@ -75,3 +83,24 @@ def test_exact_count_bad_input(kwargs):
 def test_bad_program(loop):
     with pytest.raises(InputError, match="shape"):
         simulate_hdl(loop, duration_s=0.01, settings=OFF, setpoint_factor=np.ones(3))
+
+
+def test_selftune_shortens_spikes(loop):
+    # same seeded lines (noise, thresholds, drops identical), law off and on.
+    # Measured: mean half-height width 1.248 ms off, 1.184 ms on (-5 %); saturation episodes
+    # 6 off, 5 on — not asserted: with a 1.4 eV drop they are 30 vs 33 (see stmid.sim.hdl).
+    widths, written = {}, {}
+    for on in (False, True):
+        s = HdlSettings(tuning=SelfTuning(enabled=on))
+        run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=8, seed=1)
+        w = []
+        for lane in range(8):
+            res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=s.speed_nm_s,
+                                 saturation_y=run.saturation_y)
+            assert abs(res.count - int(run.count[lane])) <= 1
+            w += [sp.width_s for sp in res.spikes]
+        widths[on], written[on] = float(np.mean(w)), int(run.count.sum())
+        if on:
+            assert np.nanmedian(run.gain_factor[2000:]) > 1.0  # the lowered LBH raises the gains
+    assert written[True] >= written[False] - 2
+    assert widths[True] < 0.97 * widths[False]

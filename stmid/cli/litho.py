@@ -62,7 +62,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--program", metavar="PROGRAM.csv", help="setpoint program t_s,setpoint_factor (stmid litho program)")
     m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
     m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
-    m.add_argument("--threshold-na", type=float, default=1.0, help="median depassivation threshold (default 1.0 nA)")
+    m.add_argument("--threshold-na", type=float, default=0.8, help="median depassivation threshold (default 0.8 nA)")
     m.add_argument("--phi-drop-ev", type=float, default=1.2, help="mean LBH drop W-H -> W-Si (default 1.2 eV)")
     m.add_argument("--out", required=True, metavar="DIR")
     m.set_defaults(run=run_simulate)

@@ -18,20 +18,23 @@ jump of ``ln(10 / 1.5) = 1.9`` in ``ln i`` clips.
 passivated site's centre and the tunneling current exceeds that site's
 threshold, the H leaves at random with rate ``rate_per_s`` (a Poisson process;
 probability ``1 - exp(-rate Ts)`` per sample). Thresholds are drawn per site
-from a log-normal distribution: median ``threshold_a`` = 1.0 nA, ``ln``-spread
+from a log-normal distribution: median ``threshold_a`` = 0.8 nA, ``ln``-spread
 ``threshold_ln_sd`` = 0.1. Why these: the seed sees no depassivation at 10 % of
 1.5 nA and writing resume during the ramp "after the current passes a certain
 threshold" (Fig. 5.10), so the threshold lies between 0.15 nA and 1.5 nA; at
-1.0 nA it is four spreads below the set-point (nearly every site writes) yet
-above the ~0.7 i_d dip that follows a spike. The reach (an atomically sharp
-tip's footprint, a quarter of the spacing on either side) keeps a spike that
-comes late over one dimer from also removing the next one's H. The rate,
-2000/s, makes the wait after the threshold is crossed 0.5 ms on average (10 % of
+0.8 nA it is six spreads below the set-point and below the ~0.7 i_d dip that
+follows each spike, so every site the tip reaches at the set-point is written
+(with 1.0 nA, 1-2 sites of 30 were skipped per line and the spacing statistic
+was off by 3-4 %), and five times the 0.15 nA pause level. The reach (an
+atomically sharp tip's footprint, a quarter of the spacing on either side)
+keeps a spike that comes late over one dimer from also removing the next
+one's H (without it 9-14 of 100 exact-count trials wrote 4 dimers). The rate,
+5000/s, makes the wait after the threshold is crossed 0.2 ms on average (4 % of
 a dimer's 5.12 ms): the seed's spikes "sometimes earlier or later than 5 ms".
 
 **Junction change.** A removed H turns the W-H junction into W-Si (§5.3): that
 site's LBH drops from ``phi_h_ev`` = 4.0 eV (the loop junction's) by
-``phi_drop_ev`` = 1.2 eV (normal spread ``phi_drop_sd_ev`` = 0.2 eV per site).
+``phi_drop_ev`` = 1.2 eV (normal spread ``phi_drop_sd_ev`` = 0.15 eV per site).
 The LBH under the tip is linear between site centres. Unlike the slope-only
 LBH of :mod:`.selftune`, here the barrier acts on the absolute gap (eq. 3.1):
 ``ln(i / i_d) = k_H delta_set - k delta`` with ``k = 1.025 sqrt(phi)``, so with
@@ -46,23 +49,30 @@ make the tip miss the next site (the seed's "some H atoms are likely missed").
 **Setpoint programs** (:mod:`stmid.litho.program`) multiply the set-point
 current sample by sample; an :class:`~stmid.litho.online.ExactCount` procedure
 computes that factor in real time from its causal spike counter instead.
-**Self-tuning** (eq. 4.16) comes from :mod:`.selftune`: a 4 kHz set-point
-dither (10 dB SNR) is always applied, so runs with the law on and off see the
-same signals; only the gain factor differs. Each sample is one
-:func:`.selftune.run_tuned_block` step, since depassivation depends on the
-current just computed.
+Each sample is one :func:`.selftune.run_tuned_block` step, since depassivation
+depends on the current just computed.
 
-**What self-tuning does here (measured, not the seed's result).** The seed
-(§5.3) reports shorter spikes with the law on. In this simulation, with Table
-4.1's estimator settings, the spikes' own content in the 4 kHz band dominates
-the dither's (a set-point dither reaches ``y`` only through ``|T(j Omega)|``,
-~0.05 at 4 kHz), and for a disturbance at the output ``RY / RW`` reads
-``1 / |K(j Omega)|`` (5.2e3 1/V for pyadkin's default PI) instead of
-``|G(j Omega)|`` (231 1/V): the factor sits at ``factor_min`` and the spikes get
-longer (30-40-dimer lines, seeds 1-3: mean half-height width 1.03-1.11 ms off,
-2.2-2.6 ms on; saturations 1-5 off, 5-6 on). A slow estimator (``gamma`` = 30,
-``r0`` = 0.2 nepers) reads C~ within ~10 % of the truth but is too slow to raise
-the gain during a spike.
+**Self-tuning** (eq. 4.16) comes from :mod:`.selftune` with its defaults (4 kHz,
+400 Hz band-pass, ``gamma`` = 300); the set-point dither runs whether the law is
+on or off, so both see the same signals and only the gain factor differs. The
+dither amplitude is not Table 4.1's 10 dB over the pre-amplifier noise: during
+HDL the "noise" at Omega is the spike train. A set-point dither reaches ``y``
+only through ``|T(j Omega)|`` (0.047 for pyadkin at 4 kHz), and for content
+entering at the output ``RY / RW`` reads ``1 / |K(j Omega)|`` (5.2e3 1/V)
+instead of ``|G(j Omega)|`` (231 1/V). With the Table 4.1 amplitude the spikes
+dominate, C~ reads 1.7e4-2.4e4 1/V, the factor sits at ``factor_min`` and only
+26-28 of 40 dimers get written (seeds 1-3). ``HDL_DITHER_NEPERS`` = 0.6 (a 2.8 %
+current ripple in ``y``, about 12 dB over the spike train's 4 kHz content) makes
+C~ read 191 1/V, the mean over the lowered LBH along the line, and the factor
+~1.1-1.2.
+
+Measured with that dither, 8 lines x 40 dimers, self-tuning off vs on: mean
+half-height spike width 1.248 vs 1.184 ms (seed 1), 1.255 vs 1.160 ms (seed 2)
+— shorter with tuning, as the seed reports (§5.3) — but saturation episodes
+6 vs 5 and 3 vs 2 at the default drop, and 30 vs 33, 35 vs 39 with a 1.4 eV
+drop: not reliably fewer. The peak of a spike is set by the LBH jump within
+the pre-amplifier's 0.14 ms, before the loop can answer; a faster loop shortens
+the tail, not the peak.
 """
 
 from __future__ import annotations
@@ -88,11 +98,13 @@ from .selftune import (
     run_tuned_block,
 )
 
-__all__ = ["HdlSettings", "HdlRun", "hdl_loop", "simulate_hdl", "HDL_BIAS_V", "HDL_SETPOINT_A"]
+__all__ = ["HdlSettings", "HdlRun", "hdl_loop", "simulate_hdl", "HDL_BIAS_V", "HDL_SETPOINT_A", "HDL_DITHER_NEPERS"]
 
 #: Lithography bias (V) and set-point current (A), seed §5.2.
 HDL_BIAS_V = 4.0
 HDL_SETPOINT_A = 1.5e-9
+#: Set-point dither amplitude (nepers) for the C~ estimate during HDL (module docstring).
+HDL_DITHER_NEPERS = 0.6
 
 
 def _pos(name: str, v: float) -> float:
@@ -132,12 +144,12 @@ class HdlSettings:
     lattice_nm: float = 0.384
     speed_nm_s: float = 75.0
     phi_drop_ev: float = 1.2
-    phi_drop_sd_ev: float = 0.2
-    threshold_a: float = 1.0e-9
+    phi_drop_sd_ev: float = 0.15
+    threshold_a: float = 0.8e-9
     threshold_ln_sd: float = 0.1
-    rate_per_s: float = 2000.0
+    rate_per_s: float = 5000.0
     reach_nm: float = 0.1
-    dither: Dither = field(default_factory=Dither)
+    dither: Dither = field(default_factory=lambda: Dither(amplitude_nepers=HDL_DITHER_NEPERS))
     tuning: SelfTuning = field(default_factory=SelfTuning)
 
     def __post_init__(self) -> None:
