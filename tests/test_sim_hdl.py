@@ -104,3 +104,18 @@ def test_selftune_shortens_spikes(loop):
             assert np.nanmedian(run.gain_factor[2000:]) > 1.0  # the lowered LBH raises the gains
     assert written[True] >= written[False] - 2
     assert widths[True] < 0.97 * widths[False]
+
+
+def test_crash_floor():
+    from stmid.errors import TipCrash
+    from stmid.sim.junction import Junction
+    from stmid.sim.loop import StmLoop
+
+    # a floor 0.01 Å below the 7 Å set-point gap: the noise alone crosses it within a few samples
+    tight = StmLoop.from_model(pyadkin(), phi_nominal_ev=4.0,
+                               junction=Junction(phi_ev=4.0, bias_v=4.0, current_setpoint_a=1.5e-9, crash_gap_a=6.99))
+    with pytest.raises(TipCrash, match="6.99 Å floor"):
+        simulate_hdl(tight, duration_s=0.01, settings=OFF, seed=1)
+    run = simulate_hdl(tight, duration_s=0.01, settings=OFF, n_lanes=2, seed=1, on_crash="record")
+    k = int(run.crash_index[0])
+    assert 0 <= k < 50 and np.all(np.isnan(run.y[k:, 0])) and np.all(np.isfinite(run.y[:k, 0]))

@@ -376,7 +376,7 @@ def simulate_hdl(
                 raise TipCrash(
                     t_s=float(t[i]), gap_a=float(gap_true[lane]), floor_a=floor,
                     where=f"lane {lane}, x = {x[i]:.3f} nm, sample {i}",
-                    why="a depassivation spike saturated the pre-amplifier and the wound-up integrator drove the tip in",
+                    why="the loop drove the tip below the floor while writing (e.g. after a saturated spike wound the integrator up)",
                 )
             crash[bad] = i
             alive &= ~bad
