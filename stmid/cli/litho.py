@@ -134,20 +134,13 @@ def run_simulate(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from ..io.atomic import atomic_output_dir
-    from ..io.modelfile import read_model
+    from ..io.modelfile import read_scanner
     from ..io.program import read_program
     from ..io.recording import write_columns
     from ..plot.hdl import plot_hdl_run
-    from ..reference import SCANNERS, scanner
     from ..sim.hdl import HdlSettings, hdl_loop, simulate_hdl
 
-    name = args.scanner
-    if name.lower() in SCANNERS:
-        model = scanner(name)
-    elif name.lower().endswith(".json") or Path(name).exists():
-        model = read_model(name)
-    else:
-        raise InputError(f"unknown scanner {name!r}", expected=" | ".join(SCANNERS) + " | a model.json file")
+    model, label = read_scanner(args.scanner)
     if args.dimers < 1:
         raise InputError(f"number of dimers must be >= 1, got {args.dimers}")
     settings = HdlSettings(speed_nm_s=args.speed_nm_s, threshold_a=args.threshold_na * 1e-9,
@@ -187,7 +180,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         "setpoint_a": loop.junction.current_setpoint_a,
     }
     comments = (
-        f"stmid litho simulate: {model.name or name}, {args.dimers} dimers at {settings.lattice_nm:g} nm, "
+        f"stmid litho simulate: {label}, {args.dimers} dimers at {settings.lattice_nm:g} nm, "
         f"{settings.speed_nm_s:g} nm/s, self-tuning {args.selftune}, seed {args.seed}",
         f"+{loop.junction.bias_v:g} V, {loop.junction.current_setpoint_a * 1e9:g} nA; y = ln of the pre-amplifier "
         f"output (V), w = command (V); fs = {loop.fs_hz:g} Hz",
@@ -200,7 +193,7 @@ def run_simulate(args: argparse.Namespace) -> int:
             comments=comments,
         )
         (stage / "truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
-        plot_hdl_run(run, title=f"{model.name or name}: {args.dimers} dimers, self-tuning {args.selftune}").savefig(
+        plot_hdl_run(run, title=f"{label}: {args.dimers} dimers, self-tuning {args.selftune}").savefig(
             stage / "hdl.png", dpi=110)
     print(f"{truth['count']} of {truth['n_sites']} dimers depassivated in {run.t_s.size / loop.fs_hz:.4g} s "
           f"(self-tuning {args.selftune}, seed {args.seed})")

@@ -60,23 +60,16 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from ..io.atomic import atomic_output_dir
-    from ..io.modelfile import read_model
+    from ..io.modelfile import read_scanner
     from ..io.scan import write_scan_images, write_scan_series
     from ..plot.scan import plot_scan_image
-    from ..reference import SCANNERS, scanner
     from ..sim.junction import Junction
     from ..sim.loop import StmLoop
     from ..sim.scan import ScanSettings, run_scan, scan_timeline
     from ..sim.selftune import Dither, SelfTuning
     from ..sim.surface import BUILTIN_SURFACES, builtin_surface, read_surface
 
-    name = args.scanner
-    if name.lower() in SCANNERS:
-        model = scanner(name)
-    elif name.lower().endswith(".json") or Path(name).exists():
-        model = read_model(name)
-    else:
-        raise InputError(f"unknown scanner {name!r}", expected=" | ".join(SCANNERS) + " | a model.json file")
+    model, label = read_scanner(args.scanner)
     settings = ScanSettings(
         pixels=args.pixels, lines=args.lines, speed_nm_s=args.speed_nm_s,
         dither=Dither(hz=args.dither_hz, snr_db=args.snr_db),
@@ -101,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
     res = run_scan(loop, surface, settings=settings, seed=args.seed)
     wall = time.perf_counter() - t0
     comments = (
-        f"stmid scan: {model.name or name}, surface {surface.name}, self-tuning {args.selftune}, "
+        f"stmid scan: {label}, surface {surface.name}, self-tuning {args.selftune}, "
         f"ki = {loop.pi.ki:.6g} 1/s, wc = {loop.pi.wc_rad_s:.6g} rad/s, fs = {loop.fs_hz:g} Hz",
         f"dither {settings.dither.hz:g} Hz, r0 = {res.dither_nepers:.4g} nepers, C~_d = {res.ctilde_d:.6g} 1/V; "
         f"every {settings.series_every}-th sample; y_err = y - ln(R i_d) in nepers",

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 __all__ = ["register", "run"]
 
@@ -52,23 +51,14 @@ def _progress_printer():
 
 def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
-    from ..io.modelfile import read_model
+    from ..io.modelfile import read_scanner
     from ..io.simulated import read_plan
-    from ..reference import SCANNERS, scanner
     from ..sim.campaign import simulate_campaign
     from ..sim.loop import StmLoop
     from ..sim.plan import plan_to_toml
     from ..sim.sweep import default_plan
 
-    name = args.scanner
-    if name.lower() in SCANNERS:
-        model = scanner(name)
-        label = name.lower()
-    elif name.lower().endswith(".json") or Path(name).exists():
-        model = read_model(name)
-        label = model.name or Path(name).stem
-    else:
-        raise InputError(f"unknown scanner {name!r}", expected=" | ".join(SCANNERS) + " | a model.json file")
+    model, label = read_scanner(args.scanner)
     loop = StmLoop.from_model(model)
     plan = read_plan(args.plan) if args.plan else default_plan(loop)
     if args.print_plan:

@@ -12,7 +12,7 @@ from ..errors import InputError
 from ..model import ResonantModel
 from .atomic import atomic_write_text
 
-__all__ = ["read_model", "write_model", "read_json"]
+__all__ = ["read_model", "write_model", "read_json", "read_scanner"]
 
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
@@ -70,3 +70,16 @@ def _finite(v: Any) -> Any:
     if isinstance(v, list | tuple):
         return [_finite(x) for x in v]
     return v
+
+
+def read_scanner(name: str) -> tuple[ResonantModel, str]:
+    """A reference scanner by name (``lyding``, ``pyadkin``, ``omicron``) or a
+    ``model.json`` file; returns the model and a label for reports."""
+    from ..reference import SCANNERS, scanner
+
+    if name.lower() in SCANNERS:
+        return scanner(name), name.lower()
+    if name.lower().endswith(".json") or Path(name).exists():
+        model = read_model(name)
+        return model, model.name or Path(name).stem
+    raise InputError(f"unknown scanner {name!r}", expected=" | ".join(SCANNERS) + " | a model.json file")

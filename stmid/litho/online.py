@@ -27,14 +27,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..validate import positive as _positive
 
 __all__ = ["SpikeCounter", "ExactCount", "ExactCountState"]
 
 
-def _positive(name: str, v: float) -> float:
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be finite and > 0, got {v!r}")
-    return float(v)
 
 
 class SpikeCounter:

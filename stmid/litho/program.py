@@ -20,6 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..validate import nonnegative as _nonneg
+from ..validate import positive as _positive
 from .events import LATTICE_NM
 
 __all__ = ["SetpointProgram", "pause_program", "write_program", "check_program", "MAX_STEP_UP"]
@@ -47,16 +49,6 @@ class SetpointProgram:
         return float(np.sum(self.factor >= level - 1e-12)) / self.fs_hz
 
 
-def _positive(name: str, v: float) -> float:
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be finite and > 0, got {v!r}")
-    return float(v)
-
-
-def _nonneg(name: str, v: float) -> float:
-    if not (math.isfinite(v) and v >= 0):
-        raise InputError(f"{name} must be finite and >= 0, got {v!r}")
-    return float(v)
 
 
 def _ramp_s(low: float, slope_per_s: float) -> float:

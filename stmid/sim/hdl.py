@@ -84,6 +84,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..validate import nonnegative as _nonneg
+from ..validate import positive as _pos
 from ..litho.online import ExactCount
 from ..model import ResonantModel
 from .junction import Junction
@@ -107,16 +109,6 @@ HDL_SETPOINT_A = 1.5e-9
 HDL_DITHER_NEPERS = 0.6
 
 
-def _pos(name: str, v: float) -> float:
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be finite and > 0, got {v!r}")
-    return float(v)
-
-
-def _nonneg(name: str, v: float) -> float:
-    if not (math.isfinite(v) and v >= 0):
-        raise InputError(f"{name} must be finite and >= 0, got {v!r}")
-    return float(v)
 
 
 @dataclass(frozen=True)

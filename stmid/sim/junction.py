@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..validate import positive as _positive
 
 __all__ = ["K_TUNNEL", "Junction", "PreAmp", "Adc"]
 
@@ -29,11 +30,6 @@ __all__ = ["K_TUNNEL", "Junction", "PreAmp", "Adc"]
 K_TUNNEL = 1.025
 
 
-def _positive(name: str, value: float) -> float:
-    v = float(value)
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be finite and > 0, got {value!r}")
-    return v
 
 
 @dataclass(frozen=True)
