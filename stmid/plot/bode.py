@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-
 from ..frd import FrequencyResponse
 from ..loop import ControllerEstimate, PlantEstimate
 
