@@ -2,14 +2,23 @@
 
 Nonparametric stage (SPEC §2): joint input-output division, ``plant_frf.csv``
 and ``bode.png`` in the output directory, and a short summary on stdout.
+Parametric stage (SPEC §3-4, :func:`stmid.fit.fit_plant`): ``model.json``
+(SPEC §7), ``fit.png`` and ``report.md``, and the parameter table on stdout.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
+import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ..errors import InputError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..frd import FrequencyResponse
+    from ..loop import PlantEstimate
 
 __all__ = ["register", "run"]
 
@@ -19,8 +28,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         "fit",
         help="identify the plant from a campaign directory or an open-loop FRF",
         description=(
-            "Joint input-output division of a swept-sine campaign (SPEC 2): writes "
-            "OUT/plant_frf.csv and OUT/bode.png and prints a summary."
+            "Joint input-output division of a swept-sine campaign (SPEC 2), then the "
+            "structured resonant model fit (SPEC 3-4): writes OUT/plant_frf.csv, OUT/bode.png, "
+            "OUT/model.json, OUT/fit.png and OUT/report.md and prints the parameter table."
         ),
     )
     p.add_argument("campaign", nargs="?", help="campaign directory (with campaign.toml)")
@@ -28,7 +38,40 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--columns", nargs="+", metavar="NAME", help="column hint for --plant (SPEC 7 names)")
     p.add_argument("--channel", help="trace to take from a multi-trace --plant file")
+    p.add_argument(
+        "--modes", type=_modes, default="auto", metavar="N|auto",
+        help="number of resonant pole pairs, or auto (order selection; default)",
+    )
+    p.add_argument("--band", type=_band, metavar="FMIN:FMAX", help="fit only FMIN <= f <= FMAX (Hz)")
+    p.add_argument(
+        "--method", choices=("structured", "vectfit"), default="structured",
+        help="structured (vector fit + nonlinear refinement, with uncertainties; default) or vectfit",
+    )
     p.set_defaults(run=run)
+
+
+def _modes(text: str) -> int | str:
+    """``auto`` or a non-negative integer."""
+    if text == "auto":
+        return text
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected N >= 0 or auto, got {text!r}") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"expected N >= 0 or auto, got {text!r}")
+    return n
+
+
+def _band(text: str) -> tuple[float, float]:
+    """``FMIN:FMAX`` in Hz with 0 <= FMIN < FMAX."""
+    try:
+        lo, hi = (float(v) for v in text.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected FMIN:FMAX in Hz, got {text!r}") from None
+    if not (0 <= lo < hi):
+        raise argparse.ArgumentTypeError(f"expected 0 <= FMIN < FMAX, got {text!r}")
+    return lo, hi
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,18 +81,32 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("give either a CAMPAIGN_DIR or --plant FILE (exactly one)")
     if args.campaign is not None and (args.columns or args.channel):
         raise InputError("--columns/--channel apply to --plant; a campaign sets them in [format]")
+    from ..fit import FitWarning, fit_plant
+    from ..fit.report import write_fit_outputs
+
     out = Path(args.out)
     with atomic_output_dir(out) as stage:
         if args.campaign is not None:
-            lines = _campaign_stage(Path(args.campaign), stage)
+            lines, plant = _campaign_stage(Path(args.campaign), stage)
+            g, g1, g2 = plant.g, plant.g1, plant.g2
         else:
-            lines = _plant_stage(Path(args.plant), stage, args.columns, args.channel)
+            lines, g = _plant_stage(Path(args.plant), stage, args.columns, args.channel)
+            g1 = g2 = None
+        source = args.campaign if args.campaign is not None else args.plant
+        with warnings.catch_warnings():
+            # FitWarnings are reported below, in report.md and in model.json
+            warnings.simplefilter("ignore", FitWarning)
+            result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2)
+        write_fit_outputs(result, stage, source=str(source))
+    for msg in result.warnings:
+        print(f"stmid: warning: {msg}", file=sys.stderr)
     print("\n".join(lines))
-    print(f"wrote {out / 'plant_frf.csv'} and {out / 'bode.png'}")
+    print(result.report())
+    print(f"wrote {out / 'plant_frf.csv'}, {out / 'bode.png'}, {out / 'model.json'}, {out / 'fit.png'} and {out / 'report.md'}")
     return 0
 
 
-def _campaign_stage(path: Path, stage: Path) -> list[str]:
+def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
     from ..io.campaign import load_campaign
     from ..io.plantfile import write_plant_table
     from ..plot.bode import plot_division
@@ -71,10 +128,12 @@ def _campaign_stage(path: Path, stage: Path) -> list[str]:
     ]
     chk = controller_check(ctl)
     lines.append(chk.describe() if chk is not None else "no [controller] declared: K1, K2 not checked")
-    return lines
+    return lines, est
 
 
-def _plant_stage(path: Path, stage: Path, columns: list[str] | None, channel: str | None) -> list[str]:
+def _plant_stage(
+    path: Path, stage: Path, columns: list[str] | None, channel: str | None
+) -> tuple[list[str], FrequencyResponse]:
     from matplotlib.figure import Figure
 
     from ..io.atomic import atomic_write_text
@@ -89,4 +148,4 @@ def _plant_stage(path: Path, stage: Path, columns: list[str] | None, channel: st
     plot_bode(axes, g, label=f"G ({path.name})", band_sigma=2.0)
     axes[0].legend(loc="best", fontsize=8)
     fig.savefig(stage / "bode.png", dpi=110)
-    return [f"plant {path}: {len(g)} points, {g.f_hz[0]:g}-{g.f_hz[-1]:g} Hz"]
+    return [f"plant {path}: {len(g)} points, {g.f_hz[0]:g}-{g.f_hz[-1]:g} Hz"], g
