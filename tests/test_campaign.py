@@ -15,7 +15,7 @@ from stmid import CampaignError, load_campaign
 from stmid.quality import agreement, controller_check
 from stmid.reference import scanner
 
-DATA = Path(__file__).resolve().parent / "data" / "campaigns"  # formula-made fixtures (scripts/make_example_data.py)
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 @pytest.fixture(scope="module", params=["lyding", "pyadkin", "omicron"])
