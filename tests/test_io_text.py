@@ -32,7 +32,7 @@ def _num(x, decimal=".", minus="-"):
     return s.replace(".", ",") if decimal == "," else s
 
 
-def _check(fr, f_hz=F, h=H):
+def check_response(fr, f_hz=F, h=H):
     np.testing.assert_allclose(fr.f_hz, f_hz, rtol=RTOL, atol=0)
     np.testing.assert_allclose(fr.h, h, rtol=1e-11, atol=0)
 
@@ -48,7 +48,7 @@ def test_german_semicolon_decimal_comma_khz_latin1_crlf(tmp_path):
     )
     path = _write(tmp_path / "messung.csv", text, encoding="latin-1", newline="\r\n")
     fr = read_frf(path)
-    _check(fr)
+    check_response(fr)
     assert fr.meta["delimiter"] == "semicolon" and fr.meta["decimal"] == ","
     assert fr.meta["setup"]["Datum"] == "12.12.2026"
 
@@ -73,7 +73,7 @@ def test_keysight_style_tab_separated_linear_magnitude(tmp_path):
         "Freq(MHz)\tS21(MAG)\tS21(DEG)\n" + rows + "\n"
     )
     fr = read_frf(_write(tmp_path / "trace1.prn", text))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["delimiter"] == "tab" and fr.meta["trace"] == "S21"
 
 
@@ -87,7 +87,7 @@ def test_audio_precision_like_two_row_header_quoted(tmp_path):
         '"Hz","dBr","deg"\n' + rows + "\n"
     )
     fr = read_frf(_write(tmp_path / "apx.csv", text))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["trace"] == "Ch1"
     assert fr.meta["columns"] == ("Frequency (Hz)", "Level Ch1 (dBr)", "Phase Ch1 (deg)")
 
@@ -102,15 +102,15 @@ def test_headerless_whitespace_fortran_exponents_and_plus_signs(tmp_path):
     )
     path = _write(tmp_path / "sweep.dat", rows + "\n")
     fr = read_frf(path, columns=["freq_hz", "mag_db", "phase_deg"])
-    _check(fr)
+    check_response(fr)
 
 
 def test_utf8_bom_and_utf16(tmp_path):
     body = "Frequency (Hz),Real,Imag\n" + "\n".join(
         f"{f!r},{h.real!r},{h.imag!r}" for f, h in zip(FL, HL)
     ) + "\n"
-    _check(read_frf(_write(tmp_path / "bom.csv", "\ufeff" + body)))
-    _check(read_frf(_write(tmp_path / "u16.csv", "\ufeff" + body, encoding="utf-16-le",
+    check_response(read_frf(_write(tmp_path / "bom.csv", "\ufeff" + body)))
+    check_response(read_frf(_write(tmp_path / "u16.csv", "\ufeff" + body, encoding="utf-16-le",
                            newline="\r\n")))
 
 
@@ -119,7 +119,7 @@ def test_comment_header_and_comma_space(tmp_path):
         f"{f:.17e}, {d:.17e}, {np.radians(p):.17e}" for f, d, p in zip(FL, DBL, DEGL)
     )
     fr = read_frf(_write(tmp_path / "x.csv", body))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["header_line"] == 2
 
 
@@ -127,7 +127,7 @@ def test_whitespace_header_with_multiword_names(tmp_path):
     body = "Frequency (Hz)    Magnitude (dB)    Phase (deg)\n" + "\n".join(
         f"{f!r}    {d!r}    {p!r}" for f, d, p in zip(FL, DBL, DEGL)
     )
-    _check(read_frf(_write(tmp_path / "x.txt", body)))
+    check_response(read_frf(_write(tmp_path / "x.txt", body)))
 
 
 def test_spec_names_as_header_and_coherence(tmp_path):
@@ -136,7 +136,7 @@ def test_spec_names_as_header_and_coherence(tmp_path):
         f"{f!r},{d!r},{p!r},{c!r}" for f, d, p, c in zip(FL, DBL, DEGL, coh.tolist())
     )
     fr = read_frf(_write(tmp_path / "x.csv", body))
-    _check(fr)
+    check_response(fr)
     np.testing.assert_array_equal(fr.coherence, coh)
 
 
@@ -146,7 +146,7 @@ def test_shared_coherence_and_variance_attach_to_the_trace(tmp_path):
         f"{f!r},{h.real!r},{h.imag!r},0.75,{v!r}" for f, h, v in zip(FL, HL, var.tolist())
     )
     fr = read_frf(_write(tmp_path / "x.csv", body))
-    _check(fr)
+    check_response(fr)
     np.testing.assert_array_equal(fr.coherence, 0.75)
     np.testing.assert_array_equal(fr.variance, var)
     assert fr.meta["trace"] == "Channel 2"
@@ -161,7 +161,7 @@ def test_wrapped_and_unwrapped_phase_give_the_same_response(tmp_path):
     a = read_frf(_write(tmp_path / "a.csv", wrapped))
     b = read_frf(_write(tmp_path / "b.csv", unwrapped))
     np.testing.assert_allclose(a.h, b.h, rtol=1e-11)
-    _check(b)
+    check_response(b)
 
 
 def test_channel_picks_by_substring_exact_name_wins(tmp_path):
@@ -171,7 +171,7 @@ def test_channel_picks_by_substring_exact_name_wins(tmp_path):
         f"{f!r},{d!r},{p!r},{d + 6!r},{p + 90!r}" for f, d, p in zip(FL, DBL, DEGL)
     )
     path = _write(tmp_path / "x.csv", body)
-    _check(read_frf(path, channel="channel 1"))
+    check_response(read_frf(path, channel="channel 1"))
     ten = read_frf(path, channel="CHANNEL 10")
     np.testing.assert_allclose(ten.h, H * 10 ** (6 / 20) * 1j, rtol=1e-11)
     with pytest.raises(FormatError, match="2 traces qualify: 'Channel 1', 'Channel 10'"):
@@ -188,8 +188,8 @@ def test_bode100_seven_column_export_two_traces(tmp_path):
     path = _write(tmp_path / "bodeExport.csv", body)
     with pytest.raises(FormatError, match="'TR1', 'TR2'"):
         read_frf(path)
-    _check(read_frf(path, channel="TR1"))
-    _check(read_frf(path, channel="tr2"), h=-H)  # TR2 re/im preferred over its phase
+    check_response(read_frf(path, channel="TR1"))
+    check_response(read_frf(path, channel="tr2"), h=-H)  # TR2 re/im preferred over its phase
 
 
 def test_columns_hint_overrides_header(tmp_path):
@@ -198,7 +198,7 @@ def test_columns_hint_overrides_header(tmp_path):
         f"{f!r},{h.real!r},{h.imag!r},7" for f, h in zip(FL, HL)
     )
     fr = read_frf(_write(tmp_path / "x.csv", body), columns=["freq_hz", "re", "im", "ignore"])
-    _check(fr)
+    check_response(fr)
 
 
 def test_frequency_units(tmp_path):
@@ -206,18 +206,18 @@ def test_frequency_units(tmp_path):
         body = f"Frequency [{unit}],Re,Im\n" + "\n".join(
             f"{f / scale!r},{h.real!r},{h.imag!r}" for f, h in zip(FL, HL)
         )
-        _check(read_frf(_write(tmp_path / f"{unit}.csv", body)))
+        check_response(read_frf(_write(tmp_path / f"{unit}.csv", body)))
     body = "Frequenz in MHz;Realteil;Imaginärteil\n" + "\n".join(
         f"{f / 1e6!r};{h.real!r};{h.imag!r}" for f, h in zip(FL, HL)
     )
-    _check(read_frf(_write(tmp_path / "de.csv", body)))
+    check_response(read_frf(_write(tmp_path / "de.csv", body)))
 
 
 def test_linear_betrag_and_radians(tmp_path):
     body = "Frequenz (Hz)\tBetrag\tPhase (rad)\n" + "\n".join(
         f"{f!r}\t{abs(h)!r}\t{float(np.angle(h))!r}" for f, h in zip(FL, HL)
     )
-    _check(read_frf(_write(tmp_path / "x.tsv", body)))
+    check_response(read_frf(_write(tmp_path / "x.tsv", body)))
 
 
 def test_dashed_setup_block_and_vendor_title(tmp_path):
@@ -234,7 +234,7 @@ def test_dashed_setup_block_and_vendor_title(tmp_path):
         + "\n\n"
     )
     fr = read_frf(_write(tmp_path / "acme.csv", body))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["setup"]["Source Level"] == "100m"
     assert fr.meta["preamble"][0] == "ACME FRA-2000 Export"
 
@@ -243,7 +243,7 @@ def test_single_space_header_with_units(tmp_path):
     body = "Frequency (Hz) Magnitude (dB) Phase (deg)\n" + "\n".join(
         f"{f!r} {d!r} {p!r}" for f, d, p in zip(FL, DBL, DEGL)
     )
-    _check(read_frf(_write(tmp_path / "x.txt", body)))
+    check_response(read_frf(_write(tmp_path / "x.txt", body)))
 
 
 def test_split_display_traces_magnitude_and_phase(tmp_path):
@@ -252,7 +252,7 @@ def test_split_display_traces_magnitude_and_phase(tmp_path):
         f"{_num(f, ',')};{_num(d, ',')};{_num(p, ',')}" for f, d, p in zip(FL, DBL, DEGL)
     )
     fr = read_frf(_write(tmp_path / "bas.csv", body))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["trace"] == "Trace 1 + Trace 2"
 
 
@@ -265,7 +265,7 @@ def test_std_columns_become_variance(tmp_path):
     both = "Frequency (Hz),Ch2 Magnitude (dB),Ch2 Phase (deg),Ch2 Magnitude Std (dB)," \
            "Ch2 Phase Std Dev (deg)\n" + "\n".join(",".join(map(repr, r)) for r in rows)
     fr = read_frf(_write(tmp_path / "both.csv", both))
-    _check(fr)
+    check_response(fr)
     np.testing.assert_allclose(fr.mag_db_std, s_db, rtol=1e-12)
     np.testing.assert_allclose(fr.phase_deg_std, s_deg, rtol=1e-12)
     assert fr.meta["columns"][-2:] == ("Ch2 Magnitude Std (dB)", "Ch2 Phase Std Dev (deg)")
@@ -295,7 +295,7 @@ def test_rew_style_star_comment_header(tmp_path):
     body = "* Measurement data measured by REW V5.20\n* Freq(Hz) SPL(dB) Phase(degrees)\n" + \
         "\n".join(f"{f:.6f} {d!r} {p!r}" for f, d, p in zip(FL, DBL, DEGL))
     fr = read_frf(_write(tmp_path / "rew.txt", body))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["trace"] == "" and fr.meta["header_line"] == 2
 
 
@@ -303,16 +303,16 @@ def test_rohde_schwarz_style_prefixed_re_im(tmp_path):
     body = "freq[Hz];re:Trc1_S21;im:Trc1_S21\n" + "\n".join(
         f"{f!r};{h.real!r};{h.imag!r}" for f, h in zip(FL, HL))
     fr = read_frf(_write(tmp_path / "zna.csv", body))
-    _check(fr)
+    check_response(fr)
     assert fr.meta["trace"] == "Trc1_S21"
 
 
 def test_angular_frequency_column(tmp_path):
     body = "Frequency (rad/s)\tMagnitude (dB)\tPhase (deg)\n" + "\n".join(
         f"{2 * np.pi * f!r}\t{d!r}\t{p!r}" for f, d, p in zip(FL, DBL, DEGL))
-    _check(read_frf(_write(tmp_path / "matlab.txt", body)))
+    check_response(read_frf(_write(tmp_path / "matlab.txt", body)))
     headerless = "\n".join(f"{2 * np.pi * f!r} {h.real!r} {h.imag!r}" for f, h in zip(FL, HL))
-    _check(read_frf(_write(tmp_path / "w.dat", headerless), columns="freq_rad_s,re,im"))
+    check_response(read_frf(_write(tmp_path / "w.dat", headerless), columns="freq_rad_s,re,im"))
 
 
 def test_spice_style_polar_cells(tmp_path):
@@ -321,7 +321,7 @@ def test_spice_style_polar_cells(tmp_path):
                      for f, d, p in zip(FL, DBL, DEGL))
     path = _write(tmp_path / "ac.txt", "Freq.\tV(out)\tV(n002)\n" + rows + "\n", encoding="latin-1")
     fr = read_frf(path, channel="V(out)")
-    _check(fr)
+    check_response(fr)
     assert fr.meta["trace"] == "V(out)"
     np.testing.assert_allclose(read_frf(path, channel="n002").h, H / 10 ** (6 / 20), rtol=1e-11)
     with pytest.raises(FormatError, match=r"ac.txt:1: 2 traces qualify: 'V\(out\)', 'V\(n002\)'"):
@@ -336,6 +336,6 @@ def test_underscore_names_with_std_suffix(tmp_path):
     body += "\n".join(",".join(map(repr, (f, d, p, sd, sp, 0.0, 0.0)))
                       for f, d, p, sd, sp in zip(FL, DBL, DEGL, s_db, s_deg))
     fr = read_frf(_write(tmp_path / "plant.csv", body), channel="G1")
-    _check(fr)
+    check_response(fr)
     np.testing.assert_allclose(fr.mag_db_std, s_db, rtol=1e-12)
     np.testing.assert_allclose(fr.phase_deg_std, s_deg, rtol=1e-12)
