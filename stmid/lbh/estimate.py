@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..model import ResonantModel
+from ..physics import A_H_DEFAULT, K_TUNNEL
 from .filters import BandPass, LockIn, LyapunovFilter
 
 __all__ = [
@@ -39,10 +40,6 @@ __all__ = [
     "estimate_dither",
 ]
 
-#: Decay constant of the tunneling current, 1/(Angstrom sqrt(eV)) (3.1).
-K_TUNNEL = 1.025
-#: High-voltage amplifier gain of the seed's setup (3.16).
-A_H_DEFAULT = 13.5
 
 Estimator = Literal["lyapunov", "lockin"]
 

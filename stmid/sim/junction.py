@@ -22,12 +22,11 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..physics import K_TUNNEL
 from ..validate import positive as _positive
 
 __all__ = ["K_TUNNEL", "Junction", "PreAmp", "Adc"]
 
-#: Coefficient of eq. (3.1): ``d ln i / d delta = -K_TUNNEL sqrt(phi)`` (1/Å per sqrt(eV)).
-K_TUNNEL = 1.025
 
 
 

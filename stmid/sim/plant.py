@@ -37,6 +37,7 @@ from scipy.linalg import expm
 
 from ..errors import InputError
 from ..model import Pair, ResonantModel
+from ..physics import A_H_DEFAULT
 from ..units import TWO_PI
 
 __all__ = [
@@ -49,8 +50,6 @@ __all__ = [
     "sample_path",
 ]
 
-#: High-voltage amplifier gain of the seed's setup (Sec. 3.3).
-A_H_DEFAULT = 13.5
 
 
 @dataclass(frozen=True)
