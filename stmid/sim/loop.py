@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..model import ResonantModel
+from ..physics import K_TUNNEL
 from ..units import TWO_PI
 from .controller import DigitalPI
 from .crash import TipCrash
@@ -167,7 +168,7 @@ class StmLoop:
                 raise InputError(f"{name} must be finite{'' if name == 'drift_a_per_s' else ' and >= 0'}, got {v!r}")
         pole_hz, rest = split_preamp_pole(model, preamp_pole_hz)
         preamp = PreAmp(preamp_gain_v_per_a, pole_hz, preamp_saturation_v, preamp_noise_a_per_rthz)
-        k_nom = 1.025 * math.sqrt(phi_nominal_ev)
+        k_nom = K_TUNNEL * math.sqrt(phi_nominal_ev)
         mech = MechanicalPath.from_model(rest, k_per_a=k_nom, a_h=a_h)
         ts = 1.0 / fs_hz
         path = sample_path(mech.ss, delay_s=mech.delay_s, ts_s=ts)
@@ -275,7 +276,7 @@ class StmLoop:
     @property
     def mech_gain_a_per_v(self) -> float:
         """DC displacement per command volt (Å/V) = ``-A_H gamma``."""
-        return self.model.dc_gain / (1.025 * math.sqrt(self.phi_nominal_ev))
+        return self.model.dc_gain / (K_TUNNEL * math.sqrt(self.phi_nominal_ev))
 
     def disturbance_a(self, t_s: NDArray[np.float64]) -> NDArray[np.float64]:
         """``d0 + h`` (Å) at times ``t_s``: drift plus topography (eq. 3.4)."""
