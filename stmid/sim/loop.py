@@ -433,6 +433,78 @@ def _engine_matrices(loop: StmLoop) -> dict:
     }
 
 
+class _Stepper:
+    """The per-sample arithmetic of the loop, shared by :func:`run_block` and
+    :func:`stmid.sim.selftune.run_tuned_block` (so the ADC, PI output and plant
+    steps exist once). Operates on lanes in place where possible; the order of
+    floating-point operations is that of the original loop."""
+
+    __slots__ = ("m", "nf", "iw", "w_r", "a_pre", "inv_lsb", "ln_lsb", "qmax", "quantise",
+                 "ki", "c1", "ts", "wlim", "vsat")
+
+    def __init__(self, loop: StmLoop) -> None:
+        e = loop._engine
+        self.m, self.nf, self.iw, self.w_r, self.a_pre = e["m"], e["nf"], e["iw"], e["w_r"], e["a_pre"]
+        lsb = loop.adc.lsb_v
+        self.inv_lsb, self.ln_lsb, self.qmax = 1.0 / lsb, math.log(lsb), loop.adc.max_code
+        self.quantise = loop.adc.bits is not None
+        self.ki, self.c1, self.ts = loop.pi.ki, loop.pi.direct_gain, loop.ts_s
+        self.wlim, self.vsat = loop.w_limit_v, loop.preamp.saturation_v
+
+    @property
+    def n_nodes(self) -> int:
+        """Quadrature nodes per interval (columns of the junction output)."""
+        return self.m.shape[1] - self.nf
+
+    def measure(self, v: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``y = ln(ADC(V))``: quantise (if the ADC has bits), clip to >= 1 LSB, log."""
+        if self.quantise:
+            y = np.rint(v * self.inv_lsb)
+            np.maximum(y, 1.0, out=y)
+            np.minimum(y, self.qmax, out=y)
+        else:
+            y = np.maximum(v * self.inv_lsb, 1.0)
+        np.log(y, out=y)
+        y += self.ln_lsb
+        return y
+
+    def command(self, e: NDArray[np.float64], s: NDArray[np.float64], u: NDArray[np.float64]) -> NDArray[np.float64]:
+        """PI output ``clip(ki (c1 e + s) + u)`` for the (scaled) error ``e``."""
+        w = e * self.c1
+        w += s
+        w *= self.ki
+        w += u
+        np.maximum(w, -self.wlim, out=w)
+        np.minimum(w, self.wlim, out=w)
+        return w
+
+    def advance(
+        self,
+        f: NDArray[np.float64],
+        w: NDArray[np.float64],
+        v: NDArray[np.float64],
+        disturbance_log: NDArray[np.float64],
+        noise_v: NDArray[np.float64],
+        k_ratio: NDArray[np.float64] | None = None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """One interval of mechanics, junction and pre-amp: returns the new
+        linear state, the node currents (relative) and ``V[n+1]``."""
+        f[:, self.iw] = w
+        out = f @ self.m
+        f_new = out[:, : self.nf]
+        arg = out[:, self.nf :]
+        if k_ratio is not None:
+            arg *= k_ratio[:, None]
+        arg += disturbance_log[:, None]
+        np.exp(arg, out=arg)
+        v_new = arg @ self.w_r
+        v_new += self.a_pre * v
+        v_new += noise_v
+        np.maximum(v_new, -self.vsat, out=v_new)
+        np.minimum(v_new, self.vsat, out=v_new)
+        return f_new, arg, v_new
+
+
 def run_block(
     loop: StmLoop,
     st: LaneState,
@@ -467,17 +539,12 @@ def run_block(
     BlockOutput
         ``y``, ``w`` (C, L) and the node currents (L, C, q + 1).
     """
-    e = loop._engine
-    m, nf, iw, w_r, a_pre = e["m"], e["nf"], e["iw"], e["w_r"], e["a_pre"]
+    step = _Stepper(loop)
     n_steps, n_lanes = setpoint.shape
-    lsb = loop.adc.lsb_v
-    inv_lsb, ln_lsb, qmax = 1.0 / lsb, math.log(lsb), loop.adc.max_code
-    quantise = loop.adc.bits is not None
-    ki, c1, ts = loop.pi.ki, loop.pi.direct_gain, loop.ts_s
-    wlim, vsat = loop.w_limit_v, loop.preamp.saturation_v
+    ts = step.ts
     y_out = np.empty((n_steps, n_lanes))
     w_out = np.empty((n_steps, n_lanes))
-    nodes_out = np.empty((n_lanes, n_steps, m.shape[1] - nf))
+    nodes_out = np.empty((n_lanes, n_steps, step.n_nodes))
     resets = resets or {}
     f, s, v = st.f, st.s, st.v
     with np.errstate(over="ignore", invalid="ignore"):
@@ -486,35 +553,12 @@ def run_block(
                 st.f, st.s, st.v = f, s, v
                 loop.reset_lanes(st, *resets[i])
                 f, s, v = st.f, st.s, st.v
-            if quantise:
-                y = np.rint(v * inv_lsb)
-                np.maximum(y, 1.0, out=y)
-                np.minimum(y, qmax, out=y)
-            else:
-                y = np.maximum(v * inv_lsb, 1.0)
-            np.log(y, out=y)
-            y += ln_lsb
+            y = step.measure(v)
             err = setpoint[i] - y
-            w = err * c1
-            w += s
-            w *= ki
-            w += command[i]
-            np.maximum(w, -wlim, out=w)
-            np.minimum(w, wlim, out=w)
+            w = step.command(err, s, command[i])
             s = s + ts * err
-            f[:, iw] = w
-            out = f @ m
-            f = out[:, :nf]
-            arg = out[:, nf:]
-            arg += disturbance_log[i][:, None]
-            np.exp(arg, out=arg)
+            f, arg, v = step.advance(f, w, v, disturbance_log[i], noise_v[i])
             nodes_out[:, i] = arg
-            v_new = arg @ w_r
-            v_new += a_pre * v
-            v_new += noise_v[i]
-            np.maximum(v_new, -vsat, out=v_new)
-            np.minimum(v_new, vsat, out=v_new)
-            v = v_new
             y_out[i] = y
             w_out[i] = w
     st.f, st.s, st.v = f, s, v

@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..lbh.lanes import LaneTracker
-from .loop import LaneState, StmLoop
+from .loop import LaneState, StmLoop, _Stepper
 
 __all__ = [
     "SelfTuning", "Dither", "LaneTuner", "TunedBlock", "TunedRecording",
@@ -254,14 +254,9 @@ def run_tuned_block(
     -------
     TunedBlock
     """
-    e = loop._engine
-    m, nf, iw, w_r, a_pre = e["m"], e["nf"], e["iw"], e["w_r"], e["a_pre"]
+    step = _Stepper(loop)
     n_steps, n_lanes = setpoint.shape
-    lsb = loop.adc.lsb_v
-    inv_lsb, ln_lsb, qmax = 1.0 / lsb, math.log(lsb), loop.adc.max_code
-    quantise = loop.adc.bits is not None
-    ki, c1, ts = loop.pi.ki, loop.pi.direct_gain, loop.ts_s
-    wlim, vsat = loop.w_limit_v, loop.preamp.saturation_v
+    ts = step.ts
     y_out = np.empty((n_steps, n_lanes))
     w_out = np.empty((n_steps, n_lanes))
     c_out = np.full((n_steps, n_lanes), np.nan)
@@ -271,14 +266,7 @@ def run_tuned_block(
     f, s, v = st.f, st.s, st.v
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         for i in range(n_steps):
-            if quantise:
-                y = np.rint(v * inv_lsb)
-                np.maximum(y, 1.0, out=y)
-                np.minimum(y, qmax, out=y)
-            else:
-                y = np.maximum(v * inv_lsb, 1.0)
-            np.log(y, out=y)
-            y += ln_lsb
+            y = step.measure(v)
             err = setpoint[i] - y
             if factor is not None:
                 g = factor[i]
@@ -287,28 +275,11 @@ def run_tuned_block(
             else:
                 g = ones
             ge = err * g
-            w = ge * c1
-            w += s
-            w *= ki
-            w += command[i]
-            np.maximum(w, -wlim, out=w)
-            np.minimum(w, wlim, out=w)
+            w = step.command(ge, s, command[i])
             s = s + ts * ge
-            f[:, iw] = w
-            out = f @ m
-            f = out[:, :nf]
-            arg = out[:, nf:]
-            if k_ratio is not None:
-                arg *= k_ratio[i][:, None]
-            arg += disturbance_log[i][:, None]
-            np.exp(arg, out=arg)
+            f, arg, v = step.advance(f, w, v, disturbance_log[i], noise_v[i],
+                                     None if k_ratio is None else k_ratio[i])
             peak[i] = arg.max(axis=1)
-            v_new = arg @ w_r
-            v_new += a_pre * v
-            v_new += noise_v[i]
-            np.maximum(v_new, -vsat, out=v_new)
-            np.minimum(v_new, vsat, out=v_new)
-            v = v_new
             y_out[i] = y
             w_out[i] = w
             g_out[i] = g
