@@ -28,14 +28,13 @@ so that a typo does not silently fall back to a default)::
 from __future__ import annotations
 
 import os
-import re
-import tomllib
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from ..errors import CampaignError, StmidError
 from ..loop import NOISE_MODELS, PATHS, Campaign, Hold, PIController
+from .files import parse_toml, read_text_file
 
 __all__ = ["load_campaign", "campaign_toml", "MANIFEST"]
 
@@ -76,22 +75,8 @@ def _number(table: Mapping[str, Any], key: str, section: str, path: Path, *, pos
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise CampaignError("campaign manifest not found", path=path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CampaignError(f"cannot read campaign manifest: {exc}", path=path) from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        # Python < 3.14 puts the position only in the message: "... (at line 7, column 12)".
-        msg = str(exc)
-        m = re.search(r"\s*\(at line (\d+), column \d+\)$", msg)
-        line = getattr(exc, "lineno", None) or (int(m.group(1)) if m else None)
-        if m:
-            msg = msg[: m.start()]
-        raise CampaignError(f"invalid TOML: {msg}", path=path, line=line) from None
+    text = read_text_file(path, what="campaign manifest", error=CampaignError)
+    return parse_toml(text, path=path, error=CampaignError)
 
 
 def load_campaign(path: str | os.PathLike[str]) -> Campaign:

@@ -11,6 +11,7 @@ from typing import Any
 from ..errors import InputError
 from ..model import ResonantModel
 from .atomic import atomic_write_text
+from .files import read_text_file
 
 __all__ = ["read_model", "write_model", "read_json", "read_scanner"]
 
@@ -18,12 +19,7 @@ __all__ = ["read_model", "write_model", "read_json", "read_scanner"]
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
     """Parse a JSON file; errors name the file and the 1-based line."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError("no such file", path=p) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read {what}: {exc}", path=p) from None
+    text = read_text_file(p, what=what)
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:

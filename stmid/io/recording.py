@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from ..errors import FormatError
 from .atomic import atomic_write_text
+from .files import read_csv_columns
 
 __all__ = ["Recording", "read_recording", "format_columns", "write_columns", "UNIFORM_RTOL"]
 
@@ -66,52 +67,8 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
         samples, non-increasing or non-uniform time (naming the line).
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        raise FormatError("recording not found", path=p) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FormatError(f"cannot read recording: {exc}", path=p) from None
-    lines = text.splitlines()
-    k = 0
-    while k < len(lines) and (not lines[k].strip() or lines[k].lstrip().startswith("#")):
-        k += 1
-    if k == len(lines):
-        raise FormatError("recording is empty", path=p, expected="a header row t_s,y,w,...")
-    header = [c.strip() for c in lines[k].split(",")]
-    missing = [c for c in REQUIRED if c not in header]
-    if missing:
-        raise FormatError(
-            f"header lacks column(s) {', '.join(missing)}; found {', '.join(header)}",
-            path=p,
-            line=k + 1,
-            expected="columns t_s, y, w (optional r, u)",
-        )
-    idx = {c: header.index(c) for c in REQUIRED + OPTIONAL if c in header}
-    rows: list[list[float]] = []
-    line_no: list[int] = []
-    for j in range(k + 1, len(lines)):
-        raw = lines[j].strip()
-        if not raw or raw.startswith("#"):
-            continue
-        cells = raw.split(",")
-        if len(cells) < len(header):
-            raise FormatError(
-                f"row has {len(cells)} cells, header has {len(header)}", path=p, line=j + 1
-            )
-        try:
-            vals = [float(cells[i]) for i in idx.values()]
-        except ValueError:
-            bad = next(cells[i] for i in idx.values() if not _is_float(cells[i]))
-            raise FormatError(f"non-numeric cell {bad.strip()!r}", path=p, line=j + 1, expected="a number") from None
-        if not all(np.isfinite(vals)):
-            raise FormatError("NaN or infinite value", path=p, line=j + 1, expected="finite numbers")
-        rows.append(vals)
-        line_no.append(j + 1)
-    if len(rows) < 2:
-        raise FormatError("recording needs at least two samples", path=p, line=k + 1)
-    data = np.array(rows)
-    cols = {c: data[:, n] for n, c in enumerate(idx)}
+    csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording")
+    cols, line_no = csv.columns, csv.lines
     t = cols["t_s"]
     dt = np.diff(t)
     if np.any(dt <= 0):
@@ -143,14 +100,6 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
         u=cols.get("u"),
         path=os.fspath(p),
     )
-
-
-def _is_float(s: str) -> bool:
-    try:
-        float(s)
-    except ValueError:
-        return False
-    return True
 
 
 def format_columns(columns: Mapping[str, NDArray[np.float64]], *, comments: tuple[str, ...] = ()) -> str:

@@ -23,12 +23,12 @@ import os
 from collections.abc import Mapping
 from pathlib import Path
 
-from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from .atomic import atomic_output_dir
 from .campaign import MANIFEST, campaign_toml
 from .dialects import format_analyzer_text
+from .files import read_text_file
 
 __all__ = ["write_simulated_campaign", "read_plan", "FRF_FILES"]
 
@@ -40,13 +40,7 @@ def read_plan(path: str | os.PathLike[str]):
     from ..sim.plan import parse_plan
 
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError("no such plan file", path=p) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read plan: {exc}", path=p) from None
-    return parse_plan(text, path=p)
+    return parse_plan(read_text_file(p, what="plan file"), path=p)
 
 
 def write_simulated_campaign(

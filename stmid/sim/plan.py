@@ -18,7 +18,6 @@ from __future__ import annotations
 import math
 import os
 import re
-import tomllib
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -26,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..io.files import parse_toml
 
 __all__ = ["Spacing", "Band", "SweepPlan", "parse_plan", "plan_to_toml"]
 
@@ -211,11 +211,7 @@ def parse_plan(text: str, *, path: str | os.PathLike[str] | None = None) -> Swee
         out of range (naming the band and the line of the key).
     """
     src = None if path is None else os.fspath(path)
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = re.search(r"line (\d+)", str(exc))
-        raise InputError(f"malformed TOML: {exc}", path=src, line=int(m.group(1)) if m else None) from None
+    doc = parse_toml(text, path=src, prefix="malformed TOML")
     extra = set(doc) - _TOP_KEYS
     if extra:
         k = sorted(extra)[0]

@@ -1,0 +1,129 @@
+"""Opening small text inputs (manifests, plans, models, recordings, programs).
+
+One place for the error handling every reader needs: a missing or unreadable
+file, TOML with the line of its syntax error, and headered numeric CSV
+columns with the line of the first bad cell.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import FormatError, InputError
+
+__all__ = ["read_text_file", "parse_toml", "CsvColumns", "read_csv_columns"]
+
+
+def read_text_file(
+    path: str | os.PathLike[str], *, what: str, error: type[InputError] = InputError, encoding: str = "utf-8"
+) -> str:
+    """The text of ``path``; ``error`` names the file when it is missing or unreadable."""
+    p = Path(path)
+    try:
+        return p.read_text(encoding=encoding)
+    except FileNotFoundError:
+        raise error(f"no such file ({what})", path=p) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise error(f"cannot read {what}: {exc}", path=p) from None
+
+
+def parse_toml(
+    text: str,
+    *,
+    path: str | os.PathLike[str] | None,
+    error: type[InputError] = InputError,
+    prefix: str = "invalid TOML",
+) -> dict[str, Any]:
+    """Parse TOML; a syntax error names the file and its line."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        # Python < 3.14 puts the position only in the message: "... (at line 7, column 12)".
+        msg = str(exc)
+        m = re.search(r"\s*\(at line (\d+), column \d+\)$", msg)
+        line = getattr(exc, "lineno", None) or (int(m.group(1)) if m else None)
+        if m:
+            msg = msg[: m.start()]
+        raise error(f"{prefix}: {msg}", path=path, line=line) from None
+
+
+class CsvColumns:
+    """Named float columns of a headered CSV, with the file line of every row."""
+
+    def __init__(self, columns: dict[str, NDArray[np.float64]], lines: list[int], header_line: int) -> None:
+        self.columns = columns
+        self.lines = lines
+        self.header_line = header_line
+
+    def get(self, name: str) -> NDArray[np.float64] | None:
+        """Column ``name`` or None if the file has no such column."""
+        return self.columns.get(name)
+
+    def __getitem__(self, name: str) -> NDArray[np.float64]:
+        return self.columns[name]
+
+
+def read_csv_columns(
+    path: str | os.PathLike[str],
+    *,
+    required: tuple[str, ...],
+    optional: tuple[str, ...] = (),
+    what: str,
+) -> CsvColumns:
+    """Read comma-separated numeric columns below one header row.
+
+    ``#`` and blank lines are skipped anywhere; other columns are ignored.
+    Every value must be a finite number. Errors are :class:`FormatError`
+    naming the file and line: missing file, no header, missing columns, short
+    rows, non-numeric or non-finite cells, fewer than two rows.
+    """
+    p = Path(path)
+    lines = read_text_file(p, what=what, error=FormatError, encoding="utf-8-sig").splitlines()
+    k = 0
+    while k < len(lines) and (not lines[k].strip() or lines[k].lstrip().startswith("#")):
+        k += 1
+    wanted = ",".join(required) + (f" (optional {', '.join(optional)})" if optional else "")
+    if k == len(lines):
+        raise FormatError(f"{what} is empty", path=p, expected=f"a header row {wanted}")
+    header = [c.strip() for c in lines[k].split(",")]
+    missing = [c for c in required if c not in header]
+    if missing:
+        raise FormatError(
+            f"header lacks column(s) {', '.join(missing)}; found {', '.join(header)}",
+            path=p,
+            line=k + 1,
+            expected=f"columns {wanted}",
+        )
+    idx = {c: header.index(c) for c in required + optional if c in header}
+    rows: list[list[float]] = []
+    line_no: list[int] = []
+    for j in range(k + 1, len(lines)):
+        raw = lines[j].strip()
+        if not raw or raw.startswith("#"):
+            continue
+        cells = raw.split(",")
+        if len(cells) < len(header):
+            raise FormatError(f"row has {len(cells)} cells, header has {len(header)}", path=p, line=j + 1)
+        vals = []
+        for name, i in idx.items():
+            try:
+                vals.append(float(cells[i]))
+            except ValueError:
+                raise FormatError(
+                    f"non-numeric cell {cells[i].strip()!r} in column {name}", path=p, line=j + 1, expected="a number"
+                ) from None
+        if not all(np.isfinite(vals)):
+            raise FormatError("NaN or infinite value", path=p, line=j + 1, expected="finite numbers")
+        rows.append(vals)
+        line_no.append(j + 1)
+    if len(rows) < 2:
+        raise FormatError(f"{what} needs at least two rows of numbers", path=p, line=k + 1)
+    data = np.array(rows)
+    return CsvColumns({c: data[:, n] for n, c in enumerate(idx)}, line_no, k + 1)

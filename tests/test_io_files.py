@@ -1,0 +1,52 @@
+"""Shared small-file readers: text, TOML with its line, headered numeric CSV."""
+
+import numpy as np
+import pytest
+
+from stmid import CampaignError, FormatError, InputError
+from stmid.io.files import parse_toml, read_csv_columns, read_text_file
+from stmid.io.program import read_program
+
+
+def test_missing_and_toml_line(tmp_path):
+    with pytest.raises(CampaignError, match="no such file"):
+        read_text_file(tmp_path / "x.toml", what="manifest", error=CampaignError)
+    with pytest.raises(InputError, match=r"p.toml:3: invalid TOML") as exc:
+        parse_toml("a = 1\nb = 2\nc = = 3\n", path=tmp_path / "p.toml")
+    assert exc.value.line == 3 and "(at line" not in str(exc.value)
+
+
+def test_csv_columns_values_and_lines(tmp_path):
+    p = tmp_path / "r.csv"
+    p.write_text("# comment\nt_s,extra,y\n0.0,9,1.5\n# mid\n0.5,9,-2.25\n")
+    csv = read_csv_columns(p, required=("t_s", "y"), optional=("w",), what="recording")
+    np.testing.assert_array_equal(csv["t_s"], [0.0, 0.5])
+    np.testing.assert_array_equal(csv["y"], [1.5, -2.25])
+    assert csv.get("w") is None and csv.lines == [3, 5] and csv.header_line == 2
+
+
+@pytest.mark.parametrize("text, line, match", [
+    ("", None, "is empty"),
+    ("t_s,z\n0,1\n1,2\n", 1, r"lacks column\(s\) y"),
+    ("t_s,y\n0,1\n1,abc\n", 3, "non-numeric cell 'abc' in column y"),
+    ("t_s,y\n0,1\n1,nan\n", 3, "NaN or infinite"),
+    ("t_s,y\n0,1\n1\n", 3, "row has 1 cells"),
+    ("t_s,y\n0,1\n", 1, "at least two rows"),
+])
+def test_csv_columns_errors(tmp_path, text, line, match):
+    p = tmp_path / "bad.csv"
+    p.write_text(text)
+    with pytest.raises(FormatError, match=match) as exc:
+        read_csv_columns(p, required=("t_s", "y"), what="recording")
+    assert exc.value.line == line and "bad.csv" in str(exc.value)
+
+
+def test_read_program_names_file(tmp_path):
+    p = tmp_path / "prog.csv"
+    t = np.arange(10) / 1000.0
+    p.write_text("t_s,setpoint_factor\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(t, np.where(t < 0.005, 0.1, 1.0))))
+    with pytest.raises(InputError, match=r"prog.csv: program steps the setpoint up by 0.9 at t = 0.005 s"):
+        read_program(p)
+    good = tmp_path / "ok.csv"
+    good.write_text("t_s,setpoint_factor\n" + "".join(f"{float(a)!r},{1.0 - 0.01 * k!r}\n" for k, a in enumerate(t)))
+    np.testing.assert_allclose(read_program(good).factor, 1.0 - 0.01 * np.arange(10), rtol=0, atol=1e-15)
