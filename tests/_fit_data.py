@@ -52,3 +52,34 @@ def moved(model: ResonantModel, factor: float, dc_gain_db: float) -> ResonantMod
         zero_pairs=tuple(Pair(p.hz * factor, p.damping) for p in model.zero_pairs),
     )
     return m.with_dc_gain_db(dc_gain_db)
+
+
+#: Issue 3 tolerances: pair frequencies 0.5 %, dampings 15 % (or 3 sigma of the
+#: stated uncertainty), DC gain 0.2 dB, delay 3 us; real corners 2 %.
+F_RTOL = 0.005
+DAMPING_RTOL = 0.15
+DC_DB_ATOL = 0.2
+DELAY_ATOL_S = 3e-6
+REAL_RTOL = 0.02
+
+
+def assert_recovers(model: ResonantModel, uncertainty, truth: ResonantModel) -> None:
+    """The fitted ``model`` has ``truth``'s structure and its parameters within
+    the issue 3 tolerances (``uncertainty``: the model-shaped sigma dict or None)."""
+    import pytest
+
+    m = model
+    assert (len(m.pole_pairs), len(m.zero_pairs)) == (len(truth.pole_pairs), len(truth.zero_pairs))
+    assert (len(m.real_poles_hz), len(m.real_zeros_hz)) == (len(truth.real_poles_hz), len(truth.real_zeros_hz))
+    assert np.sign(m.dc_gain) == np.sign(truth.dc_gain)
+    assert abs(m.dc_gain_db - truth.dc_gain_db) <= DC_DB_ATOL
+    assert abs(m.delay_s - truth.delay_s) <= DELAY_ATOL_S
+    for key in ("pole_pairs", "zero_pairs"):
+        for k, (p, q) in enumerate(zip(getattr(m, key), getattr(truth, key))):
+            assert p.hz == pytest.approx(q.hz, rel=F_RTOL), (key, k)
+            sd = uncertainty[key][k]["damping"] if uncertainty is not None else 0.0
+            assert abs(p.damping - q.damping) <= max(DAMPING_RTOL * abs(q.damping), 3 * sd), (key, k)
+            assert np.sign(p.damping) == np.sign(q.damping), (key, k)
+    for key in ("real_poles_hz", "real_zeros_hz"):
+        for p, q in zip(getattr(m, key), getattr(truth, key)):
+            assert p == pytest.approx(q, rel=REAL_RTOL), key

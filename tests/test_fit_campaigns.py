@@ -6,8 +6,8 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 
-import numpy as np
 import pytest
+from _fit_data import assert_recovers
 
 from stmid.fit import FitWarning, fit_plant
 from stmid.reference import scanner
@@ -30,16 +30,6 @@ def test_campaign_fit_matches_generating_model(name):
     for w in rec:
         assert issubclass(w.category, FitWarning) and "G1 and G2 disagree" in str(w.message), str(w.message)
     truth = scanner(name)
-    m, u = r.model, r.uncertainty
     assert r.converged
-    assert (len(m.pole_pairs), len(m.zero_pairs)) == (len(truth.pole_pairs), len(truth.zero_pairs))
-    assert (len(m.real_poles_hz), len(m.real_zeros_hz)) == (len(truth.real_poles_hz), len(truth.real_zeros_hz))
-    assert np.sign(m.dc_gain) == np.sign(truth.dc_gain)
-    assert abs(m.dc_gain_db - truth.dc_gain_db) <= 0.2
-    assert abs(m.delay_s - truth.delay_s) <= 3e-6
-    for key in ("pole_pairs", "zero_pairs"):
-        for k, (p, q) in enumerate(zip(getattr(m, key), getattr(truth, key))):
-            assert p.hz == pytest.approx(q.hz, rel=0.005)
-            assert abs(p.damping - q.damping) <= max(0.15 * abs(q.damping), 3 * u[key][k]["damping"])
-            assert np.sign(p.damping) == np.sign(q.damping)
+    assert_recovers(r.model, r.uncertainty, truth)
     assert 0.7 <= r.chi2_per_dof <= 1.5

@@ -6,39 +6,15 @@ import warnings
 
 import numpy as np
 import pytest
+from _fit_data import DELAY_ATOL_S, assert_recovers, moved, noisy_response
 
 from stmid.errors import InputError
 from stmid.fit import FitWarning, fit_plant
 from stmid.reference import lyding, omicron, pyadkin
 
-from _fit_data import moved, noisy_response
-
-#: Issue 3 tolerances.
-F_RTOL = 0.005
-DAMPING_RTOL = 0.15
-DC_DB_ATOL = 0.2
-DELAY_ATOL_S = 3e-6
-
 
 def _check_accuracy(result, truth):
-    m, u = result.model, result.uncertainty
-    assert len(m.pole_pairs) == len(truth.pole_pairs)
-    assert len(m.zero_pairs) == len(truth.zero_pairs)
-    assert len(m.real_poles_hz) == len(truth.real_poles_hz)
-    assert len(m.real_zeros_hz) == len(truth.real_zeros_hz)
-    assert np.sign(m.dc_gain) == np.sign(truth.dc_gain)
-    assert abs(m.dc_gain_db - truth.dc_gain_db) <= DC_DB_ATOL
-    assert abs(m.delay_s - truth.delay_s) <= DELAY_ATOL_S
-    for key in ("pole_pairs", "zero_pairs"):
-        for k, (p, q) in enumerate(zip(getattr(m, key), getattr(truth, key))):
-            assert p.hz == pytest.approx(q.hz, rel=F_RTOL), (key, k)
-            # within 15 %, or within 3 sigma of the stated uncertainty
-            sd = u[key][k]["damping"]
-            assert abs(p.damping - q.damping) <= max(DAMPING_RTOL * abs(q.damping), 3 * sd), (key, k)
-            assert np.sign(p.damping) == np.sign(q.damping)
-    for key in ("real_poles_hz", "real_zeros_hz"):
-        for p, q in zip(getattr(m, key), getattr(truth, key)):
-            assert p == pytest.approx(q, rel=0.02)
+    assert_recovers(result.model, result.uncertainty, truth)
     assert 0.7 <= result.chi2_per_dof <= 1.5
 
 
