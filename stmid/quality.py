@@ -10,7 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
+from .frd import FrequencyResponse
 from .loop import ControllerEstimate, PlantEstimate
 
 __all__ = ["Agreement", "ControllerCheck", "agreement", "controller_check", "Z_SCORE_LIMIT", "SNR_MIN_DB"]
@@ -81,14 +83,18 @@ class ControllerCheck:
         )
 
 
+def _well_measured(fr: FrequencyResponse) -> NDArray[np.bool_]:
+    """Points of ``fr`` with SNR >= :data:`SNR_MIN_DB` (all True without a variance)."""
+    if fr.variance is None:
+        return np.ones(len(fr), dtype=bool)
+    return np.abs(fr.h) ** 2 >= 10.0 ** (SNR_MIN_DB / 10.0) * fr.variance
+
+
 def agreement(est: PlantEstimate) -> Agreement:
     """Summarise :attr:`PlantEstimate.delta_db`, ``delta_deg`` and ``z_score``."""
     use = np.ones(len(est.g), dtype=bool)
     if est.g1.variance is not None and est.g2.variance is not None:
-        snr_min = 10.0 ** (SNR_MIN_DB / 10.0)
-        use = (np.abs(est.g1.h) ** 2 >= snr_min * est.g1.variance) & (
-            np.abs(est.g2.h) ** 2 >= snr_min * est.g2.variance
-        )
+        use = _well_measured(est.g1) & _well_measured(est.g2)
         if not use.any():
             use[:] = True
     adb, adeg = np.abs(est.delta_db[use]), np.abs(est.delta_deg[use])
@@ -115,10 +121,7 @@ def controller_check(ctl: ControllerEstimate) -> ControllerCheck | None:
     """Deviation of K1 and K2 from the declared PI, or None if none is declared."""
     if ctl.dev_db is None or ctl.dev_deg is None:
         return None
-    use = np.ones(ctl.dev_db.shape, dtype=bool)
-    for row, k in enumerate((ctl.k1, ctl.k2)):
-        if k.variance is not None:
-            use[row] = np.abs(k.h) ** 2 >= 10.0 ** (SNR_MIN_DB / 10.0) * k.variance
+    use = np.vstack([_well_measured(ctl.k1), _well_measured(ctl.k2)])
     if not use.any():
         use[:] = True
     adb, adeg = np.abs(ctl.dev_db[use]), np.abs(ctl.dev_deg[use])
