@@ -21,8 +21,7 @@ import os
 from collections.abc import Mapping
 from typing import Literal
 
-import numpy as np
-
+from ..errors import InputError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 
@@ -68,7 +67,7 @@ def format_analyzer_text(
         cols = [fr.f_hz / 1e3, fr.h.real, fr.h.imag] + ([coh] if coh is not None else [])
         lines += ["\t".join(_fmt(c[k]) for c in cols) for k in range(len(fr))]
     else:
-        raise ValueError(f"unknown dialect {dialect!r}; expected one of {DIALECTS}")
+        raise InputError(f"unknown analyzer dialect {dialect!r}", expected=" | ".join(DIALECTS))
     return "\n".join(lines) + "\n"
 
 
@@ -80,6 +79,4 @@ def write_analyzer_file(
     setup: Mapping[str, object] | None = None,
 ) -> None:
     """Write ``fr`` atomically in an analyzer-style dialect."""
-    if not np.all(np.isfinite(fr.h)):
-        raise ValueError("response has non-finite values")
     atomic_write_text(path, format_analyzer_text(fr, dialect=dialect, setup=setup))
