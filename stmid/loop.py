@@ -272,6 +272,14 @@ class Campaign:
         return fr.with_(name=path)
 
     @property
+    def variances_relative(self) -> bool:
+        """True when some variance comes from coherence without declared averages
+        (taken as 1 average: right relative to each other, not in absolute size)."""
+        return self.n_averages is None and any(
+            getattr(self, p).variance is None and getattr(self, p).coherence is not None for p in PATHS
+        )
+
+    @property
     def variance_basis(self) -> str:
         """Where the per-point variances come from, for reports."""
         frs = [getattr(self, p) for p in PATHS]
@@ -351,7 +359,7 @@ class Campaign:
         g, rule = combine_responses(g1, g2, name="G")
         if self.noise_model == "output":
             rule += " (G1, G2 variances for noise entering at the output y)"
-        if g1.variance is not None and "relative" in self.variance_basis:
+        if g1.variance is not None and self.variances_relative:
             rule += "; variances relative (averages not declared)"
         ratio = g1.h / g2.h
         z_score = None

@@ -154,3 +154,16 @@ def test_unknown_noise_model_refused():
     one = FrequencyResponse(f, np.ones(2))
     with pytest.raises(InputError, match="noise model"):
         Campaign(r2w=one, r2y=one, u2w=one, u2y=one, hold=Hold(FS), noise_model="pink")
+
+
+def test_coherence_without_averages_is_flagged_relative():
+    f = np.array([10.0, 20.0, 30.0])
+    fr = FrequencyResponse(f, np.ones(3), coherence=np.full(3, 0.9))
+    c = Campaign(r2w=fr, r2y=fr, u2w=fr, u2y=fr, hold=Hold(FS, enabled=False))
+    assert c.variances_relative and "relative" in c.variance_basis
+    est = c.plant()
+    assert "variances relative" in est.rule
+    # n = 1: |H|^2 (1 - g2) / g2 = 1/9 per FRF; G1 = u2y/u2w adds two relative variances
+    np.testing.assert_allclose(est.g1.variance, 2 / 9, rtol=1e-12)
+    declared = Campaign(r2w=fr, r2y=fr, u2w=fr, u2y=fr, hold=Hold(FS, enabled=False), n_averages=10)
+    assert not declared.variances_relative
