@@ -103,3 +103,35 @@ def test_too_few_points():
     g = noisy_response(m, f_hz=np.geomspace(100, 5000, 11))
     with pytest.raises(InputError, match="too few"):
         refine_structured(g, m)
+
+
+def test_log_fit_takes_complex_residuals_where_snr_is_low(monkeypatch):
+    """Omicron with relative noise rising from 1e-3 to 1.5 at 20 kHz (its
+    roll-off), 20 seeds: with the complex residual above 10 % relative noise
+    the RHP zero pair's mean is within 3 standard errors of the truth
+    (measured: +20 Hz, s.e. 24 Hz) and the real-pole bias is halved; with log
+    residuals everywhere, ln of noise-dominated points biases both (zero pair
+    -77 Hz, s.e. 13 Hz; real pole +17 Hz against +8 Hz)."""
+    import stmid.fit.structured as structured
+    from stmid.frd import FrequencyResponse
+
+    m = omicron()
+    f = np.geomspace(10.0, 20_000.0, 200)
+    h = m.response(f).h
+    var = ((1e-3 + 1.5 * (f / 20_000.0) ** 2) * np.abs(h)) ** 2
+    est, default = {}, structured.LOG_MAX_REL_STD
+    for limit in (default, np.inf):
+        monkeypatch.setattr(structured, "LOG_MAX_REL_STD", limit)
+        fits = []
+        for seed in range(20):
+            rng = np.random.default_rng(seed)
+            noise = (rng.standard_normal(f.size) + 1j * rng.standard_normal(f.size)) * np.sqrt(var / 2)
+            r = refine_structured(FrequencyResponse(f, h + noise, variance=var), m, residual="log")
+            fits.append([r.model.zero_pairs[0].hz, r.model.real_poles_hz[1]])
+        est[limit] = np.array(fits)
+    hybrid, log_only = est[default], est[np.inf]
+    truth = np.array([m.zero_pairs[0].hz, m.real_poles_hz[1]])
+    se = hybrid.std(axis=0, ddof=1) / np.sqrt(20)
+    assert abs(hybrid[:, 0].mean() - truth[0]) < 3 * se[0]
+    assert abs(log_only[:, 0].mean() - truth[0]) > 3 * log_only[:, 0].std(ddof=1) / np.sqrt(20)
+    assert np.all(np.abs(hybrid.mean(axis=0) - truth) < np.abs(log_only.mean(axis=0) - truth))

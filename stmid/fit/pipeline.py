@@ -89,6 +89,7 @@ class _Options:
     residual: ResidualKind
     method: FitMethod
     max_nfev: int
+    alpha: float
 
 
 @dataclass(frozen=True)
@@ -139,7 +140,9 @@ def fit_plant(
     max_modes
         Upper limit of the automatic order search.
     alpha
-        Significance level for adding a mode.
+        Significance level for adding a mode, and for keeping a doubtful
+        real factor or zero pair (one outside the band or with a frequency
+        uncertain by more than 20 %).
     max_delay_s
         Upper bound of the delay (default ten periods of the top frequency).
     guard
@@ -198,7 +201,7 @@ def fit_plant(
     n_obs = 2 * len(data)
     if max_iterations < 1:
         raise InputError(f"max_iterations must be >= 1, got {max_iterations}")
-    opts = _Options(t_max, residual, method, int(max_iterations))
+    opts = _Options(t_max, residual, method, int(max_iterations), float(alpha))
     if modes != "auto" and _params_for(int(modes)) >= n_obs:
         raise InputError(
             f"{len(data)} points are too few for {modes} modes "
@@ -351,7 +354,7 @@ def select_order(
     if max_modes < 0:
         raise InputError(f"max_modes must be >= 0, got {max_modes}")
     t_max = default_max_delay_s(float(g.f_hz[-1])) if max_delay_s is None else float(max_delay_s)
-    opts = _Options(t_max, residual, method, int(max_iterations))
+    opts = _Options(t_max, residual, method, int(max_iterations), float(alpha))
     noise = None
     if g.variance is None:
         noise = float(np.median(np.sqrt(scatter_variance(g) / 2.0) / np.abs(g.h)))
@@ -524,9 +527,11 @@ def _removal_candidates(fit: StructuredFit, f_min: float, f_max: float) -> list[
     return out
 
 
-def _prune(data: FrequencyResponse, fit: StructuredFit, opts: _Options, alpha: float = 0.05) -> StructuredFit:
+def _prune(data: FrequencyResponse, fit: StructuredFit, opts: _Options) -> StructuredFit:
     """Drop doubtful real factors and zero pairs while the fit does not get
-    significantly worse (p-value of the chi-square rise >= ``alpha``).
+    significantly worse (p-value of the chi-square rise >= ``opts.alpha``, the
+    order search's level: a doubtful factor must earn its place as a pole
+    pair does).
 
     Trials are short complex-residual refinements (``_PRUNE_NFEV``
     evaluations); the pruned model, if any, is refined fully at the end."""
@@ -560,7 +565,7 @@ def _prune(data: FrequencyResponse, fit: StructuredFit, opts: _Options, alpha: f
             p = improvement_p_value(
                 best.chi2, best.layout.size, cur.chi2, cur.layout.size, dof_large=cur.dof, known_variance=cur.known_variance
             )
-            if p < alpha:
+            if p < opts.alpha:
                 break
         cur, pruned = best, True
     return _refine(data, cur.model, opts) if pruned else fit

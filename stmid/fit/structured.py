@@ -18,7 +18,15 @@ Residuals (each real and imaginary part is one residual):
 * ``"complex"``: ``(G(s_k) - h_k) / sqrt(var_k/2)``.
 
 With no variances ``sigma_ln = 1`` (log) or ``sqrt(var/2) = |h|`` (complex,
-i.e. relative error). With known variances the weighted sum of squares is the
+i.e. relative error).
+
+The log residual is the better metric where the point is well measured (it
+weighs a 60 dB range of magnitudes evenly), but ``ln`` of a value whose noise
+is comparable to itself is biased and its phase wraps. So with known
+variances, ``"log"`` uses the complex residual at the points whose relative
+standard deviation ``sqrt(var)/|h|`` exceeds :data:`LOG_MAX_REL_STD` (SNR
+below 20 dB); both are normalised by the point's noise, so the sum of
+squares stays a chi-square. With known variances the weighted sum of squares is the
 chi-square of the fit. The Jacobian is analytic (derivatives of ``ln G``).
 """
 
@@ -39,6 +47,9 @@ from ..units import TWO_PI
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
 
 ResidualKind = Literal["log", "complex"]
+#: Relative standard deviation above which a ``"log"`` fit takes the complex
+#: residual at that point (SNR 20 dB; see the module docstring).
+LOG_MAX_REL_STD = 0.1
 
 #: Pair frequencies are bounded to ``[f_min/10, PAIR_MAX_FACTOR * f_max]``:
 #: a pair far above the band is indistinguishable from delay and gain.
@@ -293,6 +304,11 @@ def refine_structured(
     x0 = np.clip(x0, lo + eps, hi - eps)
     sig = residual_sigma(g, residual)
     wt = 1.0 / sig
+    # complex residual at the poorly measured points of a log fit
+    noisy = np.zeros(f.shape, dtype=bool)
+    if residual == "log" and g.variance is not None:
+        noisy = np.sqrt(g.variance) > LOG_MAX_REL_STD * np.abs(g.h)
+        wt[noisy] = 1.0 / residual_sigma(g, "complex")[noisy]
     if weights is not None:
         extra = np.asarray(weights, dtype=float)
         if extra.shape != f.shape or np.any(extra < 0) or not np.all(np.isfinite(extra)):
@@ -309,6 +325,10 @@ def refine_structured(
             d = d.real + 1j * np.angle(np.exp(1j * d.imag))
             r = wt * d
             j = wt[:, None] * dj
+            if noisy.any():
+                gm = np.exp(lng[noisy])
+                r[noisy] = wt[noisy] * (gm - g.h[noisy])
+                j[noisy] = (wt[noisy] * gm)[:, None] * dj[noisy]
         else:
             gm = np.exp(lng)
             r = wt * (gm - g.h)
