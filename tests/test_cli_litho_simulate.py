@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from stmid.cli import main
@@ -25,6 +26,19 @@ def test_simulate_then_analyze(tmp_path, capsys):
     assert abs(summ["count"] - truth["count"]) <= 1
     assert summ["spacing_nm_mean"] == pytest.approx(0.384, rel=0.03)
     assert "dimers depassivated" in capsys.readouterr().out
+
+
+def test_simulate_selftune_on(tmp_path):
+    # the HDL law (stmid.sim.hdl.HDL_TUNING): the factor never drops below 1 (the LBH only falls from
+    # the W-H value) and rises over the lowered LBH; seed 1, 40 dimers: median 1.15, count 40 of 40
+    sim = tmp_path / "sim"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "40", "--seed", "1", "--selftune", "on",
+                 "--out", str(sim)]) == 0
+    truth = json.loads((sim / "truth.json").read_text())
+    assert truth["selftune"] == "on" and truth["gain_factor_limits"] == [1.0, 4.0]
+    assert truth["count"] >= 38
+    g = pd.read_csv(sim / "recording.csv", comment="#")["gain_factor"].to_numpy()
+    assert g.min() >= 1.0 and np.median(g[1000:]) > 1.0
 
 
 def test_simulate_with_pause_program(tmp_path):

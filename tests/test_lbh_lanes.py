@@ -29,3 +29,22 @@ def test_lane_tracker_refuses_a_dither_outside_the_band():
         LaneTracker(n_lanes=2, fs_hz=10_000.0, dither_hz=4900.0, bandpass_width_hz=400.0)
     with pytest.raises(InputError):
         LaneTracker(n_lanes=2, fs_hz=50_000.0, dither_hz=4000.0, gamma=-1.0)
+
+
+def test_held_lanes_keep_their_estimate_and_leave_the_others_alone():
+    # lane 1 is held over samples 2000-2600 while its input is replaced by a flat top (a clipped
+    # reading): its estimate must stay exactly at its value before the hold; lane 0, never held,
+    # must equal a tracker that never saw a hold mask (to rounding).
+    fs, om, n = 50_000.0, 4000.0, 3000
+    t = np.arange(n) / fs
+    x = np.sin(2 * np.pi * om * t)[:, None] * np.array([1.0, 2.0])
+    x[2000:2600, 1] = 5.0
+    held = LaneTracker(n_lanes=2, fs_hz=fs, dither_hz=om, gamma=1000.0, bandpass_width_hz=400.0)
+    free = LaneTracker(n_lanes=2, fs_hz=fs, dither_hz=om, gamma=1000.0, bandpass_width_hz=400.0)
+    got = np.stack([held.step(row, np.array([False, 2000 <= i < 2600])) for i, row in enumerate(x)])
+    ref = free.process(x)
+    assert np.all(got[2000:2600, 1] == got[1999, 1])
+    assert got[1999, 1] == pytest.approx(2.0, rel=0.05)
+    np.testing.assert_allclose(got[:, 0], ref[:, 0], rtol=1e-12, atol=0.0)
+    # the unheld tracker swallowed the flat top: its estimate left the true amplitude by > 20 %
+    assert np.max(np.abs(ref[2000:2600, 1] / 2.0 - 1.0)) > 0.2

@@ -4,6 +4,9 @@ Truth is the simulator's own record of which site lost its H and when
 (``HdlRun.depassivated_at``), independent of the detectors under test.
 """
 
+import collections
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -12,7 +15,7 @@ from stmid.litho.events import LATTICE_NM, analyze_events
 from stmid.litho.online import ExactCount, SpikeCounter
 from stmid.litho.program import pause_program
 from stmid.reference import pyadkin
-from stmid.sim.hdl import HdlSettings, hdl_loop, simulate_hdl
+from stmid.sim.hdl import HDL_TUNING, HdlSettings, hdl_loop, simulate_hdl
 from stmid.sim.selftune import SelfTuning
 
 OFF = HdlSettings(tuning=SelfTuning(enabled=False))
@@ -85,25 +88,92 @@ def test_bad_program(loop):
         simulate_hdl(loop, duration_s=0.01, settings=OFF, setpoint_factor=np.ones(3))
 
 
-def test_selftune_shortens_spikes(loop):
-    # same seeded lines (noise, thresholds, drops identical), law off and on.
-    # Measured: mean half-height width 1.248 ms off, 1.184 ms on (-5 %); saturation episodes
-    # 6 off, 5 on — not asserted: with a 1.4 eV drop they are 30 vs 33 (see stmid.sim.hdl).
-    widths, written = {}, {}
-    for on in (False, True):
-        s = HdlSettings(tuning=SelfTuning(enabled=on))
-        run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=8, seed=1)
-        w = []
-        for lane in range(8):
-            res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=s.speed_nm_s,
-                                 saturation_y=run.saturation_y)
-            assert abs(res.count - int(run.count[lane])) <= 1
-            w += [sp.width_s for sp in res.spikes]
-        widths[on], written[on] = float(np.mean(w)), int(run.count.sum())
-        if on:
-            assert np.nanmedian(run.gain_factor[2000:]) > 1.0  # the lowered LBH raises the gains
-    assert written[True] >= written[False] - 2
-    assert widths[True] < 0.97 * widths[False]
+def _line(loop, *, on, drop_ev, seed=1):
+    """8 lines x 40 dimers at ``drop_ev``, law on or off: the run, mean half-height width (s), saturations."""
+    s = HdlSettings(tuning=replace(HDL_TUNING, enabled=on), phi_drop_ev=drop_ev)
+    run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=8, seed=seed)
+    widths, sats = [], 0
+    for lane in range(8):
+        res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=s.speed_nm_s,
+                             saturation_y=run.saturation_y)
+        assert abs(res.count - int(run.count[lane])) <= 1
+        widths += [sp.width_s for sp in res.spikes]
+        sats += len(res.saturations)
+    return run, float(np.mean(widths)), sats
+
+
+@pytest.fixture(scope="module")
+def lines(loop):
+    cache = {}
+
+    def get(on, drop_ev):
+        if (on, drop_ev) not in cache:
+            cache[on, drop_ev] = _line(loop, on=on, drop_ev=drop_ev)
+        return cache[on, drop_ev]
+
+    return get
+
+
+def _onset_and_peak(run):
+    """(L, S) ``y - ln(R i_d)`` at each depassivation and its peak over the next 1.2 ms (NaN: kept its H)."""
+    y0 = np.full(run.depassivated_at.shape, np.nan)
+    peak = np.full(run.depassivated_at.shape, np.nan)
+    for lane, site in zip(*np.nonzero(run.depassivated_at >= 0)):
+        k = run.depassivated_at[lane, site]
+        y0[lane, site] = run.y[k, lane] - run.log_setpoint
+        peak[lane, site] = np.max(run.y[k : k + 60, lane]) - run.log_setpoint
+    return y0, peak
+
+
+@pytest.mark.parametrize("drop_ev", [1.2, 1.4])
+def test_selftune_shortens_spikes_but_not_saturations(lines, drop_ev):
+    # Same seeded lines (noise, thresholds, drops identical), law off and on (HDL_TUNING).
+    # Measured, seed 1: mean half-height width 1.248 -> 1.141 ms (1.2 eV), 1.260 -> 1.135 ms
+    # (1.4 eV); saturation episodes 6 -> 5 and 30 -> 29. Seeds 1-6 together: 27 -> 28 episodes
+    # (1.2 eV) and 217 -> 222 (1.4 eV): the law does NOT reduce saturations here (docs/hdl.md).
+    (off, w_off, n_off), (on, w_on, n_on) = lines(False, drop_ev), lines(True, drop_ev)
+    assert int(on.count.sum()) >= int(off.count.sum()) - 2
+    assert np.nanmedian(on.gain_factor[2000:]) > 1.0  # the lowered LBH raises the gains
+    assert w_on < 0.93 * w_off  # measured 0.914 and 0.901
+    assert abs(n_on - n_off) <= 2  # equal within the count's noise
+    # Why, spike by spike (the 320 depassivations of both runs, paired by site): with the higher
+    # gain the loop holds the current nearer the set-point as the LBH recovers between dimers, so
+    # the H leaves from a higher onset; the rise above the onset is smaller, but the peak, which
+    # is what meets the rail, is not lower. Measured (nepers) onset -0.394 -> -0.352, rise
+    # 1.658 -> 1.627, peak 1.263 -> 1.275 (1.2 eV); -0.474 -> -0.414, 2.014 -> 1.965,
+    # 1.539 -> 1.551 (1.4 eV); seeds 2-3 the same signs.
+    (y0_off, pk_off), (y0_on, pk_on) = _onset_and_peak(off), _onset_and_peak(on)
+    assert np.nanmean(y0_on - y0_off) > 0.03
+    assert np.nanmean((pk_on - y0_on) - (pk_off - y0_off)) < -0.02
+    assert np.nanmean(pk_on - pk_off) > 0.0
+
+
+def test_only_an_instant_lbh_estimate_would_cut_saturations(loop, lines, monkeypatch):
+    # The best (4.16) can do: the factor sqrt(phi_H / phi) from the true LBH under the tip
+    # (C~ proportional to sqrt(phi), eq. 4.15), imposed with a latency of 0 or 12 samples
+    # (0.24 ms, one period of the 4 kHz dither, the least a C~ estimate needs to see the change).
+    # Measured at 1.4 eV, 8 x 40 dimers: saturations 30 off, 24 instant, 30 late (seed 1);
+    # 35/29/37 (seed 2), 42/35/42 (seed 3). The spike peaks 0.26 ms after the H leaves.
+    import stmid.sim.hdl as hdl
+
+    step = hdl.run_tuned_block
+    _, _, n_off = lines(False, 1.4)
+    sats = {}
+    def perfect_after(delay):
+        past = collections.deque(maxlen=delay + 1)
+
+        def perfect(lp, st, **kw):
+            past.append(1.0 / kw["k_ratio"][0])
+            kw["factor"] = (past[0] if len(past) > delay else np.ones_like(past[-1]))[None, :]
+            return step(lp, st, **kw)
+
+        return perfect
+
+    for delay in (0, 12):
+        monkeypatch.setattr(hdl, "run_tuned_block", perfect_after(delay))
+        _, _, sats[delay] = _line(loop, on=False, drop_ev=1.4)
+    assert sats[0] <= 0.85 * n_off
+    assert sats[12] >= n_off - 1
 
 
 def test_crash_floor():

@@ -14,7 +14,16 @@ from stmid.lbh.lanes import LaneTracker
 from stmid.reference import pyadkin
 from stmid.sim.junction import Junction
 from stmid.sim.loop import StmLoop, run_block
-from stmid.sim.selftune import Dither, SelfTuning, ctilde_truth, dither_amplitude, run_tuned, run_tuned_block
+from stmid.sim.selftune import (
+    Dither,
+    LaneTuner,
+    SelfTuning,
+    ctilde_truth,
+    dither_amplitude,
+    rail_log_v,
+    run_tuned,
+    run_tuned_block,
+)
 
 FS = 50_000.0
 
@@ -187,3 +196,33 @@ def test_dither_amplitude_gives_the_requested_snr_in_y(loop):
     snr_db = 10 * math.log10((t_abs * r0) ** 2 / 2 / noise)
     assert snr_db == pytest.approx(10.0, abs=0.5)
     assert dither_amplitude(loop, Dither(amplitude_nepers=0.01), width_hz=400.0) == 0.01
+
+
+def test_rail_level_is_ln_of_the_saturation_voltage(loop):
+    # 10 V pre-amplifier limit through a 20-bit +-10.24 V ADC: ln(10) within half an LSB (1e-6 relative)
+    assert rail_log_v(loop) == pytest.approx(math.log(10.0), abs=1e-6)
+
+
+def test_tuner_holds_ctilde_and_factor_while_y_is_at_the_rail():
+    # RY/RW of pure tones with ratio 200 1/V, C~_d 250 1/V: C~ -> 200, factor -> 1.25. Lane 0's y is
+    # clipped flat at the rail for 10 ms: there its C~ and factor must stay exactly at their last
+    # values; lane 1 (no rail given) swallows the flat top and its C~ collapses.
+    fs, om, n = 50_000.0, 4000.0, 20_000
+    t = np.arange(n) / fs
+    rail = 1.0
+    y = 0.02 * np.sin(2 * np.pi * om * t)
+    w = 1e-4 * np.sin(2 * np.pi * om * t + 0.3)
+    clip = (t >= 0.2) & (t < 0.21)
+    y_clipped = np.where(clip, rail, y)
+    tun = SelfTuning(hold_s=0.0)
+    held = LaneTuner(tun, n_lanes=1, fs_hz=fs, dither_hz=om, ctilde_d=250.0, rail_y=rail)
+    free = LaneTuner(tun, n_lanes=1, fs_hz=fs, dither_hz=om, ctilde_d=250.0)
+    c_h, g_h, c_f = np.empty(n), np.empty(n), np.empty(n)
+    for i in range(n):
+        held.update(y_clipped[i : i + 1], w[i : i + 1])
+        free.update(y_clipped[i : i + 1], w[i : i + 1])
+        c_h[i], g_h[i], c_f[i] = held.ctilde[0], held.factor[0], free.ctilde[0]
+    k0 = int(np.argmax(clip))
+    assert c_h[k0 - 1] == pytest.approx(200.0, rel=0.01) and g_h[k0 - 1] == pytest.approx(1.25, rel=0.01)
+    assert np.all(c_h[clip] == c_h[k0 - 1]) and np.all(g_h[clip] == g_h[k0 - 1])
+    assert np.min(c_f[clip]) < 0.5 * 200.0

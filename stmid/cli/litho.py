@@ -58,7 +58,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     m.add_argument("--scanner", required=True, metavar="NAME|MODEL.json", help="lyding, pyadkin, omicron, or a model.json")
     m.add_argument("--dimers", type=int, required=True, help="dimers along the line (sets the run length)")
-    m.add_argument("--selftune", choices=("on", "off"), default="off", help="self-tuning PI (4.16) (default off)")
+    m.add_argument("--selftune", choices=("on", "off"), default="off", help="self-tuning PI (4.16), gain factor within [1, 4] (stmid.sim.hdl.HDL_TUNING; default off)")
     m.add_argument("--program", metavar="PROGRAM.csv", help="setpoint program t_s,setpoint_factor (stmid litho program)")
     m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
     m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
@@ -171,6 +171,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         "lattice_nm": settings.lattice_nm,
         "speed_nm_s": settings.speed_nm_s,
         "selftune": args.selftune,
+        "gain_factor_limits": [settings.tuning.factor_min, settings.tuning.factor_max],
         "seed": args.seed,
         "threshold_a": settings.threshold_a,
         "phi_h_ev": loop.junction.phi_ev,

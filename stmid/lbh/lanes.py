@@ -60,8 +60,14 @@ class LaneTracker:
         self.n = 0
         self._fresh = True
 
-    def step(self, x: ArrayLike) -> NDArray[np.float64]:
-        """One sample of every lane (shape (L,)); returns the amplitude estimates (L,)."""
+    def step(self, x: ArrayLike, hold: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
+        """One sample of every lane (shape (L,)); returns the amplitude estimates (L,).
+
+        ``hold`` (L,) marks lanes whose sample is not a valid measurement (e.g.
+        the pre-amplifier at its rail): their band-pass still filters ``x``
+        (its state stays continuous) but the Lyapunov update is skipped, so
+        their estimate keeps its last value.
+        """
         x = np.asarray(x, dtype=float)
         b, a, z = self.b, self.a, self.z
         if self._fresh:
@@ -76,6 +82,8 @@ class LaneTracker:
         th = self.theta
         e = v - (th[0] * s + th[1] * c)
         e *= self.mu
+        if hold is not None:
+            e[np.asarray(hold, dtype=bool)] = 0.0
         th[0] += e * s
         th[1] += e * c
         self.n += 1

@@ -53,26 +53,52 @@ Each sample is one :func:`.selftune.run_tuned_block` step, since depassivation
 depends on the current just computed.
 
 **Self-tuning** (eq. 4.16) comes from :mod:`.selftune` with its defaults (4 kHz,
-400 Hz band-pass, ``gamma`` = 300); the set-point dither runs whether the law is
+400 Hz band-pass, ``gamma`` = 300) except the factor's saturation block,
+``[1, 4]`` (:data:`HDL_TUNING`); the set-point dither runs whether the law is
 on or off, so both see the same signals and only the gain factor differs. The
 dither amplitude is not Table 4.1's 10 dB over the pre-amplifier noise: during
 HDL the "noise" at Omega is the spike train. A set-point dither reaches ``y``
 only through ``|T(j Omega)|`` (0.047 for pyadkin at 4 kHz), and for content
 entering at the output ``RY / RW`` reads ``1 / |K(j Omega)|`` (5.2e3 1/V)
 instead of ``|G(j Omega)|`` (231 1/V). With the Table 4.1 amplitude the spikes
-dominate, C~ reads 1.7e4-2.4e4 1/V, the factor sits at ``factor_min`` and only
-26-28 of 40 dimers get written (seeds 1-3). ``HDL_DITHER_NEPERS`` = 0.6 (a 2.8 %
-current ripple in ``y``, about 12 dB over the spike train's 4 kHz content) makes
-C~ read 191 1/V, the mean over the lowered LBH along the line, and the factor
-~1.1-1.2.
+dominate, C~ reads 1.7e4-2.4e4 1/V and (with ``factor_min`` 0.25) the factor
+sits there and only 26-28 of 40 dimers get written (seeds 1-3).
+``HDL_DITHER_NEPERS`` = 0.6 (a 2.8 % current ripple in ``y``, about 12 dB over
+the spike train's 4 kHz content) makes C~ read 191 1/V, the mean over the
+lowered LBH along the line, and the factor ~1.1-1.2.
 
-Measured with that dither, 8 lines x 40 dimers, self-tuning off vs on: mean
-half-height spike width 1.248 vs 1.184 ms (seed 1), 1.255 vs 1.160 ms (seed 2)
-— shorter with tuning, as the seed reports (§5.3) — but saturation episodes
-6 vs 5 and 3 vs 2 at the default drop, and 30 vs 33, 35 vs 39 with a 1.4 eV
-drop: not reliably fewer. The peak of a spike is set by the LBH jump within
-the pre-amplifier's 0.14 ms, before the loop can answer; a faster loop shortens
-the tail, not the peak.
+**Why the factor is held at or above 1.** ``C~_d`` is ``|G_d|`` at the W-H LBH,
+the highest LBH on the line: a removed H only lowers it (§5.3), so
+``C~ > C~_d`` (factor < 1) is never an LBH change, it is a spike's own
+Omega-content leaking into both band-passes (C~ rises towards 1/|K| just after
+each spike: at ``gamma`` 300 the factor's 10th percentile around spikes is
+0.68; at ``gamma`` 2500 the mean C~ doubles, 209 -> 416 1/V, 1 ms after the H
+leaves, and the factor falls to 0.92 on average, exactly when the LBH has
+dropped). Lower gains make saturation worse (a fixed factor 0.7: 41 episodes
+against 30 at 1, 1.4 eV, seed 1), so with the module's ``factor_min`` 0.25 the
+law added saturations: seeds 1-6, 1.4 eV, 247 against 217 off. Projecting the
+factor onto the physically possible range removes that. While ``y`` is at the
+rail the trackers hold (:class:`.selftune.LaneTuner`): a clipped reading has
+no Omega-component. That hold changed no episode count here (C~ moves little
+in 0.2 ms); it keeps the estimator off invalid input.
+
+**Measured**, 8 lines x 40 dimers, seeds 1-6, self-tuning off / on: mean
+half-height spike width 1.251 / 1.128 ms (1.2 eV drop), 1.268 / 1.134 ms
+(1.4 eV) -- shorter, as the seed reports (§5.3); saturation episodes 27 / 28
+and 217 / 222 (per seed 6/5, 3/2, 8/8, 5/7, 4/4, 1/2 and 30/29, 35/33, 42/43,
+45/45, 33/34, 32/38): **not fewer**. Samples at the rail 205 / 183 and
+2515 / 2352, fewer in total but not seed by seed.
+
+**Why not fewer.** The spike peaks 0.26 ms after the H leaves (pre-amplifier
+pole 1.1 kHz). Paired by site, the higher gain holds the current nearer the
+set-point while the LBH recovers between dimers, so the H leaves from a higher
+onset (``y - ln(R i_d)`` -0.474 -> -0.414, 1.4 eV, seed 1); the rise above it
+is smaller (2.014 -> 1.965) but the peak, which is what meets the rail, is not
+lower (1.539 -> 1.551). A perfect, instantaneous estimate (factor
+``sqrt(phi_H / phi)`` from the true LBH) would help: seeds 1-3, 1.4 eV, 88
+episodes against 107 off; 94 with 0.1 ms latency, but 109 with 0.24 ms (one
+dither period, the least a C~ from a 4 kHz dither needs) and 117 with 0.5 ms.
+A causal C~ sees the LBH drop only after the peak.
 """
 
 from __future__ import annotations
@@ -84,10 +110,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
-from ..validate import nonnegative as _nonneg
-from ..validate import positive as _pos
 from ..litho.online import ExactCount
 from ..model import ResonantModel
+from ..validate import nonnegative as _nonneg
+from ..validate import positive as _pos
 from .junction import Junction
 from .loop import StmLoop
 from .selftune import (
@@ -97,18 +123,29 @@ from .selftune import (
     SelfTuning,
     ctilde_truth,
     dither_amplitude,
+    rail_log_v,
     run_tuned_block,
 )
 
-__all__ = ["HdlSettings", "HdlRun", "hdl_loop", "simulate_hdl", "HDL_BIAS_V", "HDL_SETPOINT_A", "HDL_DITHER_NEPERS"]
+__all__ = [
+    "HDL_BIAS_V",
+    "HDL_DITHER_NEPERS",
+    "HDL_SETPOINT_A",
+    "HDL_TUNING",
+    "HdlRun",
+    "HdlSettings",
+    "hdl_loop",
+    "simulate_hdl",
+]
 
 #: Lithography bias (V) and set-point current (A), seed §5.2.
 HDL_BIAS_V = 4.0
 HDL_SETPOINT_A = 1.5e-9
 #: Set-point dither amplitude (nepers) for the C~ estimate during HDL (module docstring).
 HDL_DITHER_NEPERS = 0.6
-
-
+#: Self-tuning during HDL: the module defaults with the factor saturated at
+#: ``[1, 4]``, the LBH only falls from the W-H value (module docstring).
+HDL_TUNING = SelfTuning(factor_min=1.0)
 
 
 @dataclass(frozen=True)
@@ -142,7 +179,7 @@ class HdlSettings:
     rate_per_s: float = 5000.0
     reach_nm: float = 0.1
     dither: Dither = field(default_factory=lambda: Dither(amplitude_nepers=HDL_DITHER_NEPERS))
-    tuning: SelfTuning = field(default_factory=SelfTuning)
+    tuning: SelfTuning = field(default_factory=lambda: HDL_TUNING)
 
     def __post_init__(self) -> None:
         _pos("lattice constant (nm)", self.lattice_nm)
@@ -313,7 +350,9 @@ def simulate_hdl(
     r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
     dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
     cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else ctilde_truth(loop, s.dither.hz)
-    tuner = LaneTuner(replace(s.tuning, ctilde_d=cd), n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd)
+    sat_y = rail_log_v(loop)
+    tuner = LaneTuner(replace(s.tuning, ctilde_d=cd), n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd,
+                      rail_y=sat_y)
     state = procedure.start(n_lanes=lanes, fs_hz=fs) if procedure is not None else None
 
     f0 = prog[0] if prog is not None else (state.factor if state is not None else np.ones(lanes))
@@ -375,7 +414,6 @@ def simulate_hdl(
     for lane in np.flatnonzero(crash >= 0):
         for v in out.values():
             v[crash[lane]:, lane] = np.nan
-    sat_y = math.log(loop.adc.lsb_v * min(loop.adc.max_code, round(loop.preamp.saturation_v / loop.adc.lsb_v)))
     return HdlRun(
         t_s=t, x_nm=x, y=out["y"], w=out["w"], setpoint_factor=out["factor"], gain_factor=out["g"],
         ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,

@@ -42,8 +42,17 @@ from ..lbh.lanes import LaneTracker
 from .loop import LaneState, StmLoop, _Stepper
 
 __all__ = [
-    "SelfTuning", "Dither", "LaneTuner", "TunedBlock", "TunedRecording",
-    "run_tuned_block", "run_tuned", "dither_amplitude", "ctilde_truth", "OnCrash",
+    "Dither",
+    "LaneTuner",
+    "OnCrash",
+    "SelfTuning",
+    "TunedBlock",
+    "TunedRecording",
+    "ctilde_truth",
+    "dither_amplitude",
+    "rail_log_v",
+    "run_tuned",
+    "run_tuned_block",
 ]
 
 
@@ -132,6 +141,14 @@ def ctilde_truth(loop: StmLoop, dither_hz: float) -> float:
     return float(abs(loop.plant_discrete_response(np.array([float(dither_hz)]))[0]))
 
 
+def rail_log_v(loop: StmLoop) -> float:
+    """``y`` (ln V) of a saturated reading: the pre-amplifier's limit as the ADC codes it."""
+    lsb = loop.adc.lsb_v
+    code = min(loop.adc.max_code, round(loop.preamp.saturation_v / lsb)) if loop.adc.bits is not None \
+        else loop.preamp.saturation_v / lsb
+    return float(math.log(code) + math.log(lsb))
+
+
 def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float:
     """``r0`` (nepers) giving ``dither.snr_db`` in ``y`` (or ``dither.amplitude_nepers``).
 
@@ -171,10 +188,17 @@ class LaneTuner:
         Sampling and dither frequencies (Hz).
     ctilde_d
         Desired C~ (1/V), already resolved from ``settings``.
+    rail_y
+        ``y`` (ln V) at the pre-amplifier/ADC limit (:func:`rail_log_v`); while
+        a lane's ``y`` is there the sample carries no Omega-component (the top
+        is clipped flat), so that lane's trackers skip their update and C~ and
+        the factor hold their last values. ``None``: never hold.
     """
 
-    def __init__(self, settings: SelfTuning, *, n_lanes: int, fs_hz: float, dither_hz: float, ctilde_d: float) -> None:
+    def __init__(self, settings: SelfTuning, *, n_lanes: int, fs_hz: float, dither_hz: float, ctilde_d: float,
+                 rail_y: float | None = None) -> None:
         self.settings = settings
+        self.rail_y = None if rail_y is None else float(rail_y)
         self.ctilde_d = _finite_positive("C~_d", ctilde_d)
         self.n_lanes = int(n_lanes)
         self.tracker = LaneTracker(
@@ -187,8 +211,17 @@ class LaneTuner:
         self.factor = np.ones(self.n_lanes)
 
     def update(self, y: NDArray[np.float64], w: NDArray[np.float64]) -> None:
-        """Feed sample ``n``'s ``y`` and ``w`` (L,); sets C~ and the factor for sample ``n + 1``."""
-        amp = self.tracker.step(np.concatenate([y, w]))
+        """Feed sample ``n``'s ``y`` and ``w`` (L,); sets C~ and the factor for sample ``n + 1``.
+
+        Lanes whose ``y`` is at the rail keep their trackers' state (both RY and
+        RW, so C~ = RY / RW and the factor are unchanged).
+        """
+        hold = None
+        if self.rail_y is not None:
+            at = y >= self.rail_y - 1e-9 * (1.0 + abs(self.rail_y))
+            if at.any():
+                hold = np.concatenate([at, at])
+        amp = self.tracker.step(np.concatenate([y, w]), hold)
         ry, rw = amp[: self.n_lanes], amp[self.n_lanes:]
         with np.errstate(divide="ignore", invalid="ignore"):
             c = ry / rw
@@ -392,7 +425,8 @@ def run_tuned(
         if dither_hz is None:
             raise InputError("the C~ estimators need the dither frequency")
         cd = tuning.ctilde_d if tuning.ctilde_d is not None else ctilde_truth(loop, dither_hz)
-        tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=loop.fs_hz, dither_hz=dither_hz, ctilde_d=cd)
+        tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=loop.fs_hz, dither_hz=dither_hz, ctilde_d=cd,
+                          rail_y=rail_log_v(loop))
     st = loop.new_lanes(loop.equilibrium_command_v(dist[0]))
     rng = np.random.default_rng(seed)
     std = loop._engine["noise_std_v"]
