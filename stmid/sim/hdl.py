@@ -86,8 +86,9 @@ in 0.2 ms); it keeps the estimator off invalid input.
 half-height spike width 1.251 / 1.128 ms (1.2 eV drop), 1.268 / 1.134 ms
 (1.4 eV) -- shorter, as the seed reports (§5.3); saturation episodes 27 / 28
 and 217 / 222 (per seed 6/5, 3/2, 8/8, 5/7, 4/4, 1/2 and 30/29, 35/33, 42/43,
-45/45, 33/34, 32/38): **not fewer**. Samples at the rail 205 / 183 and
-2515 / 2352, fewer in total but not seed by seed.
+45/45, 33/34, 32/38): **not fewer** (seeds 7-12: 19 / 18 and 175 / 179).
+Samples at the rail 205 / 183 and 2515 / 2352, fewer in total but not seed by
+seed.
 
 **Why not fewer.** The spike peaks 0.26 ms after the H leaves (pre-amplifier
 pole 1.1 kHz). Paired by site, the higher gain holds the current nearer the
