@@ -5,8 +5,8 @@ Prints, in one run:
 1. for each reference scanner's default campaign: the physical duration of
    the experiment on the instrument, the wall time of the simulation, their
    ratio (goal >= 100) and the loop samples simulated per second;
-2. on one plan small enough for the slow path: the speed-up of the batched
-   lane engine (:func:`stmid.sim.sweep.run_sweep`) over the straightforward
+2. on one plan small enough for the slow path: the speed-up of the compiled
+   engine (:func:`stmid.sim.sweep.run_sweep`, :mod:`stmid.sim.kernel`) over the straightforward
    per-sample loop (:func:`stmid.sim.scalar.run_sweep_scalar`, goal >= 20x)
    and the largest relative difference of their FRFs (must be < 1e-9).
 
@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import time
 
+import numba
 import numpy as np
 
 from stmid.reference import scanner
@@ -33,6 +34,15 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="Pyadkin only")
     args = ap.parse_args()
     names = ["pyadkin"] if args.quick else ["lyding", "pyadkin", "omicron"]
+    # the engine is compiled by numba on first use (cached on disk afterwards):
+    # load or compile it outside the timings, and say how long that took
+    t0 = time.perf_counter()
+    loop = StmLoop.from_model(scanner("pyadkin"))
+    tiny = SweepPlan(default_plan(loop).bands[-1:], 2)
+    run_sweep(loop, tiny, seed=0)
+    print(f"engine load/compile and a {len(tiny.bands[0].frequencies_hz())}-point warm-up: "
+          f"{time.perf_counter() - t0:.1f} s (numba {numba.__version__}, {numba.get_num_threads()} threads)")
+    print()
     print("default campaigns (r and u sweeps, 8 averages)")
     print(f"{'scanner':<9} {'points':>6} {'physical s':>11} {'wall s':>8} {'phys/wall':>10} {'Msamples/s':>11}")
     for name in names:
@@ -58,7 +68,7 @@ def main() -> None:
     print(f"same plan (Pyadkin default bands >= 1 kHz: {len(fast.frfs['u2y'])} points, "
           f"{fast.simulated_time_s:.1f} s physical, {slow.samples} samples)")
     print(f"  per-sample loop: {t_slow:8.2f} s  ({slow.samples / t_slow / 1e3:.0f} ksamples/s)")
-    print(f"  batched lanes:   {t_fast:8.2f} s  ({fast.samples / t_fast / 1e3:.0f} ksamples/s)")
+    print(f"  compiled engine: {t_fast:8.2f} s  ({fast.samples / t_fast / 1e3:.0f} ksamples/s)")
     print(f"  speed-up {t_slow / t_fast:.1f}x, largest relative FRF difference {diff:.1e} (must be < 1e-9)")
 
 

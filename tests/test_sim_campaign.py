@@ -116,5 +116,5 @@ def test_too_large_amplitude_is_flagged_as_g1_not_g2(tmp_path):
                                periods=20),), averages=8)
         simulate_campaign(tmp_path / str(a_u), scanner="pyadkin", plan=plan, seed=1)
         out[a_u] = agreement(load_campaign(tmp_path / str(a_u)).plant())
-    assert out[2e-5].n_beyond == 0 and out[2e-5].median_db < 0.01
+    assert out[2e-5].n_beyond == 0 and out[2e-5].median_db < 0.1  # noise level: 0.04 dB
     assert out[2e-3].n_beyond == 8 and out[2e-3].median_db > 1.0

@@ -15,17 +15,17 @@ from stmid.sim.sweep import run_sweep
 @pytest.mark.parametrize("make", [pyadkin, lyding, omicron])
 @pytest.mark.parametrize("record", ["analog", "digital"])
 def test_batched_equals_per_sample_loop(make, record):
-    """Same plan, seed and noise: the fused, lane-batched stepping equals the
-    per-sample loop built from the sampled path's own matrices to 1e-9
-    (measured ~1e-14): checks the fused matrix, delay line, resets and
-    scheduling."""
+    """Same plan, seed and noise: the compiled engine (fused matrix, runs in
+    batches over threads) equals the per-sample loop built from the sampled
+    path's own matrices to 1e-9 (measured ~1e-14): checks the fused matrix,
+    delay line, initial states and batching."""
     loop = StmLoop.from_model(make())
     plan = SweepPlan(
         (Band(f_start_hz=300.0, f_stop_hz=9000.0, points=3, amplitude_r=0.05, amplitude_u=1e-5, periods=10,
               settle_min_s=0.02),),
         averages=2,
     )
-    a = run_sweep(loop, plan, seed=3, record=record, max_lanes=4, chunk=700)
+    a = run_sweep(loop, plan, seed=3, record=record, batch_samples=3000)
     b = run_sweep_scalar(loop, plan, seed=3, record=record)
     for key in a.frfs:
         np.testing.assert_allclose(a.frfs[key].h, b.frfs[key].h, rtol=1e-9, atol=0, err_msg=key)

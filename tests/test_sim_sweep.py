@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from stmid.errors import TipCrash
+from stmid.frd import variance_from_coherence
+from stmid.loop import Campaign, Hold
 from stmid.reference import pyadkin
 from stmid.sim.junction import Adc
 from stmid.sim.loop import StmLoop
@@ -55,17 +57,42 @@ def _check_truth(loop, res, record):
 
 
 def test_results_do_not_depend_on_scheduling():
-    """Same seed, 1 lane (strictly sequential, per point) vs 8 lanes and other
-    block sizes: identical FRFs to 1e-9."""
+    """Same seed, one thread with one run per batch vs all threads with large
+    batches: identical FRFs to 1e-9; another seed differs."""
+    import numba
+
     loop = StmLoop.from_model(pyadkin())
     plan = SweepPlan(PLAN.bands[1:4], averages=2)
-    a = run_sweep(loop, plan, seed=7, max_lanes=1, chunk=512)
-    b = run_sweep(loop, plan, seed=7, max_lanes=8, chunk=3000)
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        a = run_sweep(loop, plan, seed=7, batch_samples=1)
+    finally:
+        numba.set_num_threads(threads)
+    b = run_sweep(loop, plan, seed=7, batch_samples=10**7)
     for k in a.frfs:
         np.testing.assert_allclose(a.frfs[k].h, b.frfs[k].h, rtol=1e-9, atol=0)
         np.testing.assert_allclose(a.frfs[k].variance, b.frfs[k].variance, rtol=1e-6, atol=0)
-    c = run_sweep(loop, plan, seed=8, max_lanes=8)
+    c = run_sweep(loop, plan, seed=8)
     assert not np.allclose(a.frfs["u2y"].h, c.frfs["u2y"].h, rtol=1e-9, atol=0)
+
+
+def test_sine_fit_basis_recovers_a_sine_on_a_ramp():
+    """Closed form: c cos + s sin + offset + ramp over whole periods gives the
+    phasor c - j s exactly (rtol 1e-12), for short and long windows; without
+    a ramp it is the plain lock-in (2/N) sum x exp(-j arg)."""
+    from stmid.sim.sweep import _sine_fit_basis
+
+    for n, periods, n0 in ((40, 4, 0), (1000, 20, 37), (12345, 7, 5)):
+        arg = 2 * np.pi * periods / n * (n0 + np.arange(n))
+        b = _sine_fit_basis(arg)
+        x = 0.3 * np.cos(arg) - 0.7 * np.sin(arg) + 5.0 + 0.01 * np.arange(n)
+        p = x @ b
+        np.testing.assert_allclose(p[0] + 1j * p[1], 0.3 + 0.7j, rtol=1e-12, atol=0)
+        x0 = 0.3 * np.cos(arg) - 0.7 * np.sin(arg) + 5.0
+        plain = x0 @ np.exp(-1j * arg) * 2 / n
+        q = x0 @ b
+        np.testing.assert_allclose(q[0] + 1j * q[1], plain, rtol=1e-12, atol=1e-12)
 
 
 def test_reported_variance_matches_the_errors():
@@ -83,12 +110,51 @@ def test_reported_variance_matches_the_errors():
     for name, fr in res.frfs.items():
         truth = loop.linear_frfs(fr.f_hz, record="analog")[name]
         z.append(np.abs(fr.h - truth) ** 2 / fr.variance)
-        # coherence and variance describe the same scatter: var ~ |h|^2 (1-g2)/(g2 n) * n/(n-1)
-        n = 6
-        from_coh = np.abs(fr.h) ** 2 * (1 - fr.coherence) / (fr.coherence * n) * n / (n - 1)
-        np.testing.assert_allclose(fr.variance, from_coh, rtol=1e-4)
+        # the written coherence gives the variance back by Bendat-Piersol's rule
+        np.testing.assert_allclose(fr.variance, variance_from_coherence(fr.h, fr.coherence, 6), rtol=1e-9, atol=0)
     rms = float(np.sqrt(np.mean(np.concatenate(z))))
     assert 0.6 < rms < 1.6
+    # G1 = u2y/u2w and G2 = r2y/r2w: the pre-amplifier noise is in the recorded
+    # (analog) y, so the division's stated variance matches G's actual error
+    # under both noise models (an analog y without that noise made G1 and G2
+    # 20x more accurate than stated)
+    g = loop.plant_model.response(res.frfs["u2y"].f_hz).h
+    for noise in ("independent", "output"):
+        est = Campaign(**res.frfs, hold=Hold(loop.fs_hz, enabled=False), noise_model=noise).plant()
+        for gi in (est.g1, est.g2):
+            rms = float(np.sqrt(np.mean(np.abs(gi.h - g) ** 2 / gi.variance)))
+            assert 0.6 < rms < 1.6, (noise, gi.name, rms)
+
+
+def test_drift_ramp_does_not_leak_into_low_frequencies():
+    """0.05 A/s drift (25x the default): w ramps to hold the gap, and a plain
+    lock-in over 4 periods at 10-40 Hz would pick the ramp up (rms error 2.3
+    sigma); the trend-removing fit keeps the errors at the stated variance
+    (rms of |h - truth| / sqrt(variance) over 4 FRFs x 12 points in [0.6, 1.6])."""
+    loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=200e-15, drift_a_per_s=0.05)
+    plan = SweepPlan((Band(f_start_hz=10.0, f_stop_hz=40.0, points=12, amplitude_r=0.05, amplitude_u=2e-4,
+                           periods=4, settle_min_s=0.05),), averages=6)
+    res = run_sweep(loop, plan, seed=3)
+    z = [np.abs(fr.h - loop.linear_frfs(fr.f_hz, record="analog")[k]) ** 2 / fr.variance for k, fr in res.frfs.items()]
+    rms = float(np.sqrt(np.mean(np.concatenate(z))))
+    assert 0.6 < rms < 1.6
+
+
+def test_analog_recording_has_no_quantisation():
+    """The analyzer records the pre-amplifier output before the A/D: with a
+    swing of about one LSB (u = 0.2 uV, 20-bit A/D, no noise) u2y/u2w and
+    r2y/r2w still equal G within 1e-4, while the controller's own quantised
+    sequences (digital recording) are off by several percent."""
+    loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0)
+    plan = SweepPlan((_point(2000.0, 1e-3, 2e-7, periods=20, settle_min_s=0.05),
+                      _point(12000.0, 1e-3, 2e-7, periods=20, settle_min_s=0.05)), averages=2)
+    fr = run_sweep(loop, plan, seed=None).frfs
+    g = loop.plant_model.response(fr["u2y"].f_hz).h
+    np.testing.assert_allclose(fr["u2y"].h / fr["u2w"].h, g, rtol=1e-4, atol=0)
+    np.testing.assert_allclose(fr["r2y"].h / fr["r2w"].h, g, rtol=1e-4, atol=0)
+    fd = run_sweep(loop, plan, seed=None, record="digital").frfs
+    g_d = loop.plant_discrete_response(fd["u2y"].f_hz)
+    assert np.all(np.abs(fd["u2y"].h / fd["u2w"].h / g_d - 1) > 0.02)
 
 
 def test_earliest_crash_on_the_timeline_is_reported():

@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..io.dialects import DIALECTS
+
 __all__ = ["register", "run"]
 
 
@@ -28,6 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--plan", metavar="PLAN.toml", help="swept-sine plan (default: designed from the model)")
     p.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
     p.add_argument("--out", metavar="DIR", help="campaign directory to write")
+    p.add_argument("--dialect", choices=DIALECTS, default="setup-block",
+                   help="analyzer export style of the four files (default setup-block)")
     p.add_argument("--print-plan", action="store_true",
                    help="print the plan (default or --plan) as TOML and exit without simulating")
     p.set_defaults(run=run)
@@ -67,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.out:
         raise InputError("--out DIR is required to simulate (or use --print-plan)")
     res = simulate_campaign(args.out, scanner=model, plan=plan, loop=loop, seed=args.seed,
-                            progress=_progress_printer())
+                            progress=_progress_printer(), dialect=args.dialect)
     n = len(res.frfs["u2y"])
     print(
         f"wrote {args.out}: 4 closed-loop FRFs x {n} points ({label}, ki = {loop.pi.ki:.4g} 1/s, "

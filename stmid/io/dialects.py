@@ -25,10 +25,12 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 
-__all__ = ["ExportDialect", "DIALECTS", "format_analyzer_text", "write_analyzer_file"]
+__all__ = ["ExportDialect", "DIALECTS", "DIALECT_SUFFIX", "format_analyzer_text", "write_analyzer_file"]
 
 ExportDialect = Literal["setup-block", "german", "tab-reim-khz"]
 DIALECTS: tuple[ExportDialect, ...] = ("setup-block", "german", "tab-reim-khz")
+#: File-name suffix each dialect's exports carry.
+DIALECT_SUFFIX: dict[str, str] = {"setup-block": ".csv", "german": ".csv", "tab-reim-khz": ".txt"}
 
 
 def _fmt(x: float) -> str:

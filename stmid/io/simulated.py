@@ -3,14 +3,16 @@
 Files written, all at once through :func:`~stmid.io.atomic.atomic_output_dir`
 (a crash or any error leaves the target untouched):
 
-* ``r2y.csv``, ``r2w.csv``, ``u2y.csv``, ``u2w.csv`` — analyzer-style exports
-  (``---Measurement Setup---`` block, then
-  ``Frequency (Hz),Magnitude (dB),Phase (deg),Coherence``);
+* ``r2y.csv``, ``r2w.csv``, ``u2y.csv``, ``u2w.csv`` — analyzer-style exports,
+  by default the ``setup-block`` dialect (``---Measurement Setup---`` block,
+  then ``Frequency (Hz),Magnitude (dB),Phase (deg),Coherence``); any dialect
+  of :mod:`stmid.io.dialects` per sweep (``tab-reim-khz`` files end in ``.txt``);
 * ``campaign.toml`` — ``fs_hz``, ``[files]``, ``[zoh]`` (disabled for analog
   recordings, whose ratios are ``G`` itself; enabled with 0 extra samples
   for digital ones, whose ratios are ``G_d ~ z G``), ``[controller]`` (the PI in
   the loop), ``[experiment]`` (``simulated_time_s``, ``averages``, ``seed``,
-  ``scanner``, ``plan``);
+  ``scanner``, ``plan`` and ``noise = "output"``: the simulated noise is the
+  pre-amplifier's, at the plant output);
 * ``plan.toml`` — the plan that was run;
 * ``truth_model.json`` — the small-signal plant the simulator was built from
   (model JSON of SPEC §7), to compare fits with.
@@ -23,11 +25,12 @@ import os
 from collections.abc import Mapping
 from pathlib import Path
 
+from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from .atomic import atomic_output_dir
 from .campaign import MANIFEST, campaign_toml
-from .dialects import format_analyzer_text
+from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
 from .files import read_text_file
 
 __all__ = ["write_simulated_campaign", "read_plan", "FRF_FILES"]
@@ -58,6 +61,7 @@ def write_simulated_campaign(
     seed: int | None,
     setup: Mapping[str, object],
     hold_enabled: bool = False,
+    dialects: Mapping[str, ExportDialect] | None = None,
 ) -> Path:
     """Write the campaign directory ``out_dir``; returns its path.
 
@@ -82,27 +86,40 @@ def write_simulated_campaign(
     hold_enabled
         ``[zoh] enabled``: False for analog recordings (``u2y/u2w = G``),
         True for the controller's sequences (``u2y/u2w = G_d ~ z G``).
+    dialects
+        Export dialect per sweep, ``{"r": ..., "u": ...}`` (a missing sweep
+        gets ``"setup-block"``).
     """
+    dialects = dict(dialects or {})
+    for sweep, dialect in dialects.items():
+        if sweep not in ("r", "u") or dialect not in DIALECTS:
+            raise InputError(
+                f"dialect for sweep {sweep!r}: {dialect!r}",
+                expected="sweep 'r' or 'u' and one of " + ", ".join(DIALECTS),
+            )
+    chosen = {key: dialects.get(key[0], "setup-block") for key in FRF_FILES}
+    files = {key: key + DIALECT_SUFFIX[d] for key, d in chosen.items()}
     experiment: dict[str, object] = {
         "simulated_time_s": float(simulated_time_s),
         "averages": int(averages),
         "scanner": scanner,
         "plan": "plan.toml",
+        "noise": "output",
     }
     if seed is not None:
         experiment["seed"] = int(seed)
     manifest = campaign_toml(
         fs_hz=fs_hz,
-        files=FRF_FILES,
+        files=files,
         zoh={"enabled": bool(hold_enabled), "extra_delay_samples": 0},
         controller={"ki": float(ki), "wc_rad_s": float(wc_rad_s)},
         experiment=experiment,
         description=f"simulated swept-sine campaign ({scanner}) written by stmid simulate",
     )
     with atomic_output_dir(out_dir) as stage:
-        for key, name in FRF_FILES.items():
+        for key, name in files.items():
             head = {"Device": "stmid simulate", "Measurement": key, **setup}
-            (stage / name).write_text(format_analyzer_text(frfs[key], dialect="setup-block", setup=head),
+            (stage / name).write_text(format_analyzer_text(frfs[key], dialect=chosen[key], setup=head),
                                       encoding="utf-8", newline="\n")
         (stage / "plan.toml").write_text(plan_toml, encoding="utf-8", newline="\n")
         (stage / "truth_model.json").write_text(json.dumps(truth.to_dict(), indent=2) + "\n", encoding="utf-8",

@@ -7,8 +7,9 @@ generator of the example data: model -> loop -> plan -> sweep -> directory.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
+from ..io.dialects import ExportDialect
 from ..model import ResonantModel
 from ..reference import scanner as reference_scanner
 from .loop import StmLoop
@@ -27,6 +28,7 @@ def simulate_campaign(
     seed: int | None = 0,
     record: Record = "analog",
     progress: Callable[[float], None] | None = None,
+    dialect: ExportDialect | Mapping[str, ExportDialect] = "setup-block",
 ) -> SweepResult:
     """Simulate the swept-sine campaign of ``scanner`` and write ``out_dir``.
 
@@ -49,6 +51,9 @@ def simulate_campaign(
         sequences; hold enabled). See :func:`~.sweep.run_sweep`.
     progress
         Called with the fraction done (0..1) while simulating.
+    dialect
+        Analyzer export dialect of the four files (:mod:`stmid.io.dialects`),
+        or one per sweep, ``{"r": ..., "u": ...}``.
 
     Raises
     ------
@@ -87,5 +92,6 @@ def simulate_campaign(
         seed=seed,
         setup=setup,
         hold_enabled=record == "digital",
+        dialects={"r": dialect, "u": dialect} if isinstance(dialect, str) else dialect,
     )
     return result

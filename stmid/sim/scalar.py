@@ -22,7 +22,7 @@ __all__ = ["run_sweep_scalar"]
 
 
 def _run_job(loop: StmLoop, d: _JobData, n: int) -> None:
-    """Step one run of ``n`` samples from equilibrium, filling ``d.y``, ``d.w``, ``d.cur``."""
+    """Step one run of ``n`` samples from equilibrium, filling ``d.y``, ``d.w``, ``d.v``, ``d.cur``."""
     p = loop.path
     e = loop._engine
     k = loop.junction.k_per_a
@@ -44,6 +44,7 @@ def _run_job(loop: StmLoop, d: _JobData, n: int) -> None:
     g_new = np.concatenate([p.g_new, [p.g_end]])
     row = d.phasor_row
     for i in range(n):
+        d.v[i] = v
         code = round(v / lsb) if quantise else v / lsb
         code = min(max(code, 1.0), qmax) if quantise else max(code, 1.0)
         y = math.log(code) + math.log(lsb)

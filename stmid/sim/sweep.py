@@ -8,19 +8,23 @@ of whole periods each and demodulate ``y`` and ``w`` in every window
 periods spans a whole number of samples, within 1e-4 of the plan's
 frequency, so the demodulation has no leakage). Each window gives a complex
 ratio ``H_b``; the point's value is their mean, its variance the complex-value
-variance of that mean, and its coherence ``|sum Y_b|^2 / (n sum |Y_b|^2)``.
+variance of that mean, and its coherence ``|H|^2 / (|H|^2 + n var)`` from the
+unbiased per-window noise power ``n var`` (the plain estimate
+``|sum Y_b|^2 / (n sum |Y_b|^2)`` is biased towards 1 by ``(n-1)/n`` in
+``1 - coherence`` with few averages); so Bendat-Piersol's rule
+(:func:`stmid.frd.variance_from_coherence`) gives back ``var`` exactly.
 
 Every point starts from the loop's equilibrium at its own place on the
 experiment's timeline (drift included) with its own noise stream seeded by
 ``(seed, point)``: results do not depend on how the points are executed.
-For speed the points run side by side as lanes of :func:`~.loop.run_block`
-(longest first onto the least loaded lane); the experiment's physical
-duration is the sum of the points' durations, as on the instrument.
+For speed the runs are stepped by the compiled engine of :mod:`.kernel`, in
+parallel over the available threads (longest first onto the least loaded
+thread); the experiment's physical duration is the sum of the points'
+durations, as on the instrument.
 """
 
 from __future__ import annotations
 
-import heapq
 import math
 import time
 from collections.abc import Callable
@@ -29,12 +33,13 @@ from fractions import Fraction
 from typing import Literal
 
 import numpy as np
+import scipy.signal
 from numpy.typing import NDArray
 
 from ..errors import InputError, TipCrash
 from ..frd import FrequencyResponse
 from ..units import TWO_PI
-from .loop import StmLoop, run_block, zoh_response
+from .loop import StmLoop, _Stepper, zoh_response
 from .plan import Band, SweepPlan
 
 __all__ = ["Job", "build_jobs", "SweepResult", "run_sweep", "default_plan", "FREQ_RTOL", "experiment_time_s"]
@@ -219,6 +224,7 @@ class _JobData:
             self.noise = np.zeros(n)
         self.y = np.empty(n)
         self.w = np.empty(n)
+        self.v = np.empty(n)
         self.cur = np.empty(n, dtype=complex)
         p = loop.path
         row = np.zeros(p.sigma_s.size + 1, dtype=complex)
@@ -226,50 +232,85 @@ class _JobData:
         self.phasor_row = row
 
 
+def _sine_fit_basis(arg: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(nb, 2) weights giving (Re, Im) of a window's phasor by least squares.
+
+    The window's samples are fitted with ``c cos(arg) + s sin(arg) + o + d k``
+    (IEEE Std 1057's sine fit at known frequency, plus a linear trend ``d``),
+    and the phasor is ``c - j s``. Over whole periods the sine and the offset
+    are orthogonal, so without a trend this is the plain lock-in
+    ``(2/N) sum x exp(-j arg)``; the trend term keeps the slow ramp of ``w``
+    that tracks the tip's drift out of the low-frequency points.
+    """
+    n = arg.size
+    k = (np.arange(n) - 0.5 * (n - 1)) / max(0.5 * n, 1.0)  # trend, scaled to [-1, 1]
+    design = np.stack([np.cos(arg), np.sin(arg), np.ones_like(arg), k])  # (4, nb)
+    rows = np.linalg.solve(design @ design.T, design)  # least-squares rows, (4, nb)
+    return np.stack([rows[0], -rows[1]], axis=1)
+
+
 def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """Per-window ratios (Y_b / R, W_b / R) of a finished run, shape (blocks,) each.
 
-    Digital: lock-in of the sequences ``y[n]``, ``w[n]``. Analog: the held
-    command's continuous lock-in is ``z(jw)`` times the sequence's; the
-    analog ``y`` is the log of the pre-amplifier output, whose component is
-    taken as the sequence's, ``Y_d``, times the ratio of the continuous to the
-    sampled lock-in of the pre-amplifier output ``V``: ``Y = Y_d V_a / V_d``
-    with ``V_a = P0(jw)`` times the continuous lock-in of ``i(t)/i_d`` (Gauss
-    nodes of every interval). In the small-signal limit this is exactly
-    ``V_a / V_set`` (``u2y/u2w = G``); for large signals it keeps the
-    logarithm's linearity and removes only the sampling's aliasing.
+    Digital: lock-in of the sequences ``y[n]``, ``w[n]`` (A/D-quantised).
+    Analog: the held command's continuous lock-in is ``z(jw)`` times the
+    sequence's; the analog ``y`` is the log of the pre-amplifier output,
+    which the analyzer sees before the A/D (no quantisation). Its component
+    is taken as the lock-in of ``ln V[k]`` at the sampling instants, ``Y_d``,
+    times the ratio of the continuous to the sampled lock-in of ``V``:
+    ``Y = Y_d V_a / V_d``, with ``V_a = P0(jw)`` times the continuous
+    lock-in of ``i(t)/i_d`` (Gauss nodes of every interval) plus the lock-in
+    of the pre-amplifier noise's share of ``V`` (the analog output carries
+    that noise). In the small-signal limit this is exactly ``V_a / V_set``
+    (``u2y/u2w = G``); for large signals it keeps the logarithm's
+    nonlinearity and removes only the sampling's aliasing.
+
+    The ``w`` lock-in also fits and removes a linear trend per window
+    (:func:`_sine_fit_basis`): ``w`` carries the slow ramp that holds the gap
+    against drift.
     """
     ts = loop.ts_s
     n0, nb, a = job.n_settle, job.n_block, job.blocks
     sl = slice(n0, n0 + a * nb)
     arg = TWO_PI * job.f_hz * ts * (n0 + np.arange(nb))
     basis = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)  # (nb, 2): Re, Im of exp(-j arg)
+    trend_basis = _sine_fit_basis(arg)
     ref = -1j * job.amplitude  # phasor of amplitude * sin
 
-    def lockin(x: NDArray[np.float64]) -> NDArray[np.complex128]:
-        p = x[sl].reshape(a, nb) @ basis
+    def lockin(x: NDArray[np.float64], b: NDArray[np.float64] = basis) -> NDArray[np.complex128]:
+        p = x[sl].reshape(a, nb) @ b
         return p[:, 0] + 1j * p[:, 1]
 
-    yb, wb = lockin(d.y) / ref, lockin(d.w) / ref
+    yb, wb = lockin(d.y) / ref, lockin(d.w, trend_basis) / ref
     if record == "digital":
         return yb, wb
     v_set = loop._engine["v_set"]
-    v_d = lockin(np.exp(d.y - math.log(v_set)))
+    # the analyzer sees V before the A/D: no quantisation (at least 1 LSB, as the A/D)
+    v_rel = np.maximum(d.v, loop.adc.lsb_v) / v_set
+    yb = lockin(np.log(v_rel)) / ref
+    v_d = lockin(v_rel)
     cur = d.cur[sl].reshape(a, nb)
     re, im = cur.real @ basis, cur.imag @ basis  # (a, 2) each; basis holds Re, Im of exp(-j arg)
     v_a = (re[:, 0] - im[:, 1]) + 1j * (re[:, 1] + im[:, 0])
     if loop.preamp.pole_hz is not None:
         v_a = v_a / (1.0 + 1j * job.f_hz / loop.preamp.pole_hz)
+    # the pre-amplifier's own noise is part of its analog output: its share of
+    # V[k], relative to V_set (V[k+1] = a V[k] + ... + noise[k], the loop's
+    # own filter; saturation aside)
+    noise_v = scipy.signal.lfilter([0.0, 1.0], [1.0, -loop._engine["a_pre"]], d.noise)
+    v_a = v_a + lockin(noise_v / v_set)
     return yb * (v_a / v_d), wb * complex(zoh_response(np.array([job.f_hz]), ts)[0])
 
 
 def _stats(hb: NDArray[np.complex128]) -> tuple[complex, float, float]:
+    """Mean, variance of the mean and coherence of the windows' ratios (see
+    the module docstring)."""
     a = hb.size
     m = hb.mean()
     var = float(np.sum(np.abs(hb - m) ** 2) / (a * (a - 1)))
-    den = a * float(np.sum(np.abs(hb) ** 2))
-    coh = float(abs(hb.sum()) ** 2 / den) if den > 0 else 0.0
-    return complex(m), var, min(coh, 1.0)
+    power = abs(m) ** 2
+    coh = power / (power + a * var) if power > 0 else 0.0
+    return complex(m), var, coh
 
 
 def run_sweep(
@@ -277,8 +318,7 @@ def run_sweep(
     plan: SweepPlan,
     *,
     seed: int | None = 0,
-    max_lanes: int = 256,
-    chunk: int = 2048,
+    batch_samples: int = 2_000_000,
     record: Record = "analog",
     progress: Callable[[float], None] | None = None,
 ) -> SweepResult:
@@ -292,10 +332,9 @@ def run_sweep(
         Bands, amplitudes, periods, settling, averages.
     seed
         Seed of the noise (``None``: fresh entropy each run).
-    max_lanes
-        Points simulated side by side (speed only; results do not change).
-    chunk
-        Samples per block of lanes (speed only).
+    batch_samples
+        Samples simulated per batch of runs (memory and progress steps only;
+        results do not change).
     record
         ``"analog"`` (default): the analyzer records the D/A output and the
         pre-amplifier output, so ``u2y/u2w = G`` and the campaign's hold is
@@ -303,7 +342,7 @@ def run_sweep(
         (``~ z G`` with aliasing), hold enabled. See
         :meth:`~.loop.StmLoop.linear_frfs`.
     progress
-        Called with the fraction of work done (0..1) after each block.
+        Called with the fraction of work done (0..1) after each batch.
 
     Raises
     ------
@@ -314,121 +353,56 @@ def run_sweep(
     InputError
         Invalid plan for this loop (see :func:`build_jobs`).
     """
-    t_wall = time.perf_counter()
-    jobs = build_jobs(plan, loop.fs_hz)
-    ts = loop.ts_s
-    n_lanes = max(1, min(int(max_lanes), len(jobs)))
-    # longest processing time first onto the least loaded lane
-    heap = [(0, i) for i in range(n_lanes)]
-    queues: list[list[Job]] = [[] for _ in range(n_lanes)]
-    for job in sorted(jobs, key=lambda j: -j.n_total):
-        load, i = heapq.heappop(heap)
-        queues[i].append(job)
-        heapq.heappush(heap, (load + job.n_total, i))
-    total_work = sum(j.n_total for j in jobs)
-    crash_limit = loop.junction.crash_log_ratio
-    crash: tuple[float, Job, float] | None = None
-    results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
-
-    rows = np.arange(n_lanes)  # lane of each state row
-    pos = [0] * n_lanes  # position in the current job
-    qi = [0] * n_lanes  # index into the lane's queue
-    data: dict[int, _JobData] = {}
-
-    def current(lane: int) -> Job | None:
-        while qi[lane] < len(queues[lane]):
-            job = queues[lane][qi[lane]]
-            if crash is None or job.t_start_s < crash[0]:
-                return job
-            qi[lane] += 1
-            pos[lane] = 0
-        return None
+    from .kernel import run_jobs
 
     if record not in ("analog", "digital"):
         raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
-    first = [current(i) for i in range(n_lanes)]
-    for i, job in enumerate(first):
-        if job is not None:
-            data[job.index] = _JobData(loop, job, seed)
-    st = loop.new_lanes(np.array([data[j.index].w0 if j is not None else 0.0 for j in first]))
-
+    t_wall = time.perf_counter()
+    jobs = build_jobs(plan, loop.fs_hz)
+    step = _Stepper(loop)
+    constants = (step.inv_lsb, step.ln_lsb, step.qmax, step.quantise, step.ki, step.c1, step.ts, step.wlim, step.vsat)
+    e = loop._engine
+    total_work = sum(j.n_total for j in jobs)
+    crash: tuple[float, Job, float] | None = None
+    results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
     done_work = 0
-    while True:
-        active = [r for r, lane in enumerate(rows) if current(int(lane)) is not None]
-        if not active:
-            break
-        if len(active) < 0.5 * rows.size:  # compact: drop finished lanes
-            keep = np.array(active)
-            rows = rows[keep]
-            st.f, st.s, st.v = st.f[keep], st.s[keep], st.v[keep]
-
-        c = chunk
-        nr = rows.size
-        sp = np.full((c, nr), loop.log_setpoint)
-        cmd = np.zeros((c, nr))
-        dist = np.zeros((c, nr))
-        noise = np.zeros((c, nr))
-        resets: dict[int, tuple[list[int], list[float]]] = {}
-
-        segments: list[tuple[int, int, Job, int, int]] = []
-        for r, lane in enumerate(rows):
-            lane = int(lane)
-            filled = 0
-            while filled < c:
-                job = current(lane)
-                if job is None:
-                    break
-                if job.index not in data:
-                    data[job.index] = _JobData(loop, job, seed)
-                    resets.setdefault(filled, ([], []))
-                    resets[filled][0].append(r)
-                    resets[filled][1].append(data[job.index].w0)
-
-                d = data[job.index]
-                p = pos[lane]
-                m = min(c - filled, job.n_total - p)
-                sp[filled:filled + m, r] = d.setpoint[p:p + m]
-                cmd[filled:filled + m, r] = d.command[p:p + m]
-                dist[filled:filled + m, r] = d.dist[p:p + m]
-                noise[filled:filled + m, r] = d.noise[p:p + m]
-                segments.append((r, filled, job, p, m))
-                filled += m
-                pos[lane] = p + m
-                if pos[lane] == job.n_total:
-                    qi[lane] += 1
-                    pos[lane] = 0
-        out = run_block(
-            loop, st, setpoint=sp, command=cmd, disturbance_log=dist, noise_v=noise,
-            resets={k: (np.array(v[0]), np.array(v[1])) for k, v in resets.items()},
+    # batches of similar length (longest first), so the threads stay balanced
+    order = sorted(jobs, key=lambda j: -j.n_total)
+    k = 0
+    while k < len(order):
+        batch = [order[k]]
+        size = order[k].n_total
+        k += 1
+        while k < len(order) and size + order[k].n_total <= batch_samples:
+            batch.append(order[k])
+            size += order[k].n_total
+            k += 1
+        data = [_JobData(loop, job, seed) for job in batch]
+        offsets = np.zeros(len(batch) + 1, dtype=np.int64)
+        offsets[1:] = np.cumsum([job.n_total for job in batch])
+        out = run_jobs(
+            e, constants, crash_limit=loop.junction.crash_log_ratio,
+            f0=np.outer([d.w0 for d in data], e["f_unit"]),
+            s0=np.array([d.w0 for d in data]) / loop.pi.ki,
+            v0=e["v_set"],
+            offsets=offsets,
+            setpoint=np.concatenate([d.setpoint for d in data]),
+            command=np.concatenate([d.command for d in data]),
+            dist=np.concatenate([d.dist for d in data]),
+            noise=np.concatenate([d.noise for d in data]),
+            rows=np.stack([d.phasor_row for d in data]),
         )
-        for r, filled, job, p, m in segments:
-            d = data.get(job.index)
-            if d is None:
-                continue
-            seg_nodes = out.nodes[r, filled:filled + m]  # contiguous (m, q + 1)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                pk = np.log(seg_nodes.max(axis=1))
-            bad = ~(pk <= crash_limit)
-            if bad.any():
-                i = int(np.argmax(bad))
-                t_crash = job.t_start_s + (p + i) * ts
+        for b, (job, d) in enumerate(zip(batch, data)):
+            at = int(out["crash_at"][b])
+            if at >= 0:
+                t_crash = job.t_start_s + at * loop.ts_s
                 if crash is None or t_crash < crash[0]:
-                    crash = (t_crash, job, float(pk[i]))
-                del data[job.index]
-                lane = int(rows[r])
-                if p + m < job.n_total:  # abandon the rest of the crashed run
-                    qi[lane] += 1
-                    pos[lane] = 0
+                    crash = (t_crash, job, float(out["crash_peak"][b]))
                 continue
-            d.y[p:p + m] = out.y[filled:filled + m, r]
-            d.w[p:p + m] = out.w[filled:filled + m, r]
-            if record == "analog":
-                row = d.phasor_row
-                d.cur[p:p + m] = seg_nodes @ row.real + 1j * (seg_nodes @ row.imag)
-            done_work += m
-            if p + m == job.n_total:
-                results[job.index] = _demodulate(loop, job, d, record)
-                del data[job.index]
+            sl = slice(offsets[b], offsets[b + 1])
+            d.y, d.w, d.v, d.cur = out["y"][sl], out["w"][sl], out["v"][sl], out["cur"][sl]
+            results[job.index] = _demodulate(loop, job, d, record)
+        done_work += size
         if progress is not None:
             progress(min(1.0, done_work / total_work))
     if crash is not None:
@@ -496,8 +470,8 @@ def default_plan(
     """A sensible swept-sine plan for ``loop`` designed from its model.
 
     * log-spaced broad bands from ``f_min_hz`` to ``f_max_hz`` (default
-      0.4 fs = 20 kHz), half a decade wide
-      below 1 kHz so that the amplitudes follow the loop's rejection;
+      0.4 fs = 20 kHz), half a decade wide up to 10 kHz, so that the
+      amplitudes follow the loop's rejection and the plant's roll-off;
     * a narrow linear band of 9 points across every lightly damped pole or
       zero pair (``|zeta| < 0.05``), width +-4 zeta, so that the peaks are
       sampled;
@@ -523,7 +497,7 @@ def default_plan(
     if not (0 < f_min_hz < f_max_hz < fs / 2):
         raise InputError(f"default plan needs 0 < f_min_hz < f_max_hz < Nyquist, got {f_min_hz:g}, {f_max_hz:g}")
     edges = [f_min_hz]
-    for e in (10.0**1.5, 100.0, 10.0**2.5, 1000.0):
+    for e in (10.0**1.5, 100.0, 10.0**2.5, 1000.0, 10.0**3.5, 10.0**4):
         if f_min_hz < e < f_max_hz:
             edges.append(e)
     edges.append(f_max_hz)
