@@ -1,7 +1,7 @@
-"""Campaign loading and the division on the example campaigns in data/.
+"""Campaign loading and the division on the formula-made test campaigns in tests/data/campaigns/.
 
 The truth is the generating model (stmid.reference) and the noise model of
-scripts/make_example_data.py: every point of G is checked against the model
+scripts/make_test_campaigns.py: every point of G is checked against the model
 within its own stated uncertainty, and the best-measured points against
 absolute 1 % / 1 deg bounds.
 """
@@ -15,7 +15,7 @@ from stmid import CampaignError, load_campaign
 from stmid.quality import agreement, controller_check
 from stmid.reference import scanner
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parent / "data" / "campaigns"  # scripts/make_test_campaigns.py
 
 
 @pytest.fixture(scope="module", params=["lyding", "pyadkin", "omicron"])
@@ -27,7 +27,7 @@ def loaded(request):
 def _valid(name, fr, f_min_lyding=60.0):
     """Points where first-order statistics apply: SNR > 20 dB and, for Lyding,
     above its documented low-frequency tip wander (not contained in the
-    variance; see scripts/make_example_data.py)."""
+    variance; see scripts/make_test_campaigns.py)."""
     ok = np.abs(fr.h) ** 2 / fr.variance > 100.0
     return ok & (fr.f_hz > f_min_lyding) if name == "lyding" else ok
 

@@ -8,7 +8,7 @@ import pytest
 from stmid.cli import main
 from stmid.reference import pyadkin
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parent / "data" / "campaigns"  # scripts/make_test_campaigns.py
 
 
 def _read_plant_csv(path):

@@ -1,4 +1,4 @@
-"""fit_plant on the example campaigns in data/ against their generating
+"""fit_plant on the formula-made test campaigns in tests/data/campaigns/ against their generating
 models (stmid.reference), with the issue-3 tolerances."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from _fit_data import assert_recovers
 from stmid.fit import FitWarning, fit_plant
 from stmid.reference import scanner
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parent / "data" / "campaigns"  # scripts/make_test_campaigns.py
 
 
 @pytest.mark.parametrize("name", ["lyding", "pyadkin", "omicron"])

@@ -16,7 +16,7 @@ from stmid.reference import omicron, scanner
 
 from _fit_data import noisy_response
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parent / "data" / "campaigns"  # scripts/make_test_campaigns.py
 
 
 @pytest.mark.parametrize("name", ["omicron", "pyadkin"])

@@ -130,8 +130,8 @@ def test_bandwidth_above_data_range(tmp_path, capsys):
 
 @pytest.mark.parametrize("scanner_name", ["pyadkin", "omicron"])
 def test_example_campaign_end_to_end(tmp_path, scanner_name):
-    """data/<scanner> campaign -> stmid fit -> plant_frf.csv -> stmid pimap --frf:
-    the curves from the measured (simulated, noisy, 400-600 point) plant agree with
+    """tests/data/campaigns/<scanner> campaign -> stmid fit -> plant_frf.csv -> stmid pimap --frf:
+    the curves from the measured (formula-made, noisy, 400-600 point) plant agree with
     the generating model's: stability within 1 %, ringing and bandwidth within 7 %
     (the measured grid samples the resonance peaks coarsely)."""
     from pathlib import Path
@@ -140,7 +140,7 @@ def test_example_campaign_end_to_end(tmp_path, scanner_name):
 
     root = Path(__file__).resolve().parents[1]
     fit_dir = tmp_path / "fit"
-    assert main(["fit", str(root / "data" / scanner_name), "--out", str(fit_dir)]) == 0
+    assert main(["fit", str(root / "tests" / "data" / "campaigns" / scanner_name), "--out", str(fit_dir)]) == 0
     js, png = tmp_path / "p.json", tmp_path / "p.png"
     assert main(["pimap", "--frf", str(fit_dir / "plant_frf.csv"), "--channel", "G", "--json", str(js),
                  "--out", str(png), "--wc-min", "1e3", "--wc-max", "1e5", "--n-wc", "3"]) == 0

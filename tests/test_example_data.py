@@ -1,0 +1,70 @@
+"""The example campaigns in data/ (made by the simulator, scripts/make_example_data.py).
+
+* They are what the script makes: a fresh simulation of Pyadkin with the
+  script's seed and dialects equals the committed files (rtol 1e-8: the
+  files carry 11 significant digits).
+* ``stmid fit`` recovers each one's ``truth_model.json`` (the small-signal
+  plant the simulator was built from) within the fitting issue's tolerances,
+  with chi2/dof near 1 (the stated variances are the simulated scatter).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _fit_data import assert_recovers
+
+from stmid.fit import FitWarning, fit_plant
+from stmid.io.campaign import load_campaign
+from stmid.io.modelfile import read_model
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "data"
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location("make_example_data", ROOT / "scripts" / "make_example_data.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_dialects_differ_between_campaigns():
+    """Three analyzer styles: comma CSV, German CSV for Pyadkin's u sweep,
+    tab-separated real/imag in kHz for Omicron."""
+    assert "Frequency (Hz),Magnitude (dB),Phase (deg),Coherence" in (DATA / "lyding" / "u2y.csv").read_text()
+    assert "Frequenz (Hz);Betrag (dB);Phase (°);Kohärenz" in (DATA / "pyadkin" / "u2y.csv").read_text("utf-8")
+    assert "Frequency (kHz)\tReal\tImag\tCoherence" in (DATA / "omicron" / "u2y.txt").read_text()
+
+
+def test_pyadkin_is_what_the_script_makes(tmp_path):
+    script = _script()
+    from stmid.sim.campaign import simulate_campaign
+
+    simulate_campaign(tmp_path / "p", scanner="pyadkin", seed=script.SEED, dialect=script.DIALECTS["pyadkin"])
+    fresh, kept = load_campaign(tmp_path / "p"), load_campaign(DATA / "pyadkin")
+    for key in ("r2y", "r2w", "u2y", "u2w"):
+        a, b = fresh.frf(key), kept.frf(key)
+        np.testing.assert_allclose(a.f_hz, b.f_hz, rtol=1e-10, atol=0)
+        np.testing.assert_allclose(a.h, b.h, rtol=1e-8, atol=0, err_msg=key)
+    manifest = (DATA / "pyadkin" / "campaign.toml").read_text()
+    assert (tmp_path / "p" / "campaign.toml").read_text() == manifest
+    assert 'noise = "output"' in manifest and "enabled = false" in manifest
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["lyding", "pyadkin", "omicron"])
+def test_fit_recovers_the_simulated_plant(name):
+    """Measured on the committed files: chi2/dof 1.21 (Lyding), 1.19
+    (Pyadkin), 1.12 (Omicron); asserted in [0.8, 1.5]."""
+    est = load_campaign(DATA / name).plant()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)  # isolated disagreeing points down-weighted
+        res = fit_plant(est.g, g1=est.g1, g2=est.g2)
+    assert res.converged
+    assert_recovers(res.model, res.uncertainty, read_model(DATA / name / "truth_model.json"))
+    assert 0.8 <= res.chi2_per_dof <= 1.5
