@@ -1,21 +1,41 @@
-"""Compiled sweep engine: many independent runs of the loop, one per thread at a time.
+"""Compiled sweep engine: the runs of a swept-sine plan, stepped and demodulated.
 
 The per-sample arithmetic is that of :class:`.loop._Stepper` (the lane engine
 of :func:`.loop.run_block`), in the same order of operations, written as
 scalar loops and compiled with numba: a run of a swept-sine point is a few
-thousand to a few hundred thousand samples of an 11-state linear map, nine
+thousand to a few hundred thousand samples of a small linear map, nine
 exponentials (the junction at the Gauss nodes of the interval) and the
 pre-amplifier filter, which is far below numpy's per-call overhead. Runs are
 independent (each starts from its own equilibrium), so they are spread over
 the available threads; the results do not depend on the number of threads
 or on how the runs are grouped.
 
-Steps of sample ``n`` (see :mod:`.loop`): ``y = ln(ADC(V))``, ``e = r - y``,
-``w = clip(ki (c1 e + s) + u)``, ``s += Ts e``, then one interval of the
-mechanics, junction and pre-amplifier gives the node currents and
-``V[n+1] = sum(nodes * w_r) + a V[n] + noise``, clipped at saturation. A run
+Sample ``i`` of a run (see :mod:`.loop`): the injection
+``a env(i) sin(c i)`` (``c = 2 pi f Ts``, raised-cosine fade-in over the
+first ``ramp`` samples) on the log set-point or on the command;
+``y = ln(ADC(V))``, ``e = r - y``, ``w = clip(ki (c1 e + s) + u)``,
+``s += Ts e``; then one interval of the mechanics, junction and
+pre-amplifier gives the node currents and
+``V[i+1] = sum(nodes * w_r) + a V[i] + noise``, clipped at saturation. A run
 stops at its first sample whose largest node current exceeds the crash limit
 (``ln(i/i_d) > crash_log_ratio``, or not finite).
+
+In the measuring windows (after ``n_settle`` samples, ``blocks`` windows of
+``nb`` samples) the engine accumulates the window lock-ins that
+:func:`.sweep._ratios` turns into FRF ratios (the same sums that
+:func:`.sweep._lockins` forms from recorded signals):
+
+====  =====================================================================
+col   lock-in of
+====  =====================================================================
+0, 1  ``y`` (the controller's quantised sequence), plain basis
+2, 3  ``w``, trend-removing basis (:func:`.sweep._sine_fit_basis`)
+4, 5  ``ln(V/V_set)`` of the unquantised ``V`` (at least 1 LSB), plain
+6, 7  ``V/V_set``, plain
+8, 9  the pre-amplifier noise's share of ``V`` over ``V_set``, plain
+10-13 real and imaginary parts of the node currents' per-sample phasor
+      (``rows``) against the plain basis (re.cos, re.sin, im.cos, im.sin)
+====  =====================================================================
 """
 
 from __future__ import annotations
@@ -26,14 +46,18 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["run_jobs", "assign_workers"]
+__all__ = ["run_jobs", "assign_workers", "N_LOCKIN_COLUMNS"]
+
+N_LOCKIN_COLUMNS = 14
 
 
-@numba.njit(cache=True, parallel=True, fastmath=False)
-def _run_jobs(  # pragma: no cover - compiled; checked against the scalar reference in the tests
+@numba.njit(cache=True, parallel=True)
+def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample reference in the tests
     m, nf, iw, w_r, a_pre, inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat, crash_limit,
-    f0, s0, v0, offsets, setpoint, command, dist, noise, rows_re, rows_im, workers,
-    y_out, w_out, v_out, cur_re, cur_im, crash_at, crash_peak,
+    log_sp, v_set, lsb,
+    f0, s0, v0, offsets, is_r, amp, c_arg, ramp, n_settle, nb, woff, boff, plain, trend,
+    dist, noise, rows_re, rows_im, workers,
+    acc, crash_at, crash_peak,
 ):
     n_cols = m.shape[1]
     q1 = n_cols - nf
@@ -48,8 +72,20 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the scalar refere
                 f[i] = f0[j, i]
             s = s0[j]
             v = v0
-            for n in range(offsets[j], offsets[j + 1]):
-                v_out[n] = v
+            nv = 0.0  # noise share of v
+            o = offsets[j]
+            n_total = offsets[j + 1] - o
+            for i in range(n_total):
+                env = 1.0
+                if ramp[j] > 1 and i < ramp[j]:
+                    env = 0.5 * (1.0 - math.cos(math.pi * i / ramp[j]))
+                sig = amp[j] * env * math.sin(c_arg[j] * i)
+                if is_r[j]:
+                    sp = log_sp + sig
+                    u = 0.0
+                else:
+                    sp = log_sp
+                    u = sig
                 if quantise:
                     code = np.rint(v * inv_lsb)
                     code = max(code, 1.0)
@@ -57,48 +93,68 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the scalar refere
                 else:
                     code = max(v * inv_lsb, 1.0)
                 y = math.log(code) + ln_lsb
-                err = setpoint[n] - y
+                err = sp - y
                 w = err * c1
                 w += s
                 w *= ki
-                w += command[n]
+                w += u
                 w = min(max(w, -wlim), wlim)
                 s = s + ts * err
                 f[iw] = w
                 for c in range(n_cols):
                     out[c] = 0.0
-                for i in range(nf):
-                    fi = f[i]
-                    if fi != 0.0:
+                for r in range(nf):
+                    fr = f[r]
+                    if fr != 0.0:
                         for c in range(n_cols):
-                            out[c] += fi * m[i, c]
-                for i in range(nf):
-                    f[i] = out[i]
-                acc = 0.0
+                            out[c] += fr * m[r, c]
+                for r in range(nf):
+                    f[r] = out[r]
+                acc_v = 0.0
                 cre = 0.0
                 cim = 0.0
                 peak = -np.inf
                 bad = False
+                d = dist[o + i]
                 for k in range(q1):
-                    a = math.exp(out[nf + k] + dist[n])
+                    a = math.exp(out[nf + k] + d)
                     if a > peak:
                         peak = a
                     elif a != a:  # nan
                         bad = True
-                    acc += a * w_r[k]
+                    acc_v += a * w_r[k]
                     cre += a * rows_re[j, k]
                     cim += a * rows_im[j, k]
-                v_new = acc + a_pre * v + noise[n]
-                v = min(max(v_new, -vsat), vsat)
-                y_out[n] = y
-                w_out[n] = w
-                cur_re[n] = cre
-                cur_im[n] = cim
                 pk = math.log(peak) if peak > 0.0 else -np.inf
                 if bad or not (pk <= crash_limit):
-                    crash_at[j] = n - offsets[j]
+                    crash_at[j] = i
                     crash_peak[j] = math.nan if bad else pk
                     break
+                if i >= n_settle[j]:
+                    ii = i - n_settle[j]
+                    b = woff[j] + ii // nb[j]
+                    kb = boff[j] + ii % nb[j]
+                    pc = plain[kb, 0]
+                    ps = plain[kb, 1]
+                    acc[b, 0] += y * pc
+                    acc[b, 1] += y * ps
+                    acc[b, 2] += w * trend[kb, 0]
+                    acc[b, 3] += w * trend[kb, 1]
+                    vr = max(v, lsb) / v_set
+                    lv = math.log(vr)
+                    acc[b, 4] += lv * pc
+                    acc[b, 5] += lv * ps
+                    acc[b, 6] += vr * pc
+                    acc[b, 7] += vr * ps
+                    acc[b, 8] += nv / v_set * pc
+                    acc[b, 9] += nv / v_set * ps
+                    acc[b, 10] += cre * pc
+                    acc[b, 11] += cre * ps
+                    acc[b, 12] += cim * pc
+                    acc[b, 13] += cim * ps
+                nv = a_pre * nv + noise[o + i]
+                v_new = acc_v + a_pre * v + noise[o + i]
+                v = min(max(v_new, -vsat), vsat)
 
 
 def assign_workers(lengths: NDArray[np.int64], n_workers: int) -> NDArray[np.int64]:
@@ -126,60 +182,65 @@ def run_jobs(
     stepper_constants: tuple,
     *,
     crash_limit: float,
-    f0: NDArray[np.float64],
-    s0: NDArray[np.float64],
-    v0: float,
-    offsets: NDArray[np.int64],
-    setpoint: NDArray[np.float64],
-    command: NDArray[np.float64],
+    log_setpoint: float,
+    lsb_v: float,
+    runs: dict[str, NDArray],
     dist: NDArray[np.float64],
     noise: NDArray[np.float64],
-    rows: NDArray[np.complex128],
 ) -> dict[str, NDArray]:
-    """Run ``J`` independent runs whose inputs are concatenated.
+    """Step and demodulate ``J`` independent runs.
 
     Parameters
     ----------
     engine
-        ``StmLoop._engine`` (fused matrix ``m``, ``nf``, ``iw``, ``w_r``, ``a_pre``).
+        ``StmLoop._engine`` (fused matrix ``m``, ``nf``, ``iw``, ``w_r``,
+        ``a_pre``, ``v_set``).
     stepper_constants
         ``(inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat)`` of the loop.
     crash_limit
         Largest ``ln(i/i_d)`` before a run counts as a tip crash.
-    f0, s0, v0
-        Initial linear state (J, nF), integrator (J,) and pre-amplifier output (V).
-    offsets
-        (J + 1,) start of each run in the flat arrays.
-    setpoint, command, dist, noise
-        Flat inputs (nepers, V, nepers, V).
-    rows
-        (J, q + 1) complex weights turning the node currents into each run's
-        demodulation phasor per sample.
+    log_setpoint
+        ``ln(R i_d)``.
+    lsb_v
+        A/D step (V): the analog ``V`` is floored there before its log.
+    runs
+        Per-run arrays: ``offsets`` (J + 1, into ``dist``/``noise``),
+        ``f0`` (J, nF), ``s0`` (J,), ``is_r``, ``amp``, ``c_arg``, ``ramp``,
+        ``n_settle``, ``nb`` (J,), ``woff`` (J + 1, into the windows),
+        ``boff`` (J + 1, into the bases), ``plain`` and ``trend`` (sum nb, 2)
+        lock-in weights, ``rows`` (J, q + 1) complex node weights.
+    dist, noise
+        Flat ``k (d0 + h)`` (nepers) and pre-amplifier noise (V) per sample.
 
     Returns
     -------
     dict
-        Flat ``y``, ``w``, ``v``, complex ``cur``; per run ``crash_at``
-        (sample index of the crash in the run, -1 if none) and ``crash_peak``.
+        ``lockins`` (windows, 14) accumulated sums (module docstring),
+        ``crash_at`` (J,) sample of the crash in the run (-1 if none) and
+        ``crash_peak`` (J,) its ``ln(i/i_d)``.
     """
     inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat = stepper_constants
-    total = int(offsets[-1])
+    offsets = np.ascontiguousarray(runs["offsets"], dtype=np.int64)
     n_jobs = offsets.size - 1
-    y = np.empty(total)
-    w = np.empty(total)
-    v = np.empty(total)
-    cur_re = np.empty(total)
-    cur_im = np.empty(total)
+    acc = np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS))
     crash_at = np.full(n_jobs, -1, dtype=np.int64)
     crash_peak = np.zeros(n_jobs)
     workers = assign_workers(np.diff(offsets), numba.get_num_threads())
+    rows = runs["rows"]
     _run_jobs(
         np.ascontiguousarray(engine["m"]), int(engine["nf"]), int(engine["iw"]), np.ascontiguousarray(engine["w_r"]),
         float(engine["a_pre"]), float(inv_lsb), float(ln_lsb), float(qmax), bool(quantise), float(ki), float(c1),
         float(ts), float(wlim), float(vsat), float(crash_limit),
-        np.ascontiguousarray(f0, dtype=float), np.ascontiguousarray(s0, dtype=float), float(v0),
-        np.ascontiguousarray(offsets, dtype=np.int64), setpoint, command, dist, noise,
+        float(log_setpoint), float(engine["v_set"]), float(lsb_v),
+        np.ascontiguousarray(runs["f0"], dtype=float), np.ascontiguousarray(runs["s0"], dtype=float),
+        float(engine["v_set"]), offsets,
+        np.ascontiguousarray(runs["is_r"], dtype=np.bool_), np.ascontiguousarray(runs["amp"], dtype=float),
+        np.ascontiguousarray(runs["c_arg"], dtype=float), np.ascontiguousarray(runs["ramp"], dtype=np.int64),
+        np.ascontiguousarray(runs["n_settle"], dtype=np.int64), np.ascontiguousarray(runs["nb"], dtype=np.int64),
+        np.ascontiguousarray(runs["woff"], dtype=np.int64), np.ascontiguousarray(runs["boff"], dtype=np.int64),
+        np.ascontiguousarray(runs["plain"], dtype=float), np.ascontiguousarray(runs["trend"], dtype=float),
+        np.ascontiguousarray(dist, dtype=float), np.ascontiguousarray(noise, dtype=float),
         np.ascontiguousarray(rows.real), np.ascontiguousarray(rows.imag), workers,
-        y, w, v, cur_re, cur_im, crash_at, crash_peak,
+        acc, crash_at, crash_peak,
     )
-    return {"y": y, "w": w, "v": v, "cur": cur_re + 1j * cur_im, "crash_at": crash_at, "crash_peak": crash_peak}
+    return {"lockins": acc, "crash_at": crash_at, "crash_peak": crash_peak}

@@ -19,9 +19,10 @@ discretisation of ``G(s)`` (with its delay) up to the quadrature error, below
 that discrete-time truth.
 
 Speed: the loop is sequential in time, so it is vectorised across *lanes*:
-independent runs (e.g. frequency points of a sweep) stepped together, one
-matrix product per sample for the whole linear state (mechanics and the delay
-line). See :func:`run_block`.
+independent runs stepped together, one matrix product per sample for the
+whole linear state (mechanics and the delay line). See :func:`run_block`
+(recordings, scans, self-tuning). Swept-sine experiments use the compiled
+engine of :mod:`.kernel`, which does the same per-sample arithmetic.
 """
 
 from __future__ import annotations
@@ -370,16 +371,14 @@ class LaneState:
 
 @dataclass(frozen=True)
 class BlockOutput:
-    """Recorded signals of a block: ``y`` (ln of the quantised V), ``w``
-    (command, V) and ``v`` (the pre-amplifier output V at the sampling
-    instants, before the A/D), shape (C, L), and ``nodes`` (L, C, q + 1), the
-    current ``i/i_d`` at the Gauss nodes of each sampling interval and at its
-    end (for crash detection and the analog lock-in)."""
+    """Recorded signals of a block: ``y`` (ln V) and ``w`` (command, V),
+    shape (C, L), and ``nodes`` (L, C, q + 1), the current ``i/i_d`` at the
+    Gauss nodes of each sampling interval and at its end (for crash
+    detection and the analog lock-in)."""
 
     y: NDArray[np.float64]
     w: NDArray[np.float64]
     nodes: NDArray[np.float64]
-    v: NDArray[np.float64]
 
     @property
     def peak_log_ratio(self) -> NDArray[np.float64]:
@@ -539,14 +538,13 @@ def run_block(
     Returns
     -------
     BlockOutput
-        ``y``, ``w``, ``v`` (C, L) and the node currents (L, C, q + 1).
+        ``y``, ``w`` (C, L) and the node currents (L, C, q + 1).
     """
     step = _Stepper(loop)
     n_steps, n_lanes = setpoint.shape
     ts = step.ts
     y_out = np.empty((n_steps, n_lanes))
     w_out = np.empty((n_steps, n_lanes))
-    v_out = np.empty((n_steps, n_lanes))
     nodes_out = np.empty((n_lanes, n_steps, step.n_nodes))
     resets = resets or {}
     f, s, v = st.f, st.s, st.v
@@ -556,7 +554,6 @@ def run_block(
                 st.f, st.s, st.v = f, s, v
                 loop.reset_lanes(st, *resets[i])
                 f, s, v = st.f, st.s, st.v
-            v_out[i] = v
             y = step.measure(v)
             err = setpoint[i] - y
             w = step.command(err, s, command[i])
@@ -566,7 +563,7 @@ def run_block(
             y_out[i] = y
             w_out[i] = w
     st.f, st.s, st.v = f, s, v
-    return BlockOutput(y_out, w_out, nodes_out, v_out)
+    return BlockOutput(y_out, w_out, nodes_out)
 
 
 @dataclass(frozen=True)

@@ -2,9 +2,12 @@
 
 One frequency point at a time, one sample at a time, from the sampled path's
 own matrices (``phi``, ``gam_old``, ``gam_new``, node maps) and an explicit
-delay line, without the fused lane matrix of :func:`.loop.run_block`. It is
-slow (tens of microseconds per sample) and exists to check the batched engine
-(tests) and to measure its speed-up (``benchmarks/bench_sim.py``).
+delay line, without the fused matrix of :func:`.loop.run_block` and
+:mod:`.kernel`, recording the signals and demodulating them afterwards
+(:func:`.sweep._lockins`, numpy) where the kernel accumulates its lock-ins
+while stepping. It is slow (tens of microseconds per sample) and exists to
+check the compiled engine (tests) and to measure its speed-up
+(``benchmarks/bench_sim.py``).
 """
 
 from __future__ import annotations

@@ -199,37 +199,65 @@ class SweepResult:
     jobs: tuple[Job, ...] = field(repr=False, default=())
 
 
+def _job_disturbance(loop: StmLoop, job: Job) -> NDArray[np.float64]:
+    """``k (d0 + h)`` (nepers) at the run's samples, and so its timeline."""
+    t = job.t_start_s + np.arange(job.n_total) * loop.ts_s
+    return loop.junction.k_per_a * loop.disturbance_a(t)
+
+
+def _job_noise(loop: StmLoop, job: Job, seed: int | None) -> NDArray[np.float64]:
+    """Pre-amplifier noise (V) of the run, its own stream seeded by ``(seed, run)``."""
+    std = loop._engine["noise_std_v"]
+    if std <= 0:
+        return np.zeros(job.n_total)
+    rng = np.random.default_rng(None if seed is None else [int(seed), job.index])
+    return rng.standard_normal(job.n_total) * std
+
+
+def _job_w0(loop: StmLoop, job: Job) -> float:
+    """Equilibrium command at the run's start (holds the gap against the drift so far)."""
+    return float(loop.equilibrium_command_v(loop.disturbance_a(np.array([job.t_start_s])))[0])
+
+
+def _phasor_row(loop: StmLoop, job: Job) -> NDArray[np.complex128]:
+    """(q + 1,) weights turning a sample's node currents into the continuous
+    lock-in's phasor over that sampling interval (last node: the interval's
+    end, weight 0)."""
+    p = loop.path
+    row = np.zeros(p.sigma_s.size + 1, dtype=complex)
+    row[:-1] = p.weights_s / loop.ts_s * np.exp(-1j * TWO_PI * job.f_hz * p.sigma_s)
+    return row
+
+
+def _injection(loop: StmLoop, job: Job) -> NDArray[np.float64]:
+    """The run's sine ``a env(i) sin(2 pi f Ts i)``, fading in with a raised
+    cosine over the first half of the settling time."""
+    n = job.n_total
+    idx = np.arange(n)
+    env = np.ones(n)
+    ramp = job.n_settle // 2
+    if ramp > 1:
+        env[:ramp] = 0.5 * (1.0 - np.cos(np.pi * idx[:ramp] / ramp))
+    return job.amplitude * env * np.sin(TWO_PI * job.f_hz * loop.ts_s * idx)
+
+
 class _JobData:
-    """Inputs and recordings of a running job."""
+    """Inputs and recordings of one run stepped sample by sample (the
+    reference path, :mod:`.scalar`)."""
 
     def __init__(self, loop: StmLoop, job: Job, seed: int | None) -> None:
         n = job.n_total
-        ts = loop.ts_s
-        idx = np.arange(n)
-        env = np.ones(n)
-        ramp = job.n_settle // 2
-        if ramp > 1:
-            env[:ramp] = 0.5 * (1.0 - np.cos(np.pi * idx[:ramp] / ramp))
-        sig = job.amplitude * env * np.sin(TWO_PI * job.f_hz * ts * idx)
+        sig = _injection(loop, job)
         self.setpoint = loop.log_setpoint + (sig if job.injection == "r" else 0.0) + np.zeros(n)
         self.command = sig if job.injection == "u" else np.zeros(n)
-        t = job.t_start_s + idx * ts
-        self.dist = loop.junction.k_per_a * loop.disturbance_a(t)
-        self.w0 = float(loop.equilibrium_command_v(loop.disturbance_a(np.array([job.t_start_s])))[0])
-        std = loop._engine["noise_std_v"]
-        if std > 0:
-            rng = np.random.default_rng(None if seed is None else [int(seed), job.index])
-            self.noise = rng.standard_normal(n) * std
-        else:
-            self.noise = np.zeros(n)
+        self.dist = _job_disturbance(loop, job)
+        self.w0 = _job_w0(loop, job)
+        self.noise = _job_noise(loop, job, seed)
         self.y = np.empty(n)
         self.w = np.empty(n)
         self.v = np.empty(n)
         self.cur = np.empty(n, dtype=complex)
-        p = loop.path
-        row = np.zeros(p.sigma_s.size + 1, dtype=complex)
-        row[:-1] = p.weights_s / ts * np.exp(-1j * TWO_PI * job.f_hz * p.sigma_s)
-        self.phasor_row = row
+        self.phasor_row = _phasor_row(loop, job)
 
 
 def _sine_fit_basis(arg: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -249,8 +277,34 @@ def _sine_fit_basis(arg: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([rows[0], -rows[1]], axis=1)
 
 
-def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """Per-window ratios (Y_b / R, W_b / R) of a finished run, shape (blocks,) each.
+def _bases(loop: StmLoop, job: Job) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(nb, 2) plain lock-in weights (Re, Im of ``(2/nb) exp(-j arg)``) and
+    the trend-removing ones (:func:`_sine_fit_basis`) of the run's windows."""
+    nb = job.n_block
+    arg = TWO_PI * job.f_hz * loop.ts_s * (job.n_settle + np.arange(nb))
+    plain = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)
+    return plain, _sine_fit_basis(arg)
+
+
+def _lockins(loop: StmLoop, job: Job, d: _JobData) -> NDArray[np.float64]:
+    """(blocks, 14) window lock-ins of a recorded run, the columns of
+    :mod:`.kernel` (which accumulates the same sums while stepping)."""
+    n0, nb, a = job.n_settle, job.n_block, job.blocks
+    sl = slice(n0, n0 + a * nb)
+    plain, trend = _bases(loop, job)
+    v_set = loop._engine["v_set"]
+    v_rel = np.maximum(d.v, loop.adc.lsb_v) / v_set
+    noise_v = scipy.signal.lfilter([0.0, 1.0], [1.0, -loop._engine["a_pre"]], d.noise)
+    cols = [
+        (d.y, plain), (d.w, trend), (np.log(v_rel), plain), (v_rel, plain), (noise_v / v_set, plain),
+        (d.cur.real, plain), (d.cur.imag, plain),
+    ]
+    return np.hstack([x[sl].reshape(a, nb) @ b for x, b in cols])
+
+
+def _ratios(loop: StmLoop, job: Job, lk: NDArray[np.float64], record: Record) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """Per-window ratios (Y_b / R, W_b / R) of a finished run, shape (blocks,)
+    each, from its window lock-ins ``lk`` (:func:`_lockins`).
 
     Digital: lock-in of the sequences ``y[n]``, ``w[n]`` (A/D-quantised).
     Analog: the held command's continuous lock-in is ``z(jw)`` times the
@@ -261,45 +315,31 @@ def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[N
     ``Y = Y_d V_a / V_d``, with ``V_a = P0(jw)`` times the continuous
     lock-in of ``i(t)/i_d`` (Gauss nodes of every interval) plus the lock-in
     of the pre-amplifier noise's share of ``V`` (the analog output carries
-    that noise). In the small-signal limit this is exactly ``V_a / V_set``
-    (``u2y/u2w = G``); for large signals it keeps the logarithm's
-    nonlinearity and removes only the sampling's aliasing.
+    that noise; the loop's own filter, saturation aside). In the small-signal
+    limit this is exactly ``V_a / V_set`` (``u2y/u2w = G``); for large
+    signals it keeps the logarithm's nonlinearity and removes only the
+    sampling's aliasing.
 
     The ``w`` lock-in also fits and removes a linear trend per window
     (:func:`_sine_fit_basis`): ``w`` carries the slow ramp that holds the gap
     against drift.
     """
-    ts = loop.ts_s
-    n0, nb, a = job.n_settle, job.n_block, job.blocks
-    sl = slice(n0, n0 + a * nb)
-    arg = TWO_PI * job.f_hz * ts * (n0 + np.arange(nb))
-    basis = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)  # (nb, 2): Re, Im of exp(-j arg)
-    trend_basis = _sine_fit_basis(arg)
     ref = -1j * job.amplitude  # phasor of amplitude * sin
-
-    def lockin(x: NDArray[np.float64], b: NDArray[np.float64] = basis) -> NDArray[np.complex128]:
-        p = x[sl].reshape(a, nb) @ b
-        return p[:, 0] + 1j * p[:, 1]
-
-    yb, wb = lockin(d.y) / ref, lockin(d.w, trend_basis) / ref
+    ph = lk[:, 0::2] + 1j * lk[:, 1::2]  # (blocks, 7): y, w, ln v, v, noise, cur.re, cur.im
+    wb = ph[:, 1] / ref
     if record == "digital":
-        return yb, wb
-    v_set = loop._engine["v_set"]
-    # the analyzer sees V before the A/D: no quantisation (at least 1 LSB, as the A/D)
-    v_rel = np.maximum(d.v, loop.adc.lsb_v) / v_set
-    yb = lockin(np.log(v_rel)) / ref
-    v_d = lockin(v_rel)
-    cur = d.cur[sl].reshape(a, nb)
-    re, im = cur.real @ basis, cur.imag @ basis  # (a, 2) each; basis holds Re, Im of exp(-j arg)
-    v_a = (re[:, 0] - im[:, 1]) + 1j * (re[:, 1] + im[:, 0])
+        return ph[:, 0] / ref, wb
+    v_a = (lk[:, 10] - lk[:, 13]) + 1j * (lk[:, 11] + lk[:, 12])  # continuous lock-in of i/i_d
     if loop.preamp.pole_hz is not None:
         v_a = v_a / (1.0 + 1j * job.f_hz / loop.preamp.pole_hz)
-    # the pre-amplifier's own noise is part of its analog output: its share of
-    # V[k], relative to V_set (V[k+1] = a V[k] + ... + noise[k], the loop's
-    # own filter; saturation aside)
-    noise_v = scipy.signal.lfilter([0.0, 1.0], [1.0, -loop._engine["a_pre"]], d.noise)
-    v_a = v_a + lockin(noise_v / v_set)
-    return yb * (v_a / v_d), wb * complex(zoh_response(np.array([job.f_hz]), ts)[0])
+    v_a = v_a + ph[:, 4]
+    yb = ph[:, 2] / ref
+    return yb * (v_a / ph[:, 3]), wb * complex(zoh_response(np.array([job.f_hz]), loop.ts_s)[0])
+
+
+def _demodulate(loop: StmLoop, job: Job, d: _JobData, record: Record) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """:func:`_ratios` of a recorded run (the reference path)."""
+    return _ratios(loop, job, _lockins(loop, job, d), record)
 
 
 def _stats(hb: NDArray[np.complex128]) -> tuple[complex, float, float]:
@@ -366,6 +406,7 @@ def run_sweep(
     crash: tuple[float, Job, float] | None = None
     results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
     done_work = 0
+    basis_cache: dict[tuple[float, int, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
     # batches of similar length (longest first), so the threads stay balanced
     order = sorted(jobs, key=lambda j: -j.n_total)
     k = 0
@@ -377,31 +418,43 @@ def run_sweep(
             batch.append(order[k])
             size += order[k].n_total
             k += 1
-        data = [_JobData(loop, job, seed) for job in batch]
-        offsets = np.zeros(len(batch) + 1, dtype=np.int64)
-        offsets[1:] = np.cumsum([job.n_total for job in batch])
+        for job in batch:  # the r and u sweeps and the runs of a split point share their windows
+            key = (job.f_hz, job.n_settle, job.n_block)
+            if key not in basis_cache:
+                basis_cache[key] = _bases(loop, job)
+        bases = [basis_cache[(job.f_hz, job.n_settle, job.n_block)] for job in batch]
+        w0 = np.array([_job_w0(loop, job) for job in batch])
+        runs = {
+            "offsets": np.concatenate([[0], np.cumsum([job.n_total for job in batch])]),
+            "f0": np.outer(w0, e["f_unit"]),
+            "s0": w0 / loop.pi.ki,
+            "is_r": np.array([job.injection == "r" for job in batch]),
+            "amp": np.array([job.amplitude for job in batch]),
+            "c_arg": np.array([TWO_PI * job.f_hz * loop.ts_s for job in batch]),
+            "ramp": np.array([job.n_settle // 2 for job in batch]),
+            "n_settle": np.array([job.n_settle for job in batch]),
+            "nb": np.array([job.n_block for job in batch]),
+            "woff": np.concatenate([[0], np.cumsum([job.blocks for job in batch])]),
+            "boff": np.concatenate([[0], np.cumsum([job.n_block for job in batch])]),
+            "plain": np.concatenate([b[0] for b in bases]),
+            "trend": np.concatenate([b[1] for b in bases]),
+            "rows": np.stack([_phasor_row(loop, job) for job in batch]),
+        }
         out = run_jobs(
-            e, constants, crash_limit=loop.junction.crash_log_ratio,
-            f0=np.outer([d.w0 for d in data], e["f_unit"]),
-            s0=np.array([d.w0 for d in data]) / loop.pi.ki,
-            v0=e["v_set"],
-            offsets=offsets,
-            setpoint=np.concatenate([d.setpoint for d in data]),
-            command=np.concatenate([d.command for d in data]),
-            dist=np.concatenate([d.dist for d in data]),
-            noise=np.concatenate([d.noise for d in data]),
-            rows=np.stack([d.phasor_row for d in data]),
+            e, constants, crash_limit=loop.junction.crash_log_ratio, log_setpoint=loop.log_setpoint,
+            lsb_v=loop.adc.lsb_v, runs=runs,
+            dist=np.concatenate([_job_disturbance(loop, job) for job in batch]),
+            noise=np.concatenate([_job_noise(loop, job, seed) for job in batch]),
         )
-        for b, (job, d) in enumerate(zip(batch, data)):
+        for b, job in enumerate(batch):
             at = int(out["crash_at"][b])
             if at >= 0:
                 t_crash = job.t_start_s + at * loop.ts_s
                 if crash is None or t_crash < crash[0]:
                     crash = (t_crash, job, float(out["crash_peak"][b]))
                 continue
-            sl = slice(offsets[b], offsets[b + 1])
-            d.y, d.w, d.v, d.cur = out["y"][sl], out["w"][sl], out["v"][sl], out["cur"][sl]
-            results[job.index] = _demodulate(loop, job, d, record)
+            lk = out["lockins"][runs["woff"][b]:runs["woff"][b + 1]]
+            results[job.index] = _ratios(loop, job, lk, record)
         done_work += size
         if progress is not None:
             progress(min(1.0, done_work / total_work))
