@@ -82,3 +82,30 @@ def test_bad_input_exits_2(tmp_path, capsys, args, text):
     err = capsys.readouterr().err
     assert text in err and err.count("\n") == 1
     assert not (tmp_path / "o").exists()
+
+
+def test_dialects_read_back_alike(tmp_path, capsys):
+    """The same seeded run written as comma CSV, German CSV and tab real/imag
+    in kHz (*.txt): load_campaign reads identical responses back (the files
+    carry 11 significant digits: rtol 1e-9 on magnitude, 1e-9 rad on phase)."""
+    import numpy as np
+
+    from stmid.io.campaign import load_campaign
+
+    plan = tmp_path / "plan.toml"
+    plan.write_text(SMALL_PLAN)
+    loaded = {}
+    for dialect in ("setup-block", "german", "tab-reim-khz"):
+        out = tmp_path / dialect
+        assert main(["simulate", "--scanner", "pyadkin", "--plan", str(plan), "--seed", "2",
+                     "--dialect", dialect, "--out", str(out)]) == 0
+        loaded[dialect] = load_campaign(out)
+    assert (tmp_path / "tab-reim-khz" / "u2y.txt").is_file()
+    assert "Betrag (dB)" in (tmp_path / "german" / "u2y.csv").read_text(encoding="utf-8")
+    ref = loaded["setup-block"]
+    for dialect in ("german", "tab-reim-khz"):
+        for key in ("r2y", "r2w", "u2y", "u2w"):
+            a, b = loaded[dialect].frf(key), ref.frf(key)
+            np.testing.assert_allclose(np.abs(a.h), np.abs(b.h), rtol=1e-9, atol=0)
+            np.testing.assert_allclose(np.angle(a.h / b.h), 0.0, rtol=0, atol=1e-9)
+            np.testing.assert_allclose(a.coherence, b.coherence, rtol=1e-9, atol=0)

@@ -118,3 +118,14 @@ def test_too_large_amplitude_is_flagged_as_g1_not_g2(tmp_path):
         out[a_u] = agreement(load_campaign(tmp_path / str(a_u)).plant())
     assert out[2e-5].n_beyond == 0 and out[2e-5].median_db < 0.1  # noise level: 0.04 dB
     assert out[2e-3].n_beyond == 8 and out[2e-3].median_db > 1.0
+
+
+@pytest.mark.parametrize("dialect", [{"x": "german"}, {"u": "excel"}])
+def test_unknown_dialect_is_an_input_error(tmp_path, dialect):
+    from stmid.errors import InputError
+
+    plan = SweepPlan((Band(f_start_hz=500.0, f_stop_hz=600.0, points=2, amplitude_r=0.05, amplitude_u=2e-5),),
+                     averages=2)
+    with pytest.raises(InputError, match="dialect for sweep"):
+        simulate_campaign(tmp_path / "c", scanner="pyadkin", plan=plan, dialect=dialect)
+    assert not (tmp_path / "c").exists()

@@ -33,7 +33,7 @@ from .campaign import MANIFEST, campaign_toml
 from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
 from .files import read_text_file
 
-__all__ = ["write_simulated_campaign", "read_plan", "FRF_FILES"]
+__all__ = ["write_simulated_campaign", "read_plan", "file_dialects", "FRF_FILES"]
 
 FRF_FILES = {"r2y": "r2y.csv", "r2w": "r2w.csv", "u2y": "u2y.csv", "u2w": "u2w.csv"}
 
@@ -44,6 +44,25 @@ def read_plan(path: str | os.PathLike[str]):
 
     p = Path(path)
     return parse_plan(read_text_file(p, what="plan file"), path=p)
+
+
+def file_dialects(dialects: Mapping[str, str] | None) -> dict[str, ExportDialect]:
+    """Dialect of each FRF file from one per sweep (``{"r": ..., "u": ...}``,
+    a missing sweep gets ``"setup-block"``).
+
+    Raises
+    ------
+    InputError
+        A key other than ``"r"``/``"u"`` or an unknown dialect.
+    """
+    dialects = dict(dialects or {})
+    for sweep, dialect in dialects.items():
+        if sweep not in ("r", "u") or dialect not in DIALECTS:
+            raise InputError(
+                f"dialect for sweep {sweep!r}: {dialect!r}",
+                expected="sweep 'r' or 'u' and one of " + ", ".join(DIALECTS),
+            )
+    return {key: dialects.get(key[0], "setup-block") for key in FRF_FILES}
 
 
 def write_simulated_campaign(
@@ -90,14 +109,7 @@ def write_simulated_campaign(
         Export dialect per sweep, ``{"r": ..., "u": ...}`` (a missing sweep
         gets ``"setup-block"``).
     """
-    dialects = dict(dialects or {})
-    for sweep, dialect in dialects.items():
-        if sweep not in ("r", "u") or dialect not in DIALECTS:
-            raise InputError(
-                f"dialect for sweep {sweep!r}: {dialect!r}",
-                expected="sweep 'r' or 'u' and one of " + ", ".join(DIALECTS),
-            )
-    chosen = {key: dialects.get(key[0], "setup-block") for key in FRF_FILES}
+    chosen = file_dialects(dialects)
     files = {key: key + DIALECT_SUFFIX[d] for key, d in chosen.items()}
     experiment: dict[str, object] = {
         "simulated_time_s": float(simulated_time_s),

@@ -60,8 +60,10 @@ def simulate_campaign(
     TipCrash
         The plan crashed the tip; nothing is written.
     """
-    from ..io.simulated import write_simulated_campaign
+    from ..io.simulated import file_dialects, write_simulated_campaign
 
+    dialects = {"r": dialect, "u": dialect} if isinstance(dialect, str) else dict(dialect)
+    file_dialects(dialects)  # bad names fail before the simulation, not after
     model = reference_scanner(scanner) if isinstance(scanner, str) else scanner
     name = scanner if isinstance(scanner, str) else (model.name or "model")
     loop = loop or StmLoop.from_model(model)
@@ -92,6 +94,6 @@ def simulate_campaign(
         seed=seed,
         setup=setup,
         hold_enabled=record == "digital",
-        dialects={"r": dialect, "u": dialect} if isinstance(dialect, str) else dialect,
+        dialects=dialects,
     )
     return result
