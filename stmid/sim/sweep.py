@@ -358,7 +358,7 @@ def run_sweep(
     plan: SweepPlan,
     *,
     seed: int | None = 0,
-    batch_samples: int = 2_000_000,
+    batch_samples: int = 500_000,
     record: Record = "analog",
     progress: Callable[[float], None] | None = None,
 ) -> SweepResult:
