@@ -177,3 +177,15 @@ def test_earliest_crash_on_the_timeline_is_reported():
     assert u_low.t_start_s <= err.t_s < u_low.t_start_s + u_low.n_total / loop.fs_hz
     assert err.gap_a < 2.0
     assert "amplitude_u of band low" in err.why
+
+
+def test_progress_runs_from_zero_to_one():
+    """The progress callback sees 0 before the first batch, then the fraction
+    of samples done after each batch, ending at exactly 1."""
+    loop = StmLoop.from_model(pyadkin())
+    plan = SweepPlan(PLAN.bands[1:4], averages=2)
+    seen = []
+    res = run_sweep(loop, plan, seed=1, batch_samples=20_000, progress=seen.append)
+    assert seen[0] == 0.0 and seen[-1] == 1.0 and len(seen) > 3
+    assert np.all(np.diff(seen) > 0)
+    assert res.samples == sum(j.n_total for j in res.jobs)

@@ -406,6 +406,8 @@ def run_sweep(
     crash: tuple[float, Job, float] | None = None
     results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
     done_work = 0
+    if progress is not None:
+        progress(0.0)  # before the first batch (which, on a new machine, also compiles the engine)
     basis_cache: dict[tuple[float, int, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
     # batches of similar length (longest first), so the threads stay balanced
     order = sorted(jobs, key=lambda j: -j.n_total)
