@@ -185,7 +185,7 @@ def test_progress_runs_from_zero_to_one():
     loop = StmLoop.from_model(pyadkin())
     plan = SweepPlan(PLAN.bands[1:4], averages=2)
     seen = []
-    res = run_sweep(loop, plan, seed=1, batch_samples=20_000, progress=seen.append)
-    assert seen[0] == 0.0 and seen[-1] == 1.0 and len(seen) > 3
+    res = run_sweep(loop, plan, seed=1, batch_samples=1, progress=seen.append)  # one run per batch
+    assert seen[0] == 0.0 and seen[-1] == 1.0 and len(seen) == len(res.jobs) + 1
     assert np.all(np.diff(seen) > 0)
     assert res.samples == sum(j.n_total for j in res.jobs)
