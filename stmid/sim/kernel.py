@@ -46,6 +46,8 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from .loop import StmLoop, _Stepper
+
 __all__ = ["run_jobs", "assign_workers", "N_LOCKIN_COLUMNS"]
 
 N_LOCKIN_COLUMNS = 14
@@ -55,7 +57,7 @@ N_LOCKIN_COLUMNS = 14
 def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample reference in the tests
     m, nf, iw, w_r, a_pre, inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat, crash_limit,
     log_sp, v_set, lsb,
-    f0, s0, v0, offsets, is_r, amp, c_arg, ramp, n_settle, nb, woff, boff, plain, trend,
+    f0, s0, offsets, is_r, amp, c_arg, ramp, n_settle, nb, woff, boff, plain, trend,
     dist, noise, rows_re, rows_im, workers,
     acc, crash_at, crash_peak,
 ):
@@ -71,7 +73,7 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample re
             for i in range(nf):
                 f[i] = f0[j, i]
             s = s0[j]
-            v = v0
+            v = v_set  # equilibrium: the pre-amplifier at its set-point output
             nv = 0.0  # noise share of v
             o = offsets[j]
             n_total = offsets[j + 1] - o
@@ -178,31 +180,20 @@ def assign_workers(lengths: NDArray[np.int64], n_workers: int) -> NDArray[np.int
 
 
 def run_jobs(
-    engine: dict,
-    stepper_constants: tuple,
+    loop: StmLoop,
     *,
-    crash_limit: float,
-    log_setpoint: float,
-    lsb_v: float,
     runs: dict[str, NDArray],
     dist: NDArray[np.float64],
     noise: NDArray[np.float64],
 ) -> dict[str, NDArray]:
-    """Step and demodulate ``J`` independent runs.
+    """Step and demodulate ``J`` independent runs of ``loop``.
 
     Parameters
     ----------
-    engine
-        ``StmLoop._engine`` (fused matrix ``m``, ``nf``, ``iw``, ``w_r``,
-        ``a_pre``, ``v_set``).
-    stepper_constants
-        ``(inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat)`` of the loop.
-    crash_limit
-        Largest ``ln(i/i_d)`` before a run counts as a tip crash.
-    log_setpoint
-        ``ln(R i_d)``.
-    lsb_v
-        A/D step (V): the analog ``V`` is floored there before its log.
+    loop
+        The :class:`~.loop.StmLoop`: its fused matrix and pre-amplifier
+        filter (``_engine``), A/D, PI and limits (as :class:`.loop._Stepper`
+        holds them), set-point and crash limit.
     runs
         Per-run arrays: ``offsets`` (J + 1, into ``dist``/``noise``),
         ``f0`` (J, nF), ``s0`` (J,), ``is_r``, ``amp``, ``c_arg``, ``ramp``,
@@ -219,7 +210,8 @@ def run_jobs(
         ``crash_at`` (J,) sample of the crash in the run (-1 if none) and
         ``crash_peak`` (J,) its ``ln(i/i_d)``.
     """
-    inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat = stepper_constants
+    e = loop._engine
+    st = _Stepper(loop)
     offsets = np.ascontiguousarray(runs["offsets"], dtype=np.int64)
     n_jobs = offsets.size - 1
     acc = np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS))
@@ -228,12 +220,11 @@ def run_jobs(
     workers = assign_workers(np.diff(offsets), numba.get_num_threads())
     rows = runs["rows"]
     _run_jobs(
-        np.ascontiguousarray(engine["m"]), int(engine["nf"]), int(engine["iw"]), np.ascontiguousarray(engine["w_r"]),
-        float(engine["a_pre"]), float(inv_lsb), float(ln_lsb), float(qmax), bool(quantise), float(ki), float(c1),
-        float(ts), float(wlim), float(vsat), float(crash_limit),
-        float(log_setpoint), float(engine["v_set"]), float(lsb_v),
-        np.ascontiguousarray(runs["f0"], dtype=float), np.ascontiguousarray(runs["s0"], dtype=float),
-        float(engine["v_set"]), offsets,
+        np.ascontiguousarray(st.m), int(st.nf), int(st.iw), np.ascontiguousarray(st.w_r),
+        float(st.a_pre), float(st.inv_lsb), float(st.ln_lsb), float(st.qmax), bool(st.quantise), float(st.ki),
+        float(st.c1), float(st.ts), float(st.wlim), float(st.vsat), float(loop.junction.crash_log_ratio),
+        float(loop.log_setpoint), float(e["v_set"]), float(loop.adc.lsb_v),
+        np.ascontiguousarray(runs["f0"], dtype=float), np.ascontiguousarray(runs["s0"], dtype=float), offsets,
         np.ascontiguousarray(runs["is_r"], dtype=np.bool_), np.ascontiguousarray(runs["amp"], dtype=float),
         np.ascontiguousarray(runs["c_arg"], dtype=float), np.ascontiguousarray(runs["ramp"], dtype=np.int64),
         np.ascontiguousarray(runs["n_settle"], dtype=np.int64), np.ascontiguousarray(runs["nb"], dtype=np.int64),

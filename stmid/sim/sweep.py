@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 from ..errors import InputError, TipCrash
 from ..frd import FrequencyResponse
 from ..units import TWO_PI
-from .loop import StmLoop, _Stepper, zoh_response
+from .loop import StmLoop, zoh_response
 from .plan import Band, SweepPlan
 
 __all__ = ["Job", "build_jobs", "SweepResult", "run_sweep", "default_plan", "FREQ_RTOL", "experiment_time_s"]
@@ -83,6 +83,11 @@ class Job:
     blocks: int
     averages: int
     t_start_s: float
+
+    @property
+    def n_ramp(self) -> int:
+        """Samples of the sine's raised-cosine fade-in: half the settling."""
+        return self.n_settle // 2
 
     @property
     def n_total(self) -> int:
@@ -235,7 +240,7 @@ def _injection(loop: StmLoop, job: Job) -> NDArray[np.float64]:
     n = job.n_total
     idx = np.arange(n)
     env = np.ones(n)
-    ramp = job.n_settle // 2
+    ramp = job.n_ramp
     if ramp > 1:
         env[:ramp] = 0.5 * (1.0 - np.cos(np.pi * idx[:ramp] / ramp))
     return job.amplitude * env * np.sin(TWO_PI * job.f_hz * loop.ts_s * idx)
@@ -399,9 +404,7 @@ def run_sweep(
         raise InputError(f"record must be 'analog' or 'digital', got {record!r}")
     t_wall = time.perf_counter()
     jobs = build_jobs(plan, loop.fs_hz)
-    step = _Stepper(loop)
-    constants = (step.inv_lsb, step.ln_lsb, step.qmax, step.quantise, step.ki, step.c1, step.ts, step.wlim, step.vsat)
-    e = loop._engine
+    f_unit = loop._engine["f_unit"]
     total_work = sum(j.n_total for j in jobs)
     crash: tuple[float, Job, float] | None = None
     results: dict[int, tuple[NDArray[np.complex128], NDArray[np.complex128]]] = {}
@@ -420,20 +423,21 @@ def run_sweep(
             batch.append(order[k])
             size += order[k].n_total
             k += 1
+        bases = []
         for job in batch:  # the r and u sweeps and the runs of a split point share their windows
             key = (job.f_hz, job.n_settle, job.n_block)
             if key not in basis_cache:
                 basis_cache[key] = _bases(loop, job)
-        bases = [basis_cache[(job.f_hz, job.n_settle, job.n_block)] for job in batch]
+            bases.append(basis_cache[key])
         w0 = np.array([_job_w0(loop, job) for job in batch])
         runs = {
             "offsets": np.concatenate([[0], np.cumsum([job.n_total for job in batch])]),
-            "f0": np.outer(w0, e["f_unit"]),
+            "f0": np.outer(w0, f_unit),
             "s0": w0 / loop.pi.ki,
             "is_r": np.array([job.injection == "r" for job in batch]),
             "amp": np.array([job.amplitude for job in batch]),
             "c_arg": np.array([TWO_PI * job.f_hz * loop.ts_s for job in batch]),
-            "ramp": np.array([job.n_settle // 2 for job in batch]),
+            "ramp": np.array([job.n_ramp for job in batch]),
             "n_settle": np.array([job.n_settle for job in batch]),
             "nb": np.array([job.n_block for job in batch]),
             "woff": np.concatenate([[0], np.cumsum([job.blocks for job in batch])]),
@@ -443,8 +447,7 @@ def run_sweep(
             "rows": np.stack([_phasor_row(loop, job) for job in batch]),
         }
         out = run_jobs(
-            e, constants, crash_limit=loop.junction.crash_log_ratio, log_setpoint=loop.log_setpoint,
-            lsb_v=loop.adc.lsb_v, runs=runs,
+            loop, runs=runs,
             dist=np.concatenate([_job_disturbance(loop, job) for job in batch]),
             noise=np.concatenate([_job_noise(loop, job, seed) for job in batch]),
         )
