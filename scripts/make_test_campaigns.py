@@ -51,7 +51,7 @@ import numpy as np
 from stmid.frd import FrequencyResponse
 from stmid.io.atomic import atomic_write_text
 from stmid.io.campaign import campaign_toml
-from stmid.io.dialects import write_analyzer_file
+from stmid.io.dialects import DIALECT_SUFFIX, write_analyzer_file
 from stmid.loop import Hold, PIController, closed_loop_responses
 from stmid.model import ResonantModel
 from stmid.reference import lyding, omicron, pyadkin
@@ -193,7 +193,7 @@ def make_campaign(name: str, sc: Scenario, out: Path) -> None:
     files = {}
     for path in ("r2y", "r2w", "u2y", "u2w"):
         dialect = sc.dialect_r if path[0] == "r" else sc.dialect_u
-        fname = f"{path}.{'txt' if dialect == 'tab-reim-khz' else 'csv'}"
+        fname = path + DIALECT_SUFFIX[dialect]
         files[path] = fname
         setup = {
             "Device": "stmid test-campaign generator (closed-loop formulas, SPEC 2)",

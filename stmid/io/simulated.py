@@ -33,9 +33,10 @@ from .campaign import MANIFEST, campaign_toml
 from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
 from .files import read_text_file
 
-__all__ = ["write_simulated_campaign", "read_plan", "file_dialects", "FRF_FILES"]
+__all__ = ["write_simulated_campaign", "read_plan", "file_dialects", "FRF_KEYS"]
 
-FRF_FILES = {"r2y": "r2y.csv", "r2w": "r2w.csv", "u2y": "u2y.csv", "u2w": "u2w.csv"}
+#: The four FRFs, in the order the manifest's ``[files]`` lists them.
+FRF_KEYS = ("r2y", "r2w", "u2y", "u2w")
 
 
 def read_plan(path: str | os.PathLike[str]):
@@ -62,7 +63,7 @@ def file_dialects(dialects: Mapping[str, str] | None) -> dict[str, ExportDialect
                 f"dialect for sweep {sweep!r}: {dialect!r}",
                 expected="sweep 'r' or 'u' and one of " + ", ".join(DIALECTS),
             )
-    return {key: dialects.get(key[0], "setup-block") for key in FRF_FILES}
+    return {key: dialects.get(key[0], "setup-block") for key in FRF_KEYS}
 
 
 def write_simulated_campaign(
