@@ -41,6 +41,24 @@ def test_simulate_selftune_on(tmp_path):
     assert g.min() >= 1.0 and np.median(g[1000:]) > 1.0
 
 
+def test_simulate_pi_tuned_elsewhere(tmp_path, capsys):
+    # --design-phi-ev 6: the gains and C~_d hold at 6 eV, the line is written at 4 eV, so over an
+    # intact W-H site the law's factor is sqrt(6/4) and the saturation block is [1, 4] times that
+    sim = tmp_path / "sim"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "20", "--seed", "1", "--selftune", "on",
+                 "--design-phi-ev", "6", "--out", str(sim)]) == 0
+    truth = json.loads((sim / "truth.json").read_text())
+    assert truth["design_phi_ev"] == 6.0 and truth["phi_h_ev"] == 4.0
+    np.testing.assert_allclose(truth["gain_factor_limits"], [1.5 ** 0.5, 4 * 1.5 ** 0.5], rtol=1e-12)
+    g = pd.read_csv(sim / "recording.csv", comment="#")["gain_factor"].to_numpy()
+    assert g[1001:].min() >= 1.5 ** 0.5 * (1 - 1e-9)  # after the 20 ms hold at 1
+    capsys.readouterr()
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "5", "--design-phi-ev", "-1",
+                 "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--design-phi-ev" in err[0] and not (tmp_path / "bad").exists()
+
+
 def test_simulate_with_pause_program(tmp_path):
     prog = tmp_path / "p.csv"
     assert main(["litho", "program", "pause", "--start-s", "0.04", "--hold-s", "0.03", "--slope-per-s", "300",

@@ -5,6 +5,7 @@ Truth is the simulator's own record of which site lost its H and when
 """
 
 import collections
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -15,8 +16,8 @@ from stmid.litho.events import LATTICE_NM, analyze_events
 from stmid.litho.online import ExactCount, SpikeCounter
 from stmid.litho.program import pause_program
 from stmid.reference import pyadkin
-from stmid.sim.hdl import HDL_TUNING, HdlSettings, hdl_loop, simulate_hdl
-from stmid.sim.selftune import SelfTuning
+from stmid.sim.hdl import HDL_TUNING, HdlSettings, design_ctilde, hdl_loop, simulate_hdl
+from stmid.sim.selftune import SelfTuning, ctilde_truth
 
 OFF = HdlSettings(tuning=SelfTuning(enabled=False))
 
@@ -126,7 +127,7 @@ def _onset_and_peak(run):
 
 
 @pytest.mark.parametrize("drop_ev", [1.2, 1.4])
-def test_selftune_shortens_spikes_but_not_saturations(lines, drop_ev):
+def test_selftune_matched_pi_shortens_spikes_but_not_saturations(lines, drop_ev):
     # Same seeded lines (noise, thresholds, drops identical), law off and on (HDL_TUNING).
     # Measured, seed 1: mean half-height width 1.248 -> 1.141 ms (1.2 eV), 1.260 -> 1.135 ms
     # (1.4 eV); saturation episodes 6 -> 5 and 30 -> 29. Seeds 1-6 together: 27 -> 28 episodes
@@ -146,6 +147,54 @@ def test_selftune_shortens_spikes_but_not_saturations(lines, drop_ev):
     assert np.nanmean(y0_on - y0_off) > 0.03
     assert np.nanmean((pk_on - y0_on) - (pk_off - y0_off)) < -0.02
     assert np.nanmean(pk_on - pk_off) > 0.0
+
+
+def test_design_barrier_scales_the_loop_and_ctilde_d():
+    # A PI designed at 6 eV writing at 4 eV: the plant's gain is sqrt(4/6) of the model's (eq. 3.16)
+    # and C~_d is the C~ a loop at the 6 eV junction reads (independent loop, no scaling formula).
+    model = pyadkin()
+    tuned_elsewhere = hdl_loop(model, design_phi_ev=6.0)
+    at_design = hdl_loop(model, phi_ev=6.0)
+    f = np.array([10.0, 4000.0])
+    np.testing.assert_allclose(
+        np.abs(tuned_elsewhere.plant_discrete_response(f)),
+        math.sqrt(4.0 / 6.0) * np.abs(at_design.plant_discrete_response(f)), rtol=1e-12)
+    np.testing.assert_allclose(design_ctilde(tuned_elsewhere, 4000.0), ctilde_truth(at_design, 4000.0), rtol=1e-12)
+    np.testing.assert_allclose(design_ctilde(hdl_loop(model), 4000.0), ctilde_truth(hdl_loop(model), 4000.0),
+                               rtol=1e-12)
+
+
+def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
+    # The seed's case (§5.3-5.4): the fixed gains and C~_d come from elsewhere (e.g. imaging, before
+    # the switch to +4 V; the LBH moves with bias, Fig. 4.7), here where the LBH was 6 eV, and the
+    # W-H junction being written has 4 eV. Off, the loop gain is sqrt(4/6) = 0.82 of the design;
+    # on, the law restores it (factor >= sqrt(6/4) = 1.22 over intact W-H, more over the written
+    # sites). 24 lines x 40 dimers, 1.4 eV drop, same draws. Measured, seed 1: saturation episodes
+    # 127 -> 98, samples at the rail 1477 -> 988, half-height width 1.368 -> 1.157 ms; seeds 1-12
+    # of 8 lines: 549 -> 435 episodes, fewer in 12 of 12 (docs/hdl.md). With the PI tuned at the
+    # writing junction the counts are equal (test above).
+    loop6 = hdl_loop(pyadkin(), design_phi_ev=6.0)
+    res = {}
+    for on in (False, True):
+        s = HdlSettings(tuning=replace(HDL_TUNING, enabled=on), phi_drop_ev=1.4)
+        run = simulate_hdl(loop6, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=24, seed=1)
+        widths, sats = [], 0
+        for lane in range(24):
+            ev = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop6.fs_hz, speed_nm_s=s.speed_nm_s,
+                                saturation_y=run.saturation_y)
+            assert abs(ev.count - int(run.count[lane])) <= 1
+            widths += [sp.width_s for sp in ev.spikes]
+            sats += len(ev.saturations)
+        rail = int(np.sum(run.y >= run.saturation_y - 1e-9))
+        res[on] = run, float(np.mean(widths)), sats, rail
+    (off, w_off, n_off, rail_off), (on, w_on, n_on, rail_on) = res[False], res[True]
+    np.testing.assert_allclose(on.factor_limits, (math.sqrt(1.5), 4.0 * math.sqrt(1.5)), rtol=1e-12)
+    hold = int(round(HDL_TUNING.hold_s * loop6.fs_hz))
+    assert np.nanmin(on.gain_factor[hold + 1:]) >= math.sqrt(1.5) * (1 - 1e-12)
+    assert int(on.count.sum()) >= int(off.count.sum()) - 2
+    assert w_on < 0.9 * w_off  # measured 0.846
+    assert n_on <= 0.85 * n_off  # measured 0.772
+    assert rail_on <= 0.8 * rail_off  # measured 0.669
 
 
 def test_only_an_instant_lbh_estimate_would_cut_saturations(loop, lines, monkeypatch):

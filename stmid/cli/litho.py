@@ -58,7 +58,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     m.add_argument("--scanner", required=True, metavar="NAME|MODEL.json", help="lyding, pyadkin, omicron, or a model.json")
     m.add_argument("--dimers", type=int, required=True, help="dimers along the line (sets the run length)")
-    m.add_argument("--selftune", choices=("on", "off"), default="off", help="self-tuning PI (4.16), gain factor within [1, 4] (stmid.sim.hdl.HDL_TUNING; default off)")
+    m.add_argument("--selftune", choices=("on", "off"), default="off",
+                   help="self-tuning PI (4.16), gain factor within [1, 4] times the factor over an intact W-H site "
+                        "(stmid.sim.hdl.HDL_TUNING; default off)")
+    m.add_argument("--design-phi-ev", type=float, metavar="EV",
+                   help="LBH at which the scanner model, the fixed PI gains and C~_d were obtained (default: the "
+                        "writing junction's W-H 4.0 eV); e.g. a PI tuned in imaging, before the switch to +4 V")
     m.add_argument("--program", metavar="PROGRAM.csv", help="setpoint program t_s,setpoint_factor (stmid litho program)")
     m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
     m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
@@ -146,7 +151,9 @@ def run_simulate(args: argparse.Namespace) -> int:
     settings = HdlSettings(speed_nm_s=args.speed_nm_s, threshold_a=args.threshold_na * 1e-9,
                            phi_drop_ev=args.phi_drop_ev)
     settings = replace(settings, tuning=replace(settings.tuning, enabled=args.selftune == "on"))
-    loop = hdl_loop(model)
+    if args.design_phi_ev is not None and not (np.isfinite(args.design_phi_ev) and args.design_phi_ev > 0):
+        raise InputError(f"--design-phi-ev must be a barrier height > 0 eV, got {args.design_phi_ev!r}")
+    loop = hdl_loop(model, design_phi_ev=args.design_phi_ev)
     duration = args.dimers * settings.dimer_time_s
     n = int(round(duration * loop.fs_hz))
     factor = None
@@ -171,10 +178,11 @@ def run_simulate(args: argparse.Namespace) -> int:
         "lattice_nm": settings.lattice_nm,
         "speed_nm_s": settings.speed_nm_s,
         "selftune": args.selftune,
-        "gain_factor_limits": [settings.tuning.factor_min, settings.tuning.factor_max],
+        "gain_factor_limits": [float(v) for v in run.factor_limits],
         "seed": args.seed,
         "threshold_a": settings.threshold_a,
         "phi_h_ev": loop.junction.phi_ev,
+        "design_phi_ev": loop.phi_nominal_ev,
         "phi_drop_ev": settings.phi_drop_ev,
         "saturation_y": run.saturation_y,
         "bias_v": loop.junction.bias_v,

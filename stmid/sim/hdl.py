@@ -135,6 +135,7 @@ __all__ = [
     "HDL_TUNING",
     "HdlRun",
     "HdlSettings",
+    "design_ctilde",
     "hdl_loop",
     "simulate_hdl",
 ]
@@ -169,6 +170,10 @@ class HdlSettings:
         Set-point dither for the C~ estimate (self-tuning on or off).
     tuning
         Self-tuning settings (:class:`~.selftune.SelfTuning`); ``enabled`` switches the law.
+        ``ctilde_d`` defaults to :func:`design_ctilde`. The factor limits are relative to the
+        factor over an intact W-H site, ``C~_d / C~_H`` (1 with the gains designed at the
+        writing junction): the LBH only falls from there, so the applied block is
+        ``[factor_min, factor_max] * C~_d / C~_H``.
     """
 
     lattice_nm: float = 0.384
@@ -198,13 +203,33 @@ class HdlSettings:
         return self.lattice_nm / self.speed_nm_s
 
 
-def hdl_loop(model: ResonantModel, *, phi_ev: float = 4.0, bias_v: float = HDL_BIAS_V,
-             setpoint_a: float = HDL_SETPOINT_A, ki: float | None = None, fs_hz: float = 50_000.0) -> StmLoop:
-    """The loop of ``model`` at the lithography operating point (+4 V, 1.5 nA, W-H LBH ``phi_ev``)."""
+def hdl_loop(model: ResonantModel, *, phi_ev: float = 4.0, design_phi_ev: float | None = None,
+             bias_v: float = HDL_BIAS_V, setpoint_a: float = HDL_SETPOINT_A, ki: float | None = None,
+             fs_hz: float = 50_000.0) -> StmLoop:
+    """The loop of ``model`` at the lithography operating point (+4 V, 1.5 nA, W-H LBH ``phi_ev``).
+
+    ``design_phi_ev`` is the LBH at which ``model`` (and so the fixed PI gains,
+    eq. 3.17, and the self-tuning's ``C~_d``) holds; default ``phi_ev``, a PI
+    tuned at the writing junction. A PI tuned elsewhere, e.g. in imaging before
+    the switch to +4 V (§5.4; the LBH moves with bias, Fig. 4.7, and with the
+    tip, Figs. 4.5-4.6), writes with the loop gain scaled by
+    ``sqrt(phi_ev / design_phi_ev)`` (eq. 3.16).
+    """
     return StmLoop.from_model(
-        model, ki=ki, fs_hz=fs_hz, phi_nominal_ev=phi_ev,
+        model, ki=ki, fs_hz=fs_hz, phi_nominal_ev=phi_ev if design_phi_ev is None else design_phi_ev,
         junction=Junction(phi_ev=phi_ev, bias_v=bias_v, current_setpoint_a=setpoint_a),
     )
+
+
+def design_ctilde(loop: StmLoop, dither_hz: float) -> float:
+    """``C~_d`` (1/V): the ``C~`` at the LBH the loop's fixed gains were designed for.
+
+    ``|G_d(j Omega)|`` at ``loop.phi_nominal_ev``: the junction's value
+    (:func:`~.selftune.ctilde_truth`) scaled by ``sqrt(phi_nominal / phi)``
+    (C~ is proportional to the DC gain, eqs. 3.16 and 4.15), so the law's
+    factor is 1 where the loop has its design gain.
+    """
+    return ctilde_truth(loop, dither_hz) * math.sqrt(loop.phi_nominal_ev / loop.junction.phi_ev)
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,6 +260,9 @@ class HdlRun:
         ``y`` at the pre-amplifier limit (ln V).
     log_setpoint
         ``ln(R i_d)`` at factor 1.
+    factor_limits
+        The gain factor's saturation block as applied: the settings' limits times
+        ``C~_d / C~_H`` (``HdlSettings.tuning``).
     """
 
     t_s: NDArray[np.float64]
@@ -251,6 +279,7 @@ class HdlRun:
     crash_index: NDArray[np.intp]
     saturation_y: float
     log_setpoint: float
+    factor_limits: tuple[float, float]
     settings: HdlSettings
 
     @property
@@ -350,10 +379,14 @@ def simulate_hdl(
 
     r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
     dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
-    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else ctilde_truth(loop, s.dither.hz)
+    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz)
+    # the saturation block acts relative to the factor over an intact W-H site (the highest LBH on
+    # the line), C~_d / C~_H: 1 when the gains were designed at the writing junction
+    f_h = cd / ctilde_truth(loop, s.dither.hz)
+    tuning = replace(s.tuning, ctilde_d=cd, factor_min=s.tuning.factor_min * f_h,
+                     factor_max=s.tuning.factor_max * f_h)
     sat_y = rail_log_v(loop)
-    tuner = LaneTuner(replace(s.tuning, ctilde_d=cd), n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd,
-                      rail_y=sat_y)
+    tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd, rail_y=sat_y)
     state = procedure.start(n_lanes=lanes, fs_hz=fs) if procedure is not None else None
 
     f0 = prog[0] if prog is not None else (state.factor if state is not None else np.ones(lanes))
@@ -419,5 +452,5 @@ def simulate_hdl(
         t_s=t, x_nm=x, y=out["y"], w=out["w"], setpoint_factor=out["factor"], gain_factor=out["g"],
         ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,
         site_x_nm=np.arange(n_sites) * s.lattice_nm, crash_index=crash, saturation_y=sat_y,
-        log_setpoint=loop.log_setpoint, settings=s,
+        log_setpoint=loop.log_setpoint, factor_limits=(tuning.factor_min, tuning.factor_max), settings=s,
     )
