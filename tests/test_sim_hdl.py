@@ -189,7 +189,7 @@ def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
         res[on] = run, float(np.mean(widths)), sats, rail
     (off, w_off, n_off, rail_off), (on, w_on, n_on, rail_on) = res[False], res[True]
     np.testing.assert_allclose(on.factor_limits, (math.sqrt(1.5), 4.0 * math.sqrt(1.5)), rtol=1e-12)
-    hold = int(round(HDL_TUNING.hold_s * loop6.fs_hz))
+    hold = round(HDL_TUNING.hold_s * loop6.fs_hz)
     assert np.nanmin(on.gain_factor[hold + 1:]) >= math.sqrt(1.5) * (1 - 1e-12)
     assert int(on.count.sum()) >= int(off.count.sum()) - 2
     assert w_on < 0.9 * w_off  # measured 0.846

@@ -54,7 +54,7 @@ depends on the current just computed.
 
 **Self-tuning** (eq. 4.16) comes from :mod:`.selftune` with its defaults (4 kHz,
 400 Hz band-pass, ``gamma`` = 300) except the factor's saturation block,
-``[1, 4]`` (:data:`HDL_TUNING`); the set-point dither runs whether the law is
+``[1, 4]`` times the factor over intact W-H (:data:`HDL_TUNING`, below); the set-point dither runs whether the law is
 on or off, so both see the same signals and only the gain factor differs. The
 dither amplitude is not Table 4.1's 10 dB over the pre-amplifier noise: during
 HDL the "noise" at Omega is the spike train. A set-point dither reaches ``y``
@@ -67,39 +67,51 @@ sits there and only 26-28 of 40 dimers get written (seeds 1-3).
 the spike train's 4 kHz content) makes C~ read 191 1/V, the mean over the
 lowered LBH along the line, and the factor ~1.1-1.2.
 
-**Why the factor is held at or above 1.** ``C~_d`` is ``|G_d|`` at the W-H LBH,
-the highest LBH on the line: a removed H only lowers it (§5.3), so
-``C~ > C~_d`` (factor < 1) is never an LBH change, it is a spike's own
-Omega-content leaking into both band-passes (C~ rises towards 1/|K| just after
-each spike: at ``gamma`` 300 the factor's 10th percentile around spikes is
-0.68; at ``gamma`` 2500 the mean C~ doubles, 209 -> 416 1/V, 1 ms after the H
-leaves, and the factor falls to 0.92 on average, exactly when the LBH has
-dropped). Lower gains make saturation worse (a fixed factor 0.7: 41 episodes
-against 30 at 1, 1.4 eV, seed 1), so with the module's ``factor_min`` 0.25 the
-law added saturations: seeds 1-6, 1.4 eV, 247 against 217 off. Projecting the
-factor onto the physically possible range removes that. While ``y`` is at the
-rail the trackers hold (:class:`.selftune.LaneTuner`): a clipped reading has
-no Omega-component. That hold changed no episode count here (C~ moves little
-in 0.2 ms); it keeps the estimator off invalid input.
+**Design barrier.** The fixed PI gains and ``C~_d`` hold where the scanner
+model was obtained, ``design_phi_ev`` (:func:`hdl_loop`; default the writing
+junction's W-H LBH). ``C~_d`` is the ``C~`` there (:func:`design_ctilde`), so
+over an intact W-H site the factor is ``f_H = C~_d / C~_H = sqrt(phi_design /
+phi_H)`` (1 by default).
 
-**Measured**, 8 lines x 40 dimers, seeds 1-6, self-tuning off / on: mean
-half-height spike width 1.251 / 1.128 ms (1.2 eV drop), 1.268 / 1.134 ms
-(1.4 eV) -- shorter, as the seed reports (§5.3); saturation episodes 27 / 28
-and 217 / 222 (per seed 6/5, 3/2, 8/8, 5/7, 4/4, 1/2 and 30/29, 35/33, 42/43,
-45/45, 33/34, 32/38): **not fewer** (seeds 7-12: 19 / 18 and 175 / 179).
-Samples at the rail 205 / 183 and 2515 / 2352, fewer in total but not seed by
-seed.
+**Why the factor is held at or above f_H.** The W-H LBH is the highest on the
+line: a removed H only lowers it (§5.3), so a factor below ``f_H`` is never an
+LBH change, it is a spike's own Omega-content leaking into both band-passes
+(C~ rises towards 1/|K| just after each spike: at ``gamma`` 300 the factor's
+10th percentile around spikes is 0.68; at ``gamma`` 2500 the mean C~ doubles,
+209 -> 416 1/V, 1 ms after the H leaves, and the factor falls to 0.92 on
+average, exactly when the LBH has dropped). Lower gains make saturation worse
+(a fixed factor 0.7: 41 episodes against 30 at 1, 1.4 eV, seed 1), so with the
+module's ``factor_min`` 0.25 the law added saturations: seeds 1-6, 1.4 eV, 247
+against 217 off. The HDL block is therefore ``[1, 4] * f_H``
+(:data:`HDL_TUNING`, relative to ``f_H``). While ``y`` is at the rail the
+trackers hold (:class:`.selftune.LaneTuner`): a clipped reading has no
+Omega-component. That hold changed no episode count here (C~ moves little in
+0.2 ms); it keeps the estimator off invalid input.
 
-**Why not fewer.** The spike peaks 0.26 ms after the H leaves (pre-amplifier
-pole 1.1 kHz). Paired by site, the higher gain holds the current nearer the
-set-point while the LBH recovers between dimers, so the H leaves from a higher
-onset (``y - ln(R i_d)`` -0.474 -> -0.414, 1.4 eV, seed 1); the rise above it
-is smaller (2.014 -> 1.965) but the peak, which is what meets the rail, is not
-lower (1.539 -> 1.551). A perfect, instantaneous estimate (factor
-``sqrt(phi_H / phi)`` from the true LBH) would help: seeds 1-3, 1.4 eV, 88
-episodes against 107 off; 94 with 0.1 ms latency, but 109 with 0.24 ms (one
-dither period, the least a C~ from a 4 kHz dither needs) and 117 with 0.5 ms.
-A causal C~ sees the LBH drop only after the peak.
+**Measured** (docs/hdl.md has the tables), lines of 40 dimers, same draws,
+self-tuning off / on. Spikes are shorter in every run (half-height width
+1.25-1.28 -> 1.13-1.15 ms). Saturation episodes depend on where the gains were
+designed:
+
+* *PI designed at the writing junction* (default): **not fewer**. 8 lines,
+  seeds 1-12: 46 / 46 (1.2 eV drop), 392 / 401 (1.4 eV). The spike peaks
+  0.26 ms after the H leaves (pre-amplifier pole 1.1 kHz). Paired by site, the
+  higher gain holds the current nearer the set-point while the LBH recovers
+  between dimers, so the H leaves from a higher onset (``y - ln(R i_d)`` -0.474
+  -> -0.414, 1.4 eV, seed 1); the rise above it is smaller (2.014 -> 1.965) but
+  the peak, which is what meets the rail, is not lower (1.539 -> 1.551). A
+  perfect, instantaneous estimate (factor ``sqrt(phi_H / phi)`` from the true
+  LBH) would help: seeds 1-3, 1.4 eV, 88 episodes against 107 off; 94 with
+  0.1 ms latency, but 109 with 0.24 ms (one dither period, the least a C~ from
+  a 4 kHz dither needs) and 117 with 0.5 ms. A causal C~ sees the LBH drop only
+  after the peak.
+* *PI designed elsewhere at a higher LBH* (e.g. in imaging, before the switch
+  to +4 V, §5.4; the LBH moves with bias, Fig. 4.7): the fixed gains are too low
+  for the writing junction and the law restores them. 1.4 eV, 8 lines, seeds
+  1-12, off / on: 473 / 417 episodes with 5 eV (fewer in 10 of 12 seeds),
+  549 / 435 with 6 eV (12 of 12), 631 / 450 with 8 eV (12 of 12); at the 1.2 eV
+  default drop with 6 eV, 50 / 46. Designed at a lower LBH (3 eV, gains too
+  high), the law lowers them: 221 / 223 (seeds 1-6).
 """
 
 from __future__ import annotations
@@ -146,7 +158,8 @@ HDL_SETPOINT_A = 1.5e-9
 #: Set-point dither amplitude (nepers) for the C~ estimate during HDL (module docstring).
 HDL_DITHER_NEPERS = 0.6
 #: Self-tuning during HDL: the module defaults with the factor saturated at
-#: ``[1, 4]``, the LBH only falls from the W-H value (module docstring).
+#: ``[1, 4]`` times the factor over an intact W-H site (:func:`simulate_hdl` applies
+#: it so): the LBH only falls from the W-H value (module docstring).
 HDL_TUNING = SelfTuning(factor_min=1.0)
 
 
