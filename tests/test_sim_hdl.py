@@ -165,8 +165,8 @@ def test_design_barrier_scales_the_loop_and_ctilde_d():
 
 
 def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
-    # The seed's case (§5.3-5.4): the fixed gains and C~_d come from elsewhere (e.g. imaging, before
-    # the switch to +4 V; the LBH moves with bias, Fig. 4.7), here where the LBH was 6 eV, and the
+    # A case the seed's set-up allows (§5.4): the fixed gains and C~_d come from elsewhere (e.g. imaging,
+    # before the switch to +4 V; the LBH moves with bias, Fig. 4.7), here where the LBH was 6 eV, and the
     # W-H junction being written has 4 eV. Off, the loop gain is sqrt(4/6) = 0.82 of the design;
     # on, the law restores it (factor >= sqrt(6/4) = 1.22 over intact W-H, more over the written
     # sites). 24 lines x 40 dimers, 1.4 eV drop, same draws. Measured, seed 1: saturation episodes

@@ -54,8 +54,9 @@ depends on the current just computed.
 
 **Self-tuning** (eq. 4.16) comes from :mod:`.selftune` with its defaults (4 kHz,
 400 Hz band-pass, ``gamma`` = 300) except the factor's saturation block,
-``[1, 4]`` times the factor over intact W-H (:data:`HDL_TUNING`, below); the set-point dither runs whether the law is
-on or off, so both see the same signals and only the gain factor differs. The
+``[1, 4]`` times the factor over intact W-H (:data:`HDL_TUNING`, below); the
+set-point dither runs whether the law is on or off, so both see the same
+signals and only the gain factor differs. The
 dither amplitude is not Table 4.1's 10 dB over the pre-amplifier noise: during
 HDL the "noise" at Omega is the spike train. A set-point dither reaches ``y``
 only through ``|T(j Omega)|`` (0.047 for pyadkin at 4 kHz), and for content
@@ -90,7 +91,7 @@ Omega-component. That hold changed no episode count here (C~ moves little in
 
 **Measured** (docs/hdl.md has the tables), lines of 40 dimers, same draws,
 self-tuning off / on. Spikes are shorter in every run (half-height width
-1.25-1.28 -> 1.13-1.15 ms). Saturation episodes depend on where the gains were
+1.25-1.41 -> 1.13-1.15 ms). Saturation episodes depend on where the gains were
 designed:
 
 * *PI designed at the writing junction* (default): **not fewer**. 8 lines,
