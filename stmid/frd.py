@@ -41,7 +41,7 @@ def _readonly(a: NDArray[Any]) -> NDArray[Any]:
 
 
 def variance_from_coherence(
-    h: ArrayLike, coherence: ArrayLike, n_averages: int
+    h: ArrayLike, coherence: ArrayLike, n_averages: int, *, coherence_step: float | None = None
 ) -> NDArray[np.float64]:
     """Complex-value variance of an H1 estimate from its coherence.
 
@@ -58,14 +58,23 @@ def variance_from_coherence(
         Magnitude-squared coherence in (0, 1], shape (N,).
     n_averages
         Number of independent averages behind each point (>= 1).
+    coherence_step
+        Print resolution of the coherence values (e.g. 1e-4 for ``0.9987``);
+        ``1 - g2`` is taken as at least half of it. A coherence printed as
+        ``1.0000`` says ``1 - g2 < 5e-5``, not that the point is noise-free: a
+        zero variance would give it all the weight in a fit. ``None``: exact.
     """
     if n_averages < 1:
         raise InputError(f"n_averages must be >= 1, got {n_averages}")
     g2 = np.asarray(coherence, dtype=float)
     if np.any(g2 <= 0) or np.any(g2 > 1 + 1e-12):
         raise InputError("coherence must lie in (0, 1] to give a variance")
-    g2 = np.minimum(g2, 1.0)
-    return np.abs(np.asarray(h)) ** 2 * (1.0 - g2) / (g2 * n_averages)
+    one_minus = 1.0 - np.minimum(g2, 1.0)
+    if coherence_step is not None:
+        if not (np.isfinite(coherence_step) and 0 < coherence_step < 1):
+            raise InputError(f"coherence_step must lie in (0, 1), got {coherence_step!r}")
+        one_minus = np.maximum(one_minus, 0.5 * coherence_step)
+    return np.abs(np.asarray(h)) ** 2 * one_minus / ((1.0 - one_minus) * n_averages)
 
 
 @dataclass(frozen=True, eq=False)

@@ -262,12 +262,15 @@ class Campaign:
 
     def frf(self, path: str) -> FrequencyResponse:
         """One closed-loop FRF by name, with variance derived from coherence
-        (:func:`~stmid.frd.variance_from_coherence`) when it has only that."""
+        (:func:`~stmid.frd.variance_from_coherence`, at the print resolution the
+        reader found, ``meta["coherence_step"]``) when it has only that."""
         fr: FrequencyResponse = getattr(self, path)
         if fr.variance is None and fr.coherence is not None:
             ok = fr.coherence > 0
             if ok.all():
-                var = variance_from_coherence(fr.h, fr.coherence, self.n_averages or 1)
+                step = fr.meta.get("coherence_step")
+                var = variance_from_coherence(fr.h, fr.coherence, self.n_averages or 1,
+                                              coherence_step=step if step is not None and step < 1 else None)
                 fr = fr.with_(variance=var)
         return fr.with_(name=path)
 

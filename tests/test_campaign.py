@@ -151,3 +151,31 @@ def test_unreadable_toml_names_line(tmp_path):
 def test_missing_directory(tmp_path):
     with pytest.raises(CampaignError, match="does not exist"):
         load_campaign(tmp_path / "nothing")
+
+
+def test_coherence_printed_as_one_keeps_a_variance(tmp_path):
+    # The pyadkin campaign rewritten as an analyzer printing 4 decimals of coherence, all four
+    # paths at 1.0000 on point 10: each FRF's variance there is |H|^2 * 5e-5 / (0.99995 * 20)
+    # (half the last printed digit, not 0), so G keeps a finite, non-zero variance.
+    from stmid.io.table import printed_step
+
+    src = load_campaign(DATA / "pyadkin")
+    for p in ("r2y", "r2w", "u2y", "u2w"):
+        fr = src.frf(p)
+        g2 = np.round(fr.coherence, 4)
+        g2[10] = 1.0
+        rows = [f"{f:.6f},{m:.8f},{ph:.6f},{c:.4f}" for f, m, ph, c in zip(fr.f_hz, fr.mag_db, fr.phase_deg, g2)]
+        (tmp_path / f"{p}.csv").write_text("Frequency (Hz),Magnitude (dB),Phase (deg),Coherence\n" + "\n".join(rows) + "\n")
+    (tmp_path / "campaign.toml").write_text(GOOD + "[experiment]\naverages = 20\n")
+    camp = load_campaign(tmp_path)
+    assert printed_step("1.0000") == pytest.approx(1e-4, rel=1e-12)
+    for p in ("r2y", "r2w", "u2y", "u2w"):
+        fr = camp.frf(p)
+        assert fr.meta["coherence_step"] == pytest.approx(1e-4, rel=1e-12)
+        np.testing.assert_allclose(fr.variance[10], abs(fr.h[10]) ** 2 * 5e-5 / (0.99995 * 20), rtol=1e-12)
+        g2 = fr.coherence
+        rest = g2 < 1 - 5e-5
+        np.testing.assert_allclose(fr.variance[rest], np.abs(fr.h[rest]) ** 2 * (1 - g2[rest]) / (g2[rest] * 20),
+                                   rtol=1e-12)
+    g = camp.plant().g
+    assert np.isfinite(g.variance[10]) and g.variance[10] > 0

@@ -218,3 +218,13 @@ def test_noise_explained_phase_step_is_bridgeable():
     target = [np.sqrt(f[4] * f[5])]
     assert not quiet.interpolation_mask(target)[0]
     assert noisy.interpolation_mask(target)[0]
+
+
+def test_variance_from_coherence_at_print_resolution():
+    # A coherence printed as 1.0000 (step 1e-4) says 1 - g2 < 5e-5: 1 - g2 is taken as 5e-5,
+    # |H| = 2, n = 10 -> 4 * 5e-5 / (0.99995 * 10); 0.9990 is 1e-3 away from 1, above the floor.
+    v = variance_from_coherence([2.0, 2.0], [1.0, 0.999], 10, coherence_step=1e-4)
+    np.testing.assert_allclose(v, [4 * 5e-5 / (0.99995 * 10), 4 * 1e-3 / (0.999 * 10)], rtol=1e-12)
+    assert variance_from_coherence([2.0], [1.0], 10)[0] == 0.0  # exact coherence: no floor
+    with pytest.raises(InputError, match="coherence_step"):
+        variance_from_coherence([1.0], [0.5], 10, coherence_step=0.0)

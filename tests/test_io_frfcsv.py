@@ -107,3 +107,18 @@ def test_frfcsv_errors(tmp_path):
     p.write_text("# stmid-frf 1\nf_hz,re,im\n")
     with pytest.raises(FormatError, match=r"x.csv:2: header but no data rows"):
         read_frf(p)
+
+
+def test_coherence_print_resolution_survives_conversion(tmp_path):
+    # a vendor file with 3-decimal coherence (step 1e-3); stmid CSV writes coherence exactly (repr)
+    # and keeps the original resolution in meta, so a converted campaign floors 1 - g2 the same way
+    src = tmp_path / "sweep.csv"
+    src.write_text("Frequency (Hz),Magnitude (dB),Phase (deg),Coherence\n"
+                   "10,0.0,0.0,0.998\n20,-1.0,-5.0,1.000\n40,-2.0,-10.0,0.975\n")
+    fr = read_frf(src)
+    assert fr.meta["coherence_step"] == pytest.approx(1e-3, rel=1e-12)
+    out = tmp_path / "sweep_stmid.csv"
+    write_frf(fr, out)
+    back = read_frf(out)
+    np.testing.assert_array_equal(back.coherence, [0.998, 1.0, 0.975])
+    assert back.meta["coherence_step"] == pytest.approx(1e-3, rel=1e-12)

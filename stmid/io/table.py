@@ -9,7 +9,8 @@ trace has both), then check every used value with its 1-based file line before
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import re
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -28,6 +29,7 @@ __all__ = [
     "check_finite",
     "check_range",
     "complex_from_parts",
+    "printed_step",
     "variance_from_std",
     "table_to_response",
 ]
@@ -35,6 +37,18 @@ __all__ = [
 _MAG = ("mag_db", "mag_lin")
 _PHASE = ("phase_deg", "phase_rad", "phase")
 _EXTRA = ("coherence", "variance")
+_DIGITS = re.compile(r"[+-]?(\d*)(?:[.,](\d*))?(?:[eEdD]([+-]?\d+))?")
+
+
+def printed_step(cell: str) -> float | None:
+    """Place value of the last printed digit of a number cell (decimal point or
+    comma, optional exponent): ``"0.9990"`` -> 1e-4, ``"1,00"`` -> 1e-2,
+    ``"1.0e+00"`` -> 0.1, ``"1"`` -> 1; None if the cell is not such a number."""
+    m = _DIGITS.fullmatch(cell.strip().replace("\u2212", "-"))
+    if m is None or not (m.group(1) or m.group(2)):
+        return None
+    return 10.0 ** (int(m.group(3) or 0) - len(m.group(2) or ""))
+
 _STD = ("std", "mag_db_std", "mag_lin_std", "phase_deg_std", "phase_rad_std")
 
 
@@ -56,6 +70,9 @@ class Table:
         1-based line of the header, or None.
     meta
         Dialect and preamble information.
+    column_text
+        ``column_text(j)``: the cells of column ``j`` as printed, one per row
+        (None when the numbers did not come from text).
     """
 
     path: str
@@ -64,6 +81,16 @@ class Table:
     header: tuple[str, ...] | None
     header_line: int | None
     meta: Mapping[str, Any] = field(default_factory=dict)
+    column_text: Callable[[int], Sequence[str]] | None = field(default=None, compare=False, repr=False)
+
+    def printed_step(self, j: int) -> float | None:
+        """Finest printed resolution of column ``j``: the smallest place value of
+        a last printed digit over its cells (``0.9990`` -> 1e-4, ``9.99e-01``
+        -> 1e-3, ``1`` -> 1), or None when unknown."""
+        if self.column_text is None:
+            return None
+        steps = [st for st in map(printed_step, self.column_text(j)) if st is not None]
+        return min(steps) if steps else None
 
     @property
     def n_columns(self) -> int:
@@ -438,6 +465,7 @@ def table_to_response(
     # Coherence/variance of the trace, else an unnamed shared one.
     shared = next((t for t in traces if t.name == "" and t is not trace), None)
     extras: dict[str, NDArray[np.float64] | None] = {}
+    coherence_step: float | None = None
     for meaning in _EXTRA:
         c = _one(trace, [meaning], where)
         if c is None and shared is not None:
@@ -450,6 +478,8 @@ def table_to_response(
         check_range(x, lines, path, f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, hi)
         extras[meaning] = x
         used.append(c)
+        if meaning == "coherence" and (step := table.printed_step(c.index)) is not None:
+            coherence_step = step
     if extras["variance"] is None:
         stds: dict[str, NDArray[np.float64]] = {}
         for meaning in _STD:
@@ -472,6 +502,8 @@ def table_to_response(
             "first_data_line": int(lines[0]),
         }
     )
+    if coherence_step is not None:
+        meta["coherence_step"] = coherence_step
     return FrequencyResponse(
         f_hz, h, extras["variance"], extras["coherence"], name=name, meta=meta
     )

@@ -442,4 +442,5 @@ def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
         header=None if header is None else tuple(header),
         header_line=header_line,
         meta=meta,
+        column_text=lambda j: [_cells(lines[k - 1], dialect)[j] for k in linenos],
     )
