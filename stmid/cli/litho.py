@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from .progress import progress_printer
 
 __all__ = ["register", "run_analyze", "run_program", "run_simulate"]
 
@@ -166,7 +167,8 @@ def run_simulate(args: argparse.Namespace) -> int:
                 expected="more --dimers or a shorter program",
             )
         factor = np.interp(np.arange(n) / loop.fs_hz, prog.t_s - prog.t_s[0], prog.factor)
-    run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed)
+    run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed,
+                       progress=progress_printer("writing the line"))
     times = run.depassivation_times_s(0)
     order = np.argsort(run.depassivated_at[0][run.depassivated_at[0] >= 0])
     sites = np.flatnonzero(run.depassivated_at[0] >= 0)[order]

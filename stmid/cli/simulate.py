@@ -8,9 +8,9 @@ runs the plan's r and u sweeps and writes a campaign directory that
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ..io.dialects import DIALECTS
+from .progress import progress_printer
 
 __all__ = ["register", "run"]
 
@@ -37,22 +37,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _progress_printer():
-    """A one-line progress display on a terminal; nothing otherwise."""
-    if not sys.stderr.isatty():
-        return None
-    state = {"last": -1}
-
-    def show(frac: float) -> None:
-        pct = int(frac * 100)
-        if pct != state["last"]:
-            state["last"] = pct
-            bar = "#" * (pct // 4)
-            print(f"\rsimulating [{bar:<25}] {pct:3d}%", end="" if pct < 100 else "\n", file=sys.stderr, flush=True)
-
-    return show
-
-
 def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from ..io.modelfile import read_scanner
@@ -71,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.out:
         raise InputError("--out DIR is required to simulate (or use --print-plan)")
     res = simulate_campaign(args.out, scanner=model, plan=plan, loop=loop, seed=args.seed,
-                            progress=_progress_printer(), dialect=args.dialect)
+                            progress=progress_printer(), dialect=args.dialect)
     n = len(res.frfs["u2y"])
     print(
         f"wrote {args.out}: 4 closed-loop FRFs x {n} points ({label}, ki = {loop.pi.ki:.4g} 1/s, "

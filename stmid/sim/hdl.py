@@ -118,6 +118,7 @@ designed:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -330,6 +331,7 @@ def simulate_hdl(
     procedure: ExactCount | None = None,
     seed: int | None = 0,
     on_crash: OnCrash = "raise",
+    progress: Callable[[float], None] | None = None,
 ) -> HdlRun:
     """Write a line of dimers with ``loop`` for ``duration_s`` (module docstring for the model).
 
@@ -355,6 +357,9 @@ def simulate_hdl(
     on_crash
         ``"raise"`` :class:`~stmid.errors.TipCrash`, or ``"record"`` (``crash_index``;
         the lane's later samples are NaN).
+    progress
+        Called with the fraction of samples done: 0 before the first, then at each
+        further percent, 1 at the end.
 
     Notes
     -----
@@ -424,7 +429,10 @@ def simulate_hdl(
     left = np.floor(u).astype(np.intp)
     frac = u - left
     lowered = np.zeros((lanes, n_sites + 2))  # LBH drop of each bare site, column j + 1 for site j
+    every = max(1, n // 100)
     for i in range(n):
+        if progress is not None and i % every == 0:
+            progress(i / n)
         site = site_of[i]
         bare = depass[:, site] >= 0
         phi = phi_h - lowered[:, left[i] + 1] * (1.0 - frac[i]) - lowered[:, left[i] + 2] * frac[i]
@@ -462,6 +470,8 @@ def simulate_hdl(
     for lane in np.flatnonzero(crash >= 0):
         for v in out.values():
             v[crash[lane]:, lane] = np.nan
+    if progress is not None:
+        progress(1.0)
     return HdlRun(
         t_s=t, x_nm=x, y=out["y"], w=out["w"], setpoint_factor=out["factor"], gain_factor=out["g"],
         ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,
