@@ -28,6 +28,8 @@ __all__ = [
     "PATHS",
     "Hold",
     "PIController",
+    "INTEGRATORS",
+    "integrator_response",
     "Campaign",
     "Alignment",
     "PlantEstimate",
@@ -88,26 +90,66 @@ class Hold:
         return zoh * np.exp(-s * self.extra_delay_samples * ts)
 
 
+#: How the PI's integrator is realised: the continuous ``1/s`` of eq. (3.17),
+#: or a digital integrator at ``fs``.
+INTEGRATORS = ("continuous", "tustin", "backward_euler")
+
+
+def integrator_response(w_rad_s: ArrayLike, integrator: str = "continuous",
+                        fs_hz: float | None = None) -> NDArray[np.complex128]:
+    """Frequency response of the PI's integrator at ``w_rad_s`` (rad/s).
+
+    ``continuous``: ``1/(j w)``. Digital, ``z = exp(j w Ts)``: Tustin
+    ``Ts/2 (z + 1)/(z - 1) = -j Ts/2 cot(w Ts/2)``; backward Euler
+    ``Ts z/(z - 1) = Ts/2 - j Ts/2 cot(w Ts/2)``.
+    """
+    w = np.asarray(w_rad_s, dtype=float)
+    if integrator == "continuous":
+        return 1.0 / (1j * w)
+    if integrator not in INTEGRATORS:
+        raise InputError(f"unknown integrator {integrator!r}", expected=" or ".join(INTEGRATORS))
+    if fs_hz is None or not (np.isfinite(fs_hz) and fs_hz > 0):
+        raise InputError(f"a {integrator} integrator needs fs_hz > 0, got {fs_hz!r}")
+    ts = 1.0 / fs_hz
+    half = 0.5 * w * ts
+    integ = -0.5j * ts * np.cos(half) / np.sin(half)
+    return integ + 0.5 * ts if integrator == "backward_euler" else integ
+
+
 @dataclass(frozen=True)
 class PIController:
-    """The continuous PI of eq. (3.17), ``K(s) = ki (1/s + 1/wc)``.
+    """The PI of eq. (3.17), ``K = ki (I + 1/wc)`` with ``I`` the integrator.
 
     ``ki`` is signed (1/s); ``wc_rad_s`` is the corner frequency (rad/s, > 0).
+    ``integrator`` is ``"continuous"`` (``I = 1/s``, the seed's form) or the
+    digital integrator the loop runs at ``fs_hz`` (``"tustin"``,
+    ``"backward_euler"``; :func:`integrator_response`), so that K1 and K2 can
+    be checked against the controller actually running.
     """
 
     ki: float
     wc_rad_s: float
+    integrator: str = "continuous"
+    fs_hz: float | None = None
 
     def __post_init__(self) -> None:
         if not np.isfinite(self.ki) or self.ki == 0:
             raise InputError(f"controller ki must be finite and non-zero, got {self.ki!r}")
         if not (np.isfinite(self.wc_rad_s) and self.wc_rad_s > 0):
             raise InputError(f"controller wc_rad_s must be finite and > 0, got {self.wc_rad_s!r}")
+        integrator_response(np.array([1.0]), self.integrator, self.fs_hz)  # validates the pair
 
     def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
-        """``K(j 2 pi f)``."""
-        s = 1j * TWO_PI * np.asarray(f_hz, dtype=float)
-        return self.ki * (1.0 / s + 1.0 / self.wc_rad_s)
+        """``K`` at ``f_hz`` (Hz): ``K(j 2 pi f)``, or ``K_d(exp(j 2 pi f Ts))``."""
+        w = TWO_PI * np.asarray(f_hz, dtype=float)
+        return self.ki * (integrator_response(w, self.integrator, self.fs_hz) + 1.0 / self.wc_rad_s)
+
+    def describe(self) -> str:
+        """``ki = .. 1/s, wc = .. rad/s`` and, when digital, the integrator."""
+        text = f"ki = {self.ki:.4g} 1/s, wc = {self.wc_rad_s:.4g} rad/s"
+        if self.integrator != "continuous":
+            text += f", {self.integrator.replace('_', ' ')} integrator at {self.fs_hz:g} Hz"
+        return text
 
 
 @dataclass(frozen=True)

@@ -75,10 +75,12 @@ class ControllerCheck:
     max_db: float
     median_deg: float
     max_deg: float
+    declared: str = ""
 
     def describe(self) -> str:
+        pi = f" ({self.declared})" if self.declared else ""
         return (
-            f"K1, K2 vs declared PI: median |dev| {self.median_db:.3f} dB / {self.median_deg:.2f} deg, "
+            f"K1, K2 vs declared PI{pi}: median |dev| {self.median_db:.3f} dB / {self.median_deg:.2f} deg, "
             f"largest {self.max_db:.2f} dB / {self.max_deg:.1f} deg (points with SNR >= {SNR_MIN_DB:g} dB)"
         )
 
@@ -130,4 +132,5 @@ def controller_check(ctl: ControllerEstimate) -> ControllerCheck | None:
         max_db=float(adb.max()),
         median_deg=float(np.median(adeg)),
         max_deg=float(adeg.max()),
+        declared=ctl.declared.describe() if ctl.declared is not None else "",
     )

@@ -68,3 +68,23 @@ def test_fit_recovers_the_simulated_plant(name):
     assert res.converged
     assert_recovers(res.model, res.uncertainty, read_model(DATA / name / "truth_model.json"))
     assert 0.8 <= res.chi2_per_dof <= 1.5
+
+
+@pytest.mark.parametrize("name", ["lyding", "pyadkin", "omicron"])
+def test_k1_k2_match_the_declared_digital_pi(name):
+    # The simulator runs a Tustin PI (stmid.sim.controller) and declares it ([controller]
+    # integrator = "tustin"): K1, K2 then match it to the noise. Measured median |dev|
+    # 0.042 / 0.036 / 0.011 deg (Lyding / Pyadkin / Omicron); against the continuous K(s)
+    # the same data give 0.19 / 0.69 / 0.09 deg.
+    from dataclasses import replace
+
+    from stmid.quality import controller_check
+
+    camp = load_campaign(DATA / name)
+    assert camp.declared_pi.integrator == "tustin" and camp.declared_pi.fs_hz == 50_000.0
+    chk = controller_check(camp.controller())
+    assert chk.median_deg < 0.08 and chk.median_db < 0.01
+    assert "tustin integrator at 50000 Hz" in chk.describe()
+    continuous = replace(camp.declared_pi, integrator="continuous", fs_hz=None)
+    cont = controller_check(replace(camp, declared_pi=continuous).controller())
+    assert cont.median_deg > 1.5 * chk.median_deg

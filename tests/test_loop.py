@@ -167,3 +167,24 @@ def test_coherence_without_averages_is_flagged_relative():
     np.testing.assert_allclose(est.g1.variance, 2 / 9, rtol=1e-12)
     declared = Campaign(r2w=fr, r2y=fr, u2w=fr, u2y=fr, hold=Hold(FS, enabled=False), n_averages=10)
     assert not declared.variances_relative
+
+
+@pytest.mark.parametrize("integrator", ["tustin", "backward_euler"])
+def test_digital_pi_response_is_the_z_domain_law(integrator):
+    # K_d(z) at z = exp(j w Ts): Tustin Ts/2 (z+1)/(z-1), backward Euler Ts z/(z-1) (plus 1/wc), ki = 2
+    fs = 50_000.0
+    f = np.array([10.0, 1000.0, 20_000.0])
+    z = np.exp(1j * 2 * np.pi * f / fs)
+    integ = (0.5 / fs) * (z + 1) / (z - 1) if integrator == "tustin" else (1 / fs) * z / (z - 1)
+    pi = PIController(2.0, 1e4, integrator, fs)
+    np.testing.assert_allclose(pi.response(f), 2.0 * (integ + 1e-4), rtol=1e-12)
+    # far below fs both tend to the continuous K(s) = ki (1/s + 1/wc)
+    np.testing.assert_allclose(pi.response([1.0]), PIController(2.0, 1e4).response([1.0]), rtol=1e-4)
+    assert f"{integrator.replace('_', ' ')} integrator at 50000 Hz" in pi.describe()
+
+
+def test_digital_pi_needs_fs_and_a_known_integrator():
+    with pytest.raises(InputError, match="needs fs_hz"):
+        PIController(2.0, 1e4, "tustin")
+    with pytest.raises(InputError, match="unknown integrator"):
+        PIController(2.0, 1e4, "trapez", 5e4)

@@ -15,6 +15,8 @@ so that a typo does not silently fall back to a default)::
     [controller]                   # optional: the PI in the loop while measuring
     ki = 2.0                       # signed, 1/s
     wc_rad_s = 10000.0
+    integrator = "tustin"          # optional: "continuous" (default, 1/s), "tustin" or
+                                   # "backward_euler" (digital at fs_hz)
     [format]                       # optional read hints passed to read_frf for every file
     columns = ["freq_hz", "mag_db", "phase_deg"]
     channel = "Channel 2"
@@ -33,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import CampaignError, StmidError
-from ..loop import NOISE_MODELS, PATHS, Campaign, Hold, PIController
+from ..loop import INTEGRATORS, NOISE_MODELS, PATHS, Campaign, Hold, PIController
 from .files import parse_toml, read_text_file
 
 __all__ = ["load_campaign", "campaign_toml", "MANIFEST"]
@@ -44,7 +46,7 @@ _ALLOWED = {
     "": {"fs_hz", "files", "zoh", "controller", "format", "experiment", "description"},
     "files": set(PATHS),
     "zoh": {"enabled", "extra_delay_samples"},
-    "controller": {"ki", "wc_rad_s"},
+    "controller": {"ki", "wc_rad_s", "integrator"},
     "format": {"columns", "channel"},
     "experiment": {"simulated_time_s", "averages", "noise", "plan", "seed", "scanner", "notes"},
 }
@@ -122,8 +124,12 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         _check_keys(ctl, "controller", manifest)
         ki = _number(ctl, "ki", "controller", manifest, positive=False)
         wc = _number(ctl, "wc_rad_s", "controller", manifest, positive=True)
+        integrator = ctl.get("integrator", "continuous")
+        if integrator not in INTEGRATORS:
+            raise CampaignError(f"[controller] integrator {integrator!r} is not known", path=manifest,
+                                expected=", ".join(repr(v) for v in INTEGRATORS))
         try:
-            declared = PIController(ki, wc)
+            declared = PIController(ki, wc, integrator, None if integrator == "continuous" else fs_hz)
         except StmidError as exc:
             raise CampaignError(str(exc), path=manifest) from None
 
@@ -191,7 +197,7 @@ def campaign_toml(
     fs_hz: float,
     files: Mapping[str, str],
     zoh: Mapping[str, Any] | None = None,
-    controller: Mapping[str, float] | None = None,
+    controller: Mapping[str, Any] | None = None,
     format: Mapping[str, Any] | None = None,
     experiment: Mapping[str, Any] | None = None,
     description: str | None = None,

@@ -125,7 +125,7 @@ def write_simulated_campaign(
         fs_hz=fs_hz,
         files=files,
         zoh={"enabled": bool(hold_enabled), "extra_delay_samples": 0},
-        controller={"ki": float(ki), "wc_rad_s": float(wc_rad_s)},
+        controller={"ki": float(ki), "wc_rad_s": float(wc_rad_s), "integrator": "tustin"},  # sim.controller.DigitalPI
         experiment=experiment,
         description=f"simulated swept-sine campaign ({scanner}) written by stmid simulate",
     )

@@ -34,6 +34,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..loop import integrator_response
 from ..units import TWO_PI
 
 __all__ = ["ControllerShape", "Notch", "Analysis", "Discretisation"]
@@ -119,16 +120,8 @@ class ControllerShape:
 
     def _pi(self, w: NDArray[np.float64], wc: NDArray[np.float64]) -> NDArray[np.complex128]:
         if self.analysis == "continuous":
-            integ = 1.0 / (1j * w)
-        else:
-            ts = 1.0 / float(self.fs_hz)
-            half = 0.5 * w * ts
-            cot = np.cos(half) / np.sin(half)
-            if self.discretisation == "backward_euler":
-                integ = 0.5 * ts - 0.5j * ts * cot
-            else:
-                integ = -0.5j * ts * cot
-        return integ + 1.0 / wc
+            return integrator_response(w) + 1.0 / wc
+        return integrator_response(w, self.discretisation, self.fs_hz) + 1.0 / wc
 
     def _filter(self, w: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
         h = np.ones(w.shape, dtype=complex)
