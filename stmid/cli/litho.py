@@ -204,7 +204,9 @@ def run_simulate(args: argparse.Namespace) -> int:
             comments=comments,
         )
         (stage / "truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
-        plot_hdl_run(run, title=f"{label}: {args.dimers} dimers, self-tuning {args.selftune}").savefig(
+        design = "" if args.design_phi_ev is None else f", PI designed at {loop.phi_nominal_ev:g} eV"
+        plot_hdl_run(run, title=f"{label}: {args.dimers} dimers at {loop.junction.phi_ev:g} eV W-H, self-tuning "
+                                f"{args.selftune}{design}").savefig(
             stage / "hdl.png", dpi=110)
     print(f"{truth['count']} of {truth['n_sites']} dimers depassivated in {run.t_s.size / loop.fs_hz:.4g} s "
           f"(self-tuning {args.selftune}, seed {args.seed})")

@@ -31,6 +31,10 @@ def plot_hdl_run(run: HdlRun, *, lane: int = 0, title: str = "") -> Figure:
     ax[0].legend(loc="upper right", fontsize=8)
     ax[1].plot(t_ms, run.setpoint_factor[:, lane], color="C0", label="setpoint factor")
     ax[1].plot(t_ms, run.gain_factor[:, lane], color="C2", label="gain factor (4.16)")
+    if run.settings.tuning.enabled:
+        ax[1].axhline(run.factor_limits[0], color="C2", ls=":", lw=1,
+                      label=f"gain-factor floor {run.factor_limits[0]:.3g} (intact W-H)")
+    ax[1].set_ylabel("factor (1)")
     ax[1].legend(loc="upper right", fontsize=8)
     ax[2].plot(t_ms, run.w[:, lane] * 1e3, color="C4", lw=0.8)
     ax[2].set_ylabel("command (mV)")
