@@ -15,6 +15,7 @@ from .errors import (
     FormatError,
     GridError,
     InputError,
+    OutputError,
     StmidError,
     TipCrash,
 )
@@ -50,6 +51,7 @@ __all__ = [
     "Hold",
     "PIController",
     "load_campaign",
+    "OutputError",
     "TipCrash",
     "StmLoop",
     "SweepPlan",

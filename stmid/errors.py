@@ -20,6 +20,7 @@ __all__ = [
     "CampaignError",
     "GridError",
     "DivisionError",
+    "OutputError",
     "TipCrash",
 ]
 
@@ -84,6 +85,11 @@ class GridError(InputError):
 
 class DivisionError(InputError, ArithmeticError):
     """Division by a response that is zero or not finite at some frequency."""
+
+
+class OutputError(InputError, OSError):
+    """An output cannot be written (missing or read-only folder, disk full...);
+    nothing was written."""
 
 
 class TipCrash(StmidError):

@@ -63,10 +63,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("output is a directory", path=out, expected="--out a file name")
     columns = ",".join(args.columns) if args.columns else None
     fr = read_frf(src, columns=columns, channel=args.channel)
-    try:
-        write_frf(fr, out)
-    except OSError as err:
-        raise InputError(f"cannot write: {err.strerror or err}", path=out) from None
+    write_frf(fr, out)  # an unwritable --out is an OutputError (io.atomic)
     extras = [k for k in ("variance", "coherence") if getattr(fr, k) is not None]
     what = fr.meta.get("trace") or fr.meta.get("channel") or ""
     detail = f", trace {what!r}" if what else ""
