@@ -104,3 +104,24 @@ def test_select_band_errors_and_mask():
         select_band(g, None, exclude=np.ones(len(g), bool))
     with pytest.raises(InputError, match="shape"):
         select_band(g, None, exclude=np.ones(3, bool))
+
+
+def test_repeated_points_name_both_frequencies():
+    # pyadkin's response on a log grid has no repeated value; copying the first point's value to the
+    # last makes exactly one repeat, at the last frequency, and fit_plant warns about it
+    from stmid.fit import FitWarning, fit_plant
+    from stmid.fit.guard import repeated_points
+    from stmid.reference import pyadkin
+
+    fr = pyadkin().response(np.geomspace(10.0, 20_000.0, 120))
+    assert repeated_points(fr) == []
+    h = fr.h.copy()
+    h[-1] = h[0]
+    bad = fr.with_(h=h)
+    msgs = repeated_points(bad)
+    assert msgs == ["the response at 20000 Hz repeats the one at 10 Hz exactly (a copied row?); exclude it, "
+                    "e.g. with a band"]
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always", FitWarning)
+        result = fit_plant(bad, modes=3)
+    assert msgs[0] in result.warnings and any(msgs[0] in str(w.message) for w in seen)

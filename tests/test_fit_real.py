@@ -76,3 +76,13 @@ def test_lc_filter_resonance_where_the_manifest_says():
     assert f[k] == pytest.approx(994.0, rel=0.02)
     assert h.mag_db[k] == pytest.approx(9.9, abs=0.5)
     assert abs(r.model.dc_gain_db) < 0.1  # a passive LC low-pass has unit DC gain
+
+
+def test_sr785_copied_last_row_is_reported():
+    # the GPIB dump's last line (108538.7 Hz) carries the first point's values (30 Hz) digit for digit
+    from stmid.fit.guard import repeated_points
+
+    g = _read("sr785_servo")
+    msgs = repeated_points(g)
+    assert len(msgs) == 1 and "108539 Hz repeats the one at 30 Hz" in msgs[0]
+    np.testing.assert_array_equal(g.h[-1], g.h[0])

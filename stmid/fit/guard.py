@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import GridError, InputError
 from ..frd import FrequencyResponse
 
-__all__ = ["GuardResult", "g1_g2_guard", "select_band"]
+__all__ = ["GuardResult", "g1_g2_guard", "repeated_points", "select_band"]
 
 
 @dataclass(frozen=True)
@@ -185,3 +185,23 @@ def select_band(
     if not keep.any():
         raise InputError(f"all points of {g.name or 'the response'} are masked")
     return g.select(keep), keep
+
+
+def repeated_points(fr: FrequencyResponse) -> list[str]:
+    """Points whose complex value repeats another point's bit for bit.
+
+    A measured response never repeats every digit of both parts at another
+    frequency; a repeat is a copied row (the SR785 GPIB dump in
+    ``shared/data/real`` ends with the first point's values at 108.5 kHz). A
+    fit chases such a point with a resonance at the band edge. Returns one
+    message per repeated point, naming both frequencies.
+    """
+    h = np.asarray(fr.h)
+    _, first, inverse, counts = np.unique(h, return_index=True, return_inverse=True, return_counts=True)
+    out = []
+    for k in np.flatnonzero(counts[inverse] > 1):
+        j = int(first[inverse[k]])
+        if j != k and h[k] != 0:
+            out.append(f"the response at {fr.f_hz[k]:g} Hz repeats the one at {fr.f_hz[j]:g} Hz exactly "
+                       "(a copied row?); exclude it, e.g. with a band")
+    return out

@@ -44,7 +44,7 @@ from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from ..units import DB_PER_NEPER, TWO_PI
 from .delay import default_max_delay_s, default_weights, estimate_delay
-from .guard import g1_g2_guard, select_band
+from .guard import g1_g2_guard, repeated_points, select_band
 from .noise import scatter_variance
 from .order import OrderStep, bic, improvement_p_value
 from .result import FitResult, FitWarning, fit_figures
@@ -188,6 +188,7 @@ def fit_plant(
         if gr.message():
             found.append(gr.message())
     data, keep = select_band(work, band, exclude=exclude)
+    found.extend(repeated_points(data))
     zero = np.abs(data.h) == 0
     if zero.any():
         raise InputError(
