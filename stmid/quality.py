@@ -31,9 +31,12 @@ class Agreement:
     ``|20 log10 |G1/G2||``; likewise ``*_deg`` for the phase difference.
     Where variances are known these use only the ``n_used`` points at which
     both G1 and G2 have an SNR of at least :data:`SNR_MIN_DB`.
-    ``n_beyond`` counts points (of all) with z-score above
+    ``n_beyond`` counts the points among those ``n_used`` with z-score above
     :data:`Z_SCORE_LIMIT` (None without variances) and ``beyond_hz`` gives
-    their frequency span.
+    their frequency span: below 20 dB SNR the first-order variance of a ratio
+    understates its tails (the z-score of a 11 dB point is not Gaussian), so a
+    flag there says little. The fit's guard (:mod:`stmid.fit.guard`) still
+    looks at every point.
     """
 
     n_points: int
@@ -57,11 +60,11 @@ class Agreement:
         elif self.n_beyond:
             lo, hi = self.beyond_hz  # type: ignore[misc]
             text += (
-                f"; {self.n_beyond} of {self.n_points} points disagree beyond "
+                f"; {self.n_beyond} of {self.n_used} points disagree beyond "
                 f"{Z_SCORE_LIMIT:g} sigma ({lo:g}-{hi:g} Hz)"
             )
         else:
-            text += f"; all points agree within {Z_SCORE_LIMIT:g} sigma"
+            text += f"; all {'these ' if self.n_used < self.n_points else ''}points agree within {Z_SCORE_LIMIT:g} sigma"
         return text
 
 
@@ -102,7 +105,7 @@ def agreement(est: PlantEstimate) -> Agreement:
     adb, adeg = np.abs(est.delta_db[use]), np.abs(est.delta_deg[use])
     n_beyond = beyond = None
     if est.z_score is not None:
-        sel = est.z_score > Z_SCORE_LIMIT
+        sel = use & (est.z_score > Z_SCORE_LIMIT)
         n_beyond = int(sel.sum())
         if n_beyond:
             f = est.g.f_hz[sel]

@@ -88,3 +88,19 @@ def test_k1_k2_match_the_declared_digital_pi(name):
     continuous = replace(camp.declared_pi, integrator="continuous", fs_hz=None)
     cont = controller_check(replace(camp, declared_pi=continuous).controller())
     assert cont.median_deg > 1.5 * chk.median_deg
+
+
+def test_low_snr_z_flags_are_not_counted():
+    # data/omicron: G1 and G2 differ by z = 3.0-3.3 at 12.6 kHz, where G2's SNR is 11 dB (first-order
+    # propagation of a ratio understates its tails there); the agreement summary counts flags only
+    # over the points with SNR >= 20 dB in both, as its dB statistics do
+    from stmid.quality import SNR_MIN_DB, Z_SCORE_LIMIT, agreement
+
+    est = load_campaign(DATA / "omicron").plant()
+    k = int(np.argmin(np.abs(est.g.f_hz - 12_600.0)))
+    assert est.z_score[k] > Z_SCORE_LIMIT
+    snr_g2_db = 10 * np.log10(np.abs(est.g2.h[k]) ** 2 / est.g2.variance[k])
+    assert snr_g2_db < SNR_MIN_DB
+    a = agreement(est)
+    assert a.n_beyond == 0 and a.n_used < a.n_points
+    assert "all these points agree within 3 sigma" in a.describe()
