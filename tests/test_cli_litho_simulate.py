@@ -59,7 +59,9 @@ def test_simulate_pi_tuned_elsewhere(tmp_path, capsys):
     assert len(err) == 1 and "--design-phi-ev" in err[0] and not (tmp_path / "bad").exists()
 
 
-def test_simulate_with_pause_program(tmp_path):
+def test_simulate_with_pause_program(tmp_path, capsys):
+    # then analyze: y - ln(setpoint_factor) keeps the program's step and ramp out of the spike
+    # detector; measured: 35 detected against 34 true depassivations (seed 3)
     prog = tmp_path / "p.csv"
     assert main(["litho", "program", "pause", "--start-s", "0.04", "--hold-s", "0.03", "--slope-per-s", "300",
                  "--out", str(prog)]) == 0
@@ -69,6 +71,12 @@ def test_simulate_with_pause_program(tmp_path):
     t = np.array(json.loads((sim / "truth.json").read_text())["times_s"])
     assert not np.any((t > 0.041) & (t <= 0.07))  # nothing while the factor is at 10 %
     assert np.sum(t > 0.07) >= 10
+    out = tmp_path / "ev"
+    assert main(["litho", "analyze", str(sim / "recording.csv"), "--speed-nm-s", "75", "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    truth = json.loads((sim / "truth.json").read_text())
+    assert summary["relative_to_setpoint"] is True and abs(summary["count"] - truth["count"]) <= 1
+    assert "against the recorded setpoint program" in capsys.readouterr().out
 
 
 def test_simulate_bad_program(tmp_path, capsys):
@@ -97,3 +105,34 @@ def test_simulate_crash_exit_3(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err
     assert "tip crash" in err and err.count("\n") == 1
     assert not out.exists()
+
+
+def test_simulate_exact_count_from_the_cli(tmp_path, capsys):
+    # --exact-count 3: setpoint at 10 %, ramp, step down after the third spike (seed 7: 3 written,
+    # sites 2-4); the recording's factor starts and ends at 0.1 and analyze finds the 3 spikes
+    sim = tmp_path / "sim"
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "10", "--exact-count", "3", "--seed", "7",
+                 "--out", str(sim)]) == 0
+    truth = json.loads((sim / "truth.json").read_text())
+    assert truth["count"] == 3 and truth["exact_count"] == 3 and truth["sites"] == [2, 3, 4]
+    f = pd.read_csv(sim / "recording.csv", comment="#")["setpoint_factor"].to_numpy()
+    assert f[0] == pytest.approx(0.1, abs=1e-12) and f[-1] == pytest.approx(0.1, abs=1e-12) and f.max() > 0.9
+    assert "3 asked by the exact-count procedure" in capsys.readouterr().out
+    out = tmp_path / "ev"
+    assert main(["litho", "analyze", str(sim / "recording.csv"), "--speed-nm-s", "75", "--out", str(out)]) == 0
+    assert json.loads((out / "summary.json").read_text())["count"] == 3
+    prog = tmp_path / "p.csv"
+    assert main(["litho", "program", "pause", "--hold-s", "0.01", "--slope-per-s", "300", "--out", str(prog)]) == 0
+    capsys.readouterr()
+    assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "10", "--exact-count", "3",
+                 "--program", str(prog), "--out", str(tmp_path / "bad")]) == 2
+    assert "not both" in capsys.readouterr().err
+
+
+def test_recording_setpoint_factor_must_be_positive(tmp_path):
+    from stmid.errors import FormatError
+
+    rec = tmp_path / "r.csv"
+    rec.write_text("t_s,y,w,setpoint_factor\n0.0,0.1,0.0,1.0\n2e-5,0.1,0.0,0.0\n4e-5,0.1,0.0,1.0\n")
+    with pytest.raises(FormatError, match=r"r\.csv:3: setpoint_factor must be > 0, got 0\.0"):
+        read_recording(rec)

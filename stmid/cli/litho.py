@@ -66,6 +66,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="LBH at which the scanner model, the fixed PI gains and C~_d were obtained (default: the "
                         "writing junction's W-H 4.0 eV); e.g. a PI tuned in imaging, before the switch to +4 V")
     m.add_argument("--program", metavar="PROGRAM.csv", help="setpoint program t_s,setpoint_factor (stmid litho program)")
+    m.add_argument("--exact-count", type=int, metavar="N",
+                   help="instead of a program: the exact-count procedure (stmid.litho.online.ExactCount): "
+                        "setpoint at 10 %%, ramp up, count spikes in real time, step down after the N-th")
+    m.add_argument("--slope-per-s", type=float, default=100.0,
+                   help="--exact-count: ramp-up slope of the setpoint factor (default 100 1/s)")
     m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
     m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
     m.add_argument("--threshold-na", type=float, default=0.8, help="median depassivation threshold (default 0.8 nA)")
@@ -81,10 +86,14 @@ def run_analyze(args: argparse.Namespace) -> int:
     from ..plot.litho import plot_events
 
     rec = read_recording(args.recording)
+    # with a setpoint program recorded, spikes are measured against the commanded setpoint:
+    # y - ln(factor), so the program's own steps and ramps are not taken for current changes
+    relative = rec.setpoint_factor is not None
+    y = rec.y - np.log(rec.setpoint_factor) if relative else rec.y
     try:
         res = analyze_events(
             rec.t_s,
-            rec.y,
+            y,
             fs_hz=rec.fs_hz,
             speed_nm_s=args.speed_nm_s,
             lattice_nm=args.lattice_nm,
@@ -94,6 +103,7 @@ def run_analyze(args: argparse.Namespace) -> int:
     except InputError as exc:
         raise InputError(exc.message, path=args.recording, expected=exc.expected) from None
     summary = res.summary()
+    summary["relative_to_setpoint"] = relative
     with atomic_output_dir(args.out) as stage:
         write_columns(
             stage / "events.csv",
@@ -106,7 +116,9 @@ def run_analyze(args: argparse.Namespace) -> int:
             comments=(f"stmid litho analyze: {Path(args.recording).name}; height in ln units above baseline",),
         )
         (stage / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
-        plot_events(rec.t_s, rec.y, res, title=Path(args.recording).name).savefig(stage / "events.png", dpi=110)
+        label = "y - ln(setpoint factor)" if relative else "y = ln(R i)"
+        plot_events(rec.t_s, y, res, title=Path(args.recording).name, y_label=label).savefig(
+            stage / "events.png", dpi=110)
     sp = summary["spacing_nm_mean"]
     spacing = f"spacing {sp:.4g} ± {summary['spacing_nm_std']:.2g} nm" if sp is not None else (
         f"spacing {summary['spacing_s_mean'] * 1e3:.4g} ms" if summary["spacing_s_mean"] else "no spacing")
@@ -114,6 +126,8 @@ def run_analyze(args: argparse.Namespace) -> int:
         f"{res.count} spikes in {res.duration_s:.3g} s, {spacing}, {summary['saturations']} saturations "
         f"({summary['undershoots']} followed by an undershoot); m = {res.y_mean:.4g}, SD = {res.y_sd:.3g}"
     )
+    if relative:
+        print("y taken against the recorded setpoint program (y - ln setpoint_factor)")
     print(f"wrote {Path(args.out) / 'events.csv'}, summary.json and events.png")
     return 0
 
@@ -158,6 +172,13 @@ def run_simulate(args: argparse.Namespace) -> int:
     duration = args.dimers * settings.dimer_time_s
     n = int(round(duration * loop.fs_hz))
     factor = None
+    procedure = None
+    if args.exact_count is not None:
+        if args.program is not None:
+            raise InputError("give --program or --exact-count, not both")
+        from ..litho.online import ExactCount
+
+        procedure = ExactCount(n_dimers=args.exact_count, slope_per_s=args.slope_per_s)
     if args.program is not None:
         prog = read_program(args.program)
         if prog.t_s[-1] - prog.t_s[0] > duration + 1e-9:
@@ -168,7 +189,7 @@ def run_simulate(args: argparse.Namespace) -> int:
             )
         factor = np.interp(np.arange(n) / loop.fs_hz, prog.t_s - prog.t_s[0], prog.factor)
     run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed,
-                       progress=progress_printer("writing the line"))
+                       procedure=procedure, progress=progress_printer("writing the line"))
     times = run.depassivation_times_s(0)
     order = np.argsort(run.depassivated_at[0][run.depassivated_at[0] >= 0])
     sites = np.flatnonzero(run.depassivated_at[0] >= 0)[order]
@@ -185,6 +206,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         "threshold_a": settings.threshold_a,
         "phi_h_ev": loop.junction.phi_ev,
         "design_phi_ev": loop.phi_nominal_ev,
+        "exact_count": args.exact_count,
         "phi_drop_ev": settings.phi_drop_ev,
         "saturation_y": run.saturation_y,
         "bias_v": loop.junction.bias_v,
@@ -208,7 +230,8 @@ def run_simulate(args: argparse.Namespace) -> int:
         plot_hdl_run(run, title=f"{label}: {args.dimers} dimers at {loop.junction.phi_ev:g} eV W-H, self-tuning "
                                 f"{args.selftune}{design}").savefig(
             stage / "hdl.png", dpi=110)
+    asked = f", {args.exact_count} asked by the exact-count procedure" if args.exact_count is not None else ""
     print(f"{truth['count']} of {truth['n_sites']} dimers depassivated in {run.t_s.size / loop.fs_hz:.4g} s "
-          f"(self-tuning {args.selftune}, seed {args.seed})")
+          f"(self-tuning {args.selftune}, seed {args.seed}{asked})")
     print(f"wrote {Path(args.out)}: recording.csv, truth.json, hdl.png")
     return 0

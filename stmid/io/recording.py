@@ -2,8 +2,10 @@
 
 A CSV file with one header row naming the columns ``t_s`` (seconds), ``y``
 (natural log of the current) and ``w`` (command, V), optionally ``r`` and ``u``
-(the injected signals); other columns are ignored. ``#`` lines before the
-header are comments. Sampling must be uniform.
+(the injected signals) and ``setpoint_factor`` (the factor a setpoint program
+multiplied the current setpoint by, > 0; ``stmid litho simulate`` writes it);
+other columns are ignored. ``#`` lines before the header are comments.
+Sampling must be uniform.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from .files import read_csv_columns
 __all__ = ["Recording", "read_recording", "format_columns", "write_columns", "UNIFORM_RTOL"]
 
 REQUIRED = ("t_s", "y", "w")
-OPTIONAL = ("r", "u")
+OPTIONAL = ("r", "u", "setpoint_factor")
 #: Largest relative deviation of a time step from the median step.
 UNIFORM_RTOL = 1e-3
 
@@ -39,6 +41,7 @@ class Recording:
     r: NDArray[np.float64] | None = None
     u: NDArray[np.float64] | None = None
     path: str | None = None
+    setpoint_factor: NDArray[np.float64] | None = None
 
     def __len__(self) -> int:
         return int(self.t_s.size)
@@ -86,6 +89,11 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
             line=line_no[j],
             expected=f"uniform time steps (within {UNIFORM_RTOL:g} relative)",
         )
+    factor = cols.get("setpoint_factor")
+    if factor is not None and np.any(factor <= 0):
+        j = int(np.argmax(factor <= 0))
+        raise FormatError(f"setpoint_factor must be > 0, got {float(factor[j])!r}", path=p, line=line_no[j],
+                          expected="the factor on the setpoint current, e.g. 0.1 to 1")
     fs = 1.0 / med
     if fs_hz is not None and abs(fs - fs_hz) > 1e-3 * fs_hz:
         raise FormatError(
@@ -99,6 +107,7 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
         r=cols.get("r"),
         u=cols.get("u"),
         path=os.fspath(p),
+        setpoint_factor=factor,
     )
 
 

@@ -15,10 +15,12 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["plot_events"]
 
 
-def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str = "") -> Figure:
+def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str = "",
+                y_label: str = "y = ln(R i)") -> Figure:
     """Log current with the detected spikes and saturations (top), the error
     histogram without its zero bin (Fig. 5.3, bottom left) and the spike
-    spacing against the lattice constant (bottom right)."""
+    spacing against the lattice constant (bottom right). ``y`` is what
+    ``res`` analysed; ``y_label`` names it in the legend."""
     from matplotlib.figure import Figure
 
     t = np.asarray(t_s, float)
@@ -26,7 +28,7 @@ def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str 
     fig = Figure(figsize=(11, 7), layout="constrained")
     gs = fig.add_gridspec(2, 2, height_ratios=[1.4, 1])
     ax = fig.add_subplot(gs[0, :])
-    ax.plot(t, y, lw=0.6, color="0.3", label="y = ln(R i)")
+    ax.plot(t, y, lw=0.6, color="0.3", label=y_label)
     ax.plot(t, res.baseline_y, lw=1.0, color="C0", label="baseline")
     if res.spikes:
         ts = np.array([s.t_s for s in res.spikes])
