@@ -37,6 +37,7 @@ __all__ = [
 _MAG = ("mag_db", "mag_lin")
 _PHASE = ("phase_deg", "phase_rad", "phase")
 _EXTRA = ("coherence", "variance")
+_STD = ("std", "mag_db_std", "mag_lin_std", "phase_deg_std", "phase_rad_std")
 _DIGITS = re.compile(r"[+-]?(\d*)(?:[.,](\d*))?(?:[eEdD]([+-]?\d+))?")
 
 
@@ -48,8 +49,6 @@ def printed_step(cell: str) -> float | None:
     if m is None or not (m.group(1) or m.group(2)):
         return None
     return 10.0 ** (int(m.group(3) or 0) - len(m.group(2) or ""))
-
-_STD = ("std", "mag_db_std", "mag_lin_std", "phase_deg_std", "phase_rad_std")
 
 
 @dataclass(frozen=True)
