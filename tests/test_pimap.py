@@ -321,9 +321,14 @@ def test_sparse_frd_warns_with_frequency():
     """An FRD that steps over the crossing in large phase steps warns, naming it."""
     model = pyadkin().with_dc_gain_db(53.1)
     frd = model.response(np.geomspace(20, 40_000, 60))
-    with pytest.warns(SparseGridWarning, match=r"crossing near 1\.346e\+04 Hz") as rec:
+    with pytest.warns(SparseGridWarning) as rec:
         m = pi_map(frd, wc_rad_s=[1e4]).maps[0]
-    assert rec[0].filename == __file__  # stacklevel points at the caller
+    msgs = [str(w.message) for w in rec]
+    assert any("crossing near 1.346e+04 Hz" in t for t in msgs)
+    # and the resonances the grid steps over: pyadkin's 8.25/9.11 kHz pairs lie between 7494 and
+    # 8524 Hz (phase turns by 165 deg there) and the 12.2 kHz pair between 11.03 and 12.55 kHz
+    assert any("7494-8524 Hz (165 deg)" in t and "1.103e+04-1.255e+04 Hz (156 deg)" in t for t in msgs)
+    assert all(w.filename == __file__ for w in rec)  # stacklevel points at the caller
     # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it at 13.46 kHz.
     assert m.f_crossing_hz[0] == pytest.approx(13460, rel=1e-3)
 
@@ -429,3 +434,29 @@ def test_frd_low_frequency_phase_warns_and_override_silences():
     # (Ringing differs: this plant's G_img peaks near 5 Hz, below the data.)
     np.testing.assert_allclose(a.ki_stability, b.ki_stability, rtol=1e-4)
     np.testing.assert_allclose(a.ki_bandwidth, b.ki_bandwidth, rtol=1e-6)
+
+
+def test_resonance_between_points_warns_and_the_map_is_optimistic():
+    # Lyding on 300 log-spaced points (5 Hz-40 kHz): its damping-0.001 pairs fall between points,
+    # the phase jumps there, and ki_stability from these data is 1.49x the model's (measured):
+    # unsafe. Only this warning tells (no -180 deg crossing is stepped over here).
+    from stmid.pimap.plant import model_grid
+
+    model = lyding()
+    truth = pi_map(model, wc_rad_s=[1e4]).maps[0]
+    coarse = model.response(np.geomspace(5.0, 40_000.0, 300))
+    with pytest.warns(SparseGridWarning) as rec:
+        m = pi_map(coarse, wc_rad_s=[1e4]).maps[0]
+    msgs = [str(w.message) for w in rec]
+    assert len(msgs) == 1 and "phase turns by more than 45 deg" in msgs[0] and "may be higher than measured" in msgs[0]
+    assert m.ki_stability[0] / truth.ki_stability[0] > 1.3
+    # the model's own dense grid, also with 1 % noise and its variance: resolved, no warning, exact map
+    f = model_grid(model)
+    dense = model.response(f)
+    rng = np.random.default_rng(3)
+    var = (0.01 * np.abs(dense.h)) ** 2
+    noisy = dense.with_(h=dense.h + np.sqrt(var / 2) * (rng.standard_normal(f.size) + 1j * rng.standard_normal(f.size)),
+                        variance=var)
+    exact = pi_map(dense, wc_rad_s=[1e4]).maps[0]  # warnings are errors in the suite: none may come
+    pi_map(noisy, wc_rad_s=[1e4])
+    assert exact.ki_stability[0] == pytest.approx(truth.ki_stability[0], rel=1e-4)

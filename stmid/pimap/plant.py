@@ -26,6 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
+import scipy.ndimage
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
@@ -61,6 +62,47 @@ DEFAULT_POINTS_PER_DECADE = 200
 DEFAULT_POINTS_PER_BANDWIDTH = 40
 #: Half-width of the densified window around a pair, in half-power bandwidths.
 _WINDOW_BANDWIDTHS = 10.0
+
+
+#: A phase change (deg) between neighbouring FRD points beyond which a resonance
+#: (or anti-resonance) between them is taken as unresolved: a lightly damped pair
+#: turns the phase by 180 deg within about two half-power bandwidths.
+MAX_NEIGHBOUR_PHASE_STEP_DEG = 45.0
+
+
+def _warn_unresolved_features(
+    name: str, f_hz: NDArray[np.float64], phase_rad: NDArray[np.float64], phase_sd_rad: NDArray[np.float64] | None
+) -> None:
+    """One :class:`SparseGridWarning` for the intervals of a measured response
+    across which the phase turns by more than :data:`MAX_NEIGHBOUR_PHASE_STEP_DEG`
+    beyond the local trend (the median step of the 11 intervals around it, which
+    is a delay's or a smooth roll-off's share) and, with variances, beyond four
+    standard deviations of the step's noise: a resonance there is narrower than
+    the grid, its peak may lie between the points and be higher than measured,
+    so maps from these data can be optimistic."""
+    step = np.diff(phase_rad)
+    if step.size < 3:
+        return
+    trend = scipy.ndimage.median_filter(step, size=min(11, step.size), mode="nearest")
+    excess = np.degrees(np.abs(step - trend))
+    bad = excess > MAX_NEIGHBOUR_PHASE_STEP_DEG
+    if phase_sd_rad is not None:
+        noise = np.degrees(np.hypot(phase_sd_rad[:-1], phase_sd_rad[1:]))
+        bad &= excess > 4.0 * noise
+    bad = np.flatnonzero(bad)
+    step = np.degrees(np.abs(step))
+    if bad.size == 0:
+        return
+    shown = ", ".join(f"{f_hz[k]:.4g}-{f_hz[k + 1]:.4g} Hz ({step[k]:.0f} deg)" for k in bad[:4])
+    more = f" and {bad.size - 4} more" if bad.size > 4 else ""
+    warnings.warn(
+        f"{name}: the phase turns by more than {MAX_NEIGHBOUR_PHASE_STEP_DEG:g} deg between neighbouring "
+        f"points at {shown}{more}: a resonance there is narrower than the grid and its peak may be "
+        "higher than measured, so ki_stability / ki_ringing from these data can be too high; measure "
+        "more points there or map a fitted model",
+        SparseGridWarning,
+        stacklevel=4,
+    )
 
 
 def model_phase_rad(model: ResonantModel, w_rad_s: ArrayLike) -> NDArray[np.float64]:
@@ -321,8 +363,11 @@ def plant_grid(
             c = abs(float(dc_gain))
             sign = 1 if dc_gain > 0 else -1
         g = sign * np.asarray(plant.h)
+        phase = np.unwrap(np.angle(g))
+        sd = None if plant.variance is None else np.sqrt(np.asarray(plant.variance) / 2.0) / np.abs(plant.h)
+        _warn_unresolved_features(plant.name or "FRD", np.asarray(plant.f_hz, dtype=float), phase, sd)
         return PlantGrid(
-            np.asarray(plant.f_hz, dtype=float), g, np.unwrap(np.angle(g)), c, sign,
+            np.asarray(plant.f_hz, dtype=float), g, phase, c, sign,
             plant.name or "frd", None,
         )
     raise InputError(
