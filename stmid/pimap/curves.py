@@ -46,7 +46,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..units import TWO_PI
 from .controller import ControllerShape
-from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad
+from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad, some
 
 __all__ = [
     "PIMapWarning",
@@ -354,10 +354,9 @@ def warn_unresolved(name: str, unresolved_hz: NDArray[np.float64], *, stacklevel
     """Issue one :class:`SparseGridWarning` listing unresolved crossings."""
     if unresolved_hz.size == 0:
         return
-    shown = ", ".join(f"{f:.4g}" for f in unresolved_hz[:5])
-    more = f" and {unresolved_hz.size - 5} more" if unresolved_hz.size > 5 else ""
     warnings.warn(
-        f"{name}: data too sparse to resolve the -180 deg crossing near {shown} Hz{more} "
+        f"{name}: data too sparse to resolve the -180 deg crossing near "
+        f"{some([f'{f:.4g} Hz' for f in unresolved_hz], 5)} "
         f"(phase step > {MAX_PHASE_STEP_DEG:g} deg between neighbouring points); "
         "ki_stability there is interpolated",
         SparseGridWarning,

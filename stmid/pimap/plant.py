@@ -70,6 +70,12 @@ _WINDOW_BANDWIDTHS = 10.0
 MAX_NEIGHBOUR_PHASE_STEP_DEG = 45.0
 
 
+def some(items: Sequence[str], limit: int) -> str:
+    """``"a, b, c and 4 more"``: the first ``limit`` items of a warning's list."""
+    more = f" and {len(items) - limit} more" if len(items) > limit else ""
+    return ", ".join(items[:limit]) + more
+
+
 def _warn_unresolved_features(
     name: str, f_hz: NDArray[np.float64], phase_rad: NDArray[np.float64], phase_sd_rad: NDArray[np.float64] | None
 ) -> None:
@@ -93,11 +99,10 @@ def _warn_unresolved_features(
     step = np.degrees(np.abs(step))
     if bad.size == 0:
         return
-    shown = ", ".join(f"{f_hz[k]:.4g}-{f_hz[k + 1]:.4g} Hz ({step[k]:.0f} deg)" for k in bad[:4])
-    more = f" and {bad.size - 4} more" if bad.size > 4 else ""
+    shown = some([f"{f_hz[k]:.4g}-{f_hz[k + 1]:.4g} Hz ({step[k]:.0f} deg)" for k in bad], 4)
     warnings.warn(
         f"{name}: the phase turns by more than {MAX_NEIGHBOUR_PHASE_STEP_DEG:g} deg between neighbouring "
-        f"points at {shown}{more}: a resonance there is narrower than the grid and its peak may be "
+        f"points at {shown}: a resonance there is narrower than the grid and its peak may be "
         "higher than measured, so ki_stability / ki_ringing from these data can be too high; measure "
         "more points there or map a fitted model",
         SparseGridWarning,
