@@ -27,7 +27,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     a.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7)")
     a.add_argument("--speed-nm-s", type=float, help="tip speed along the line in nm/s (for spacings in nm)")
     a.add_argument("--lattice-nm", type=float, default=0.384, help="dimer spacing (default 0.384 nm)")
-    a.add_argument("--saturation-y", type=float, help="pre-amplifier saturation level of y (default: detect flat tops)")
+    a.add_argument("--saturation-y", type=float,
+                   help="pre-amplifier saturation level of y (default: detect flat tops); with a setpoint_factor "
+                        "column it is compared with y - ln(factor), the same level wherever the factor is 1 "
+                        "(as while writing)")
     a.add_argument("--threshold-sigma", type=float, default=6.0, help="spike threshold in noise sigmas (default 6)")
     a.add_argument("--out", required=True, metavar="DIR")
     a.set_defaults(run=run_analyze)
