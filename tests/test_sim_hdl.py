@@ -89,12 +89,13 @@ def test_bad_program(loop):
         simulate_hdl(loop, duration_s=0.01, settings=OFF, setpoint_factor=np.ones(3))
 
 
-def _line(loop, *, on, drop_ev, seed=1):
-    """8 lines x 40 dimers at ``drop_ev``, law on or off: the run, mean half-height width (s), saturations."""
+def _line(loop, *, on, drop_ev, seed=1, lanes=8):
+    """``lanes`` lines x 40 dimers at ``drop_ev``, law on or off: the run, mean half-height width (s),
+    saturations."""
     s = HdlSettings(tuning=replace(HDL_TUNING, enabled=on), phi_drop_ev=drop_ev)
-    run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=8, seed=seed)
+    run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=lanes, seed=seed)
     widths, sats = [], 0
-    for lane in range(8):
+    for lane in range(lanes):
         res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=s.speed_nm_s,
                              saturation_y=run.saturation_y)
         assert abs(res.count - int(run.count[lane])) <= 1
@@ -174,20 +175,8 @@ def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
     # of 8 lines: 549 -> 435 episodes, fewer in 12 of 12 (docs/hdl.md). With the PI tuned at the
     # writing junction the counts are equal (test above).
     loop6 = hdl_loop(pyadkin(), design_phi_ev=6.0)
-    res = {}
-    for on in (False, True):
-        s = HdlSettings(tuning=replace(HDL_TUNING, enabled=on), phi_drop_ev=1.4)
-        run = simulate_hdl(loop6, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=24, seed=1)
-        widths, sats = [], 0
-        for lane in range(24):
-            ev = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop6.fs_hz, speed_nm_s=s.speed_nm_s,
-                                saturation_y=run.saturation_y)
-            assert abs(ev.count - int(run.count[lane])) <= 1
-            widths += [sp.width_s for sp in ev.spikes]
-            sats += len(ev.saturations)
-        rail = int(np.sum(run.y >= run.saturation_y - 1e-9))
-        res[on] = run, float(np.mean(widths)), sats, rail
-    (off, w_off, n_off, rail_off), (on, w_on, n_on, rail_on) = res[False], res[True]
+    (off, w_off, n_off), (on, w_on, n_on) = (_line(loop6, on=x, drop_ev=1.4, lanes=24) for x in (False, True))
+    rail_off, rail_on = (int(np.sum(r.y >= r.saturation_y - 1e-9)) for r in (off, on))
     np.testing.assert_allclose(on.factor_limits, (math.sqrt(1.5), 4.0 * math.sqrt(1.5)), rtol=1e-12)
     hold = round(HDL_TUNING.hold_s * loop6.fs_hz)
     assert np.nanmin(on.gain_factor[hold + 1:]) >= math.sqrt(1.5) * (1 - 1e-12)
