@@ -95,6 +95,14 @@ class Hold:
 INTEGRATORS = ("continuous", "tustin", "backward_euler")
 
 
+def _check_integrator(integrator: str, fs_hz: float | None) -> None:
+    """A known integrator, and ``fs_hz > 0`` for a digital one."""
+    if integrator not in INTEGRATORS:
+        raise InputError(f"unknown integrator {integrator!r}", expected=" or ".join(INTEGRATORS))
+    if integrator != "continuous" and (fs_hz is None or not (np.isfinite(fs_hz) and fs_hz > 0)):
+        raise InputError(f"a {integrator} integrator needs fs_hz > 0, got {fs_hz!r}")
+
+
 def integrator_response(w_rad_s: ArrayLike, integrator: str = "continuous",
                         fs_hz: float | None = None) -> NDArray[np.complex128]:
     """Frequency response of the PI's integrator at ``w_rad_s`` (rad/s).
@@ -104,12 +112,9 @@ def integrator_response(w_rad_s: ArrayLike, integrator: str = "continuous",
     ``Ts z/(z - 1) = Ts/2 - j Ts/2 cot(w Ts/2)``.
     """
     w = np.asarray(w_rad_s, dtype=float)
+    _check_integrator(integrator, fs_hz)
     if integrator == "continuous":
         return 1.0 / (1j * w)
-    if integrator not in INTEGRATORS:
-        raise InputError(f"unknown integrator {integrator!r}", expected=" or ".join(INTEGRATORS))
-    if fs_hz is None or not (np.isfinite(fs_hz) and fs_hz > 0):
-        raise InputError(f"a {integrator} integrator needs fs_hz > 0, got {fs_hz!r}")
     ts = 1.0 / fs_hz
     half = 0.5 * w * ts
     integ = -0.5j * ts * np.cos(half) / np.sin(half)
@@ -137,7 +142,7 @@ class PIController:
             raise InputError(f"controller ki must be finite and non-zero, got {self.ki!r}")
         if not (np.isfinite(self.wc_rad_s) and self.wc_rad_s > 0):
             raise InputError(f"controller wc_rad_s must be finite and > 0, got {self.wc_rad_s!r}")
-        integrator_response(np.array([1.0]), self.integrator, self.fs_hz)  # validates the pair
+        _check_integrator(self.integrator, self.fs_hz)
 
     def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
         """``K`` at ``f_hz`` (Hz): ``K(j 2 pi f)``, or ``K_d(exp(j 2 pi f Ts))``."""

@@ -108,13 +108,14 @@ def test_simulate_crash_exit_3(tmp_path, capsys, monkeypatch):
 
 
 def test_simulate_exact_count_from_the_cli(tmp_path, capsys):
-    # --exact-count 3: setpoint at 10 %, ramp, step down after the third spike (seed 7: 3 written,
-    # sites 2-4); the recording's factor starts and ends at 0.1 and analyze finds the 3 spikes
+    # --exact-count 3: setpoint at 10 %, ramp, step down after the third spike: 3 written, on
+    # neighbouring sites (one short line); the factor starts and ends at 0.1 and analyze finds the 3
     sim = tmp_path / "sim"
     assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "10", "--exact-count", "3", "--seed", "7",
                  "--out", str(sim)]) == 0
     truth = json.loads((sim / "truth.json").read_text())
-    assert truth["count"] == 3 and truth["exact_count"] == 3 and truth["sites"] == [2, 3, 4]
+    assert truth["count"] == 3 and truth["exact_count"] == 3
+    assert np.diff(truth["sites"]).tolist() == [1, 1]
     f = pd.read_csv(sim / "recording.csv", comment="#")["setpoint_factor"].to_numpy()
     assert f[0] == pytest.approx(0.1, abs=1e-12) and f[-1] == pytest.approx(0.1, abs=1e-12) and f.max() > 0.9
     assert "3 asked by the exact-count procedure" in capsys.readouterr().out

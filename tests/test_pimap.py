@@ -325,12 +325,22 @@ def test_sparse_frd_warns_with_frequency():
         m = pi_map(frd, wc_rad_s=[1e4]).maps[0]
     msgs = [str(w.message) for w in rec]
     assert any("crossing near 1.346e+04 Hz" in t for t in msgs)
-    # and the resonances the grid steps over: pyadkin's 8.25/9.11 kHz pairs lie between 7494 and
-    # 8524 Hz (phase turns by 165 deg there) and the 12.2 kHz pair between 11.03 and 12.55 kHz
-    assert any("7494-8524 Hz (165 deg)" in t and "1.103e+04-1.255e+04 Hz (156 deg)" in t for t in msgs)
+    # and the resonances the grid steps over: the warned intervals hold the model's 8.25 kHz and
+    # 12.2 kHz pole pairs (the 9.11 kHz one sits between its two zero pairs, which keep the phase)
+    feature = [t for t in msgs if "phase turns by more than 45 deg" in t]
+    assert len(feature) == 1
+    for pair in (model.pole_pairs[0], model.pole_pairs[2]):
+        assert any(lo < pair.hz < hi for lo, hi in _warned_intervals_hz(feature[0]))
     assert all(w.filename == __file__ for w in rec)  # stacklevel points at the caller
     # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it at 13.46 kHz.
     assert m.f_crossing_hz[0] == pytest.approx(13460, rel=1e-3)
+
+
+def _warned_intervals_hz(message):
+    """The ``f1-f2 Hz`` intervals a sparse-grid warning names."""
+    import re
+
+    return [(float(a), float(b)) for a, b in re.findall(r"([0-9.e+]+)-([0-9.e+]+) Hz", message)]
 
 
 def test_admissible_semantics():

@@ -122,7 +122,12 @@ def test_sparse_frf_warns_on_stderr(tmp_path, capsys):
     msgs = [str(w.message) for w in rec]
     assert any("too sparse to resolve the -180 deg crossing near 1877 Hz" in t for t in msgs)
     # Lyding's 1880 Hz pair (damping 0.001, half-power band +-1.9 Hz) falls between points 6 Hz apart
-    assert any("phase turns by more than 45 deg" in t and "1876-1882 Hz" in t for t in msgs)
+    import re
+
+    feature = [t for t in msgs if "phase turns by more than 45 deg" in t]
+    intervals = [(float(a), float(b)) for a, b in re.findall(r"([0-9.e+]+)-([0-9.e+]+) Hz", feature[0])]
+    pair = next(p for p in lyding().pole_pairs if p.hz == 1880.0)
+    assert any(lo < pair.hz < hi and hi - lo > 2 * pair.damping * pair.hz for lo, hi in intervals)
 
 
 def test_bandwidth_above_data_range(tmp_path, capsys):

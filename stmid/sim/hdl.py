@@ -236,15 +236,16 @@ def hdl_loop(model: ResonantModel, *, phi_ev: float = 4.0, design_phi_ev: float 
     )
 
 
-def design_ctilde(loop: StmLoop, dither_hz: float) -> float:
+def design_ctilde(loop: StmLoop, dither_hz: float, *, c_h: float | None = None) -> float:
     """``C~_d`` (1/V): the ``C~`` at the LBH the loop's fixed gains were designed for.
 
     ``|G_d(j Omega)|`` at ``loop.phi_nominal_ev``: the junction's value
-    (:func:`~.selftune.ctilde_truth`) scaled by ``sqrt(phi_nominal / phi)``
-    (C~ is proportional to the DC gain, eqs. 3.16 and 4.15), so the law's
-    factor is 1 where the loop has its design gain.
+    (:func:`~.selftune.ctilde_truth`, or ``c_h`` when already computed) scaled
+    by ``sqrt(phi_nominal / phi)`` (C~ is proportional to the DC gain, eqs.
+    3.16 and 4.15), so the law's factor is 1 where the loop has its design gain.
     """
-    return ctilde_truth(loop, dither_hz) * math.sqrt(loop.phi_nominal_ev / loop.junction.phi_ev)
+    c = ctilde_truth(loop, dither_hz) if c_h is None else c_h
+    return c * math.sqrt(loop.phi_nominal_ev / loop.junction.phi_ev)
 
 
 @dataclass(frozen=True, eq=False)
@@ -398,10 +399,11 @@ def simulate_hdl(
 
     r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
     dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
-    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz)
     # the saturation block acts relative to the factor over an intact W-H site (the highest LBH on
     # the line), C~_d / C~_H: 1 when the gains were designed at the writing junction
-    f_h = cd / ctilde_truth(loop, s.dither.hz)
+    c_h = ctilde_truth(loop, s.dither.hz)
+    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz, c_h=c_h)
+    f_h = cd / c_h
     tuning = replace(s.tuning, ctilde_d=cd, factor_min=s.tuning.factor_min * f_h,
                      factor_max=s.tuning.factor_max * f_h)
     sat_y = rail_log_v(loop)
