@@ -17,6 +17,7 @@ __all__ = [
     "StmidError",
     "InputError",
     "FormatError",
+    "FitError",
     "CampaignError",
     "GridError",
     "DivisionError",
@@ -90,6 +91,11 @@ class DivisionError(InputError, ArithmeticError):
 class OutputError(InputError, OSError):
     """An output cannot be written (missing or read-only folder, disk full...);
     nothing was written."""
+
+
+class FitError(InputError, ArithmeticError):
+    """The fit met a numerical failure it could not work around (a singular
+    system, non-finite residuals); the message says what to try instead."""
 
 
 class TipCrash(StmidError):

@@ -266,6 +266,19 @@ def combine_responses(
     )
 
 
+def _with_estimated_variance(fr: FrequencyResponse) -> FrequencyResponse:
+    """``fr`` with the variance estimated from its own scatter (local
+    polynomial / rational method, :func:`stmid.noise.local_noise`) and the
+    method in ``meta["variance_source"]``; unchanged when it has too few points."""
+    from .noise import local_noise
+
+    try:
+        est = local_noise(fr)
+    except InputError:
+        return fr
+    return fr.with_(variance=est.variance, meta={**fr.meta, "variance_source": est.describe()})
+
+
 @dataclass(frozen=True)
 class Campaign:
     """Four closed-loop FRFs of a swept-sine experiment (SPEC §2, §7).
@@ -319,7 +332,20 @@ class Campaign:
                 var = variance_from_coherence(fr.h, fr.coherence, self.n_averages or 1,
                                               coherence_step=step if step is not None and step < 1 else None)
                 fr = fr.with_(variance=var)
+        if fr.variance is None and fr.coherence is None:
+            fr = _with_estimated_variance(fr)
         return fr.with_(name=path)
+
+    @property
+    def variance_source(self) -> str:
+        """Where the variances of the four FRFs come from, for reports: measured,
+        from coherence, estimated from the data (:func:`stmid.noise.local_noise`)
+        or none."""
+        kinds = []
+        for p in PATHS:
+            fr = self.frf(p)
+            kinds.append(fr.meta.get("variance_source") or ("measured or from coherence" if fr.variance is not None else "none"))
+        return "; ".join(sorted(set(kinds)))
 
     @property
     def variances_relative(self) -> bool:
@@ -407,6 +433,9 @@ class Campaign:
         if self.noise_model == "output":
             g1, g2 = self._output_noise_variances(frs, z, g1, g2)
         g, rule = combine_responses(g1, g2, name="G")
+        estimated = sorted({frs[p].meta["variance_source"] for p in frs if "variance_source" in frs[p].meta})
+        if estimated and g1.variance is not None:
+            rule += " (" + "; ".join(estimated) + ")"
         if self.noise_model == "output":
             rule += " (G1, G2 variances for noise entering at the output y)"
         if g1.variance is not None and self.variances_relative:

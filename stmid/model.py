@@ -30,6 +30,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["Pair", "ResonantModel", "MODEL_SCHEMA_VERSION"]
 
 MODEL_SCHEMA_VERSION = 1
+#: Most poles at the origin a model may carry.
+MAX_INTEGRATORS = 4
 
 
 @dataclass(frozen=True)
@@ -101,6 +103,11 @@ class ResonantModel:
         ``1 + s/(2 pi f)``; negative means right-half-plane.
     pole_pairs, zero_pairs
         Complex pairs ``(hz, damping)``; sorted by frequency on construction.
+    integrators
+        Number ``k`` of poles at the origin (0-4): ``G(s) = C s^-k ...``. For
+        ``k > 0``, ``C`` is the gain of ``s^k G(s)`` at ``s = 0`` (units of
+        ``(rad/s)^k``); loops measured with their integrator(s) need it, an STM
+        scanner plant has none.
     """
 
     dc_gain: float
@@ -110,6 +117,7 @@ class ResonantModel:
     pole_pairs: tuple[Pair, ...] = ()
     zero_pairs: tuple[Pair, ...] = ()
     name: str = field(default="", compare=False)
+    integrators: int = 0
 
     def __post_init__(self) -> None:
         if not math.isfinite(self.dc_gain) or self.dc_gain == 0:
@@ -122,6 +130,10 @@ class ResonantModel:
         object.__setattr__(self, "real_zeros_hz", _reals(self.real_zeros_hz, "real zero"))
         object.__setattr__(self, "pole_pairs", _pairs(self.pole_pairs))
         object.__setattr__(self, "zero_pairs", _pairs(self.zero_pairs))
+        k = self.integrators
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k <= MAX_INTEGRATORS:
+            raise InputError(f"integrators must be an integer 0-{MAX_INTEGRATORS}, got {k!r}")
+        object.__setattr__(self, "integrators", int(k))
 
     # ---------------------------------------------------------------- evaluate
     @property
@@ -138,6 +150,9 @@ class ResonantModel:
         """The delay-free part ``G(s) e^{sT}`` at complex ``s`` (rad/s)."""
         s = np.asarray(s, dtype=complex)
         out = np.full(s.shape, self.dc_gain, dtype=complex)
+        if self.integrators:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                out = out / s**self.integrators
         for z in self.real_zeros_hz:
             out *= 1.0 + s / (TWO_PI * z)
         for p in self.real_poles_hz:
@@ -176,6 +191,7 @@ class ResonantModel:
         p = np.array(poles, dtype=complex)
         # Each normalised factor (1 - s/r) equals (-1/r)(s - r).
         k = self.dc_gain * np.prod(-1.0 / z).real / np.prod(-1.0 / p).real
+        p = np.concatenate([p, np.zeros(self.integrators, dtype=complex)])
         return z, p, float(k)
 
     def polynomials(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -254,6 +270,8 @@ class ResonantModel:
             f"({_pm(self.dc_gain_db, sd('dc_gain_db'))} dB), "
             f"T = {_pm(self.delay_s * 1e6, None if sd('delay_s') is None else sd('delay_s') * 1e6)} us"
         )
+        if self.integrators:
+            head += f", {self.integrators} integrator(s) 1/s^{self.integrators} (C is the gain of s^{self.integrators} G at s = 0)"
         lines = [head]
         for label, key, vals in (
             ("real poles (Hz)", "real_poles_hz", self.real_poles_hz),
@@ -301,6 +319,7 @@ class ResonantModel:
             "real_zeros_hz": list(self.real_zeros_hz),
             "pole_pairs": [{"hz": p.hz, "damping": p.damping} for p in self.pole_pairs],
             "zero_pairs": [{"hz": p.hz, "damping": p.damping} for p in self.zero_pairs],
+            "integrators": self.integrators,
             "fit": None if fit is None else dict(fit),
             "uncertainty": None if uncertainty is None else dict(uncertainty),
         }
@@ -327,11 +346,19 @@ class ResonantModel:
                 _pairs(d["pole_pairs"]),
                 _pairs(d["zero_pairs"]),
                 name=str(d.get("name", "")),
+                integrators=_integrator_count(d.get("integrators", 0)),
             )
         except (TypeError, ValueError) as exc:
             if isinstance(exc, InputError):
                 raise
             raise InputError(f"model has a malformed value: {exc}") from None
+
+
+def _integrator_count(value: Any) -> int:
+    """The model JSON's optional ``integrators`` (an integer; 2.0 is accepted as 2)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value != int(value):
+        raise InputError(f"integrators must be an integer 0-{MAX_INTEGRATORS}, got {value!r}")
+    return int(value)
 
 
 def _replace(m: ResonantModel, **changes: Any) -> ResonantModel:

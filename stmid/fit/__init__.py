@@ -14,7 +14,8 @@ from __future__ import annotations
 
 from .delay import DelayEstimate, delay_from_phase_slope, estimate_delay
 from .guard import GuardResult, g1_g2_guard, select_band
-from .pipeline import OrderSelection, fit_plant, select_order
+from .pipeline import fit_plant, select_order
+from .search import OrderSelection
 from .result import FitResult, FitWarning
 from .structured import StructuredFit, refine_structured
 from .uncertainty import model_uncertainty, parameter_covariance

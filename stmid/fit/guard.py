@@ -187,14 +187,14 @@ def select_band(
     return g.select(keep), keep
 
 
-def repeated_points(fr: FrequencyResponse) -> list[str]:
-    """Points whose complex value repeats another point's bit for bit.
+def repeated_indices(fr: FrequencyResponse) -> list[tuple[int, int]]:
+    """``(k, j)`` for every point ``k`` whose complex value repeats, bit for
+    bit, that of an earlier point ``j``.
 
     A measured response never repeats every digit of both parts at another
     frequency; a repeat is a copied row (the SR785 GPIB dump in
     ``shared/data/real`` ends with the first point's values at 108.5 kHz). A
-    fit chases such a point with a resonance at the band edge. Returns one
-    message per repeated point, naming both frequencies.
+    fit chases such a point with a resonance at the band edge.
     """
     h = np.asarray(fr.h)
     _, first, inverse, counts = np.unique(h, return_index=True, return_inverse=True, return_counts=True)
@@ -202,6 +202,15 @@ def repeated_points(fr: FrequencyResponse) -> list[str]:
     for k in np.flatnonzero(counts[inverse] > 1):
         j = int(first[inverse[k]])
         if j != k and h[k] != 0:
-            out.append(f"the response at {fr.f_hz[k]:g} Hz repeats the one at {fr.f_hz[j]:g} Hz exactly "
-                       "(a copied row?); exclude it, e.g. with a band")
+            out.append((int(k), j))
     return out
+
+
+def repeated_points(fr: FrequencyResponse, *, dropped: bool = False) -> list[str]:
+    """One message per repeated point (:func:`repeated_indices`), naming both
+    frequencies; ``dropped`` says the copy was left out of the fit."""
+    what = "left out of the fit" if dropped else "exclude it, e.g. with a band"
+    return [
+        f"the response at {fr.f_hz[k]:g} Hz repeats the one at {fr.f_hz[j]:g} Hz exactly (a copied row?); {what}"
+        for k, j in repeated_indices(fr)
+    ]

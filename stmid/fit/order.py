@@ -42,6 +42,9 @@ class OrderStep:
         for the first).
     accepted
         Whether the search accepted this order.
+    note
+        Why a significant improvement was still refused (a pair without
+        support in the data, a damping on its bound), else empty.
     """
 
     modes: int
@@ -50,6 +53,7 @@ class OrderStep:
     dof: int
     p_value: float | None
     accepted: bool
+    note: str = ""
 
 
 def improvement_p_value(

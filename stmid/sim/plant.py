@@ -141,6 +141,11 @@ def cascade_state_space(model: ResonantModel) -> StateSpace:
     InputError
         If the model has more zeros than poles (improper).
     """
+    if model.integrators:
+        raise InputError(
+            f"model {model.name!r} has {model.integrators} integrator(s); the scanner simulator needs a "
+            "plant with a finite DC gain (fit the plant without --integrators)"
+        )
     zeros = sorted(_factors(model, "zeros"), key=lambda t: t[0])
     poles = sorted(_factors(model, "poles"), key=lambda t: t[0])
     if sum(len(z) - 1 for _, z in zeros) > sum(len(p) - 1 for _, p in poles):

@@ -1,0 +1,248 @@
+"""Order search of the plant fit (SPEC §4: "add pairs while the residual
+drops significantly against the noise level").
+
+For each number of pole pairs ("modes") a candidate is built: the delay
+(jointly with a vector fit, :func:`stmid.fit.delay.estimate_delay`, at the
+first order; afterwards carried over from the refined model with one mode
+less, since a joint search at a high order is flat: extra poles and zeros
+mimic delay), the lowest-BIC vector-fit seed (:mod:`stmid.fit.seed`), its
+refinement and pruning (:mod:`stmid.fit.prune`).
+
+A larger candidate is accepted when its improvement is significant
+(:mod:`stmid.fit.order`: chi-square drop with variances - measured or
+estimated from the data -, level ``alpha``; the F-test and a 2 % relative
+drop without variances, and where the larger model's residual is still far
+above the noise, so that it is model error the test must weigh) *and* it is
+admissible: every pole pair has support in the data
+(:mod:`stmid.fit.support`) and no pole damping ends near its bounds (an
+undamped spike or an overdamped pair - two real poles - is not a mode the
+data show). The
+search looks one order ahead, and stops once the residual is down at the
+noise (chi2/dof <= :data:`AT_NOISE`) and the next order brought nothing.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InputError
+from ..frd import FrequencyResponse
+from ..model import ResonantModel
+from .delay import default_weights, estimate_delay
+from .options import FitOptions
+from .order import OrderStep, bic, improvement_p_value
+from .prune import PRUNE_NFEV, prune, refine
+from .seed import Seed, best_seed, grown_seeds, vf_orders
+from .structured import StructuredFit, refine_structured
+from .support import inadmissible
+from .vectfit import VectorFitResult
+
+__all__ = ["Candidate", "OrderSelection", "auto_order", "forced_order", "max_modes_for", "AT_NOISE"]
+
+#: chi2/dof at or below which the residual is at the noise level.
+AT_NOISE = 1.2
+#: Without variances: relative residual drop required on top of the F-test.
+MIN_REL_DROP = 0.02
+#: Consecutive refused orders that end the search.
+MAX_MISSES = 2
+#: Above this chi2/dof of the larger model the residual is model error, not
+#: noise: the chi-square test (which assumes the larger model right) gives way
+#: to the F-test and the relative-drop rule, as without variances.
+MODEL_ERROR_CHI2_DOF = 2.0
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """The best model found with ``modes`` pole pairs."""
+
+    modes: int
+    seed: Seed
+    fit: StructuredFit | None
+
+    @property
+    def model(self) -> ResonantModel:
+        """The refined model, or the seed for ``method="vectfit"``."""
+        return self.fit.model if self.fit is not None else self.seed.model
+
+    def score(self, data: FrequencyResponse, weights: NDArray[np.float64]) -> tuple[float, int, int]:
+        """(chi2, free parameters, dof)."""
+        if self.fit is not None:
+            return self.fit.chi2, self.fit.layout.size, self.fit.dof
+        vf = self.seed.vector_fit
+        n_par = 2 * vf.n_poles + 2
+        err = vf.response_h(data.f_hz) - data.h
+        chi2 = float(np.sum((weights * np.abs(err)) ** 2)) * (2.0 if data.variance is not None else 1.0)
+        return chi2, n_par, 2 * len(data) - n_par
+
+    def rejection(self, data: FrequencyResponse) -> str:
+        """Why this candidate is not admissible (empty if it is)."""
+        return inadmissible(self.model, data)
+
+
+@dataclass(frozen=True)
+class OrderSelection:
+    """Result of an order search.
+
+    Attributes
+    ----------
+    modes
+        Number of pole pairs chosen.
+    steps
+        Every candidate tried, with its chi2, dof, p-value and verdict.
+    model
+        The chosen model (refined for ``method="structured"``, else the seed).
+    fit
+        The structured fit of the chosen order, or None for ``"vectfit"``.
+    vector_fit
+        The vector fit that seeded it.
+    noise_rms
+        Without any variance (too few points to estimate one): None; else
+        the median relative noise per component of ``ln h`` (nepers = radians)
+        the search ran against.
+    """
+
+    modes: int
+    steps: tuple[OrderStep, ...]
+    model: ResonantModel
+    fit: StructuredFit | None
+    vector_fit: VectorFitResult
+    noise_rms: float | None = None
+
+
+def max_modes_for(n_points: int) -> int:
+    """Most pole pairs ``n_points`` points can carry (about 12 real residuals a pair)."""
+    return max(0, (2 * n_points - 8) // 12)
+
+
+def _candidate(
+    data: FrequencyResponse,
+    weights: NDArray[np.float64],
+    modes: int,
+    opts: FitOptions,
+    delays_s: list[float],
+    previous: Candidate | None = None,
+) -> Candidate | None:
+    """Best seed with ``modes`` pole pairs at the given delays, refined and
+    pruned for ``method="structured"``; with a ``previous`` candidate (one
+    pair less) also that model grown by a pair where its residual peaks
+    (:func:`stmid.fit.seed.grown_seeds`), the better start kept. With no delay given, the delay is
+    first estimated jointly with vector fits of one and two extra real poles
+    (too low an order biases the delay, too high flattens its minimum)."""
+    fitted: list[VectorFitResult] = []
+    delays = list(delays_s)
+    if not delays:
+        orders = vf_orders(modes, len(data))
+        if not orders:
+            return None
+        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in (1, 2)}):
+            try:
+                de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.max_delay_s, n_grid=11)
+            except (InputError, np.linalg.LinAlgError):
+                continue
+            delays.append(de.delay_s)
+            if de.vector_fit is not None:
+                fitted.append(de.vector_fit)
+    seed = best_seed(data, weights, modes, delays, fitted=fitted)
+    grown = grown_seeds(previous.model, data, weights) if previous is not None and opts.method == "structured" else []
+    if seed is None and not grown:
+        return None
+    if opts.method != "structured":
+        return Candidate(modes, seed, None)
+    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, opts)
+    if start is None:
+        return None
+    fit = prune(data, refine(data, start, opts), opts)
+    return Candidate(modes, seed if seed is not None else previous.seed, fit)
+
+
+def _best_start(data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions) -> ResonantModel | None:
+    """The start model whose short complex-residual refinement is admissible
+    and scores the lowest BIC (the trials are as short as the pruning's)."""
+    best: tuple[float, ResonantModel] | None = None
+    n_obs = 2 * len(data)
+    for m in starts:
+        try:
+            trial = refine_structured(
+                data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=min(opts.max_nfev, PRUNE_NFEV)
+            )
+        except (InputError, np.linalg.LinAlgError, ValueError):
+            continue
+        if inadmissible(trial.model, data):
+            continue
+        score = bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance)
+        if best is None or score < best[0]:
+            best = (score, trial.model)
+    return None if best is None else best[1]
+
+
+def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candidate:
+    """Exactly ``modes`` pole pairs; smaller orders are fitted first only to
+    carry their refined delay upwards."""
+    weights = default_weights(data)
+    delays: list[float] = []
+    last: Candidate | None = None
+    for n_modes in range(min(1, modes), modes + 1):
+        cand = _candidate(data, weights, n_modes, opts, delays)
+        if cand is not None:
+            delays, last = [cand.model.delay_s], cand
+        elif n_modes == modes:
+            last = None
+    if last is None or len(last.model.pole_pairs) != modes:
+        raise InputError(
+            f"no vector fit of the data has {modes} resonant pole pairs in "
+            f"{data.f_hz[0]:g}-{data.f_hz[-1]:g} Hz; try fewer modes or a wider band"
+        )
+    return last
+
+
+def auto_order(data: FrequencyResponse, limit: int, opts: FitOptions) -> tuple[Candidate, list[OrderStep]]:
+    """Add modes while the improvement is significant and admissible (see
+    module docstring); one order of look-ahead."""
+    weights = default_weights(data)
+    known = data.variance is not None
+    steps: list[OrderStep] = []
+    best: Candidate | None = None
+    best_score: tuple[float, int, int] | None = None
+    misses = 0
+    first_delay: list[float] = []
+    for n_modes in range(0, limit + 1):
+        delays = [] if best is None else sorted({best.model.delay_s, *first_delay})
+        cand = _candidate(data, weights, n_modes, opts, delays, best)
+        if cand is None:
+            steps.append(OrderStep(n_modes, 0, math.inf, 0, None, False, "no seed with this many in-band pole pairs"))
+            misses += 1
+            if best is not None and misses >= MAX_MISSES:
+                break
+            continue
+        if not first_delay:
+            first_delay = [cand.seed.model.delay_s]
+        chi2, n_par, dof = cand.score(data, weights)
+        if best is None or best_score is None:
+            best, best_score = cand, (chi2, n_par, dof)
+            steps.append(OrderStep(n_modes, n_par, chi2, dof, None, True))
+            continue
+        noise_test = known and chi2 / max(dof, 1) <= MODEL_ERROR_CHI2_DOF
+        p = improvement_p_value(best_score[0], best_score[1], chi2, n_par, dof_large=dof, known_variance=noise_test)
+        rel_drop = (best_score[0] - chi2) / max(best_score[0], 1e-300)
+        significant = p < opts.alpha and (noise_test or rel_drop >= MIN_REL_DROP)
+        why = cand.rejection(data) if significant else ""
+        ok = significant and not why
+        steps.append(OrderStep(n_modes, n_par, chi2, dof, p, ok, why))
+        if ok:
+            best, best_score, misses = cand, (chi2, n_par, dof), 0
+        else:
+            misses += 1
+            if misses >= MAX_MISSES:
+                break
+        at_noise = known and best_score[0] / max(best_score[2], 1) <= AT_NOISE
+        if at_noise and misses >= 1:
+            break
+    if best is None:
+        raise InputError(
+            f"no model could be fitted to the {len(data)} points ({data.f_hz[0]:g}-{data.f_hz[-1]:g} Hz)"
+        )
+    return best, steps
