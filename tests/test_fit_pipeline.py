@@ -74,11 +74,15 @@ def test_under_ordered_fit_warns_and_lists_warning():
     assert any("chi2/dof" in w for w in r.warnings)
 
 
-def test_without_variances_chi2_is_none_and_fit_is_good():
+def test_without_variances_the_noise_is_estimated_and_chi2_means_the_same():
     truth = omicron()
     g = noisy_response(truth, seed=4, with_variance=False)
     r = fit_plant(g)
-    assert r.chi2_per_dof is None
+    # chi2/dof against the variance estimated from the data (stmid.noise):
+    # at the noise level, as with the true variances
+    assert 0.7 <= r.chi2_per_dof <= 1.5
+    assert r.fit["variance_source"] == "estimated"
+    assert any("variances estimated from the data" in n for n in r.notes)
     assert r.modes == 1
     assert r.model.zero_pairs[0].hz == pytest.approx(5848.0, rel=0.01)
     # rms residual at the noise level: about 0.5-2 % relative -> < 0.1 dB, < 0.6 deg

@@ -36,7 +36,7 @@ from .delay import default_weights, estimate_delay
 from .options import FitOptions
 from .order import OrderStep, bic, improvement_p_value
 from .prune import PRUNE_NFEV, prune, refine
-from .seed import Seed, best_seed, grown_seeds, vf_orders
+from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders
 from .structured import StructuredFit, refine_structured
 from .support import inadmissible
 from .vectfit import VectorFitResult
@@ -47,6 +47,9 @@ __all__ = ["Candidate", "OrderSelection", "auto_order", "forced_order", "max_mod
 AT_NOISE = 1.2
 #: Without variances: relative residual drop required on top of the F-test.
 MIN_REL_DROP = 0.02
+#: A previous fit with chi2/dof below this passes its delay on without a new
+#: joint search.
+GOOD_HINT_CHI2_DOF = 10.0
 #: Consecutive refused orders that end the search.
 MAX_MISSES = 2
 #: Above this chi2/dof of the larger model the residual is model error, not
@@ -129,24 +132,28 @@ def _candidate(
     """Best seed with ``modes`` pole pairs at the given delays, refined and
     pruned for ``method="structured"``; with a ``previous`` candidate (one
     pair less) also that model grown by a pair where its residual peaks
-    (:func:`stmid.fit.seed.grown_seeds`), the better start kept. With no delay given, the delay is
-    first estimated jointly with vector fits of one and two extra real poles
-    (too low an order biases the delay, too high flattens its minimum)."""
+    (:func:`stmid.fit.seed.grown_seeds`), the better start kept. With no delay
+    given, or when the previous candidate does not fit well (its delay may
+    absorb the modes it lacks), the delay is also estimated jointly with vector
+    fits of one and two extra real poles (too low an order biases the delay,
+    too high flattens its minimum)."""
     fitted: list[VectorFitResult] = []
     delays = list(delays_s)
-    if not delays:
+    if not delays or not _fits_well(previous):
         orders = vf_orders(modes, len(data))
         if not orders:
             return None
-        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in (1, 2)}):
+        w_delay = seed_weights(data) if opts.method == "structured" else weights
+        extras = (1, 2) if not delays or modes <= 1 else (1,)
+        for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in extras}):
             try:
-                de = estimate_delay(data, n_poles=n_delay, weights=weights, max_delay_s=opts.max_delay_s, n_grid=11)
+                de = estimate_delay(data, n_poles=n_delay, weights=w_delay, max_delay_s=opts.max_delay_s, n_grid=11)
             except (InputError, np.linalg.LinAlgError):
                 continue
             delays.append(de.delay_s)
             if de.vector_fit is not None:
                 fitted.append(de.vector_fit)
-    seed = best_seed(data, weights, modes, delays, fitted=fitted)
+    seed = best_seed(data, weights, modes, delays, fitted=fitted, robust=opts.method == "structured")
     grown = grown_seeds(previous.model, data, weights) if previous is not None and opts.method == "structured" else []
     if seed is None and not grown:
         return None
@@ -179,6 +186,13 @@ def _best_start(data: FrequencyResponse, starts: list[ResonantModel], opts: FitO
     return None if best is None else best[1]
 
 
+def _fits_well(c: Candidate | None) -> bool:
+    """chi2/dof below :data:`GOOD_HINT_CHI2_DOF` (a refined fit with variances)."""
+    if c is None or c.fit is None or not c.fit.known_variance:
+        return False
+    return c.fit.chi2_per_dof < GOOD_HINT_CHI2_DOF
+
+
 def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candidate:
     """Exactly ``modes`` pole pairs; smaller orders are fitted first only to
     carry their refined delay upwards."""
@@ -186,7 +200,7 @@ def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candi
     delays: list[float] = []
     last: Candidate | None = None
     for n_modes in range(min(1, modes), modes + 1):
-        cand = _candidate(data, weights, n_modes, opts, delays)
+        cand = _candidate(data, weights, n_modes, opts, delays, last)
         if cand is not None:
             delays, last = [cand.model.delay_s], cand
         elif n_modes == modes:

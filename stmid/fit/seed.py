@@ -23,7 +23,7 @@ from .order import bic
 from .structured import PAIR_MAX_FACTOR, ParameterLayout
 from .vectfit import VectorFitResult, vector_fit
 
-__all__ = ["Seed", "seed_from_vector_fit", "best_seed", "seed_chi2", "grown_seeds", "EXTRA_REAL_POLES"]
+__all__ = ["Seed", "seed_from_vector_fit", "best_seed", "seed_chi2", "seed_weights", "grown_seeds", "EXTRA_REAL_POLES"]
 
 #: Extra real poles tried next to the 2N poles of N pairs.
 EXTRA_REAL_POLES = (0, 1, 2, 3)
@@ -99,6 +99,20 @@ def seed_chi2(model: ResonantModel, data: FrequencyResponse, weights: NDArray[np
     return float(np.sum((weights * np.abs(err)) ** 2)) * scale
 
 
+def seed_weights(data: FrequencyResponse) -> NDArray[np.float64]:
+    """Vector-fitting weights of the seeds: ``1/sigma``, with ``sigma`` floored
+    at the median relative noise times ``|h|`` (``1/|h|``, relative error,
+    without variances). The seeds only need the structure right; a few points
+    with a tiny variance (estimated on noise-free stretches, or at a
+    very high SNR) would otherwise decide it alone."""
+    mag = np.maximum(np.abs(data.h), 1e-300)
+    if data.variance is None:
+        return 1.0 / mag
+    sig = np.sqrt(data.variance)
+    floor = float(np.median(sig / mag)) * mag
+    return 1.0 / np.maximum(sig, np.maximum(floor, 1e-300))
+
+
 def vf_orders(modes: int, n_points: int) -> list[int]:
     """Vector-fitting orders with ``modes`` pairs and the extra real poles of
     :data:`EXTRA_REAL_POLES` that the points can carry."""
@@ -112,19 +126,23 @@ def best_seed(
     delays_s: list[float],
     *,
     fitted: list[VectorFitResult] = (),
+    robust: bool = True,
 ) -> Seed | None:
     """The lowest-BIC seed with exactly ``modes`` pole pairs among vector fits
     of :func:`vf_orders` at each delay of ``delays_s`` (plus the already
-    ``fitted`` ones), or None if no vector fit gives that many pairs."""
+    ``fitted`` ones), or None if no vector fit gives that many pairs. The
+    vector fits use :func:`seed_weights` when ``robust`` (the seed is refined
+    afterwards), else ``weights`` like the BIC."""
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
     n_obs = 2 * len(data)
     vfs = list(fitted)
+    w_vf = seed_weights(data) if robust else weights
     for delay_s in delays_s:
         for n in vf_orders(modes, len(data)):
             if any(v.n_poles == n and v.delay_s == delay_s for v in vfs):
                 continue
             try:
-                vfs.append(vector_fit(data.f_hz, data.h, n_poles=n, weights=weights, delay_s=delay_s))
+                vfs.append(vector_fit(data.f_hz, data.h, n_poles=n, weights=w_vf, delay_s=delay_s))
             except (InputError, np.linalg.LinAlgError):
                 # an order the data cannot carry: the other orders still seed
                 continue
