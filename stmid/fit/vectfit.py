@@ -40,6 +40,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import InputError
 from ..model import ResonantModel
 from ..units import TWO_PI
+from .vf_linalg import lstsq_truncated, r_factor
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
 
@@ -75,6 +76,16 @@ class VectorFitResult:
         True when the relative pole change fell below the tolerance.
     delay_s
         Delay removed from the data before fitting (0 if none).
+    condition_numbers
+        Per relocation iteration, ``s_max / s_min`` of the column-scaled small
+        system that gives the scaling function (``[R22; relaxation row]``, or
+        ``R22`` without its ``d~`` column when not relaxed).
+    ranks
+        Per iteration, the numerical rank of that system (singular values
+        above ``RANK_RTOL * s_max``, :mod:`stmid.fit.vf_linalg`).
+    full_rank
+        Number of unknowns of that system (``n_poles + 1`` relaxed,
+        ``n_poles`` otherwise); 0 when not recorded.
     """
 
     poles_rad_s: NDArray[np.complex128]
@@ -86,6 +97,17 @@ class VectorFitResult:
     iterations: int
     converged: bool
     delay_s: float = 0.0
+    condition_numbers: tuple[float, ...] = ()
+    ranks: tuple[int, ...] = ()
+    full_rank: int = 0
+
+    @property
+    def rank_deficient(self) -> bool:
+        """True when some relocation's small system had a numerical rank below
+        its number of unknowns (over-order, or exact data with more poles than
+        the response has): the scaling function was then the minimum-norm
+        solution in the retained subspace."""
+        return any(r < self.full_rank for r in self.ranks)
 
     @property
     def n_poles(self) -> int:
@@ -284,23 +306,6 @@ def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128])
     return res
 
 
-def _solve(a_c: NDArray[np.complex128], rhs: NDArray[np.complex128]) -> NDArray[np.float64]:
-    """Real least squares of a complex system (real/imag rows stacked), with
-    column scaling for conditioning."""
-    a = np.vstack([a_c.real, a_c.imag])
-    b = np.concatenate([rhs.real, rhs.imag])
-    return _solve_real(a, b)
-
-
-def _solve_real(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
-    scale = np.linalg.norm(a, axis=0)
-    scale[scale == 0] = 1.0
-    # QR with column pivoting (LAPACK gelsy): rank-revealing and much faster
-    # than the SVD-based default for these tall, thin systems.
-    x, *_ = scipy.linalg.lstsq(a / scale, b, lapack_driver="gelsy", check_finite=False)
-    return x / scale
-
-
 def vector_fit(
     f_hz: ArrayLike,
     h: ArrayLike,
@@ -374,11 +379,18 @@ def vector_fit(
     hd = hh * np.exp(1j * TWO_PI * f * delay_s)
     poles = _order_poles(poles0 / w_ref)
 
+    wh = w * hd
+    conditions: list[float] = []
+    ranks: list[int] = []
     converged = False
     it = 0
     for it in range(1, max_iterations + 1):
-        new = _relocate(s, hd, w, poles, n_extra, relaxed)
-        new = _order_poles(new)
+        step = _relocate(s, wh, w, poles, n_extra, relaxed)
+        conditions.append(step.condition)
+        ranks.append(step.rank)
+        if step.poles is None:
+            break  # degenerate relocation: keep the previous poles
+        new = _order_poles(step.poles)
         if new.size != poles.size:  # pragma: no cover - conjugate cleaning keeps the count
             raise InputError("pole relocation lost a pole; data are degenerate")
         change = _pole_change(poles, new)
@@ -386,7 +398,12 @@ def vector_fit(
         if change < tol:
             converged = True
             break
-    x = _fit_residues(s, hd, w, poles, n_extra)
+    x = _fit_residues(s, wh, w, poles, n_extra)
+    if not np.all(np.isfinite(x)):
+        raise InputError(
+            f"vector fitting failed: the residues for {n} poles are not finite "
+            "(the response or its weights overflow double precision)"
+        )
     res = _residue_coefficients(x[:n], poles)
     d = float(x[n]) if n_extra >= 1 else 0.0
     e = float(x[n + 1]) if n_extra == 2 else 0.0
@@ -404,6 +421,9 @@ def vector_fit(
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
+        condition_numbers=tuple(conditions),
+        ranks=tuple(ranks),
+        full_rank=n + 1 if relaxed else n,
     )
 
 
@@ -415,89 +435,121 @@ def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> fl
     return float(np.max(dist / np.maximum(np.abs(new), 1e-12)))
 
 
-def _relocate(s, h, w, poles, n_extra, relaxed) -> NDArray[np.complex128]:
+@dataclass(frozen=True)
+class _Relocation:
+    """Outcome of one relocation step: the new poles (``None`` when the step
+    was degenerate and the old poles are kept) and the small system's
+    condition number and numerical rank."""
+
+    poles: NDArray[np.complex128] | None
+    condition: float
+    rank: int
+
+
+def _rows(
+    s: NDArray[np.complex128],
+    w: NDArray[np.float64],
+    wh: NDArray[np.complex128],
+    poles: NDArray[np.complex128],
+    n_extra: int,
+    sigma: bool,
+    re_phi_sum: NDArray[np.float64] | None = None,
+):
+    """Row filler for :func:`~stmid.fit.vf_linalg.r_factor`: the weighted real
+    rows (real parts, then imaginary parts) of
+
+    * ``sigma=True``: ``[w phi, w, w s | -w h phi, -w h]`` (relocation, columns
+      of ``c, d, e | c~, d~``);
+    * ``sigma=False``: ``[w phi, w, w s | w h]`` (residues, last column the
+      right-hand side).
+
+    ``re_phi_sum`` (if given) accumulates ``sum_k Re phi(s_k)``, the
+    coefficients of the relaxed non-triviality row.
+    """
+    n = poles.size
+    nf = n + n_extra
+
+    def fill(k0: int, k1: int, out: NDArray[np.float64]) -> None:
+        c = k1 - k0
+        phi = _basis(s[k0:k1], poles)
+        if re_phi_sum is not None:
+            re_phi_sum[:] += phi.real.sum(axis=0)
+        wk = w[k0:k1]
+        whk = wh[k0:k1]
+        wphi = wk[:, None] * phi
+        out[:c, :n], out[c:, :n] = wphi.real, wphi.imag
+        if n_extra >= 1:
+            out[:c, n], out[c:, n] = wk, 0.0
+        if n_extra == 2:
+            out[:c, n + 1], out[c:, n + 1] = 0.0, wk * s[k0:k1].imag
+        if sigma:
+            q = -whk[:, None] * phi
+            out[:c, nf : nf + n], out[c:, nf : nf + n] = q.real, q.imag
+            out[:c, nf + n], out[c:, nf + n] = -whk.real, -whk.imag
+        else:
+            out[:c, nf], out[c:, nf] = whk.real, whk.imag
+
+    return fill
+
+
+def _relocate(s, wh, w, poles, n_extra, relaxed) -> _Relocation:
     """One pole-relocation step: zeros of the scaling function sigma(s).
 
-    The f-part unknowns (c, d, e) are eliminated (fast relaxed VF,
-    Deschrijvers et al., IEEE MWCL 18(6), 2008): only the trailing block
-    ``R22`` of the triangular factor of the whole real system multiplies
-    ``c~, d~``. ``R22^T R22`` is the Schur complement ``S`` of the
-    column-scaled Gram matrix, formed with one matrix product and a Cholesky
-    solve; the small problem ``min |R22 x|^2 + beta^2 (row x - N)^2`` then
-    gives ``c~, d~``. If the Gram block of the f-part is numerically not
-    positive definite the QR factorisation is used instead.
+    Fast relaxed VF (Deschrijver, Mrozowski, Dhaene & De Zutter, IEEE MWCL
+    18(6), 2008): the triangular factor of the whole weighted real system
+    ``[A_f | A_sigma]`` is computed by Householder QR
+    (:func:`~stmid.fit.vf_linalg.r_factor`); its trailing block ``R22``
+    alone multiplies ``c~, d~`` once ``c, d, e`` are eliminated. The small
+    system ``[R22; beta row] x = [0; beta N]`` (Gustavsen 2006: relaxed
+    non-triviality row ``Re sum_k sigma(s_k) = N``, weighted by
+    ``beta = |w h| / N``) is solved by truncated SVD with the columns scaled
+    by the column norms of the full system. A non-finite solution or
+    eigenvalue makes the step degenerate (old poles kept).
     """
     n = poles.size
     n_s = s.size
-    phi = _basis(s, poles)
     nf = n + n_extra
-    m = np.empty((2 * n_s, nf + n + 1))
-    wphi = w[:, None] * phi
-    m[:n_s, :n], m[n_s:, :n] = wphi.real, wphi.imag
-    if n_extra >= 1:
-        m[:n_s, n], m[n_s:, n] = w, 0.0
-    if n_extra == 2:
-        m[:n_s, n + 1], m[n_s:, n + 1] = 0.0, w * s.imag
-    wh = w * h
-    whphi = -wh[:, None] * phi
-    m[:n_s, nf : nf + n], m[n_s:, nf : nf + n] = whphi.real, whphi.imag
-    m[:n_s, -1], m[n_s:, -1] = -wh.real, -wh.imag
-    s22, sc = _sigma_block(m, nf)
+    re_phi = np.zeros(n)
+    r = r_factor(n_s, nf + n + 1, _rows(s, w, wh, poles, n_extra, True, re_phi))
+    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, nf:], r[:, nf:]))
+    r22 = r[nf:, nf:]
     if relaxed:
-        # Relaxed non-triviality: Re sum_k sigma(s_k) = N, weighted like the data rows.
-        row = np.concatenate([phi.real.sum(axis=0), [float(n_s)]]) / sc
-        beta2 = (np.linalg.norm(wh) / n_s) ** 2
-        y = np.linalg.solve(s22 + beta2 * np.outer(row, row), beta2 * n_s * row)
-        x = y / sc
-        ct, dt = x[:n], x[-1]
-        if abs(dt) < _D_TILDE_MIN:
+        beta = float(np.linalg.norm(wh)) / n_s
+        a = np.vstack([r22, beta * np.append(re_phi, float(n_s))])
+        b = np.zeros(n + 2)
+        b[-1] = beta * n_s
+        sol = lstsq_truncated(a, b, col_norm)
+        ct, dt = sol.x[:n], float(sol.x[n])
+        if np.isfinite(dt) and abs(dt) < _D_TILDE_MIN:
             dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            ct = _fixed_dt(s22, sc, dt)
+            sol = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n])
+            ct = sol.x
     else:
         dt = 1.0
-        ct = _fixed_dt(s22, sc, dt)
+        sol = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n])
+        ct = sol.x
+    if sol.rank == 0 or not (np.all(np.isfinite(ct)) and np.isfinite(dt)):
+        return _Relocation(None, sol.condition, sol.rank)
     # The basis coefficients are exactly the c row of the block state space.
     a_mat, b_vec, _, _ = _real_state_space(poles, _residue_coefficients(ct, poles), 0.0)
-    return np.linalg.eigvals(a_mat - np.outer(b_vec, ct) / dt)
-
-
-def _sigma_block(m: NDArray[np.float64], nf: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``S = R22^T R22`` for the trailing columns of ``m`` after eliminating the
-    first ``nf`` (column-scaled), and the column scales of the trailing block."""
-    g = m.T @ m
-    d = np.sqrt(np.diag(g))
-    d[d == 0] = 1.0
-    g = g / np.outer(d, d)
+    h_mat = a_mat - np.outer(b_vec, ct / dt)
+    if not np.all(np.isfinite(h_mat)):
+        return _Relocation(None, sol.condition, sol.rank)
     try:
-        c = scipy.linalg.cho_factor(g[:nf, :nf], check_finite=False)
-        s22 = g[nf:, nf:] - g[:nf, nf:].T @ scipy.linalg.cho_solve(c, g[:nf, nf:], check_finite=False)
-        if np.all(np.isfinite(s22)) and np.all(np.diag(s22) > 1e-13):
-            return s22, d[nf:]
+        new = np.linalg.eigvals(h_mat)
     except np.linalg.LinAlgError:
-        pass
-    r = np.linalg.qr(m / d, mode="r")
-    r22 = r[nf:, nf:]
-    return r22.T @ r22, d[nf:]
+        return _Relocation(None, sol.condition, sol.rank)
+    if not np.all(np.isfinite(new)):
+        return _Relocation(None, sol.condition, sol.rank)
+    return _Relocation(new, sol.condition, sol.rank)
 
 
-def _fixed_dt(s22, sc, dt) -> NDArray[np.float64]:
-    """``c~`` with ``d~`` fixed: normal equations of the reduced block."""
-    y_d = dt * sc[-1]
-    y = np.linalg.lstsq(s22[:-1, :-1], -s22[:-1, -1] * y_d, rcond=None)[0]
-    return y / sc[:-1]
-
-
-def _fit_residues(s, h, w, poles, n_extra) -> NDArray[np.float64]:
-    """Residues (real basis coefficients), d and e for fixed poles."""
-    a_c = w[:, None] * _model_columns(s, _basis(s, poles), n_extra)
-    return _solve(a_c, w * h)
-
-
-def _model_columns(s, phi, n_extra) -> NDArray[np.complex128]:
-    """Columns of ``f(s)``: the pole basis, then ``1`` and ``s`` as asked."""
-    cols = [phi]
-    if n_extra >= 1:
-        cols.append(np.ones((s.size, 1)))
-    if n_extra == 2:
-        cols.append(s[:, None])
-    return np.hstack(cols)
+def _fit_residues(s, wh, w, poles, n_extra) -> NDArray[np.float64]:
+    """Residues (real basis coefficients), d and e for fixed poles: the
+    triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``, solved by
+    truncated SVD (columns scaled by the full system's column norms)."""
+    n = poles.size
+    nf = n + n_extra
+    r = r_factor(s.size, nf + 1, _rows(s, w, wh, poles, n_extra, False))
+    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, :nf], r[:, :nf]))
+    return lstsq_truncated(r[:nf, :nf], r[:nf, nf], col_norm).x
