@@ -124,3 +124,98 @@ def test_bad_input():
         vector_fit(f, h, n_poles=1, weights=-np.ones(10))
     with pytest.raises(InputError, match="at least one pole"):
         vector_fit(f, h, n_poles=0)
+
+
+# --- robustness: noise-free data at and above the true order (issue 12, item 5) ---
+
+_MODELS = {"lyding": lyding, "pyadkin": pyadkin, "omicron": omicron}
+
+
+def _exact(name):
+    m = _MODELS[name]()
+    f = log_grid(400)
+    return m, f, m.response(f).h, _true_poles(m).size
+
+
+@pytest.mark.parametrize("relaxed", [True, False])
+@pytest.mark.parametrize("weighted", [True, False])
+@pytest.mark.parametrize("extra", [0, 1, 2, 3, 4])
+@pytest.mark.parametrize("name", sorted(_MODELS))
+def test_noise_free_data_at_true_order_plus_k_fits_and_ranks_follow_theory(name, extra, weighted, relaxed):
+    m, f, h, n_true = _exact(name)
+    n = n_true + extra
+    vf = vector_fit(f, h, n_poles=n, weights=1 / np.abs(h) if weighted else None, delay_s=m.delay_s, relaxed=relaxed)
+    assert vf.n_poles == n
+    assert np.all(vf.poles_rad_s.real < 0)
+    np.testing.assert_allclose(vf.response_h(f), h, rtol=1e-6, atol=0)
+    # Exact data h = P/Q (deg Q = n_true): sigma h = f holds exactly for
+    # sigma = Q T / prod(s - a), T any polynomial of degree n - n_true, so the
+    # sigma block R22 (n + 1 unknowns) has rank n_true; the relaxation row adds
+    # one. The starting poles are generic, so the first step shows exactly that.
+    assert vf.full_rank == (n + 1 if relaxed else n)
+    assert vf.ranks[0] == (n_true + 1 if relaxed else n_true)
+    assert vf.rank_deficient == (extra > 0)
+    assert len(vf.ranks) == len(vf.condition_numbers) == vf.iterations
+
+
+def _brute_force_singular_values(f, h, w, poles_rad_s):
+    """Singular values of the column-scaled relaxed small system, computed
+    without QR: the f-part is projected out with an SVD least squares on the
+    dense complex-stacked matrix, and ``[P A_sigma; beta row]`` has the same
+    singular values as ``[R22; beta row]``."""
+    w_ref = TWO_PI * f.max()
+    s = 1j * TWO_PI * f / w_ref
+    cols = []
+    for a in poles_rad_s / w_ref:
+        if a.imag > 0:
+            cols += [1 / (s - a) + 1 / (s - np.conj(a)), 1j / (s - a) - 1j / (s - np.conj(a))]
+        elif a.imag == 0:
+            cols.append(1 / (s - a.real))
+    phi = np.column_stack(cols + [np.ones_like(s)])
+    a_f = w[:, None] * phi
+    a_sigma = -(w * h)[:, None] * phi
+    real = lambda z: np.vstack([z.real, z.imag])  # noqa: E731
+    a_f, a_sigma = real(a_f), real(a_sigma)
+    scale = np.linalg.norm(a_sigma, axis=0)
+    projected = a_sigma - a_f @ np.linalg.lstsq(a_f, a_sigma, rcond=None)[0]
+    beta = np.linalg.norm(w * h) / f.size
+    row = beta * phi.real.sum(axis=0)
+    return np.linalg.svd(np.vstack([projected, row]) / scale, compute_uv=False)
+
+
+@pytest.mark.parametrize("name,extra", [("omicron", 0), ("pyadkin", 0), ("omicron", 2), ("pyadkin", 3)])
+def test_recorded_condition_number_and_rank_match_a_brute_force_computation(name, extra):
+    m, f, h, n_true = _exact(name)
+    n = n_true + extra
+    w = 1 / np.abs(h)
+    vf = vector_fit(f, h, n_poles=n, weights=w, delay_s=m.delay_s, max_iterations=1)
+    hd = h * np.exp(1j * TWO_PI * f * m.delay_s)
+    sv = _brute_force_singular_values(f, hd, w, starting_poles(n, f.min(), f.max()))
+    assert vf.ranks == (int(np.count_nonzero(sv > 1e-9 * sv[0])),)
+    if extra == 0:
+        np.testing.assert_allclose(vf.condition_numbers[0], sv[0] / sv[-1], rtol=1e-6)
+    else:
+        # the null directions sit at rounding level in both computations
+        assert vf.condition_numbers[0] > 1e12 and sv[0] / sv[-1] > 1e12
+
+
+def test_zero_response_is_a_degenerate_relocation_that_keeps_the_starting_poles():
+    f = log_grid(100)
+    vf = vector_fit(f, np.zeros(f.size, complex), n_poles=4)
+    np.testing.assert_array_equal(vf.poles_rad_s, starting_poles(4, f.min(), f.max()))
+    assert vf.ranks == (0,) and not vf.converged
+    np.testing.assert_array_equal(vf.response_h(f), 0.0)
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e300])
+def test_extreme_magnitudes_fit_like_unit_data(scale):
+    # The problem is homogeneous in h and in the weights: scaling both by huge
+    # or tiny factors must give the unit-scale model scaled (rtol 1e-9).
+    m = pyadkin()
+    f = log_grid(200)
+    h = m.response(f).h
+    ref = vector_fit(f, h, n_poles=7, delay_s=m.delay_s)
+    vf = vector_fit(f, h * scale, n_poles=7, weights=np.full(f.size, 1 / scale), delay_s=m.delay_s)
+    np.testing.assert_allclose(vf.poles_rad_s, ref.poles_rad_s, rtol=1e-9)
+    np.testing.assert_allclose(vf.residues / scale, ref.residues, rtol=1e-9)
+    assert vf.rms_rel < 1e-12 and ref.rms_rel < 1e-12  # both at rounding level

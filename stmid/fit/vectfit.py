@@ -379,7 +379,13 @@ def vector_fit(
     hd = hh * np.exp(1j * TWO_PI * f * delay_s)
     poles = _order_poles(poles0 / w_ref)
 
-    wh = w * hd
+    # The problem is homogeneous in w and in h: solve it for w and h scaled
+    # by powers of two (exact) so that max w = max |w h| ~ 1 -- no overflow or
+    # underflow in the column norms -- and scale c, d, e back at the end.
+    w = np.ldexp(w, -np.frexp(w.max())[1])
+    e_h = int(np.frexp(np.max(w * np.abs(hd)))[1])
+    hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
+    wh = w * hn
     conditions: list[float] = []
     ranks: list[int] = []
     converged = False
@@ -399,7 +405,12 @@ def vector_fit(
             converged = True
             break
     x = _fit_residues(s, wh, w, poles, n_extra)
-    if not np.all(np.isfinite(x)):
+    fit_n = _basis(s, poles) @ x[:n] + _asymptote_part(x, n, n_extra, s)
+    err_n = fit_n - hn
+    rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
+    rms_rel = float(np.sqrt(np.mean(np.abs(err_n / np.where(hn == 0, 1, hn)) ** 2)))
+    x = np.ldexp(x, e_h)
+    if not (np.all(np.isfinite(x)) and np.isfinite(rms)):
         raise InputError(
             f"vector fitting failed: the residues for {n} poles are not finite "
             "(the response or its weights overflow double precision)"
@@ -407,10 +418,6 @@ def vector_fit(
     res = _residue_coefficients(x[:n], poles)
     d = float(x[n]) if n_extra >= 1 else 0.0
     e = float(x[n + 1]) if n_extra == 2 else 0.0
-    fit = _basis(s, poles) @ x[:n] + d + e * s
-    err = fit - hd
-    rms = float(np.sqrt(np.sum((w * np.abs(err)) ** 2) / max(np.sum(w**2), 1e-300)))
-    rms_rel = float(np.sqrt(np.mean(np.abs(err / np.where(hd == 0, 1, hd)) ** 2)))
     return VectorFitResult(
         poles_rad_s=poles * w_ref,
         residues=res * w_ref,
@@ -425,6 +432,13 @@ def vector_fit(
         ranks=tuple(ranks),
         full_rank=n + 1 if relaxed else n,
     )
+
+
+def _asymptote_part(x, n, n_extra, s) -> NDArray[np.complex128] | float:
+    """``d + s e`` from the solution vector (0 for a strictly proper model)."""
+    d = x[n] if n_extra >= 1 else 0.0
+    e = x[n + 1] if n_extra == 2 else 0.0
+    return d + e * s
 
 
 def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> float:
