@@ -174,8 +174,7 @@ def _brute_force_singular_values(f, h, w, poles_rad_s):
     phi = np.column_stack(cols + [np.ones_like(s)])
     a_f = w[:, None] * phi
     a_sigma = -(w * h)[:, None] * phi
-    real = lambda z: np.vstack([z.real, z.imag])  # noqa: E731
-    a_f, a_sigma = real(a_f), real(a_sigma)
+    a_f, a_sigma = (np.vstack([z.real, z.imag]) for z in (a_f, a_sigma))
     scale = np.linalg.norm(a_sigma, axis=0)
     projected = a_sigma - a_f @ np.linalg.lstsq(a_f, a_sigma, rcond=None)[0]
     beta = np.linalg.norm(w * h) / f.size

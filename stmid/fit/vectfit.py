@@ -36,11 +36,12 @@ from typing import Literal
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
 from ..errors import InputError
 from ..model import ResonantModel
 from ..units import TWO_PI
-from .vf_linalg import lstsq_truncated, r_factor
+from .vf_linalg import lstsq_truncated, r_factor, work_size
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
 
@@ -209,24 +210,38 @@ def _conjugate_clean(w: NDArray[np.complex128], rtol: float = 1e-7) -> NDArray[n
 
 
 def _real_state_space(poles, residues, d):
+    """Real ``(A, b, c, d)`` for ordered poles (pairs ``a, conj a`` first)."""
     poles = np.asarray(poles, complex)
     residues = np.asarray(residues, complex)
+    a, b = _block_ab(poles)
+    c = residues.real.copy()
+    n2 = 2 * _n_pairs(poles)
+    c[1:n2:2] = residues[0:n2:2].imag
+    return a, b, c, float(d)
+
+
+def _n_pairs(poles: NDArray[np.complex128]) -> int:
+    return int(np.count_nonzero(poles.imag > 0))
+
+
+def _block_ab(poles: NDArray[np.complex128]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``A`` (block diagonal, ``[[Re a, Im a], [-Im a, Re a]]`` per pair) and
+    ``b`` (``[2, 0]`` per pair, 1 per real pole) of the real block state space
+    of Gustavsen & Semlyen (1999) for ordered poles."""
     n = poles.size
+    n2 = 2 * _n_pairs(poles)
     a = np.zeros((n, n))
     b = np.zeros(n)
-    c = np.zeros(n)
-    i = 0
-    while i < n:
-        p = poles[i]
-        if p.imag == 0:
-            a[i, i], b[i], c[i] = p.real, 1.0, residues[i].real
-            i += 1
-        else:
-            a[i : i + 2, i : i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
-            b[i : i + 2] = [2.0, 0.0]
-            c[i : i + 2] = [residues[i].real, residues[i].imag]
-            i += 2
-    return a, b, c, float(d)
+    i = np.arange(0, n2, 2)
+    up = poles[0:n2:2]
+    a[i, i] = a[i + 1, i + 1] = up.real
+    a[i, i + 1] = up.imag
+    a[i + 1, i] = -up.imag
+    r = np.arange(n2, n)
+    a[r, r] = poles[n2:].real
+    b[i] = 2.0
+    b[r] = 1.0
+    return a, b
 
 
 def starting_poles(
@@ -248,26 +263,6 @@ def starting_poles(
     if n_poles % 2:
         out.append(complex(-TWO_PI * np.sqrt(f_min_hz * f_max_hz), 0.0))
     return np.array(out, dtype=complex)
-
-
-def _basis(s: NDArray[np.complex128], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Columns of the real-coefficient basis for ``poles`` at ``s``, shape (N, n).
-
-    ``poles`` are ordered as :func:`_order_poles` leaves them: complex pairs
-    ``a, conj(a)`` first, then real poles.
-    """
-    n = poles.size
-    phi = np.empty((s.size, n), dtype=complex)
-    n_pair_cols = 2 * int(np.count_nonzero(poles.imag > 0))
-    up = poles[0:n_pair_cols:2]
-    if up.size:
-        g1 = 1.0 / (s[:, None] - up[None, :])
-        g2 = 1.0 / (s[:, None] - np.conj(up)[None, :])
-        phi[:, 0:n_pair_cols:2] = g1 + g2
-        phi[:, 1:n_pair_cols:2] = 1j * (g1 - g2)
-    if n > n_pair_cols:
-        phi[:, n_pair_cols:] = 1.0 / (s[:, None] - poles[None, n_pair_cols:].real)
-    return phi
 
 
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
@@ -292,17 +287,11 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
 
 
 def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Complex residues from the real basis coefficients."""
-    res = np.empty(poles.size, dtype=complex)
-    i = 0
-    while i < poles.size:
-        if poles[i].imag == 0:
-            res[i] = x[i]
-            i += 1
-        else:
-            res[i] = x[i] + 1j * x[i + 1]
-            res[i + 1] = x[i] - 1j * x[i + 1]
-            i += 2
+    """Complex residues from the real basis coefficients (ordered poles)."""
+    n2 = 2 * _n_pairs(poles)
+    res = np.asarray(x, dtype=complex).copy()
+    res[0:n2:2] = x[0:n2:2] + 1j * x[1:n2:2]
+    res[1:n2:2] = np.conj(res[0:n2:2])
     return res
 
 
@@ -374,9 +363,11 @@ def vector_fit(
             f"{np.count_nonzero(w)} weighted points are too few for {n} poles "
             f"({n_unknown} real unknowns need at least {(n_unknown + 1) // 2} points)"
         )
+    if not (np.all(np.isfinite(poles0)) and np.isfinite(delay_s)):
+        raise InputError("starting poles and delay_s must be finite")
     w_ref = TWO_PI * float(f.max())
-    s = 1j * TWO_PI * f / w_ref
-    hd = hh * np.exp(1j * TWO_PI * f * delay_s)
+    om = TWO_PI * f / w_ref
+    hd = hh * np.exp(1j * TWO_PI * f * delay_s) if delay_s else hh
     poles = _order_poles(poles0 / w_ref)
 
     # The problem is homogeneous in w and in h: solve it for w and h scaled
@@ -386,26 +377,26 @@ def vector_fit(
     e_h = int(np.frexp(np.max(w * np.abs(hd)))[1])
     hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
     wh = w * hn
+    beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
+    work = np.empty(work_size(f.size, 2 * n + n_extra + 1))
     conditions: list[float] = []
     ranks: list[int] = []
     converged = False
     it = 0
     for it in range(1, max_iterations + 1):
-        step = _relocate(s, wh, w, poles, n_extra, relaxed)
+        step = _relocate(om, wh, w, beta, poles, n_extra, relaxed, work)
         conditions.append(step.condition)
         ranks.append(step.rank)
         if step.poles is None:
             break  # degenerate relocation: keep the previous poles
-        new = _order_poles(step.poles)
-        if new.size != poles.size:  # pragma: no cover - conjugate cleaning keeps the count
-            raise InputError("pole relocation lost a pole; data are degenerate")
+        new = step.poles
         change = _pole_change(poles, new)
         poles = new
         if change < tol:
             converged = True
             break
-    x = _fit_residues(s, wh, w, poles, n_extra)
-    fit_n = _basis(s, poles) @ x[:n] + _asymptote_part(x, n, n_extra, s)
+    x = _fit_residues(om, wh, w, poles, n_extra)
+    fit_n = _model_values(om, poles, x, n_extra)
     err_n = fit_n - hn
     rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
     rms_rel = float(np.sqrt(np.mean(np.abs(err_n / np.where(hn == 0, 1, hn)) ** 2)))
@@ -434,11 +425,21 @@ def vector_fit(
     )
 
 
-def _asymptote_part(x, n, n_extra, s) -> NDArray[np.complex128] | float:
-    """``d + s e`` from the solution vector (0 for a strictly proper model)."""
-    d = x[n] if n_extra >= 1 else 0.0
-    e = x[n + 1] if n_extra == 2 else 0.0
-    return d + e * s
+def _split_poles(poles: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    """Ordered poles as the compiled kernels take them: the upper poles of
+    the pairs, and the real poles (contiguous arrays)."""
+    n2 = 2 * _n_pairs(poles)
+    return np.ascontiguousarray(poles[0:n2:2]), np.ascontiguousarray(poles[n2:].real)
+
+
+def _model_values(om, poles, x, n_extra) -> NDArray[np.complex128]:
+    """The fitted rational function at ``s = j om`` (real basis coefficients
+    ``x``, then ``d, e``), evaluated by :func:`~stmid.fit.vf_kernel.model_values`."""
+    from .vf_kernel import model_values
+
+    out = np.empty(om.size, dtype=complex)
+    model_values(om, *_split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
+    return out
 
 
 def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> float:
@@ -461,7 +462,7 @@ class _Relocation:
 
 
 def _rows(
-    s: NDArray[np.complex128],
+    om: NDArray[np.float64],
     w: NDArray[np.float64],
     wh: NDArray[np.complex128],
     poles: NDArray[np.complex128],
@@ -475,38 +476,25 @@ def _rows(
     * ``sigma=True``: ``[w phi, w, w s | -w h phi, -w h]`` (relocation, columns
       of ``c, d, e | c~, d~``);
     * ``sigma=False``: ``[w phi, w, w s | w h]`` (residues, last column the
-      right-hand side).
+      right-hand side),
 
-    ``re_phi_sum`` (if given) accumulates ``sum_k Re phi(s_k)``, the
-    coefficients of the relaxed non-triviality row.
+    written by the compiled :func:`~stmid.fit.vf_kernel.fill_rows`.
+    ``om`` is the (scaled) angular frequency, ``s = j om``. ``re_phi_sum``
+    (if given) accumulates ``sum_k Re phi(s_k)``, the coefficients of the
+    relaxed non-triviality row.
     """
-    n = poles.size
-    nf = n + n_extra
+    from .vf_kernel import fill_rows  # numba: imported on first use only
+
+    up, real = _split_poles(poles)
+    acc = np.zeros(poles.size) if re_phi_sum is None else re_phi_sum
 
     def fill(k0: int, k1: int, out: NDArray[np.float64]) -> None:
-        c = k1 - k0
-        phi = _basis(s[k0:k1], poles)
-        if re_phi_sum is not None:
-            re_phi_sum[:] += phi.real.sum(axis=0)
-        wk = w[k0:k1]
-        whk = wh[k0:k1]
-        wphi = wk[:, None] * phi
-        out[:c, :n], out[c:, :n] = wphi.real, wphi.imag
-        if n_extra >= 1:
-            out[:c, n], out[c:, n] = wk, 0.0
-        if n_extra == 2:
-            out[:c, n + 1], out[c:, n + 1] = 0.0, wk * s[k0:k1].imag
-        if sigma:
-            q = -whk[:, None] * phi
-            out[:c, nf : nf + n], out[c:, nf : nf + n] = q.real, q.imag
-            out[:c, nf + n], out[c:, nf + n] = -whk.real, -whk.imag
-        else:
-            out[:c, nf], out[c:, nf] = whk.real, whk.imag
+        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, out, acc)
 
     return fill
 
 
-def _relocate(s, wh, w, poles, n_extra, relaxed) -> _Relocation:
+def _relocate(om, wh, w, beta, poles, n_extra, relaxed, work=None) -> _Relocation:
     """One pole-relocation step: zeros of the scaling function sigma(s).
 
     Fast relaxed VF (Deschrijver, Mrozowski, Dhaene & De Zutter, IEEE MWCL
@@ -521,20 +509,23 @@ def _relocate(s, wh, w, poles, n_extra, relaxed) -> _Relocation:
     eigenvalue makes the step degenerate (old poles kept).
     """
     n = poles.size
-    n_s = s.size
+    n_s = om.size
     nf = n + n_extra
     re_phi = np.zeros(n)
-    r = r_factor(n_s, nf + n + 1, _rows(s, w, wh, poles, n_extra, True, re_phi))
-    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, nf:], r[:, nf:]))
+    r = r_factor(n_s, nf + n + 1, _rows(om, w, wh, poles, n_extra, True, re_phi), work)
+    tail = r[:, nf:]
+    col_norm = np.sqrt(np.einsum("ij,ij->j", tail, tail))
     r22 = r[nf:, nf:]
     if relaxed:
-        beta = float(np.linalg.norm(wh)) / n_s
-        a = np.vstack([r22, beta * np.append(re_phi, float(n_s))])
+        a = np.empty((n + 2, n + 1))
+        a[: n + 1] = r22
+        a[n + 1, :n] = beta * re_phi
+        a[n + 1, n] = beta * n_s
         b = np.zeros(n + 2)
         b[-1] = beta * n_s
         sol = lstsq_truncated(a, b, col_norm)
         ct, dt = sol.x[:n], float(sol.x[n])
-        if np.isfinite(dt) and abs(dt) < _D_TILDE_MIN:
+        if abs(dt) < _D_TILDE_MIN:
             dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
             sol = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n])
             ct = sol.x
@@ -545,25 +536,41 @@ def _relocate(s, wh, w, poles, n_extra, relaxed) -> _Relocation:
     if sol.rank == 0 or not (np.all(np.isfinite(ct)) and np.isfinite(dt)):
         return _Relocation(None, sol.condition, sol.rank)
     # The basis coefficients are exactly the c row of the block state space.
-    a_mat, b_vec, _, _ = _real_state_space(poles, _residue_coefficients(ct, poles), 0.0)
+    a_mat, b_vec = _block_ab(poles)
     h_mat = a_mat - np.outer(b_vec, ct / dt)
     if not np.all(np.isfinite(h_mat)):
         return _Relocation(None, sol.condition, sol.rank)
-    try:
-        new = np.linalg.eigvals(h_mat)
-    except np.linalg.LinAlgError:
+    wr, wi, _, _, info = lapack.dgeev(h_mat, compute_vl=0, compute_vr=0, overwrite_a=1)
+    if info != 0 or not (np.all(np.isfinite(wr)) and np.all(np.isfinite(wi))):
         return _Relocation(None, sol.condition, sol.rank)
-    if not np.all(np.isfinite(new)):
-        return _Relocation(None, sol.condition, sol.rank)
-    return _Relocation(new, sol.condition, sol.rank)
+    return _Relocation(_stable_ordered(wr, wi), sol.condition, sol.rank)
 
 
-def _fit_residues(s, wh, w, poles, n_extra) -> NDArray[np.float64]:
+def _stable_ordered(wr: NDArray[np.float64], wi: NDArray[np.float64]) -> NDArray[np.complex128]:
+    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
+    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
+    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|``, then real poles by
+    ``|a|``. A pair with ``|Im| <= 1e-7 |a|`` becomes two real poles, as in
+    :func:`_order_poles`."""
+    mag = np.hypot(wr, wi)
+    near_real = np.abs(wi) <= 1e-7 * mag
+    pair = ~near_real & (wi > 0)
+    up = -np.abs(wr[pair]) + 1j * wi[pair]
+    up = up[np.argsort(mag[pair], kind="stable")]
+    real = np.sort(np.abs(wr[near_real]))
+    out = np.empty(2 * up.size + real.size, dtype=complex)
+    out[0 : 2 * up.size : 2] = up
+    out[1 : 2 * up.size : 2] = np.conj(up)
+    out[2 * up.size :] = -real
+    return out
+
+
+def _fit_residues(om, wh, w, poles, n_extra) -> NDArray[np.float64]:
     """Residues (real basis coefficients), d and e for fixed poles: the
     triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``, solved by
     truncated SVD (columns scaled by the full system's column norms)."""
     n = poles.size
     nf = n + n_extra
-    r = r_factor(s.size, nf + 1, _rows(s, w, wh, poles, n_extra, False))
+    r = r_factor(om.size, nf + 1, _rows(om, w, wh, poles, n_extra, False))
     col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, :nf], r[:, :nf]))
     return lstsq_truncated(r[:nf, :nf], r[:nf, nf], col_norm).x

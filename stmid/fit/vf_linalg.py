@@ -20,14 +20,15 @@ response (SPEC §4, vector fitting):
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import lapack
 
-__all__ = ["RANK_RTOL", "SmallSolution", "lstsq_truncated", "r_factor"]
+__all__ = ["RANK_RTOL", "SmallSolution", "lstsq_truncated", "r_factor", "work_size"]
 
 #: Relative singular-value threshold of the numerical rank. Rounding in a
 #: Householder QR of a column-scaled matrix leaves null directions near
@@ -49,36 +50,62 @@ _DGEQRT_NB = 8
 RowFiller = Callable[[int, int, NDArray[np.float64]], None]
 
 
-def r_factor(n_freqs: int, n_cols: int, fill: RowFiller, *, block_freqs: int = BLOCK_FREQS) -> NDArray[np.float64]:
+def r_factor(
+    n_freqs: int,
+    n_cols: int,
+    fill: RowFiller,
+    work: NDArray[np.float64] | None = None,
+    *,
+    block_freqs: int = BLOCK_FREQS,
+) -> NDArray[np.float64]:
     """Upper-triangular ``R`` (``n_cols x n_cols``) of the ``2 n_freqs x n_cols``
     matrix whose rows ``fill`` produces, folded block by block.
 
     ``R^T R = M^T M`` holds mathematically, but ``R`` comes from Householder
     reflections of ``M`` itself, so its columnwise backward error is of
-    order ``eps * ||M_j||``. Requires ``2 n_freqs >= n_cols``.
+    order ``eps * ||M_j||``. Requires ``2 n_freqs >= n_cols``. ``work``
+    (1-D, at least :func:`work_size` doubles) is reused when given, so that
+    repeated calls do not map fresh pages.
     """
     block = max(int(block_freqs), n_cols)
     first = min(n_freqs, block)
     if 2 * first < n_cols:
         raise ValueError(f"{2 * first} rows cannot give a {n_cols}-column triangular factor")
-    rows_max = 2 * first if n_freqs <= block else n_cols + 2 * block
-    buf = np.empty((rows_max, n_cols), order="F")
+    size = work_size(n_freqs, n_cols, block_freqs=block_freqs)
+    if work is None or work.size < size:
+        work = np.empty(size)
     nb = min(_DGEQRT_NB, n_cols)
-    fill(0, first, buf[: 2 * first])
-    qr, _, info = lapack.dgeqrt(nb, buf[: 2 * first], overwrite_a=1)
-    _check_info(info)
-    r = np.triu(qr[:n_cols])
-    k0 = first
+    below = _strictly_lower(n_cols)
+    r = None
+    k0 = 0
     while k0 < n_freqs:
         k1 = min(n_freqs, k0 + block)
-        rows = n_cols + 2 * (k1 - k0)
-        buf[:n_cols] = r
-        fill(k0, k1, buf[n_cols:rows])
-        qr, _, info = lapack.dgeqrt(nb, buf[:rows], overwrite_a=1)
+        top = 0 if r is None else n_cols
+        rows = top + 2 * (k1 - k0)
+        a = work[: rows * n_cols].reshape((rows, n_cols), order="F")  # contiguous: LAPACK works in place
+        if r is not None:
+            a[:n_cols] = r
+        fill(k0, k1, a[top:])
+        qr, _, info = lapack.dgeqrt(nb, a, overwrite_a=1)
         _check_info(info)
-        r = np.triu(qr[:n_cols])
+        r = qr[:n_cols].copy()
+        r[below] = 0.0
         k0 = k1
     return r
+
+
+def work_size(n_freqs: int, n_cols: int, *, block_freqs: int = BLOCK_FREQS) -> int:
+    """Doubles of workspace :func:`r_factor` needs for this problem size."""
+    block = max(int(block_freqs), n_cols)
+    rows = 2 * n_freqs if n_freqs <= block else n_cols + 2 * block
+    return rows * n_cols
+
+
+@functools.lru_cache(maxsize=64)
+def _strictly_lower(n: int) -> NDArray[np.bool_]:
+    """Mask of the entries below the diagonal (where dgeqrt leaves its
+    Householder vectors)."""
+    return np.tri(n, n, -1, dtype=bool)
 
 
 def _check_info(info: int) -> None:
@@ -125,9 +152,11 @@ def lstsq_truncated(
     """
     scale = np.sqrt(np.einsum("ij,ij->j", a, a)) if scale is None else np.array(scale, dtype=float)
     scale[~(scale > 0)] = 1.0
-    try:
-        u, sv, vt = np.linalg.svd(a / scale, full_matrices=False)
-    except np.linalg.LinAlgError:
+    a_scaled = a / scale
+    if not np.all(np.isfinite(a_scaled)):
+        return SmallSolution(np.full(a.shape[1], np.nan), np.inf, 0)
+    u, sv, vt, info = lapack.dgesdd(a_scaled, compute_uv=1, full_matrices=0)
+    if info != 0:  # pragma: no cover - gesdd's own convergence failure
         return SmallSolution(np.full(a.shape[1], np.nan), np.inf, 0)
     if sv.size == 0 or not sv[0] > 0:
         return SmallSolution(np.zeros(a.shape[1]), np.inf, 0)
