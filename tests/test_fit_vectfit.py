@@ -218,3 +218,20 @@ def test_extreme_magnitudes_fit_like_unit_data(scale):
     np.testing.assert_allclose(vf.poles_rad_s, ref.poles_rad_s, rtol=1e-9)
     np.testing.assert_allclose(vf.residues / scale, ref.residues, rtol=1e-9)
     assert vf.rms_rel < 1e-12 and ref.rms_rel < 1e-12  # both at rounding level
+
+
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_integrator_data_put_a_pole_at_the_origin_without_warnings(n):
+    # h = 1/s: the relocation lands on (or within rounding of) s = 0. The fit
+    # must still match (rtol 1e-9) and the DC gain be "infinite" (|C| > 1e9,
+    # the data are 1/(2 pi 10 Hz) = 0.016 at the lowest point), with no
+    # divide-by-zero warning (warnings are errors here).
+    f = log_grid(300)
+    h = 1 / (1j * TWO_PI * f)
+    vf = vector_fit(f, h, n_poles=n)
+    assert np.all(vf.poles_rad_s.real <= 0)
+    np.testing.assert_allclose(vf.response_h(f), h, rtol=1e-9, atol=0)
+    assert abs(vf.dc_gain()) > 1e9
+    if not np.isfinite(vf.dc_gain()):  # pole exactly at 0: refused with a message
+        with pytest.raises(InputError, match="DC gain"):
+            vf.to_resonant()

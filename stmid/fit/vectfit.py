@@ -59,7 +59,9 @@ class VectorFitResult:
     ----------
     poles_rad_s
         Poles in rad/s, shape (n,), complex; each complex pair appears as
-        ``a, conj(a)`` (upper half-plane first); all have ``Re < 0``.
+        ``a, conj(a)`` (upper half-plane first), then the real poles; all
+        have ``Re <= 0`` (unstable ones are reflected; only a relocation that
+        lands exactly on the origin, as integrator data can, gives ``Re = 0``).
     residues
         Residues matching ``poles_rad_s`` (conjugate for conjugate poles).
     d
@@ -150,8 +152,10 @@ class VectorFitResult:
         return _conjugate_clean(w)
 
     def dc_gain(self) -> float:
-        """``f(0)``, the DC value of the rational part (real)."""
-        return float(np.real(self.rational_s(np.array([0.0]))[0]))
+        """``f(0)``, the DC value of the rational part (real); not finite when
+        a pole sits exactly at the origin (data of an integrator)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return float(np.real(self.rational_s(np.array([0.0]))[0]))
 
     def to_resonant(
         self,
