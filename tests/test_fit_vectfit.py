@@ -124,6 +124,10 @@ def test_bad_input():
         vector_fit(f, h, n_poles=1, weights=-np.ones(10))
     with pytest.raises(InputError, match="at least one pole"):
         vector_fit(f, h, n_poles=0)
+    with pytest.raises(InputError, match="finite"):
+        vector_fit(f, h, initial_poles_rad_s=[complex(np.nan, 1.0), complex(np.nan, -1.0)])
+    with pytest.raises(InputError, match="at least one starting pole"):
+        vector_fit(f, h, initial_poles_rad_s=[])
 
 
 # --- robustness: noise-free data at and above the true order (issue 12, item 5) ---

@@ -22,7 +22,17 @@ for ``c, d, e, c~, d~``; the zeros of the scaling function
 the new poles, unstable ones are reflected into the left half-plane. Complex
 conjugate pole pairs use the real basis ``1/(s-a) + 1/(s-a*)``,
 ``j/(s-a) - j/(s-a*)`` so that every unknown is real. Frequencies are scaled
-by ``omega_ref = 2 pi f_max`` internally.
+by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
+
+Numerics (issue 12, item 5): the weighted real system is never squared into
+normal equations. Its triangular factor comes from a blocked Householder QR
+(:mod:`stmid.fit.vf_linalg`, rows built by the compiled
+:mod:`stmid.fit.vf_kernel`); the small system left for ``c~, d~`` is solved by
+a truncated SVD, so over-order and noise-free data (where that system is
+rank-deficient: rank = true order + 1) give the minimum-norm scaling function
+instead of an exception. Each iteration's condition number and numerical rank
+are kept in the result; a relocation that yields non-finite poles keeps the
+previous ones.
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
@@ -341,6 +351,13 @@ def vector_fit(
     Returns
     -------
     VectorFitResult
+
+    Raises
+    ------
+    InputError
+        Bad shapes, non-finite or non-positive input, too few weighted points
+        for the number of unknowns, or residues that overflow double precision.
+        Rank deficiency is not an error (see ``VectorFitResult.ranks``).
     """
     f = np.asarray(f_hz, dtype=float)
     hh = np.asarray(h, dtype=complex)
@@ -367,6 +384,8 @@ def vector_fit(
             f"{np.count_nonzero(w)} weighted points are too few for {n} poles "
             f"({n_unknown} real unknowns need at least {(n_unknown + 1) // 2} points)"
         )
+    if poles0.ndim != 1 or poles0.size < 1:
+        raise InputError(f"vector fitting needs at least one starting pole, got shape {poles0.shape}")
     if not (np.all(np.isfinite(poles0)) and np.isfinite(delay_s)):
         raise InputError("starting poles and delay_s must be finite")
     w_ref = TWO_PI * float(f.max())
