@@ -239,3 +239,15 @@ def test_integrator_data_put_a_pole_at_the_origin_without_warnings(n):
     if not np.isfinite(vf.dc_gain()):  # pole exactly at 0: refused with a message
         with pytest.raises(InputError, match="DC gain"):
             vf.to_resonant()
+
+
+def test_inputs_are_not_modified():
+    m = pyadkin()
+    f = log_grid(150)
+    h = m.response(f).h
+    w = 1 / np.abs(h)
+    p0 = starting_poles(7, f.min(), f.max())
+    copies = [a.copy() for a in (f, h, w, p0)]
+    vector_fit(f, h, weights=w, initial_poles_rad_s=p0, delay_s=m.delay_s)
+    for a, b in zip((f, h, w, p0), copies):
+        np.testing.assert_array_equal(a, b)
