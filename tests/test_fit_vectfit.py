@@ -128,6 +128,8 @@ def test_bad_input():
         vector_fit(f, h, initial_poles_rad_s=[complex(np.nan, 1.0), complex(np.nan, -1.0)])
     with pytest.raises(InputError, match="at least one starting pole"):
         vector_fit(f, h, initial_poles_rad_s=[])
+    with pytest.raises(InputError, match="asymptote"):
+        vector_fit(f, h, n_poles=1, asymptote="quadratic")
 
 
 # --- robustness: noise-free data at and above the true order (issue 12, item 5) ---

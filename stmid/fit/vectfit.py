@@ -60,6 +60,9 @@ _D_TILDE_MIN = 1e-8
 
 Asymptote = Literal["none", "constant", "linear"]
 
+#: Columns ``d`` (constant) and ``e s`` (linear) each asymptote adds.
+_N_EXTRA = {"none": 0, "constant": 1, "linear": 2}
+
 
 @dataclass(frozen=True)
 class VectorFitResult:
@@ -377,7 +380,9 @@ def vector_fit(
     else:
         poles0 = np.asarray(initial_poles_rad_s, dtype=complex)
     n = poles0.size
-    n_extra = {"none": 0, "constant": 1, "linear": 2}[asymptote]
+    if asymptote not in _N_EXTRA:
+        raise InputError(f"unknown asymptote {asymptote!r}", expected=" | ".join(_N_EXTRA))
+    n_extra = _N_EXTRA[asymptote]
     n_unknown = n + n_extra + n + 1
     if 2 * np.count_nonzero(w) < n_unknown:
         raise InputError(
