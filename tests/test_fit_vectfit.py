@@ -253,3 +253,23 @@ def test_inputs_are_not_modified():
     vector_fit(f, h, weights=w, initial_poles_rad_s=p0, delay_s=m.delay_s)
     for a, b in zip((f, h, w, p0), copies):
         np.testing.assert_array_equal(a, b)
+
+
+def test_improper_data_take_the_fixed_d_tilde_path_and_fit_with_a_linear_asymptote():
+    # h = s^2 G (Lyding: 11 poles, 10 zeros) has one zero more than poles.
+    # With a constant asymptote sigma h can be proper only if sigma(inf) = d~
+    # = 0, so the relaxed solve gives d~ ~ 0 and d~ is fixed at 1e-8
+    # (Gustavsen 2006); the recorded rank is then that of R22 without its d~
+    # column, which by the rank argument above is the true order, 11. The
+    # model class cannot represent the data, but no exception and stable
+    # poles. With the linear asymptote the same data fit exactly (rtol 1e-6).
+    m = lyding()
+    f = log_grid(400)
+    h = m.response(f).h * (1j * TWO_PI * f) ** 2
+    w = 1 / np.abs(h)
+    vf = vector_fit(f, h, n_poles=12, weights=w, delay_s=m.delay_s, asymptote="constant", max_iterations=3)
+    assert vf.full_rank == 13 and vf.ranks[0] == 11
+    assert np.all(vf.poles_rad_s.real < 0) and np.isfinite(vf.rms)
+    vf = vector_fit(f, h, n_poles=12, weights=w, delay_s=m.delay_s, asymptote="linear")
+    assert vf.ranks[0] == 12  # true order + 1
+    np.testing.assert_allclose(vf.response_h(f), h, rtol=1e-6, atol=0)
