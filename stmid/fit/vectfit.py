@@ -22,7 +22,17 @@ for ``c, d, e, c~, d~``; the zeros of the scaling function
 the new poles, unstable ones are reflected into the left half-plane. Complex
 conjugate pole pairs use the real basis ``1/(s-a) + 1/(s-a*)``,
 ``j/(s-a) - j/(s-a*)`` so that every unknown is real. Frequencies are scaled
-by ``omega_ref = 2 pi f_max`` internally.
+by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
+
+Numerics (issue 12, item 5): the weighted real system is never squared into
+normal equations. Its triangular factor comes from a blocked Householder QR
+(:mod:`stmid.fit.vf_linalg`, rows built by the compiled
+:mod:`stmid.fit.vf_kernel`); the small system left for ``c~, d~`` is solved by
+a truncated SVD, so over-order and noise-free data (where that system is
+rank-deficient: rank = true order + 1) give the minimum-norm scaling function
+instead of an exception. Each iteration's condition number and numerical rank
+are kept in the result; a relocation that yields non-finite poles keeps the
+previous ones.
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
@@ -36,10 +46,12 @@ from typing import Literal
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
 from ..errors import InputError
 from ..model import ResonantModel
 from ..units import TWO_PI
+from .vf_linalg import lstsq_truncated, r_factor, work_size
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
 
@@ -47,6 +59,9 @@ __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
 _D_TILDE_MIN = 1e-8
 
 Asymptote = Literal["none", "constant", "linear"]
+
+#: Columns ``d`` (constant) and ``e s`` (linear) each asymptote adds.
+_N_EXTRA = {"none": 0, "constant": 1, "linear": 2}
 
 
 @dataclass(frozen=True)
@@ -57,7 +72,9 @@ class VectorFitResult:
     ----------
     poles_rad_s
         Poles in rad/s, shape (n,), complex; each complex pair appears as
-        ``a, conj(a)`` (upper half-plane first); all have ``Re < 0``.
+        ``a, conj(a)`` (upper half-plane first), then the real poles; all
+        have ``Re <= 0`` (unstable ones are reflected; only a relocation that
+        lands exactly on the origin, as integrator data can, gives ``Re = 0``).
     residues
         Residues matching ``poles_rad_s`` (conjugate for conjugate poles).
     d
@@ -75,6 +92,16 @@ class VectorFitResult:
         True when the relative pole change fell below the tolerance.
     delay_s
         Delay removed from the data before fitting (0 if none).
+    condition_numbers
+        Per relocation iteration, ``s_max / s_min`` of the column-scaled small
+        system that gives the scaling function (``[R22; relaxation row]``, or
+        ``R22`` without its ``d~`` column when not relaxed).
+    ranks
+        Per iteration, the numerical rank of that system (singular values
+        above ``RANK_RTOL * s_max``, :mod:`stmid.fit.vf_linalg`).
+    full_rank
+        Number of unknowns of that system (``n_poles + 1`` relaxed,
+        ``n_poles`` otherwise); 0 when not recorded.
     """
 
     poles_rad_s: NDArray[np.complex128]
@@ -86,6 +113,17 @@ class VectorFitResult:
     iterations: int
     converged: bool
     delay_s: float = 0.0
+    condition_numbers: tuple[float, ...] = ()
+    ranks: tuple[int, ...] = ()
+    full_rank: int = 0
+
+    @property
+    def rank_deficient(self) -> bool:
+        """True when some relocation's small system had a numerical rank below
+        its number of unknowns (over-order, or exact data with more poles than
+        the response has): the scaling function was then the minimum-norm
+        solution in the retained subspace."""
+        return any(r < self.full_rank for r in self.ranks)
 
     @property
     def n_poles(self) -> int:
@@ -127,8 +165,10 @@ class VectorFitResult:
         return _conjugate_clean(w)
 
     def dc_gain(self) -> float:
-        """``f(0)``, the DC value of the rational part (real)."""
-        return float(np.real(self.rational_s(np.array([0.0]))[0]))
+        """``f(0)``, the DC value of the rational part (real); not finite when
+        a pole sits exactly at the origin (data of an integrator)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return float(np.real(self.rational_s(np.array([0.0]))[0]))
 
     def to_resonant(
         self,
@@ -187,24 +227,38 @@ def _conjugate_clean(w: NDArray[np.complex128], rtol: float = 1e-7) -> NDArray[n
 
 
 def _real_state_space(poles, residues, d):
+    """Real ``(A, b, c, d)`` for ordered poles (pairs ``a, conj a`` first)."""
     poles = np.asarray(poles, complex)
     residues = np.asarray(residues, complex)
+    a, b = _block_ab(poles)
+    c = residues.real.copy()
+    n2 = 2 * _n_pairs(poles)
+    c[1:n2:2] = residues[0:n2:2].imag
+    return a, b, c, float(d)
+
+
+def _n_pairs(poles: NDArray[np.complex128]) -> int:
+    return int(np.count_nonzero(poles.imag > 0))
+
+
+def _block_ab(poles: NDArray[np.complex128]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``A`` (block diagonal, ``[[Re a, Im a], [-Im a, Re a]]`` per pair) and
+    ``b`` (``[2, 0]`` per pair, 1 per real pole) of the real block state space
+    of Gustavsen & Semlyen (1999) for ordered poles."""
     n = poles.size
+    n2 = 2 * _n_pairs(poles)
     a = np.zeros((n, n))
     b = np.zeros(n)
-    c = np.zeros(n)
-    i = 0
-    while i < n:
-        p = poles[i]
-        if p.imag == 0:
-            a[i, i], b[i], c[i] = p.real, 1.0, residues[i].real
-            i += 1
-        else:
-            a[i : i + 2, i : i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
-            b[i : i + 2] = [2.0, 0.0]
-            c[i : i + 2] = [residues[i].real, residues[i].imag]
-            i += 2
-    return a, b, c, float(d)
+    i = np.arange(0, n2, 2)
+    up = poles[0:n2:2]
+    a[i, i] = a[i + 1, i + 1] = up.real
+    a[i, i + 1] = up.imag
+    a[i + 1, i] = -up.imag
+    r = np.arange(n2, n)
+    a[r, r] = poles[n2:].real
+    b[i] = 2.0
+    b[r] = 1.0
+    return a, b
 
 
 def starting_poles(
@@ -226,26 +280,6 @@ def starting_poles(
     if n_poles % 2:
         out.append(complex(-TWO_PI * np.sqrt(f_min_hz * f_max_hz), 0.0))
     return np.array(out, dtype=complex)
-
-
-def _basis(s: NDArray[np.complex128], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Columns of the real-coefficient basis for ``poles`` at ``s``, shape (N, n).
-
-    ``poles`` are ordered as :func:`_order_poles` leaves them: complex pairs
-    ``a, conj(a)`` first, then real poles.
-    """
-    n = poles.size
-    phi = np.empty((s.size, n), dtype=complex)
-    n_pair_cols = 2 * int(np.count_nonzero(poles.imag > 0))
-    up = poles[0:n_pair_cols:2]
-    if up.size:
-        g1 = 1.0 / (s[:, None] - up[None, :])
-        g2 = 1.0 / (s[:, None] - np.conj(up)[None, :])
-        phi[:, 0:n_pair_cols:2] = g1 + g2
-        phi[:, 1:n_pair_cols:2] = 1j * (g1 - g2)
-    if n > n_pair_cols:
-        phi[:, n_pair_cols:] = 1.0 / (s[:, None] - poles[None, n_pair_cols:].real)
-    return phi
 
 
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
@@ -270,35 +304,12 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
 
 
 def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Complex residues from the real basis coefficients."""
-    res = np.empty(poles.size, dtype=complex)
-    i = 0
-    while i < poles.size:
-        if poles[i].imag == 0:
-            res[i] = x[i]
-            i += 1
-        else:
-            res[i] = x[i] + 1j * x[i + 1]
-            res[i + 1] = x[i] - 1j * x[i + 1]
-            i += 2
+    """Complex residues from the real basis coefficients (ordered poles)."""
+    n2 = 2 * _n_pairs(poles)
+    res = np.asarray(x, dtype=complex).copy()
+    res[0:n2:2] = x[0:n2:2] + 1j * x[1:n2:2]
+    res[1:n2:2] = np.conj(res[0:n2:2])
     return res
-
-
-def _solve(a_c: NDArray[np.complex128], rhs: NDArray[np.complex128]) -> NDArray[np.float64]:
-    """Real least squares of a complex system (real/imag rows stacked), with
-    column scaling for conditioning."""
-    a = np.vstack([a_c.real, a_c.imag])
-    b = np.concatenate([rhs.real, rhs.imag])
-    return _solve_real(a, b)
-
-
-def _solve_real(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
-    scale = np.linalg.norm(a, axis=0)
-    scale[scale == 0] = 1.0
-    # QR with column pivoting (LAPACK gelsy): rank-revealing and much faster
-    # than the SVD-based default for these tall, thin systems.
-    x, *_ = scipy.linalg.lstsq(a / scale, b, lapack_driver="gelsy", check_finite=False)
-    return x / scale
 
 
 def vector_fit(
@@ -343,6 +354,13 @@ def vector_fit(
     Returns
     -------
     VectorFitResult
+
+    Raises
+    ------
+    InputError
+        Bad shapes, non-finite or non-positive input, too few weighted points
+        for the number of unknowns, or residues that overflow double precision.
+        Rank deficiency is not an error (see ``VectorFitResult.ranks``).
     """
     f = np.asarray(f_hz, dtype=float)
     hh = np.asarray(h, dtype=complex)
@@ -362,38 +380,63 @@ def vector_fit(
     else:
         poles0 = np.asarray(initial_poles_rad_s, dtype=complex)
     n = poles0.size
-    n_extra = {"none": 0, "constant": 1, "linear": 2}[asymptote]
+    if asymptote not in _N_EXTRA:
+        raise InputError(f"unknown asymptote {asymptote!r}", expected=" | ".join(_N_EXTRA))
+    n_extra = _N_EXTRA[asymptote]
     n_unknown = n + n_extra + n + 1
     if 2 * np.count_nonzero(w) < n_unknown:
         raise InputError(
             f"{np.count_nonzero(w)} weighted points are too few for {n} poles "
             f"({n_unknown} real unknowns need at least {(n_unknown + 1) // 2} points)"
         )
+    if poles0.ndim != 1 or poles0.size < 1:
+        raise InputError(f"vector fitting needs at least one starting pole, got shape {poles0.shape}")
+    if not (np.all(np.isfinite(poles0)) and np.isfinite(delay_s)):
+        raise InputError("starting poles and delay_s must be finite")
     w_ref = TWO_PI * float(f.max())
-    s = 1j * TWO_PI * f / w_ref
-    hd = hh * np.exp(1j * TWO_PI * f * delay_s)
+    om = TWO_PI * f / w_ref
+    hd = hh * np.exp(1j * TWO_PI * f * delay_s) if delay_s else hh
     poles = _order_poles(poles0 / w_ref)
 
+    # The problem is homogeneous in w and in h: solve it for w and h scaled
+    # by powers of two (exact) so that max w = max |w h| ~ 1 -- no overflow or
+    # underflow in the column norms -- and scale c, d, e back at the end.
+    w = np.ldexp(w, -np.frexp(w.max())[1])
+    e_h = int(np.frexp(np.max(w * np.abs(hd)))[1])
+    hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
+    wh = w * hn
+    beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
+    work = np.empty(work_size(f.size, 2 * n + n_extra + 1))
+    conditions: list[float] = []
+    ranks: list[int] = []
     converged = False
     it = 0
     for it in range(1, max_iterations + 1):
-        new = _relocate(s, hd, w, poles, n_extra, relaxed)
-        new = _order_poles(new)
-        if new.size != poles.size:  # pragma: no cover - conjugate cleaning keeps the count
-            raise InputError("pole relocation lost a pole; data are degenerate")
+        step = _relocate(om, wh, w, beta, poles, n_extra, relaxed, work)
+        conditions.append(step.condition)
+        ranks.append(step.rank)
+        if step.poles is None:
+            break  # degenerate relocation: keep the previous poles
+        new = step.poles
         change = _pole_change(poles, new)
         poles = new
         if change < tol:
             converged = True
             break
-    x = _fit_residues(s, hd, w, poles, n_extra)
+    x = _fit_residues(om, wh, w, poles, n_extra)
+    fit_n = _model_values(om, poles, x, n_extra)
+    err_n = fit_n - hn
+    rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
+    rms_rel = float(np.sqrt(np.mean(np.abs(err_n / np.where(hn == 0, 1, hn)) ** 2)))
+    x = np.ldexp(x, e_h)
+    if not (np.all(np.isfinite(x)) and np.isfinite(rms)):
+        raise InputError(
+            f"vector fitting failed: the residues for {n} poles are not finite "
+            "(the response or its weights overflow double precision)"
+        )
     res = _residue_coefficients(x[:n], poles)
     d = float(x[n]) if n_extra >= 1 else 0.0
     e = float(x[n + 1]) if n_extra == 2 else 0.0
-    fit = _basis(s, poles) @ x[:n] + d + e * s
-    err = fit - hd
-    rms = float(np.sqrt(np.sum((w * np.abs(err)) ** 2) / max(np.sum(w**2), 1e-300)))
-    rms_rel = float(np.sqrt(np.mean(np.abs(err / np.where(hd == 0, 1, hd)) ** 2)))
     return VectorFitResult(
         poles_rad_s=poles * w_ref,
         residues=res * w_ref,
@@ -404,7 +447,27 @@ def vector_fit(
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
+        condition_numbers=tuple(conditions),
+        ranks=tuple(ranks),
+        full_rank=n + 1 if relaxed else n,
     )
+
+
+def _split_poles(poles: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    """Ordered poles as the compiled kernels take them: the upper poles of
+    the pairs, and the real poles (contiguous arrays)."""
+    n2 = 2 * _n_pairs(poles)
+    return np.ascontiguousarray(poles[0:n2:2]), np.ascontiguousarray(poles[n2:].real)
+
+
+def _model_values(om, poles, x, n_extra) -> NDArray[np.complex128]:
+    """The fitted rational function at ``s = j om`` (real basis coefficients
+    ``x``, then ``d, e``), evaluated by :func:`~stmid.fit.vf_kernel.model_values`."""
+    from .vf_kernel import model_values
+
+    out = np.empty(om.size, dtype=complex)
+    model_values(om, *_split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
+    return out
 
 
 def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> float:
@@ -415,89 +478,127 @@ def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> fl
     return float(np.max(dist / np.maximum(np.abs(new), 1e-12)))
 
 
-def _relocate(s, h, w, poles, n_extra, relaxed) -> NDArray[np.complex128]:
+@dataclass(frozen=True)
+class _Relocation:
+    """Outcome of one relocation step: the new poles (``None`` when the step
+    was degenerate and the old poles are kept) and the small system's
+    condition number and numerical rank."""
+
+    poles: NDArray[np.complex128] | None
+    condition: float
+    rank: int
+
+
+def _rows(
+    om: NDArray[np.float64],
+    w: NDArray[np.float64],
+    wh: NDArray[np.complex128],
+    poles: NDArray[np.complex128],
+    n_extra: int,
+    sigma: bool,
+    re_phi_sum: NDArray[np.float64] | None = None,
+):
+    """Row filler for :func:`~stmid.fit.vf_linalg.r_factor`: the weighted real
+    rows (real parts, then imaginary parts) of
+
+    * ``sigma=True``: ``[w phi, w, w s | -w h phi, -w h]`` (relocation, columns
+      of ``c, d, e | c~, d~``);
+    * ``sigma=False``: ``[w phi, w, w s | w h]`` (residues, last column the
+      right-hand side),
+
+    written by the compiled :func:`~stmid.fit.vf_kernel.fill_rows`.
+    ``om`` is the (scaled) angular frequency, ``s = j om``. ``re_phi_sum``
+    (if given) accumulates ``sum_k Re phi(s_k)``, the coefficients of the
+    relaxed non-triviality row.
+    """
+    from .vf_kernel import fill_rows  # numba: imported on first use only
+
+    up, real = _split_poles(poles)
+    acc = np.zeros(poles.size) if re_phi_sum is None else re_phi_sum
+
+    def fill(k0: int, k1: int, out: NDArray[np.float64]) -> None:
+        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, out, acc)
+
+    return fill
+
+
+def _relocate(om, wh, w, beta, poles, n_extra, relaxed, work=None) -> _Relocation:
     """One pole-relocation step: zeros of the scaling function sigma(s).
 
-    The f-part unknowns (c, d, e) are eliminated (fast relaxed VF,
-    Deschrijvers et al., IEEE MWCL 18(6), 2008): only the trailing block
-    ``R22`` of the triangular factor of the whole real system multiplies
-    ``c~, d~``. ``R22^T R22`` is the Schur complement ``S`` of the
-    column-scaled Gram matrix, formed with one matrix product and a Cholesky
-    solve; the small problem ``min |R22 x|^2 + beta^2 (row x - N)^2`` then
-    gives ``c~, d~``. If the Gram block of the f-part is numerically not
-    positive definite the QR factorisation is used instead.
+    Fast relaxed VF (Deschrijver, Mrozowski, Dhaene & De Zutter, IEEE MWCL
+    18(6), 2008): the triangular factor of the whole weighted real system
+    ``[A_f | A_sigma]`` is computed by Householder QR
+    (:func:`~stmid.fit.vf_linalg.r_factor`); its trailing block ``R22``
+    alone multiplies ``c~, d~`` once ``c, d, e`` are eliminated. The small
+    system ``[R22; beta row] x = [0; beta N]`` (Gustavsen 2006: relaxed
+    non-triviality row ``Re sum_k sigma(s_k) = N``, weighted by
+    ``beta = |w h| / N``) is solved by truncated SVD with the columns scaled
+    by the column norms of the full system. A non-finite solution or
+    eigenvalue makes the step degenerate (old poles kept).
     """
     n = poles.size
-    n_s = s.size
-    phi = _basis(s, poles)
+    n_s = om.size
     nf = n + n_extra
-    m = np.empty((2 * n_s, nf + n + 1))
-    wphi = w[:, None] * phi
-    m[:n_s, :n], m[n_s:, :n] = wphi.real, wphi.imag
-    if n_extra >= 1:
-        m[:n_s, n], m[n_s:, n] = w, 0.0
-    if n_extra == 2:
-        m[:n_s, n + 1], m[n_s:, n + 1] = 0.0, w * s.imag
-    wh = w * h
-    whphi = -wh[:, None] * phi
-    m[:n_s, nf : nf + n], m[n_s:, nf : nf + n] = whphi.real, whphi.imag
-    m[:n_s, -1], m[n_s:, -1] = -wh.real, -wh.imag
-    s22, sc = _sigma_block(m, nf)
+    re_phi = np.zeros(n)
+    r = r_factor(n_s, nf + n + 1, _rows(om, w, wh, poles, n_extra, True, re_phi), work)
+    tail = r[:, nf:]
+    col_norm = np.sqrt(np.einsum("ij,ij->j", tail, tail))
+    r22 = r[nf:, nf:]
     if relaxed:
-        # Relaxed non-triviality: Re sum_k sigma(s_k) = N, weighted like the data rows.
-        row = np.concatenate([phi.real.sum(axis=0), [float(n_s)]]) / sc
-        beta2 = (np.linalg.norm(wh) / n_s) ** 2
-        y = np.linalg.solve(s22 + beta2 * np.outer(row, row), beta2 * n_s * row)
-        x = y / sc
-        ct, dt = x[:n], x[-1]
+        a = np.empty((n + 2, n + 1))
+        a[: n + 1] = r22
+        a[n + 1, :n] = beta * re_phi
+        a[n + 1, n] = beta * n_s
+        b = np.zeros(n + 2)
+        b[-1] = beta * n_s
+        sol = lstsq_truncated(a, b, col_norm)
+        ct, dt = sol.x[:n], float(sol.x[n])
         if abs(dt) < _D_TILDE_MIN:
             dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            ct = _fixed_dt(s22, sc, dt)
+            sol = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n])
+            ct = sol.x
     else:
         dt = 1.0
-        ct = _fixed_dt(s22, sc, dt)
+        sol = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n])
+        ct = sol.x
+    if sol.rank == 0 or not (np.all(np.isfinite(ct)) and np.isfinite(dt)):
+        return _Relocation(None, sol.condition, sol.rank)
     # The basis coefficients are exactly the c row of the block state space.
-    a_mat, b_vec, _, _ = _real_state_space(poles, _residue_coefficients(ct, poles), 0.0)
-    return np.linalg.eigvals(a_mat - np.outer(b_vec, ct) / dt)
+    a_mat, b_vec = _block_ab(poles)
+    h_mat = a_mat - np.outer(b_vec, ct / dt)
+    if not np.all(np.isfinite(h_mat)):
+        return _Relocation(None, sol.condition, sol.rank)
+    wr, wi, _, _, info = lapack.dgeev(h_mat, compute_vl=0, compute_vr=0, overwrite_a=1)
+    if info != 0 or not (np.all(np.isfinite(wr)) and np.all(np.isfinite(wi))):
+        return _Relocation(None, sol.condition, sol.rank)
+    return _Relocation(_stable_ordered(wr, wi), sol.condition, sol.rank)
 
 
-def _sigma_block(m: NDArray[np.float64], nf: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``S = R22^T R22`` for the trailing columns of ``m`` after eliminating the
-    first ``nf`` (column-scaled), and the column scales of the trailing block."""
-    g = m.T @ m
-    d = np.sqrt(np.diag(g))
-    d[d == 0] = 1.0
-    g = g / np.outer(d, d)
-    try:
-        c = scipy.linalg.cho_factor(g[:nf, :nf], check_finite=False)
-        s22 = g[nf:, nf:] - g[:nf, nf:].T @ scipy.linalg.cho_solve(c, g[:nf, nf:], check_finite=False)
-        if np.all(np.isfinite(s22)) and np.all(np.diag(s22) > 1e-13):
-            return s22, d[nf:]
-    except np.linalg.LinAlgError:
-        pass
-    r = np.linalg.qr(m / d, mode="r")
-    r22 = r[nf:, nf:]
-    return r22.T @ r22, d[nf:]
+def _stable_ordered(wr: NDArray[np.float64], wi: NDArray[np.float64]) -> NDArray[np.complex128]:
+    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
+    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
+    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|``, then real poles by
+    ``|a|``. A pair with ``|Im| <= 1e-7 |a|`` becomes two real poles, as in
+    :func:`_order_poles`."""
+    mag = np.hypot(wr, wi)
+    near_real = np.abs(wi) <= 1e-7 * mag
+    pair = ~near_real & (wi > 0)
+    up = -np.abs(wr[pair]) + 1j * wi[pair]
+    up = up[np.argsort(mag[pair], kind="stable")]
+    real = np.sort(np.abs(wr[near_real]))
+    out = np.empty(2 * up.size + real.size, dtype=complex)
+    out[0 : 2 * up.size : 2] = up
+    out[1 : 2 * up.size : 2] = np.conj(up)
+    out[2 * up.size :] = -real
+    return out
 
 
-def _fixed_dt(s22, sc, dt) -> NDArray[np.float64]:
-    """``c~`` with ``d~`` fixed: normal equations of the reduced block."""
-    y_d = dt * sc[-1]
-    y = np.linalg.lstsq(s22[:-1, :-1], -s22[:-1, -1] * y_d, rcond=None)[0]
-    return y / sc[:-1]
-
-
-def _fit_residues(s, h, w, poles, n_extra) -> NDArray[np.float64]:
-    """Residues (real basis coefficients), d and e for fixed poles."""
-    a_c = w[:, None] * _model_columns(s, _basis(s, poles), n_extra)
-    return _solve(a_c, w * h)
-
-
-def _model_columns(s, phi, n_extra) -> NDArray[np.complex128]:
-    """Columns of ``f(s)``: the pole basis, then ``1`` and ``s`` as asked."""
-    cols = [phi]
-    if n_extra >= 1:
-        cols.append(np.ones((s.size, 1)))
-    if n_extra == 2:
-        cols.append(s[:, None])
-    return np.hstack(cols)
+def _fit_residues(om, wh, w, poles, n_extra) -> NDArray[np.float64]:
+    """Residues (real basis coefficients), d and e for fixed poles: the
+    triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``, solved by
+    truncated SVD (columns scaled by the full system's column norms)."""
+    n = poles.size
+    nf = n + n_extra
+    r = r_factor(om.size, nf + 1, _rows(om, w, wh, poles, n_extra, False))
+    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, :nf], r[:, :nf]))
+    return lstsq_truncated(r[:nf, :nf], r[:nf, nf], col_norm).x
