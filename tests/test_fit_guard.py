@@ -124,4 +124,8 @@ def test_repeated_points_name_both_frequencies():
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always", FitWarning)
         result = fit_plant(bad, modes=3)
-    assert msgs[0] in result.warnings and any(msgs[0] in str(w.message) for w in seen)
+    dropped = msgs[0].replace("exclude it, e.g. with a band", "left out of the fit")
+    assert dropped in result.warnings and any(dropped in str(w.message) for w in seen)
+    # the copy is left out, and the noise-free rest gives back the truth
+    assert not result.keep[-1] and result.keep[:-1].all()
+    np.testing.assert_allclose(result.model.response(fr.f_hz).h, fr.h, rtol=1e-6)

@@ -128,6 +128,8 @@ def _candidate(
     opts: FitOptions,
     delays_s: list[float],
     previous: Candidate | None = None,
+    *,
+    admissible_only: bool = True,
 ) -> Candidate | None:
     """Best seed with ``modes`` pole pairs at the given delays, refined and
     pruned for ``method="structured"``; with a ``previous`` candidate (one
@@ -159,16 +161,19 @@ def _candidate(
         return None
     if opts.method != "structured":
         return Candidate(modes, seed, None)
-    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, opts)
+    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, opts, admissible_only)
     if start is None:
         return None
     fit = prune(data, refine(data, start, opts), opts)
     return Candidate(modes, seed if seed is not None else previous.seed, fit)
 
 
-def _best_start(data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions) -> ResonantModel | None:
-    """The start model whose short complex-residual refinement is admissible
-    and scores the lowest BIC (the trials are as short as the pruning's)."""
+def _best_start(
+    data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions, admissible_only: bool
+) -> ResonantModel | None:
+    """The start model whose short complex-residual refinement scores the
+    lowest BIC (the trials are as short as the pruning's), among the
+    admissible ones if ``admissible_only``."""
     best: tuple[float, ResonantModel] | None = None
     n_obs = 2 * len(data)
     for m in starts:
@@ -178,7 +183,7 @@ def _best_start(data: FrequencyResponse, starts: list[ResonantModel], opts: FitO
             )
         except (InputError, np.linalg.LinAlgError, ValueError):
             continue
-        if inadmissible(trial.model, data):
+        if admissible_only and inadmissible(trial.model, data):
             continue
         score = bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance)
         if best is None or score < best[0]:
@@ -194,13 +199,14 @@ def _fits_well(c: Candidate | None) -> bool:
 
 
 def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candidate:
-    """Exactly ``modes`` pole pairs; smaller orders are fitted first only to
-    carry their refined delay upwards."""
+    """Exactly ``modes`` pole pairs, admissible or not (the caller asked for
+    them; the result warns about pairs without support); smaller orders are
+    fitted first to carry their refined delay and their model upwards."""
     weights = default_weights(data)
     delays: list[float] = []
     last: Candidate | None = None
-    for n_modes in range(min(1, modes), modes + 1):
-        cand = _candidate(data, weights, n_modes, opts, delays, last)
+    for n_modes in range(0, modes + 1):
+        cand = _candidate(data, weights, n_modes, opts, delays, last, admissible_only=False)
         if cand is not None:
             delays, last = [cand.model.delay_s], cand
         elif n_modes == modes:
@@ -227,7 +233,7 @@ def auto_order(data: FrequencyResponse, limit: int, opts: FitOptions) -> tuple[C
         delays = [] if best is None else sorted({best.model.delay_s, *first_delay})
         cand = _candidate(data, weights, n_modes, opts, delays, best)
         if cand is None:
-            steps.append(OrderStep(n_modes, 0, math.inf, 0, None, False, "no seed with this many in-band pole pairs"))
+            steps.append(OrderStep(n_modes, 0, math.inf, 0, None, False, "no admissible start with this many pole pairs"))
             misses += 1
             if best is not None and misses >= MAX_MISSES:
                 break

@@ -99,18 +99,24 @@ def seed_chi2(model: ResonantModel, data: FrequencyResponse, weights: NDArray[np
     return float(np.sum((weights * np.abs(err)) ** 2)) * scale
 
 
+#: Range of the seeds' relative noise, in multiples of its median.
+SEED_SIGMA_RANGE = (0.5, 4.0)
+
+
 def seed_weights(data: FrequencyResponse) -> NDArray[np.float64]:
-    """Vector-fitting weights of the seeds: ``1/sigma``, with ``sigma`` floored
-    at the median relative noise times ``|h|`` (``1/|h|``, relative error,
-    without variances). The seeds only need the structure right; a few points
-    with a tiny variance (estimated on noise-free stretches, or at a
-    very high SNR) would otherwise decide it alone."""
+    """Vector-fitting weights of the seeds: ``1/sigma``, with the relative
+    noise ``sigma/|h|`` clipped to :data:`SEED_SIGMA_RANGE` times its median
+    (``1/|h|``, relative error, without variances). The seeds only need the
+    structure right: neither a few points with a tiny variance (very high SNR)
+    nor the points near a resonance, where a variance estimated from the data
+    also holds the local model's bias, may decide it alone."""
     mag = np.maximum(np.abs(data.h), 1e-300)
     if data.variance is None:
         return 1.0 / mag
-    sig = np.sqrt(data.variance)
-    floor = float(np.median(sig / mag)) * mag
-    return 1.0 / np.maximum(sig, np.maximum(floor, 1e-300))
+    rel = np.sqrt(data.variance) / mag
+    med = max(float(np.median(rel)), 1e-300)
+    lo, hi = SEED_SIGMA_RANGE
+    return 1.0 / (np.clip(rel, lo * med, hi * med) * mag)
 
 
 def vf_orders(modes: int, n_points: int) -> list[int]:

@@ -7,8 +7,9 @@ undamped spike between the points of a converter loop's export created false
 0 dB crossings at 25.3 and 25.6 kHz. A pair is *supported* when
 
 * a point lies within its half-power band, or
-* the points around it show a phase turn of at least :data:`MIN_PHASE_TURN_DEG`
-  (the data themselves change there), or
+* the two points around it differ by a resonance-sized step, magnitude and
+  phase together (``|ln(h_2/h_1)| >=`` :data:`MIN_LOG_STEP`, and well above
+  the noise): the data themselves change there, or
 * it lies above the measured band (it then only shapes the band's top end,
   like delay and gain, and the order test alone judges it).
 
@@ -24,10 +25,21 @@ from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from .structured import POLE_DAMPING_BOUNDS
 
-__all__ = ["pair_is_supported", "unsupported_pairs", "inadmissible", "MIN_PHASE_TURN_DEG"]
+__all__ = ["pair_is_supported", "unsupported_pairs", "inadmissible", "cancelled_pairs", "doublet_effect", "MIN_LOG_STEP"]
 
-#: Phase change between the two points around a pair that counts as support.
-MIN_PHASE_TURN_DEG = 60.0
+#: Change ``|ln(h_2/h_1)|`` between the two points around a pair that counts
+#: as support: 0.7 is a 6 dB step or a 40 degree turn.
+MIN_LOG_STEP = 0.7
+#: ... and it must exceed the noise of that change this many times.
+STEP_NOISE_FACTOR = 4.0
+#: The per-point noise variance that test uses is capped at this multiple of
+#: the median one.
+NOISE_CAP = 9.0
+#: A pole/zero pair doublet changing the response by less than this many
+#: times the median relative noise (nepers), and at most by
+#: DOUBLET_MIN_EFFECT (0.1: 0.9 dB, 5.7 deg), is noise fitted by a doublet.
+DOUBLET_NOISE_FACTOR = 20.0
+DOUBLET_MIN_EFFECT = 0.1
 #: A pole damping within this factor of its lower bound is an undamped spike.
 SPIKE_FACTOR = 10.0
 #: A pole pair damped more than this is two real poles, not a mode.
@@ -50,8 +62,18 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
     i = int(np.searchsorted(f, lo)) - 1
     if i < 0 or i + 1 >= f.size:
         return True
-    turn = np.degrees(abs(np.angle(g.h[i + 1] / g.h[i])))
-    return bool(turn >= MIN_PHASE_TURN_DEG)
+    # the change between the two points around the pair: |ln(h2/h1)| holds
+    # the magnitude step (nepers) and the phase turn (radians)
+    step = abs(np.log(g.h[i + 1] / g.h[i]))
+    noise = 0.0
+    if g.variance is not None:
+        rel2 = g.variance / np.abs(g.h) ** 2
+        # capped at a few times the typical noise: where resonances crowd a
+        # sparse grid, a variance estimated from the data holds the local
+        # model's bias and would hide the very steps that show them
+        cap = NOISE_CAP * float(np.median(rel2))
+        noise = float(np.sqrt(min(rel2[i], cap) + min(rel2[i + 1], cap)))
+    return bool(step >= max(MIN_LOG_STEP, STEP_NOISE_FACTOR * noise))
 
 
 def unsupported_pairs(model: ResonantModel, g: FrequencyResponse) -> tuple[list[int], list[int]]:
@@ -73,4 +95,36 @@ def inadmissible(model: ResonantModel, g: FrequencyResponse) -> str:
     edge = [p for p in model.pole_pairs if p.damping <= SPIKE_FACTOR * lo or p.damping >= OVERDAMPED]
     if edge:
         return "pole damping at its bounds (an undamped spike or two real poles) at " + ", ".join(f"{p.hz:.4g} Hz" for p in edge)
+    weak = cancelled_pairs(model, g)
+    if weak:
+        return "pole pair(s) at " + ", ".join(f"{model.pole_pairs[k].hz:.4g} Hz" for k in weak) + " cancelled by a zero pair"
     return ""
+
+
+def doublet_effect(pole: Pair, zero: Pair) -> float:
+    """Largest ``|ln(q_zero(s) / q_pole(s))|`` over frequency (nepers and
+    radians together): how much a pole pair and a zero pair change the
+    response between them, on a fine grid spanning both and ten bandwidths."""
+    f_lo = min(pole.hz, zero.hz) * (1.0 - 10.0 * max(pole.damping, abs(zero.damping), 1e-4))
+    f_hi = max(pole.hz, zero.hz) * (1.0 + 10.0 * max(pole.damping, abs(zero.damping), 1e-4))
+    s = 2j * np.pi * np.linspace(max(f_lo, 0.0), f_hi, 2001)
+    return float(np.max(np.abs(np.log(zero.q(s) / pole.q(s)))))
+
+
+def cancelled_pairs(model: ResonantModel, g: FrequencyResponse) -> list[int]:
+    """Pole pairs that, with the nearest zero pair, change the response by
+    less than :data:`DOUBLET_NOISE_FACTOR` times the data's median relative
+    noise (at most :data:`DOUBLET_MIN_EFFECT`): a doublet fitted to noise, not
+    a mode."""
+    if not model.zero_pairs:
+        return []
+    limit = DOUBLET_MIN_EFFECT
+    if g.variance is not None:
+        rel = float(np.median(np.sqrt(g.variance / 2.0) / np.abs(g.h)))
+        limit = min(limit, DOUBLET_NOISE_FACTOR * rel)
+    out = []
+    for k, p in enumerate(model.pole_pairs):
+        z = min(model.zero_pairs, key=lambda q: abs(np.log(q.hz / p.hz)))
+        if doublet_effect(p, z) < limit:
+            out.append(k)
+    return out
