@@ -14,7 +14,7 @@ right-half-plane pair (the Omicron model, eq. 3.15).
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import InputError
+from .numfmt import format_pm, format_value
 from .units import TWO_PI
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -226,17 +227,32 @@ class ResonantModel:
         return cls(c, delay_s, tuple(rp), tuple(rz), tuple(pp), tuple(pz), name=name)
 
     # ----------------------------------------------------------------- table
-    def format_table(self, *, uncertainty: Mapping[str, Any] | None = None) -> str:
+    def format_table(
+        self,
+        *,
+        uncertainty: Mapping[str, Any] | None = None,
+        at_bound: Collection[str] = (),
+    ) -> str:
         """Parameter table in the layout of the seed's Tables 3.1/3.2.
 
         A header line with C (linear and dB) and the delay, the real poles and
         zeros, then one column per pair index ``i`` and rows: pole-pair
-        frequency (Hz), pole damping, zero-pair frequency (Hz), zero damping.
-        With ``uncertainty`` (standard deviations keyed and ordered like
-        :meth:`to_dict`), every value is printed ``value ± std``, rounded to
-        two significant digits of the std.
+        frequency, pole damping, zero-pair frequency, zero damping.
+
+        Numbers follow :mod:`stmid.numfmt`: frequencies and the delay with an
+        SI prefix, and with ``uncertainty`` (standard deviations keyed and
+        ordered like :meth:`to_dict`) ``value ± std`` with two significant
+        digits of the std, e.g. ``8.249997 kHz ± 50 mHz``. A std of 0 prints
+        ``(fixed)``, an infinite or NaN one ``(undetermined)``. Parameters
+        named in ``at_bound`` (names of
+        :func:`stmid.fit.structured.parameter_names`, index ``k`` in the
+        sorted order of this model: ``ln_abs_dc_gain``, ``delay_s``,
+        ``real_pole_k``, ``real_zero_k``, ``pole_pair_k_hz``,
+        ``pole_pair_k_damping``, ``zero_pair_k_hz``, ``zero_pair_k_damping``)
+        print ``value (on bound)`` instead of an error bar.
         """
         u = uncertainty or {}
+        bound = set(at_bound)
 
         def sd(key: str, idx: int | None = None, sub: str | None = None) -> float | None:
             v = u.get(key)
@@ -248,38 +264,43 @@ class ResonantModel:
                     v = v.get(sub)
             return None if v is None else float(v)
 
+        def cell(value: float, std: float | None, unit: str, name: str) -> str:
+            return _cell(value, std, unit, on_bound=name in bound)
+
         title = self.name or "model"
         head = (
-            f"{title}: C = {_pm(self.dc_gain, sd('dc_gain'))} "
-            f"({_pm(self.dc_gain_db, sd('dc_gain_db'))} dB), "
-            f"T = {_pm(self.delay_s * 1e6, None if sd('delay_s') is None else sd('delay_s') * 1e6)} us"
+            f"{title}: C = {cell(self.dc_gain, sd('dc_gain'), '', 'ln_abs_dc_gain')} "
+            f"({cell(self.dc_gain_db, sd('dc_gain_db'), 'dB', 'ln_abs_dc_gain')}), "
+            f"T = {cell(self.delay_s, sd('delay_s'), 's', 'delay_s')}"
         )
         lines = [head]
-        for label, key, vals in (
-            ("real poles (Hz)", "real_poles_hz", self.real_poles_hz),
-            ("real zeros (Hz)", "real_zeros_hz", self.real_zeros_hz),
+        for label, key, vals, stem in (
+            ("real poles", "real_poles_hz", self.real_poles_hz, "real_pole"),
+            ("real zeros", "real_zeros_hz", self.real_zeros_hz, "real_zero"),
         ):
-            text = ", ".join(_pm(v, sd(key, k)) for k, v in enumerate(vals)) or "-"
+            text = ", ".join(cell(v, sd(key, k), "Hz", f"{stem}_{k}") for k, v in enumerate(vals)) or "-"
             lines.append(f"{label}: {text}")
         n = max(len(self.pole_pairs), len(self.zero_pairs))
         if n:
             rows = [["i"] + [str(k + 1) for k in range(n)]]
             for label, key, pairs, attr in (
-                ("pole pair (Hz)", "pole_pairs", self.pole_pairs, "hz"),
+                ("pole pair", "pole_pairs", self.pole_pairs, "hz"),
                 ("pole damping", "pole_pairs", self.pole_pairs, "damping"),
-                ("zero pair (Hz)", "zero_pairs", self.zero_pairs, "hz"),
+                ("zero pair", "zero_pairs", self.zero_pairs, "hz"),
                 ("zero damping", "zero_pairs", self.zero_pairs, "damping"),
             ):
                 row = [label]
+                unit = "Hz" if attr == "hz" else ""
+                stem = key[:-1]  # pole_pair / zero_pair
                 for k in range(n):
                     if k < len(pairs):
-                        row.append(_pm(getattr(pairs[k], attr), sd(key, k, attr)))
+                        row.append(cell(getattr(pairs[k], attr), sd(key, k, attr), unit, f"{stem}_{k}_{attr}"))
                     else:
                         row.append("-")
                 rows.append(row)
             widths = [max(len(r[c]) for r in rows) for c in range(n + 1)]
             for r in rows:
-                lines.append("  ".join(cell.rjust(w) if c else cell.ljust(w) for c, (cell, w) in enumerate(zip(r, widths))))
+                lines.append("  ".join(t.rjust(w) if c else t.ljust(w) for c, (t, w) in enumerate(zip(r, widths))))
         return "\n".join(lines)
 
     # ------------------------------------------------------------------ JSON
@@ -355,13 +376,16 @@ def _split_roots(roots: NDArray[np.complex128], imag_tol: float) -> tuple[list[f
     return reals, pairs
 
 
-def _pm(value: float, std: float | None) -> str:
-    """``value ± std`` with the value rounded to two significant digits of the
-    std (5 significant digits without a std)."""
-    if std is None or not math.isfinite(std) or std <= 0:
-        return f"{value:.5g}"
-    digits = max(0, 1 - int(math.floor(math.log10(std))))
-    if digits > 12:
-        return f"{value:.4g} ± {std:.2g}"
-    return f"{value:.{digits}f} ± {std:.{digits}f}" if digits else f"{value:.0f} ± {std:.2g}"
-
+def _cell(value: float, std: float | None, unit: str, *, on_bound: bool = False) -> str:
+    """One table entry: ``value (on bound)``, ``value`` without a std,
+    ``value (fixed)`` for a std of 0, ``value (undetermined)`` for an infinite
+    or NaN std, else ``value ± std`` (:func:`stmid.numfmt.format_pm`)."""
+    if on_bound:
+        return f"{format_value(value, unit)} (on bound)"
+    if std is None:
+        return format_value(value, unit)
+    if not math.isfinite(std):
+        return f"{format_value(value, unit)} (undetermined)"
+    if std <= 0:
+        return f"{format_value(value, unit)} (fixed)"
+    return format_pm(value, std, unit)

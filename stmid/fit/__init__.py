@@ -5,7 +5,8 @@ One job per module: :mod:`.delay` (delay estimation), :mod:`.vectfit`
 :mod:`.structured` (nonlinear refinement of the resonant model),
 :mod:`.order` (order-selection statistics), :mod:`.uncertainty` (covariance
 from the Jacobian), :mod:`.guard` (band, masks, G1/G2 low-frequency guard),
-:mod:`.result` (:class:`FitResult`, :class:`FitWarning`), :mod:`.pipeline`
+:mod:`.result` (:class:`FitResult`, :class:`FitWarning`), :mod:`.advice`
+(what a report says about its reliability, what to try next), :mod:`.pipeline`
 (:func:`fit_plant`, all steps together) and :mod:`.report` (model.json,
 fit.png, report.md).
 """
@@ -17,7 +18,8 @@ from .guard import GuardResult, g1_g2_guard, select_band
 from .pipeline import OrderSelection, fit_plant, select_order
 from .result import FitResult, FitWarning
 from .structured import StructuredFit, refine_structured
-from .uncertainty import model_uncertainty, parameter_covariance
+from .advice import advice_for, summary_warnings
+from .uncertainty import ParameterCovariance, bound_parameters, fit_covariance, model_uncertainty, parameter_covariance
 from .vectfit import VectorFitResult, vector_fit
 
 __all__ = [
@@ -36,6 +38,11 @@ __all__ = [
     "refine_structured",
     "model_uncertainty",
     "parameter_covariance",
+    "ParameterCovariance",
+    "fit_covariance",
+    "bound_parameters",
+    "advice_for",
+    "summary_warnings",
     "VectorFitResult",
     "vector_fit",
 ]

@@ -9,56 +9,121 @@ writes the three files into a directory, each atomically
 from __future__ import annotations
 
 import json
+import math
 import os
 from pathlib import Path
 
+from ..numfmt import format_value
+from ..units import DB_PER_NEPER
+from .advice import summary_warnings, variance_kind, variance_statement
 from .result import FitResult
 
 __all__ = ["format_report_md", "write_fit_outputs", "model_json_text"]
 
 
 def model_json_text(result: FitResult) -> str:
-    """``model.json`` text: :meth:`FitResult.to_dict`, indented, sorted lists."""
+    """``model.json`` text: :meth:`FitResult.to_dict` (non-finite numbers as
+    null), indented."""
     return json.dumps(result.to_dict(), indent=2, allow_nan=False) + "\n"
 
 
 def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.png") -> str:
-    """Markdown report: source, fit band and figures, the parameter table in
-    the layout of the seed's Tables 3.1/3.2 (value ± standard deviation),
-    the order search, notes and warnings, and the figure."""
+    """Markdown report: source, fit band and figures, where the variances came
+    from, the parameter table in the layout of the seed's Tables 3.1/3.2
+    (value ± standard deviation, parameters on a bound flagged), the order
+    search, notes, each warning once with what to try next, and the figure.
+
+    The order-search column is ``chi2`` with measured variances, ``chi2
+    (estimated noise)`` with variances estimated from the data (its p-values
+    rest on that estimate), and ``RSS`` without p-values when there are no
+    variances (:func:`stmid.fit.advice.variance_kind`).
+    """
     fig = result.fit
+    kind = variance_kind(result)
     chi = "n/a (no variances)" if fig["chi2_per_dof"] is None else f"{fig['chi2_per_dof']:.3f}"
+    if kind == "estimated" and fig["chi2_per_dof"] is not None:
+        chi += " (against the estimated noise)"
+    band = f"{format_value(fig['f_min_hz'], 'Hz')} - {format_value(fig['f_max_hz'], 'Hz')}"
+    rms = f"{format_value(fig['rms_db'], 'dB', digits=3)}, {format_value(fig['rms_deg'], 'deg', digits=3)}"
     lines = [f"# Plant fit{': ' + source if source else ''}", ""]
     lines += [
         f"* method: {result.method} ({result.residual} residuals), {result.modes} mode(s)",
         f"* converged: {'yes' if result.converged else '**NO**'} ({result.iterations} iterations)",
-        f"* band: {fig['f_min_hz']:.6g}-{fig['f_max_hz']:.6g} Hz, {fig['n_points']} points"
-        f" ({int((~result.keep).sum())} of {len(result.full)} excluded)",
-        f"* residual: rms {fig['rms_db']:.3g} dB, {fig['rms_deg']:.3g} deg; chi2/dof {chi}",
+        f"* band: {band}, {fig['n_points']} points ({int((~result.keep).sum())} of {len(result.full)} excluded)",
+        f"* variances: {variance_statement(result)}",
+        f"* residual: rms {rms}; chi2/dof {chi}",
+    ]
+    if result.noise_rms is not None:
+        lines.append(
+            f"* estimated noise: {format_value(DB_PER_NEPER * result.noise_rms, 'dB', digits=2)} / "
+            f"{format_value(math.degrees(result.noise_rms), 'deg', digits=2)} rms per component"
+        )
+    lines += [
         f"* DC gain sign: {'negative' if result.model.dc_gain < 0 else 'positive'} (kept in model.json)",
         "",
         "## Parameters",
         "",
         "```",
-        result.model.format_table(uncertainty=result.uncertainty),
+        result.model.format_table(uncertainty=result.uncertainty, at_bound=result.at_bound),
         "```",
         "",
     ]
-    if result.order_steps:
-        lines += ["## Order search", "", "| modes | parameters | chi2 | dof | p-value | accepted |", "|---|---|---|---|---|---|"]
-        for s in result.order_steps:
-            if s.chi2 == float("inf"):
-                lines.append(f"| {s.modes} | - | no seed with {s.modes} in-band pole pairs | - | - | no |")
-                continue
-            p = "-" if s.p_value is None else f"{s.p_value:.3g}"
-            lines.append(f"| {s.modes} | {s.n_params} | {s.chi2:.6g} | {s.dof} | {p} | {'yes' if s.accepted else 'no'} |")
-        lines.append("")
+    if result.uncertainty is not None:
+        lines += [_uncertainty_legend(result), ""]
+    lines += _order_table(result, kind)
     if result.notes:
         lines += ["## Notes", ""] + [f"* {n}" for n in result.notes] + [""]
     lines += ["## Warnings", ""]
-    lines += [f"* {w}" for w in result.warnings] if result.warnings else ["none"]
+    found = summary_warnings(result)
+    for w, advice in found:
+        lines.append(f"* {w}")
+        if advice:
+            lines.append(f"  * try: {advice}")
+    if not found:
+        lines.append("none")
     lines += ["", "## Figure", "", f"![data, model and residuals]({figure})", ""]
     return "\n".join(lines)
+
+
+def _uncertainty_legend(result: FitResult) -> str:
+    """What the ± values and the flags in the table mean."""
+    text = "± is one standard deviation (linearised, from the Jacobian at the optimum)"
+    if variance_kind(result) == "none":
+        text += ", scaled by RSS/dof"
+    flags = []
+    if result.at_bound:
+        flags.append('"(on bound)": the optimiser stopped on the parameter\'s bound, so no error bar applies')
+    if result.covariance is not None and result.covariance.undetermined:
+        flags.append('"(undetermined)": the data do not determine it (infinite standard deviation)')
+    if result.covariance is not None and result.covariance.fixed:
+        flags.append('"(fixed)": not fitted')
+    return text + (". " + "; ".join(flags) + "." if flags else ".")
+
+
+def _order_table(result: FitResult, kind: str) -> list[str]:
+    """The order-search section (see :func:`format_report_md`)."""
+    if not result.order_steps:
+        return []
+    with_p = kind != "none"
+    stat = {"measured": "chi2", "estimated": "chi2 (estimated noise)", "none": "RSS"}[kind]
+    head = ["modes", "parameters", stat, "dof"] + (["p-value"] if with_p else []) + ["accepted"]
+    lines = ["## Order search", ""]
+    if kind == "estimated":
+        lines += [f"chi2 and p-values rest on the noise estimated from the data ({result.variance_source}).", ""]
+    elif kind == "none":
+        lines += ["No variances: the residual sum of squares (RSS) is not a chi-square, so no p-values.", ""]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in result.order_steps:
+        if s.chi2 == float("inf"):
+            cells = [str(s.modes), "-", f"no seed with {s.modes} in-band pole pairs", "-"] + (["-"] if with_p else []) + ["no"]
+        else:
+            cells = [str(s.modes), str(s.n_params), f"{s.chi2:.6g}", str(s.dof)]
+            if with_p:
+                cells.append("-" if s.p_value is None else f"{s.p_value:.3g}")
+            cells.append("yes" if s.accepted else "no")
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    return lines
 
 
 def write_fit_outputs(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -12,6 +12,9 @@ from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from ..units import DB_PER_NEPER
 from .order import OrderStep
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .uncertainty import ParameterCovariance
 
 __all__ = ["FitWarning", "FitResult", "fit_figures"]
 
@@ -82,6 +85,21 @@ class FitResult:
         Candidates the order search tried.
     residual
         Residual kind of the structured fit (``"log"`` / ``"complex"``).
+    notes
+        Remarks for the report (e.g. how the noise was estimated).
+    covariance
+        :class:`~stmid.fit.uncertainty.ParameterCovariance` of the free
+        parameters (from :func:`~stmid.fit.uncertainty.fit_covariance`), or None.
+    at_bound
+        Parameters that ended on a bound, named as in ``covariance``
+        (:func:`~stmid.fit.uncertainty.bound_parameters`).
+    variance_source
+        Where the variances weighting the fit came from, for the report, e.g.
+        ``"measured (coherence)"`` or ``"estimated from the data (local
+        polynomial, 8 dof)"`` (the word "estimated" marks an estimate).
+    noise_rms
+        rms of the estimated relative noise per real component (nepers, the
+        same in radians of phase), or None.
     """
 
     model: ResonantModel
@@ -100,6 +118,10 @@ class FitResult:
     order_steps: tuple[OrderStep, ...] = ()
     residual: str = "log"
     notes: tuple[str, ...] = field(default=())
+    covariance: ParameterCovariance | None = None
+    at_bound: tuple[str, ...] = ()
+    variance_source: str = ""
+    noise_rms: float | None = None
 
     @property
     def chi2_per_dof(self) -> float | None:
@@ -116,29 +138,85 @@ class FitResult:
         """rms of the phase residual in degrees over the fitted points."""
         return float(self.fit["rms_deg"])
 
+    @property
+    def correlation(self) -> NDArray[np.float64] | None:
+        """Correlation matrix of the parameters (``covariance.correlation()``,
+        NaN where undefined), or None without a covariance."""
+        return None if self.covariance is None else self.covariance.correlation()
+
     def to_dict(self) -> dict[str, Any]:
         """Model JSON of SPEC §7 with ``fit`` and ``uncertainty`` filled, plus
-        the extra keys ``method``, ``modes``, ``converged``, ``warnings``."""
-        d = self.model.to_dict(fit=self.fit, uncertainty=self.uncertainty)
+        the extra keys ``method``, ``modes``, ``converged``, ``warnings``.
+
+        Extra keys inside the blocks (SPEC §7 allows them): ``fit.variance_source``
+        and ``fit.noise_rms_np`` when known; ``uncertainty.at_bound`` (names of
+        parameters on a bound), ``uncertainty.undetermined`` and
+        ``uncertainty.covariance`` (``{"names", "coordinates", "matrix",
+        "undetermined", "fixed", "null_means"}``) when a covariance is known,
+        and ``uncertainty.null_means`` when a standard deviation is null. The
+        result is valid JSON: non-finite numbers become null.
+        """
+        from ..io.modelfile import json_finite
+
+        fit = dict(self.fit)
+        if self.variance_source:
+            fit["variance_source"] = self.variance_source
+        if self.noise_rms is not None:
+            fit["noise_rms_np"] = float(self.noise_rms)
+        d = self.model.to_dict(fit=fit, uncertainty=self._uncertainty_block())
         d["method"] = self.method
         d["modes"] = self.modes
         d["converged"] = self.converged
         d["warnings"] = list(self.warnings)
-        return d
+        return json_finite(d)
+
+    def _uncertainty_block(self) -> dict[str, Any] | None:
+        """``uncertainty`` of model.json: the standard deviations plus the
+        keys listed in :meth:`to_dict` (before null replacement)."""
+        if self.uncertainty is None:
+            return None
+        from .uncertainty import NULL_MEANS
+
+        u = dict(self.uncertainty)
+        u["at_bound"] = list(self.at_bound)
+        if self.covariance is not None:
+            u["undetermined"] = list(self.covariance.undetermined)
+            u["covariance"] = self.covariance.to_dict()
+        if not _all_finite(self.uncertainty):
+            u["null_means"] = NULL_MEANS
+        return u
 
     def report(self) -> str:
         """Plain-text report: the parameter table (Tables 3.1/3.2 layout),
-        fit figures and warnings."""
+        fit figures, where the variances came from, notes, and each warning
+        once with what to try next."""
+        from ..numfmt import format_value
+        from .advice import summary_warnings, variance_statement
+
         fig = self.fit
         chi = "n/a (no variances)" if fig["chi2_per_dof"] is None else f"{fig['chi2_per_dof']:.3f}"
         lines = [
-            self.model.format_table(uncertainty=self.uncertainty),
+            self.model.format_table(uncertainty=self.uncertainty, at_bound=self.at_bound),
             "",
             f"method {self.method}, {self.modes} mode(s), residual {self.residual}, "
             f"{'converged' if self.converged else 'NOT CONVERGED'} after {self.iterations} iterations",
-            f"band {fig['f_min_hz']:.6g}-{fig['f_max_hz']:.6g} Hz, {fig['n_points']} points; "
-            f"rms {fig['rms_db']:.3g} dB, {fig['rms_deg']:.3g} deg; chi2/dof {chi}",
+            f"band {format_value(fig['f_min_hz'], 'Hz')} - {format_value(fig['f_max_hz'], 'Hz')}, "
+            f"{fig['n_points']} points; rms {format_value(fig['rms_db'], 'dB', digits=3)}, "
+            f"{format_value(fig['rms_deg'], 'deg', digits=3)}; chi2/dof {chi}",
+            f"variances: {variance_statement(self)}",
         ]
         lines += [f"note: {n}" for n in self.notes]
-        lines += [f"warning: {w}" for w in self.warnings]
+        for w, advice in summary_warnings(self):
+            lines.append(f"warning: {w}")
+            if advice:
+                lines.append(f"  try: {advice}")
         return "\n".join(lines)
+
+
+def _all_finite(d: Any) -> bool:
+    """Whether every number in a nested dict/list is finite."""
+    if isinstance(d, dict):
+        return all(_all_finite(v) for v in d.values())
+    if isinstance(d, list | tuple):
+        return all(_all_finite(v) for v in d)
+    return d is None or np.isfinite(float(d))

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from ..errors import InputError
 from ..model import ResonantModel
 from .atomic import atomic_write_text
 from .files import read_text_file
 
-__all__ = ["read_model", "write_model", "read_json", "read_scanner"]
+__all__ = ["read_model", "write_model", "read_json", "read_scanner", "json_finite"]
 
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
@@ -53,18 +56,21 @@ def write_model(
 ) -> None:
     """Write ``model`` as ``model.json`` (SPEC §7), atomically; non-finite
     numbers in ``fit``/``uncertainty`` are written as null."""
-    text = json.dumps(_finite(model.to_dict(fit=fit, uncertainty=uncertainty)), indent=2, allow_nan=False)
+    text = json.dumps(json_finite(model.to_dict(fit=fit, uncertainty=uncertainty)), indent=2, allow_nan=False)
     atomic_write_text(path, text + "\n")
 
 
-def _finite(v: Any) -> Any:
-    """Replace NaN/inf floats by None, recursively (JSON has no NaN)."""
+def json_finite(v: Any) -> Any:
+    """Replace NaN/inf floats (also numpy floats) by None, recursively (JSON
+    has no NaN); numpy scalars become Python numbers."""
+    if isinstance(v, np.generic):
+        v = v.item()
     if isinstance(v, float):
-        return v if v == v and abs(v) != float("inf") else None
+        return v if math.isfinite(v) else None
     if isinstance(v, Mapping):
-        return {k: _finite(x) for k, x in v.items()}
+        return {k: json_finite(x) for k, x in v.items()}
     if isinstance(v, list | tuple):
-        return [_finite(x) for x in v]
+        return [json_finite(x) for x in v]
     return v
 
 

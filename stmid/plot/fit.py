@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..units import DB_PER_NEPER
 
@@ -18,22 +19,62 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from ..fit.result import FitResult
 
-__all__ = ["plot_fit"]
+__all__ = ["plot_fit", "model_phase_on_branch", "plot_grid_hz"]
+
+
+def model_phase_on_branch(
+    model_phase_deg: NDArray[np.float64], at_fit: NDArray[np.intp], data_phase_fit_deg: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """The model phase unwrapped and moved onto the data's 360° branch.
+
+    ``model_phase_deg`` (any branch, on a grid fine enough to unwrap) is
+    unwrapped, then shifted by the whole number of turns ``360 k`` that
+    minimises ``sum (phi_model[at_fit] + 360 k - phi_data)^2`` over the
+    fitted points: ``k = round(mean(phi_data - phi_model[at_fit]) / 360)``
+    (the integer closest to the real least-squares minimiser of a parabola).
+
+    Parameters
+    ----------
+    model_phase_deg
+        Model phase (deg) on the plotting grid.
+    at_fit
+        Indices into that grid of the fitted frequencies.
+    data_phase_fit_deg
+        The data's unwrapped phase (deg) at the fitted frequencies.
+    """
+    ph = np.degrees(np.unwrap(np.radians(np.asarray(model_phase_deg, dtype=float))))
+    diff = np.asarray(data_phase_fit_deg, dtype=float) - ph[np.asarray(at_fit)]
+    return ph + 360.0 * np.round(np.mean(diff) / 360.0)
+
+
+def plot_grid_hz(f_hz: NDArray[np.float64], *, n_dense: int | None = None) -> NDArray[np.float64]:
+    """Plotting grid: a log grid over ``f_hz`` (``max(4000, 8 len(f_hz))``
+    points) merged with ``f_hz`` itself, so the model is drawn through every
+    measured frequency."""
+    f = np.asarray(f_hz, dtype=float)
+    n = max(4000, 8 * f.size) if n_dense is None else int(n_dense)
+    return np.union1d(np.geomspace(f[0], f[-1], n), f)
 
 
 def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     """Four panels: magnitude and phase of data and model (G1, G2 and the
-    points excluded from the fit shown too), and the residuals
+    points outside the fit shown too), and the residuals
     ``20 log10|G_model/h|`` (dB) and ``arg(G_model/h)`` (deg) of the fitted
-    points with the +-2 sigma noise band where variances are known."""
+    points with the +-2 sigma noise band where variances are known.
+
+    The model phase is drawn on the data's 360° branch
+    (:func:`model_phase_on_branch`, line gid ``"model-phase"``; the magnitude
+    line has gid ``"model-mag"``). When points were left out (``--band``,
+    masks), the fitted band is shaded and the points outside it are grey.
+    """
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(9, 8), layout="constrained")
     axs = fig.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": [3, 3, 1.4, 1.4]})
     ax_m, ax_p, ax_rm, ax_rp = axs
-    full, data = result.full, result.data
-    f_dense = np.geomspace(full.f_hz[0], full.f_hz[-1], max(2000, 4 * len(full)))
-    model_dense = result.model.response(f_dense)
+    full, data, keep = result.full, result.data, np.asarray(result.keep, dtype=bool)
+    f_plot = plot_grid_hz(full.f_hz)
+    model_plot = result.model.response(f_plot)
     for fr, label, kw in (
         (result.g1, "G1", {"color": "tab:green", "alpha": 0.5, "lw": 0.8}),
         (result.g2, "G2", {"color": "tab:purple", "alpha": 0.5, "lw": 0.8}),
@@ -42,17 +83,17 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
             ax_m.plot(fr.f_hz, fr.mag_db, label=label, **kw)
             ax_p.plot(fr.f_hz, fr.phase_deg_unwrapped, **kw)
     ph_full = full.phase_deg_unwrapped
-    ax_m.plot(full.f_hz[result.keep], full.mag_db[result.keep], ".", ms=2.5, color="tab:blue", label="G (fitted)")
-    ax_p.plot(full.f_hz[result.keep], ph_full[result.keep], ".", ms=2.5, color="tab:blue")
-    if (~result.keep).any():
-        ax_m.plot(full.f_hz[~result.keep], full.mag_db[~result.keep], "x", ms=3, color="0.5", label="excluded")
-        ax_p.plot(full.f_hz[~result.keep], ph_full[~result.keep], "x", ms=3, color="0.5")
-    # Model phase unwrapped and shifted by whole turns to sit on the data.
-    ph_model = model_dense.phase_deg_unwrapped
-    ref = np.interp(np.log(f_dense[0]), np.log(full.f_hz), ph_full)
-    ph_model = ph_model + 360.0 * np.round((ref - ph_model[0]) / 360.0)
-    ax_m.plot(f_dense, model_dense.mag_db, color="tab:red", lw=1.2, label="model")
-    ax_p.plot(f_dense, ph_model, color="tab:red", lw=1.2)
+    ax_m.plot(full.f_hz[keep], full.mag_db[keep], ".", ms=2.5, color="tab:blue", label="G (fitted)")
+    ax_p.plot(full.f_hz[keep], ph_full[keep], ".", ms=2.5, color="tab:blue")
+    if (~keep).any():
+        ax_m.plot(full.f_hz[~keep], full.mag_db[~keep], ".", ms=2.5, color="0.65", label="not fitted")
+        ax_p.plot(full.f_hz[~keep], ph_full[~keep], ".", ms=2.5, color="0.65")
+        for ax in (ax_m, ax_p):
+            ax.axvspan(data.f_hz[0], data.f_hz[-1], color="tab:blue", alpha=0.07, lw=0, label="fitted band" if ax is ax_m else None)
+    at_fit = np.searchsorted(f_plot, full.f_hz[keep])
+    ph_model = model_phase_on_branch(model_plot.phase_deg, at_fit, ph_full[keep])
+    ax_m.plot(f_plot, model_plot.mag_db, color="tab:red", lw=1.2, label="model", gid="model-mag")
+    ax_p.plot(f_plot, ph_model, color="tab:red", lw=1.2, gid="model-phase")
     ratio = result.model.response(data.f_hz).h / data.h
     r_db = DB_PER_NEPER * np.log(np.abs(ratio))
     r_deg = np.degrees(np.angle(ratio))
@@ -67,8 +108,8 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     ax_m.set_xscale("log")
     ax_m.set_ylabel("Magnitude (dB)")
     ax_p.set_ylabel("Phase (deg)")
-    ax_rm.set_ylabel("res. (dB)")
-    ax_rp.set_ylabel("res. (deg)")
+    ax_rm.set_ylabel("Residual (dB)")
+    ax_rp.set_ylabel("Residual (deg)")
     ax_rp.set_xlabel("Frequency (Hz)")
     for ax in axs:
         ax.grid(True, which="both", alpha=0.3)

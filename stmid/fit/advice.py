@@ -1,0 +1,143 @@
+"""What a fit report says about its own reliability (issue 12, item 8).
+
+* :func:`variance_kind` / :func:`variance_statement`: where the variances that
+  weight the fit came from — measured (coherence, variance columns),
+  estimated from the data (the pipeline's ``variance_source``), or none (then
+  the residual sum is an RSS, not a chi-square, and carries no p-values).
+* :func:`noise_warning`: an rms residual more than :data:`NOISE_FACTOR` times
+  the estimated noise says the model does not follow the data.
+* :func:`advice_for`: what to try next after a warning (``--band``,
+  ``--modes``, ``--integrators``).
+* :func:`summary_warnings`: the warnings of a result, each once, with those
+  derived from its covariance, bounds and noise level, each with its advice.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Literal
+
+from ..numfmt import format_value
+from ..units import DB_PER_NEPER
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .result import FitResult
+
+__all__ = [
+    "VarianceKind",
+    "variance_kind",
+    "variance_statement",
+    "noise_warning",
+    "advice_for",
+    "summary_warnings",
+    "NOISE_FACTOR",
+]
+
+VarianceKind = Literal["measured", "estimated", "none"]
+
+#: rms residual / estimated noise above which the residual is a warning.
+NOISE_FACTOR = 3.0
+
+_ADVICE = (
+    (
+        ("did not converge", "not converged"),
+        "try a band that holds the resonances and leaves out the drifting or noisy ends "
+        "(--band FMIN:FMAX), a fixed, smaller order (--modes N), or --integrators K when the "
+        "low-frequency end falls at -20*K dB/decade with a phase near -90*K deg",
+    ),
+    (
+        ("on their bound", "on bound", "on a bound"),
+        "a damping on its lower bound is a pair the points do not resolve: try fewer modes "
+        "(--modes N) or a band that holds the resonance (--band FMIN:FMAX); a real pole or gain "
+        "driven to the edge of its range at the low end usually means integrators (--integrators K)",
+    ),
+    (
+        ("not determined by the data",),
+        "the data cannot tell these parameters apart or do not see them: fit fewer modes "
+        "(--modes N) or a band that covers the feature (--band FMIN:FMAX)",
+    ),
+    (
+        ("above the estimated noise", "above the stated noise"),
+        "the model does not follow the data: look at fit.png for the frequencies where the "
+        "residual is large; try more modes (--modes N), a narrower band (--band FMIN:FMAX) or "
+        "--integrators K for a loop with integrators",
+    ),
+)
+
+
+def variance_kind(result: FitResult) -> VarianceKind:
+    """``"none"`` without variances, ``"estimated"`` when the pipeline says it
+    estimated them from the data (``variance_source`` mentions "estimated"),
+    else ``"measured"``."""
+    if result.data.variance is None:
+        return "none"
+    return "estimated" if "estimated" in result.variance_source.lower() else "measured"
+
+
+def variance_statement(result: FitResult) -> str:
+    """Where the variances came from and what chi2 and the ± values rest on,
+    to follow ``"variances: "``."""
+    kind = variance_kind(result)
+    if kind == "none":
+        return (
+            "none; residuals unweighted (log-magnitude in nepers and phase in radians), "
+            "the order search compares residual sums of squares (RSS), and the ± values are scaled "
+            "by RSS/dof"
+        )
+    source = result.variance_source or "given with the data"
+    if kind == "estimated":
+        return f"{source}; chi2, its p-values and the ± values rest on this estimated noise"
+    return f"{source}; chi2 and the ± values rest on them"
+
+
+def noise_warning(rms_db: float, rms_deg: float, noise_rms: float | None) -> str | None:
+    """Warning when the rms residual per component (nepers/radians, the mean
+    of the magnitude and phase parts) exceeds :data:`NOISE_FACTOR` times the
+    estimated relative noise ``noise_rms`` (nepers per component); else None."""
+    if noise_rms is None or not (math.isfinite(noise_rms) and noise_rms > 0):
+        return None
+    rms_np = math.sqrt(((rms_db / DB_PER_NEPER) ** 2 + math.radians(rms_deg) ** 2) / 2.0)
+    ratio = rms_np / noise_rms
+    if ratio <= NOISE_FACTOR:
+        return None
+    return (
+        f"rms residual {format_value(rms_db, 'dB', digits=3)} / {format_value(rms_deg, 'deg', digits=3)} is "
+        f"{ratio:.3g}x the estimated noise ({format_value(DB_PER_NEPER * noise_rms, 'dB', digits=2)} / "
+        f"{format_value(math.degrees(noise_rms), 'deg', digits=2)} rms): the residual is far above the "
+        "estimated noise"
+    )
+
+
+def advice_for(warning: str) -> str | None:
+    """What to try next after ``warning`` (None when there is nothing to add)."""
+    text = warning.lower()
+    for keys, advice in _ADVICE:
+        if any(k in text for k in keys):
+            return advice
+    return None
+
+
+def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
+    """The result's warnings, each once and in order, followed by those its
+    fields imply and the pipeline did not list (undetermined parameters,
+    parameters on bounds, residual far above the estimated noise); each with
+    :func:`advice_for`."""
+    found = list(result.warnings)
+    text = " ".join(found).lower()
+    cov = result.covariance
+    if cov is not None and cov.undetermined and "not determined by the data" not in text:
+        found.append("parameters not determined by the data (infinite standard deviation): " + ", ".join(cov.undetermined))
+    if result.at_bound and "bound" not in text:
+        found.append("parameters on their bounds: " + ", ".join(result.at_bound))
+    noisy = noise_warning(result.rms_db, result.rms_deg, result.noise_rms)
+    if noisy is not None and "above the estimated noise" not in text:
+        found.append(noisy)
+    out: list[tuple[str, str | None]] = []
+    seen: set[str] = set()
+    for w in found:
+        key = " ".join(w.split())
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append((w, advice_for(w)))
+    return out
