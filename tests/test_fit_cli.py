@@ -26,7 +26,7 @@ def test_fit_campaign_writes_model_and_prints_table(name, tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["fit", str(DATA / name), "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "pole pair (Hz)" in printed and "zero damping" in printed
+    assert "\npole pair " in printed and "zero damping" in printed
     for fname in ("plant_frf.csv", "bode.png", "model.json", "fit.png", "report.md"):
         assert (out / fname).exists(), fname
     d = json.loads((out / "model.json").read_text())
@@ -51,7 +51,7 @@ def test_fit_plant_file_with_modes_band_and_method(tmp_path, capsys):
     d = json.loads((out / "model.json").read_text())
     assert d["method"] == "structured" and d["uncertainty"]["pole_pairs"][0]["hz"] > 0
     assert d["zero_pairs"][0]["damping"] < -0.8  # the right-half-plane pair of eq. 3.15
-    assert "pole pair (Hz)" in capsys.readouterr().out
+    assert "\npole pair " in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(
