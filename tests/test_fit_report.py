@@ -125,6 +125,8 @@ def test_each_warning_once_with_what_to_try_next():
         assert "NOT CONVERGED" in text or "**NO**" in text
         for option in ("--band", "--modes", "--integrators"):
             assert option in text
+    bare = format_report_md(small_result(converged=False, iterations=400))
+    assert bare.count("NOT CONVERGED after 400 iterations") == 1 and "--integrators" in bare
     assert advice_for("structured refinement did not converge") is not None
     assert advice_for("parameters on their bounds: delay_s") is not None
     assert advice_for("3 points repeat another point exactly") is None

@@ -119,11 +119,13 @@ def advice_for(warning: str) -> str | None:
 
 def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
     """The result's warnings, each once and in order, followed by those its
-    fields imply and the pipeline did not list (undetermined parameters,
-    parameters on bounds, residual far above the estimated noise); each with
+    fields imply and the pipeline did not list (not converged, undetermined
+    parameters, parameters on bounds, residual far above the estimated noise); each with
     :func:`advice_for`."""
     found = list(result.warnings)
     text = " ".join(found).lower()
+    if not result.converged and "converge" not in text:
+        found.append(f"the fit did not converge (NOT CONVERGED after {result.iterations} iterations)")
     cov = result.covariance
     if cov is not None and cov.undetermined and "not determined by the data" not in text:
         found.append("parameters not determined by the data (infinite standard deviation): " + ", ".join(cov.undetermined))
