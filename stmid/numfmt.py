@@ -15,7 +15,8 @@ the same decimal place).
 
 Units without prefixes (``dB``, ``deg``, dimensionless ``""``) print in plain
 decimals, or with a shared power of ten when plain decimals would need more
-than six places: ``"(1.0000 ± 0.0030)e-6"``. The rounding is done on integers
+than eight places (``± sd``) or the value is below 1e-6 (alone):
+``"(1.0000 ± 0.0030)e-6"``. The rounding is done on integers
 (:class:`decimal.Decimal`), so no binary-float artefacts appear, and a value
 that rounds to zero prints ``0`` — never ``-0.0``.
 """
@@ -31,8 +32,9 @@ __all__ = ["format_value", "format_pm", "PREFIXED_UNITS"]
 PREFIXED_UNITS = frozenset({"Hz", "s", "V", "A", "m", "rad/s"})
 
 _PREFIX = {-18: "a", -15: "f", -12: "p", -9: "n", -6: "µ", -3: "m", 0: "", 3: "k", 6: "M", 9: "G", 12: "T", 15: "P", 18: "E"}
-#: Plain decimals for unprefixed units up to this many decimal places.
-_MAX_PLAIN_DECIMALS = 6
+#: Plain decimals for unprefixed units: down to 1e-6 for a value alone, and
+#: up to this many decimal places for ``value ± sd``.
+_MAX_PLAIN_DECIMALS = 8
 
 
 def _clamp_prefix(p: int) -> int:
@@ -73,7 +75,7 @@ def format_value(value: float, unit: str = "", *, digits: int = 5) -> str:
         mant = rounded.scaleb(-p)
         return _join(_strip(f"{mant:f}"), _PREFIX[p] + unit)
     exp10 = rounded.adjusted()
-    if -_MAX_PLAIN_DECIMALS <= exp10 < 6:
+    if -6 <= exp10 < 6:
         return _join(_strip(f"{rounded:f}"), unit)
     mant = rounded.scaleb(-exp10)
     return _join(f"{_strip(f'{mant:f}')}e{exp10}", unit)

@@ -241,3 +241,15 @@ def test_fit_png_phase_on_the_data_branch_and_band_greyed():
     assert xs.min() == pytest.approx(f[keep][0], rel=1e-12) and xs.max() == pytest.approx(f[keep][-1], rel=1e-12)
     assert [ax.get_ylabel() for ax in fig.axes] == ["Magnitude (dB)", "Phase (deg)", "Residual (dB)", "Residual (deg)"]
     assert fig.axes[3].get_xlabel() == "Frequency (Hz)"
+
+
+def test_strong_correlations_listed_in_the_report():
+    r = small_result()
+    names = r.covariance.names
+    mat = np.eye(len(names))
+    a, b = names.index("pole_pair_0_hz"), names.index("zero_pair_0_hz")
+    mat[a, b] = mat[b, a] = -0.99
+    cov = ParameterCovariance(names, r.covariance.coordinates, mat)
+    md = format_report_md(replace(r, covariance=cov))
+    assert "Correlations above 0.95 in magnitude: pole_pair_0_hz / zero_pair_0_hz -0.990." in md
+    assert "Correlations above" not in format_report_md(replace(r, covariance=ParameterCovariance(names, cov.coordinates, np.eye(len(names)))))

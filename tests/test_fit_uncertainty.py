@@ -119,6 +119,8 @@ def test_parameter_covariance_object_correlation_and_json():
     assert np.all(np.isnan(corr[2])) and np.all(np.isnan(corr[:, 2]))
     with pytest.raises(ValueError):
         pc.matrix[0, 0] = 1.0  # read-only
+    assert pc.strongly_correlated(0.5) == [("a", "b", pytest.approx(0.6, rel=1e-15))]
+    assert pc.strongly_correlated(0.6) == []
     d = json.loads(json.dumps(pc.to_dict(), allow_nan=False))
     assert d["matrix"][2] == [None, None, None] and d["matrix"][0] == [4.0, 1.2, None]
     assert d["undetermined"] == ["c"] and "not determined" in d["null_means"]

@@ -18,7 +18,11 @@ from ..units import DB_PER_NEPER
 from .advice import summary_warnings, variance_kind, variance_statement
 from .result import FitResult
 
-__all__ = ["format_report_md", "write_fit_outputs", "model_json_text"]
+__all__ = ["format_report_md", "write_fit_outputs", "model_json_text", "STRONG_CORRELATION"]
+
+#: Parameter correlations above this magnitude are listed in report.md.
+STRONG_CORRELATION = 0.95
+_MAX_CORRELATIONS = 6
 
 
 def model_json_text(result: FitResult) -> str:
@@ -70,6 +74,12 @@ def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.
     ]
     if result.uncertainty is not None:
         lines += [_uncertainty_legend(result), ""]
+    if result.covariance is not None:
+        strong = result.covariance.strongly_correlated(STRONG_CORRELATION)
+        if strong:
+            pairs = ", ".join(f"{a} / {b} {r:+.3f}" for a, b, r in strong[:_MAX_CORRELATIONS])
+            more = f" (and {len(strong) - _MAX_CORRELATIONS} more)" if len(strong) > _MAX_CORRELATIONS else ""
+            lines += [f"Correlations above {STRONG_CORRELATION} in magnitude: {pairs}{more}.", ""]
     lines += _order_table(result, kind)
     if result.notes:
         lines += ["## Notes", ""] + [f"* {n}" for n in result.notes] + [""]

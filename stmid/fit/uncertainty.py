@@ -239,6 +239,16 @@ class ParameterCovariance:
         out[np.ix_(ok, ok)] = self.matrix[np.ix_(ok, ok)] / np.outer(sd[ok], sd[ok])
         return _read_only(out)
 
+    def strongly_correlated(self, threshold: float = 0.95) -> list[tuple[str, str, float]]:
+        """Pairs of parameters with ``|correlation| > threshold``, strongest
+        first: ``(name_a, name_b, r)`` (parameters the data barely tell apart)."""
+        r = self.correlation()
+        i, j = np.triu_indices(len(self.names), k=1)
+        vals = r[i, j]
+        hit = np.isfinite(vals) & (np.abs(vals) > threshold)
+        order = np.argsort(-np.abs(vals[hit]), kind="stable")
+        return [(self.names[a], self.names[b], float(v)) for a, b, v in zip(i[hit][order], j[hit][order], vals[hit][order])]
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready ``uncertainty.covariance`` block of model.json: non-finite
         entries are null, and ``null_means`` says why."""
