@@ -7,7 +7,7 @@ import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -16,7 +16,10 @@ from ..model import ResonantModel
 from .atomic import atomic_write_text
 from .files import read_text_file
 
-__all__ = ["read_model", "write_model", "read_json", "read_scanner", "json_finite"]
+if TYPE_CHECKING:  # pragma: no cover
+    from ..fit.uncertainty import ParameterCovariance
+
+__all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "read_scanner", "json_finite"]
 
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
@@ -43,6 +46,33 @@ def read_model(path: str | os.PathLike[str]) -> ResonantModel:
         raise InputError("model JSON must be an object", path=path, line=1, expected='{"stmid_model": 1, ...}')
     try:
         return ResonantModel.from_dict(d)
+    except InputError as exc:
+        raise InputError(exc.message, path=path, expected=exc.expected) from None
+
+
+def read_model_covariance(path: str | os.PathLike[str]) -> ParameterCovariance | None:
+    """The ``uncertainty.covariance`` block of a ``model.json`` as a
+    :class:`~stmid.fit.uncertainty.ParameterCovariance`, or None when the file
+    has none (older files, vector fits). ``null`` entries come back as ``inf``
+    on the diagonal of an undetermined parameter and NaN elsewhere.
+
+    Raises
+    ------
+    InputError
+        Missing or malformed file, or a malformed covariance block; the
+        message names the file.
+    """
+    from ..fit.uncertainty import ParameterCovariance
+
+    d = read_json(path, what="model JSON")
+    unc = d.get("uncertainty") if isinstance(d, Mapping) else None
+    block = unc.get("covariance") if isinstance(unc, Mapping) else None
+    if block is None:
+        return None
+    if not isinstance(block, Mapping):
+        raise InputError("uncertainty.covariance must be an object", path=path, expected='{"names": [...], "matrix": [[...]]}')
+    try:
+        return ParameterCovariance.from_dict(block)
     except InputError as exc:
         raise InputError(exc.message, path=path, expected=exc.expected) from None
 
