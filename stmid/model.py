@@ -249,7 +249,8 @@ class ResonantModel:
         sorted order of this model: ``ln_abs_dc_gain``, ``delay_s``,
         ``real_pole_k``, ``real_zero_k``, ``pole_pair_k_hz``,
         ``pole_pair_k_damping``, ``zero_pair_k_hz``, ``zero_pair_k_damping``)
-        print ``value (on bound)`` instead of an error bar.
+        print ``value (on bound)`` instead of an error bar. A model with
+        poles at the origin (an ``integrators`` count) says so in the header.
         """
         u = uncertainty or {}
         bound = set(at_bound)
@@ -273,6 +274,9 @@ class ResonantModel:
             f"({cell(self.dc_gain_db, sd('dc_gain_db'), 'dB', 'ln_abs_dc_gain')}), "
             f"T = {cell(self.delay_s, sd('delay_s'), 's', 'delay_s')}"
         )
+        k_int = int(getattr(self, "integrators", 0) or 0)  # poles at s = 0, where the model has them
+        if k_int:
+            head += f", {k_int} integrator{'s' if k_int > 1 else ''} (1/s{'^' + str(k_int) if k_int > 1 else ''})"
         lines = [head]
         for label, key, vals, stem in (
             ("real poles", "real_poles_hz", self.real_poles_hz, "real_pole"),

@@ -103,3 +103,12 @@ def test_fixed_undetermined_and_on_bound_are_flagged_not_given_error_bars():
     row = next(line for line in text.splitlines() if line.startswith("zero pair "))
     assert re.split(r"\s{2,}", row)[1:] == ["8.65 kHz (undetermined)", "9.69 kHz (undetermined)", "-"]
     assert next(line for line in text.splitlines() if line.startswith("real zeros")) == "real zeros: 11 kHz (on bound)"
+
+
+def test_integrators_named_in_the_header():
+    # a model with poles at s = 0 (the integrators count of issue 12, item 6)
+    m = pyadkin()
+    assert "integrator" not in m.format_table()
+    for k, text in ((1, ", 1 integrator (1/s)"), (2, ", 2 integrators (1/s^2)")):
+        object.__setattr__(m, "integrators", k)
+        assert m.format_table().splitlines()[0].endswith("T = 70 µs" + text)
