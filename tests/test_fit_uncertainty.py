@@ -66,6 +66,14 @@ def test_duplicated_columns_are_both_undetermined():
     assert np.isnan(cov[0, 2]) and np.isnan(cov[2, 1])
 
 
+def test_fewer_residuals_than_parameters_leaves_the_null_direction_undetermined():
+    # 2 equations, 3 unknowns: null vector (1, 1, -1)/sqrt(3) touches all three
+    j = np.array([[1.0, 0.0, 1.0], [0.0, 1.0, 1.0]])
+    with pytest.warns(FitWarning, match="parameter 0, parameter 1, parameter 2"):
+        cov = parameter_covariance(j, chi2=0.0, dof=1, known_variance=True)
+    assert np.all(np.diag(cov) == np.inf)
+
+
 def test_well_determined_linear_problem_is_sigma2_inverse_normal_matrix():
     # unknown variance: sigma^2 = chi2/dof times (A^T A)^-1, columns of very
     # different scale (the normalisation must not change the answer)
@@ -104,9 +112,13 @@ def test_fixed_and_undetermined_together():
     assert cov[1, 1] == np.inf and cov[2, 2] == np.inf and np.isnan(cov[1, 2])
 
 
-def test_unknown_fixed_name_is_an_input_error():
-    with pytest.raises(InputError, match="'nope' is not a parameter"):
-        parameter_covariance(np.eye(3), chi2=1.0, dof=1, known_variance=True, names=["a", "b", "c"], fixed=["nope"])
+@pytest.mark.parametrize(
+    "fixed,message",
+    [(["nope"], "'nope' is not a parameter"), ([True, False], "fixed mask of 2 entries for 3"), ([3], "index 3 out of range")],
+)
+def test_bad_fixed_is_an_input_error(fixed, message):
+    with pytest.raises(InputError, match=message):
+        parameter_covariance(np.eye(3), chi2=1.0, dof=1, known_variance=True, names=["a", "b", "c"], fixed=fixed)
 
 
 def test_parameter_covariance_object_correlation_and_json():

@@ -70,16 +70,14 @@ NULL_MEANS = (
 
 
 def _fixed_mask(fixed: ArrayLike | Collection[str] | None, names: Sequence[str], p: int) -> NDArray[np.bool_]:
-    """Bool mask of length ``p`` from a mask, indices or names."""
+    """Bool mask of length ``p`` from a bool mask, indices or names."""
     if fixed is None:
         return np.zeros(p, dtype=bool)
-    items = list(fixed) if not isinstance(fixed, np.ndarray) else fixed
-    if isinstance(items, np.ndarray) and items.dtype == bool or (
-        len(items) == p and all(isinstance(v, bool | np.bool_) for v in items)
-    ):
+    items = list(np.asarray(fixed).ravel()) if isinstance(fixed, np.ndarray) else list(fixed)
+    if any(isinstance(v, bool | np.bool_) for v in items):
         mask = np.asarray(items, dtype=bool)
-        if mask.shape != (p,):
-            raise InputError(f"fixed mask has shape {mask.shape}", expected=f"({p},) bools")
+        if mask.shape != (p,) or not all(isinstance(v, bool | np.bool_) for v in items):
+            raise InputError(f"fixed mask of {len(items)} entries for {p} parameters", expected=f"{p} bools")
         return mask
     mask = np.zeros(p, dtype=bool)
     for v in items:
@@ -88,7 +86,10 @@ def _fixed_mask(fixed: ArrayLike | Collection[str] | None, names: Sequence[str],
                 raise InputError(f"fixed parameter {v!r} is not a parameter", expected=", ".join(names))
             mask[list(names).index(v)] = True
         else:
-            mask[int(v)] = True
+            k = int(v)
+            if not 0 <= k < p:
+                raise InputError(f"fixed parameter index {k} out of range", expected=f"0..{p - 1}")
+            mask[k] = True
     return mask
 
 
@@ -327,6 +328,12 @@ def fit_covariance(fit: StructuredFit, *, fixed: Collection[str] = (), warn: boo
         refine the delay.
     warn
         Issue a :class:`FitWarning` naming undetermined parameters.
+
+    Returns
+    -------
+    ParameterCovariance
+        Rows in the model's sorted order (``pole_pair_k_*`` is
+        ``fit.model.pole_pairs[k]``).
     """
     perm = _sorted_order(fit)
     names = parameter_names(fit.layout)
