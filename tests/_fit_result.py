@@ -4,14 +4,13 @@ search, so the report and uncertainty tests stay fast)."""
 from __future__ import annotations
 
 import numpy as np
+from _fit_data import log_grid, noisy_response
 
 from stmid.fit.result import FitResult, fit_figures
 from stmid.fit.structured import refine_structured
 from stmid.fit.uncertainty import bound_parameters, fit_covariance, model_uncertainty
 from stmid.frd import FrequencyResponse
 from stmid.model import ResonantModel
-
-from _fit_data import log_grid, noisy_response
 
 #: One real pole, one pole pair, one zero pair and a delay (as in test_fit_uncertainty).
 SMALL = ResonantModel(-300.0, 50e-6, (800.0,), (), ((2000.0, 0.02),), ((2600.0, 0.03),), name="small")
@@ -35,20 +34,20 @@ def small_result(
     sf = refine_structured(data, SMALL, fit_delay=fit_delay)
     cov = fit_covariance(sf)
     figs = fit_figures(data, sf.model.response(data.f_hz).h, chi2=sf.chi2 if with_variance else None, dof=sf.dof)
-    args = dict(
-        model=sf.model,
-        uncertainty=model_uncertainty(sf, cov),
-        fit=figs,
-        converged=sf.converged,
-        iterations=sf.nfev,
-        warnings=(),
-        method="structured",
-        modes=len(sf.model.pole_pairs),
-        data=data,
-        full=full,
-        keep=keep,
-        covariance=cov,
-        at_bound=bound_parameters(sf),
-    )
+    args = {
+        "model": sf.model,
+        "uncertainty": model_uncertainty(sf, cov),
+        "fit": figs,
+        "converged": sf.converged,
+        "iterations": sf.nfev,
+        "warnings": (),
+        "method": "structured",
+        "modes": len(sf.model.pole_pairs),
+        "data": data,
+        "full": full,
+        "keep": keep,
+        "covariance": cov,
+        "at_bound": bound_parameters(sf),
+    }
     args.update(fields)
     return FitResult(**args)

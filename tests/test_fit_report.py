@@ -9,10 +9,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
-
-from dataclasses import replace
+from _fit_data import noisy_response
+from _fit_result import small_result
 
 from stmid.fit import advice_for, fit_plant
 from stmid.fit.order import OrderStep
@@ -21,9 +23,6 @@ from stmid.fit.uncertainty import ParameterCovariance
 from stmid.io.modelfile import read_model
 from stmid.model import ResonantModel
 from stmid.reference import omicron
-
-from _fit_data import noisy_response
-from _fit_result import small_result
 
 
 @pytest.fixture(scope="module")

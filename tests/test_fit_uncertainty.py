@@ -9,6 +9,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from _fit_data import log_grid, noisy_response
 
 from stmid.errors import InputError
 from stmid.fit import FitWarning, fit_plant
@@ -21,8 +22,6 @@ from stmid.fit.uncertainty import (
     parameter_covariance,
 )
 from stmid.model import ResonantModel
-
-from _fit_data import log_grid, noisy_response
 
 
 def test_covariance_of_a_straight_line_fit_closed_form():
@@ -174,7 +173,7 @@ def test_fit_covariance_and_bounds_follow_the_sorted_model():
 
 
 def test_fit_covariance_fixes_an_unfitted_delay():
-    sf, w = _pair_crossed_fit()
+    sf, _ = _pair_crossed_fit()
     jac = sf.jacobian.copy()
     jac[:, 1] = 0.0
     sf = replace(sf, layout=replace(sf.layout, fit_delay=False), jacobian=jac)
@@ -186,7 +185,7 @@ def test_fit_covariance_fixes_an_unfitted_delay():
 
 
 def test_fit_covariance_undetermined_pair_gives_inf_in_model_units():
-    sf, w = _pair_crossed_fit()
+    sf, _ = _pair_crossed_fit()
     jac = sf.jacobian.copy()
     jac[:, 2] = 0.0  # the 3 kHz pair's frequency (layout 2) unseen
     with pytest.warns(FitWarning, match="pole_pair_1_hz"):

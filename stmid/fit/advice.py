@@ -4,6 +4,7 @@
   weight the fit came from — measured (coherence, variance columns),
   estimated from the data (the pipeline's ``variance_source``), or none (then
   the residual sum is an RSS, not a chi-square, and carries no p-values).
+* :func:`figures_text`: band, rms residual and chi2/dof as report text.
 * :func:`noise_warning`: an rms residual more than :data:`NOISE_FACTOR` times
   the estimated noise says the model does not follow the data.
 * :func:`advice_for`: what to try next after a warning (``--band``,
@@ -27,6 +28,7 @@ __all__ = [
     "VarianceKind",
     "variance_kind",
     "variance_statement",
+    "figures_text",
     "noise_warning",
     "advice_for",
     "summary_warnings",
@@ -38,29 +40,37 @@ VarianceKind = Literal["measured", "estimated", "none"]
 #: rms residual / estimated noise above which the residual is a warning.
 NOISE_FACTOR = 3.0
 
-_ADVICE = (
+_ADVICE: tuple[tuple[tuple[str, ...], str], ...] = (
     (
         ("did not converge", "not converged"),
-        "try a band that holds the resonances and leaves out the drifting or noisy ends "
-        "(--band FMIN:FMAX), a fixed, smaller order (--modes N), or --integrators K when the "
-        "low-frequency end falls at -20*K dB/decade with a phase near -90*K deg",
+        (
+            "try a band that holds the resonances and leaves out the drifting or noisy ends "
+            "(--band FMIN:FMAX), a fixed, smaller order (--modes N), or --integrators K when the "
+            "low-frequency end falls at -20*K dB/decade with a phase near -90*K deg"
+        ),
     ),
     (
         ("on their bound", "on bound", "on a bound"),
-        "a damping on its lower bound is a pair the points do not resolve: try fewer modes "
-        "(--modes N) or a band that holds the resonance (--band FMIN:FMAX); a real pole or gain "
-        "driven to the edge of its range at the low end usually means integrators (--integrators K)",
+        (
+            "a damping on its lower bound is a pair the points do not resolve: try fewer modes "
+            "(--modes N) or a band that holds the resonance (--band FMIN:FMAX); a real pole or gain "
+            "driven to the edge of its range at the low end usually means integrators (--integrators K)"
+        ),
     ),
     (
         ("not determined by the data",),
-        "the data cannot tell these parameters apart or do not see them: fit fewer modes "
-        "(--modes N) or a band that covers the feature (--band FMIN:FMAX)",
+        (
+            "the data cannot tell these parameters apart or do not see them: fit fewer modes "
+            "(--modes N) or a band that covers the feature (--band FMIN:FMAX)"
+        ),
     ),
     (
         ("above the estimated noise", "above the stated noise"),
-        "the model does not follow the data: look at fit.png for the frequencies where the "
-        "residual is large; try more modes (--modes N), a narrower band (--band FMIN:FMAX) or "
-        "--integrators K for a loop with integrators",
+        (
+            "the model does not follow the data: look at fit.png for the frequencies where the "
+            "residual is large; try more modes (--modes N), a narrower band (--band FMIN:FMAX) or "
+            "--integrators K for a loop with integrators"
+        ),
     ),
 )
 
@@ -88,6 +98,21 @@ def variance_statement(result: FitResult) -> str:
     if kind == "estimated":
         return f"{source}; chi2, its p-values and the ± values rest on this estimated noise"
     return f"{source}; chi2 and the ± values rest on them"
+
+
+def figures_text(result: FitResult) -> tuple[str, str, str]:
+    """The fit band, the rms residual and chi2/dof as report text:
+    ``("10 Hz - 20 kHz", "0.0695 dB, 0.604 deg", "1.194")``; chi2/dof is
+    ``n/a (no variances)`` without variances and says so when it is against
+    estimated noise."""
+    fig = result.fit
+    band = f"{format_value(fig['f_min_hz'], 'Hz')} - {format_value(fig['f_max_hz'], 'Hz')}"
+    rms = f"{format_value(fig['rms_db'], 'dB', digits=3)}, {format_value(fig['rms_deg'], 'deg', digits=3)}"
+    c = fig["chi2_per_dof"]
+    chi = "n/a (no variances)" if c is None else f"{c:.3f}"
+    if c is not None and variance_kind(result) == "estimated":
+        chi += " (against the estimated noise)"
+    return band, rms, chi
 
 
 def noise_warning(rms_db: float, rms_deg: float, noise_rms: float | None) -> str | None:

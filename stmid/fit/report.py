@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..numfmt import format_value
 from ..units import DB_PER_NEPER
-from .advice import summary_warnings, variance_kind, variance_statement
+from .advice import figures_text, summary_warnings, variance_kind, variance_statement
 from .result import FitResult
 
 __all__ = ["format_report_md", "write_fit_outputs", "model_json_text", "STRONG_CORRELATION"]
@@ -44,11 +44,7 @@ def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.
     """
     fig = result.fit
     kind = variance_kind(result)
-    chi = "n/a (no variances)" if fig["chi2_per_dof"] is None else f"{fig['chi2_per_dof']:.3f}"
-    if kind == "estimated" and fig["chi2_per_dof"] is not None:
-        chi += " (against the estimated noise)"
-    band = f"{format_value(fig['f_min_hz'], 'Hz')} - {format_value(fig['f_max_hz'], 'Hz')}"
-    rms = f"{format_value(fig['rms_db'], 'dB', digits=3)}, {format_value(fig['rms_deg'], 'deg', digits=3)}"
+    band, rms, chi = figures_text(result)
     lines = [f"# Plant fit{': ' + source if source else ''}", ""]
     lines += [
         f"* method: {result.method} ({result.residual} residuals), {result.modes} mode(s)",

@@ -190,19 +190,15 @@ class FitResult:
         """Plain-text report: the parameter table (Tables 3.1/3.2 layout),
         fit figures, where the variances came from, notes, and each warning
         once with what to try next."""
-        from ..numfmt import format_value
-        from .advice import summary_warnings, variance_statement
+        from .advice import figures_text, summary_warnings, variance_statement
 
-        fig = self.fit
-        chi = "n/a (no variances)" if fig["chi2_per_dof"] is None else f"{fig['chi2_per_dof']:.3f}"
+        band, rms, chi = figures_text(self)
         lines = [
             self.model.format_table(uncertainty=self.uncertainty, at_bound=self.at_bound),
             "",
             f"method {self.method}, {self.modes} mode(s), residual {self.residual}, "
             f"{'converged' if self.converged else 'NOT CONVERGED'} after {self.iterations} iterations",
-            f"band {format_value(fig['f_min_hz'], 'Hz')} - {format_value(fig['f_max_hz'], 'Hz')}, "
-            f"{fig['n_points']} points; rms {format_value(fig['rms_db'], 'dB', digits=3)}, "
-            f"{format_value(fig['rms_deg'], 'deg', digits=3)}; chi2/dof {chi}",
+            f"band {band}, {self.fit['n_points']} points; rms {rms}; chi2/dof {chi}",
             f"variances: {variance_statement(self)}",
         ]
         lines += [f"note: {n}" for n in self.notes]
