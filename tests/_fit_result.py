@@ -3,6 +3,9 @@ search, so the report and uncertainty tests stay fast)."""
 
 from __future__ import annotations
 
+import functools
+from dataclasses import replace
+
 import numpy as np
 from _fit_data import log_grid, noisy_response
 
@@ -25,7 +28,13 @@ def small_result(
     **fields,
 ) -> FitResult:
     """Refine SMALL (started at the truth) on noisy data and wrap it as the
-    pipeline does; ``band`` keeps only the points inside it for the fit."""
+    pipeline does; ``band`` keeps only the points inside it for the fit;
+    ``fields`` replace FitResult fields. The refinement is cached."""
+    return replace(_refined(with_variance, band, fit_delay, seed), **fields)
+
+
+@functools.lru_cache(maxsize=8)
+def _refined(with_variance: bool, band: tuple[float, float] | None, fit_delay: bool, seed: int) -> FitResult:
     full = noisy_response(SMALL, f_hz=log_grid(300, 10, 10000), seed=seed, rel_hi=0.01, rel_lo=0.03, with_variance=with_variance)
     keep = np.ones(len(full), dtype=bool) if band is None else (full.f_hz >= band[0]) & (full.f_hz <= band[1])
     data = FrequencyResponse(
@@ -49,5 +58,4 @@ def small_result(
         "covariance": cov,
         "at_bound": bound_parameters(sf),
     }
-    args.update(fields)
     return FitResult(**args)
