@@ -1,4 +1,5 @@
-"""``stmid lbh``: C~ = RY/RW (and the LBH) from a recording with a dither (seed §4.4)."""
+"""``stmid lbh``: C~ = RY/RW (and the LBH) from a recording with a dither (seed §4.4),
+or with ``--iz`` the apparent barrier height of an I(z) spectroscopy (:mod:`stmid.lbh.iz`)."""
 
 from __future__ import annotations
 
@@ -22,12 +23,25 @@ def register(sub: argparse._SubParsersAction) -> None:
         description=(
             "Track the dither component of y and w with a band-pass + Lyapunov filter (default) or a "
             "lock-in, form C~ = RY/RW (eq. 4.14) and, with --model and --piezo-a-per-v, the LBH "
-            "(eq. 4.15). Writes OUT/lbh.csv and OUT/lbh.png."
+            "(eq. 4.15). Writes OUT/lbh.csv and OUT/lbh.png. With --iz FILE instead: the apparent barrier "
+            "height phi = 0.952 (d ln|I|/dz [1/Å])^2 of a Nanonis Z spectroscopy, each sweep forward and "
+            "backward; writes OUT/iz_fits.csv and OUT/iz.png."
         ),
     )
-    p.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7)")
+    p.add_argument("recording", nargs="?",
+                   help="CSV with columns t_s, y, w (SPEC 7), or a Nanonis .dat time series")
+    p.add_argument("--iz", metavar="FILE.dat", help="Nanonis Z spectroscopy: fit ln|I| against z instead")
+    p.add_argument("--z-range-pm", "--z-range", dest="z_range_pm", type=_z_range, metavar="ZMIN:ZMAX",
+                   help="with --iz: fit only ZMIN <= z <= ZMAX, in pm of the file's z axis")
+    p.add_argument("--current-column", default="Current",
+                   help="Nanonis recording: quantity name of the current column (default Current; y = ln|I|)")
+    p.add_argument("--z-column", default="Z",
+                   help="Nanonis recording: quantity name of the Z column in m (default Z)")
+    p.add_argument("--z-m-per-v", type=float,
+                   help="Nanonis recording: Z metres per volt of command (default: the header's piezo "
+                   "calibration x HV gain)")
     p.add_argument("--fs", type=float, help="sampling frequency in Hz (checked against t_s)")
-    p.add_argument("--dither-hz", type=float, required=True, help="dither frequency Ω in Hz")
+    p.add_argument("--dither-hz", type=float, help="dither frequency Ω in Hz (required with a recording)")
     how = p.add_mutually_exclusive_group()
     how.add_argument("--gamma", type=float, default=100.0, help="Lyapunov filter gain in 1/s (default 100)")
     how.add_argument("--lockin-bw-hz", type=float, help="use a lock-in with this low-pass bandwidth instead")
@@ -45,7 +59,28 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
+def _z_range(text: str) -> tuple[float, float]:
+    """``ZMIN:ZMAX`` in pm with ZMIN < ZMAX."""
+    try:
+        lo, hi = (float(v) for v in text.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected ZMIN:ZMAX in pm, got {text!r}") from None
+    if not lo < hi:
+        raise argparse.ArgumentTypeError(f"expected ZMIN < ZMAX, got {text!r}")
+    return lo, hi
+
+
 def run(args: argparse.Namespace) -> int:
+    if (args.recording is None) == (args.iz is None):
+        raise InputError("give either a RECORDING or --iz FILE (exactly one)")
+    if args.iz is not None:
+        from .lbh_iz import run_iz
+
+        return run_iz(args)
+    if args.z_range_pm is not None:
+        raise InputError("--z-range applies to --iz")
+    if args.dither_hz is None:
+        raise InputError("a recording needs --dither-hz (the dither frequency Ω in Hz)")
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
     from ..lbh.estimate import estimate_dither
@@ -57,7 +92,10 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--piezo-a-per-v needs --model (for |G0(jΩ)|)")
     if args.every is not None and args.every < 1:
         raise InputError(f"--every must be >= 1, got {args.every}")
-    rec = read_recording(args.recording, fs_hz=args.fs)
+    rec = read_recording(args.recording, fs_hz=args.fs, current_column=args.current_column,
+                         z_column=args.z_column, z_m_per_v=args.z_m_per_v)
+    if rec.mapping:
+        print(f"{args.recording}: {rec.mapping}")
     model = None
     if args.model is not None:
         from ..io.modelfile import read_model

@@ -6,6 +6,10 @@ A CSV file with one header row naming the columns ``t_s`` (seconds), ``y``
 multiplied the current setpoint by, > 0; ``stmid litho simulate`` writes it);
 other columns are ignored. ``#`` lines before the header are comments.
 Sampling must be uniform.
+
+A Nanonis ``.dat`` time series is read too (:mod:`stmid.io.nanonis_recording`:
+``y = ln|Current|``, ``w`` = Z over the piezo calibration); the column mapping
+is kept in :attr:`Recording.mapping`.
 """
 
 from __future__ import annotations
@@ -20,7 +24,9 @@ from numpy.typing import NDArray
 
 from ..errors import FormatError
 from .atomic import atomic_write_text
-from .files import read_csv_columns
+from .files import read_csv_columns, read_text_file
+from .nanonis import is_nanonis, parse_nanonis
+from .nanonis_recording import nanonis_series
 
 __all__ = ["Recording", "read_recording", "format_columns", "write_columns", "UNIFORM_RTOL"]
 
@@ -42,6 +48,7 @@ class Recording:
     u: NDArray[np.float64] | None = None
     path: str | None = None
     setpoint_factor: NDArray[np.float64] | None = None
+    mapping: str = ""
 
     def __len__(self) -> int:
         return int(self.t_s.size)
@@ -52,7 +59,14 @@ class Recording:
         return len(self) / self.fs_hz
 
 
-def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) -> Recording:
+def read_recording(
+    path: str | os.PathLike[str],
+    *,
+    fs_hz: float | None = None,
+    current_column: str = "Current",
+    z_column: str = "Z",
+    z_m_per_v: float | None = None,
+) -> Recording:
     """Read and validate a recording.
 
     Parameters
@@ -62,6 +76,10 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
     fs_hz
         Expected sampling frequency; if given, ``1 / median(diff(t_s))`` must
         agree with it to 0.1 %.
+    current_column, z_column, z_m_per_v
+        For a Nanonis ``.dat`` only: the quantity names of the current (A) and
+        Z (m) columns and the Z calibration (m per volt of command; default
+        from the header's piezo calibration).
 
     Raises
     ------
@@ -70,8 +88,17 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
         samples, non-increasing or non-uniform time (naming the line).
     """
     p = Path(path)
-    csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording")
-    cols, line_no = csv.columns, csv.lines
+    mapping = ""
+    text = read_text_file(p, what="recording", error=FormatError, encoding="latin-1")
+    if is_nanonis(text):
+        series = nanonis_series(parse_nanonis(text, path=p), current_column=current_column,
+                                z_column=z_column, z_m_per_v=z_m_per_v)
+        cols = {"t_s": series.t_s, "y": series.y, "w": series.w}
+        line_no = [int(k) for k in series.lines]
+        mapping = series.mapping
+    else:
+        csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording")
+        cols, line_no = csv.columns, csv.lines
     t = cols["t_s"]
     dt = np.diff(t)
     if np.any(dt <= 0):
@@ -108,6 +135,7 @@ def read_recording(path: str | os.PathLike[str], *, fs_hz: float | None = None) 
         u=cols.get("u"),
         path=os.fspath(p),
         setpoint_factor=factor,
+        mapping=mapping,
     )
 
 
