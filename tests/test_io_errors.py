@@ -163,14 +163,17 @@ def test_no_response_columns(tmp_path):
 def test_phase_without_unit(tmp_path):
     path = _file(tmp_path, "Frequency (Hz),Magnitude (dB),Phase\n10,1,2\n20,1,2\n")
     check_fails(path, 1, "phase column 'Phase' does not state its unit", "'(deg)'")
+    check_fails(path, 1, "phase column 'Phase' does not state its unit",
+                "columns=['freq_hz', 'mag_db', 'phase_deg'] (CLI: --columns freq_hz mag_db phase_deg)")
 
 
 def test_headerless_without_hint(tmp_path):
     path = _file(tmp_path, "! comment\n10 1 2\n20 1 2\n", "sweep.dat")
+    # the file says nothing about its columns: the common hint sets are listed, none is picked
     check_fails(path, 2, "no header line names the 3 columns and the reader does not guess",
-           "columns=['freq_hz', 'mag_db', 'phase_deg']")
+           "one of: freq_hz mag_db phase_deg; freq_hz mag_lin phase_deg; freq_hz re im")
     path5 = _file(tmp_path, "10 1 2 3 4\n20 1 2 3 4\n", "five.dat")
-    check_fails(path5, 1, "columns=['freq_hz', 'mag_db', 'phase_deg', 'ignore', 'ignore']")
+    check_fails(path5, 1, "freq_hz mag_db phase_deg ignore ignore; freq_hz mag_lin phase_deg ignore ignore")
 
 
 def test_bad_hints(tmp_path):

@@ -39,7 +39,17 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="trace to take when several qualify (substring of a column name), "
         "or the Touchstone parameter (S21)",
     )
+    add_phase_options(p)
     p.set_defaults(run=run)
+
+
+def add_phase_options(p: argparse.ArgumentParser) -> None:
+    """``--phase-sign`` / ``--phase-offset-deg``: the file's phase convention (stmid.io.phase)."""
+    p.add_argument("--phase-sign", type=int, choices=(1, -1), default=1,
+                   help="phase convention of the file: use phase_sign * phase + offset (-1 for an "
+                   "Asylum AFM tune, whose phase rises through the resonance; default 1)")
+    p.add_argument("--phase-offset-deg", type=float, default=0.0, metavar="DEG",
+                   help="degrees added to the file's phase after --phase-sign (default 0)")
 
 
 def _same_file(a: Path, b: Path) -> bool:
@@ -62,7 +72,8 @@ def run(args: argparse.Namespace) -> int:
     if out.is_dir():
         raise InputError("output is a directory", path=out, expected="--out a file name")
     columns = ",".join(args.columns) if args.columns else None
-    fr = read_frf(src, columns=columns, channel=args.channel)
+    fr = read_frf(src, columns=columns, channel=args.channel, phase_sign=args.phase_sign,
+                  phase_offset_deg=args.phase_offset_deg)
     write_frf(fr, out)  # an unwritable --out is an OutputError (io.atomic)
     extras = [k for k in ("variance", "coherence") if getattr(fr, k) is not None]
     what = fr.meta.get("trace") or fr.meta.get("channel") or ""

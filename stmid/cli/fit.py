@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..errors import InputError
+from .convert import add_phase_options
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..frd import FrequencyResponse
@@ -37,7 +38,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--plant", metavar="FILE", help="an already open-loop FRF file instead of a campaign")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--columns", nargs="+", metavar="NAME", help="column hint for --plant (SPEC 7 names)")
-    p.add_argument("--channel", help="trace to take from a multi-trace --plant file")
+    p.add_argument("--channel", help="trace to take from a multi-trace --plant file (name or column prefix)")
+    add_phase_options(p)
     p.add_argument(
         "--modes", type=_modes, default="auto", metavar="N|auto",
         help="number of resonant pole pairs, or auto (order selection; default)",
@@ -79,8 +81,10 @@ def run(args: argparse.Namespace) -> int:
 
     if (args.campaign is None) == (args.plant is None):
         raise InputError("give either a CAMPAIGN_DIR or --plant FILE (exactly one)")
-    if args.campaign is not None and (args.columns or args.channel):
-        raise InputError("--columns/--channel apply to --plant; a campaign sets them in [format]")
+    if args.campaign is not None and (args.columns or args.channel or args.phase_sign != 1
+                                      or args.phase_offset_deg != 0.0):
+        raise InputError("--columns/--channel/--phase-sign/--phase-offset-deg apply to --plant; "
+                         "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
     from ..fit.report import write_fit_outputs
 
@@ -90,7 +94,8 @@ def run(args: argparse.Namespace) -> int:
             lines, plant = _campaign_stage(Path(args.campaign), stage)
             g, g1, g2 = plant.g, plant.g1, plant.g2
         else:
-            lines, g = _plant_stage(Path(args.plant), stage, args.columns, args.channel)
+            lines, g = _plant_stage(Path(args.plant), stage, args.columns, args.channel,
+                                    (args.phase_sign, args.phase_offset_deg))
             g1 = g2 = None
         source = args.campaign if args.campaign is not None else args.plant
         with warnings.catch_warnings():
@@ -132,7 +137,7 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
 
 
 def _plant_stage(
-    path: Path, stage: Path, columns: list[str] | None, channel: str | None
+    path: Path, stage: Path, columns: list[str] | None, channel: str | None, phase: tuple[int, float]
 ) -> tuple[list[str], FrequencyResponse]:
     from matplotlib.figure import Figure
 
@@ -141,7 +146,8 @@ def _plant_stage(
     from ..io.read import read_frf
     from ..plot.bode import bode_axes, plot_bode
 
-    g = read_frf(path, columns=columns, channel=channel).with_(name="G")
+    g = read_frf(path, columns=columns, channel=channel, phase_sign=phase[0],
+                 phase_offset_deg=phase[1]).with_(name="G")
     atomic_write_text(stage / "plant_frf.csv", format_traces([g], [f"G read from {path} (open loop)"]))
     fig = Figure(figsize=(8, 6), layout="constrained")
     axes = bode_axes(fig)

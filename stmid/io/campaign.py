@@ -20,6 +20,8 @@ so that a typo does not silently fall back to a default)::
     [format]                       # optional read hints passed to read_frf for every file
     columns = ["freq_hz", "mag_db", "phase_deg"]
     channel = "Channel 2"
+    phase_sign = -1                # optional: the files' phase convention (stmid.io.phase)
+    phase_offset_deg = 0.0
     [experiment]                   # optional; written by the simulator
     simulated_time_s = 95.2
     averages = 20                  # averages per point: turns coherence into variance
@@ -47,7 +49,7 @@ _ALLOWED = {
     "files": set(PATHS),
     "zoh": {"enabled", "extra_delay_samples"},
     "controller": {"ki", "wc_rad_s", "integrator"},
-    "format": {"columns", "channel"},
+    "format": {"columns", "channel", "phase_sign", "phase_offset_deg"},
     "experiment": {"simulated_time_s", "averages", "noise", "plan", "seed", "scanner", "notes"},
 }
 
@@ -143,6 +145,12 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         raise CampaignError("[format] columns must be a list of strings", path=manifest)
     if channel is not None and not isinstance(channel, str):
         raise CampaignError("[format] channel must be a string", path=manifest)
+    phase_sign = fmt.get("phase_sign", 1)
+    phase_offset = fmt.get("phase_offset_deg", 0.0)
+    if isinstance(phase_sign, bool) or phase_sign not in (1, -1):
+        raise CampaignError(f"[format] phase_sign must be 1 or -1, got {phase_sign!r}", path=manifest)
+    if isinstance(phase_offset, bool) or not isinstance(phase_offset, (int, float)):
+        raise CampaignError(f"[format] phase_offset_deg must be a number, got {phase_offset!r}", path=manifest)
 
     exp = cfg.get("experiment", {})
     _check_keys(exp, "experiment", manifest)
@@ -164,7 +172,8 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         fpath = root / rel
         if not fpath.is_file():
             raise CampaignError(f"[files] {key} = {rel!r}: file not found", path=manifest)
-        frs[key] = read_frf(fpath, columns=columns, channel=channel).with_(name=key)
+        frs[key] = read_frf(fpath, columns=columns, channel=channel, phase_sign=phase_sign,
+                            phase_offset_deg=float(phase_offset)).with_(name=key)
 
     return Campaign(
         r2w=frs["r2w"],

@@ -17,6 +17,11 @@ is read as ``20 log10`` of an amplitude ratio: analyzers label ratio traces dBm
 
 Only :data:`HINT_NAMES` are accepted in a ``columns=`` hint (SPEC §7 names plus
 ``freq_mhz``, ``freq_rad_s`` and ``variance``).
+
+Known vendor headers (:data:`KNOWN_HEADERS`) that leave a unit out are read
+with the unit the vendor writes: a RIGOL oscilloscope's Bode export
+``Freq(Hz),Gain(dB),Phase`` holds degrees. That is a known dialect, not a guess;
+any other phase column without a unit is refused.
 """
 
 from __future__ import annotations
@@ -35,6 +40,9 @@ __all__ = [
     "FREQ_SCALE",
     "Column",
     "classify",
+    "KNOWN_HEADERS",
+    "classify_header",
+    "hint_for",
     "parse_hint",
     "is_unit_cell",
 ]
@@ -321,6 +329,62 @@ def classify(index: int, header: str) -> Column:
         meaning = "ignore"
     trace = _trace_name(rest, quantity) if meaning != "ignore" else text
     return Column(index, text, meaning, trace)
+
+
+#: Vendor headers whose missing units are known: (dialect name, the header cells
+#: lower-cased without blanks, the meaning of each column).
+KNOWN_HEADERS: tuple[tuple[str, tuple[str, ...], tuple[str, ...]], ...] = (
+    ("rigol-bode", ("freq(hz)", "gain(db)", "phase"), ("freq_hz", "mag_db", "phase_deg")),
+)
+
+# Asylum Research AFM tune exports: one triplet <trace>Freq_Towd (Hz),
+# <trace>AmpV_Towd (V, linear), <trace>Phase_Towd (deg) per tune; the trace is
+# the shared prefix of its columns.
+_ASYLUM_TUNE = re.compile(r"^(?P<trace>.*?)[_ ]?(?P<q>Freq|AmpV|Amp|Phase)_Towd$", re.IGNORECASE)
+_ASYLUM_MEANING = {"freq": "freq_hz", "ampv": "mag_lin", "amp": "mag_lin", "phase": "phase_deg"}
+
+
+def _asylum_tune(header: Sequence[str]) -> list[Column] | None:
+    """Columns of an Asylum tune export (None when the header is not one)."""
+    cols, kinds = [], set()
+    for j, h in enumerate(header):
+        m = _ASYLUM_TUNE.match(h.strip())
+        if m is None:
+            cols.append(classify(j, h))
+            continue
+        meaning = _ASYLUM_MEANING[m["q"].lower()]
+        kinds.add(meaning)
+        cols.append(Column(j, h.strip(), meaning, m["trace"].strip(" _")))
+    return cols if {"freq_hz", "phase_deg"} <= kinds else None
+
+
+def classify_header(header: Sequence[str]) -> tuple[list[Column], str | None]:
+    """Meanings of a whole header row, and the vendor dialect if it is a known one.
+
+    A row matching :data:`KNOWN_HEADERS` gets that dialect's meanings; an
+    Asylum AFM tune header (``<trace>Freq_Towd``, ``<trace>AmpV_Towd``,
+    ``<trace>Phase_Towd`` triplets: Hz, linear V, deg) gives one trace per
+    prefix, each with its own frequency column; any other row is classified
+    cell by cell (:func:`classify`).
+    """
+    key = tuple(re.sub(r"\s+", "", c).lower() for c in header)
+    for name, cells, meanings in KNOWN_HEADERS:
+        if key == cells:
+            return [Column(j, h.strip(), m, "") for j, (h, m) in enumerate(zip(header, meanings))], name
+    tune = _asylum_tune(header)
+    if tune is not None:
+        return tune, "asylum-tune"
+    return [classify(j, c) for j, c in enumerate(header)], None
+
+
+def hint_for(columns: Sequence[Column], *, phase: str = "phase_deg") -> list[str]:
+    """A ``columns=`` hint from classified columns: unit-less phases become ``phase``
+    (default ``phase_deg``), ``*_std`` and unknown columns ``ignore``."""
+    out = []
+    for c in columns:
+        m = phase if c.meaning == "phase" else c.meaning
+        out.append(m if m in HINT_NAMES and m not in out else "ignore")
+    return out
 
 
 def is_unit_cell(cell: str) -> bool:

@@ -5,9 +5,10 @@ alignment), then a header row and one row per frequency::
 
     f_hz, G1_mag_db, G1_phase_deg, G1_mag_db_std, G1_phase_deg_std, G2_..., G_..., K1_..., K2_...
 
-Phases are unwrapped degrees; ``*_std`` are first-order standard deviations
-(empty cells where no variance is known). stmid.read_frf reads one trace back
-with ``channel="G"`` (or G1, G2, K1, K2).
+Phases are unwrapped degrees; ``*_std`` are first-order standard deviations,
+written only for the traces whose variance is known (an empty cell would not
+read back). stmid.read_frf reads one trace back with ``channel="G"`` (or G1,
+G2, K1, K2), its variance included, to float rounding.
 """
 
 from __future__ import annotations
@@ -31,15 +32,18 @@ def format_traces(traces: list[FrequencyResponse], comments: list[str]) -> str:
     buf.write("# stmid plant_frf 1\n")
     for c in comments:
         buf.write(f"# {c}\n")
-    buf.write("# phase unwrapped, deg; *_std first-order standard deviations, empty if unknown\n")
+    buf.write("# phase unwrapped, deg; *_std first-order standard deviations, only where known\n")
     head = ["f_hz"]
-    cols: list[np.ndarray | None] = [f]
+    cols: list[np.ndarray] = [f]
     for t in traces:
-        head += [f"{t.name}_mag_db", f"{t.name}_phase_deg", f"{t.name}_mag_db_std", f"{t.name}_phase_deg_std"]
-        cols += [t.mag_db, t.phase_deg_unwrapped, t.mag_db_std, t.phase_deg_std]
+        head += [f"{t.name}_mag_db", f"{t.name}_phase_deg"]
+        cols += [t.mag_db, t.phase_deg_unwrapped]
+        if t.mag_db_std is not None and t.phase_deg_std is not None:
+            head += [f"{t.name}_mag_db_std", f"{t.name}_phase_deg_std"]
+            cols += [t.mag_db_std, t.phase_deg_std]
     buf.write(",".join(head) + "\n")
     for k in range(len(f)):
-        buf.write(",".join("" if c is None else repr(float(c[k])) for c in cols) + "\n")
+        buf.write(",".join(repr(float(c[k])) for c in cols) + "\n")
     return buf.getvalue()
 
 

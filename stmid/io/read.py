@@ -4,7 +4,9 @@ Dispatch, by content and suffix (never by file name):
 
 1. suffix ``.sNp`` (any case) or ``.ts``: Touchstone (:mod:`stmid.io.touchstone`);
 2. first line ``# stmid-frf 1``: stmid's own CSV (:mod:`stmid.io.frfcsv`);
-3. anything else: delimited text (:mod:`stmid.io.text`), column meanings from
+3. a tab header and a ``[DATA]`` line: a Nanonis frequency sweep
+   (:mod:`stmid.io.nanonis`, :mod:`stmid.io.nanonis_frf`);
+4. anything else: delimited text (:mod:`stmid.io.text`), column meanings from
    the header (:mod:`stmid.io.columns`) or from ``columns=``.
 
 See docs/formats.md for the dialects read and the error each bad input gives.
@@ -16,10 +18,13 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..errors import FormatError
+from ..errors import FormatError, StmidError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
+from .nanonis import is_nanonis, parse_nanonis
+from .nanonis_frf import nanonis_response
+from .phase import apply_phase_convention, check_phase_convention
 from .table import table_to_response
 from .text import parse_table, read_text
 from .touchstone import parse_touchstone, touchstone_ports
@@ -32,6 +37,8 @@ def read_frf(
     *,
     columns: Sequence[str] | str | None = None,
     channel: str | None = None,
+    phase_sign: int = 1,
+    phase_offset_deg: float = 0.0,
 ) -> FrequencyResponse:
     """Read a frequency-response export into a :class:`FrequencyResponse`.
 
@@ -39,7 +46,7 @@ def read_frf(
     ----------
     path
         Analyzer export (delimited text with or without header, Touchstone
-        ``.sNp``) or an stmid FRF CSV.
+        ``.sNp``), a Nanonis lock-in/PLL frequency sweep ``.dat`` or an stmid FRF CSV.
     columns
         Meaning of each column, SPEC §7 names (``freq_hz``, ``freq_khz``,
         ``mag_db``, ``mag_lin``, ``phase_deg``, ``phase_rad``, ``re``, ``im``,
@@ -51,7 +58,12 @@ def read_frf(
         Case-insensitive substring of a column name choosing one trace when
         several have a complete response (e.g. ``"Channel B"``, ``"Math"``);
         for Touchstone the parameter, e.g. ``"S21"`` (default S11 for 1-port,
-        S21 for 2-port files).
+        S21 for 2-port files); for a Nanonis sweep the demodulator (``"LI Demod 2"``).
+    phase_sign, phase_offset_deg
+        The file's phase convention: the phase used is ``phase_sign * phase +
+        phase_offset_deg`` (:mod:`stmid.io.phase`; e.g. ``phase_sign=-1`` for an
+        Asylum AFM tune, whose phase rises through the resonance). A lightly
+        damped peak whose phase still rises gives a ``PhaseConventionWarning``.
 
     Returns
     -------
@@ -68,7 +80,15 @@ def read_frf(
     InputError
         Missing file or an invalid ``columns=`` hint.
     """
-    p = Path(path)
+    fr = _read(Path(path), columns, channel)
+    fr = apply_phase_convention(fr, phase_sign=phase_sign, phase_offset_deg=phase_offset_deg)
+    if fr.meta.get("format") != "stmid-frf":  # stmid's own files hold what stmid used
+        check_phase_convention(fr)
+    return fr
+
+
+def _read(p: Path, columns: Sequence[str] | str | None, channel: str | None) -> FrequencyResponse:
+    """The response as the file writes it (dispatch of the module docstring)."""
     text = read_text(p)
     name = p.stem
     ports = touchstone_ports(p)
@@ -86,8 +106,27 @@ def read_frf(
                 expected="no read hints for this file",
             )
         return parse_frfcsv(text, path=p)
+    if is_nanonis(text):
+        if columns is not None:
+            raise FormatError(
+                "columns= does not apply to a Nanonis .dat (its column names carry their units)",
+                path=p, line=1, expected="channel= naming the demodulator, e.g. 'LI Demod 1'",
+            )
+        return nanonis_response(parse_nanonis(text, path=p), channel=channel, name=name)
     table = parse_table(text, path=p)
-    return table_to_response(table, columns=columns, channel=channel, name=name)
+    sidecar = _sidecar(p) if table.header is None and columns is None else None
+    return table_to_response(table, columns=columns, channel=channel, name=name, sidecar=sidecar)
+
+
+def _sidecar(p: Path) -> tuple[str, str] | None:
+    """``(name, text)`` of a ``<stem>.par`` beside ``p`` (SR785 / 4395A dumps), if readable."""
+    par = p.with_suffix(".par")
+    if par == p or not par.is_file():
+        return None
+    try:
+        return par.name, read_text(par)
+    except StmidError:
+        return None
 
 
 def write_frf(fr: FrequencyResponse, path: str | os.PathLike[str]) -> Path:

@@ -20,7 +20,8 @@ from numpy.typing import NDArray
 from ..errors import FormatError, InputError
 from ..frd import FrequencyResponse
 from ..units import DB_PER_NEPER, mag_from_db, rad_from_deg
-from .columns import FREQ_SCALE, Column, classify, parse_hint
+from .columns import FREQ_SCALE, Column, classify_header, hint_for, parse_hint
+from .suggest import headerless_advice
 
 __all__ = [
     "Table",
@@ -238,8 +239,10 @@ def check_range(
         )
 
 
-def _columns(table: Table, hint: Sequence[str] | str | None) -> tuple[list[Column], int | None]:
-    """Column meanings from the hint or the header, and the line to blame."""
+def _columns(
+    table: Table, hint: Sequence[str] | str | None, sidecar: tuple[str, str] | None = None
+) -> tuple[list[Column], int | None, str | None]:
+    """Column meanings from the hint or the header, the line to blame and a known vendor dialect."""
     first = int(table.lines[0])
     n = table.n_columns
     if hint is not None:
@@ -254,20 +257,16 @@ def _columns(table: Table, hint: Sequence[str] | str | None) -> tuple[list[Colum
                 line=first,
                 expected=f"{n} names in columns=",
             )
-        return [Column(j, name, name, "") for j, name in enumerate(names)], first
+        return [Column(j, name, name, "") for j, name in enumerate(names)], first, None
     if table.header is None:
-        if n >= 3:
-            example = ["freq_hz", "mag_db", "phase_deg"] + ["ignore"] * (n - 3)
-            tip = f"e.g. columns={example!r}"
-        else:
-            tip = "but 2 columns cannot hold a frequency plus magnitude and phase or re and im"
         raise FormatError(
             f"no header line names the {n} columns and the reader does not guess",
             path=table.path,
             line=first,
-            expected=f"a columns= hint with one name per column, {tip}",
+            expected=headerless_advice(n, table.meta, sidecar),
         )
-    return [classify(j, c) for j, c in enumerate(table.header)], table.header_line
+    cols, dialect = classify_header(table.header)
+    return cols, table.header_line, dialect
 
 
 def _traces(cols: list[Column]) -> list[Trace]:
@@ -277,6 +276,26 @@ def _traces(cols: list[Column]) -> list[Trace]:
             continue
         traces.setdefault(c.trace.lower(), Trace(c.trace)).columns.append(c)
     return list(traces.values())
+
+
+#: Above this many names an error lists them one per line.
+_LIST_INLINE = 6
+
+
+def _listing(traces: Sequence[Trace]) -> str:
+    """Trace labels for a message: inline, or one per line when there are many."""
+    labels = [t.label for t in traces]
+    if len(labels) <= _LIST_INLINE:
+        return ", ".join(labels)
+    return "\n  " + "\n  ".join(labels) + "\n"
+
+
+def _trace_frequencies(freq: list[Column]) -> dict[str, Column] | None:
+    """Frequency column of each trace when every one belongs to a distinct named trace."""
+    names = [c.trace.lower() for c in freq]
+    if all(names) and len(set(names)) == len(names):
+        return dict(zip(names, freq))
+    return None
 
 
 def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Trace:
@@ -289,16 +308,15 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
             exact = [t for t in hits if t.name.lower() == key]
             hits = exact or [t for t in hits if t.complete()] or hits
         if not hits:
-            names = ", ".join(t.label for t in traces) or "none"
+            names = _listing(traces) or "none"
             raise FormatError(
                 f"no column matches channel={channel!r}",
-                expected=f"a substring of a column name; traces: {names}",
+                expected=f"a substring of a column name or a trace name; traces: {names}",
                 **where,
             )
         if len(hits) > 1:
             raise FormatError(
-                f"channel={channel!r} matches several traces: "
-                + ", ".join(t.label for t in hits),
+                f"channel={channel!r} matches several traces: " + _listing(hits),
                 expected="a channel= substring that picks one",
                 **where,
             )
@@ -310,7 +328,7 @@ def _pick(traces: list[Trace], channel: str | None, where: dict[str, Any]) -> Tr
         return complete[0]
     if len(complete) > 1:
         raise FormatError(
-            f"{len(complete)} traces qualify: " + ", ".join(t.label for t in complete),
+            f"{len(complete)} traces qualify: " + _listing(complete),
             expected="channel= (CLI: --channel) naming one of them",
             **where,
         )
@@ -380,6 +398,7 @@ def table_to_response(
     columns: Sequence[str] | str | None,
     channel: str | None,
     name: str,
+    sidecar: tuple[str, str] | None = None,
 ) -> FrequencyResponse:
     """Build the response from a parsed table.
 
@@ -393,6 +412,9 @@ def table_to_response(
         Optional case-insensitive substring of a column name picking a trace.
     name
         Name of the returned response.
+    sidecar
+        ``(file name, text)`` of a parameter file beside a headerless export,
+        used only to suggest the ``columns=`` hint (:mod:`stmid.io.suggest`).
 
     Returns
     -------
@@ -400,7 +422,7 @@ def table_to_response(
         ``h = re + j im`` or ``h = |h| exp(j phase)`` (wrapped or unwrapped phase
         give the same ``h``), with coherence/variance when a column holds them.
     """
-    cols, blame = _columns(table, columns)
+    cols, blame, vendor = _columns(table, columns, sidecar)
     where: dict[str, Any] = {"path": table.path, "line": blame}
     freq = [c for c in cols if c.meaning in FREQ_SCALE]
     if not freq:
@@ -410,7 +432,8 @@ def table_to_response(
             "or a columns= hint with freq_hz",
             **where,
         )
-    if len(freq) > 1:
+    per_trace = _trace_frequencies(freq) if len(freq) > 1 else None
+    if len(freq) > 1 and per_trace is None:
         raise FormatError(
             "several frequency columns: " + ", ".join(repr(c.header) for c in freq),
             expected="one frequency column; pass columns= to choose",
@@ -422,6 +445,15 @@ def table_to_response(
     v, lines, path = table.values, table.lines, table.path
 
     f_col = freq[0]
+    if per_trace is not None:
+        # Wide multi-trace files (Asylum tune): each trace has its own frequency column.
+        if trace.name.lower() not in per_trace:
+            raise FormatError(
+                f"trace {trace.label} has no frequency column of its own",
+                expected="one frequency column per trace, e.g. '<trace>Freq_Towd'",
+                **where,
+            )
+        f_col = per_trace[trace.name.lower()]
     f_raw = v[:, f_col.index]
     check_finite(f_raw, lines, path, f"frequency in column {f_col.index + 1}")
     f_hz = f_raw * FREQ_SCALE[f_col.meaning]
@@ -443,9 +475,11 @@ def table_to_response(
         if mag_c is None or ph_c is None:  # pragma: no cover - _pick returns complete traces
             raise _incomplete(trace, where)
         if ph_c.meaning == "phase":
+            fix = hint_for(cols)
             raise FormatError(
                 f"phase column {ph_c.header!r} does not state its unit",
-                expected="'(deg)', '(°)', '(*)' or '(rad)' in the header, or a columns= hint",
+                expected="'(deg)', '(°)', '(*)' or '(rad)' in the header, or a hint naming the unit: "
+                f"columns={fix!r} (CLI: --columns {' '.join(fix)}), or phase_rad",
                 **where,
             )
         mag = col(mag_c)
@@ -492,6 +526,8 @@ def table_to_response(
                 used.append(c)
         extras["variance"] = variance_from_std(h, stds)
     meta = dict(table.meta)
+    if vendor is not None:
+        meta["dialect"] = vendor
     meta.update(
         {
             "trace": trace.name,
