@@ -26,6 +26,20 @@ def test_scan_writes_images_and_series(tmp_path, capsys):
     assert np.mean(data[on_line, 6]) == pytest.approx(1 / 1.5, rel=0.05)
     with np.load(out / "images.npz") as z:
         assert z["lbh_ev"].shape == (3, 16) and float(z["width_nm"]) == 20.0
+        images = {k: z[k] for k in z.files}
+    # the Gwyddion file holds the same maps in SI units with the physical size, read back by gwyfile
+    import gwyfile
+
+    gwy = gwyfile.load(str(out / "images.gwy"))
+    fields = gwyfile.util.get_datafields(gwy)
+    assert sorted(fields) == sorted(["Topography", "Current error rms (nepers)", "C~ = RY/RW", "LBH estimate",
+                                     "LBH of the surface (truth)"])
+    for title, key, scale, unit in (("Topography", "topography_a", 1e-10, "m"), ("LBH estimate", "lbh_ev", 1.0, "eV"),
+                                    ("C~ = RY/RW", "ctilde", 1.0, "V^-1")):
+        field = fields[title]
+        np.testing.assert_allclose(field.data, images[key] * scale, rtol=1e-15, atol=0)
+        assert (field.xreal, field.yreal) == (pytest.approx(20e-9, rel=1e-15), pytest.approx(20e-9, rel=1e-15))
+        assert field["si_unit_xy"]["unitstr"] == "m" and field["si_unit_z"]["unitstr"] == unit
     assert "instrument time" in capsys.readouterr().out
 
 

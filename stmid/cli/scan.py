@@ -1,7 +1,8 @@
 """``stmid scan``: a simulated raster scan with C~ estimation and (optionally) the self-tuning PI.
 
 Writes ``OUT/topography.png``, ``OUT/current_error.png``, ``OUT/ctilde.png``,
-``OUT/lbh.png``, ``OUT/images.npz`` and ``OUT/series.csv`` (columns ``t_s,
+``OUT/lbh.png``, ``OUT/images.npz``, ``OUT/images.gwy`` (Gwyddion, one channel per
+map with its physical size) and ``OUT/series.csv`` (columns ``t_s,
 x_nm, y_line, y_err, w, ctilde, gain_factor``), all or nothing. A tip crash is
 exit code 3 with one line on stderr.
 """
@@ -61,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from ..io.atomic import atomic_output_dir
     from ..io.modelfile import read_scanner
-    from ..io.scan import write_scan_images, write_scan_series
+    from ..io.scan import write_scan_gwy, write_scan_images, write_scan_series
     from ..plot.scan import plot_scan_image
     from ..sim.junction import Junction
     from ..sim.loop import StmLoop
@@ -103,6 +104,7 @@ def run(args: argparse.Namespace) -> int:
     with atomic_output_dir(args.out) as stage:
         write_scan_series(res, stage / "series.csv", comments=comments)
         write_scan_images(res, stage / "images.npz")
+        write_scan_gwy(res, stage / "images.gwy", height_nm=surface.height_nm)
         for key, fname in (("topography_a", "topography.png"), ("current_error", "current_error.png"),
                            ("ctilde", "ctilde.png"), ("lbh_ev", "lbh.png")):
             plot_scan_image(res, key).savefig(stage / fname, dpi=110)
@@ -112,6 +114,6 @@ def run(args: argparse.Namespace) -> int:
         f"(self-tuning {args.selftune}, ki = {loop.pi.ki:.4g} 1/s): instrument time {res.instrument_time_s:.1f} s, "
         f"simulated in {wall:.1f} s; rms current error median {float(np.median(ce)):.3g}, max {float(ce.max()):.3g} nepers"
     )
-    print(f"wrote {Path(args.out)}: series.csv, images.npz, topography.png, current_error.png, ctilde.png, lbh.png")
+    print(f"wrote {Path(args.out)}: series.csv, images.npz, images.gwy, topography.png, current_error.png, ctilde.png, lbh.png")
     return 0
 
