@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from .recording_options import add_recording_options, read_recording_args
 
 __all__ = ["register", "run"]
 
@@ -30,16 +31,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("recording", nargs="?",
                    help="CSV with columns t_s, y, w (SPEC 7), or a Nanonis .dat time series")
-    p.add_argument("--iz", metavar="FILE.dat", help="Nanonis Z spectroscopy: fit ln|I| against z instead")
+    p.add_argument("--iz", metavar="FILE.dat", help="Nanonis Z spectroscopy: fit ln|I| against z instead "
+                   "(--current-column names its current columns)")
     p.add_argument("--z-range-pm", "--z-range", dest="z_range_pm", type=_z_range, metavar="ZMIN:ZMAX",
                    help="with --iz: fit only ZMIN <= z <= ZMAX, in pm of the file's z axis")
-    p.add_argument("--current-column", default="Current",
-                   help="Nanonis recording: quantity name of the current column (default Current; y = ln|I|)")
-    p.add_argument("--z-column", default="Z",
-                   help="Nanonis recording: quantity name of the Z column in m (default Z)")
-    p.add_argument("--z-m-per-v", type=float,
-                   help="Nanonis recording: Z metres per volt of command (default: the header's piezo "
-                   "calibration x HV gain)")
+    add_recording_options(p)
     p.add_argument("--fs", type=float, help="sampling frequency in Hz (checked against t_s)")
     p.add_argument("--dither-hz", type=float, help="dither frequency Ω in Hz (required with a recording)")
     how = p.add_mutually_exclusive_group()
@@ -82,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     if args.dither_hz is None:
         raise InputError("a recording needs --dither-hz (the dither frequency Ω in Hz)")
     from ..io.atomic import atomic_output_dir
-    from ..io.recording import read_recording, write_columns
+    from ..io.recording import write_columns
     from ..lbh.estimate import estimate_dither
     from ..plot.lbh import plot_dither_estimate
 
@@ -92,10 +88,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--piezo-a-per-v needs --model (for |G0(jΩ)|)")
     if args.every is not None and args.every < 1:
         raise InputError(f"--every must be >= 1, got {args.every}")
-    rec = read_recording(args.recording, fs_hz=args.fs, current_column=args.current_column,
-                         z_column=args.z_column, z_m_per_v=args.z_m_per_v)
-    if rec.mapping:
-        print(f"{args.recording}: {rec.mapping}")
+    rec = read_recording_args(args.recording, args, fs_hz=args.fs)
     model = None
     if args.model is not None:
         from ..io.modelfile import read_model

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import InputError
 from .progress import progress_printer
+from .recording_options import add_recording_options, read_recording_args
 
 __all__ = ["register", "run_analyze", "run_program", "run_simulate"]
 
@@ -24,7 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="detect depassivation spikes and saturations in a recording",
         description="Writes OUT/events.csv (t_s, height, width_s, saturated), OUT/summary.json and OUT/events.png.",
     )
-    a.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7)")
+    a.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7), or a Nanonis .dat time series")
+    add_recording_options(a)
     a.add_argument("--speed-nm-s", type=float, help="tip speed along the line in nm/s (for spacings in nm)")
     a.add_argument("--lattice-nm", type=float, default=0.384, help="dimer spacing (default 0.384 nm)")
     a.add_argument("--saturation-y", type=float,
@@ -84,11 +86,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run_analyze(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
-    from ..io.recording import read_recording, write_columns
+    from ..io.recording import write_columns
     from ..litho.events import analyze_events
     from ..plot.litho import plot_events
 
-    rec = read_recording(args.recording)
+    rec = read_recording_args(args.recording, args)
     # with a setpoint program recorded, spikes are measured against the commanded setpoint:
     # y - ln(factor), so the program's own steps and ramps are not taken for current changes
     relative = rec.setpoint_factor is not None
