@@ -235,3 +235,19 @@ def test_plant_table_reads_back_with_and_without_variance(tmp_path):
     back1 = read_frf(path, channel="G1")
     np.testing.assert_allclose(back1.h, 2 * h, rtol=1e-13, atol=0)
     np.testing.assert_allclose(back1.variance, g1.variance, rtol=1e-12, atol=0)
+
+
+def test_traces_with_their_own_frequency_columns(tmp_path):
+    path = tmp_path / "two.csv"
+    path.write_text("A Freq (Hz),A Mag (dB),A Phase (deg),B Freq (Hz),B Mag (dB),B Phase (deg)\n"
+                    "1,0,0,2,20,10\n2,0,-1,3,20,20\n3,0,-2,4,20,30\n")
+    b = read_frf(path, channel="B")
+    np.testing.assert_array_equal(b.f_hz, [2.0, 3.0, 4.0])
+    np.testing.assert_allclose(b.h, 10 * np.exp(1j * np.radians([10.0, 20.0, 30.0])), rtol=1e-15, atol=0)
+    with pytest.raises(FormatError, match="2 traces qualify: 'A', 'B'"):
+        read_frf(path)
+
+
+def test_lbh_needs_one_input(tmp_path, capsys):
+    assert main(["lbh", "--out", str(tmp_path / "o")]) == 2
+    assert "give either a RECORDING or --iz FILE" in capsys.readouterr().err
