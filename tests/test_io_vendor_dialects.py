@@ -140,7 +140,7 @@ def test_cli_fit_plant_with_phase_sign(tune_file, tmp_path, capsys):
 def test_phase_offset_is_added_after_the_sign(tmp_path):
     path = _rigol(tmp_path, RIGOL_PREAMBLE)
     fr = read_frf(path, phase_sign=-1, phase_offset_deg=90.0)
-    f, g, p = (np.array(c) for c in zip(*RIGOL_ROWS))
+    _, g, p = (np.array(c) for c in zip(*RIGOL_ROWS))
     np.testing.assert_allclose(fr.h, 10 ** (g / 20) * np.exp(1j * np.radians(90.0 - p)), rtol=1e-14, atol=1e-16)
     assert (fr.meta["phase_sign"], fr.meta["phase_offset_deg"]) == (-1, 90.0)
     out = tmp_path / "c.csv"

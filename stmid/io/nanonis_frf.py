@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -85,7 +86,7 @@ def demodulators(data: NanonisData) -> list[Demodulator]:
     return list(out.values())
 
 
-def _choose(demods: list[Demodulator], channel: str | None, where: dict[str, object]) -> Demodulator:
+def _choose(demods: list[Demodulator], channel: str | None, where: dict[str, Any]) -> Demodulator:
     complete = [d for d in demods if d.complete()]
     listing = ", ".join(d.label for d in (complete or demods)) or "none"
     if channel is not None:
@@ -94,17 +95,17 @@ def _choose(demods: list[Demodulator], channel: str | None, where: dict[str, obj
         if len(hits) != 1:
             what = "no demodulator matches" if not hits else "several demodulators match"
             raise FormatError(f"{what} channel={channel!r}; demodulators: {listing}",
-                              expected="channel= naming one of them", **where)  # type: ignore[arg-type]
+                              expected="channel= naming one of them", **where)
         return hits[0]
     if len(complete) == 1:
         return complete[0]
     if not complete:
         raise FormatError(
             "no demodulator with X and Y or amplitude and phase (deg/rad) columns",
-            expected="columns such as 'LI Demod 1 X (A)' and 'LI Demod 1 Y (A)'", **where,  # type: ignore[arg-type]
+            expected="columns such as 'LI Demod 1 X (A)' and 'LI Demod 1 Y (A)'", **where,
         )
     raise FormatError(f"{len(complete)} demodulators qualify: {listing}",
-                      expected="channel= (CLI: --channel) naming one of them", **where)  # type: ignore[arg-type]
+                      expected="channel= (CLI: --channel) naming one of them", **where)
 
 
 def _input_amplitude(data: NanonisData) -> tuple[float | None, str]:
@@ -128,7 +129,7 @@ def nanonis_response(data: NanonisData, *, channel: str | None = None, name: str
         without ``channel=``, ``channel=`` matching none or several, non-finite
         or non-increasing values (naming the file line).
     """
-    where = {"path": data.path, "line": data.columns_line}
+    where: dict[str, Any] = {"path": data.path, "line": data.columns_line}
     fc = data.channels[0]
     q = fc.quantity.lower()
     if fc.unit != "Hz" or "freq" not in q or "shift" in q:

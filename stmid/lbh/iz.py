@@ -139,7 +139,7 @@ def noise_sigma(current_a: ArrayLike) -> float:
 
 def _offset(z_m: NDArray[np.float64], i: NDArray[np.float64], sigma: float) -> float:
     """Median current of the tail at the low-current end of z if it is flat, else 0."""
-    n_tail = min(i.size, max(10, int(math.ceil(TAIL_FRACTION * i.size))))
+    n_tail = min(i.size, max(10, math.ceil(TAIL_FRACTION * i.size)))
     order = np.argsort(z_m, kind="stable")
     lo, hi = order[:n_tail], order[::-1][:n_tail]
     tail = lo if np.median(np.abs(i[lo])) < np.median(np.abs(i[hi])) else hi
