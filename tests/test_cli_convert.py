@@ -67,7 +67,7 @@ def test_convert_real_moku_needs_channel(tmp_path, capsys):
     [
         ("", [":1: file is empty"]),
         ("Frequency (Hz),Magnitude (dB),Phase (deg)\n", [":1: header but no data rows"]),
-        ("10 1 2\n20 1 2\n", [":1: no header line", "columns=['freq_hz', 'mag_db', 'phase_deg']"]),
+        ("10 1 2\n20 1 2\n", [":1: no header line", "one of: freq_hz mag_db phase_deg; freq_hz mag_lin phase_deg"]),
         ("f_hz,re,im\n10,1,0\n10,1,0\n", [":3: duplicate frequency 10 Hz"]),
         ("f_hz,re,im\n10,1,0\n20,nan,0\n", [":3: 're' (column 2) is nan"]),
         ("f_hz,mag_db\n10,1\n20,1\n", [":1: column 'mag_db' has a magnitude but no phase"]),

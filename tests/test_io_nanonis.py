@@ -157,3 +157,17 @@ def test_bad_files_name_line(tmp_path, body, line, match):
     with pytest.raises(FormatError, match=match) as err:
         read_nanonis(p)
     assert err.value.line == line and err.value.path == str(p)
+
+
+def test_crlf_and_trailing_tabs_read_the_same(tmp_path):
+    raw = (DATA / "i_v.dat").read_bytes()
+    lines = raw.decode("latin-1").split("\n")
+    k = lines.index("[DATA]")
+    # Windows line ends, and a trailing tab after the column names and after every row
+    body = lines[: k + 1] + [x + "\t" if x else x for x in lines[k + 1:]]
+    p = tmp_path / "crlf.dat"
+    p.write_bytes("\r\n".join(body).encode("latin-1"))
+    a, b = read_nanonis(DATA / "i_v.dat"), read_nanonis(p)
+    np.testing.assert_array_equal(b.values, a.values)
+    np.testing.assert_array_equal(b.lines, a.lines)
+    assert b.header == a.header and [c.name for c in b.channels] == [c.name for c in a.channels]

@@ -199,14 +199,20 @@ def test_moku_math_matches_channel_ratio():
 
 
 def test_headerless_files_refuse_without_hint():
-    for fname, line in (("sr785_ligo40m_cm_servo_olg.dat", 1),
-                        ("speakerbench_L16RNX_0g_impedance.zma", 6)):
+    # the suggestion is what each file says (MANIFEST: the sidecar .par states dB/deg; the
+    # ZMA's "Data: Impedance (ohms), Phase (degrees)" line says linear ohms)
+    for fname, line, source, hint in (
+        ("sr785_ligo40m_cm_servo_olg.dat", 1, "the sidecar sr785_ligo40m_cm_servo_olg.par",
+         "['freq_hz', 'mag_db', 'phase_deg']"),
+        ("speakerbench_L16RNX_0g_impedance.zma", 6, "the file's line 'Data: Impedance (ohms), Phase (degrees)'",
+         "['freq_hz', 'mag_lin', 'phase_deg']"),
+    ):
         path = REAL / fname
         with pytest.raises(FormatError) as exc:
             read_frf(path)
         msg = str(exc.value)
         assert f"{path}:{line}:" in msg
-        assert "columns=['freq_hz', 'mag_db', 'phase_deg']" in msg
+        assert f"{source} says columns={hint}" in msg
 
 
 def test_sr785_phase_wraps_but_response_is_continuous():
