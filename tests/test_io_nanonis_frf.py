@@ -127,3 +127,17 @@ def test_fit_plant_on_a_nanonis_sweep(tmp_path, capsys):
     assert pair["damping"] == pytest.approx(1 / (2 * 8.0), rel=0.02)
     assert model["delay_s"] == pytest.approx(20e-6, rel=0.02)
     assert model["dc_gain"] == pytest.approx(2.5e-9, rel=0.01)
+
+
+def test_repeated_sweeps_use_the_average_forward_columns(tmp_path):
+    head = real_header(replace={"Experiment": "LockIn Freq Sweep", "Lock-in>Amplitude": "2E-3"})
+    h = G_CURRENT * AMP_V
+    p = write_nanonis(tmp_path / "avg.dat", head, {
+        "Frequency (Hz)": F_HZ,
+        "LI Demod 1 X [AVG] (A)": h.real, "LI Demod 1 Y [AVG] (A)": h.imag,
+        "LI Demod 1 X [00001] (A)": 2 * h.real, "LI Demod 1 Y [00001] (A)": 2 * h.imag,
+        "LI Demod 1 X [AVG] [bwd] (A)": 3 * h.real, "LI Demod 1 Y [AVG] [bwd] (A)": 3 * h.imag,
+    })
+    g = read_frf(p)
+    np.testing.assert_allclose(g.h, G_CURRENT, rtol=1e-9, atol=0)
+    assert g.meta["columns"][1:] == ("LI Demod 1 X [AVG] (A)", "LI Demod 1 Y [AVG] (A)")

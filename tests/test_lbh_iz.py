@@ -8,6 +8,7 @@ the same points, read from the raw text with ``str.split``.
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -140,3 +141,18 @@ def test_cli_iz_refuses_a_bias_spectroscopy(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "i_v.dat:121" in err[0] and "not a height in m" in err[0]
     assert not (tmp_path / "o").exists()
+
+
+def test_single_sweep_file_forward_and_backward(tmp_path):
+    sys.path.insert(0, str(Path(__file__).parent))
+    from _nanonis_files import real_header, write_nanonis
+
+    fwd, bwd = _curve(3.0, seed=8), _curve(3.3, seed=9)
+    head = real_header(replace={"Experiment": "Z spectroscopy"})
+    p = write_nanonis(tmp_path / "iz.dat", head, {"Z rel (m)": fwd.z_m, "Current (A)": fwd.current_a,
+                                                  "Current [bwd] (A)": bwd.current_a})
+    s = summarize_iz(iz_curves(read_nanonis(p)))
+    assert s.forward.n == 1 and s.backward.n == 1 and s.overall.n == 2
+    assert s.forward.phi_ev == pytest.approx(3.0, rel=0.01)
+    assert s.backward.phi_ev == pytest.approx(3.3, rel=0.01)
+    assert s.forward.phi_se_ev == s.fits[0].phi_se_ev  # one curve: its least-squares error
