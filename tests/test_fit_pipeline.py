@@ -81,7 +81,7 @@ def test_without_variances_the_noise_is_estimated_and_chi2_means_the_same():
     # chi2/dof against the variance estimated from the data (stmid.noise):
     # at the noise level, as with the true variances
     assert 0.7 <= r.chi2_per_dof <= 1.5
-    assert r.fit["variance_source"] == "estimated"
+    assert "estimated" in r.variance_source and r.noise_rms is not None
     assert any("variances estimated from the data" in n for n in r.notes)
     assert r.modes == 1
     assert r.model.zero_pairs[0].hz == pytest.approx(5848.0, rel=0.01)

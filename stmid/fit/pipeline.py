@@ -44,7 +44,8 @@ from .result import FitResult, FitWarning, fit_figures
 from .search import Candidate, OrderSelection, auto_order, forced_order, max_modes_for
 from .structured import ResidualKind
 from .support import unsupported_pairs
-from .uncertainty import model_uncertainty, parameter_covariance
+from .advice import advice_for
+from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
 
@@ -58,8 +59,6 @@ CHI2_DOF_RANGE = (0.5, 2.0)
 #: because its errors are systematic (calibration, drift), not because it is
 #: that accurate; unfloored, those points alone decide the fit.
 ESTIMATE_FLOOR = 0.5
-#: What to try when a fit is suspect (appended to the warnings).
-ADVICE = "try a narrower --band, a fixed --modes, or --integrators"
 
 
 @dataclass(frozen=True)
@@ -176,7 +175,7 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
         if isinstance(exc, InputError):
             raise
-        raise FitError(f"the fit failed numerically ({exc}); {ADVICE}") from None
+        raise FitError(f"the fit failed numerically ({exc}); {advice_for('not converged')}") from None
     return _result(g, data, keep, chosen, steps, n_int, noise, opts, notes, found, g1=g1, g2=g2)
 
 
@@ -304,15 +303,19 @@ def _result(
     if opts.method == "structured":
         sf = chosen.fit
         assert sf is not None
-        cov = parameter_covariance(sf.jacobian, chi2=sf.chi2, dof=sf.dof, known_variance=sf.known_variance)
+        with warnings.catch_warnings(record=True) as undetermined:
+            warnings.simplefilter("always", FitWarning)
+            cov = fit_covariance(sf)
+        found.extend(str(w.message) for w in undetermined)
         unc = model_uncertainty(sf, cov)
+        at_bound = bound_parameters(sf)
         chi2, dof, converged, iterations = (sf.chi2 if known else None), sf.dof, sf.converged, sf.nfev
         if not sf.converged:
-            found.append(f"structured refinement did not converge: {sf.message}; {ADVICE}")
-        if sf.at_bound:
-            found.append("parameters on their bounds: " + ", ".join(sf.at_bound) + f"; {ADVICE}")
+            found.append(f"structured refinement did not converge: {sf.message}")
+        if at_bound:
+            found.append("parameters on their bounds: " + ", ".join(at_bound))
     else:
-        unc = None
+        unc, cov, at_bound = None, None, ()
         vf = chosen.seed.vector_fit
         chi2, _, dof = chosen.score(data, default_weights(data))
         chi2 = chi2 if known else None
@@ -322,7 +325,6 @@ def _result(
             found.append(f"vector fitting did not converge in {vf.iterations} iterations")
     model = replace(chosen.model, integrators=n_int, name=g.name or chosen.model.name)
     figs = fit_figures(data, model.response(data.f_hz).h, chi2=chi2, dof=dof)
-    figs["variance_source"] = "measured" if noise.estimate is None and known else ("estimated" if known else None)
     found.extend(_residual_warnings(figs, noise))
     poles, zeros = unsupported_pairs(model, data)
     if poles or zeros:
@@ -351,6 +353,10 @@ def _result(
         order_steps=tuple(steps),
         residual=opts.residual,
         notes=tuple(notes),
+        covariance=cov,
+        at_bound=at_bound,
+        variance_source=noise.source,
+        noise_rms=noise.rel_rms,
     )
 
 
@@ -363,8 +369,8 @@ def _residual_warnings(figs: dict, noise: _Noise) -> list[str]:
     lo, hi = CHI2_DOF_RANGE
     if c > RMS_NOISE_WARN**2:
         return [
-            f"the residual rms is {np.sqrt(c):.3g}x the {what} noise (chi2/dof = {c:.3g}): the model does not "
-            f"represent the data at their noise level; {ADVICE}"
+            f"the residual rms is {np.sqrt(c):.3g}x the {what} noise (chi2/dof = {c:.3g}): the residual is far "
+            f"above the {what} noise, the model does not represent the data at their noise level"
         ]
     if not lo <= c <= hi:
         return [
