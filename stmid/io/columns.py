@@ -174,10 +174,62 @@ def _unit_kind(unit: str) -> str | None:
     return _UNITS.get(low)
 
 
-_TRAILING_GROUP = re.compile(r"^(?P<rest>.*?)\s*[(\[{](?P<unit>[^()\[\]{}]*)[)\]}]\s*$", re.S)
-_TRAILING_SEP = re.compile(
-    r"^(?P<rest>.*?)(?P<sep>\s*/\s*|\s+in\s+|_|\s+)(?P<unit>[^\s/_]+)\s*$", re.S
-)
+_BRACKETS = "()[]{}"
+
+
+def _trailing_group(text: str) -> tuple[str, str] | None:
+    """``(rest, unit)`` when ``text`` ends in a bracket group without brackets
+    inside (``Phase (deg)``, ``S21[dB]``); blanks before the group are not in
+    ``rest``. Linear time: a scan from the end, no backtracking regex."""
+    s = text.rstrip()
+    if not s or s[-1] not in ")]}":
+        return None
+    j = max(s.rfind("(", 0, -1), s.rfind("[", 0, -1), s.rfind("{", 0, -1))
+    if j < 0:
+        return None
+    unit = s[j + 1:-1]
+    if any(c in _BRACKETS for c in unit):
+        return None
+    return s[:j].rstrip(), unit
+
+
+def _rstrip_blanks(text: str, end: int) -> int:
+    """Index where the run of blanks ending at ``end`` starts."""
+    while end > 0 and text[end - 1].isspace():
+        end -= 1
+    return end
+
+
+def _trailing_sep(text: str) -> tuple[str, str, str] | None:
+    """``(rest, sep, unit)`` when ``text`` ends in a unit word after ``/``,
+    `` in ``, ``_`` or blanks (``Freq / kHz``, ``mag_db``, ``Phase deg``).
+
+    The unit is the last run of characters other than blanks, ``/`` and
+    ``_``; of the separators ending right before it the one that starts
+    earliest wins (ties in the order listed). Linear time.
+    """
+    s = text.rstrip()
+    k = len(s)
+    while k > 0 and not (s[k - 1].isspace() or s[k - 1] in "/_"):
+        k -= 1
+    if k == len(s) or k == 0:
+        return None
+    head = s[:k]
+    starts: list[int] = []  # start of each separator form, -1 if it does not end the head
+    b = _rstrip_blanks(head, k)
+    starts.append(_rstrip_blanks(head, b - 1) if b > 0 and head[b - 1] == "/" else -1)
+    if b < k and head[:b].endswith("in") and b - 2 > 0:
+        a = _rstrip_blanks(head, b - 2)
+        starts.append(a if a < b - 2 else -1)
+    else:
+        starts.append(-1)
+    starts.append(k - 1 if head.endswith("_") else -1)
+    starts.append(b if b < k else -1)
+    found = [(p, i) for i, p in enumerate(starts) if p >= 0]
+    if not found:
+        return None
+    p, _ = min(found)
+    return s[:p], s[p:k], s[k:]
 # After a bare blank or underscore only units that cannot be a trace label count
 # ("Phase deg", "mag_db"; not the "A" of "Channel A").
 _STRICT_KINDS = {
@@ -187,21 +239,38 @@ _STRICT_KINDS = {
 
 def _split_unit(text: str) -> tuple[str, str | None]:
     """Split ``text`` into (rest, unit kind) when it ends in a known unit."""
-    m = _TRAILING_GROUP.match(text)
-    if m:
-        kind = _unit_kind(m["unit"])
+    group = _trailing_group(text)
+    if group:
+        kind = _unit_kind(group[1])
         if kind is not None:
-            return m["rest"], kind
-    m = _TRAILING_SEP.match(text)
-    if m:
-        kind = _unit_kind(m["unit"])
-        strict = m["sep"].strip() in ("", "_")
+            return group[0], kind
+    parts = _trailing_sep(text)
+    if parts:
+        rest, sep, unit = parts
+        kind = _unit_kind(unit)
+        strict = sep.strip() in ("", "_")
         if kind is not None and kind != "neutral" and (not strict or kind in _STRICT_KINDS):
-            return m["rest"], kind
+            return rest, kind
     return text, None
 
 
-_STD_SUFFIX = re.compile(r"^(?P<base>.+?)[\s_-]+(?:std|stdev|stddev|std[\s_]dev|sigma)$", re.I)
+_STD_WORD = re.compile(r"(?:std|stdev|stddev|std[\s_]dev|sigma)\Z", re.I)
+
+
+def _std_base(text: str) -> str | None:
+    """The name before a trailing ``std``/``stdev``/``std dev``/``sigma`` word and
+    its separator (blanks, ``_`` or ``-``): ``G1_mag_db_std`` -> ``G1_mag_db``;
+    None when there is none. Linear time."""
+    m = _STD_WORD.search(text, max(0, len(text) - 8))
+    if m is None:
+        return None
+    end = m.start()
+    cut = end
+    while cut > 0 and (text[cut - 1].isspace() or text[cut - 1] in "_-"):
+        cut -= 1
+    if cut == end:
+        return None
+    return text[:cut] if cut > 0 else (text[0] if end >= 2 else None)
 _STD_OF = {
     "mag_db": "mag_db_std",
     "mag_lin": "mag_lin_std",
@@ -301,10 +370,10 @@ def classify(index: int, header: str) -> Column:
     hint = text.lower()
     if hint in HINT_NAMES or hint == "freq_ghz":
         return Column(index, text, hint, "")
-    m = _STD_SUFFIX.match(text)
-    if m:
+    std_base = _std_base(text)
+    if std_base is not None:
         # "G1_mag_db_std", "Phase (deg) Sigma": the deviation of the column before it.
-        base = classify(index, m["base"])
+        base = classify(index, std_base)
         if base.meaning in _STD_OF:
             return Column(index, text, _STD_OF[base.meaning], base.trace)
     rest, unit = _split_unit(text)
@@ -316,7 +385,7 @@ def classify(index: int, header: str) -> Column:
         if kind is not None and kind != "neutral":
             return Column(index, text, _meaning([], kind), "")
     meaning = _meaning(kinds, unit)
-    if meaning == "freq_hz" and unit is None and _TRAILING_GROUP.match(text):
+    if meaning == "freq_hz" and unit is None and _trailing_group(text):
         # "Frequency (cycles)": a unit we do not know is not silently Hz.
         meaning = "ignore"
     trace = _trace_name(rest, quantity) if meaning != "ignore" else text

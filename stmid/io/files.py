@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError, InputError
+from .limits import check_file_size, check_line_lengths, clip
 
 __all__ = ["read_text_file", "parse_toml", "CsvColumns", "read_csv_columns"]
 
@@ -26,12 +27,22 @@ def read_text_file(
 ) -> str:
     """The text of ``path``; ``error`` names the file when it is missing or unreadable."""
     p = Path(path)
+    check_file_size(p, error)
     try:
-        return p.read_text(encoding=encoding)
+        raw = p.read_bytes()
     except FileNotFoundError:
         raise error(f"no such file ({what})", path=p) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise error(f"cannot read {what}: {exc}", path=p) from None
+    except OSError as exc:
+        raise error(f"cannot read {what}: {exc.strerror or exc}", path=p) from None
+    try:
+        text = raw.decode(encoding)
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].decode(encoding, errors="replace").count("\n") + 1
+        raise error(f"cannot read {what}: byte {exc.start} is not {encoding.upper()} ({exc.reason})",
+                    path=p, line=line, expected=f"a {encoding.upper()} text file") from None
+    text = text.replace("\r\n", "\n").replace("\r", "\n")  # universal newlines, as read_text did
+    check_line_lengths(text, p, error)
+    return text
 
 
 def parse_toml(
@@ -51,7 +62,9 @@ def parse_toml(
         line = getattr(exc, "lineno", None) or (int(m.group(1)) if m else None)
         if m:
             msg = msg[: m.start()]
-        raise error(f"{prefix}: {msg}", path=path, line=line) from None
+        raise error(f"{prefix}: {clip(msg, 200)}", path=path, line=line) from None
+    except (RecursionError, ValueError) as exc:  # deep nesting; an integer of more than 4300 digits
+        raise error(f"{prefix}: {clip(str(exc) or type(exc).__name__, 120)}", path=path) from None
 
 
 class CsvColumns:
@@ -96,7 +109,7 @@ def read_csv_columns(
     missing = [c for c in required if c not in header]
     if missing:
         raise FormatError(
-            f"header lacks column(s) {', '.join(missing)}; found {', '.join(header)}",
+            f"header lacks column(s) {', '.join(missing)}; found {clip(', '.join(header), 120)}",
             path=p,
             line=k + 1,
             expected=f"columns {wanted}",
@@ -117,7 +130,8 @@ def read_csv_columns(
                 vals.append(float(cells[i]))
             except ValueError:
                 raise FormatError(
-                    f"non-numeric cell {cells[i].strip()!r} in column {name}", path=p, line=j + 1, expected="a number"
+                    f"non-numeric cell {clip(cells[i].strip(), 80)!r} in column {name}", path=p, line=j + 1,
+                    expected="a number",
                 ) from None
         if not all(np.isfinite(vals)):
             raise FormatError("NaN or infinite value", path=p, line=j + 1, expected="finite numbers")

@@ -32,6 +32,7 @@ import numpy as np
 from ..errors import FormatError
 from ..frd import FrequencyResponse
 from .table import check_finite, check_frequencies, check_range, complex_from_parts
+from .limits import MAX_JSON_BYTES, check_points, clip, load_json
 from .text import split_lines
 
 __all__ = ["MAGIC", "VERSION", "is_frfcsv", "format_frfcsv", "parse_frfcsv"]
@@ -63,6 +64,18 @@ def _json_safe(value: Any) -> Any:
     return str(value)
 
 
+def _meta_line(meta: Any) -> str:
+    """JSON of ``meta`` on one line; a preamble too long for the reader's
+    :data:`~stmid.io.limits.MAX_JSON_BYTES` is left out (and said so)."""
+    safe = _json_safe(dict(meta))
+    text = json.dumps(safe, ensure_ascii=False, allow_nan=False)
+    if len(text) > MAX_JSON_BYTES:
+        kept = {k: v for k, v in safe.items() if k not in ("preamble", "setup")}
+        kept["preamble_omitted"] = "longer than the one-line JSON limit of stmid FRF CSV"
+        text = json.dumps(kept, ensure_ascii=False, allow_nan=False)
+    return text
+
+
 def format_frfcsv(fr: FrequencyResponse) -> str:
     """Text of ``fr`` in stmid FRF CSV (see module docstring)."""
     cols = [fr.f_hz, fr.h.real, fr.h.imag]
@@ -75,7 +88,7 @@ def format_frfcsv(fr: FrequencyResponse) -> str:
     out = [
         f"{MAGIC} {VERSION}",
         "# name: " + json.dumps(fr.name, ensure_ascii=False),
-        "# meta: " + json.dumps(_json_safe(dict(fr.meta)), ensure_ascii=False),
+        "# meta: " + _meta_line(fr.meta),
         ",".join(names),
     ]
     table = np.column_stack(cols).tolist()
@@ -97,7 +110,7 @@ def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyRespons
     first = lines[0].split() if lines else []
     if len(first) != 3 or f"{first[0]} {first[1]}" != MAGIC or first[2] != str(VERSION):
         raise FormatError(
-            f"unsupported stmid FRF CSV version line {lines[0]!r}" if lines else "file is empty",
+            f"unsupported stmid FRF CSV version line {clip(lines[0], 80)!r}" if lines else "file is empty",
             path=p,
             line=1,
             expected=f"'{MAGIC} {VERSION}'",
@@ -109,13 +122,8 @@ def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyRespons
         key, sep, value = lines[k][1:].partition(":")
         key = key.strip()
         if sep and key in ("name", "meta"):
-            try:
-                parsed = json.loads(value)
-            except json.JSONDecodeError as err:
-                raise FormatError(
-                    f"bad JSON after '# {key}:' ({err.msg})", path=p, line=k + 1,
-                    expected="JSON on one line",
-                ) from None
+            parsed = load_json(value, what=f"JSON after '# {key}:'", path=p, line=k + 1, error=FormatError,
+                               syntax=f"bad JSON after '# {key}:'")
             if key == "name" and isinstance(parsed, str):
                 name = parsed
             elif key == "meta" and isinstance(parsed, dict):
@@ -137,10 +145,11 @@ def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyRespons
         c not in _OPTIONAL or extras.count(c) > 1 for c in extras
     ):
         raise FormatError(
-            f"unexpected header {lines[k]!r}", path=p, line=k + 1,
+            f"unexpected header {clip(lines[k], 120)!r}", path=p, line=k + 1,
             expected="'f_hz,re,im[,variance][,coherence]'",
         )
     header_line = k + 1
+    check_points(sum(1 for x in lines[k + 1:] if x.strip()), p, header_line + 1)
     rows: list[list[float]] = []
     linenos: list[int] = []
     for i in range(k + 1, len(lines)):
@@ -159,7 +168,7 @@ def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyRespons
         except ValueError:
             bad = next(c for c in cells if not _is_float(c))
             raise FormatError(
-                f"non-numeric cell {bad.strip()!r}", path=p, line=i + 1, expected="a number"
+                f"non-numeric cell {clip(bad.strip(), 80)!r}", path=p, line=i + 1, expected="a number"
             ) from None
         linenos.append(i + 1)
     if not rows:

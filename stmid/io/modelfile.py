@@ -12,6 +12,7 @@ from ..errors import InputError
 from ..model import ResonantModel
 from .atomic import atomic_write_text
 from .files import read_text_file
+from .limits import load_json
 
 __all__ = ["read_model", "write_model", "read_json", "read_scanner"]
 
@@ -20,10 +21,7 @@ def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
     """Parse a JSON file; errors name the file and the 1-based line."""
     p = Path(path)
     text = read_text_file(p, what=what)
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"malformed {what}: {exc.msg} (column {exc.colno})", path=p, line=exc.lineno) from None
+    return load_json(text, what=what, path=p)
 
 
 def read_model(path: str | os.PathLike[str]) -> ResonantModel:

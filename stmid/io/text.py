@@ -40,6 +40,7 @@ import numpy as np
 
 from ..errors import FormatError, InputError
 from .columns import classify, is_unit_cell
+from .limits import check_file_size, check_line_lengths, check_points, clip
 from .table import Table
 
 __all__ = ["read_text", "split_lines", "parse_number", "parse_table", "COMMENT_CHARS"]
@@ -49,7 +50,10 @@ COMMENT_CHARS = "#%!*"
 
 _NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eEdD][+-]?\d+)?")
 _NONFINITE = re.compile(r"[+-]?(?:nan|inf|infinity|1\.#inf|1\.#qnan|1\.#ind)", re.IGNORECASE)
-_KEY_VALUE = re.compile(r"^\s*(?P<key>[^:=]{1,80}?)\s*[:=]\s*(?P<value>.*?)\s*$")
+#: Longest preamble key kept in ``meta["setup"]``.
+_MAX_KEY_CHARS = 80
+#: A cell longer than this is never a polar ``(dB, deg)`` cell (those are ~30 characters).
+_MAX_POLAR_CELL = 200
 
 
 @dataclass(frozen=True)
@@ -78,11 +82,15 @@ def read_text(path: str | os.PathLike[str]) -> str:
     Raises
     ------
     InputError
-        If the file does not exist or cannot be read.
+        If the file does not exist, cannot be read or is larger than
+        :data:`~stmid.io.limits.MAX_FILE_BYTES`.
     FormatError
-        If it is binary (contains NUL characters).
+        If it is binary (contains NUL characters), starts with a UTF-16 byte
+        order mark but is not UTF-16 (e.g. truncated), or has a line longer
+        than :data:`~stmid.io.limits.MAX_LINE_CHARS`; each names its line.
     """
     p = Path(path)
+    check_file_size(p)
     try:
         raw = p.read_bytes()
     except FileNotFoundError:
@@ -90,7 +98,7 @@ def read_text(path: str | os.PathLike[str]) -> str:
     except OSError as err:
         raise InputError(f"cannot read file: {err.strerror}", path=p) from None
     if raw.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
-        text = raw.decode("utf-16")
+        text = decode_or_raise(raw, "utf-16", p)
     else:
         try:
             text = raw.decode("utf-8-sig")
@@ -99,7 +107,21 @@ def read_text(path: str | os.PathLike[str]) -> str:
     if "\x00" in text:
         line = text[: text.index("\x00")].count("\n") + 1
         raise FormatError("binary data in file", path=p, line=line, expected="a text export")
+    check_line_lengths(text, p)
     return text
+
+
+def decode_or_raise(raw: bytes, encoding: str, path: Path, error: type[InputError] = FormatError) -> str:
+    """``raw.decode(encoding)``; undecodable bytes are ``error`` naming the line they are on."""
+    try:
+        return raw.decode(encoding)
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].decode(encoding, errors="replace").count("\n") + 1
+        what = "the file ends in the middle of a character" if exc.reason.startswith("truncated") else exc.reason
+        raise error(
+            f"file is marked {encoding.upper()} (byte order mark) but cannot be decoded at byte {exc.start}: {what}",
+            path=path, line=line, expected=f"a complete {encoding.upper()} text file",
+        ) from None
 
 
 def split_lines(text: str) -> list[str]:
@@ -174,12 +196,30 @@ def _header_cells(line: str, dialect: Dialect, n: int) -> list[str]:
     current: list[str] = []
     for w in words:
         current.append(w)
-        if re.fullmatch(r"[(\[{].*[)\]}]", w) or re.search(r"\w[(\[{][^()]*[)\]}]$", w):
+        if re.fullmatch(r"[(\[{].*[)\]}]", w) or _ends_in_unit(w):
             names.append(" ".join(current))
             current = []
     if current:
         names.append(" ".join(current))
     return names if len(names) == n else words
+
+
+def _ends_in_unit(word: str) -> bool:
+    """True when ``word`` ends in a bracketed unit glued to a name: ``Freq(Hz)``.
+
+    That is: a closing bracket last, and an opening bracket after a word
+    character with no parenthesis between the two (linear time).
+    """
+    if len(word) < 3 or word[-1] not in ")]}":
+        return False
+    inner = word[:-1]
+    start = max(inner.rfind("("), inner.rfind(")"))
+    if start >= 0 and inner[start] == ")":
+        start += 1
+    for j in range(max(start, 1), len(inner)):
+        if inner[j] in "([{" and (inner[j - 1].isalnum() or inner[j - 1] == "_"):
+            return True
+    return False
 
 
 def _row(line: str, dialect: Dialect) -> list[float] | None:
@@ -210,7 +250,7 @@ def _bad_row(
         )
     for j, c in enumerate(cells, start=1):
         if parse_number(c, dialect.decimal) is None:
-            what = "empty cell" if c == "" else f"non-numeric cell {c!r}"
+            what = "empty cell" if c == "" else f"non-numeric cell {clip(c, 80)!r}"
             mark = "decimal comma" if dialect.decimal == "," else "decimal point"
             return FormatError(
                 f"{what} in column {j}", path=path, line=lineno, expected=f"a number ({mark})"
@@ -218,15 +258,27 @@ def _bad_row(
     raise AssertionError("row parsed after all")  # pragma: no cover
 
 
+def _key_value(line: str) -> tuple[str, str] | None:
+    """``Key: Value`` or ``Key = Value`` (key of 1-80 characters before the first
+    ``:`` or ``=``, value not empty), blanks around both stripped; linear time."""
+    cut = min((i for i in (line.find(":"), line.find("=")) if i >= 0), default=-1)
+    if cut < 0:
+        return None
+    key, value = line[:cut].strip(), line[cut + 1:].strip()
+    if not key or len(key) > _MAX_KEY_CHARS or not value:
+        return None
+    return key, value
+
+
 def _preamble(lines: Sequence[str]) -> dict[str, object]:
     """Preamble text lines and their ``Key: Value`` pairs."""
     text = tuple(s for s in (_strip_comment(x) for x in lines) if s)
     pairs: dict[str, object] = {}
     for s in text:
-        m = _KEY_VALUE.match(s)
-        if not m or not m["value"]:
+        kv = _key_value(s)
+        if kv is None:
             continue
-        key, value = m["key"], m["value"]
+        key, value = kv
         if key in pairs:
             prev = pairs[key]
             pairs[key] = (*prev, value) if isinstance(prev, tuple) else (prev, value)
@@ -248,32 +300,34 @@ def _expand_polar_cells(lines: list[str]) -> list[str]:
     and its header name ``X`` becomes ``X Magnitude (dB)`` and ``X Phase (deg)``.
     Line numbers are unchanged; files without such cells are returned as they are.
     """
+    def polar(cell: str) -> re.Match[str] | None:
+        c = cell.strip()
+        return _POLAR_CELL.fullmatch(c) if len(c) <= _MAX_POLAR_CELL else None
+
     def has_polar(x: str) -> bool:
-        return "dB" in x and "\t" in x and any(
-            _POLAR_CELL.fullmatch(c.strip()) for c in x.split("\t")
-        )
+        return "dB" in x and "\t" in x and any(polar(c) for c in x.split("\t"))
 
     first = next((i for i, x in enumerate(lines) if has_polar(x)), None)
     if first is None:
         return lines
-    polar = [bool(_POLAR_CELL.fullmatch(c.strip())) for c in lines[first].split("\t")]
+    is_polar_col = [bool(polar(c)) for c in lines[first].split("\t")]
     out = list(lines)
     for i in range(first, len(lines)):
         cells = lines[i].split("\t")
-        if len(cells) != len(polar):
+        if len(cells) != len(is_polar_col):
             continue
-        for j, is_polar in enumerate(polar):
-            m = _POLAR_CELL.fullmatch(cells[j].strip()) if is_polar else None
+        for j, is_polar in enumerate(is_polar_col):
+            m = polar(cells[j]) if is_polar else None
             if m:
                 cells[j] = f"{m['mag']}\t{m['phase']}"
         out[i] = "\t".join(cells)
     above = [i for i in range(first) if lines[i].strip()]
     if above:
         names = lines[above[-1]].split("\t")
-        if len(names) == len(polar):
+        if len(names) == len(is_polar_col):
             out[above[-1]] = "\t".join(
                 f"{n.strip()} Magnitude (dB)\t{n.strip()} Phase (deg)" if is_polar else n
-                for n, is_polar in zip(names, polar)
+                for n, is_polar in zip(names, is_polar_col)
             )
     return out
 
@@ -330,6 +384,21 @@ def _first_run(
     return None
 
 
+def _is_text_cell(cell: str, dialect: Dialect) -> bool:
+    """True when a header candidate's cell is clearly text, not a mistyped number.
+
+    Text: not a number, and it starts with a letter or holds two letters in a
+    row (``Frequency (Hz)``, ``f``, ``S21``, ``TR1: Gain``), or it is a unit
+    (``°``, ``-``). ``+3.0e+0O1`` or a number behind a stray BOM is not text.
+    """
+    c = cell.strip().strip('"').strip()
+    if not c or parse_number(c, dialect.decimal) is not None:
+        return False
+    if c[0].isalpha() or re.search(r"[^\W\d_]{2}", c):
+        return True
+    return is_unit_cell(c) and not any(ch.isdigit() for ch in c)
+
+
 def _header(
     lines: list[str], start: int, dialect: Dialect, n: int, p: Path
 ) -> tuple[list[str] | None, int | None, int]:
@@ -345,13 +414,12 @@ def _header(
     h = above[-1]
     cells = _header_cells(lines[h], dialect, n)
     if not _is_comment(lines[h]):
-        numeric = sum(parse_number(c, dialect.decimal) is not None for c in cells)
-        bad_cell = len(cells) == n and numeric * 2 >= n and (
-            parse_number(cells[0], dialect.decimal) is not None
-        )
+        as_row = _cells(lines[h], dialect)
+        bad_cell = len(as_row) == n and not all(_is_text_cell(c, dialect) for c in as_row)
         if bad_cell or _row(lines[h], dialect) is not None:
-            # A data row with a bad cell, or all numbers but a different count,
-            # right above the first good row: never drop it silently.
+            # A data row with a bad cell (a header is text in every cell), or all
+            # numbers but a different count, right above the first good row:
+            # never take it for a header and drop it silently.
             raise _bad_row(p, h + 1, lines[h], dialect, n, start + 1)
     if len(cells) == n and all(is_unit_cell(c) for c in cells) and len(above) >= 2:
         names = _header_cells(lines[above[-2]], dialect, n)
@@ -413,6 +481,7 @@ def parse_table(text: str, *, path: str | os.PathLike[str]) -> Table:
             expected="data rows of at least 2 numbers each",
         )
     start, dialect, n = found
+    check_points(sum(1 for x in lines[start:] if x.strip() and not _is_comment(x)), p, start + 1)
 
     rows: list[list[float]] = []
     linenos: list[int] = []
