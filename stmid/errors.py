@@ -65,10 +65,23 @@ class InputError(StmidError, ValueError):
         if self.path is not None:
             where = self.path if self.line is None else f"{self.path}:{self.line}"
             where += ": "
-        text = where + self.message
+        text = where + _one_line(self.message)
         if self.expected:
-            text += f" (expected {self.expected})"
+            text += f" (expected {_one_line(self.expected)})"
         return text
+
+
+#: Longest message or "expected" text kept (a backstop: readers quote at most
+#: ~200 characters of a file line themselves).
+_MAX_TEXT = 400
+
+
+def _one_line(text: str) -> str:
+    """``text`` on one line (line ends shown as ``\\n``) and at most ``_MAX_TEXT`` characters."""
+    flat = text.replace("\r", "\\r").replace("\n", "\\n")
+    if len(flat) > _MAX_TEXT:
+        flat = f"{flat[:_MAX_TEXT]}... ({len(flat) - _MAX_TEXT} more characters)"
+    return flat
 
 
 class FormatError(InputError):

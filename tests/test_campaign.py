@@ -125,12 +125,12 @@ GOOD = 'fs_hz = 50000.0\n[files]\nr2y = "r2y.csv"\nr2w = "r2w.csv"\nu2y = "u2y.c
 @pytest.mark.parametrize(
     "text, match",
     [
-        (GOOD.replace('u2w = "u2w.csv"\n', ""), "lacks u2w"),
+        (GOOD.replace('u2w = "u2w.csv"\n', ""), r"missing key \[files\] u2w"),
         (GOOD.replace("fs_hz = 50000.0\n", ""), "missing key fs_hz"),
-        (GOOD.replace("50000.0", "-1.0"), "fs_hz must be > 0"),
+        (GOOD.replace("50000.0", "-1.0"), "fs_hz must be a finite number, 1e-06 <= x <= 1e[+]12 Hz, got -1.0"),
         (GOOD + "[zoh]\nenabled = 1\n", "enabled must be true or false"),
         (GOOD + "[controller]\nki = 1.0\n", r"missing key \[controller\] wc_rad_s"),
-        (GOOD + '[controller]\nki = 1.0\nwc_rad_s = 1e4\nintegrator = "trapez"\n', "integrator 'trapez' is not known"),
+        (GOOD + '[controller]\nki = 1.0\nwc_rad_s = 1e4\nintegrator = "trapez"\n', r"\[controller\] integrator must be one of .*got 'trapez'"),
         (GOOD + "[experiment]\naverages = 0\n", "averages must be an integer"),
         (GOOD + "fsz = 3\n", "unknown key"),
         (GOOD.replace('"u2w.csv"', '"nope.csv"'), "file not found"),

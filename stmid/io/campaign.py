@@ -29,51 +29,56 @@ so that a typo does not silently fall back to a default)::
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..errors import CampaignError, StmidError
 from ..loop import INTEGRATORS, NOISE_MODELS, PATHS, Campaign, Hold, PIController
 from .files import parse_toml, read_text_file
+from .limits import clip
+from .schema import Flag, Integer, Number, Table, Text, TextList, validate
 
-__all__ = ["load_campaign", "campaign_toml", "MANIFEST"]
+__all__ = ["load_campaign", "campaign_toml", "MANIFEST", "SCHEMA"]
 
 MANIFEST = "campaign.toml"
 
-_ALLOWED = {
-    "": {"fs_hz", "files", "zoh", "controller", "format", "experiment", "description"},
-    "files": set(PATHS),
-    "zoh": {"enabled", "extra_delay_samples"},
-    "controller": {"ki", "wc_rad_s", "integrator"},
-    "format": {"columns", "channel"},
-    "experiment": {"simulated_time_s", "averages", "noise", "plan", "seed", "scanner", "notes"},
-}
+#: Physical range of every frequency stmid accepts in a file (Hz).
+F_MIN_HZ, F_MAX_HZ = 1e-6, 1e12
+_RAD_S = 2.0 * math.pi
 
-
-def _check_keys(table: Mapping[str, Any], section: str, path: Path) -> None:
-    extra = set(table) - _ALLOWED[section]
-    if extra:
-        where = f"[{section}]" if section else "top level"
-        raise CampaignError(
-            f"unknown key(s) {', '.join(sorted(extra))} at {where}",
-            path=path,
-            expected=", ".join(sorted(_ALLOWED[section])),
-        )
-
-
-def _number(table: Mapping[str, Any], key: str, section: str, path: Path, *, positive: bool) -> float:
-    where = f"[{section}] {key}" if section else key
-    if key not in table:
-        raise CampaignError(f"missing key {where}", path=path)
-    v = table[key]
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise CampaignError(f"{where} must be a number, got {v!r}", path=path)
-    v = float(v)
-    if positive and not v > 0:
-        raise CampaignError(f"{where} must be > 0, got {v!r}", path=path)
-    return v
+#: The one schema of ``campaign.toml`` (module docstring), checked before any value is used.
+SCHEMA = Table(
+    {
+        "description": Text(),
+        "fs_hz": Number(F_MIN_HZ, F_MAX_HZ, required=True, unit="Hz"),
+        "files": Table({k: Text(required=True, nonempty=True, max_len=4096) for k in PATHS}, required=True),
+        "zoh": Table({"enabled": Flag(), "extra_delay_samples": Integer(0, 10_000)}),
+        "controller": Table(
+            {
+                "ki": Number(0.0, 1e12, required=True, magnitude=True, unit="1/s"),
+                "wc_rad_s": Number(F_MIN_HZ * _RAD_S, F_MAX_HZ * _RAD_S, required=True, unit="rad/s"),
+                "integrator": Text(choices=INTEGRATORS),
+            }
+        ),
+        "format": Table({"columns": TextList(max_items=64), "channel": Text(max_len=1000)}),
+        "experiment": Table(
+            {
+                "simulated_time_s": Number(0.0, 1e9, unit="s"),
+                "averages": Integer(1, 10**9),
+                "noise": Text(choices=NOISE_MODELS),
+                "plan": Text(max_len=4096),
+                "seed": Integer(0, 2**63 - 1),
+                "scanner": Text(max_len=1000),
+                "notes": Text(),
+            }
+        ),
+    }
+)
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
@@ -84,8 +89,12 @@ def _read_toml(path: Path) -> dict[str, Any]:
 def load_campaign(path: str | os.PathLike[str]) -> Campaign:
     """Read a campaign directory (or its ``campaign.toml``) into a :class:`Campaign`.
 
+    ``campaign.toml`` is checked against :data:`SCHEMA` first (types, ranges,
+    unknown keys: each a :class:`~stmid.errors.CampaignError` naming the key).
     The four FRFs are read with :func:`stmid.read_frf`, each on its own grid;
-    ``[format]`` hints apply to all of them.
+    ``[format]`` hints apply to all of them. Degenerate campaigns are refused:
+    two files holding the same response, or points above the Nyquist
+    frequency ``fs_hz / 2`` of the digital loop.
     """
     from .read import read_frf
 
@@ -95,76 +104,33 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         raise CampaignError("campaign directory does not exist", path=p)
     root = manifest.parent
     cfg = _read_toml(manifest)
-    _check_keys(cfg, "", manifest)
-    fs_hz = _number(cfg, "fs_hz", "", manifest, positive=True)
-
-    files = cfg.get("files")
-    if not isinstance(files, Mapping):
-        raise CampaignError("missing table [files]", path=manifest, expected=f"keys {', '.join(PATHS)}")
-    _check_keys(files, "files", manifest)
-    missing = [k for k in PATHS if k not in files]
-    if missing:
-        raise CampaignError(f"[files] lacks {', '.join(missing)}", path=manifest)
-
+    validate(cfg, SCHEMA, path=manifest, error=CampaignError, toml=True)
+    fs_hz = float(cfg["fs_hz"])
+    files = cfg["files"]
     zoh = cfg.get("zoh", {})
-    _check_keys(zoh, "zoh", manifest)
-    enabled = zoh.get("enabled", True)
-    extra = zoh.get("extra_delay_samples", 0)
-    if not isinstance(enabled, bool):
-        raise CampaignError(f"[zoh] enabled must be true or false, got {enabled!r}", path=manifest)
-    if isinstance(extra, bool) or not isinstance(extra, int) or extra < 0:
-        raise CampaignError(
-            f"[zoh] extra_delay_samples must be an integer >= 0, got {extra!r}", path=manifest
-        )
-    hold = Hold(fs_hz, enabled, extra)
+    hold = Hold(fs_hz, zoh.get("enabled", True), zoh.get("extra_delay_samples", 0))
 
     declared = None
     if "controller" in cfg:
         ctl = cfg["controller"]
-        _check_keys(ctl, "controller", manifest)
-        ki = _number(ctl, "ki", "controller", manifest, positive=False)
-        wc = _number(ctl, "wc_rad_s", "controller", manifest, positive=True)
         integrator = ctl.get("integrator", "continuous")
-        if integrator not in INTEGRATORS:
-            raise CampaignError(f"[controller] integrator {integrator!r} is not known", path=manifest,
-                                expected=", ".join(repr(v) for v in INTEGRATORS))
         try:
-            declared = PIController(ki, wc, integrator, None if integrator == "continuous" else fs_hz)
+            declared = PIController(float(ctl["ki"]), float(ctl["wc_rad_s"]), integrator,
+                                    None if integrator == "continuous" else fs_hz)
         except StmidError as exc:
             raise CampaignError(str(exc), path=manifest) from None
 
     fmt = cfg.get("format", {})
-    _check_keys(fmt, "format", manifest)
-    columns = fmt.get("columns")
-    channel = fmt.get("channel")
-    if columns is not None and not (
-        isinstance(columns, list) and all(isinstance(c, str) for c in columns)
-    ):
-        raise CampaignError("[format] columns must be a list of strings", path=manifest)
-    if channel is not None and not isinstance(channel, str):
-        raise CampaignError("[format] channel must be a string", path=manifest)
-
     exp = cfg.get("experiment", {})
-    _check_keys(exp, "experiment", manifest)
-    n_avg = exp.get("averages")
-    if n_avg is not None and (isinstance(n_avg, bool) or not isinstance(n_avg, int) or n_avg < 1):
-        raise CampaignError(f"[experiment] averages must be an integer >= 1, got {n_avg!r}", path=manifest)
-
-    noise = exp.get("noise", "independent")
-    if noise not in NOISE_MODELS:
-        raise CampaignError(
-            f"[experiment] noise = {noise!r} is not a noise model", path=manifest, expected=" or ".join(repr(m) for m in NOISE_MODELS)
-        )
-
     frs = {}
     for key in PATHS:
         rel = files[key]
-        if not isinstance(rel, str) or not rel:
-            raise CampaignError(f"[files] {key} must be a file name", path=manifest)
         fpath = root / rel
         if not fpath.is_file():
-            raise CampaignError(f"[files] {key} = {rel!r}: file not found", path=manifest)
-        frs[key] = read_frf(fpath, columns=columns, channel=channel).with_(name=key)
+            raise CampaignError(f"[files] {key} = {clip(rel, 200)!r}: file not found", path=manifest)
+        frs[key] = read_frf(fpath, columns=fmt.get("columns"), channel=fmt.get("channel")).with_(name=key)
+    _check_distinct(frs, files, manifest)
+    _check_nyquist(frs, files, fs_hz, manifest)
 
     return Campaign(
         r2w=frs["r2w"],
@@ -173,11 +139,38 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
         u2y=frs["u2y"],
         hold=hold,
         declared_pi=declared,
-        n_averages=n_avg,
-        noise_model=noise,
+        n_averages=exp.get("averages"),
+        noise_model=exp.get("noise", "independent"),
         source=os.fspath(root),
         meta={k: v for k, v in exp.items()},
     )
+
+
+def _check_distinct(frs: Mapping[str, Any], files: Mapping[str, str], manifest: Path) -> None:
+    """Two of the four closed-loop FRFs equal point for point cannot be
+    measurements of one loop (r2w = u2w would mean K = 1 exactly, SPEC §2)."""
+    keys = list(PATHS)
+    for i, a in enumerate(keys):
+        for b in keys[i + 1:]:
+            fa, fb = frs[a], frs[b]
+            if len(fa) == len(fb) and np.array_equal(fa.f_hz, fb.f_hz) and np.array_equal(fa.h, fb.h):
+                raise CampaignError(
+                    f"[files] {a} ({clip(files[a], 80)}) and {b} ({clip(files[b], 80)}) hold the same "
+                    "response point for point",
+                    path=manifest, expected="four different measurements (r2w, r2y, u2w, u2y)",
+                )
+
+
+def _check_nyquist(frs: Mapping[str, Any], files: Mapping[str, str], fs_hz: float, manifest: Path) -> None:
+    """Points above fs/2 cannot come from the digital loop running at ``fs_hz``."""
+    for key in PATHS:
+        top = float(frs[key].f_hz[-1])
+        if top > fs_hz / 2 * (1 + 1e-9):
+            raise CampaignError(
+                f"fs_hz = {fs_hz:g} Hz, but [files] {key} ({clip(files[key], 80)}) has points up to "
+                f"{top:g} Hz, above the Nyquist frequency {fs_hz / 2:g} Hz",
+                path=manifest, expected="the loop's sampling frequency in fs_hz",
+            )
 
 
 def _toml_value(v: Any) -> str:

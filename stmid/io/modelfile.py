@@ -3,18 +3,20 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from ..errors import InputError
-from ..model import ResonantModel
+from ..model import MODEL_SCHEMA_VERSION, ResonantModel
 from .atomic import atomic_write_text
 from .files import read_text_file
-from .limits import load_json
+from .limits import clip, load_json
+from .schema import Integer, Items, Number, Table, Text, validate
 
-__all__ = ["read_model", "write_model", "read_json", "read_scanner"]
+__all__ = ["read_model", "write_model", "read_json", "read_scanner", "SCHEMA"]
 
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
@@ -22,6 +24,43 @@ def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
     p = Path(path)
     text = read_text_file(p, what=what)
     return load_json(text, what=what, path=p)
+
+
+#: Physical ranges of a model (Hz, linear gain, damping ratio, pairs per list).
+F_MIN_HZ, F_MAX_HZ = 1e-6, 1e12
+DC_GAIN_MIN, DC_GAIN_MAX = 1e-12, 1e12
+DAMPING_MIN, DAMPING_MAX = -1.0, 10.0
+MAX_PAIRS = 50
+#: Largest accepted difference between dc_gain_db and 20 log10 |dc_gain| (dB).
+DC_GAIN_DB_TOL = 0.01
+
+_CORNER = Number(F_MIN_HZ, F_MAX_HZ, magnitude=True, unit="Hz")  # signed: negative is right-half-plane
+_PAIR = Table(
+    {"hz": Number(F_MIN_HZ, F_MAX_HZ, required=True, unit="Hz"),
+     "damping": Number(DAMPING_MIN, DAMPING_MAX, required=True)},
+    open=True,
+)
+
+#: The one schema of ``model.json`` (SPEC §7), checked before any value is used;
+#: extra keys are allowed (SPEC §7), ``integrators`` is the count of poles at the origin.
+SCHEMA = Table(
+    {
+        "stmid_model": Integer(MODEL_SCHEMA_VERSION, MODEL_SCHEMA_VERSION, required=True),
+        "form": Text(choices=("resonant",), required=True),
+        "name": Text(max_len=1000),
+        "dc_gain": Number(DC_GAIN_MIN, DC_GAIN_MAX, required=True, magnitude=True),
+        "dc_gain_db": Number(20 * math.log10(DC_GAIN_MIN), 20 * math.log10(DC_GAIN_MAX), unit="dB"),
+        "delay_s": Number(0.0, 1.0, required=True, unit="s"),
+        "real_poles_hz": Items(_CORNER, 2 * MAX_PAIRS, required=True),
+        "real_zeros_hz": Items(_CORNER, 2 * MAX_PAIRS, required=True),
+        "pole_pairs": Items(_PAIR, MAX_PAIRS, required=True),
+        "zero_pairs": Items(_PAIR, MAX_PAIRS, required=True),
+        "integrators": Integer(0, 4),
+        "fit": Table(open=True, nullable=True),
+        "uncertainty": Table(open=True, nullable=True),
+    },
+    open=True,
+)
 
 
 def read_model(path: str | os.PathLike[str]) -> ResonantModel:
@@ -36,6 +75,17 @@ def read_model(path: str | os.PathLike[str]) -> ResonantModel:
     d = read_json(path, what="model JSON")
     if not isinstance(d, Mapping):
         raise InputError("model JSON must be an object", path=path, line=1, expected='{"stmid_model": 1, ...}')
+    version = d.get("stmid_model")
+    if isinstance(version, bool) or version != MODEL_SCHEMA_VERSION:
+        raise InputError(f"not an stmid model (stmid_model = {clip(repr(version), 60)})", path=path,
+                         expected=f"stmid_model = {MODEL_SCHEMA_VERSION}")
+    validate(d, SCHEMA, path=path)
+    if "dc_gain_db" in d and abs(d["dc_gain_db"] - 20.0 * math.log10(abs(d["dc_gain"]))) > DC_GAIN_DB_TOL:
+        raise InputError(
+            f"dc_gain_db = {d['dc_gain_db']!r} disagrees with dc_gain = {d['dc_gain']!r} "
+            f"(20 log10 |dc_gain| = {20.0 * math.log10(abs(d['dc_gain'])):.6g} dB)",
+            path=path, expected="dc_gain_db = 20 log10 |dc_gain|, or no dc_gain_db",
+        )
     try:
         return ResonantModel.from_dict(d)
     except InputError as exc:
