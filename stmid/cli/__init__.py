@@ -2,17 +2,28 @@
 
 Each sub-command lives in its own module of this package with two functions,
 ``register(subparsers)`` (adds its argparse parser) and ``run(args) -> int``.
-The CLI only parses, calls the library and formats (STYLE rule 9). Any
-:class:`~stmid.errors.StmidError` becomes one line on stderr and its exit code
-(2 for bad input, 3 for a simulated tip crash); nothing else is caught, so an
-internal error shows its traceback and exits 1.
+The CLI only parses, calls the library and formats (STYLE rule 9).
+
+Exit codes (SPEC §7), each with one line on stderr:
+
+* an :class:`~stmid.errors.StmidError` -> its code (2 bad input, 3 tip crash);
+* a NaN or infinite number given to an option -> 2;
+* any other exception -> ``stmid: internal error: ...; rerun with --debug for
+  the traceback`` and 1 (``--debug`` or ``STMID_DEBUG=1`` shows the traceback);
+* SIGINT (Ctrl-C) -> ``stmid: interrupted`` and 130, SIGTERM -> the same and 143; the
+  command's staging folder is removed on the way out (:mod:`stmid.io.atomic`).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import math
+import os
+import signal
 import sys
+import threading
+import traceback
 from collections.abc import Sequence
 
 from .. import __version__
@@ -37,6 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Closed-loop identification and PI tuning for STM Z-axis control loops.",
     )
     parser.add_argument("--version", action="version", version=f"stmid {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="show the traceback of an internal error (also STMID_DEBUG=1)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in COMMANDS:
@@ -44,15 +57,68 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Terminated(BaseException):
+    """Raised in the main thread by the SIGTERM handler (unwinds like Ctrl-C)."""
+
+
+def _on_sigterm(signum: int, frame: object) -> None:
+    raise _Terminated
+
+
+def _non_finite_option(args: argparse.Namespace) -> str | None:
+    """The first option holding a NaN or infinite float, as ``--name value``."""
+    for dest, value in vars(args).items():
+        values = value if isinstance(value, list | tuple) else [value]
+        for v in values:
+            if isinstance(v, float) and not math.isfinite(v):
+                return f"--{dest.replace('_', '-')} {v!r}"
+    return None
+
+
+def _debug_requested(argv: Sequence[str]) -> tuple[bool, list[str]]:
+    """``--debug`` anywhere before ``--`` (removed from argv) or ``STMID_DEBUG=1``."""
+    args = list(argv)
+    cut = args.index("--") if "--" in args else len(args)
+    flag = "--debug" in args[:cut]
+    if flag:
+        args = [a for a in args[:cut] if a != "--debug"] + args[cut:]
+    return flag or os.environ.get("STMID_DEBUG", "") not in ("", "0"), args
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``stmid`` console script; returns the exit code."""
+    debug, args_list = _debug_requested(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(args_list)
+    bad = _non_finite_option(args)
+    if bad is not None:
+        print(f"stmid: error: {bad}: expected a finite number", file=sys.stderr)
+        return 2
+    in_main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
+    previous_int = signal.signal(signal.SIGINT, signal.default_int_handler) if in_main else None
     try:
         return int(args.run(args))
     except StmidError as err:
         print(f"stmid: error: {err}", file=sys.stderr)
         return err.exit_code
+    except KeyboardInterrupt:
+        print("stmid: interrupted", file=sys.stderr)
+        return 130
+    except _Terminated:
+        print("stmid: interrupted", file=sys.stderr)
+        return 143
+    except Exception as exc:  # the top-level guard: one line, exit 1
+        if debug:
+            traceback.print_exc()
+        what = " ".join(str(exc).split())[:200] or "(no message)"
+        print(f"stmid: internal error: {type(exc).__name__}: {what}; rerun with --debug for the traceback",
+              file=sys.stderr)
+        return 1
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+            signal.signal(signal.SIGINT, previous_int)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -45,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from ..design import robust_pi_design
-    from ..io.atomic import atomic_path, atomic_write_text
+    from ..io.atomic import atomic_outputs
     from ..pimap import dc_gain_grid
 
     gains = list(args.dc_gain_db or [])
@@ -83,9 +83,11 @@ def run(args: argparse.Namespace) -> int:
         m = pi_map(plants, wc_rad_s=wc_grid(lo_wc, hi_wc, 121), dc_gain_db=gains, bandwidth_hz=args.bandwidth_hz,
                    ringing_db=args.ringing_db, tuning_db=args.ringing_db, **common)
         fig = plot_pi_map(m, mark=(d.ki, d.wc_rad_s), mark_label="robust design")
-        with atomic_path(args.out) as tmp:
-            fig.savefig(tmp, dpi=120, format=Path(args.out).suffix.lower()[1:])
-    atomic_write_text(args.json, text)
+    outputs = [x for x in (args.json, args.out) if x]
+    with atomic_outputs(*outputs) as tmps:  # the JSON and the plot appear together or not at all
+        tmps[0].write_text(text, encoding="utf-8")
+        if args.out:
+            fig.savefig(tmps[1], dpi=120, format=Path(args.out).suffix.lower()[1:])
     print(d.report())
     print("ADMISSIBLE for every plant" if d.admissible else "NOT admissible for every plant (see the table)")
     print("wrote " + " and ".join(x for x in (args.json, args.out) if x))

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
@@ -84,6 +83,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run_analyze(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
+    from ..io.jsontext import json_text
     from ..io.recording import read_recording, write_columns
     from ..litho.events import analyze_events
     from ..plot.litho import plot_events
@@ -118,7 +118,7 @@ def run_analyze(args: argparse.Namespace) -> int:
             },
             comments=(f"stmid litho analyze: {Path(args.recording).name}; height in ln units above baseline",),
         )
-        (stage / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+        (stage / "summary.json").write_text(json_text(summary), encoding="utf-8")
         label = "y - ln(setpoint factor)" if relative else "y = ln(R i)"
         plot_events(rec.t_s, y, res, title=Path(args.recording).name, y_label=label).savefig(
             stage / "events.png", dpi=110)
@@ -157,6 +157,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from ..io.atomic import atomic_output_dir
+    from ..io.jsontext import json_text
     from ..io.modelfile import read_scanner
     from ..io.program import read_program
     from ..io.recording import write_columns
@@ -228,7 +229,7 @@ def run_simulate(args: argparse.Namespace) -> int:
              "setpoint_factor": run.setpoint_factor[:, 0], "gain_factor": run.gain_factor[:, 0]},
             comments=comments,
         )
-        (stage / "truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
+        (stage / "truth.json").write_text(json_text(truth), encoding="utf-8")
         design = "" if args.design_phi_ev is None else f", PI designed at {loop.phi_nominal_ev:g} eV"
         plot_hdl_run(run, title=f"{label}: {args.dimers} dimers at {loop.junction.phi_ev:g} eV W-H, self-tuning "
                                 f"{args.selftune}{design}").savefig(

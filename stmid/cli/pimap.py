@@ -117,7 +117,7 @@ def summary(m) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..io.atomic import atomic_path, atomic_write_text
+    from ..io.atomic import atomic_outputs
     from ..pimap import pi_map, wc_grid
 
     if (args.model is None) == (args.frf is None):
@@ -149,14 +149,15 @@ def run(args: argparse.Namespace) -> int:
         frd_dc_gain=args.frf_dc_gain,
     )
     text = json.dumps(m.to_dict(), indent=1, allow_nan=False) + "\n"
-    if args.out:
-        from ..plot.pimap import plot_pi_map
+    outputs = [x for x in (args.out, args.json) if x]
+    with atomic_outputs(*outputs) as tmps:  # the plot and the JSON appear together or not at all
+        staged = dict(zip(outputs, tmps))
+        if args.out:
+            from ..plot.pimap import plot_pi_map
 
-        fig = plot_pi_map(m)
-        with atomic_path(args.out) as tmp:
-            fig.savefig(tmp, dpi=120, format=fmt)
-    if args.json:
-        atomic_write_text(args.json, text)
+            plot_pi_map(m).savefig(staged[args.out], dpi=120, format=fmt)
+        if args.json:
+            staged[args.json].write_text(text, encoding="utf-8")
     print("\n".join(summary(m)))
     print("wrote " + " and ".join(x for x in (args.out, args.json) if x))
     return 0

@@ -20,7 +20,6 @@ Files written, all at once through :func:`~stmid.io.atomic.atomic_output_dir`
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -29,6 +28,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from .atomic import atomic_output_dir
+from .jsontext import json_text
 from .campaign import MANIFEST, campaign_toml
 from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
 from .files import read_text_file
@@ -135,7 +135,7 @@ def write_simulated_campaign(
             (stage / name).write_text(format_analyzer_text(frfs[key], dialect=chosen[key], setup=head),
                                       encoding="utf-8", newline="\n")
         (stage / "plan.toml").write_text(plan_toml, encoding="utf-8", newline="\n")
-        (stage / "truth_model.json").write_text(json.dumps(truth.to_dict(), indent=2) + "\n", encoding="utf-8",
+        (stage / "truth_model.json").write_text(json_text(truth.to_dict()), encoding="utf-8",
                                                 newline="\n")
         (stage / MANIFEST).write_text(manifest, encoding="utf-8", newline="\n")
     return Path(out_dir)
