@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -48,6 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
+    from ..lbh.checks import DitherWarning
     from ..lbh.estimate import estimate_dither
     from ..plot.lbh import plot_dither_estimate
 
@@ -63,20 +66,30 @@ def run(args: argparse.Namespace) -> int:
         from ..io.modelfile import read_model
 
         model = read_model(args.model)
-    est = estimate_dither(
-        rec.t_s,
-        rec.y,
-        rec.w,
-        fs_hz=rec.fs_hz,
-        dither_hz=args.dither_hz,
-        method="lockin" if args.lockin_bw_hz is not None else "lyapunov",
-        gamma=args.gamma,
-        bandpass_width_hz=args.bandpass_width_hz,
-        lockin_bw_hz=args.lockin_bw_hz if args.lockin_bw_hz is not None else 100.0,
-        model=model,
-        piezo_a_per_v=args.piezo_a_per_v,
-        a_h=args.a_h,
-    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", DitherWarning)
+        try:
+            est = estimate_dither(
+                rec.t_s,
+                rec.y,
+                rec.w,
+                fs_hz=rec.fs_hz,
+                dither_hz=args.dither_hz,
+                method="lockin" if args.lockin_bw_hz is not None else "lyapunov",
+                gamma=args.gamma,
+                bandpass_width_hz=args.bandpass_width_hz,
+                lockin_bw_hz=args.lockin_bw_hz if args.lockin_bw_hz is not None else 100.0,
+                model=model,
+                piezo_a_per_v=args.piezo_a_per_v,
+                a_h=args.a_h,
+            )
+        except InputError as exc:  # no dither, a corrupt sample: name the recording
+            raise InputError(exc.message, path=args.recording, expected=exc.expected) from None
+    for w in caught:
+        if issubclass(w.category, DitherWarning):
+            print(f"stmid: warning: {args.recording}: {w.message}", file=sys.stderr)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     every = args.every or max(1, math.floor(rec.fs_hz / OUTPUT_RATE_HZ))
     cols = {"t_s": est.t_s, "ry": est.ry, "rw": est.rw, "ctilde": est.ctilde}
     if est.lbh_ev is not None:

@@ -20,6 +20,7 @@ from ..errors import FormatError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
+from .limits import check_points
 from .table import table_to_response
 from .text import parse_table, read_text
 from .touchstone import parse_touchstone, touchstone_ports
@@ -78,7 +79,9 @@ def read_frf(
                 "columns= does not apply to a Touchstone file", path=p, line=1,
                 expected="channel= such as 'S21' to pick the parameter",
             )
-        return parse_touchstone(text, path=p, n_ports=ports, channel=channel, name=name)
+        fr = parse_touchstone(text, path=p, n_ports=ports, channel=channel, name=name)
+        check_points(len(fr), p)
+        return fr
     if is_frfcsv(text):
         if columns is not None or channel is not None:
             raise FormatError(

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import InputError
 from ..model import ResonantModel
 from ..physics import A_H_DEFAULT, K_TUNNEL
+from .checks import check_amplitudes, check_dither_line, check_samples
 from .filters import BandPass, LockIn, LyapunovFilter
 
 __all__ = [
@@ -178,12 +179,17 @@ def estimate_dither(
     """Track RY and RW with identical estimators and form C~ (4.14), Fig. 4.3.
 
     With ``model`` and ``piezo_a_per_v`` the LBH (4.15) is computed too.
+    A corrupt sample, no dither (RY or RW at the rounding level) or a C~ that
+    is not finite after settling is an :class:`~stmid.errors.InputError`; a
+    dither line lost in the noise is a :class:`~stmid.lbh.checks.DitherWarning`
+    (:mod:`stmid.lbh.checks`).
     ``settle_s`` of the result is 5 time constants of the amplitude tracker
     (``10 / gamma`` for the Lyapunov filter, ``5 / (2 pi bw)`` for the lock-in),
     plus the band-pass's ``5 / (pi width)``.
     """
     if (model is None) != (piezo_a_per_v is None):
         raise InputError("the LBH needs both a model and the piezo sensitivity (or neither)")
+    check_samples(t_s, y=y, w=w)
     kw = dict(
         fs_hz=fs_hz,
         dither_hz=dither_hz,
@@ -202,4 +208,9 @@ def estimate_dither(
         settle = 10.0 / gamma + 5.0 / (math.pi * bandpass_width_hz)
     else:
         settle = 5.0 / (2 * math.pi * lockin_bw_hz)
-    return DitherEstimate(np.asarray(t_s, float), ry, rw, c, lbh, method, settle)
+    est = DitherEstimate(np.asarray(t_s, float), ry, rw, c, lbh, method, settle)
+    ok = est.settled()
+    if ok.any():
+        check_amplitudes(ry, rw, c, ok, y=y, w=w, dither_hz=dither_hz)
+        check_dither_line(fs_hz=fs_hz, dither_hz=dither_hz, y=y, w=w)
+    return est
