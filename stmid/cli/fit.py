@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
     from ..fit.report import write_fit_outputs
 
     out = Path(args.out)
-    with atomic_output_dir(out) as stage:
+    with atomic_output_dir(args.out) as stage:  # the string: Path("") would be "."
         if args.campaign is not None:
             lines, plant = _campaign_stage(Path(args.campaign), stage)
             g, g1, g2 = plant.g, plant.g1, plant.g2

@@ -80,9 +80,11 @@ def _umask() -> int:
 
 def _checked_target(path: str | os.PathLike[str], *, folder: bool) -> Path:
     text = os.fspath(path)
-    if not text.strip():
-        raise OutputError("output name is empty", expected="--out NAME (a folder or file to create)")
     target = Path(text)
+    if not text.strip() or target.name in ("", ".", ".."):
+        # Path("") is ".": a folder that cannot be replaced by a rename, nor is it a file name
+        raise OutputError(f"output name {text!r} is empty or not a name",
+                          expected="--out NAME (a folder or file to create)")
     if folder and target.exists() and not target.is_dir():
         raise OutputError("output folder is an existing file", path=target, expected="a folder name")
     if not folder and target.is_dir():

@@ -1,0 +1,102 @@
+"""The CLI's top-level guard: internal errors, --debug, NaN options, SIGINT and SIGTERM.
+
+Signals are sent to real ``stmid`` subprocesses (started and
+stopped by the test, by their own pid) while a fit runs inside its staging
+folder; the truth is the exit code, stderr and the folder listing afterwards.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import stmid.cli.convert
+from stmid.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+CAMPAIGN = ROOT / "tests" / "data" / "campaigns" / "pyadkin"
+SR785 = ROOT / "tests" / "data" / "real" / "sr785_ligo40m_cm_servo_olg.dat"
+
+
+def _boom(args):
+    raise ZeroDivisionError("float division by zero\nsecond line")
+
+
+def test_an_internal_error_is_one_line_and_exit_1(monkeypatch, capsys):
+    monkeypatch.setattr(stmid.cli.convert, "run", _boom)
+    code = main(["convert", str(SR785), "--out", "x.csv"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert err == ["stmid: internal error: ZeroDivisionError: float division by zero second line; "
+                   "rerun with --debug for the traceback"]
+
+
+@pytest.mark.parametrize("how", ["flag", "env"])
+def test_debug_shows_the_traceback(monkeypatch, capsys, how):
+    monkeypatch.setattr(stmid.cli.convert, "run", _boom)
+    argv = ["convert", str(SR785), "--out", "x.csv"]
+    if how == "flag":
+        argv.insert(0, "--debug")
+    else:
+        monkeypatch.setenv("STMID_DEBUG", "1")
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 1 and "Traceback (most recent call last)" in err and "in _boom" in err
+    assert err.strip().splitlines()[-1].startswith("stmid: internal error: ZeroDivisionError")
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["litho", "analyze", "rec.csv", "--threshold-sigma", "nan", "--out", "o"], "--threshold-sigma nan"),
+    (["lbh", "rec.csv", "--dither-hz", "inf", "--out", "o"], "--dither-hz inf"),
+    (["design", "m.json", "--json", "d.json", "--margin-db=-inf"], "--margin-db -inf"),
+    (["design", "m.json", "--json", "d.json", "--dc-gain-db", "50", "nan"], "--dc-gain-db nan"),
+])
+def test_a_non_finite_option_is_a_usage_error(capsys, argv, option):
+    code = main(argv)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err == [f"stmid: error: {option}: expected a finite number"]
+
+
+def _start_fit(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
+    out = tmp_path / "fit"
+    env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="Agg")
+    proc = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from stmid.cli import main; sys.exit(main())",
+         "fit", str(CAMPAIGN), "--out", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+    )
+    return proc, out
+
+
+def _wait_for_staging(tmp_path: Path, proc: subprocess.Popen, limit_s: float = 60.0) -> None:
+    t0 = time.monotonic()
+    while not any(p.name.startswith(".fit.") for p in tmp_path.iterdir()):
+        if proc.poll() is not None or time.monotonic() - t0 > limit_s:
+            proc.kill()
+            _, err = proc.communicate()
+            pytest.fail(f"the fit did not open its staging folder (exit {proc.returncode}): {err[-300:]}")
+        time.sleep(0.02)
+    time.sleep(0.3)  # well inside the campaign/fit stage
+
+
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_during_a_fit_exits_cleanly_and_removes_the_staging_folder(tmp_path, sig, code):
+    proc, out = _start_fit(tmp_path)
+    try:
+        _wait_for_staging(tmp_path, proc)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == code
+    assert err.strip().splitlines() == ["stmid: interrupted"]
+    assert list(tmp_path.iterdir()) == []  # no output, no staging folder
+    assert not out.exists()
