@@ -63,8 +63,10 @@ def check_samples(t_s: ArrayLike, **signals: ArrayLike) -> None:
         k = int(np.argmax(dev))
         if not dev[k] > OUTLIER_FACTOR * spread:
             continue
+        with np.errstate(over="ignore"):
+            ratio = dev[k] / spread
         raise InputError(
-            f"sample {name} = {v[k]:.6g} at t = {t[k]:.6g} s lies {dev[k] / spread:.3g} robust spreads from "
+            f"sample {name} = {v[k]:.6g} at t = {t[k]:.6g} s lies {ratio:.3g} robust spreads from "
             f"the median {med:.6g} (a corrupt or overflowed sample); C~ would not be finite",
             expected=f"{name} within {OUTLIER_FACTOR:g} median absolute deviations of its median",
         )
