@@ -25,6 +25,7 @@ from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
 from .nanonis import is_nanonis, parse_nanonis
 from .nanonis_frf import nanonis_response
 from .phase import apply_phase_convention, check_phase_convention
+from .limits import check_points
 from .table import table_to_response
 from .text import parse_table, read_text
 from .touchstone import parse_touchstone, touchstone_ports
@@ -98,7 +99,9 @@ def _read(p: Path, columns: Sequence[str] | str | None, channel: str | None) -> 
                 "columns= does not apply to a Touchstone file", path=p, line=1,
                 expected="channel= such as 'S21' to pick the parameter",
             )
-        return parse_touchstone(text, path=p, n_ports=ports, channel=channel, name=name)
+        fr = parse_touchstone(text, path=p, n_ports=ports, channel=channel, name=name)
+        check_points(len(fr), p)
+        return fr
     if is_frfcsv(text):
         if columns is not None or channel is not None:
             raise FormatError(
