@@ -164,7 +164,7 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     evidence = detect_integrators(data) if integrators == "auto" else None
     n_int = evidence.count if evidence is not None else int(integrators)
     work = remove_integrators(data, n_int)
-    notes = [noise.source]
+    notes = []
     if evidence is not None and evidence.count:
         notes.append(evidence.describe())
     try:
