@@ -50,7 +50,9 @@ def test_division_recovers_plant_and_controller_exactly():
     for fr in (est.g1, est.g2, est.g):
         np.testing.assert_allclose(fr.h, g, rtol=1e-10)
     assert est.alignment.identical_grids
-    assert "unweighted" in est.rule
+    # noise-free FRFs without coherence: variances estimated from the data (at the
+    # level of the local models' bias), and both estimates are exact anyway
+    assert "variances estimated from the data" in est.rule
     np.testing.assert_allclose(est.delta_db, 0, atol=1e-9)
     k = c.controller()
     np.testing.assert_allclose(k.k1.h, pi.response(f), rtol=1e-10)

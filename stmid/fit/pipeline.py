@@ -305,7 +305,9 @@ def _result(
         assert sf is not None
         with warnings.catch_warnings(record=True) as undetermined:
             warnings.simplefilter("always", FitWarning)
-            cov = fit_covariance(sf)
+            # estimated variances give the weights' shape; their scale comes
+            # from the residual (chi2/dof), as for unknown variances
+            cov = fit_covariance(replace(sf, known_variance=False) if noise.estimate is not None else sf)
         found.extend(str(w.message) for w in undetermined)
         unc = model_uncertainty(sf, cov)
         at_bound = bound_parameters(sf)

@@ -62,7 +62,7 @@ def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[Reso
     pole/zero couple removed. Pole pairs are the order search's business."""
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
     m = fit.model
-    cov = parameter_covariance(fit.jacobian, chi2=fit.chi2, dof=fit.dof, known_variance=fit.known_variance)
+    cov = parameter_covariance(fit.jacobian, chi2=fit.chi2, dof=fit.dof, known_variance=fit.known_variance, warn=False)
     unc = model_uncertainty(fit, cov)
 
     def doubtful(f_hz: float, sd: float) -> bool:
@@ -78,6 +78,17 @@ def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[Reso
     for k, (p, sd) in enumerate(zip(m.zero_pairs, unc["zero_pairs"])):
         if doubtful(p.hz, sd["hz"]) or not pair_is_supported(p, data):
             out.append(replace(m, zero_pairs=_without(m.zero_pairs, k)))
+    above = [k for k, z in enumerate(m.real_zeros_hz) if abs(z) > f_max]
+    above_pairs = [k for k, p in enumerate(m.zero_pairs) if p.hz > f_max]
+    if len(above) + len(above_pairs) >= 2:
+        # zeros above the band together mimic delay: take them out at once
+        out.append(
+            replace(
+                m,
+                real_zeros_hz=tuple(z for k, z in enumerate(m.real_zeros_hz) if k not in above),
+                zero_pairs=tuple(p for k, p in enumerate(m.zero_pairs) if k not in above_pairs),
+            )
+        )
     for k, p in enumerate(m.zero_pairs):
         if abs(p.damping) >= DOUBLE_REAL_DAMPING:
             z = math.copysign(p.hz, p.damping)

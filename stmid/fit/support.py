@@ -6,8 +6,8 @@ two grid points changes the model only where nothing was measured: an
 undamped spike between the points of a converter loop's export created false
 0 dB crossings at 25.3 and 25.6 kHz. A pair is *supported* when
 
-* a point lies within its half-power band, or
-* the two points around it differ by a resonance-sized step, magnitude and
+* at least two points lie within its half-power band, or
+* the points just outside that band differ by a resonance-sized step, magnitude and
   phase together (``|ln(h_2/h_1)| >=`` :data:`MIN_LOG_STEP`, and well above
   the noise): the data themselves change there, or
 * it lies above the measured band (it then only shapes the band's top end,
@@ -27,6 +27,8 @@ from .structured import POLE_DAMPING_BOUNDS
 
 __all__ = ["pair_is_supported", "unsupported_pairs", "inadmissible", "cancelled_pairs", "doublet_effect", "MIN_LOG_STEP"]
 
+#: Points within the half-power band that support a pair by themselves.
+MIN_POINTS_IN_BAND = 2
 #: Change ``|ln(h_2/h_1)|`` between the two points around a pair that counts
 #: as support: 0.7 is a 6 dB step or a 40 degree turn.
 MIN_LOG_STEP = 0.7
@@ -57,14 +59,17 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
         return False
     if lo > f[-1]:
         return True
-    if np.any((f >= lo) & (f <= hi)):
+    inside = np.flatnonzero((f >= lo) & (f <= hi))
+    if inside.size >= MIN_POINTS_IN_BAND:
         return True
     i = int(np.searchsorted(f, lo)) - 1
-    if i < 0 or i + 1 >= f.size:
+    j = int(np.searchsorted(f, hi, side="right"))
+    if i < 0 or j >= f.size:
         return True
-    # the change between the two points around the pair: |ln(h2/h1)| holds
-    # the magnitude step (nepers) and the phase turn (radians)
-    step = abs(np.log(g.h[i + 1] / g.h[i]))
+    # the change between the points just outside the band: |ln(h_j/h_i)|
+    # holds the magnitude step (nepers) and the phase turn (radians); a single
+    # point inside the band does not count (an outlier is fitted that way)
+    step = abs(np.log(g.h[j] / g.h[i]))
     noise = 0.0
     if g.variance is not None:
         rel2 = g.variance / np.abs(g.h) ** 2
@@ -72,7 +77,7 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
         # sparse grid, a variance estimated from the data holds the local
         # model's bias and would hide the very steps that show them
         cap = NOISE_CAP * float(np.median(rel2))
-        noise = float(np.sqrt(min(rel2[i], cap) + min(rel2[i + 1], cap)))
+        noise = float(np.sqrt(min(rel2[i], cap) + min(rel2[j], cap)))
     return bool(step >= max(MIN_LOG_STEP, STEP_NOISE_FACTOR * noise))
 
 
