@@ -106,9 +106,13 @@ def test_fixed_undetermined_and_on_bound_are_flagged_not_given_error_bars():
 
 
 def test_integrators_named_in_the_header():
-    # a model with poles at s = 0 (the integrators count of issue 12, item 6)
+    # a model with poles at s = 0: the header names them and what C then means
+    from dataclasses import replace
+
     m = pyadkin()
     assert "integrator" not in m.format_table()
-    for k, text in ((1, ", 1 integrator (1/s)"), (2, ", 2 integrators (1/s^2)")):
-        object.__setattr__(m, "integrators", k)
-        assert m.format_table().splitlines()[0].endswith("T = 70 µs" + text)
+    for k, text in (
+        (1, ", 1 integrator (1/s; C is the gain of s G at s = 0)"),
+        (2, ", 2 integrators (1/s^2; C is the gain of s^2 G at s = 0)"),
+    ):
+        assert replace(m, integrators=k).format_table().splitlines()[0].endswith("T = 70 µs" + text)
