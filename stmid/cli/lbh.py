@@ -6,8 +6,6 @@ import argparse
 import math
 from pathlib import Path
 
-import numpy as np
-
 from ..errors import InputError
 
 __all__ = ["register", "run"]
@@ -46,6 +44,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
     from ..lbh.estimate import estimate_dither

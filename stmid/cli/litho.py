@@ -6,8 +6,6 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
-
 from ..errors import InputError
 from .progress import progress_printer
 
@@ -83,6 +81,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_analyze(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
     from ..litho.events import analyze_events
@@ -155,6 +155,8 @@ def run_program(args: argparse.Namespace) -> int:
 
 def run_simulate(args: argparse.Namespace) -> int:
     from dataclasses import replace
+
+    import numpy as np
 
     from ..io.atomic import atomic_output_dir
     from ..io.modelfile import read_scanner

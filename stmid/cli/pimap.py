@@ -6,8 +6,6 @@ import argparse
 import json
 import math
 
-import numpy as np
-
 from ..errors import InputError
 
 __all__ = ["register", "run", "parse_range"]
@@ -95,6 +93,8 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
 
 def summary(m) -> list[str]:
     """Text lines: per map, the largest admissible ki and where; then the robust region."""
+    import numpy as np
+
     lines = []
     rows = [(f"C = {c.dc_gain_db:6.2f} dB ({c.plant}{', sign absorbed' if c.sign_absorbed < 0 else ''})", i)
             for i, c in enumerate(m.maps)]

@@ -12,8 +12,6 @@ import argparse
 import time
 from pathlib import Path
 
-import numpy as np
-
 __all__ = ["register", "run"]
 
 
@@ -58,6 +56,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from ..errors import InputError
     from ..io.atomic import atomic_output_dir
     from ..io.modelfile import read_scanner

@@ -19,11 +19,13 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from ..errors import InputError
-from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
+
+if TYPE_CHECKING:  # pragma: no cover - annotations only; the CLI reads DIALECTS without numpy
+    from ..frd import FrequencyResponse
 
 __all__ = ["ExportDialect", "DIALECTS", "DIALECT_SUFFIX", "format_analyzer_text", "write_analyzer_file"]
 

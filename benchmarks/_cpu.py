@@ -1,0 +1,33 @@
+"""CPU seconds of a child process (user + system), the measure of issue 13.
+
+The machine is shared, so wall time says little; the CPU time a command
+spends is what it costs. Used by the ``bench_*.py`` scripts that run stmid
+as a command.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import subprocess
+import sys
+from collections.abc import Sequence
+
+__all__ = ["child_cpu_s", "python_cmd"]
+
+
+def python_cmd(*args: str) -> list[str]:
+    """``[python, *args]`` with this interpreter."""
+    return [sys.executable, *args]
+
+
+def child_cpu_s(cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None) -> float:
+    """Smallest user + system CPU seconds of ``repeat`` runs of ``cmd`` (which must exit 0)."""
+    best = float("inf")
+    run_env = None if env is None else {**os.environ, **env}
+    for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=run_env)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        best = min(best, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+    return best

@@ -1,0 +1,61 @@
+"""Importing is cheap (issue 13 goal 1, STYLE rule 11).
+
+Truth: ``sys.modules`` of a fresh interpreter. ``import stmid``, ``import
+stmid.cli`` and building every sub-command's parser must not load the heavy
+dependencies; the public names still resolve (PEP 562) to the objects their
+defining modules hold. No timing here: the CPU cost is printed by
+benchmarks/bench_startup.py.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import subprocess
+import sys
+
+import pytest
+
+import stmid
+import stmid.io
+
+HEAVY = ("cvxpy", "numba", "matplotlib", "scipy.stats", "scipy.optimize", "scipy.ndimage", "control", "pandas")
+
+
+def _loaded_after(code: str) -> list[str]:
+    """Heavy modules present in ``sys.modules`` after running ``code`` in a fresh interpreter."""
+    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))"
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_import_stmid_and_cli_load_no_heavy_module():
+    assert _loaded_after("import stmid\nimport stmid.cli") == []
+
+
+def test_building_every_parser_loads_no_heavy_module_nor_numpy():
+    code = "import stmid.cli\nstmid.cli.build_parser()"
+    assert _loaded_after(code) == []
+    probe = code + "\nimport sys\nprint('numpy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_probe_sees_a_heavy_import():
+    # The probe itself can fail: a command's run-time import is visible to it.
+    assert "scipy.optimize" in _loaded_after("import stmid\nstmid.fit_plant")
+
+
+@pytest.mark.parametrize("name", [n for n in stmid.__all__ if not n.startswith("__")])
+def test_lazy_name_is_the_defining_modules_object(name):
+    value = getattr(stmid, name)
+    home = importlib.import_module(value.__module__)
+    assert getattr(home, name) is value
+    assert name in dir(stmid)
+
+
+def test_unknown_name_is_an_attribute_error():
+    with pytest.raises(AttributeError, match="no_such_name"):
+        stmid.no_such_name  # noqa: B018
+    with pytest.raises(AttributeError, match="no_such_name"):
+        stmid.io.no_such_name  # noqa: B018
