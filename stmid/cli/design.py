@@ -76,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
     text = json.dumps(out, indent=1, allow_nan=False) + "\n"
     if args.out:
         from ..pimap import pi_map, wc_grid
+        from ..plot.figure import save_figure
         from ..plot.pimap import plot_pi_map
 
         lo_wc = min(1e2, d.wc_rad_s / 10) if math.isfinite(d.wc_rad_s) else 1e2
@@ -84,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
                    ringing_db=args.ringing_db, tuning_db=args.ringing_db, **common)
         fig = plot_pi_map(m, mark=(d.ki, d.wc_rad_s), mark_label="robust design")
         with atomic_path(args.out) as tmp:
-            fig.savefig(tmp, dpi=120, format=Path(args.out).suffix.lower()[1:])
+            save_figure(fig, tmp, dpi=120, format=Path(args.out).suffix.lower()[1:])
     atomic_write_text(args.json, text)
     print(d.report())
     print("ADMISSIBLE for every plant" if d.admissible else "NOT admissible for every plant (see the table)")

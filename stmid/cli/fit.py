@@ -110,6 +110,7 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
     from ..io.campaign import load_campaign
     from ..io.plantfile import write_plant_table
     from ..plot.bode import plot_division
+    from ..plot.figure import save_figure
     from ..quality import agreement, controller_check
 
     camp = load_campaign(path)
@@ -117,7 +118,7 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
     ctl = camp.controller()
     write_plant_table(est, ctl, stage / "plant_frf.csv")
     fig = plot_division(est, ctl, title=f"Joint input-output division: {path}")
-    fig.savefig(stage / "bode.png", dpi=110)
+    save_figure(fig, stage / "bode.png", dpi=110)
     g = est.g
     lines = [
         f"campaign {path}: {len(g)} points, {g.f_hz[0]:g}-{g.f_hz[-1]:g} Hz, fs = {camp.fs_hz:g} Hz, "
@@ -134,18 +135,17 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
 def _plant_stage(
     path: Path, stage: Path, columns: list[str] | None, channel: str | None
 ) -> tuple[list[str], FrequencyResponse]:
-    from matplotlib.figure import Figure
-
     from ..io.atomic import atomic_write_text
     from ..io.plantfile import format_traces
     from ..io.read import read_frf
     from ..plot.bode import bode_axes, plot_bode
+    from ..plot.figure import fixed_margins, new_figure, save_figure
 
     g = read_frf(path, columns=columns, channel=channel).with_(name="G")
     atomic_write_text(stage / "plant_frf.csv", format_traces([g], [f"G read from {path} (open loop)"]))
-    fig = Figure(figsize=(8, 6), layout="constrained")
+    fig = new_figure(8, 6)
     axes = bode_axes(fig)
     plot_bode(axes, g, label=f"G ({path.name})", band_sigma=2.0)
     axes[0].legend(loc="best", fontsize=8)
-    fig.savefig(stage / "bode.png", dpi=110)
+    save_figure(fixed_margins(fig), stage / "bode.png", dpi=110)
     return [f"plant {path}: {len(g)} points, {g.f_hz[0]:g}-{g.f_hz[-1]:g} Hz"], g

@@ -49,6 +49,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
     from ..lbh.estimate import estimate_dither
+    from ..plot.figure import save_figure
     from ..plot.lbh import plot_dither_estimate
 
     if args.model is not None and args.piezo_a_per_v is None:
@@ -97,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
     with atomic_output_dir(args.out) as stage:
         write_columns(stage / "lbh.csv", {k: v[sel] for k, v in cols.items()}, comments=comments)
         fig = plot_dither_estimate(est, title=f"{Path(args.recording).name}: dither {args.dither_hz:g} Hz")
-        fig.savefig(stage / "lbh.png", dpi=110)
+        save_figure(fig, stage / "lbh.png", dpi=110)
     c = est.ctilde[ok]
     print(
         f"{len(rec)} samples, {rec.duration_s:.3g} s at {rec.fs_hz:g} Hz; after {est.settle_s:.3g} s settling: "

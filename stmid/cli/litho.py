@@ -86,6 +86,7 @@ def run_analyze(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
     from ..io.recording import read_recording, write_columns
     from ..litho.events import analyze_events
+    from ..plot.figure import save_figure
     from ..plot.litho import plot_events
 
     rec = read_recording(args.recording)
@@ -120,8 +121,8 @@ def run_analyze(args: argparse.Namespace) -> int:
         )
         (stage / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
         label = "y - ln(setpoint factor)" if relative else "y = ln(R i)"
-        plot_events(rec.t_s, y, res, title=Path(args.recording).name, y_label=label).savefig(
-            stage / "events.png", dpi=110)
+        fig = plot_events(rec.t_s, y, res, title=Path(args.recording).name, y_label=label)
+        save_figure(fig, stage / "events.png", dpi=110)
     sp = summary["spacing_nm_mean"]
     spacing = f"spacing {sp:.4g} ± {summary['spacing_nm_std']:.2g} nm" if sp is not None else (
         f"spacing {summary['spacing_s_mean'] * 1e3:.4g} ms" if summary["spacing_s_mean"] else "no spacing")
@@ -162,6 +163,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from ..io.modelfile import read_scanner
     from ..io.program import read_program
     from ..io.recording import write_columns
+    from ..plot.figure import save_figure
     from ..plot.hdl import plot_hdl_run
     from ..sim.hdl import HdlSettings, hdl_loop, simulate_hdl
 
@@ -232,9 +234,9 @@ def run_simulate(args: argparse.Namespace) -> int:
         )
         (stage / "truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
         design = "" if args.design_phi_ev is None else f", PI designed at {loop.phi_nominal_ev:g} eV"
-        plot_hdl_run(run, title=f"{label}: {args.dimers} dimers at {loop.junction.phi_ev:g} eV W-H, self-tuning "
-                                f"{args.selftune}{design}").savefig(
-            stage / "hdl.png", dpi=110)
+        fig = plot_hdl_run(run, title=f"{label}: {args.dimers} dimers at {loop.junction.phi_ev:g} eV W-H, "
+                                      f"self-tuning {args.selftune}{design}")
+        save_figure(fig, stage / "hdl.png", dpi=110)
     asked = f", {args.exact_count} asked by the exact-count procedure" if args.exact_count is not None else ""
     print(f"{truth['count']} of {truth['n_sites']} dimers depassivated in {run.t_s.size / loop.fs_hz:.4g} s "
           f"(self-tuning {args.selftune}, seed {args.seed}{asked})")

@@ -150,11 +150,12 @@ def run(args: argparse.Namespace) -> int:
     )
     text = json.dumps(m.to_dict(), indent=1, allow_nan=False) + "\n"
     if args.out:
+        from ..plot.figure import save_figure
         from ..plot.pimap import plot_pi_map
 
         fig = plot_pi_map(m)
         with atomic_path(args.out) as tmp:
-            fig.savefig(tmp, dpi=120, format=fmt)
+            save_figure(fig, tmp, dpi=120, format=fmt)
     if args.json:
         atomic_write_text(args.json, text)
     print("\n".join(summary(m)))

@@ -62,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
     from ..io.modelfile import read_scanner
     from ..io.scan import write_scan_images, write_scan_series
+    from ..plot.figure import save_figure
     from ..plot.scan import plot_scan_image
     from ..sim.junction import Junction
     from ..sim.loop import StmLoop
@@ -105,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
         write_scan_images(res, stage / "images.npz")
         for key, fname in (("topography_a", "topography.png"), ("current_error", "current_error.png"),
                            ("ctilde", "ctilde.png"), ("lbh_ev", "lbh.png")):
-            plot_scan_image(res, key).savefig(stage / fname, dpi=110)
+            save_figure(plot_scan_image(res, key), stage / fname, dpi=110)
     ce = res.images["current_error"]
     print(
         f"{settings.lines} x {settings.pixels} pixels over {res.width_nm:g} nm at {settings.speed_nm_s:g} nm/s "

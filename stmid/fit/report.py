@@ -69,6 +69,7 @@ def write_fit_outputs(
     Each file is written atomically; returns the three paths.
     """
     from ..io.atomic import atomic_path, atomic_write_text
+    from ..plot.figure import save_figure
     from ..plot.fit import plot_fit
 
     out = Path(out_dir)
@@ -77,7 +78,7 @@ def write_fit_outputs(
     json_text = model_json_text(result)
     fig = plot_fit(result, title=title)
     with atomic_path(paths[1]) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
+        save_figure(fig, tmp, dpi=110, format="png")
     atomic_write_text(paths[0], json_text)
     atomic_write_text(paths[2], format_report_md(result, source=source))
     return paths

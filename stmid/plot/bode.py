@@ -1,7 +1,8 @@
 """Bode plots of the joint input-output division (compute and draw separate).
 
 matplotlib is imported inside the functions; figures are built with
-``matplotlib.figure.Figure`` (no pyplot state), so they work under any backend.
+``matplotlib.figure.Figure`` (no pyplot state), so they work under any backend,
+and laid out with fixed margins (:mod:`stmid.plot.figure`: one draw per save).
 """
 
 from __future__ import annotations
@@ -10,19 +11,25 @@ from typing import TYPE_CHECKING
 
 from ..frd import FrequencyResponse
 from ..loop import ControllerEstimate, PlantEstimate
+from .figure import Margins, fixed_margins, log_frequency_axis, new_figure
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["bode_axes", "plot_bode", "plot_division"]
+__all__ = ["bode_axes", "plot_bode", "plot_division", "BODE_MARGINS"]
+
+#: Margins of a figure of Bode columns whose magnitude axes carry a title.
+BODE_MARGINS = Margins(top_in=0.45)
 
 
 def bode_axes(fig: Figure, col: int = 0, ncols: int = 1) -> tuple[Axes, Axes]:
-    """Magnitude (top) and phase (bottom) axes sharing a log frequency axis."""
+    """Magnitude (top) and phase (bottom) axes sharing a log frequency axis
+    (frequency tick labels on the phase axes only)."""
     ax_m = fig.add_subplot(2, ncols, 1 + col)
     ax_p = fig.add_subplot(2, ncols, 1 + ncols + col, sharex=ax_m)
-    ax_m.set_xscale("log")
+    log_frequency_axis(ax_m)
+    ax_m.tick_params(labelbottom=False)
     ax_m.set_ylabel("Magnitude (dB)")
     ax_p.set_ylabel("Phase (deg)")
     ax_p.set_xlabel("Frequency (Hz)")
@@ -54,9 +61,7 @@ def plot_bode(
 
 def plot_division(est: PlantEstimate, ctl: ControllerEstimate, *, title: str = "") -> Figure:
     """G1, G2 and G (left) and K1, K2 against the declared PI (right)."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(12, 7), layout="constrained")
+    fig = new_figure(12, 7)
     g_axes = bode_axes(fig, 0, 2)
     plot_bode(g_axes, est.g1, label="G1 = u2y/u2w/z", lw=0.8, alpha=0.8)
     plot_bode(g_axes, est.g2, label="G2 = r2y/r2w/z", lw=0.8, alpha=0.8)
@@ -83,7 +88,7 @@ def plot_division(est: PlantEstimate, ctl: ControllerEstimate, *, title: str = "
     # keep phase axes readable when a trace wraps many times
     for ax in (g_axes[1], k_axes[1]):
         ax.yaxis.set_major_locator(_deg_locator())
-    return fig
+    return fixed_margins(fig, BODE_MARGINS)
 
 
 def _deg_locator():

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..units import DB_PER_NEPER
+from .figure import fixed_margins, log_frequency_axis, new_figure
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
@@ -26,9 +27,7 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     points excluded from the fit shown too), and the residuals
     ``20 log10|G_model/h|`` (dB) and ``arg(G_model/h)`` (deg) of the fitted
     points with the +-2 sigma noise band where variances are known."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(9, 8), layout="constrained")
+    fig = new_figure(9, 8)
     axs = fig.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": [3, 3, 1.4, 1.4]})
     ax_m, ax_p, ax_rm, ax_rp = axs
     full, data = result.full, result.data
@@ -64,7 +63,7 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
         ax_rm.legend(loc="upper right", fontsize=7)
     for ax in (ax_rm, ax_rp):
         ax.axhline(0.0, color="k", lw=0.6)
-    ax_m.set_xscale("log")
+    log_frequency_axis(ax_m)
     ax_m.set_ylabel("Magnitude (dB)")
     ax_p.set_ylabel("Phase (deg)")
     ax_rm.set_ylabel("res. (dB)")
@@ -75,4 +74,4 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     ax_m.legend(loc="best", fontsize=8)
     fig_title = title or f"{result.model.name or 'plant'}: {result.method} fit, {result.modes} mode(s)"
     fig.suptitle(fig_title, fontsize=10)
-    return fig
+    return fixed_margins(fig)

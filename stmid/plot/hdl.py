@@ -17,10 +17,10 @@ __all__ = ["plot_hdl_run"]
 def plot_hdl_run(run: HdlRun, *, lane: int = 0, title: str = "") -> Figure:
     """Log current with the true depassivations, setpoint and gain factors,
     and the command, against time (ms) for one lane."""
-    from matplotlib.figure import Figure
+    from .figure import fixed_margins, new_figure
 
     t_ms = run.t_s * 1e3
-    fig = Figure(figsize=(11, 7), layout="constrained")
+    fig = new_figure(11, 7)
     ax = fig.subplots(3, 1, sharex=True, height_ratios=[2, 1, 1])
     ax[0].plot(t_ms, run.y[:, lane], lw=0.6, color="0.25", label="y = ln V")
     ax[0].axhline(run.saturation_y, color="C1", ls=":", lw=1, label="pre-amplifier limit")
@@ -43,4 +43,4 @@ def plot_hdl_run(run: HdlRun, *, lane: int = 0, title: str = "") -> Figure:
         a.grid(True, alpha=0.3)
     s = run.settings
     fig.suptitle(title or f"Simulated HDL: {run.site_x_nm.size} sites at {s.lattice_nm:g} nm, {s.speed_nm_s:g} nm/s")
-    return fig
+    return fixed_margins(fig)

@@ -14,7 +14,7 @@ __all__ = ["plot_dither_estimate"]
 
 def plot_dither_estimate(est: DitherEstimate, *, title: str = "") -> Figure:
     """RY, RW, C~ (and the LBH if known) against time; the settling time shaded."""
-    from matplotlib.figure import Figure
+    from .figure import fixed_margins, new_figure
 
     panels = [
         (est.ry, "RY (ln units)"),
@@ -23,7 +23,7 @@ def plot_dither_estimate(est: DitherEstimate, *, title: str = "") -> Figure:
     ]
     if est.lbh_ev is not None:
         panels.append((est.lbh_ev, "LBH φ (eV)"))
-    fig = Figure(figsize=(9, 2.2 * len(panels) + 0.6), layout="constrained")
+    fig = new_figure(9, 2.2 * len(panels) + 0.6)
     axes = fig.subplots(len(panels), 1, sharex=True)
     t0 = est.t_s[0]
     for ax, (v, label) in zip(axes, panels):
@@ -34,4 +34,4 @@ def plot_dither_estimate(est: DitherEstimate, *, title: str = "") -> Figure:
     axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("Time (s)")
     fig.suptitle(title or f"Dither estimates ({est.method})")
-    return fig
+    return fixed_margins(fig)

@@ -4,7 +4,9 @@ Layout follows the seed: integrator gain ``ki`` on the horizontal axis (the
 stability and ringing curves bound the admissible region on the left, the
 bandwidth curve on the right) and the corner frequency ``wc`` vertically,
 both logarithmic. matplotlib is imported inside the functions and figures are
-built with ``matplotlib.figure.Figure`` (no pyplot state).
+built with ``matplotlib.figure.Figure`` (no pyplot state), laid out with fixed
+margins (:mod:`stmid.plot.figure`) that make room for the title and for the
+legend outside the axes, so that a save draws the figure once.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..pimap import KiCritCurve, PIMap
+from .figure import Margins, fixed_margins, new_figure
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -28,10 +31,20 @@ _COLORS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:
 def _new_axes(ax: Axes | None, size: tuple[float, float] = (10.0, 5.5)) -> tuple[Figure, Axes]:
     if ax is not None:
         return ax.figure, ax
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=size, layout="constrained")
+    fig = new_figure(*size)
     return fig, fig.add_subplot(1, 1, 1)
+
+
+def _place(fig: Figure, ax: Axes, *, legend_outside: bool) -> Figure:
+    """Fixed margins for a one-axes figure made here: the title's lines on top
+    and, for a legend right of the axes, its measured width on the right."""
+    title = ax.title
+    lines = title.get_text().count("\n") + 1 if title.get_text() else 0
+    top_in = 0.15 + 1.3 * lines * title.get_fontsize() / 72.0
+    right_in = 0.25
+    if legend_outside:
+        right_in += ax.get_legend().get_window_extent().width / fig.dpi + 0.1
+    return fixed_margins(fig, Margins(top_in=top_in, right_in=right_in))
 
 
 def _ki_limits(m: PIMap, indices: Sequence[int]) -> tuple[float, float]:
@@ -80,6 +93,7 @@ def plot_pi_map(
     -------
     matplotlib.figure.Figure
     """
+    own = ax is None
     fig, ax = _new_axes(ax)
     indices = list(range(len(m.maps))) if index is None else [index]
     lo_lim, hi_lim = _ki_limits(m, indices)
@@ -128,7 +142,7 @@ def plot_pi_map(
             f"{m.back_off:g} x ki_ring({m.tuning_db:g} dB); {m.controller.describe()}"
         )
     ax.set_title(title, fontsize=9)
-    return fig
+    return _place(fig, ax, legend_outside=True) if own else fig
 
 
 def plot_ki_crit(
@@ -148,6 +162,7 @@ def plot_ki_crit(
     stability
         Also draw ``ki_stab`` (marginal stability).
     """
+    own = ax is None
     fig, ax = _new_axes(ax, (6.0, 4.5))
     items = [curves] if isinstance(curves, KiCritCurve) else list(curves)
     for n, c in enumerate(items):
@@ -162,4 +177,4 @@ def plot_ki_crit(
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title("Critical integrator gain versus DC gain", fontsize=10)
-    return fig
+    return _place(fig, ax, legend_outside=False) if own else fig

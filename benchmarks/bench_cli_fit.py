@@ -1,0 +1,111 @@
+"""CPU cost of ``stmid fit data/pyadkin --out D`` by part (issue 13 goal 2).
+
+Runs the command in a fresh interpreter (so imports are paid as a user pays
+them) and splits its CPU seconds into: the fit itself (``fit_plant``), drawing
+the two figures (``plot_division``, ``plot_fit``), saving them
+(``Figure.savefig``: layout, rendering, PNG) and the rest (imports, reading,
+division, writing model.json / report.md / plant_frf.csv). Goal: the command
+<= 1.5 CPU-s in all, a figure save <= 0.3 CPU-s; the fit is measured apart
+because it is being rewritten separately.
+
+Run: ``python benchmarks/bench_cli_fit.py [--campaign data/pyadkin]
+[--compare OTHER_CHECKOUT]`` from the repository root; ``--compare`` runs the
+same measurement on another checkout of stmid (e.g. the commit before a
+change) in the same run and prints both.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+GOAL_TOTAL_CPU_S = 1.5
+GOAL_SAVE_CPU_S = 0.3
+
+# Executed in the child: wraps the parts with CPU timers, then runs the CLI.
+_CHILD = r"""
+import json, sys, time
+import matplotlib.figure
+import stmid.fit, stmid.plot.bode, stmid.plot.fit
+spent = {"fit_plant": 0.0, "draw": 0.0, "save": 0.0, "saves": 0}
+def timed(owner, name, key):
+    orig = getattr(owner, name)
+    def wrapper(*a, **k):
+        t0 = time.process_time()
+        try:
+            return orig(*a, **k)
+        finally:
+            spent[key] += time.process_time() - t0
+            if key == "save":
+                spent["saves"] += 1
+    setattr(owner, name, wrapper)
+timed(stmid.fit, "fit_plant", "fit_plant")
+timed(stmid.plot.bode, "plot_division", "draw")
+timed(stmid.plot.fit, "plot_fit", "draw")
+timed(matplotlib.figure.Figure, "savefig", "save")
+from stmid.cli import main
+with open(sys.argv[2], "w") as log, __import__("contextlib").redirect_stdout(log):
+    rc = main(["fit", sys.argv[1], "--out", sys.argv[3]])
+spent["total"] = time.process_time()
+spent["rc"] = rc
+print(json.dumps(spent))
+"""
+
+
+def measure(root: Path, campaign: str) -> dict[str, float]:
+    """Run the fit command with ``root``'s stmid; CPU seconds by part."""
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "PYTHONPATH": str(root), "MPLBACKEND": "Agg"}
+        out = subprocess.run(
+            [sys.executable, "-c", _CHILD, campaign, os.path.join(tmp, "stdout.txt"), os.path.join(tmp, "out")],
+            check=True, capture_output=True, text=True, env=env, cwd=tmp,  # cwd: no stray stmid on sys.path
+        )
+    res = json.loads(out.stdout.strip().splitlines()[-1])
+    if res["rc"] != 0:
+        raise SystemExit(f"stmid fit exited {res['rc']} with {root}")
+    return res
+
+
+def report(label: str, r: dict[str, float]) -> None:
+    rest = r["total"] - r["fit_plant"] - r["draw"] - r["save"]
+    print(f"{label}:")
+    print(f"  total CPU            {r['total']:6.2f} s")
+    print(f"  fit_plant            {r['fit_plant']:6.2f} s")
+    print(f"  draw 2 figures       {r['draw']:6.2f} s")
+    print(f"  save {r['saves']} figures       {r['save']:6.2f} s  ({r['save'] / max(r['saves'], 1):.3f} s per save)")
+    print(f"  imports, I/O, rest   {rest:6.2f} s")
+    print(f"  command without fit  {r['total'] - r['fit_plant']:6.2f} s")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--campaign", default="data/pyadkin")
+    ap.add_argument("--compare", type=Path, help="another stmid checkout to measure in the same run")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per checkout; the smallest total is shown")
+    args = ap.parse_args()
+    here = Path(__file__).resolve().parents[1]
+    campaign = str(Path(args.campaign).resolve())
+    roots = [("this checkout", here)] + ([("compared checkout", args.compare.resolve())] if args.compare else [])
+    results = {}
+    for label, root in roots:
+        results[label] = min((measure(root, campaign) for _ in range(args.repeat)), key=lambda r: r["total"])
+        report(f"{label} ({root})", results[label])
+    r = results["this checkout"]
+    per_save = r["save"] / max(r["saves"], 1)
+    print(f"goal: total <= {GOAL_TOTAL_CPU_S} CPU-s: {'met' if r['total'] <= GOAL_TOTAL_CPU_S else 'NOT met'} "
+          f"({r['total']:.2f}; without fit_plant {r['total'] - r['fit_plant']:.2f}); "
+          f"a save <= {GOAL_SAVE_CPU_S} CPU-s: {'met' if per_save <= GOAL_SAVE_CPU_S else 'NOT met'} ({per_save:.3f})")
+    if args.compare:
+        o = results["compared checkout"]
+        print(f"ratio compared/this: total {o['total'] / r['total']:.2f}x, "
+              f"without fit {(o['total'] - o['fit_plant']) / (r['total'] - r['fit_plant']):.2f}x, "
+              f"per save {o['save'] / max(o['saves'], 1) / per_save:.2f}x")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,133 @@
+"""Figures that are cheap to save: fixed margins instead of a layout engine.
+
+Why (issue 13 goal 2, profiled on ``stmid fit data/pyadkin``): with
+``layout="constrained"`` every ``savefig`` draws the figure twice (matplotlib
+draws once to run the layout engine, then again to render) and the engine asks
+every axis for its tight bounding box several times, generating all tick
+labels on each pass; that was 0.55-0.65 CPU-s for the 4-axes Bode figure,
+most of the cost of a save. A figure laid out once with margins in inches
+(:func:`fixed_margins`) is drawn once: 0.25-0.3 CPU-s for the same figure.
+Log-frequency axes (:func:`log_frequency_axis`) carry minor ticks at 2 and 5
+of each decade instead of at 2..9, which halves the tick objects matplotlib
+creates and draws; the minor grid stays readable.
+
+Every stmid figure is a ``matplotlib.figure.Figure`` (no pyplot state); the
+functions here import matplotlib lazily like the plot modules do.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import IO, TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = ["Margins", "new_figure", "fixed_margins", "log_frequency_axis", "save_figure"]
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Space around and between a figure's grid of axes, in inches.
+
+    The defaults suit axes with a y label and 4-5 character tick labels on
+    the left, an x label at the bottom, and rows that share their x axis
+    (inner x tick labels hidden). ``title_in`` is added above the axes when
+    the figure has a suptitle; ``hgap_in`` must hold the x tick labels and
+    titles of the inner rows when those are shown.
+    """
+
+    left_in: float = 0.85
+    right_in: float = 0.25
+    bottom_in: float = 0.6
+    top_in: float = 0.2
+    hgap_in: float = 0.15
+    wgap_in: float = 0.95
+    title_in: float = 0.35
+
+
+def new_figure(width_in: float, height_in: float) -> Figure:
+    """A ``Figure`` of the given size without a layout engine (see :func:`fixed_margins`)."""
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(width_in, height_in), layout=None)
+
+
+def fixed_margins(fig: Figure, margins: Margins = Margins()) -> Figure:
+    """Place the axes grid of ``fig`` with ``margins`` (inches); returns ``fig``.
+
+    Call it once the figure is drawn (it reads the suptitle and the grid's
+    rows and columns). Gaps are converted to matplotlib's ``hspace`` /
+    ``wspace``, which are fractions of the mean axes height / width:
+    for ``n`` rows in an available height ``H``, a gap ``g`` needs
+    ``hspace = g n / (H - g (n - 1))``.
+    """
+    w_in, h_in = fig.get_size_inches()
+    top_in = margins.top_in + (margins.title_in if fig.get_suptitle() else 0.0)
+    nrows, ncols = _grid_shape(fig)
+    avail_h = h_in - margins.bottom_in - top_in
+    avail_w = w_in - margins.left_in - margins.right_in
+    if avail_h <= 0 or avail_w <= 0:
+        raise ValueError(f"margins {margins} leave no room in a {w_in:g} x {h_in:g} in figure")
+    fig.subplots_adjust(
+        left=margins.left_in / w_in,
+        right=1.0 - margins.right_in / w_in,
+        bottom=margins.bottom_in / h_in,
+        top=1.0 - top_in / h_in,
+        hspace=_space(margins.hgap_in, nrows, avail_h),
+        wspace=_space(margins.wgap_in, ncols, avail_w),
+    )
+    return fig
+
+
+def _grid_shape(fig: Figure) -> tuple[int, int]:
+    """(rows, columns) of the grid the figure's subplots were placed on (1, 1 if none)."""
+    for ax in fig.axes:
+        spec = ax.get_subplotspec()
+        if spec is not None:
+            return spec.get_gridspec().get_geometry()
+    return 1, 1
+
+
+def _space(gap_in: float, n: int, avail_in: float) -> float:
+    """``hspace``/``wspace`` giving gaps of ``gap_in`` between ``n`` axes in ``avail_in``."""
+    if n <= 1:
+        return 0.0
+    return gap_in * n / (avail_in - gap_in * (n - 1))
+
+
+def log_frequency_axis(ax: Axes) -> None:
+    """Logarithmic x axis with minor ticks (and minor grid) at 2 and 5 of each decade."""
+    from matplotlib.ticker import LogLocator
+
+    ax.set_xscale("log")
+    ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
+
+
+def save_figure(
+    fig: Figure, target: str | os.PathLike[str] | IO[bytes], *, dpi: float = 110, format: str | None = None
+) -> None:
+    """Write ``fig`` with one draw.
+
+    A figure that still carries a layout engine (constrained or tight) has
+    the layout run once and the engine detached for the save (and attached
+    again afterwards), so that ``savefig`` does not draw the figure a second
+    time to run the engine; a figure from :func:`new_figure` is saved as it is.
+    """
+    engine = fig.get_layout_engine()
+    if engine is None:
+        fig.savefig(target, dpi=dpi, format=format)
+        return
+    screen_dpi = fig.dpi
+    fig.set_dpi(dpi)  # lay out at the saving resolution, as savefig's own pass does
+    try:
+        engine.execute(fig)
+    finally:
+        fig.set_dpi(screen_dpi)
+    fig.set_layout_engine(None)
+    try:
+        fig.savefig(target, dpi=dpi, format=format)
+    finally:
+        fig.set_layout_engine(engine)

@@ -1,0 +1,117 @@
+"""Fixed-margin figures and the one-draw save (stmid.plot.figure).
+
+Truths: the margins are set in inches, so the axes' positions in inches are
+known in closed form; a constrained-layout figure saved by ``save_figure``
+must give the same pixels as matplotlib's own ``savefig`` (which lays it
+out by drawing twice).
+"""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+matplotlib = pytest.importorskip("matplotlib")
+from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.image import imread  # noqa: E402
+
+from stmid.plot.figure import Margins, fixed_margins, log_frequency_axis, new_figure, save_figure  # noqa: E402
+
+
+def _extent_in(ax, fig):
+    """(left, bottom, right, top) of an axes in inches from the figure's lower left."""
+    w, h = fig.get_size_inches()
+    b = ax.get_position()
+    return b.x0 * w, b.y0 * h, b.x1 * w, b.y1 * h
+
+
+@pytest.mark.parametrize("suptitle", [False, True])
+def test_fixed_margins_place_axes_in_inches(suptitle):
+    m = Margins(left_in=0.9, right_in=0.3, bottom_in=0.6, top_in=0.25, hgap_in=0.4, wgap_in=1.1, title_in=0.35)
+    fig = new_figure(8.0, 6.0)
+    axs = fig.subplots(3, 2)
+    if suptitle:
+        fig.suptitle("title")
+    fixed_margins(fig, m)
+    top = 6.0 - m.top_in - (m.title_in if suptitle else 0.0)
+    row_h = (top - m.bottom_in - 2 * m.hgap_in) / 3
+    col_w = (8.0 - m.left_in - m.right_in - m.wgap_in) / 2
+    for r in range(3):
+        for c in range(2):
+            want = (
+                m.left_in + c * (col_w + m.wgap_in),
+                top - (r + 1) * row_h - r * m.hgap_in,
+                m.left_in + c * (col_w + m.wgap_in) + col_w,
+                top - r * (row_h + m.hgap_in),
+            )
+            np.testing.assert_allclose(_extent_in(axs[r, c], fig), want, rtol=0, atol=1e-12)
+
+
+def test_margins_that_leave_no_room_are_refused():
+    fig = new_figure(2.0, 2.0)
+    fig.subplots(1, 1)
+    with pytest.raises(ValueError, match="no room"):
+        fixed_margins(fig, Margins(left_in=1.5, right_in=0.6))
+
+
+def test_log_frequency_axis_minor_ticks_at_2_and_5():
+    fig = new_figure(4.0, 3.0)
+    ax = fig.subplots(1, 1)
+    log_frequency_axis(ax)
+    ax.set_xlim(10.0, 1e4)
+    minor = ax.xaxis.get_minorticklocs()
+    minor = minor[(minor >= 10.0) & (minor <= 1e4)]
+    np.testing.assert_allclose(minor, [20, 50, 200, 500, 2000, 5000], rtol=1e-12, atol=0)
+    assert ax.get_xscale() == "log"
+
+
+def _constrained_figure():
+    fig = Figure(figsize=(5, 4), layout="constrained")
+    ax = fig.subplots(2, 1)
+    for i, a in enumerate(ax):
+        a.plot(np.arange(10.0), np.arange(10.0) ** (i + 1))
+        a.set_ylabel(f"y{i} (long label)")
+    fig.suptitle("constrained")
+    return fig
+
+
+def test_save_figure_of_a_constrained_figure_matches_savefig():
+    ref, ours = io.BytesIO(), io.BytesIO()
+    _constrained_figure().savefig(ref, dpi=60, format="png")
+    fig = _constrained_figure()
+    engine = fig.get_layout_engine()
+    save_figure(fig, ours, dpi=60, format="png")
+    ref.seek(0)
+    ours.seek(0)
+    np.testing.assert_array_equal(imread(ours), imread(ref))
+    assert fig.get_layout_engine() is engine
+
+
+def _draws_during(save, fig):
+    """How many times ``fig`` is drawn while ``save(fig)`` runs."""
+    count = [0]
+    draw = fig.draw
+
+    def counting(renderer):
+        count[0] += 1
+        return draw(renderer)
+
+    fig.draw = counting
+    save(fig)
+    return count[0]
+
+
+def test_one_draw_per_save():
+    def plain(f):
+        f.savefig(io.BytesIO(), dpi=40, format="png")
+
+    def ours(f):
+        save_figure(f, io.BytesIO(), dpi=40, format="png")
+
+    assert _draws_during(plain, _constrained_figure()) == 2  # matplotlib lays out by drawing
+    assert _draws_during(ours, _constrained_figure()) == 1
+    fixed = new_figure(4.0, 3.0)
+    fixed.subplots(2, 1)
+    assert _draws_during(ours, fixed_margins(fixed)) == 1
