@@ -23,11 +23,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.ndimage
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import GridError, InputError
 from ..frd import FrequencyResponse
+from ..running import running_median
 
 __all__ = ["GuardResult", "g1_g2_guard", "repeated_points", "select_band"]
 
@@ -116,7 +116,7 @@ def g1_g2_guard(
     else:
         stat = np.abs(d) / np.maximum(np.abs(0.5 * (g1.h + g2.h)), 1e-300)
         thr = float(rel_tol)
-    smooth = scipy.ndimage.median_filter(stat, size=min(5, len(g1)), mode="nearest")
+    smooth = running_median(stat, min(5, len(g1)))
     f = g1.f_hz
     bad_low = (smooth > thr) & (f <= search_max_hz)
     if bad_low.any():

@@ -17,7 +17,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.stats
+
+# scipy.special, not scipy.stats: the same survival functions (scipy.stats.chi2.sf and
+# f.sf call chdtrc and fdtrc) without importing scipy.stats (0.3 CPU-s, issue 13 goal 1)
+import scipy.special
 
 __all__ = ["OrderStep", "improvement_p_value", "bic"]
 
@@ -70,11 +73,11 @@ def improvement_p_value(
     if dp <= 0:
         return 0.0
     if known_variance:
-        return float(scipy.stats.chi2.sf(drop, dp))
+        return float(scipy.special.chdtrc(dp, drop))  # chi-square survival function
     if dof_large <= 0 or chi2_large <= 0:
         return 0.0
     f_stat = (drop / dp) / (chi2_large / dof_large)
-    return float(scipy.stats.f.sf(f_stat, dp, dof_large))
+    return float(scipy.special.fdtrc(dp, dof_large, f_stat))  # F survival function
 
 
 def bic(chi2: float, n_params: int, n_obs: int, *, known_variance: bool) -> float:

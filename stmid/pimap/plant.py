@@ -26,12 +26,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-import scipy.ndimage
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
+from ..running import running_median
 from ..units import TWO_PI, mag_from_db
 
 __all__ = [
@@ -89,7 +89,7 @@ def _warn_unresolved_features(
     step = np.diff(phase_rad)
     if step.size < 3:
         return
-    trend = scipy.ndimage.median_filter(step, size=min(11, step.size), mode="nearest")
+    trend = running_median(step, min(11, step.size))
     excess = np.degrees(np.abs(step - trend))
     bad = excess > MAX_NEIGHBOUR_PHASE_STEP_DEG
     if phase_sd_rad is not None:
