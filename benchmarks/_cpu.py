@@ -11,14 +11,25 @@ import os
 import resource
 import subprocess
 import sys
-from collections.abc import Sequence
+import time
+from collections.abc import Callable, Sequence
 
-__all__ = ["child_cpu_s", "python_cmd"]
+__all__ = ["child_cpu_s", "cpu_min_s", "python_cmd"]
 
 
 def python_cmd(*args: str) -> list[str]:
     """``[python, *args]`` with this interpreter."""
     return [sys.executable, *args]
+
+
+def cpu_min_s(fun: Callable[[], object], repeat: int = 1) -> float:
+    """Smallest CPU seconds (this process) of ``repeat`` calls of ``fun``."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fun()
+        best = min(best, time.process_time() - t0)
+    return best
 
 
 def child_cpu_s(cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None) -> float:

@@ -155,6 +155,26 @@ class ControllerShape:
         h, ph = self._filter(w)
         return pi * h, np.angle(pi) + ph
 
+    def value(self, w_rad_s: ArrayLike, wc_rad_s: ArrayLike) -> NDArray[np.complex128]:
+        """``P`` alone (what :meth:`response` returns first, without the phase)."""
+        w = np.asarray(w_rad_s, dtype=float)
+        return self._pi(w, np.asarray(wc_rad_s, dtype=float)) * self._filter(w)[0]
+
+    def magnitude_range(
+        self, w_lo: NDArray[np.float64], w_hi: NDArray[np.float64], wc_rad_s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
+        """Smallest and largest ``|P|`` over ``[w_lo, w_hi]`` (below the Nyquist
+        frequency), or None with notches.
+
+        Without notches ``|P|`` falls with ``w``: ``|1/(j w) + 1/wc|^2 = 1/w^2 +
+        1/wc^2``; the digital integrators add ``(Ts/2 cot(w Ts/2))^2`` to a
+        constant, and the hold's ``sinc`` falls on ``(0, fs/2)``. So the extremes
+        are ``|P(w_hi)|`` and ``|P(w_lo)|``. A notch's modulus dips and rises.
+        """
+        if self.notches:
+            return None
+        return np.abs(self.value(w_hi, wc_rad_s)), np.abs(self.value(w_lo, wc_rad_s))
+
     def describe(self) -> str:
         """One-line description for reports and plot titles."""
         if self.analysis == "continuous":

@@ -44,7 +44,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..model import ResonantModel
 from ..units import TWO_PI
+from .bounds import model_magnitude_bounds
 from .controller import ControllerShape
 from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad, some
 
@@ -62,6 +64,14 @@ __all__ = [
 #: A crossing whose bracket spans a larger phase step (deg) is flagged as unresolved.
 MAX_PHASE_STEP_DEG = 45.0
 _BISECT_ITER = 60
+#: Width in log w (i.e. relative in w) at which the golden-section search of a
+#: ringing peak stops; the bisection of a crossing goes 1000 times narrower.
+#: Near the optimum the peak value varies with the square of the offset, and
+#: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
+#: exact to well below 1e-9 relative (issue 13 goal 5).
+_LOG_W_TOL = 1e-9
+#: Relative slack on the bounds of :func:`_may_set_minimum` (far above rounding).
+_BOUND_SLACK = 1e-9
 #: Cap on complex elements per chunk of the (n_wc, N) work arrays.
 _CHUNK = 1_500_000
 
@@ -116,18 +126,24 @@ def _lower_at(
     plant: PlantGrid, shape: ControllerShape, w: NDArray[np.float64], wc: NDArray[np.float64], gamma: float
 ) -> NDArray[np.float64]:
     """Lower end of the per-frequency threshold set at arbitrary ``w`` (models)."""
-    g, _ = plant.exact(w)
-    p, _ = shape.response(w, wc)
+    g = plant.exact_value(w)
+    p = shape.value(w, wc)
     lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma)
     return lower
 
 
-def _golden_min(fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = 60) -> NDArray[np.float64]:
-    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w)."""
+def _golden_min(
+    fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = 60, tol: float = _LOG_W_TOL
+) -> NDArray[np.float64]:
+    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w),
+    until every bracket is narrower than ``tol`` (at most ``iters`` steps);
+    returns the best point evaluated in the final bracket."""
     r = (math.sqrt(5.0) - 1.0) / 2.0
     c, d = b - r * (b - a), a + r * (b - a)
     fc, fd = fun(c), fun(d)
     for _ in range(iters):
+        if np.all(b - a <= tol):
+            break
         left = fc < fd  # minimum in [a, d]
         a, b = np.where(left, a, c), np.where(left, d, b)
         c_next = np.where(left, b - r * (b - a), d)
@@ -135,7 +151,9 @@ def _golden_min(fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int 
         f_new = fun(np.where(left, c_next, d_next))
         fc, fd = np.where(left, f_new, fd), np.where(left, fc, f_new)
         c, d = c_next, d_next
-    return 0.5 * (a + b)
+    # the better of the two interior points: an evaluated one, so that a minimum
+    # at the end of a threshold set (inf beyond it) is not lost to the midpoint
+    return np.where(fc <= fd, c, d)
 
 
 @dataclass(frozen=True)
@@ -178,7 +196,7 @@ def ringing_curve(
     fpk = np.full(wc_rad_s.shape, np.nan)
     for sl in _chunks(wc_rad_s.size, w.size):
         wc = wc_rad_s[sl]
-        p, _ = shape.response(w[None, :], wc[:, None])
+        p = shape.value(w[None, :], wc[:, None])
         cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
         lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma)
         rows = np.arange(lower.shape[0])
@@ -231,7 +249,7 @@ def bandwidth_curve(
     out = np.full(wc_rad_s.shape, np.nan)
     gamma = 1.0 / math.sqrt(2.0)
     for sl in _chunks(wc_rad_s.size, w.size):
-        p, _ = shape.response(w[None, :], wc_rad_s[sl, None])
+        p = shape.value(w[None, :], wc_rad_s[sl, None])
         cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
         lower, upper = threshold_sets(cp2, p * g[None, :], gamma)
         lo = lower.max(axis=1)
@@ -279,6 +297,8 @@ def _refine(
     a, b = np.log(w_lo), np.log(w_hi)
     fa = f(w_lo)
     for _ in range(_BISECT_ITER):
+        if np.all(b - a <= _LOG_W_TOL * 1e-3):
+            break
         mid = 0.5 * (a + b)
         fm = f(np.exp(mid))
         left = np.sign(fm) == np.sign(fa)
@@ -286,6 +306,32 @@ def _refine(
         fa = np.where(left, fm, fa)
         b = np.where(left, b, mid)
     return np.exp(0.5 * (a + b))
+
+
+def _may_set_minimum(
+    model: ResonantModel,
+    shape: ControllerShape,
+    wc: NDArray[np.float64],
+    rows: NDArray[np.intp],
+    w_lo: NDArray[np.float64],
+    w_hi: NDArray[np.float64],
+) -> NDArray[np.bool_]:
+    """Crossing brackets ``[w_lo, w_hi]`` of rows ``rows`` that can hold the
+    row's largest ``|G_lp|`` at a crossing (hence its ``ki_stab``).
+
+    A bracket whose upper bound of ``|G_lp|`` (:mod:`stmid.pimap.bounds`) is
+    below the largest lower bound among its row's brackets cannot: some
+    other crossing of that row certainly reaches more. With notches (no
+    bound on ``|P|``) every bracket is kept.
+    """
+    p_range = shape.magnitude_range(w_lo, w_hi, wc[rows])
+    if p_range is None:
+        return np.ones(rows.size, dtype=bool)
+    g_lo, g_hi = model_magnitude_bounds(model, w_lo, w_hi)
+    lower, upper = g_lo * p_range[0], g_hi * p_range[1]
+    best = np.zeros(wc.size)
+    np.maximum.at(best, rows, lower)
+    return upper * (1.0 + _BOUND_SLACK) >= best[rows]
 
 
 def stability_curve(
@@ -321,10 +367,13 @@ def stability_curve(
         if rows.size == 0:
             continue
         if plant.model is not None:
-            wx = _refine(plant, shape, wc[rows], w[cols], w[cols + 1], target)
-            gx, _ = plant.exact(wx)
-            px, _ = shape.response(wx, wc[rows])
-            mag = np.abs(gx * px)
+            mag = np.zeros(rows.size)
+            need = _may_set_minimum(plant.model, shape, wc, rows, w[cols], w[cols + 1])
+            wx = np.sqrt(w[cols] * w[cols + 1])  # reported only where refined
+            wx[need] = _refine(plant, shape, wc[rows[need]], w[cols[need]], w[cols[need] + 1], target[need])
+            gx = plant.exact_value(wx[need])
+            px = shape.value(wx[need], wc[rows[need]])
+            mag[need] = np.abs(gx * px)
         else:
             ph0, ph1 = phase[rows, cols], phase[rows, cols + 1]
             t = (target - ph0) / (ph1 - ph0)
@@ -332,7 +381,8 @@ def stability_curve(
             lm = np.log(glp[rows, cols]) + t * (np.log(glp[rows, cols + 1]) - np.log(glp[rows, cols]))
             wx = np.exp(lw[cols] + t * (lw[cols + 1] - lw[cols]))
             mag = np.exp(lm)
-        cand = 1.0 / mag
+        with np.errstate(divide="ignore"):
+            cand = 1.0 / mag  # inf for the crossings skipped as unable to set the minimum
         # Smallest candidate of each row: sort by (row, candidate), keep the first.
         order = np.lexsort((cand, rows))
         first = np.ones(order.size, dtype=bool)

@@ -240,10 +240,13 @@ class PlantGrid:
 
     def exact(self, w_rad_s: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
         """``(g, phase_rad)`` at arbitrary ``w_rad_s`` (models only)."""
+        return self.exact_value(w_rad_s), model_phase_rad(self.model, w_rad_s)
+
+    def exact_value(self, w_rad_s: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """``g`` at arbitrary ``w_rad_s`` (models only), without the phase."""
         if self.model is None:
             raise InputError("exact evaluation needs a model, this plant is measured data")
-        g = self.sign * self.model.evaluate_s(1j * w_rad_s)
-        return g, model_phase_rad(self.model, w_rad_s)
+        return self.sign * self.model.evaluate_s(1j * w_rad_s)
 
     def below(self, f_max_hz: float) -> PlantGrid:
         """The part of the grid strictly below ``f_max_hz``."""
