@@ -30,6 +30,7 @@ GOAL_SAVE_CPU_S = 0.3
 # Executed in the child: wraps the parts with CPU timers, then runs the CLI.
 _CHILD = r"""
 import json, sys, time
+import stmid.cli  # first, as the console script does (it sets the BLAS thread defaults)
 import matplotlib.figure
 import stmid.fit, stmid.plot.bode, stmid.plot.fit
 spent = {"fit_plant": 0.0, "draw": 0.0, "save": 0.0, "saves": 0}
@@ -48,7 +49,7 @@ timed(stmid.fit, "fit_plant", "fit_plant")
 timed(stmid.plot.bode, "plot_division", "draw")
 timed(stmid.plot.fit, "plot_fit", "draw")
 timed(matplotlib.figure.Figure, "savefig", "save")
-from stmid.cli import main
+main = stmid.cli.main
 with open(sys.argv[2], "w") as log, __import__("contextlib").redirect_stdout(log):
     rc = main(["fit", sys.argv[1], "--out", sys.argv[3]])
 spent["total"] = time.process_time()

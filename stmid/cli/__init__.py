@@ -12,11 +12,24 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
-from .. import __version__
-from ..errors import StmidError
+#: BLAS thread pools, set to one thread for the commands unless the user chose.
+#: stmid's linear algebra is small (matrices of a few to a few thousand rows by
+#: tens of columns): a multi-threaded OpenBLAS gains nothing there, and when the
+#: cores are busy its threads spin: measured on a shared 2-core machine, an 8x8
+#: scipy.linalg.expm took 8 ms of CPU instead of 0.02 ms and a 1000x40 lstsq
+#: 46 ms instead of 0.6 ms (issue 13). The variables are read when numpy and
+#: scipy load their BLAS, which the commands import later; a library user keeps
+#: whatever the process has.
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")
+for _name in BLAS_THREAD_VARIABLES:
+    os.environ.setdefault(_name, "1")
+
+from .. import __version__  # noqa: E402
+from ..errors import StmidError  # noqa: E402
 
 __all__ = ["main"]
 

@@ -6,9 +6,14 @@ scalar loops and compiled with numba: a run of a swept-sine point is a few
 thousand to a few hundred thousand samples of a small linear map, nine
 exponentials (the junction at the Gauss nodes of the interval) and the
 pre-amplifier filter, which is far below numpy's per-call overhead. Runs are
-independent (each starts from its own equilibrium), so they are spread over
-the available threads; the results do not depend on the number of threads
-or on how the runs are grouped.
+independent (each starts from its own equilibrium); the results do not depend
+on how they are grouped (:func:`assign_workers`).
+
+Compiled for one thread, once per user (issue 13 goal 6): the parallel
+(``prange``) build took 2.9 CPU-s to compile against 1.2 s serial, and on a
+machine shared by other jobs its threads add CPU time without making the
+command cheaper; the compiled code is cached in the user cache directory
+(:func:`stmid.cache.use_numba_cache`), so only the first run compiles.
 
 Sample ``i`` of a run (see :mod:`.loop`): the injection
 ``a env(i) sin(c i)`` (``c = 2 pi f Ts``, raised-cosine fade-in over the
@@ -42,18 +47,22 @@ from __future__ import annotations
 
 import math
 
-import numba
-import numpy as np
-from numpy.typing import NDArray
+from ..cache import use_numba_cache
 
-from .loop import StmLoop, _Stepper
+use_numba_cache()  # before numba compiles or loads: the cache lives in the user cache directory
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
+
+from .loop import StmLoop, _Stepper  # noqa: E402
 
 __all__ = ["run_jobs", "assign_workers", "N_LOCKIN_COLUMNS"]
 
 N_LOCKIN_COLUMNS = 14
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True)  # one signature: run_jobs passes every argument with a fixed dtype
 def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample reference in the tests
     m, nf, iw, w_r, a_pre, inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat, crash_limit,
     log_sp, v_set, lsb,
@@ -63,7 +72,8 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample re
 ):
     n_cols = m.shape[1]
     q1 = n_cols - nf
-    for wk in numba.prange(workers.shape[0]):
+    peak_limit = math.exp(crash_limit)
+    for wk in range(workers.shape[0]):
         f = np.empty(nf)
         out = np.empty(n_cols)
         for slot in range(workers.shape[1]):
@@ -77,6 +87,8 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample re
             nv = 0.0  # noise share of v
             o = offsets[j]
             n_total = offsets[j + 1] - o
+            b = 0
+            kb = 0
             for i in range(n_total):
                 env = 1.0
                 if ramp[j] > 1 and i < ramp[j]:
@@ -127,15 +139,21 @@ def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample re
                     acc_v += a * w_r[k]
                     cre += a * rows_re[j, k]
                     cim += a * rows_im[j, k]
-                pk = math.log(peak) if peak > 0.0 else -np.inf
-                if bad or not (pk <= crash_limit):
+                # ln(peak) <= crash_limit, compared as peak <= exp(crash_limit) (no log per sample)
+                if bad or not (peak <= peak_limit):
                     crash_at[j] = i
-                    crash_peak[j] = math.nan if bad else pk
+                    crash_peak[j] = math.nan if bad else (math.log(peak) if peak > 0.0 else -np.inf)
                     break
                 if i >= n_settle[j]:
-                    ii = i - n_settle[j]
-                    b = woff[j] + ii // nb[j]
-                    kb = boff[j] + ii % nb[j]
+                    # window b, sample kb of its basis: counters instead of a division per sample
+                    if i == n_settle[j]:
+                        b = woff[j]
+                        kb = boff[j]
+                    elif kb == boff[j] + nb[j] - 1:
+                        b += 1
+                        kb = boff[j]
+                    else:
+                        kb += 1
                     pc = plain[kb, 0]
                     ps = plain[kb, 1]
                     acc[b, 0] += y * pc
@@ -217,7 +235,7 @@ def run_jobs(
     acc = np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS))
     crash_at = np.full(n_jobs, -1, dtype=np.int64)
     crash_peak = np.zeros(n_jobs)
-    workers = assign_workers(np.diff(offsets), numba.get_num_threads())
+    workers = assign_workers(np.diff(offsets), 1)
     rows = runs["rows"]
     _run_jobs(
         np.ascontiguousarray(st.m), int(st.nf), int(st.iw), np.ascontiguousarray(st.w_r),

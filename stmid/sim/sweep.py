@@ -17,9 +17,8 @@ unbiased per-window noise power ``n var`` (the plain estimate
 Every point starts from the loop's equilibrium at its own place on the
 experiment's timeline (drift included) with its own noise stream seeded by
 ``(seed, point)``: results do not depend on how the points are executed.
-For speed the runs are stepped by the compiled engine of :mod:`.kernel`, in
-parallel over the available threads (longest first onto the least loaded
-thread); the experiment's physical duration is the sum of the points'
+For speed the runs are stepped by the compiled engine of :mod:`.kernel`
+(one thread: see there); the experiment's physical duration is the sum of the points'
 durations, as on the instrument.
 """
 
@@ -33,7 +32,6 @@ from fractions import Fraction
 from typing import Literal
 
 import numpy as np
-import scipy.signal
 from numpy.typing import NDArray
 
 from ..errors import InputError, TipCrash
@@ -299,6 +297,8 @@ def _lockins(loop: StmLoop, job: Job, d: _JobData) -> NDArray[np.float64]:
     plain, trend = _bases(loop, job)
     v_set = loop._engine["v_set"]
     v_rel = np.maximum(d.v, loop.adc.lsb_v) / v_set
+    import scipy.signal  # the reference path only: the engine filters the noise as it steps
+
     noise_v = scipy.signal.lfilter([0.0, 1.0], [1.0, -loop._engine["a_pre"]], d.noise)
     cols = [
         (d.y, plain), (d.w, trend), (np.log(v_rel), plain), (v_rel, plain), (noise_v / v_set, plain),

@@ -1,0 +1,73 @@
+"""``stmid simulate`` as a command: x real time, warm and cold (issue 13 goal 6).
+
+For each reference scanner's default campaign, runs ``stmid simulate
+--scanner NAME --out DIR`` in a fresh interpreter twice with a new, empty
+numba cache directory (``NUMBA_CACHE_DIR``): the first run compiles the
+engine (cold), the second loads it from the cache (warm). Prints the
+experiment's physical duration (what the command reports), the CPU seconds
+of each whole command (imports, compilation or cache load, simulation,
+writing the four files) and their ratios, x real time. Goals: >= 100x warm,
+>= 40x cold. CPU seconds, not wall time, because the machine is shared; the
+command's own line reports wall time, which is printed for reference.
+
+Run: ``python benchmarks/bench_simulate.py [--scanners lyding pyadkin omicron]
+[--root OTHER_CHECKOUT]``; ``--root`` measures another checkout of stmid (e.g.
+the commit before a change) the same way.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import resource
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+GOAL_WARM = 100.0
+GOAL_COLD = 40.0
+_LINE = re.compile(r"simulated ([0-9.]+) s of experiment in ([0-9.]+) s")
+
+
+def run_command(scanner: str, out_dir: str, cache_dir: str, root: str) -> tuple[float, float, float]:
+    """(physical s, command CPU s, simulation wall s as the command reports it) with ``root``'s stmid."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": cache_dir, "PYTHONPATH": root}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    done = subprocess.run(
+        [sys.executable, "-m", "stmid", "simulate", "--scanner", scanner, "--out", out_dir],
+        check=True, capture_output=True, text=True, env=env, cwd=os.path.dirname(out_dir),
+    )
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    m = _LINE.search(done.stdout)
+    if m is None:
+        raise SystemExit(f"unexpected output of stmid simulate: {done.stdout!r}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return float(m.group(1)), cpu, float(m.group(2))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scanners", nargs="+", default=["lyding", "pyadkin", "omicron"])
+    ap.add_argument("--root", default=str(Path(__file__).resolve().parents[1]),
+                    help="the stmid checkout to run (default: this one), e.g. an older commit for before/after")
+    args = ap.parse_args()
+    print(f"stmid from {args.root}")
+    print(f"{'scanner':<9}{'physical s':>11}{'cold CPU s':>11}{'x real':>8}{'warm CPU s':>11}{'x real':>8}"
+          f"{'(wall in cmd)':>15}")
+    worst_cold = worst_warm = float("inf")
+    for name in args.scanners:
+        with tempfile.TemporaryDirectory() as tmp:
+            cache = os.path.join(tmp, "numba-cache")
+            phys, cold, _ = run_command(name, os.path.join(tmp, "cold"), cache, args.root)
+            _, warm, wall = run_command(name, os.path.join(tmp, "warm"), cache, args.root)
+        worst_cold, worst_warm = min(worst_cold, phys / cold), min(worst_warm, phys / warm)
+        print(f"{name:<9}{phys:>11.1f}{cold:>11.2f}{phys / cold:>8.0f}{warm:>11.2f}{phys / warm:>8.0f}"
+              f"{phys / wall:>14.0f}x")
+    print(f"slowest: warm {worst_warm:.0f}x (goal >= {GOAL_WARM:.0f}): {'met' if worst_warm >= GOAL_WARM else 'NOT met'}; "
+          f"cold {worst_cold:.0f}x (goal >= {GOAL_COLD:.0f}): {'met' if worst_cold >= GOAL_COLD else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()

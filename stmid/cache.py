@@ -1,0 +1,46 @@
+"""Where stmid keeps files it can rebuild: the user cache directory.
+
+The compiled simulator kernels (numba ``cache=True``) are cached there rather
+than next to the sources, which may be read-only (a system install) or shared
+by several checkouts; a cold start then compiles once per user and version
+(issue 13 goal 6). The location follows the platform's convention, as
+platformdirs' ``user_cache_dir`` does: ``$XDG_CACHE_HOME/stmid`` or
+``~/.cache/stmid`` on Linux, ``~/Library/Caches/stmid`` on macOS,
+``%LOCALAPPDATA%\\stmid\\Cache`` on Windows.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+__all__ = ["user_cache_dir", "use_numba_cache"]
+
+
+def user_cache_dir() -> Path:
+    """The per-user cache directory of stmid (not created here)."""
+    if sys.platform == "win32":
+        base = os.environ.get("LOCALAPPDATA") or str(Path.home() / "AppData" / "Local")
+        return Path(base) / "stmid" / "Cache"
+    if sys.platform == "darwin":
+        return Path.home() / "Library" / "Caches" / "stmid"
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "stmid"
+
+
+def use_numba_cache() -> str:
+    """Point numba's on-disk cache at ``user_cache_dir()/numba`` unless the user
+    chose one (``NUMBA_CACHE_DIR``); returns the directory in use.
+
+    Call before the first ``@numba.njit(cache=True)`` decoration: numba reads
+    ``NUMBA_CACHE_DIR`` when it is imported and the directory when a cached
+    function is decorated, so an already imported numba is updated too.
+    """
+    chosen = os.environ.get("NUMBA_CACHE_DIR")
+    if not chosen:
+        chosen = str(user_cache_dir() / "numba")
+        os.environ["NUMBA_CACHE_DIR"] = chosen
+    numba_config = sys.modules.get("numba.core.config")
+    if numba_config is not None and not getattr(numba_config, "CACHE_DIR", ""):
+        numba_config.CACHE_DIR = chosen
+    return chosen

@@ -1,0 +1,55 @@
+"""Where the compiled simulator is cached, and the commands' BLAS thread defaults.
+
+Truth: the environment and numba's own configuration in a fresh interpreter.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+
+def _probe(code: str, env_changes: dict[str, str | None]) -> dict:
+    env = dict(os.environ)
+    for k, v in env_changes.items():
+        if v is None:
+            env.pop(k, None)
+        else:
+            env[k] = v
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True, env=env)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+_NUMBA = "import json, stmid.sim.kernel, numba; print(json.dumps({'dir': numba.config.CACHE_DIR}))"
+
+
+@pytest.mark.skipif(sys.platform in ("win32", "darwin"), reason="XDG layout is the Linux convention")
+def test_kernel_cache_defaults_to_the_user_cache_directory(tmp_path):
+    got = _probe(_NUMBA, {"NUMBA_CACHE_DIR": None, "XDG_CACHE_HOME": str(tmp_path)})
+    assert Path(got["dir"]) == tmp_path / "stmid" / "numba"
+
+
+def test_a_chosen_numba_cache_directory_is_kept(tmp_path):
+    got = _probe(_NUMBA, {"NUMBA_CACHE_DIR": str(tmp_path / "mine")})
+    assert Path(got["dir"]) == tmp_path / "mine"
+
+
+def test_numba_imported_first_is_pointed_at_the_cache_too(tmp_path):
+    code = "import numba\n" + _NUMBA
+    got = _probe(code, {"NUMBA_CACHE_DIR": None, "XDG_CACHE_HOME": str(tmp_path)})
+    if sys.platform not in ("win32", "darwin"):
+        assert Path(got["dir"]) == tmp_path / "stmid" / "numba"
+
+
+def test_commands_default_blas_to_one_thread_and_keep_a_user_choice():
+    code = ("import json, os, stmid.cli; "
+            "print(json.dumps({k: os.environ.get(k) for k in stmid.cli.BLAS_THREAD_VARIABLES}))")
+    unset = {k: None for k in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")}
+    assert _probe(code, unset) == {k: "1" for k in unset}
+    got = _probe(code, {**unset, "OPENBLAS_NUM_THREADS": "3"})
+    assert got["OPENBLAS_NUM_THREADS"] == "3" and got["MKL_NUM_THREADS"] == "1"
