@@ -1,0 +1,92 @@
+"""CPU cost of ``stmid pimap MODEL --out PNG --json JSON`` by part (issue 13 goal 5).
+
+Runs the command in a fresh interpreter on the Pyadkin truth model of
+``data/pyadkin`` (161 corner frequencies, the command's default) and splits its
+CPU seconds into the map (``pi_map``), drawing (``plot_pi_map``), saving the
+figure (``Figure.savefig``) and the rest (imports, reading, JSON, summary).
+
+Run: ``python benchmarks/bench_cli_pimap.py [--model data/pyadkin/truth_model.json]
+[--compare OTHER_CHECKOUT] [--extra ARGS...]`` from the repository root;
+``--compare`` measures another checkout of stmid (e.g. the commit before a
+change) the same way in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+# Executed in the child: wraps the parts with CPU timers, then runs the CLI.
+_CHILD = r"""
+import contextlib, json, sys, time
+import stmid.cli  # first, as the console script does
+import matplotlib.figure
+import stmid.pimap, stmid.plot.pimap
+spent = {"pi_map": 0.0, "draw": 0.0, "save": 0.0}
+def timed(owner, name, key):
+    orig = getattr(owner, name)
+    def wrapper(*a, **k):
+        t0 = time.process_time()
+        try:
+            return orig(*a, **k)
+        finally:
+            spent[key] += time.process_time() - t0
+    setattr(owner, name, wrapper)
+timed(stmid.pimap, "pi_map", "pi_map")
+timed(stmid.plot.pimap, "plot_pi_map", "draw")
+timed(matplotlib.figure.Figure, "savefig", "save")
+args = json.loads(sys.argv[1])
+with open(sys.argv[2], "w") as log, contextlib.redirect_stdout(log):
+    spent["rc"] = stmid.cli.main(args)
+spent["total"] = time.process_time()
+print(json.dumps(spent))
+"""
+
+
+def measure(root: Path, model: str, extra: list[str]) -> dict[str, float]:
+    """Run the pimap command with ``root``'s stmid; CPU seconds by part."""
+    with tempfile.TemporaryDirectory() as tmp:
+        argv = ["pimap", model, "--out", os.path.join(tmp, "pimap.png"), "--json", os.path.join(tmp, "pimap.json"), *extra]
+        env = {**os.environ, "PYTHONPATH": str(root), "MPLBACKEND": "Agg"}
+        out = subprocess.run(
+            [sys.executable, "-c", _CHILD, json.dumps(argv), os.path.join(tmp, "stdout.txt")],
+            check=True, capture_output=True, text=True, env=env, cwd=tmp,
+        )
+    res = json.loads(out.stdout.strip().splitlines()[-1])
+    if res["rc"] != 0:
+        raise SystemExit(f"stmid pimap exited {res['rc']} with {root}")
+    return res
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", default="data/pyadkin/truth_model.json")
+    ap.add_argument("--compare", type=Path, help="another stmid checkout to measure in the same run")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per checkout; the smallest total is shown")
+    ap.add_argument("--extra", nargs=argparse.REMAINDER, default=[], help="more pimap arguments")
+    args = ap.parse_args()
+    here = Path(__file__).resolve().parents[1]
+    model = str(Path(args.model).resolve())
+    roots = [("this checkout", here)] + ([("compared checkout", args.compare.resolve())] if args.compare else [])
+    totals = {}
+    for label, root in roots:
+        r = min((measure(root, model, args.extra) for _ in range(args.repeat)), key=lambda x: x["total"])
+        totals[label] = r["total"]
+        rest = r["total"] - r["pi_map"] - r["draw"] - r["save"]
+        print(f"{label} ({root}):")
+        print(f"  total CPU            {r['total']:6.2f} s")
+        print(f"  pi_map               {r['pi_map']:6.2f} s")
+        print(f"  draw                 {r['draw']:6.2f} s")
+        print(f"  save the figure      {r['save']:6.2f} s")
+        print(f"  imports, I/O, rest   {rest:6.2f} s")
+    if args.compare:
+        print(f"ratio compared/this: {totals['compared checkout'] / totals['this checkout']:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
