@@ -70,6 +70,10 @@ _BISECT_ITER = 60
 #: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
 #: exact to well below 1e-9 relative (issue 13 goal 5).
 _LOG_W_TOL = 1e-9
+#: Phase error (rad) at which a crossing counts as located: with the phase
+#: turning by at least ~0.1 rad per unit of log w at a crossing, w is then exact
+#: to ~1e-12 relative.
+_PHASE_TOL_RAD = 1e-13
 #: Relative slack on the bounds of :func:`_may_set_minimum` (far above rounding).
 _BOUND_SLACK = 1e-9
 #: Cap on complex elements per chunk of the (n_wc, N) work arrays.
@@ -286,26 +290,43 @@ def _refine(
     w_hi: NDArray[np.float64],
     target: NDArray[np.float64],
 ) -> NDArray[np.float64]:
-    """Bisection in log w on the exact model phase; returns the crossing w."""
+    """Crossing w in each bracket ``[w_lo, w_hi]`` of the exact model phase.
+
+    Regula falsi in log w with the Illinois modification (the kept end's
+    function value is halved when the same end is kept twice), which keeps
+    the bracket and converges superlinearly: about 8 evaluations instead of
+    bisection's 40 for the same width. A step that is not strictly inside
+    the bracket is replaced by the midpoint. Returns the end of the final
+    bracket with the smaller phase error.
+    """
     model = plant.model
     assert model is not None
 
-    def f(w: NDArray[np.float64]) -> NDArray[np.float64]:
+    def f(lw: NDArray[np.float64]) -> NDArray[np.float64]:
+        w = np.exp(lw)
         _, php = shape.response(w, wc)
         return model_phase_rad(model, w) + php - target
 
     a, b = np.log(w_lo), np.log(w_hi)
-    fa = f(w_lo)
+    fa, fb = f(a), f(b)  # of opposite signs (or zero): the phase crosses the target in between
+    ga, gb = fa.copy(), fb.copy()  # true values (fa, fb get halved)
+    kept = np.zeros(a.shape, dtype=np.int8)  # +1: a moved last time, -1: b moved
     for _ in range(_BISECT_ITER):
-        if np.all(b - a <= _LOG_W_TOL * 1e-3):
+        active = (b - a > _LOG_W_TOL * 1e-3) & (np.minimum(np.abs(ga), np.abs(gb)) > _PHASE_TOL_RAD)
+        if not active.any():
             break
-        mid = 0.5 * (a + b)
-        fm = f(np.exp(mid))
-        left = np.sign(fm) == np.sign(fa)
-        a = np.where(left, mid, a)
-        fa = np.where(left, fm, fa)
-        b = np.where(left, b, mid)
-    return np.exp(0.5 * (a + b))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = (a * fb - b * fa) / (fb - fa)
+        x = np.where((x > a) & (x < b), x, 0.5 * (a + b))
+        fx = f(x)
+        move_a = active & (np.sign(fx) == np.sign(ga))  # root in [x, b]
+        move_b = active & ~move_a
+        fb = np.where(move_a & (kept == 1), 0.5 * fb, fb)
+        fa = np.where(move_b & (kept == -1), 0.5 * fa, fa)
+        a, fa, ga = np.where(move_a, x, a), np.where(move_a, fx, fa), np.where(move_a, fx, ga)
+        b, fb, gb = np.where(move_b, x, b), np.where(move_b, fx, fb), np.where(move_b, fx, gb)
+        kept = np.where(move_a, 1, np.where(move_b, -1, kept)).astype(np.int8)
+    return np.exp(np.where(np.abs(ga) <= np.abs(gb), a, b))
 
 
 def _may_set_minimum(
