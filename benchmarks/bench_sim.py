@@ -41,7 +41,7 @@ def main() -> None:
     tiny = SweepPlan(default_plan(loop).bands[-1:], 2)
     run_sweep(loop, tiny, seed=0)
     print(f"engine load/compile and a {len(tiny.bands[0].frequencies_hz())}-point warm-up: "
-          f"{time.perf_counter() - t0:.1f} s (numba {numba.__version__}, {numba.get_num_threads()} threads)")
+          f"{time.perf_counter() - t0:.1f} s (numba {numba.__version__}, one thread)")
     print()
     print("default campaigns (r and u sweeps, 8 averages)")
     print(f"{'scanner':<9} {'points':>6} {'physical s':>11} {'wall s':>8} {'phys/wall':>10} {'Msamples/s':>11}")
