@@ -30,8 +30,10 @@ Threshold sets
     ``min 1/|G_lp(jw_k)|`` over every crossing ``w_k`` of the unwrapped loop
     phase through ``-180 deg (mod 360)``; crossings are located between grid
     points by linear interpolation of phase and log-magnitude in log-frequency
-    (measured data) or refined to machine precision by bisection on the exact
-    model phase (models). Missing when the phase never reaches -180 deg.
+    (measured data) or, for models, located on the exact model phase (regula
+    falsi, to ~1e-12 in w); a model's crossings whose bound on ``|G_lp|``
+    (:mod:`stmid.pimap.bounds`) shows they cannot give the minimum are not
+    located at all. Missing when the phase never reaches -180 deg.
 """
 
 from __future__ import annotations
@@ -63,16 +65,18 @@ __all__ = [
 
 #: A crossing whose bracket spans a larger phase step (deg) is flagged as unresolved.
 MAX_PHASE_STEP_DEG = 45.0
-_BISECT_ITER = 60
+#: Most steps of a crossing or peak search (each stops earlier at its tolerance).
+_MAX_ITER = 60
 #: Width in log w (i.e. relative in w) at which the golden-section search of a
-#: ringing peak stops; the bisection of a crossing goes 1000 times narrower.
+#: ringing peak stops; a crossing's bracket may go 1000 times narrower.
 #: Near the optimum the peak value varies with the square of the offset, and
 #: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
 #: exact to well below 1e-9 relative (issue 13 goal 5).
 _LOG_W_TOL = 1e-9
 #: Phase error (rad) at which a crossing counts as located: with the phase
 #: turning by at least ~0.1 rad per unit of log w at a crossing, w is then exact
-#: to ~1e-12 relative.
+#: to ~1e-12 relative (where rounding of a large phase prevents it, the bracket
+#: width decides).
 _PHASE_TOL_RAD = 1e-13
 #: Relative slack on the bounds of :func:`_may_set_minimum` (far above rounding).
 _BOUND_SLACK = 1e-9
@@ -137,7 +141,7 @@ def _lower_at(
 
 
 def _golden_min(
-    fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = 60, tol: float = _LOG_W_TOL
+    fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = _MAX_ITER, tol: float = _LOG_W_TOL
 ) -> NDArray[np.float64]:
     """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w),
     until every bracket is narrower than ``tol`` (at most ``iters`` steps);
@@ -311,7 +315,7 @@ def _refine(
     fa, fb = f(a), f(b)  # of opposite signs (or zero): the phase crosses the target in between
     ga, gb = fa.copy(), fb.copy()  # true values (fa, fb get halved)
     kept = np.zeros(a.shape, dtype=np.int8)  # +1: a moved last time, -1: b moved
-    for _ in range(_BISECT_ITER):
+    for _ in range(_MAX_ITER):
         active = (b - a > _LOG_W_TOL * 1e-3) & (np.minimum(np.abs(ga), np.abs(gb)) > _PHASE_TOL_RAD)
         if not active.any():
             break
