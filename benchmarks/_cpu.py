@@ -7,7 +7,6 @@ as a command.
 
 from __future__ import annotations
 
-import os
 import resource
 import subprocess
 import sys
@@ -32,13 +31,16 @@ def cpu_min_s(fun: Callable[[], object], repeat: int = 1) -> float:
     return best
 
 
-def child_cpu_s(cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None) -> float:
-    """Smallest user + system CPU seconds of ``repeat`` runs of ``cmd`` (which must exit 0)."""
+def child_cpu_s(
+    cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None, cwd: str | None = None
+) -> float:
+    """Smallest user + system CPU seconds of ``repeat`` runs of ``cmd`` (which must exit 0),
+    in the environment ``env`` (default: this process's)."""
     best = float("inf")
-    run_env = None if env is None else {**os.environ, **env}
+    run_env = env
     for _ in range(repeat):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=run_env)
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=run_env, cwd=cwd)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         best = min(best, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
     return best
