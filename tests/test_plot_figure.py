@@ -115,3 +115,67 @@ def test_one_draw_per_save():
     fixed = new_figure(4.0, 3.0)
     fixed.subplots(2, 1)
     assert _draws_during(ours, fixed_margins(fixed)) == 1
+
+
+def _inside_figure(fig):
+    """Every text and legend of ``fig`` drawn inside the canvas, and no two axes
+    (their tick labels and titles included) overlapping: extents from a real
+    Agg render."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    r = canvas.get_renderer()
+    w, h = canvas.get_width_height()
+    boxes = [ax.get_tightbbox(r) for ax in fig.axes]
+    texts = [t for t in fig.texts if t.get_text()] + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+    for bb in boxes + [t.get_window_extent(r) for t in texts]:
+        assert bb.x0 >= -0.5 and bb.y0 >= -0.5 and bb.x1 <= w + 0.5 and bb.y1 <= h + 0.5, (bb, w, h)
+    for i in range(len(fig.axes)):
+        for j in range(i + 1, len(fig.axes)):
+            # tight boxes of neighbours may touch at the shared edge, not overlap
+            ov = min(boxes[i].x1, boxes[j].x1) - max(boxes[i].x0, boxes[j].x0)
+            ov_y = min(boxes[i].y1, boxes[j].y1) - max(boxes[i].y0, boxes[j].y0)
+            assert ov <= 1.0 or ov_y <= 1.0, (i, j, boxes[i], boxes[j])
+
+
+def test_stmid_figures_fit_their_canvas():
+    # the fixed margins of the Bode, fit-style and PI-map figures leave room for
+    # every label, title and outside legend (truth: the rendered extents)
+    from stmid.pimap import ki_crit_vs_dc_gain, pi_map, wc_grid
+    from stmid.plot.bode import BODE_MARGINS, bode_axes, plot_bode
+    from stmid.plot.pimap import plot_ki_crit, plot_pi_map
+    from stmid.reference import pyadkin
+
+    model = pyadkin()
+    fr = model.response(np.geomspace(10.0, 2e4, 300))
+    fig = new_figure(12, 7)
+    for col in range(2):
+        axes = bode_axes(fig, col, 2)
+        plot_bode(axes, fr, label="G")
+        axes[0].set_title("a title")
+        axes[0].legend()
+    fig.suptitle("a suptitle")
+    _inside_figure(fixed_margins(fig, BODE_MARGINS))
+    m = pi_map(model, wc_rad_s=wc_grid(1e3, 1e6, 15), dc_gain_db=[53.1, 56.9, 59.1])
+    _inside_figure(plot_pi_map(m))
+    _inside_figure(plot_pi_map(m, index=1, mark=(1.0, 1e4)))
+    _inside_figure(plot_ki_crit(ki_crit_vs_dc_gain(model, wc_rad_s=1e4, dc_gain_db=np.linspace(50, 60, 4))))
+
+
+def test_division_figure_fits_its_canvas():
+    from pathlib import Path
+
+    from stmid.io.campaign import load_campaign
+    from stmid.plot.bode import plot_division
+
+    camp = load_campaign(Path(__file__).resolve().parents[1] / "data" / "pyadkin")
+    _inside_figure(plot_division(camp.plant(), camp.controller(), title="Joint input-output division: data/pyadkin"))
+
+
+def test_the_canvas_check_sees_clipped_labels():
+    fig = new_figure(4.0, 3.0)
+    ax = fig.subplots(1, 1)
+    ax.set_ylabel("a label that needs room")
+    with pytest.raises(AssertionError):
+        _inside_figure(fixed_margins(fig, Margins(left_in=0.05)))
