@@ -85,8 +85,8 @@ _CHUNK = 1_500_000
 
 
 def threshold_sets(
-    cp2: NDArray[np.float64], glp: NDArray[np.complex128], gamma: float
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    cp2: NDArray[np.float64], glp: NDArray[np.complex128], gamma: float, *, with_upper: bool = True
+) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
     """Per-frequency sets ``{ki > 0 : |G_img| > gamma}`` as ``(lower, upper)``.
 
     Parameters
@@ -97,31 +97,56 @@ def threshold_sets(
         ``G_lp(jw) = P G``, same shape.
     gamma
         Threshold on ``|G_img|`` (linear, > 0).
+    with_upper
+        Also return the upper ends (the ringing curve needs only the lower).
 
     Returns
     -------
     lower, upper
         The set is the open interval ``(lower, upper)``; ``upper = inf`` when
         unbounded; ``lower = inf`` and ``upper = -inf`` when the set is empty.
+        ``upper`` is None without ``with_upper``.
+
+    Notes
+    -----
+    Written with in-place array operations (the (n_wc, N) arrays of a map
+    are large): the arithmetic, and so every value, is that of the module
+    docstring's quadratic, ``A = |C P|^2 - gamma^2 |G_lp|^2``,
+    ``B = -2 gamma^2 Re G_lp``, roots from ``q = -(B + sign(B) sqrt(B^2 + 4 A gamma^2)) / 2``.
     """
     g2 = gamma * gamma
-    a = cp2 - g2 * (glp.real**2 + glp.imag**2)
-    b = -2.0 * g2 * glp.real
-    disc = b * b + 4.0 * a * g2
-    ok = (a > 0) | ((b > 0) & (disc >= 0))
+    re, im = glp.real, glp.imag
+    a = re * re
+    a += im * im
+    a *= g2
+    np.subtract(cp2, a, out=a)  # A
+    b = re * (-2.0 * g2)  # B
+    disc = b * b
+    t = 4.0 * a
+    t *= g2
+    disc += t
+    ok = a > 0
+    ok |= (b > 0) & (disc >= 0)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        sq = np.sqrt(np.maximum(disc, 0.0))
-        q = -0.5 * (b + np.copysign(sq, b))
-        ra = -g2 / q
-        rb = q / a
-        lo_open = np.where(a > 0, np.maximum(ra, rb), np.minimum(ra, rb))
-        hi_b = np.where(a > 0, np.inf, np.maximum(ra, rb))
-    lower = np.where(ok, lo_open, np.inf)
-    upper = np.where(ok, hi_b, -np.inf)
+        np.maximum(disc, 0.0, out=t)
+        np.sqrt(t, out=t)  # sqrt of the discriminant
+        q = np.copysign(t, b, out=t)
+        q += b
+        q *= -0.5
+        ra = np.divide(-g2, q)
+        rb = np.divide(q, a, out=q)
+        pos = a > 0
+        lower = np.where(pos, np.maximum(ra, rb), np.minimum(ra, rb))
+        upper = np.where(pos, np.inf, np.maximum(ra, rb)) if with_upper else None
+    np.copyto(lower, np.inf, where=~ok)
+    if upper is not None:
+        np.copyto(upper, -np.inf, where=~ok)
     # A == 0 exactly: linear, ki > gamma^2 / B (ra), unbounded above.
     lin = ok & (a == 0)
-    upper = np.where(lin, np.inf, upper)
-    lower = np.where(lin, ra, lower)
+    if lin.any():
+        lower[lin] = ra[lin]
+        if upper is not None:
+            upper[lin] = np.inf
     return lower, upper
 
 
@@ -136,7 +161,7 @@ def _lower_at(
     """Lower end of the per-frequency threshold set at arbitrary ``w`` (models)."""
     g = plant.exact_value(w)
     p = shape.value(w, wc)
-    lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma)
+    lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma, with_upper=False)
     return lower
 
 
@@ -206,7 +231,7 @@ def ringing_curve(
         wc = wc_rad_s[sl]
         p = shape.value(w[None, :], wc[:, None])
         cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
-        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma)
+        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma, with_upper=False)
         rows = np.arange(lower.shape[0])
         k = np.argmin(lower, axis=1)
         best = lower[rows, k]
