@@ -76,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
     text = json.dumps(out, indent=1, allow_nan=False) + "\n"
     if args.out:
         from ..pimap import pi_map, wc_grid
+        from ..plot.figure import save_figure
         from ..plot.pimap import plot_pi_map
 
         lo_wc = min(1e2, d.wc_rad_s / 10) if math.isfinite(d.wc_rad_s) else 1e2
@@ -87,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     with atomic_outputs(*outputs) as tmps:  # the JSON and the plot appear together or not at all
         tmps[0].write_text(text, encoding="utf-8")
         if args.out:
-            fig.savefig(tmps[1], dpi=120, format=Path(args.out).suffix.lower()[1:])
+            save_figure(fig, tmps[1], dpi=120, format=Path(args.out).suffix.lower()[1:])
     print(d.report())
     print("ADMISSIBLE for every plant" if d.admissible else "NOT admissible for every plant (see the table)")
     print("wrote " + " and ".join(x for x in (args.json, args.out) if x))

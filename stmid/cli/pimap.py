@@ -6,8 +6,6 @@ import argparse
 import json
 import math
 
-import numpy as np
-
 from ..errors import InputError
 
 __all__ = ["register", "run", "parse_range"]
@@ -95,6 +93,8 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
 
 def summary(m) -> list[str]:
     """Text lines: per map, the largest admissible ki and where; then the robust region."""
+    import numpy as np
+
     lines = []
     rows = [(f"C = {c.dc_gain_db:6.2f} dB ({c.plant}{', sign absorbed' if c.sign_absorbed < 0 else ''})", i)
             for i, c in enumerate(m.maps)]
@@ -153,9 +153,10 @@ def run(args: argparse.Namespace) -> int:
     with atomic_outputs(*outputs) as tmps:  # the plot and the JSON appear together or not at all
         staged = dict(zip(outputs, tmps))
         if args.out:
+            from ..plot.figure import save_figure
             from ..plot.pimap import plot_pi_map
 
-            plot_pi_map(m).savefig(staged[args.out], dpi=120, format=fmt)
+            save_figure(plot_pi_map(m), staged[args.out], dpi=120, format=fmt)
         if args.json:
             staged[args.json].write_text(text, encoding="utf-8")
     print("\n".join(summary(m)))

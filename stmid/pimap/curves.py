@@ -30,8 +30,10 @@ Threshold sets
     ``min 1/|G_lp(jw_k)|`` over every crossing ``w_k`` of the unwrapped loop
     phase through ``-180 deg (mod 360)``; crossings are located between grid
     points by linear interpolation of phase and log-magnitude in log-frequency
-    (measured data) or refined to machine precision by bisection on the exact
-    model phase (models). Missing when the phase never reaches -180 deg.
+    (measured data) or, for models, located on the exact model phase (regula
+    falsi, to ~1e-12 in w); a model's crossings whose bound on ``|G_lp|``
+    (:mod:`stmid.pimap.bounds`) shows they cannot give the minimum are not
+    located at all. Missing when the phase never reaches -180 deg.
 """
 
 from __future__ import annotations
@@ -44,7 +46,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..model import ResonantModel
 from ..units import TWO_PI
+from .bounds import model_magnitude_bounds
 from .controller import ControllerShape
 from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad, some
 
@@ -61,14 +65,28 @@ __all__ = [
 
 #: A crossing whose bracket spans a larger phase step (deg) is flagged as unresolved.
 MAX_PHASE_STEP_DEG = 45.0
-_BISECT_ITER = 60
+#: Most steps of a crossing or peak search (each stops earlier at its tolerance).
+_MAX_ITER = 60
+#: Width in log w (i.e. relative in w) at which the golden-section search of a
+#: ringing peak stops; a crossing's bracket may go 1000 times narrower.
+#: Near the optimum the peak value varies with the square of the offset, and
+#: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
+#: exact to well below 1e-9 relative (issue 13 goal 5).
+_LOG_W_TOL = 1e-9
+#: Phase error (rad) at which a crossing counts as located: with the phase
+#: turning by at least ~0.1 rad per unit of log w at a crossing, w is then exact
+#: to ~1e-12 relative (where rounding of a large phase prevents it, the bracket
+#: width decides).
+_PHASE_TOL_RAD = 1e-13
+#: Relative slack on the bounds of :func:`_may_set_minimum` (far above rounding).
+_BOUND_SLACK = 1e-9
 #: Cap on complex elements per chunk of the (n_wc, N) work arrays.
 _CHUNK = 1_500_000
 
 
 def threshold_sets(
-    cp2: NDArray[np.float64], glp: NDArray[np.complex128], gamma: float
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    cp2: NDArray[np.float64], glp: NDArray[np.complex128], gamma: float, *, with_upper: bool = True
+) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
     """Per-frequency sets ``{ki > 0 : |G_img| > gamma}`` as ``(lower, upper)``.
 
     Parameters
@@ -79,31 +97,56 @@ def threshold_sets(
         ``G_lp(jw) = P G``, same shape.
     gamma
         Threshold on ``|G_img|`` (linear, > 0).
+    with_upper
+        Also return the upper ends (the ringing curve needs only the lower).
 
     Returns
     -------
     lower, upper
         The set is the open interval ``(lower, upper)``; ``upper = inf`` when
         unbounded; ``lower = inf`` and ``upper = -inf`` when the set is empty.
+        ``upper`` is None without ``with_upper``.
+
+    Notes
+    -----
+    Written with in-place array operations (the (n_wc, N) arrays of a map
+    are large): the arithmetic, and so every value, is that of the module
+    docstring's quadratic, ``A = |C P|^2 - gamma^2 |G_lp|^2``,
+    ``B = -2 gamma^2 Re G_lp``, roots from ``q = -(B + sign(B) sqrt(B^2 + 4 A gamma^2)) / 2``.
     """
     g2 = gamma * gamma
-    a = cp2 - g2 * (glp.real**2 + glp.imag**2)
-    b = -2.0 * g2 * glp.real
-    disc = b * b + 4.0 * a * g2
-    ok = (a > 0) | ((b > 0) & (disc >= 0))
+    re, im = glp.real, glp.imag
+    a = re * re
+    a += im * im
+    a *= g2
+    np.subtract(cp2, a, out=a)  # A
+    b = re * (-2.0 * g2)  # B
+    disc = b * b
+    t = 4.0 * a
+    t *= g2
+    disc += t
+    ok = a > 0
+    ok |= (b > 0) & (disc >= 0)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        sq = np.sqrt(np.maximum(disc, 0.0))
-        q = -0.5 * (b + np.copysign(sq, b))
-        ra = -g2 / q
-        rb = q / a
-        lo_open = np.where(a > 0, np.maximum(ra, rb), np.minimum(ra, rb))
-        hi_b = np.where(a > 0, np.inf, np.maximum(ra, rb))
-    lower = np.where(ok, lo_open, np.inf)
-    upper = np.where(ok, hi_b, -np.inf)
+        np.maximum(disc, 0.0, out=t)
+        np.sqrt(t, out=t)  # sqrt of the discriminant
+        q = np.copysign(t, b, out=t)
+        q += b
+        q *= -0.5
+        ra = np.divide(-g2, q)
+        rb = np.divide(q, a, out=q)
+        pos = a > 0
+        lower = np.where(pos, np.maximum(ra, rb), np.minimum(ra, rb))
+        upper = np.where(pos, np.inf, np.maximum(ra, rb)) if with_upper else None
+    np.copyto(lower, np.inf, where=~ok)
+    if upper is not None:
+        np.copyto(upper, -np.inf, where=~ok)
     # A == 0 exactly: linear, ki > gamma^2 / B (ra), unbounded above.
     lin = ok & (a == 0)
-    upper = np.where(lin, np.inf, upper)
-    lower = np.where(lin, ra, lower)
+    if lin.any():
+        lower[lin] = ra[lin]
+        if upper is not None:
+            upper[lin] = np.inf
     return lower, upper
 
 
@@ -116,18 +159,24 @@ def _lower_at(
     plant: PlantGrid, shape: ControllerShape, w: NDArray[np.float64], wc: NDArray[np.float64], gamma: float
 ) -> NDArray[np.float64]:
     """Lower end of the per-frequency threshold set at arbitrary ``w`` (models)."""
-    g, _ = plant.exact(w)
-    p, _ = shape.response(w, wc)
-    lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma)
+    g = plant.exact_value(w)
+    p = shape.value(w, wc)
+    lower, _ = threshold_sets(plant.dc_gain**2 * (p.real**2 + p.imag**2), p * g, gamma, with_upper=False)
     return lower
 
 
-def _golden_min(fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = 60) -> NDArray[np.float64]:
-    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w)."""
+def _golden_min(
+    fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = _MAX_ITER, tol: float = _LOG_W_TOL
+) -> NDArray[np.float64]:
+    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w),
+    until every bracket is narrower than ``tol`` (at most ``iters`` steps);
+    returns the best point evaluated in the final bracket."""
     r = (math.sqrt(5.0) - 1.0) / 2.0
     c, d = b - r * (b - a), a + r * (b - a)
     fc, fd = fun(c), fun(d)
     for _ in range(iters):
+        if np.all(b - a <= tol):
+            break
         left = fc < fd  # minimum in [a, d]
         a, b = np.where(left, a, c), np.where(left, d, b)
         c_next = np.where(left, b - r * (b - a), d)
@@ -135,7 +184,9 @@ def _golden_min(fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int 
         f_new = fun(np.where(left, c_next, d_next))
         fc, fd = np.where(left, f_new, fd), np.where(left, fc, f_new)
         c, d = c_next, d_next
-    return 0.5 * (a + b)
+    # the better of the two interior points: an evaluated one, so that a minimum
+    # at the end of a threshold set (inf beyond it) is not lost to the midpoint
+    return np.where(fc <= fd, c, d)
 
 
 @dataclass(frozen=True)
@@ -178,9 +229,9 @@ def ringing_curve(
     fpk = np.full(wc_rad_s.shape, np.nan)
     for sl in _chunks(wc_rad_s.size, w.size):
         wc = wc_rad_s[sl]
-        p, _ = shape.response(w[None, :], wc[:, None])
+        p = shape.value(w[None, :], wc[:, None])
         cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
-        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma)
+        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma, with_upper=False)
         rows = np.arange(lower.shape[0])
         k = np.argmin(lower, axis=1)
         best = lower[rows, k]
@@ -231,7 +282,7 @@ def bandwidth_curve(
     out = np.full(wc_rad_s.shape, np.nan)
     gamma = 1.0 / math.sqrt(2.0)
     for sl in _chunks(wc_rad_s.size, w.size):
-        p, _ = shape.response(w[None, :], wc_rad_s[sl, None])
+        p = shape.value(w[None, :], wc_rad_s[sl, None])
         cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
         lower, upper = threshold_sets(cp2, p * g[None, :], gamma)
         lo = lower.max(axis=1)
@@ -268,24 +319,69 @@ def _refine(
     w_hi: NDArray[np.float64],
     target: NDArray[np.float64],
 ) -> NDArray[np.float64]:
-    """Bisection in log w on the exact model phase; returns the crossing w."""
+    """Crossing w in each bracket ``[w_lo, w_hi]`` of the exact model phase.
+
+    Regula falsi in log w with the Illinois modification (the kept end's
+    function value is halved when the same end is kept twice), which keeps
+    the bracket and converges superlinearly: about 8 evaluations instead of
+    bisection's 40 for the same width. A step that is not strictly inside
+    the bracket is replaced by the midpoint. Returns the end of the final
+    bracket with the smaller phase error.
+    """
     model = plant.model
     assert model is not None
 
-    def f(w: NDArray[np.float64]) -> NDArray[np.float64]:
+    def f(lw: NDArray[np.float64]) -> NDArray[np.float64]:
+        w = np.exp(lw)
         _, php = shape.response(w, wc)
         return model_phase_rad(model, w) + php - target
 
     a, b = np.log(w_lo), np.log(w_hi)
-    fa = f(w_lo)
-    for _ in range(_BISECT_ITER):
-        mid = 0.5 * (a + b)
-        fm = f(np.exp(mid))
-        left = np.sign(fm) == np.sign(fa)
-        a = np.where(left, mid, a)
-        fa = np.where(left, fm, fa)
-        b = np.where(left, b, mid)
-    return np.exp(0.5 * (a + b))
+    fa, fb = f(a), f(b)  # of opposite signs (or zero): the phase crosses the target in between
+    ga, gb = fa.copy(), fb.copy()  # true values (fa, fb get halved)
+    kept = np.zeros(a.shape, dtype=np.int8)  # +1: a moved last time, -1: b moved
+    for _ in range(_MAX_ITER):
+        active = (b - a > _LOG_W_TOL * 1e-3) & (np.minimum(np.abs(ga), np.abs(gb)) > _PHASE_TOL_RAD)
+        if not active.any():
+            break
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = (a * fb - b * fa) / (fb - fa)
+        x = np.where((x > a) & (x < b), x, 0.5 * (a + b))
+        fx = f(x)
+        move_a = active & (np.sign(fx) == np.sign(ga))  # root in [x, b]
+        move_b = active & ~move_a
+        fb = np.where(move_a & (kept == 1), 0.5 * fb, fb)
+        fa = np.where(move_b & (kept == -1), 0.5 * fa, fa)
+        a, fa, ga = np.where(move_a, x, a), np.where(move_a, fx, fa), np.where(move_a, fx, ga)
+        b, fb, gb = np.where(move_b, x, b), np.where(move_b, fx, fb), np.where(move_b, fx, gb)
+        kept = np.where(move_a, 1, np.where(move_b, -1, kept)).astype(np.int8)
+    return np.exp(np.where(np.abs(ga) <= np.abs(gb), a, b))
+
+
+def _may_set_minimum(
+    model: ResonantModel,
+    shape: ControllerShape,
+    wc: NDArray[np.float64],
+    rows: NDArray[np.intp],
+    w_lo: NDArray[np.float64],
+    w_hi: NDArray[np.float64],
+) -> NDArray[np.bool_]:
+    """Crossing brackets ``[w_lo, w_hi]`` of rows ``rows`` that can hold the
+    row's largest ``|G_lp|`` at a crossing (hence its ``ki_stab``).
+
+    A bracket whose upper bound of ``|G_lp|`` (:mod:`stmid.pimap.bounds`) is
+    below the largest lower bound among its row's brackets cannot: some
+    other crossing of that row certainly reaches more. With notches (no
+    bound on ``|P|``) every bracket is kept.
+    """
+    p_range = shape.magnitude_range(w_lo, w_hi, wc[rows])
+    if p_range is None:
+        return np.ones(rows.size, dtype=bool)
+    g_lo, g_hi = model_magnitude_bounds(model, w_lo, w_hi)
+    lower, upper = g_lo * p_range[0], g_hi * p_range[1]
+    best = np.zeros(wc.size)
+    np.maximum.at(best, rows, lower)
+    return upper * (1.0 + _BOUND_SLACK) >= best[rows]
 
 
 def stability_curve(
@@ -321,10 +417,13 @@ def stability_curve(
         if rows.size == 0:
             continue
         if plant.model is not None:
-            wx = _refine(plant, shape, wc[rows], w[cols], w[cols + 1], target)
-            gx, _ = plant.exact(wx)
-            px, _ = shape.response(wx, wc[rows])
-            mag = np.abs(gx * px)
+            mag = np.zeros(rows.size)
+            need = _may_set_minimum(plant.model, shape, wc, rows, w[cols], w[cols + 1])
+            wx = np.sqrt(w[cols] * w[cols + 1])  # reported only where refined
+            wx[need] = _refine(plant, shape, wc[rows[need]], w[cols[need]], w[cols[need] + 1], target[need])
+            gx = plant.exact_value(wx[need])
+            px = shape.value(wx[need], wc[rows[need]])
+            mag[need] = np.abs(gx * px)
         else:
             ph0, ph1 = phase[rows, cols], phase[rows, cols + 1]
             t = (target - ph0) / (ph1 - ph0)
@@ -332,7 +431,8 @@ def stability_curve(
             lm = np.log(glp[rows, cols]) + t * (np.log(glp[rows, cols + 1]) - np.log(glp[rows, cols]))
             wx = np.exp(lw[cols] + t * (lw[cols + 1] - lw[cols]))
             mag = np.exp(lm)
-        cand = 1.0 / mag
+        with np.errstate(divide="ignore"):
+            cand = 1.0 / mag  # inf for the crossings skipped as unable to set the minimum
         # Smallest candidate of each row: sort by (row, candidate), keep the first.
         order = np.lexsort((cand, rows))
         first = np.ones(order.size, dtype=bool)

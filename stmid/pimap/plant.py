@@ -26,12 +26,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-import scipy.ndimage
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
+from ..running import running_median
 from ..units import TWO_PI, mag_from_db
 
 __all__ = [
@@ -89,7 +89,7 @@ def _warn_unresolved_features(
     step = np.diff(phase_rad)
     if step.size < 3:
         return
-    trend = scipy.ndimage.median_filter(step, size=min(11, step.size), mode="nearest")
+    trend = running_median(step, min(11, step.size))
     excess = np.degrees(np.abs(step - trend))
     bad = excess > MAX_NEIGHBOUR_PHASE_STEP_DEG
     if phase_sd_rad is not None:
@@ -240,10 +240,13 @@ class PlantGrid:
 
     def exact(self, w_rad_s: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
         """``(g, phase_rad)`` at arbitrary ``w_rad_s`` (models only)."""
+        return self.exact_value(w_rad_s), model_phase_rad(self.model, w_rad_s)
+
+    def exact_value(self, w_rad_s: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """``g`` at arbitrary ``w_rad_s`` (models only), without the phase."""
         if self.model is None:
             raise InputError("exact evaluation needs a model, this plant is measured data")
-        g = self.sign * self.model.evaluate_s(1j * w_rad_s)
-        return g, model_phase_rad(self.model, w_rad_s)
+        return self.sign * self.model.evaluate_s(1j * w_rad_s)
 
     def below(self, f_max_hz: float) -> PlantGrid:
         """The part of the grid strictly below ``f_max_hz``."""

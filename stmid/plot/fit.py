@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..units import DB_PER_NEPER
+from .figure import fixed_margins, log_frequency_axis, new_figure
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
@@ -67,9 +68,7 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     line has gid ``"model-mag"``). When points were left out (``--band``,
     masks), the fitted band is shaded and the points outside it are grey.
     """
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(9, 8), layout="constrained")
+    fig = new_figure(9, 8)
     axs = fig.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": [3, 3, 1.4, 1.4]})
     ax_m, ax_p, ax_rm, ax_rp = axs
     full, data, keep = result.full, result.data, np.asarray(result.keep, dtype=bool)
@@ -105,7 +104,7 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
         ax_rm.legend(loc="upper right", fontsize=7)
     for ax in (ax_rm, ax_rp):
         ax.axhline(0.0, color="k", lw=0.6)
-    ax_m.set_xscale("log")
+    log_frequency_axis(ax_m)
     ax_m.set_ylabel("Magnitude (dB)")
     ax_p.set_ylabel("Phase (deg)")
     ax_rm.set_ylabel("Residual (dB)")
@@ -116,4 +115,4 @@ def plot_fit(result: FitResult, *, title: str = "") -> Figure:
     ax_m.legend(loc="best", fontsize=8)
     fig_title = title or f"{result.model.name or 'plant'}: {result.method} fit, {result.modes} mode(s)"
     fig.suptitle(fig_title, fontsize=10)
-    return fig
+    return fixed_margins(fig)

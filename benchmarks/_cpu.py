@@ -1,0 +1,46 @@
+"""CPU seconds of a child process (user + system), the measure of issue 13.
+
+The machine is shared, so wall time says little; the CPU time a command
+spends is what it costs. Used by the ``bench_*.py`` scripts that run stmid
+as a command.
+"""
+
+from __future__ import annotations
+
+import resource
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Sequence
+
+__all__ = ["child_cpu_s", "cpu_min_s", "python_cmd"]
+
+
+def python_cmd(*args: str) -> list[str]:
+    """``[python, *args]`` with this interpreter."""
+    return [sys.executable, *args]
+
+
+def cpu_min_s(fun: Callable[[], object], repeat: int = 1) -> float:
+    """Smallest CPU seconds (this process) of ``repeat`` calls of ``fun``."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fun()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+def child_cpu_s(
+    cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None, cwd: str | None = None
+) -> float:
+    """Smallest user + system CPU seconds of ``repeat`` runs of ``cmd`` (which must exit 0),
+    in the environment ``env`` (default: this process's)."""
+    best = float("inf")
+    run_env = env
+    for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=run_env, cwd=cwd)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        best = min(best, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+    return best
