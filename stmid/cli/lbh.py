@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
 
     from ..io.atomic import atomic_output_dir
-    from ..io.recording import read_recording, write_columns
+    from ..io.recording import write_columns
     from ..lbh.checks import DitherWarning
     from ..lbh.estimate import estimate_dither
     from ..plot.figure import save_figure

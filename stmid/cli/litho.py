@@ -86,7 +86,7 @@ def run_analyze(args: argparse.Namespace) -> int:
 
     from ..io.atomic import atomic_output_dir
     from ..io.jsontext import json_text
-    from ..io.recording import read_recording, write_columns
+    from ..io.recording import write_columns
     from ..litho.events import analyze_events
     from ..plot.figure import save_figure
     from ..plot.litho import plot_events

@@ -11,7 +11,11 @@ one of Gustavsen & Semlyen (IEEE TPWRD 14(3), 1999): for a pole pair
 
 from __future__ import annotations
 
-import numba
+from ..cache import use_numba_cache
+
+use_numba_cache()  # the compiled kernel is cached in the user cache directory
+
+import numba  # noqa: E402
 
 __all__ = ["fill_rows", "model_values"]
 
