@@ -54,6 +54,8 @@ def _same_file(a: Path, b: Path) -> bool:
 def run(args: argparse.Namespace) -> int:
     from ..io.read import read_frf, write_frf
 
+    if not args.out.strip():
+        raise InputError("--out is empty", expected="--out a file name")
     src, out = Path(args.input), Path(args.out)
     if _same_file(src, out):
         raise InputError(

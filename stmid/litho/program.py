@@ -55,6 +55,10 @@ def _ramp_s(low: float, slope_per_s: float) -> float:
     return (1.0 - low) / slope_per_s
 
 
+#: Most samples a setpoint program may have (400 s at 50 kHz; 160 MB per column).
+MAX_PROGRAM_SAMPLES = 20_000_000
+
+
 def _check_low(low: float) -> float:
     if not (math.isfinite(low) and 0 < low < 1):
         raise InputError(f"low level must lie in (0, 1), got {low!r}", expected="e.g. 0.1 (10 %)")
@@ -65,6 +69,11 @@ def _piecewise(fs_hz: float, knots: list[tuple[float, float]], total_s: float) -
     """Sample a piecewise-linear factor given (time, value) knots; a repeated
     time is a step (to the later value)."""
     n = int(math.floor(total_s * fs_hz + 1e-9)) + 1
+    if n > MAX_PROGRAM_SAMPLES:
+        raise InputError(
+            f"program of {total_s:.6g} s at {fs_hz:g} Hz has {n} samples, more than the {MAX_PROGRAM_SAMPLES} "
+            "stmid writes", expected="a shorter program or a lower --fs",
+        )
     t = np.arange(n) / fs_hz
     times = np.array([k[0] for k in knots])
     vals = np.array([k[1] for k in knots])

@@ -35,10 +35,14 @@ DEFAULT_WC_RAD_S = (1e2, 1e6, 161)
 Plant = ResonantModel | FrequencyResponse
 
 
+#: Most corner frequencies in one map (far beyond what a plot or a table resolves).
+MAX_WC_POINTS = 100_000
+
+
 def wc_grid(wc_min_rad_s: float, wc_max_rad_s: float, n_wc: int) -> NDArray[np.float64]:
     """Log-spaced corner frequencies (rad/s); refuses empty or inverted ranges."""
-    if n_wc < 1:
-        raise InputError(f"n_wc must be >= 1, got {n_wc}")
+    if not 1 <= n_wc <= MAX_WC_POINTS:
+        raise InputError(f"n_wc must be from 1 to {MAX_WC_POINTS}, got {n_wc}")
     if not (math.isfinite(wc_min_rad_s) and math.isfinite(wc_max_rad_s) and wc_min_rad_s > 0):
         raise InputError(f"wc range must be finite and > 0 rad/s, got {wc_min_rad_s!r}:{wc_max_rad_s!r}")
     if n_wc == 1:
