@@ -337,17 +337,6 @@ class Campaign:
         return fr.with_(name=path)
 
     @property
-    def variance_source(self) -> str:
-        """Where the variances of the four FRFs come from, for reports: measured,
-        from coherence, estimated from the data (:func:`stmid.noise.local_noise`)
-        or none."""
-        kinds = []
-        for p in PATHS:
-            fr = self.frf(p)
-            kinds.append(fr.meta.get("variance_source") or ("measured or from coherence" if fr.variance is not None else "none"))
-        return "; ".join(sorted(set(kinds)))
-
-    @property
     def variances_relative(self) -> bool:
         """True when some variance comes from coherence without declared averages
         (taken as 1 average: right relative to each other, not in absolute size)."""
@@ -365,7 +354,7 @@ class Campaign:
             if self.n_averages:
                 return f"coherence with {self.n_averages} averages (Bendat-Piersol)"
             return "coherence with averages not declared (taken as 1: variances are relative)"
-        return "none"
+        return "the data themselves where a file has neither (local polynomial / rational, stmid.noise)"
 
     # ------------------------------------------------------------ alignment
     def aligned(self, *, reference: Reference = "u") -> tuple[dict[str, FrequencyResponse], Alignment]:

@@ -46,6 +46,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--band", type=_band, metavar="FMIN:FMAX", help="fit only FMIN <= f <= FMAX (Hz)")
     p.add_argument(
+        "--integrators", type=_integrators, default="auto", metavar="K|auto",
+        help="poles at the origin (0-4), or auto: from the low-frequency end (-20K dB/decade, -90K deg; default)",
+    )
+    p.add_argument(
         "--method", choices=("structured", "vectfit"), default="structured",
         help="structured (vector fit + nonlinear refinement, with uncertainties; default) or vectfit",
     )
@@ -63,6 +67,21 @@ def _modes(text: str) -> int | str:
     if n < 0:
         raise argparse.ArgumentTypeError(f"expected N >= 0 or auto, got {text!r}")
     return n
+
+
+def _integrators(text: str) -> int | str:
+    """``auto`` or an integer 0-4."""
+    from ..model import MAX_INTEGRATORS
+
+    if text == "auto":
+        return text
+    try:
+        k = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected K in 0-{MAX_INTEGRATORS} or auto, got {text!r}") from None
+    if not 0 <= k <= MAX_INTEGRATORS:
+        raise argparse.ArgumentTypeError(f"expected K in 0-{MAX_INTEGRATORS} or auto, got {text!r}")
+    return k
 
 
 def _band(text: str) -> tuple[float, float]:
@@ -101,7 +120,8 @@ def run(args: argparse.Namespace) -> int:
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
             warnings.simplefilter("ignore", FitWarning)
-            result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2)
+            result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
+                               integrators=args.integrators)
         write_fit_outputs(result, stage, source=str(source))
     for msg in result.warnings:
         print(f"stmid: warning: {msg}", file=sys.stderr)

@@ -1,0 +1,113 @@
+"""What a whole plant fit costs, in units of one vector fit (issue: the fit
+pipeline should cost no more than a few vector fits at the chosen order).
+
+For each case, in one process and on the same data:
+
+* ``fit_plant`` CPU seconds (minimum of ``REPEATS`` runs, one BLAS thread as
+  in the library), with the number of ``vector_fit`` calls, structured
+  refinements and their function evaluations counted;
+* one ``vector_fit`` at the chosen order (``2 modes + real poles`` of the
+  result, the pipeline's default iterations) on the same data and weights;
+* the ratio: fit_plant / vector_fit.
+
+Cases: the three example campaigns of ``data/`` (division, then the fit), a
+dense 10 000-point Pyadkin response with noise, and the real exports in
+``tests/data/real``.
+
+Run: ``python benchmarks/bench_fit_pipeline.py`` from the repository root.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+import stmid.fit.delay as delay_mod
+import stmid.fit.prune as prune_mod
+import stmid.fit.search as search_mod
+import stmid.fit.seed as seed_mod
+from stmid.fit import FitWarning, fit_plant
+from stmid.fit.seed import seed_weights
+from stmid.fit.structured import refine_structured
+from stmid.fit.vectfit import vector_fit
+from stmid.frd import FrequencyResponse
+from stmid.io.campaign import load_campaign
+from stmid.io.read import read_frf
+from stmid.noise import local_noise
+from stmid.reference import pyadkin
+from stmid.threads import single_blas_thread
+
+ROOT = Path(__file__).resolve().parents[1]
+REPEATS = 3
+COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0}
+
+
+def _counting_vf(*args, **kwargs):
+    COUNTS["vector_fit"] += 1
+    return vector_fit(*args, **kwargs)
+
+
+def _counting_refine(*args, **kwargs):
+    r = refine_structured(*args, **kwargs)
+    COUNTS["refine"] += 1
+    COUNTS["nfev"] += r.nfev
+    return r
+
+
+for mod in (seed_mod, delay_mod):
+    mod.vector_fit = _counting_vf
+for mod in (prune_mod, search_mod):
+    mod.refine_structured = _counting_refine
+
+
+def _cases():
+    for name in ("pyadkin", "lyding", "omicron"):
+        est = load_campaign(ROOT / "data" / name).plant()
+        yield f"data/{name} (campaign)", est.g
+    f = np.geomspace(10, 20_000, 10_000)
+    h = pyadkin().response(f).h
+    rng = np.random.default_rng(0)
+    noise = 0.005 * np.abs(h) * (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)) / np.sqrt(2)
+    yield "pyadkin, 10 000 points", FrequencyResponse(f, h + noise, (0.005 * np.abs(h)) ** 2)
+    real = ROOT / "tests" / "data" / "real"
+    for fname, kw in (
+        ("bode100_lc_filter_gain.csv", {}),
+        ("waveforms_ad2_converter_openloop.csv", {"channel": "Channel 2"}),
+        ("sr785_ligo40m_cm_servo_olg.dat", {"columns": ["freq_hz", "mag_db", "phase_deg"]}),
+        ("speakerbench_L16RNX_0g_impedance.zma", {"columns": ["freq_hz", "mag_lin", "phase_deg"]}),
+    ):
+        yield fname, read_frf(real / fname, **kw)
+
+
+def _cpu(fun):
+    best, out = np.inf, None
+    for _ in range(REPEATS):
+        t0 = time.process_time()
+        out = fun()
+        best = min(best, time.process_time() - t0)
+    return best, out
+
+
+def main() -> None:
+    print(f"{'case':42s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'NLS':>4s} "
+          f"{'nfev':>5s} {'1 VF s':>7s} {'ratio':>6s}")
+    with single_blas_thread(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        for label, g in _cases():
+            for key in COUNTS:
+                COUNTS[key] = 0
+            t_fit, r = _cpu(lambda: fit_plant(g))
+            counts = {k: v // REPEATS for k, v in COUNTS.items()}
+            data = r.data if r.data.variance is not None else r.data.with_(variance=local_noise(r.data).variance)
+            n_poles = max(1, 2 * r.modes + len(r.model.real_poles_hz))
+            t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
+                                              delay_s=r.model.delay_s))
+            print(f"{label:42s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} "
+                  f"{counts['refine']:4d} {counts['nfev']:5d} {t_vf:7.4f} {t_fit / t_vf:6.1f}")
+
+
+if __name__ == "__main__":
+    main()
