@@ -33,3 +33,75 @@ def test_campaign_fit_matches_generating_model(name):
     assert r.converged
     assert_recovers(r.model, r.uncertainty, truth)
     assert 0.7 <= r.chi2_per_dof <= 1.5
+
+
+def _stripped(campaign):
+    import dataclasses
+
+    return dataclasses.replace(
+        campaign, **{p: getattr(campaign, p).with_(coherence=None, variance=None) for p in ("r2y", "r2w", "u2y", "u2w")}
+    )
+
+
+@pytest.mark.parametrize("name", ["lyding", "pyadkin", "omicron"])
+def test_campaign_without_coherence_fits_the_generating_model(name):
+    # the same files with their coherence removed: variances estimated from the data
+    from stmid.io.campaign import load_campaign
+
+    est = _stripped(load_campaign(DATA / name)).plant()
+    assert "variances estimated from the data" in est.rule
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)  # the guard's report of the Lyding wander
+        r = fit_plant(est.g, g1=est.g1, g2=est.g2)
+    assert r.converged
+    assert_recovers(r.model, r.uncertainty, scanner(name))
+    assert 0.7 <= r.chi2_per_dof <= 1.5
+
+
+def _generator():
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / "make_test_campaigns.py"
+    spec = importlib.util.spec_from_file_location("make_test_campaigns", path)
+    mod = importlib.util.module_from_spec(spec)
+    import sys
+
+    sys.modules.setdefault(spec.name, mod)  # its dataclasses look their module up
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.slow
+def test_stated_sigma_without_coherence_matches_monte_carlo():
+    # 20 pyadkin campaigns from the generator's formulas (scripts/make_test_campaigns.py),
+    # seeds 200-219, without coherence: the spread of the fitted parameters
+    # against the stated sigma (20 repeats: the sample std scatters ~16 %, so
+    # the factor 1.5 is a 2.5-sigma check; with the coherence kept, 24 repeats
+    # give 1.31 / 0.97 / 1.31 for the three pole dampings, without 1.37 / 1.00 / 1.35)
+    import numpy as np
+
+    from stmid.loop import Campaign, Hold
+
+    gen = _generator()
+    sc = gen.SCENARIOS["pyadkin"]
+    hold = Hold(gen.FS_HZ)
+    f = gen.grid(sc.model, 10.0, sc.f_max_hz, sc.n_log)
+    values, sigmas = [], []
+    for seed in range(200, 220):
+        rng = np.random.default_rng(seed)
+        frs = {}
+        for source in ("r", "u"):
+            g = sc.model.evaluate_s(2j * np.pi * f)
+            frs.update(gen.measure_sweep(f, gen.bands(sc.model, f), g, sc.pi.response(f), hold.response(f), source, rng))
+        est = _stripped(Campaign(hold=hold, declared_pi=sc.pi, **frs)).plant()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", FitWarning)
+            r = fit_plant(est.g, g1=est.g1, g2=est.g2, modes=3)
+        m, u = r.model, r.uncertainty
+        values.append([m.dc_gain_db, m.delay_s, m.pole_pairs[0].hz, m.pole_pairs[0].damping, m.zero_pairs[1].hz])
+        sigmas.append([u["dc_gain_db"], u["delay_s"], u["pole_pairs"][0]["hz"], u["pole_pairs"][0]["damping"],
+                       u["zero_pairs"][1]["hz"]])
+    spread = np.std(values, axis=0, ddof=1)
+    stated = np.sqrt(np.mean(np.square(sigmas), axis=0))
+    for key, q in zip(("dc_gain_db", "delay_s", "pole_hz", "pole_damping", "zero_hz"), spread / stated):
+        assert 1 / 1.5 <= q <= 1.5, (key, q)

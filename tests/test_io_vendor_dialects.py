@@ -89,15 +89,17 @@ def test_tune_channel_by_trace_name(tune_file):
 def test_tune_errors_list_traces_one_per_line(tune_file):
     with pytest.raises(FormatError, match="17 traces qualify") as err:
         read_frf(tune_file)
-    lines = str(err.value).splitlines()
-    assert lines[1:18] == [f"  'Tune{k:02d}'" for k in range(1, 18)]
-    assert max(len(x) for x in lines) < 120
+    # one line (the CLI prints errors on one line), each trace by its label,
+    # not its 51 column names (2.6 kB before)
+    text = str(err.value)
+    assert "\n" not in text and len(text) < 400
+    assert ", ".join(f"'Tune{k:02d}'" for k in range(1, 18)) in text
     with pytest.raises(FormatError, match="channel='Tune9' matches no|no column matches channel='Tune9'"):
         read_frf(tune_file, channel="Tune9")
     # 'Tune1' is a substring of Tune10..Tune17 but names no trace exactly
     with pytest.raises(FormatError, match="channel='Tune1' matches several traces") as err:
         read_frf(tune_file, channel="Tune1")
-    assert "\n  'Tune10'\n" in str(err.value)
+    assert "'Tune10', 'Tune11'" in str(err.value)
 
 
 def test_rising_phase_warns_and_the_sign_fixes_it(tune_file):
@@ -161,7 +163,7 @@ def test_campaign_format_phase_sign(tmp_path):
     for k, h in truth.items():
         np.testing.assert_allclose(getattr(camp, k).h, h, rtol=1e-12, atol=0)
     (tmp_path / "campaign.toml").write_text(campaign_toml(fs_hz=5e4, files=files, format={"phase_sign": 2}))
-    with pytest.raises(CampaignError, match="phase_sign must be 1 or -1"):
+    with pytest.raises(CampaignError, match="phase_sign must be an integer from -1 to 1"):
         load_campaign(tmp_path)
 
 

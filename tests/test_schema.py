@@ -152,4 +152,6 @@ def test_hostile_model_values_name_the_key(tmp_path, change, match):
 def test_the_reference_model_and_an_integrators_key_are_accepted(tmp_path):
     ref = scanner("lyding")
     assert read_model(_model_file(tmp_path, lambda d: None)) == ref
-    assert read_model(_model_file(tmp_path, _set("integrators", 2))) == ref  # the key is the lead's to use
+    from dataclasses import replace
+
+    assert read_model(_model_file(tmp_path, _set("integrators", 2))) == replace(ref, integrators=2)

@@ -278,16 +278,21 @@ def _traces(cols: list[Column]) -> list[Trace]:
     return list(traces.values())
 
 
-#: Above this many names an error lists them one per line.
-_LIST_INLINE = 6
+#: Most characters of trace labels an error lists (errors are one line).
+_LIST_MAX_CHARS = 240
 
 
 def _listing(traces: Sequence[Trace]) -> str:
-    """Trace labels for a message: inline, or one per line when there are many."""
+    """Trace labels for a one-line message: each trace by its label (the name
+    or column prefix ``channel=`` takes), not its columns; past
+    :data:`_LIST_MAX_CHARS` the rest is counted."""
     labels = [t.label for t in traces]
-    if len(labels) <= _LIST_INLINE:
-        return ", ".join(labels)
-    return "\n  " + "\n  ".join(labels) + "\n"
+    shown: list[str] = []
+    for k, label in enumerate(labels):
+        if sum(len(x) + 2 for x in shown) + len(label) > _LIST_MAX_CHARS:
+            return ", ".join(shown) + f" and {len(labels) - k} more"
+        shown.append(label)
+    return ", ".join(shown)
 
 
 def _trace_frequencies(freq: list[Column]) -> dict[str, Column] | None:
