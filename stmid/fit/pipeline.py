@@ -40,6 +40,7 @@ from .delay import default_max_delay_s, default_weights
 from .guard import g1_g2_guard, repeated_indices, repeated_points, select_band
 from .integrators import detect_integrators, remove_integrators
 from .options import FitMethod, FitOptions
+from .prune import refine
 from .result import FitResult, FitWarning, fit_figures
 from .search import Candidate, OrderSelection, auto_order, forced_order, max_modes_for
 from .structured import ResidualKind
@@ -49,6 +50,9 @@ from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
 
+#: Above this many points the order search runs on an evenly thinned subset
+#: (the chosen model is then refined on every point).
+SEARCH_POINTS = 2000
 #: A residual rms above this multiple of the noise is warned about.
 RMS_NOISE_WARN = 3.0
 #: chi2/dof outside this range is warned about (model structure or variances suspect).
@@ -167,16 +171,35 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     notes = []
     if evidence is not None and evidence.count:
         notes.append(evidence.describe())
+    search, stride = _search_points(work)
+    if stride > 1:
+        notes.append(f"order search on every {stride}th point ({len(search)} of {len(work)}); the chosen model "
+                     "refined on all of them")
     try:
         if modes == "auto":
-            chosen, steps = auto_order(work, min(max_modes, max_modes_for(len(work))), opts)
+            chosen, steps = auto_order(search, min(max_modes, max_modes_for(len(search))), opts)
         else:
-            chosen, steps = forced_order(work, int(modes), opts), []
+            chosen, steps = forced_order(search, int(modes), opts), []
+        if stride > 1 and chosen.fit is not None:
+            chosen = replace(chosen, fit=refine(work, chosen.fit.model, opts))
     except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
         if isinstance(exc, InputError):
             raise
         raise FitError(f"the fit failed numerically ({exc}); {advice_for('not converged')}") from None
     return _result(g, data, keep, chosen, steps, n_int, noise, opts, notes, found, g1=g1, g2=g2)
+
+
+def _search_points(data: FrequencyResponse) -> tuple[FrequencyResponse, int]:
+    """Every ``stride``-th point (and the last) when ``data`` has more than
+    :data:`SEARCH_POINTS`: the order search costs in proportion to the points,
+    and the grid's density pattern (zoom windows) is kept."""
+    stride = max(1, -(-len(data) // SEARCH_POINTS))
+    if stride == 1:
+        return data, 1
+    keep = np.zeros(len(data), bool)
+    keep[::stride] = True
+    keep[-1] = True
+    return data.select(keep), stride
 
 
 def _check_options(method, residual, modes, max_modes, max_iterations, integrators) -> None:

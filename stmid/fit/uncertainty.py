@@ -149,7 +149,10 @@ def parameter_covariance(
     live = idx[norms > 0]
     if live.size:
         js = j[:, live] / norms[norms > 0]
-        _, sv, vt = np.linalg.svd(js, full_matrices=True)
+        # the right singular vectors and values of js are those of its
+        # triangular factor: a P x P SVD, not one with an M x M left factor
+        small = np.linalg.qr(js, mode="r") if m > live.size else js
+        _, sv, vt = np.linalg.svd(small, full_matrices=True)
         tol = max(m, live.size) * np.finfo(float).eps * (sv[0] if sv.size else 0.0)
         rank = int(np.count_nonzero(sv > tol))
         null = vt[rank:]  # rows: basis of the null space (also when M < P)
