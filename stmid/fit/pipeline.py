@@ -180,7 +180,9 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
             chosen, steps = auto_order(search, min(max_modes, max_modes_for(len(search))), opts)
         else:
             chosen, steps = forced_order(search, int(modes), opts), []
-        if stride > 1 and chosen.fit is not None:
+        if chosen.fit is not None:
+            # the search refines with a short budget, on a thinned grid above
+            # SEARCH_POINTS: the chosen model gets the full one on every point
             chosen = replace(chosen, fit=refine(work, chosen.fit.model, opts))
     except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
         if isinstance(exc, InputError):

@@ -24,7 +24,7 @@ noise (chi2/dof <= :data:`AT_NOISE`) and the next order brought nothing.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -50,6 +50,9 @@ MIN_REL_DROP = 0.02
 #: A previous fit with chi2/dof below this passes its delay on without a new
 #: joint search.
 GOOD_HINT_CHI2_DOF = 10.0
+#: Evaluation budget of a candidate's refinements during the search (the
+#: chosen model is refined with the full budget afterwards).
+SEARCH_NFEV = 150
 #: Consecutive refused orders that end the search.
 MAX_MISSES = 2
 #: Above this chi2/dof of the larger model the residual is model error, not
@@ -164,7 +167,8 @@ def _candidate(
     start = _best_start(data, ([seed.model] if seed is not None else []) + grown, opts, admissible_only)
     if start is None:
         return None
-    fit = prune(data, refine(data, start, opts), opts)
+    quick = replace(opts, max_nfev=min(opts.max_nfev, SEARCH_NFEV))
+    fit = prune(data, refine(data, start, quick), quick)
     return Candidate(modes, seed if seed is not None else previous.seed, fit)
 
 
