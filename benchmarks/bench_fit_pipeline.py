@@ -24,6 +24,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+from _cpu import cpu_min_s
 
 import stmid.fit.delay as delay_mod
 import stmid.fit.prune as prune_mod
@@ -83,12 +84,10 @@ def _cases():
 
 
 def _cpu(fun):
-    best, out = np.inf, None
-    for _ in range(REPEATS):
-        t0 = time.process_time()
-        out = fun()
-        best = min(best, time.process_time() - t0)
-    return best, out
+    """Smallest CPU seconds of REPEATS calls, and the last result."""
+    out = []
+    best = cpu_min_s(lambda: out.append(fun()), repeat=REPEATS)
+    return best, out[-1]
 
 
 def main() -> None:

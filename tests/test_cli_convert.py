@@ -10,7 +10,7 @@ import pytest
 from stmid import read_frf
 from stmid.cli import main
 
-REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "real"
+REAL = Path(__file__).resolve().parent / "data" / "real"  # copies, MANIFEST.md there
 
 GOOD = "Frequency (Hz),Magnitude (dB),Phase (deg),Coherence\n10,0,90,0.9\n20,-6,45,0.8\n"
 
@@ -51,7 +51,6 @@ def test_convert_with_columns_and_channel(tmp_path):
     assert out2.read_text() != "" and np.array_equal(read_frf(out2).h, read_frf(out).h)
 
 
-@pytest.mark.skipif(not REAL.is_dir(), reason=f"{REAL} missing")
 def test_convert_real_moku_needs_channel(tmp_path, capsys):
     src = REAL / "mokugo_fra_47R_100R_shunt.csv"
     out = tmp_path / "moku.csv"

@@ -179,3 +179,10 @@ def test_plant_without_resonances_gets_zero_modes():
     np.testing.assert_allclose(r.model.real_poles_hz, [300.0, 5000.0], rtol=0.01)
     np.testing.assert_allclose(r.model.real_zeros_hz, [2000.0], rtol=0.01)
     assert abs(r.model.delay_s - 20e-6) < 0.5e-6 and r.model.dc_gain < 0
+
+
+def test_progress_is_reported_in_order_and_ends_at_one():
+    seen = []
+    fit_plant(noisy_response(omicron(), seed=5), progress=seen.append)
+    assert seen[-1] == 1.0 and len(seen) >= 3
+    assert all(0 <= a <= b <= 1 for a, b in zip(seen, seen[1:]))

@@ -1,4 +1,4 @@
-"""read_frf on the real third-party exports in ../shared/data/real/ (MANIFEST.md).
+"""read_frf on the real third-party exports in tests/data/real/ (copied from the project's shared collection; MANIFEST.md there).
 
 Truth for each file comes from the raw text of specific lines, split with
 plain ``str.split`` here and converted with the formula the manifest states
@@ -16,11 +16,8 @@ import pytest
 
 from stmid import FormatError, read_frf
 
-REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "real"
+REAL = Path(__file__).resolve().parent / "data" / "real"  # copies, MANIFEST.md there
 
-pytestmark = pytest.mark.skipif(
-    not REAL.is_dir(), reason=f"real exports folder {REAL} is missing (shared/ beside the repo)"
-)
 
 RTOL = 1e-12  # the reader does the same float arithmetic; only rounding order may differ
 

@@ -56,32 +56,30 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _modes(text: str) -> int | str:
-    """``auto`` or a non-negative integer."""
+def _count_or_auto(text: str, hi: int | None, what: str) -> int | str:
+    """``auto`` or an integer ``0 <= n (<= hi)``."""
     if text == "auto":
         return text
+    rng = f"{what} >= 0" if hi is None else f"{what} in 0-{hi}"
     try:
         n = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected N >= 0 or auto, got {text!r}") from None
-    if n < 0:
-        raise argparse.ArgumentTypeError(f"expected N >= 0 or auto, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected {rng} or auto, got {text!r}") from None
+    if n < 0 or (hi is not None and n > hi):
+        raise argparse.ArgumentTypeError(f"expected {rng} or auto, got {text!r}")
     return n
+
+
+def _modes(text: str) -> int | str:
+    """``auto`` or a non-negative integer."""
+    return _count_or_auto(text, None, "N")
 
 
 def _integrators(text: str) -> int | str:
     """``auto`` or an integer 0-4."""
     from ..model import MAX_INTEGRATORS
 
-    if text == "auto":
-        return text
-    try:
-        k = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected K in 0-{MAX_INTEGRATORS} or auto, got {text!r}") from None
-    if not 0 <= k <= MAX_INTEGRATORS:
-        raise argparse.ArgumentTypeError(f"expected K in 0-{MAX_INTEGRATORS} or auto, got {text!r}")
-    return k
+    return _count_or_auto(text, MAX_INTEGRATORS, "K")
 
 
 def _band(text: str) -> tuple[float, float]:
@@ -106,6 +104,7 @@ def run(args: argparse.Namespace) -> int:
                          "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
     from ..fit.report import write_fit_outputs
+    from .progress import progress_printer
 
     out = Path(args.out)
     with atomic_output_dir(args.out) as stage:  # the string: Path("") would be "."
@@ -121,7 +120,7 @@ def run(args: argparse.Namespace) -> int:
             # FitWarnings are reported below, in report.md and in model.json
             warnings.simplefilter("ignore", FitWarning)
             result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
-                               integrators=args.integrators)
+                               integrators=args.integrators, progress=progress_printer("fitting"))
         write_fit_outputs(result, stage, source=str(source))
     for msg in result.warnings:
         print(f"stmid: warning: {msg}", file=sys.stderr)

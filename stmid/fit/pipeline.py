@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, replace
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
@@ -90,6 +91,7 @@ def fit_plant(
     guard: bool = True,
     max_iterations: int = 400,
     integrators: int | Literal["auto"] = "auto",
+    progress: Callable[[float], None] | None = None,
 ) -> FitResult:
     """Fit the structured plant model of SPEC §3 to ``g``.
 
@@ -128,6 +130,9 @@ def fit_plant(
     integrators
         Poles at the origin: ``"auto"`` (from the low-frequency end,
         :func:`stmid.fit.integrators.detect_integrators`) or a count 0-4.
+    progress
+        Called with the fraction done (0-1) as the order search goes on, e.g.
+        :func:`stmid.cli.progress.progress_printer`.
 
     Returns
     -------
@@ -150,12 +155,12 @@ def fit_plant(
         return _fit_plant(
             g, modes=modes, band=band, method=method, g1=g1, g2=g2, exclude=exclude, residual=residual,
             max_modes=max_modes, alpha=alpha, max_delay_s=max_delay_s, guard=guard,
-            max_iterations=max_iterations, integrators=integrators,
+            max_iterations=max_iterations, integrators=integrators, progress=progress,
         )
 
 
 def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, alpha, max_delay_s, guard,
-               max_iterations, integrators) -> FitResult:
+               max_iterations, integrators, progress) -> FitResult:
     _check_options(method, residual, modes, max_modes, max_iterations, integrators)
     data, keep, found = _prepare(g, band=band, g1=g1, g2=g2, exclude=exclude, guard=guard)
     opts = FitOptions(
@@ -177,7 +182,7 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
                      "refined on all of them")
     try:
         if modes == "auto":
-            chosen, steps = auto_order(search, min(max_modes, max_modes_for(len(search))), opts)
+            chosen, steps = auto_order(search, min(max_modes, max_modes_for(len(search))), opts, progress)
         else:
             chosen, steps = forced_order(search, int(modes), opts), []
         if chosen.fit is not None:
@@ -188,6 +193,8 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
         if isinstance(exc, InputError):
             raise
         raise FitError(f"the fit failed numerically ({exc}); {advice_for('not converged')}") from None
+    if progress is not None:
+        progress(1.0)
     return _result(g, data, keep, chosen, steps, n_int, noise, opts, notes, found, g1=g1, g2=g2)
 
 

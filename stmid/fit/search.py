@@ -24,6 +24,7 @@ noise (chi2/dof <= :data:`AT_NOISE`) and the next order brought nothing.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -223,9 +224,12 @@ def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candi
     return last
 
 
-def auto_order(data: FrequencyResponse, limit: int, opts: FitOptions) -> tuple[Candidate, list[OrderStep]]:
+def auto_order(
+    data: FrequencyResponse, limit: int, opts: FitOptions, progress: Callable[[float], None] | None = None
+) -> tuple[Candidate, list[OrderStep]]:
     """Add modes while the improvement is significant and admissible (see
-    module docstring); one order of look-ahead."""
+    module docstring); one order of look-ahead. ``progress(fraction)`` is
+    called after each order (the fraction of the largest order tried)."""
     weights = default_weights(data)
     known = data.variance is not None
     steps: list[OrderStep] = []
@@ -236,6 +240,8 @@ def auto_order(data: FrequencyResponse, limit: int, opts: FitOptions) -> tuple[C
     for n_modes in range(0, limit + 1):
         delays = [] if best is None else sorted({best.model.delay_s, *first_delay})
         cand = _candidate(data, weights, n_modes, opts, delays, best)
+        if progress is not None:
+            progress(0.9 * (n_modes + 1) / (limit + 1))
         if cand is None:
             steps.append(OrderStep(n_modes, 0, math.inf, 0, None, False, "no admissible start with this many pole pairs"))
             misses += 1
