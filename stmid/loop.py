@@ -424,7 +424,7 @@ class Campaign:
         g, rule = combine_responses(g1, g2, name="G")
         estimated = sorted({frs[p].meta["variance_source"] for p in frs if "variance_source" in frs[p].meta})
         if estimated and g1.variance is not None:
-            rule += " (" + "; ".join(estimated) + ")"
+            rule += " (variances " + "; ".join(estimated) + ")"
         if self.noise_model == "output":
             rule += " (G1, G2 variances for noise entering at the output y)"
         if g1.variance is not None and self.variances_relative:

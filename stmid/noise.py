@@ -90,7 +90,7 @@ class NoiseEstimate:
         what = "local polynomial"
         if self.rational.any():
             what += ", local rational near resonances"
-        return f"variances estimated from the data ({what}, {int(np.median(self.dof))} dof)"
+        return f"estimated from the data ({what}, {int(np.median(self.dof))} dof)"
 
 
 def _windows(n: int, m: int) -> NDArray[np.int64]:

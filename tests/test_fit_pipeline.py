@@ -82,7 +82,7 @@ def test_without_variances_the_noise_is_estimated_and_chi2_means_the_same():
     # at the noise level, as with the true variances
     assert 0.7 <= r.chi2_per_dof <= 1.5
     assert "estimated" in r.variance_source and r.noise_rms is not None
-    assert "variances estimated from the data" in r.variance_source
+    assert r.variance_source.startswith("estimated from the data")
     assert r.modes == 1
     assert r.model.zero_pairs[0].hz == pytest.approx(5848.0, rel=0.01)
     # rms residual at the noise level: about 0.5-2 % relative -> < 0.1 dB, < 0.6 deg

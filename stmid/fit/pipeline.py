@@ -265,12 +265,12 @@ def _prepare(g, *, band, g1, g2, exclude, guard) -> tuple[FrequencyResponse, np.
 def _with_noise(data: FrequencyResponse) -> tuple[FrequencyResponse, _Noise]:
     """The data with the variances the fit weights by, and where they came from."""
     if data.variance is not None:
-        return data, _Noise("variances as given (measured, or from the coherence)", None, None)
+        return data, _Noise("given with the data (measured, or from the coherence)", None, None)
     try:
         est = local_noise(data)
     except InputError:
         return data, _Noise(
-            "no variances: too few points to estimate them from the data; uniform weights, F-test for the order",
+            "none: too few points to estimate them from the data; uniform weights, F-test for the order",
             None,
             None,
         )
