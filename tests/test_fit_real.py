@@ -87,9 +87,16 @@ def test_servo_levels_where_the_manifest_says_and_its_integrators():
     at = r.model.response(g.f_hz[[0, -2]]).mag_db
     np.testing.assert_allclose(at, g.mag_db[[0, -2]], atol=1.0)
     assert at[0] == pytest.approx(35.0, abs=1.0) and at[1] == pytest.approx(-28.0, abs=1.5)
-    # the low-frequency end falls at -40 dB/decade: two integrators, not a
-    # real pole at 0 +- 650 Hz and a meaningless DC gain
-    assert r.model.integrators == 2
+    # the low-frequency end falls at -40 dB/decade: the model carries
+    # integrators (not a real pole at 0 +- 650 Hz) and its gain is determined
+    assert r.model.integrators >= 2
+    assert r.uncertainty["dc_gain_db"] < 3.0
+    assert not [n for n in r.at_bound if n.startswith("real_pole")]
+    # its slope over the lowest 0.3 decades is the data's (straight-line fits
+    # of the file's dB against log f, over the same points)
+    low = g.f_hz[:-1] <= 30.0 * 10**0.3
+    slope = lambda db: np.polyfit(np.log10(g.f_hz[:-1][low]), db, 1)[0]
+    assert slope(r.model.response(g.f_hz[:-1][low]).mag_db) == pytest.approx(slope(g.mag_db[:-1][low]), abs=2.0)
     assert 0.7 <= r.chi2_per_dof <= 1.5
 
 

@@ -35,6 +35,7 @@ from numpy.typing import ArrayLike
 from ..errors import FitError, InputError
 from ..frd import FrequencyResponse
 from ..model import MAX_INTEGRATORS, ResonantModel
+from ..units import TWO_PI
 from ..noise import NoiseEstimate, local_noise
 from ..threads import single_blas_thread
 from .delay import default_max_delay_s, default_weights
@@ -51,6 +52,10 @@ from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
 
+#: A real pole below f_min / this is a candidate integrator (the bound is f_min / 100).
+LOW_POLE_FACTOR = 50.0
+#: chi2 rise allowed when a parameter fewer fits (the 95 % point of chi2(1) is 3.84).
+CHI2_ONE_FEWER = 3.84
 #: Above this many points the order search runs on an evenly thinned subset
 #: (the chosen model is then refined on every point).
 SEARCH_POINTS = 2000
@@ -189,6 +194,8 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
             # the search refines with a short budget, on a thinned grid above
             # SEARCH_POINTS: the chosen model gets the full one on every point
             chosen = replace(chosen, fit=refine(work, chosen.fit.model, opts))
+            if integrators == "auto":
+                chosen, n_int, work = _low_pole_as_integrator(data, chosen, n_int, work, opts, notes)
     except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
         if isinstance(exc, InputError):
             raise
@@ -196,6 +203,28 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     if progress is not None:
         progress(1.0)
     return _result(g, data, keep, chosen, steps, n_int, noise, opts, notes, found, g1=g1, g2=g2)
+
+
+def _low_pole_as_integrator(data, chosen: Candidate, n_int: int, work, opts: FitOptions, notes: list[str]):
+    """A real pole driven to its lower bound (far below the band) acts there
+    as one more integrator, ``1/(1 + s/w_p) ~ w_p/s``, and leaves C
+    undetermined: refit with it as an integrator (C times ``w_p``) and keep
+    that when it fits no worse than chance allows (one parameter fewer)."""
+    sf = chosen.fit
+    f_low = float(data.f_hz[0]) / LOW_POLE_FACTOR
+    low = [p for p in sf.model.real_poles_hz if p <= f_low]
+    if not low or n_int >= MAX_INTEGRATORS:
+        return chosen, n_int, work
+    pole = min(low)
+    poles = list(sf.model.real_poles_hz)
+    poles.remove(pole)
+    start = replace(sf.model, dc_gain=sf.model.dc_gain * TWO_PI * pole, real_poles_hz=tuple(poles))
+    work_up = remove_integrators(data, n_int + 1)
+    trial = refine(work_up, start, opts)
+    if trial.chi2 > sf.chi2 + CHI2_ONE_FEWER:
+        return chosen, n_int, work
+    notes.append(f"a real pole at {pole:.3g} Hz (on its lower bound, far below the band) taken as integrator {n_int + 1}")
+    return replace(chosen, fit=trial), n_int + 1, work_up
 
 
 def _search_points(data: FrequencyResponse) -> tuple[FrequencyResponse, int]:
