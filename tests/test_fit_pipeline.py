@@ -186,3 +186,12 @@ def test_progress_is_reported_in_order_and_ends_at_one():
     fit_plant(noisy_response(omicron(), seed=5), progress=seen.append)
     assert seen[-1] == 1.0 and len(seen) >= 3
     assert all(0 <= a <= b <= 1 for a, b in zip(seen, seen[1:]))
+
+
+def test_forced_order_beyond_the_limit_is_refused_at_once():
+    from stmid.errors import InputError
+    from stmid.fit.pipeline import MAX_FORCED_MODES
+
+    g = noisy_response(omicron(), seed=5)
+    with pytest.raises(InputError, match=f"more than {MAX_FORCED_MODES} pole pairs"):
+        fit_plant(g, modes=MAX_FORCED_MODES + 1)

@@ -169,7 +169,24 @@ def test_fit_covariance_and_bounds_follow_the_sorted_model():
     assert u["pole_pairs"][0]["hz"] == pytest.approx(1000.0 / 5, rel=1e-12)  # d f = f d(ln f)
     # the old call with a layout-order matrix gives the same
     u_old = model_uncertainty(sf, np.diag(1.0 / w**2))
-    assert u_old == pytest.approx(u, rel=1e-12)
+    assert _flat(u_old).keys() == _flat(u).keys()
+    for key, value in _flat(u).items():
+        assert _flat(u_old)[key] == pytest.approx(value, rel=1e-12), key
+
+
+def _flat(d, prefix=""):
+    """Nested dicts/lists of numbers as {"a.0.hz": value} (pytest.approx
+    compares flat mappings only)."""
+    if isinstance(d, dict):
+        items = d.items()
+    elif isinstance(d, list):
+        items = enumerate(d)
+    else:
+        return {prefix: d}
+    out = {}
+    for k, v in items:
+        out.update(_flat(v, f"{prefix}.{k}" if prefix else str(k)))
+    return out
 
 
 def test_fit_covariance_fixes_an_unfitted_delay():

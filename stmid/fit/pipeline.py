@@ -52,6 +52,8 @@ from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
 
+#: Most pole pairs a forced order may ask for (the ladder fits every order below).
+MAX_FORCED_MODES = 20
 #: A real pole below f_min / this is a candidate integrator (the bound is f_min / 100).
 LOW_POLE_FACTOR = 50.0
 #: chi2 rise allowed when a parameter fewer fits (the 95 % point of chi2(1) is 3.84).
@@ -174,6 +176,11 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     )
     if modes != "auto" and 4 * int(modes) + 4 >= 2 * len(data):
         raise InputError(f"{len(data)} points are too few for {modes} modes (about {4 * int(modes) + 4} parameters)")
+    if modes != "auto" and int(modes) > MAX_FORCED_MODES:
+        raise InputError(
+            f"modes = {modes} is more than {MAX_FORCED_MODES} pole pairs: a forced order fits every order up to it; "
+            "fit a band at a time (--band) for more"
+        )
     data, noise = _with_noise(data)
     evidence = detect_integrators(data) if integrators == "auto" else None
     n_int = evidence.count if evidence is not None else int(integrators)
@@ -189,7 +196,7 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
         if modes == "auto":
             chosen, steps = auto_order(search, min(max_modes, max_modes_for(len(search))), opts, progress)
         else:
-            chosen, steps = forced_order(search, int(modes), opts), []
+            chosen, steps = forced_order(search, int(modes), opts, progress), []
         if chosen.fit is not None:
             # the search refines with a short budget, on a thinned grid above
             # SEARCH_POINTS: the chosen model gets the full one on every point

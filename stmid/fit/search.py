@@ -203,7 +203,9 @@ def _fits_well(c: Candidate | None) -> bool:
     return c.fit.chi2_per_dof < GOOD_HINT_CHI2_DOF
 
 
-def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candidate:
+def forced_order(
+    data: FrequencyResponse, modes: int, opts: FitOptions, progress: Callable[[float], None] | None = None
+) -> Candidate:
     """Exactly ``modes`` pole pairs, admissible or not (the caller asked for
     them; the result warns about pairs without support); smaller orders are
     fitted first to carry their refined delay and their model upwards."""
@@ -212,6 +214,9 @@ def forced_order(data: FrequencyResponse, modes: int, opts: FitOptions) -> Candi
     last: Candidate | None = None
     for n_modes in range(0, modes + 1):
         cand = _candidate(data, weights, n_modes, opts, delays, last, admissible_only=False)
+        if progress is not None:
+            # the cost grows with the order: report the share of sum(k^2)
+            progress(0.9 * sum(k * k for k in range(n_modes + 2)) / sum(k * k for k in range(modes + 2)))
         if cand is not None:
             delays, last = [cand.model.delay_s], cand
         elif n_modes == modes:
