@@ -15,7 +15,10 @@ Steps, each a function of its own module:
    pairs a vector-fit seed (:mod:`stmid.fit.seed`), refined and pruned
    (:mod:`stmid.fit.prune`); pairs are added while the fit improves
    significantly and every pair has support in the data
-   (:mod:`stmid.fit.support`); ``modes=N`` forces N;
+   (:mod:`stmid.fit.support`); ``modes=N`` forces N; above
+   :data:`SEARCH_POINTS` points the search runs on a thinned grid; the chosen
+   model is then refined with the full budget on every point, and a real pole
+   left on its lower bound far below the band is tried as one more integrator;
 5. uncertainty from the Jacobian (:mod:`stmid.fit.uncertainty`);
 6. checks that become :class:`~stmid.fit.FitWarning` s and
    ``FitResult.warnings``: non-convergence, parameters on bounds, a residual
@@ -25,8 +28,8 @@ Steps, each a function of its own module:
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass, replace
 from collections.abc import Callable
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np

@@ -3,22 +3,24 @@ drops significantly against the noise level").
 
 For each number of pole pairs ("modes") a candidate is built: the delay
 (jointly with a vector fit, :func:`stmid.fit.delay.estimate_delay`, at the
-first order; afterwards carried over from the refined model with one mode
-less, since a joint search at a high order is flat: extra poles and zeros
-mimic delay), the lowest-BIC vector-fit seed (:mod:`stmid.fit.seed`), its
-refinement and pruning (:mod:`stmid.fit.prune`).
+first order and again while the previous order does not fit well; otherwise
+carried over from the refined model with one mode less, since a joint search
+at a high order is flat: extra poles and zeros mimic delay), the lowest-BIC
+vector-fit seed (:mod:`stmid.fit.seed`) or the previous model grown by a
+pair, its refinement with a short budget and its pruning
+(:mod:`stmid.fit.prune`).
 
 A larger candidate is accepted when its improvement is significant
 (:mod:`stmid.fit.order`: chi-square drop with variances - measured or
 estimated from the data -, level ``alpha``; the F-test and a 2 % relative
 drop without variances, and where the larger model's residual is still far
 above the noise, so that it is model error the test must weigh) *and* it is
-admissible: every pole pair has support in the data
-(:mod:`stmid.fit.support`) and no pole damping ends near its bounds (an
-undamped spike or an overdamped pair - two real poles - is not a mode the
-data show). The
-search looks one order ahead, and stops once the residual is down at the
-noise (chi2/dof <= :data:`AT_NOISE`) and the next order brought nothing.
+admissible (:func:`stmid.fit.support.inadmissible`): every pole pair has
+support in the data, no pole damping ends near its bounds (an undamped spike
+or an overdamped pair - two real poles - is not a mode the data show), no
+pole/zero doublet merely fits noise. The search looks one order ahead, and
+stops once the residual is down at the noise (chi2/dof <= :data:`AT_NOISE`)
+and the next order brought nothing.
 """
 
 from __future__ import annotations
