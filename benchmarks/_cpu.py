@@ -1,4 +1,4 @@
-"""CPU seconds of a child process (user + system), the measure of issue 13.
+"""CPU seconds of a child process (user + system), the measure the benchmarks use.
 
 The machine is shared, so wall time says little; the CPU time a command
 spends is what it costs. Used by the ``bench_*.py`` scripts that run stmid

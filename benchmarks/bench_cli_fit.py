@@ -1,4 +1,4 @@
-"""CPU cost of ``stmid fit data/pyadkin --out D`` by part (issue 13 goal 2).
+"""CPU cost of ``stmid fit data/pyadkin --out D`` by part.
 
 Runs the command in a fresh interpreter (so imports are paid as a user pays
 them) and splits its CPU seconds into: the fit itself (``fit_plant``), drawing

@@ -1,4 +1,4 @@
-"""CPU cost of ``stmid pimap MODEL --out PNG --json JSON`` by part (issue 13 goal 5).
+"""CPU cost of ``stmid pimap MODEL --out PNG --json JSON`` by part.
 
 Runs the command in a fresh interpreter on the Pyadkin truth model of
 ``data/pyadkin`` (161 corner frequencies, the command's default) and splits its

@@ -1,6 +1,6 @@
 """Benchmark: PI maps by stmid against a numpy brute force and the python-control way.
 
-1. Models (issue 13 goal 5): :func:`stmid.pimap.pi_map` on each reference
+1. Models: :func:`stmid.pimap.pi_map` on each reference
    model against a straightforward numpy brute force on the same grid (the
    automatic model grid stmid analyses, bandwidth point included): every
    ``(wc, w)`` loop value at once, every -180 deg crossing interpolated on

@@ -1,4 +1,4 @@
-"""Speed of the simulated raster scan (issue 6): a 64 x 64 pixel scan at Table 4.1's settings.
+"""Speed of the simulated raster scan: a 64 x 64 pixel scan at Table 4.1's settings.
 
 Prints, in one run, for self-tuning on and off on the ``litho-lines`` surface
 (20 nm square, 60 nm/s, 4 kHz dither at 10 dB SNR, 400 Hz band-pass, Pyadkin

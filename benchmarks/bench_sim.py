@@ -1,4 +1,4 @@
-"""Speed of the STM loop simulator (issue 5).
+"""Speed of the STM loop simulator.
 
 Prints, in one run:
 

@@ -1,4 +1,4 @@
-"""``stmid simulate`` as a command: x real time, warm and cold (issue 13 goal 6).
+"""``stmid simulate`` as a command: x real time, warm and cold.
 
 For each reference scanner's default campaign, runs ``stmid simulate
 --scanner NAME --out DIR`` in a fresh interpreter twice with a new, empty

@@ -1,4 +1,4 @@
-"""Start-up cost of ``stmid`` as a command (issue 13 goal 1).
+"""Start-up cost of ``stmid`` as a command.
 
 Prints, in one run, the CPU seconds (user + system, smallest of ``--repeat``
 runs) of ``python -c "import numpy"`` (the floor), ``import stmid``,

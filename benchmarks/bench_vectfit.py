@@ -1,6 +1,6 @@
 """Vector fitting speed at equal error: stmid against scikit-rf's VectorFitting.
 
-Issue 13, goal 4. Both fitters get, in the same run:
+Both fitters get, in the same run:
 
 * the same data -- the Pyadkin and Lyding plants (SPEC §3,
   ``stmid.reference``) on a log grid 10 Hz-20 kHz of 500 and of 10 000

@@ -2,8 +2,8 @@
 
 The compiled simulator kernels (numba ``cache=True``) are cached there rather
 than next to the sources, which may be read-only (a system install) or shared
-by several checkouts; a cold start then compiles once per user and version
-(issue 13 goal 6). The location follows the platform's convention, as
+by several checkouts; a cold start then compiles once per user and version.
+The location follows the platform's convention, as
 platformdirs' ``user_cache_dir`` does: ``$XDG_CACHE_HOME/stmid`` or
 ``~/.cache/stmid`` on Linux, ``~/Library/Caches/stmid`` on macOS,
 ``%LOCALAPPDATA%\\stmid\\Cache`` on Windows.

@@ -3,7 +3,7 @@
 :func:`running_median` is what ``scipy.ndimage.median_filter(x, size,
 mode="nearest")`` computes for a 1-D array, written with a strided window
 view so that the fit and PI-map modules need not import ``scipy.ndimage``
-(about 0.15 CPU-s of start-up per command, issue 13 goal 1) for it.
+(about 0.15 CPU-s of start-up per command) for it.
 """
 
 from __future__ import annotations

@@ -54,7 +54,7 @@ def moved(model: ResonantModel, factor: float, dc_gain_db: float) -> ResonantMod
     return m.with_dc_gain_db(dc_gain_db)
 
 
-#: Issue 3 tolerances: pair frequencies 0.5 %, dampings 15 % (or 3 sigma of the
+#: The fitting tolerances: pair frequencies 0.5 %, dampings 15 % (or 3 sigma of the
 #: stated uncertainty), DC gain 0.2 dB, delay 3 us; real corners 2 %.
 F_RTOL = 0.005
 DAMPING_RTOL = 0.15
@@ -65,7 +65,7 @@ REAL_RTOL = 0.02
 
 def assert_recovers(model: ResonantModel, uncertainty, truth: ResonantModel) -> None:
     """The fitted ``model`` has ``truth``'s structure and its parameters within
-    the issue 3 tolerances (``uncertainty``: the model-shaped sigma dict or None)."""
+    the fitting tolerances (``uncertainty``: the model-shaped sigma dict or None)."""
     import pytest
 
     m = model

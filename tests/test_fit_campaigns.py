@@ -1,5 +1,5 @@
 """fit_plant on the formula-made test campaigns in tests/data/campaigns/ against their generating
-models (stmid.reference), with the issue-3 tolerances."""
+models (stmid.reference), with the fitting tolerances (tests/_fit_data.py)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""fit_plant end to end on synthetic closed-loop-like data (issue 3 accuracy)."""
+"""fit_plant end to end on synthetic closed-loop-like data (the fitting tolerances)."""
 
 from __future__ import annotations
 

@@ -68,7 +68,7 @@ def test_nothing_written_when_plotting_fails(result, tmp_path, monkeypatch):
 
 
 # ---------------------------------------------------------------------------
-# The report tells the truth (issue 12, item 8), on a hand-built result from
+# The report tells the truth, on a hand-built result from
 # one structured refinement (tests/_fit_result.py: no order search, fast).
 
 STEPS = (

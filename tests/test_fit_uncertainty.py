@@ -247,7 +247,7 @@ def test_stated_uncertainty_matches_monte_carlo_known_variance():
     empirical = est.std(axis=0, ddof=1)
     stated = np.sqrt(np.mean(sd**2, axis=0))
     ratio = empirical / stated
-    # issue 3: within a factor 1.5 (30 repeats: the sample std itself scatters ~13 %)
+    # within a factor 1.5 (30 repeats: the sample std itself scatters ~13 %)
     for key, q in zip(KEYS, ratio):
         assert 1 / 1.5 <= q <= 1.5, (key, q)
     # and the estimates are unbiased within 3 standard errors of the mean

@@ -132,7 +132,7 @@ def test_bad_input():
         vector_fit(f, h, n_poles=1, asymptote="quadratic")
 
 
-# --- robustness: noise-free data at and above the true order (issue 12, item 5) ---
+# --- robustness: noise-free data at and above the true order ---
 
 _MODELS = {"lyding": lyding, "pyadkin": pyadkin, "omicron": omicron}
 

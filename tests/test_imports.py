@@ -1,4 +1,4 @@
-"""Importing is cheap (issue 13 goal 1, STYLE rule 11).
+"""Importing is cheap (STYLE rule 11).
 
 Truth: ``sys.modules`` of a fresh interpreter. ``import stmid``, ``import
 stmid.cli`` and building every sub-command's parser must not load the heavy

@@ -1,6 +1,6 @@
 """Bad input to read_frf: the error class, the file name and the 1-based line.
 
-Every case of issue 2's "Bad input" list that concerns one FRF file. The
+Every case of the "bad input" list that concerns one FRF file. The
 message format is ``<file>:<line>: <what> (expected <what would do>)``.
 """
 

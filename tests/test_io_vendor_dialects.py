@@ -1,4 +1,4 @@
-"""Vendor dialects and what a new user hit (issue 15, items 4 and 5).
+"""Vendor dialects and what a new user hit.
 
 Truths: closed forms of the numbers written into each file (dB -> 10**(x/20),
 deg -> rad), the known cantilever responses of tests/_asylum_tune.py, and the

@@ -1,4 +1,4 @@
-"""The pruned PI-map search gives the values of the exhaustive one (issue 13 goal 5).
+"""The pruned PI-map search gives the values of the exhaustive one.
 
 stmid locates only the -180 deg crossings whose bound on ``|G_lp|`` can set
 ``ki_stab`` (stmid.pimap.bounds) and stops its searches at a tolerance. The

@@ -1,4 +1,4 @@
-"""Simulated campaigns written to disk and read back (SPEC §7, issue 5 item 4-5)."""
+"""Simulated campaigns written to disk and read back (SPEC §7)."""
 
 from __future__ import annotations
 
@@ -104,7 +104,7 @@ def test_crash_writes_nothing(tmp_path):
 
 
 def test_too_large_amplitude_is_flagged_as_g1_not_g2(tmp_path):
-    """Issue 5 item 3: at 2 mV on the command (gap excursion ~1 Np at
+    """At 2 mV on the command (gap excursion ~1 Np at
     1-3 kHz) the junction is nonlinear; r and u sweeps see it differently, so
     the workbench's G1/G2 comparison flags every point (z > 3), while at
     20 uV all points agree."""

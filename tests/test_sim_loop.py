@@ -1,4 +1,4 @@
-"""Small-signal linearisation of the time-domain loop (issue 5, item 2).
+"""Small-signal linearisation of the time-domain loop.
 
 Truth: SPEC §2's four closed-loop formulas evaluated with the sampled-data
 plant and controller. The simulator injects r and u and records y and w as

@@ -1,4 +1,4 @@
-"""Round trip (issue 5 item 5): simulate the default campaign of a reference
+"""Round trip: simulate the default campaign of a reference
 scanner, fit it with stmid.fit, recover Tables 3.1/3.2 and eq. (3.15).
 
 Tolerances are the fitting issue's (tests/test_fit_pipeline.py): resonance

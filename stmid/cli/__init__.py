@@ -31,7 +31,7 @@ from collections.abc import Sequence
 #: tens of columns): a multi-threaded OpenBLAS gains nothing there, and when the
 #: cores are busy its threads spin: measured on a shared 2-core machine, an 8x8
 #: scipy.linalg.expm took 8 ms of CPU instead of 0.02 ms and a 1000x40 lstsq
-#: 46 ms instead of 0.6 ms (issue 13). The variables are read when numpy and
+#: 46 ms instead of 0.6 ms. The variables are read when numpy and
 #: scipy load their BLAS, which the commands import later; a library user keeps
 #: whatever the process has.
 BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")

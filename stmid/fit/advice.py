@@ -1,4 +1,4 @@
-"""What a fit report says about its own reliability (issue 12, item 8).
+"""What a fit report says about its own reliability.
 
 * :func:`variance_kind` / :func:`variance_statement`: where the variances that
   weight the fit came from — measured (coherence, variance columns),

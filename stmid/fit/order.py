@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 # scipy.special, not scipy.stats: the same survival functions (scipy.stats.chi2.sf and
-# f.sf call chdtrc and fdtrc) without importing scipy.stats (0.3 CPU-s, issue 13 goal 1)
+# f.sf call chdtrc and fdtrc) without importing scipy.stats (0.3 CPU-s)
 import scipy.special
 
 __all__ = ["OrderStep", "improvement_p_value", "bic"]

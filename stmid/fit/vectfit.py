@@ -24,7 +24,7 @@ conjugate pole pairs use the real basis ``1/(s-a) + 1/(s-a*)``,
 ``j/(s-a) - j/(s-a*)`` so that every unknown is real. Frequencies are scaled
 by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
 
-Numerics (issue 12, item 5): the weighted real system is never squared into
+Numerics: the weighted real system is never squared into
 normal equations. Its triangular factor comes from a blocked Householder QR
 (:mod:`stmid.fit.vf_linalg`, rows built by the compiled
 :mod:`stmid.fit.vf_kernel`); the small system left for ``c~, d~`` is solved by

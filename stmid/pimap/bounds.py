@@ -1,6 +1,6 @@
 """Rigorous bounds of the loop magnitude over a frequency interval (models).
 
-Used to skip work that cannot change a PI map (issue 13 goal 5): a -180 deg
+Used to skip work that cannot change a PI map: a -180 deg
 crossing of ``G_lp = P G`` inside ``[w_lo, w_hi]`` has
 ``|G_lp| <= max |P| max |G|`` there, so when that bound is below what another
 crossing of the same ``wc`` is guaranteed to reach (``min |P| min |G|`` over

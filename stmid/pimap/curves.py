@@ -71,7 +71,7 @@ _MAX_ITER = 60
 #: ringing peak stops; a crossing's bracket may go 1000 times narrower.
 #: Near the optimum the peak value varies with the square of the offset, and
 #: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
-#: exact to well below 1e-9 relative (issue 13 goal 5).
+#: exact to well below 1e-9 relative.
 _LOG_W_TOL = 1e-9
 #: Phase error (rad) at which a crossing counts as located: with the phase
 #: turning by at least ~0.1 rad per unit of log w at a crossing, w is then exact

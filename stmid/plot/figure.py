@@ -1,6 +1,6 @@
 """Figures that are cheap to save: fixed margins instead of a layout engine.
 
-Why (issue 13 goal 2, profiled on ``stmid fit data/pyadkin``): with
+Why (profiled on ``stmid fit data/pyadkin``): with
 ``layout="constrained"`` every ``savefig`` draws the figure twice (matplotlib
 draws once to run the layout engine, then again to render) and the engine asks
 every axis for its tight bounding box several times, generating all tick

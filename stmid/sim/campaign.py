@@ -1,4 +1,4 @@
-"""Simulate a whole identification campaign and write it (issue 5, SPEC §6-§7).
+"""Simulate a whole identification campaign and write it (SPEC §6-§7).
 
 :func:`simulate_campaign` is the one call behind ``stmid simulate`` and the
 generator of the example data: model -> loop -> plan -> sweep -> directory.

@@ -9,7 +9,7 @@ pre-amplifier filter, which is far below numpy's per-call overhead. Runs are
 independent (each starts from its own equilibrium); the results do not depend
 on how they are grouped (:func:`assign_workers`).
 
-Compiled for one thread, once per user (issue 13 goal 6): the parallel
+Compiled for one thread, once per user: the parallel
 (``prange``) build took 2.9 CPU-s to compile against 1.2 s serial, and on a
 machine shared by other jobs its threads add CPU time without making the
 command cheaper; the compiled code is cached in the user cache directory

@@ -38,7 +38,7 @@ from .surface import Surface
 
 __all__ = ["ScanSettings", "ScanResult", "run_scan", "scan_timeline", "SERIES_COLUMNS", "ringing_ratio"]
 
-#: Columns of the scan's time series (SPEC §6 / issue 6).
+#: Columns of the scan's time series (SPEC §6).
 SERIES_COLUMNS = ("t_s", "x_nm", "y_line", "y_err", "w", "ctilde", "gain_factor")
 
 
