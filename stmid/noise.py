@@ -109,6 +109,8 @@ def _residual_ss(a: NDArray[np.complex128], y: NDArray[np.complex128]) -> tuple[
 
 
 def _window_estimates(f_hz: NDArray[np.float64], h: NDArray[np.complex128], m: int):
+    """Per window (one per point): the residual variance of the chosen local
+    model, its real dof, and whether the rational model was chosen."""
     idx = _windows(f_hz.size, m)
     fw, yw = f_hz[idx], h[idx]
     span = fw[:, -1] - fw[:, 0]
