@@ -470,3 +470,35 @@ def test_resonance_between_points_warns_and_the_map_is_optimistic():
     exact = pi_map(dense, wc_rad_s=[1e4]).maps[0]  # warnings are errors in the suite: none may come
     pi_map(noisy, wc_rad_s=[1e4])
     assert exact.ki_stability[0] == pytest.approx(truth.ki_stability[0], rel=1e-4)
+
+
+def test_measured_frd_ending_before_the_crossing_gives_an_unknown_limit_not_none():
+    # Pyadkin measured only to 2 kHz: the -180 deg crossing that sets
+    # ki_stability lies above the band (the model's map has a finite limit
+    # there), so the measured map must not call the region unbounded.
+    import json
+
+    wc = wc_grid(1e3, 1e5, 5)
+    model_map = pi_map(pyadkin(), wc_rad_s=wc, bandwidth_hz=50.0).maps[0]
+    assert np.all(np.isfinite(model_map.ki_stability))
+    measured = pyadkin().response(np.geomspace(1.0, 2000.0, 400))
+    with pytest.warns(SparseGridWarning, match="ki_stability cannot be determined within the measured band"):
+        pm = pi_map(measured, wc_rad_s=wc, bandwidth_hz=50.0)
+    m = pm.maps[0]
+    unknown = m.stability_unknown
+    # at the lower wc the crossing lies above 2 kHz; at 1e5 rad/s the PI's
+    # own lag brings it inside the band, where it is found
+    assert unknown[:4].all() and not unknown[4] and np.isfinite(m.ki_stability[4])
+    assert np.all(np.isnan(m.ki_stability[unknown])) and np.all(np.isnan(m.upper[unknown]))
+    # nothing admissible there, not even far below the model's true limit
+    ki = 0.01 * model_map.ki_stability
+    assert not pm.admissible(ki[:4], wc[:4]).any()
+    # the flag survives JSON
+    d = json.loads(json.dumps(pm.to_dict(), allow_nan=False))
+    assert d["maps"][0]["ki_stability_unknown"] == [True] * 4 + [False]
+    np.testing.assert_array_equal(PIMap.from_dict(d).maps[0].stability_unknown, unknown)
+    # a model without a crossing still sets no limit (the case above)
+    first_order = pi_map(ResonantModel(100.0, 0.0, (500.0,)), wc_rad_s=wc)
+    fo = first_order.maps[0]
+    assert fo.stability_unknown is None and np.all(np.isnan(fo.ki_stability))
+    np.testing.assert_array_equal(fo.upper, fo.ki_ringing)  # only ringing limits it

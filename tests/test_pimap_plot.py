@@ -56,3 +56,22 @@ def test_family_overlay_and_ki_crit(family):
     # Fig. 3.11: ki_crit * C is constant (1/C scaling), a straight line of slope -1/20 per dB.
     c = 10 ** (kc.dc_gain_db / 20)
     np.testing.assert_allclose(kc.ki_ringing * c, kc.ki_ringing[0] * c[0], rtol=1e-9)
+
+
+def test_unknown_stability_rows_are_shown_hatched():
+    # a measured FRD ending before the crossing: the unknown wc rows are drawn
+    # as their own labelled band spanning the ki axis
+    import warnings
+
+    import numpy as np
+
+    from stmid.pimap import pi_map, wc_grid
+    from stmid.plot.pimap import plot_pi_map
+    from stmid.reference import pyadkin
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        pm = pi_map(pyadkin().response(np.geomspace(1.0, 2000.0, 400)), wc_rad_s=wc_grid(1e3, 1e5, 5), bandwidth_hz=50.0)
+    ax = plot_pi_map(pm).axes[0]
+    labels = [c.get_label() for c in ax.collections]
+    assert any("unknown" in lab for lab in labels)

@@ -462,3 +462,18 @@ def warn_unresolved(name: str, unresolved_hz: NDArray[np.float64], *, stacklevel
         SparseGridWarning,
         stacklevel=stacklevel + 1,
     )
+
+
+def warn_unknown_stability(name: str, f_max_hz: float, wc_rad_s: NDArray[np.float64], n_wc: int, *, stacklevel: int) -> None:
+    """Issue one :class:`SparseGridWarning` when a measured FRD ends before the
+    -180 deg crossing that would set ``ki_stability`` at some ``wc``."""
+    if wc_rad_s.size == 0:
+        return
+    warnings.warn(
+        f"{name}: ki_stability cannot be determined within the measured band (no -180 deg crossing up to "
+        f"{f_max_hz:.4g} Hz) at {wc_rad_s.size} of {n_wc} wc values ({wc_rad_s.min():.3g}-{wc_rad_s.max():.3g} rad/s): "
+        "the stability limit is unknown there and no ki is admissible; measure to higher frequencies or map a "
+        "fitted model",
+        SparseGridWarning,
+        stacklevel=stacklevel + 1,
+    )

@@ -14,7 +14,7 @@ from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI, mag_from_db
 from .controller import Analysis, ControllerShape, Discretisation
-from .curves import bandwidth_curve, ringing_curve, stability_curve, warn_unresolved
+from .curves import bandwidth_curve, ringing_curve, stability_curve, warn_unknown_stability, warn_unresolved
 from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
 from .result import PICurves, PIMap
 
@@ -120,9 +120,15 @@ def map_curves(
     else:
         conv = back_off * ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(tuning_db))).ki
     bw = bandwidth_curve(pg, shape, wc_rad_s, bandwidth_hz)
+    unknown = None
+    if pg.model is None:
+        # a measured FRD that ends before the crossing: the limit is unknown
+        unknown = np.isnan(st.ki)
+        warn_unknown_stability(pg.name, float(pg.f_hz[-1]), wc_rad_s[unknown], wc_rad_s.size, stacklevel=stacklevel)
     return PICurves(
         pg.dc_gain_db, st.ki, bw, rg.ki, conv,
         plant=pg.name, sign_absorbed=pg.sign, f_crossing_hz=st.f_crossing_hz, f_peak_hz=rg.f_peak_hz,
+        stability_unknown=unknown,
     )
 
 

@@ -57,6 +57,12 @@ class PICurves:
         Frequency of the -180 deg crossing that sets ``ki_stability``.
     f_peak_hz
         Frequency where ``|G_img|`` reaches the ringing threshold at ``ki_ringing``.
+    stability_unknown
+        True where ``ki_stability`` could not be determined: a measured FRD
+        that ends before the crossing that would set it. There the stability
+        limit is unknown, not absent, and no ``ki`` is admissible (a safety
+        map never errs on the optimistic side). None for model plants, whose
+        missing crossing means no limit.
     """
 
     dc_gain_db: float
@@ -68,18 +74,28 @@ class PICurves:
     sign_absorbed: int = 1
     f_crossing_hz: NDArray[np.float64] | None = None
     f_peak_hz: NDArray[np.float64] | None = None
+    stability_unknown: NDArray[np.bool_] | None = None
 
     def __post_init__(self) -> None:
         for name in ("ki_stability", "ki_bandwidth", "ki_ringing", "ki_conventional", "f_crossing_hz", "f_peak_hz"):
             v = getattr(self, name)
             if v is not None:
                 object.__setattr__(self, name, _ro(v))
+        if self.stability_unknown is not None:
+            unknown = np.array(self.stability_unknown, dtype=bool)
+            if unknown.shape != self.ki_stability.shape:
+                raise InputError(f"stability_unknown has shape {unknown.shape}, expected {self.ki_stability.shape}")
+            unknown.setflags(write=False)
+            object.__setattr__(self, "stability_unknown", unknown)
         object.__setattr__(self, "dc_gain_db", float(self.dc_gain_db))
 
     @property
     def upper(self) -> NDArray[np.float64]:
-        """``min(ki_stability, ki_ringing)``; a missing curve sets no limit (inf)."""
+        """``min(ki_stability, ki_ringing)``; a missing curve sets no limit
+        (inf), an unknown stability limit (``stability_unknown``) admits nothing (NaN)."""
         st = np.where(np.isnan(self.ki_stability), np.inf, self.ki_stability)
+        if self.stability_unknown is not None:
+            st = np.where(self.stability_unknown, np.nan, st)
         rg = np.where(np.isnan(self.ki_ringing), np.inf, self.ki_ringing)
         return np.minimum(st, rg)
 
@@ -98,6 +114,8 @@ class PICurves:
             "plant": self.plant,
             "sign_absorbed": self.sign_absorbed,
         }
+        if self.stability_unknown is not None:
+            d["ki_stability_unknown"] = [bool(x) for x in self.stability_unknown]
         if self.f_crossing_hz is not None:
             d["f_crossing_hz"] = _json_list(self.f_crossing_hz)
         if self.f_peak_hz is not None:
@@ -185,8 +203,9 @@ class PIMap:
         for map ``index``, or for every map (robust) when ``index`` is None.
         Between grid points the curves are interpolated linearly in log-log;
         outside the ``wc`` grid the answer is False. A missing stability or
-        ringing value sets no limit; a missing bandwidth value (bandwidth
-        unreachable) admits nothing.
+        ringing value of a model sets no limit; a stability limit a measured
+        FRD cannot determine (``stability_unknown``) and a missing bandwidth
+        value (bandwidth unreachable) admit nothing.
 
         Parameters
         ----------
@@ -269,8 +288,14 @@ class PIMap:
             extra = {
                 k: _from_json_list(m[k], n, f"maps[{i}].{k}") for k in ("f_crossing_hz", "f_peak_hz") if k in m
             }
+            unknown = m.get("ki_stability_unknown")
+            if unknown is not None and not (
+                isinstance(unknown, list) and len(unknown) == n and all(isinstance(x, bool) for x in unknown)
+            ):
+                raise InputError(f"pimap maps[{i}].ki_stability_unknown must be {n} booleans")
             maps.append(
-                PICurves(dc, **curves, plant=str(m.get("plant", "")), sign_absorbed=int(m.get("sign_absorbed", 1)), **extra)
+                PICurves(dc, **curves, plant=str(m.get("plant", "")), sign_absorbed=int(m.get("sign_absorbed", 1)),
+                         stability_unknown=None if unknown is None else np.array(unknown, bool), **extra)
             )
         cd = d.get("controller") or {}
         shape = ControllerShape(

@@ -120,6 +120,15 @@ def plot_pi_map(
             wc, lo, up, where=ok, color="gold", alpha=0.35, lw=0,
             label="robust admissible region" if several else "admissible region",
         )
+    unknown = np.zeros(wc.shape, bool)
+    for i in indices:
+        if m.maps[i].stability_unknown is not None:
+            unknown |= m.maps[i].stability_unknown
+    if unknown.any():
+        # wc rows where a measured FRD ends before the crossing that would
+        # set ki_stability: the limit is unknown, nothing there is admissible
+        ax.fill_betweenx(wc, lo_lim, hi_lim, where=unknown, color="0.6", alpha=0.25, hatch="//", lw=0,
+                         label=r"$k_{i,stab}$ unknown (beyond the measured band)")
     if mark is not None:
         ax.plot([mark[0]], [mark[1]], "k*", ms=12, label=f"{mark_label}: ki = {mark[0]:.4g} 1/s, wc = {mark[1]:.4g} rad/s")
     ax.set_xscale("log")
