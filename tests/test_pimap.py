@@ -502,3 +502,20 @@ def test_measured_frd_ending_before_the_crossing_gives_an_unknown_limit_not_none
     fo = first_order.maps[0]
     assert fo.stability_unknown is None and np.all(np.isnan(fo.ki_stability))
     np.testing.assert_array_equal(fo.upper, fo.ki_ringing)  # only ringing limits it
+
+
+def test_best_is_the_largest_admissible_ki_on_the_grid():
+    # against a plain loop over the grid points of the robust region
+    wc = wc_grid(1e3, 1e6, 13)
+    pm = pi_map(pyadkin(), wc_rad_s=wc, dc_gain_db=[53.1, 59.1])
+    up, lo = pm.upper(), pm.lower()
+    best_k, best_ki = None, -np.inf
+    for k in range(wc.size):
+        if np.isfinite(lo[k]) and lo[k] < up[k] and np.isfinite(up[k]) and up[k] > best_ki:
+            best_k, best_ki = k, up[k]
+    b = pm.best()
+    assert b is not None and b.ki == best_ki and b.wc_rad_s == wc[best_k] and b.ki_bandwidth == lo[best_k]
+    ok = [k for k in range(wc.size) if np.isfinite(lo[k]) and lo[k] < up[k]]
+    assert (b.wc_min_rad_s, b.wc_max_rad_s) == (wc[ok[0]], wc[ok[-1]])
+    # per map, the map's own limit is at least the robust one
+    assert pm.best(0).ki >= b.ki and pm.best(1).ki >= b.ki

@@ -93,25 +93,19 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
 
 def summary(m) -> list[str]:
     """Text lines: per map, the largest admissible ki and where; then the robust region."""
-    import numpy as np
-
     lines = []
     rows = [(f"C = {c.dc_gain_db:6.2f} dB ({c.plant}{', sign absorbed' if c.sign_absorbed < 0 else ''})", i)
             for i, c in enumerate(m.maps)]
     if len(m.maps) > 1:
         rows.append(("robust (all maps)", None))
     for label, i in rows:
-        up, lo = m.upper(i), m.lower(i)
-        ok = np.isfinite(lo) & (lo < up)
-        if not ok.any():
+        b = m.best(i)
+        if b is None:
             lines.append(f"{label}: no admissible (ki, wc) on the wc grid")
             continue
-        ki_best = np.where(ok & np.isfinite(up), up, -np.inf)
-        k = int(np.argmax(ki_best))
-        wc_ok = m.wc_rad_s[ok]
         lines.append(
-            f"{label}: admissible for wc {wc_ok[0]:.4g}-{wc_ok[-1]:.4g} rad/s; "
-            f"largest ki {up[k]:.4g} 1/s at wc = {m.wc_rad_s[k]:.4g} rad/s (ki_bandwidth there {lo[k]:.4g})"
+            f"{label}: admissible for wc {b.wc_min_rad_s:.4g}-{b.wc_max_rad_s:.4g} rad/s; "
+            f"largest ki {b.ki:.4g} 1/s at wc = {b.wc_rad_s:.4g} rad/s (ki_bandwidth there {b.ki_bandwidth:.4g})"
         )
     return lines
 

@@ -20,12 +20,13 @@ from .family import (
     wc_grid,
 )
 from .plant import PlantGrid, model_grid, plant_grid
-from .result import PICurves, PIMap
+from .result import BestPI, PICurves, PIMap
 
 __all__ = [
     "pi_map",
     "PIMap",
     "PICurves",
+    "BestPI",
     "ControllerShape",
     "Notch",
     "PlantGrid",

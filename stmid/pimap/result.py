@@ -13,7 +13,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import InputError
 from .controller import ControllerShape, Notch
 
-__all__ = ["PICurves", "PIMap", "PIMAP_SCHEMA_VERSION"]
+__all__ = ["BestPI", "PICurves", "PIMap", "PIMAP_SCHEMA_VERSION"]
 
 PIMAP_SCHEMA_VERSION = 1
 
@@ -35,6 +35,29 @@ def _from_json_list(v: Any, n: int, key: str) -> NDArray[np.float64]:
         return np.array([np.nan if x is None else float(x) for x in v])
     except (TypeError, ValueError):
         raise InputError(f"pimap key {key!r} holds a value that is not a number or null") from None
+
+
+@dataclass(frozen=True)
+class BestPI:
+    """The largest admissible integrator gain of a map (:meth:`PIMap.best`).
+
+    Attributes
+    ----------
+    ki
+        Largest admissible ``ki`` on the grid, 1/s (inf when that ``wc`` has no upper limit).
+    wc_rad_s
+        The ``wc`` where it is reached, rad/s.
+    ki_bandwidth
+        The bandwidth limit there, 1/s.
+    wc_min_rad_s, wc_max_rad_s
+        The range of ``wc`` that admits any ``ki``.
+    """
+
+    ki: float
+    wc_rad_s: float
+    ki_bandwidth: float
+    wc_min_rad_s: float
+    wc_max_rad_s: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -222,6 +245,21 @@ class PIMap:
             with np.errstate(invalid="ignore"):
                 ok &= (ki_a > lo) & (ki_a < up) & np.isfinite(lo) & (ki_a > 0)
         return ok
+
+    def best(self, index: int | None = None) -> BestPI | None:
+        """The largest admissible ``ki`` on the ``wc`` grid and where (of map
+        ``index``, or robust over all maps when None), with the ``wc`` range
+        that admits anything; None when nothing is admissible. A ``wc`` whose
+        upper limit is absent (inf) admits ``ki`` but has no largest one."""
+        up, lo = self.upper(index), self.lower(index)
+        with np.errstate(invalid="ignore"):
+            ok = np.isfinite(lo) & (lo < up)
+        if not ok.any():
+            return None
+        finite = ok & np.isfinite(up)
+        k = int(np.argmax(np.where(finite, up, -np.inf))) if finite.any() else int(np.argmax(ok))
+        wc_ok = self.wc_rad_s[ok]
+        return BestPI(float(up[k]), float(self.wc_rad_s[k]), float(lo[k]), float(wc_ok[0]), float(wc_ok[-1]))
 
     def region_area(self, index: int | None = None) -> float:
         """Area of the admissible region in (log10 wc, linear ki), in 1/s per decade.
