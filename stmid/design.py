@@ -398,6 +398,7 @@ def robust_pi_design(
     fs_hz: float | None = None,
     discretisation: Discretisation = "backward_euler",
     extra_delay_samples: int = 0,
+    controller: ControllerShape | None = None,
     frd_dc_gain: float | None = None,
     wc_rad_s: NDArray[np.float64] | None = None,
     design_points_per_decade: int = 60,
@@ -427,6 +428,10 @@ def robust_pi_design(
         Fixed notch filters in series (see :class:`~stmid.pimap.Notch`).
     analysis, fs_hz, discretisation, extra_delay_samples
         Continuous or sampled-data loop (:class:`~stmid.pimap.ControllerShape`).
+    controller
+        All of the controller settings above as one
+        :class:`~stmid.pimap.ControllerShape` (instead of those keywords, not
+        together with them).
     frd_dc_gain
         Signed DC gain of measured plants (default: lowest-frequency point).
     wc_rad_s
@@ -466,9 +471,10 @@ def robust_pi_design(
             raise InputError(f"{name} must be > 0, got {v!r}")
     if not (0 <= margin_db < min(ringing_db, max_sensitivity_db)):
         raise InputError(f"margin_db must be in [0, {min(ringing_db, max_sensitivity_db):g}), got {margin_db!r}")
-    shape = ControllerShape.make(
-        analysis=analysis, fs_hz=fs_hz, discretisation=discretisation, extra_delay_samples=extra_delay_samples,
-        notch_hz=notch_hz, notch_damping=notch_damping, notch_depth_db=notch_depth_db,
+    shape = ControllerShape.resolve(
+        controller, analysis=analysis, fs_hz=fs_hz, discretisation=discretisation,
+        extra_delay_samples=extra_delay_samples, notch_hz=notch_hz, notch_damping=notch_damping,
+        notch_depth_db=notch_depth_db,
     )
     wc = wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else np.asarray(wc_rad_s, dtype=float)
     items = [plants] if isinstance(plants, ResonantModel | FrequencyResponse) else list(plants)

@@ -174,3 +174,12 @@ def test_cli_design(tmp_path, capsys):
     rc = main(["design", str(bad), "--json", str(tmp_path / "x.json")])
     assert rc == 2 and f"{bad}:3:" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+
+
+def test_design_takes_one_controller_shape_or_the_keywords_alike():
+    from stmid.pimap import ControllerShape
+
+    kw = dict(notch_hz=(8250.0,), notch_damping=0.2, notch_depth_db=15.0)
+    a = robust_pi_design(pyadkin(), **kw)
+    b = robust_pi_design(pyadkin(), controller=ControllerShape.make(**kw))
+    assert (a.ki, a.wc_rad_s) == (b.ki, b.wc_rad_s)

@@ -519,3 +519,19 @@ def test_best_is_the_largest_admissible_ki_on_the_grid():
     assert (b.wc_min_rad_s, b.wc_max_rad_s) == (wc[ok[0]], wc[ok[-1]])
     # per map, the map's own limit is at least the robust one
     assert pm.best(0).ki >= b.ki and pm.best(1).ki >= b.ki
+
+
+def test_one_controller_shape_gives_the_same_map_as_the_keywords():
+    from stmid.pimap import ControllerShape
+
+    wc = wc_grid(1e3, 1e5, 5)
+    kw = dict(analysis="sampled", fs_hz=50_000.0, discretisation="tustin", extra_delay_samples=1,
+              notch_hz=(8250.0,), notch_damping=0.2, notch_depth_db=15.0)
+    by_keywords = pi_map(pyadkin(), wc_rad_s=wc, **kw)
+    by_shape = pi_map(pyadkin(), wc_rad_s=wc, controller=ControllerShape.make(**kw))
+    for a, b in zip(by_keywords.maps, by_shape.maps):
+        np.testing.assert_array_equal(a.ki_stability, b.ki_stability)
+        np.testing.assert_array_equal(a.ki_ringing, b.ki_ringing)
+    assert by_shape.controller == by_keywords.controller
+    with pytest.raises(InputError, match="not both: analysis, fs_hz"):
+        pi_map(pyadkin(), wc_rad_s=wc, controller=ControllerShape.make(**kw), analysis="sampled", fs_hz=50_000.0)

@@ -8,7 +8,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
-from .pimap import add_plant_options, load_plant, parse_range
+from .pimap import add_plant_options, controller_shape, load_plant, parse_range
 
 __all__ = ["register", "run"]
 
@@ -59,14 +59,7 @@ def run(args: argparse.Namespace) -> int:
         load_plant(p, frf=Path(p).suffix.lower() != ".json", columns=args.columns, channel=args.channel)
         for p in args.plants
     ]
-    common = dict(
-        analysis="sampled" if args.sampled else "continuous",
-        fs_hz=args.fs if args.sampled else None,
-        notch_hz=tuple(args.notch),
-        notch_damping=args.notch_damping,
-        notch_depth_db=args.notch_depth_db,
-        frd_dc_gain=args.frf_dc_gain,
-    )
+    common = dict(controller=controller_shape(args), frd_dc_gain=args.frf_dc_gain)
     d = robust_pi_design(
         plants, dc_gain_db=gains, ringing_db=args.ringing_db, max_sensitivity_db=args.max_sensitivity_db,
         bandwidth_hz=args.bandwidth_hz, margin_db=args.margin_db, **common,

@@ -91,6 +91,23 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
     return sorted(set(gains)) if gains else None
 
 
+def controller_shape(args: argparse.Namespace):
+    """The controller settings of ``stmid pimap`` / ``stmid design`` as one
+    :class:`~stmid.pimap.ControllerShape` (the options a command lacks take
+    their defaults)."""
+    from ..pimap import ControllerShape
+
+    return ControllerShape.make(
+        analysis="sampled" if args.sampled else "continuous",
+        fs_hz=args.fs if args.sampled else None,
+        discretisation=getattr(args, "discretisation", "backward_euler"),
+        extra_delay_samples=getattr(args, "extra_delay_samples", 0),
+        notch_hz=tuple(getattr(args, "notch", ()) or ()),
+        notch_damping=getattr(args, "notch_damping", 0.1),
+        notch_depth_db=getattr(args, "notch_depth_db", 20.0),
+    )
+
+
 def summary(m) -> list[str]:
     """Text lines: per map, the largest admissible ki and where; then the robust region."""
     lines = []
@@ -136,10 +153,7 @@ def run(args: argparse.Namespace) -> int:
         ringing_db=args.ringing_db,
         tuning_db=args.tuning_db,
         back_off=args.back_off,
-        analysis="sampled" if args.sampled else "continuous",
-        fs_hz=args.fs if args.sampled else None,
-        discretisation=args.discretisation,
-        extra_delay_samples=args.extra_delay_samples,
+        controller=controller_shape(args),
         frd_dc_gain=args.frf_dc_gain,
     )
     text = json.dumps(m.to_dict(), indent=1, allow_nan=False) + "\n"

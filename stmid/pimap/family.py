@@ -148,6 +148,7 @@ def pi_map(
     notch_hz: Sequence[float] = (),
     notch_damping: float = 0.1,
     notch_depth_db: float = 20.0,
+    controller: ControllerShape | None = None,
     f_hz: ArrayLike | None = None,
     frd_dc_gain: float | None = None,
     points_per_bandwidth: int = DEFAULT_POINTS_PER_BANDWIDTH,
@@ -179,6 +180,9 @@ def pi_map(
     notch_hz, notch_damping, notch_depth_db
         Fixed notch filters in series with the PI (maps of ``K = ki (1/s + 1/wc) N(s)``,
         :class:`~stmid.pimap.Notch`); none by default (the seed's maps).
+    controller
+        All of the controller settings above as one :class:`ControllerShape`
+        (instead of those keywords, not together with them).
     f_hz
         Analysis grid for models (Hz); default an automatic grid
         (:func:`~stmid.pimap.plant.model_grid`).
@@ -198,9 +202,10 @@ def pi_map(
         Measured data too sparse at a crossing that sets ``ki_stability``.
     """
     _check_settings(bandwidth_hz, ringing_db, tuning_db, back_off)
-    shape = ControllerShape.make(
-        analysis=analysis, fs_hz=fs_hz, discretisation=discretisation, extra_delay_samples=extra_delay_samples,
-        notch_hz=notch_hz, notch_damping=notch_damping, notch_depth_db=notch_depth_db,
+    shape = ControllerShape.resolve(
+        controller, analysis=analysis, fs_hz=fs_hz, discretisation=discretisation,
+        extra_delay_samples=extra_delay_samples, notch_hz=notch_hz, notch_damping=notch_damping,
+        notch_depth_db=notch_depth_db,
     )
     wc = np.asarray(wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else wc_rad_s, dtype=float)
     wc = np.atleast_1d(wc)
@@ -208,7 +213,7 @@ def pi_map(
     plants = [plant] if isinstance(plant, ResonantModel | FrequencyResponse) else list(plant)
     if not plants:
         raise InputError("no plant given")
-    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *notch_hz)
+    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *(n.hz for n in shape.notches))
     maps = []
     for p in plants:
         grid = plant_grid(
