@@ -1,4 +1,4 @@
-"""Reader features on synthetic exports of vendors not in shared/data/real/.
+"""Reader features on synthetic exports of vendors not among the real exports in tests/data/real/.
 
 Each file is written here with known numbers; the truth is the number written
 (converted with the stated unit), so a test fails if the reader mis-detects the
@@ -140,7 +140,7 @@ def test_spec_names_as_header_and_coherence(tmp_path):
     np.testing.assert_array_equal(fr.coherence, coh)
 
 
-def test_shared_coherence_and_variance_attach_to_the_trace(tmp_path):
+def test_common_coherence_and_variance_attach_to_the_trace(tmp_path):
     var = np.array([1e-4, 2e-4, 3e-4, 4e-4])
     body = "Frequency (Hz),Channel 2 Real,Channel 2 Imag,Coherence,Variance\n" + "\n".join(
         f"{f!r},{h.real!r},{h.imag!r},0.75,{v!r}" for f, h, v in zip(FL, HL, var.tolist())

@@ -117,10 +117,10 @@ def test_one_draw_per_save():
     assert _draws_during(ours, fixed_margins(fixed)) == 1
 
 
-def _inside_figure(fig):
-    """Every text and legend of ``fig`` drawn inside the canvas, and no two axes
-    (their tick labels and titles included) overlapping: extents from a real
-    Agg render."""
+def _outside_canvas(fig) -> list[str]:
+    """What of ``fig`` is drawn outside the canvas or overlaps: every text and
+    legend must lie inside, and no two axes (tick labels and titles included)
+    may overlap. Extents from a real Agg render; an empty list means none."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     canvas = FigureCanvasAgg(fig)
@@ -129,14 +129,16 @@ def _inside_figure(fig):
     w, h = canvas.get_width_height()
     boxes = [ax.get_tightbbox(r) for ax in fig.axes]
     texts = [t for t in fig.texts if t.get_text()] + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
-    for bb in boxes + [t.get_window_extent(r) for t in texts]:
-        assert bb.x0 >= -0.5 and bb.y0 >= -0.5 and bb.x1 <= w + 0.5 and bb.y1 <= h + 0.5, (bb, w, h)
+    bad = [f"{bb} outside {w}x{h}" for bb in boxes + [t.get_window_extent(r) for t in texts]
+           if not (bb.x0 >= -0.5 and bb.y0 >= -0.5 and bb.x1 <= w + 0.5 and bb.y1 <= h + 0.5)]
     for i in range(len(fig.axes)):
         for j in range(i + 1, len(fig.axes)):
             # tight boxes of neighbours may touch at the shared edge, not overlap
             ov = min(boxes[i].x1, boxes[j].x1) - max(boxes[i].x0, boxes[j].x0)
             ov_y = min(boxes[i].y1, boxes[j].y1) - max(boxes[i].y0, boxes[j].y0)
-            assert ov <= 1.0 or ov_y <= 1.0, (i, j, boxes[i], boxes[j])
+            if ov > 1.0 and ov_y > 1.0:
+                bad.append(f"axes {i} and {j} overlap")
+    return bad
 
 
 def test_stmid_figures_fit_their_canvas():
@@ -156,11 +158,11 @@ def test_stmid_figures_fit_their_canvas():
         axes[0].set_title("a title")
         axes[0].legend()
     fig.suptitle("a suptitle")
-    _inside_figure(fixed_margins(fig, BODE_MARGINS))
+    assert _outside_canvas(fixed_margins(fig, BODE_MARGINS)) == []
     m = pi_map(model, wc_rad_s=wc_grid(1e3, 1e6, 15), dc_gain_db=[53.1, 56.9, 59.1])
-    _inside_figure(plot_pi_map(m))
-    _inside_figure(plot_pi_map(m, index=1, mark=(1.0, 1e4)))
-    _inside_figure(plot_ki_crit(ki_crit_vs_dc_gain(model, wc_rad_s=1e4, dc_gain_db=np.linspace(50, 60, 4))))
+    assert _outside_canvas(plot_pi_map(m)) == []
+    assert _outside_canvas(plot_pi_map(m, index=1, mark=(1.0, 1e4))) == []
+    assert _outside_canvas(plot_ki_crit(ki_crit_vs_dc_gain(model, wc_rad_s=1e4, dc_gain_db=np.linspace(50, 60, 4)))) == []
 
 
 def test_division_figure_fits_its_canvas():
@@ -170,12 +172,12 @@ def test_division_figure_fits_its_canvas():
     from stmid.plot.bode import plot_division
 
     camp = load_campaign(Path(__file__).resolve().parents[1] / "data" / "pyadkin")
-    _inside_figure(plot_division(camp.plant(), camp.controller(), title="Joint input-output division: data/pyadkin"))
+    fig = plot_division(camp.plant(), camp.controller(), title="Joint input-output division: data/pyadkin")
+    assert _outside_canvas(fig) == []
 
 
 def test_the_canvas_check_sees_clipped_labels():
     fig = new_figure(4.0, 3.0)
     ax = fig.subplots(1, 1)
     ax.set_ylabel("a label that needs room")
-    with pytest.raises(AssertionError):
-        _inside_figure(fixed_margins(fig, Margins(left_in=0.05)))
+    assert _outside_canvas(fixed_margins(fig, Margins(left_in=0.05)))
