@@ -486,16 +486,19 @@ def test_measured_frd_ending_before_the_crossing_gives_an_unknown_limit_not_none
         pm = pi_map(measured, wc_rad_s=wc, bandwidth_hz=50.0)
     m = pm.maps[0]
     unknown = m.stability_unknown
-    # at the lower wc the crossing lies above 2 kHz; at 1e5 rad/s the PI's
-    # own lag brings it inside the band, where it is found
-    assert unknown[:4].all() and not unknown[4] and np.isfinite(m.ki_stability[4])
+    # unknown exactly where the model's limiting crossing lies above the
+    # measured band; where it lies inside, the measured limit is the model's
+    above = model_map.f_crossing_hz > 2000.0
+    assert above.any() and not above.all()
+    np.testing.assert_array_equal(unknown, above)
+    np.testing.assert_allclose(m.ki_stability[~above], model_map.ki_stability[~above], rtol=1e-3)
     assert np.all(np.isnan(m.ki_stability[unknown])) and np.all(np.isnan(m.upper[unknown]))
     # nothing admissible there, not even far below the model's true limit
     ki = 0.01 * model_map.ki_stability
-    assert not pm.admissible(ki[:4], wc[:4]).any()
+    assert not pm.admissible(ki[above], wc[above]).any()
     # the flag survives JSON
     d = json.loads(json.dumps(pm.to_dict(), allow_nan=False))
-    assert d["maps"][0]["ki_stability_unknown"] == [True] * 4 + [False]
+    assert d["maps"][0]["ki_stability_unknown"] == above.tolist()
     np.testing.assert_array_equal(PIMap.from_dict(d).maps[0].stability_unknown, unknown)
     # a model without a crossing still sets no limit (the case above)
     first_order = pi_map(ResonantModel(100.0, 0.0, (500.0,)), wc_rad_s=wc)
