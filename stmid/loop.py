@@ -310,6 +310,8 @@ class Campaign:
     noise_model: NoiseModel = "independent"
     source: str | None = None
     meta: dict = field(default_factory=dict, compare=False)
+    #: FRFs with variances estimated from the data, by path (filled on first use)
+    _estimated: dict = field(default_factory=dict, init=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         if self.noise_model not in NOISE_MODELS:
@@ -333,7 +335,10 @@ class Campaign:
                                               coherence_step=step if step is not None and step < 1 else None)
                 fr = fr.with_(variance=var)
         if fr.variance is None and fr.coherence is None:
-            fr = _with_estimated_variance(fr)
+            # the estimate is the same every time the FRF is asked for
+            if path not in self._estimated:
+                self._estimated[path] = _with_estimated_variance(fr)
+            fr = self._estimated[path]
         return fr.with_(name=path)
 
     @property

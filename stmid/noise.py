@@ -42,7 +42,7 @@ from numpy.typing import NDArray
 from .errors import InputError
 from .frd import FrequencyResponse
 
-__all__ = ["NoiseEstimate", "local_noise", "WINDOW_POINTS", "RATIONAL_SWITCH"]
+__all__ = ["NoiseEstimate", "local_noise", "clip_relative_variance", "WINDOW_POINTS", "RATIONAL_SWITCH"]
 
 #: Points per local window (odd): 11 leaves 8 complex (16 real) dof to the
 #: polynomial and 6 complex (12 real) to the rational model.
@@ -186,3 +186,21 @@ def _running_median(x: NDArray[np.float64], m: int) -> NDArray[np.float64]:
     shifted inwards at the ends, like the local fits)."""
     idx = _windows(x.size, min(m, x.size))
     return np.median(x[idx], axis=1)
+
+
+def clip_relative_variance(
+    h: NDArray[np.complex128], variance: NDArray[np.float64], *, lo: float | None = None, hi: float | None = None
+) -> NDArray[np.float64]:
+    """``variance`` with the relative noise ``sqrt(var)/|h|`` kept within
+    ``lo``-``hi`` times its median (either bound may be None).
+
+    The one guard against a variance estimated from the data being trusted
+    too far at single points: its tiny values where an export is smooth for
+    systematic reasons, its large ones where the local models cannot follow
+    crowded resonances (see the module docstring's limits).
+    """
+    mag = np.maximum(np.abs(h), np.finfo(float).tiny)
+    rel = np.sqrt(variance) / mag
+    med = max(float(np.median(rel)), np.finfo(float).tiny)
+    rel = np.clip(rel, None if lo is None else lo * med, None if hi is None else hi * med)
+    return (rel * mag) ** 2

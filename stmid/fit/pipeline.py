@@ -39,7 +39,7 @@ from ..errors import FitError, InputError
 from ..frd import FrequencyResponse
 from ..model import MAX_INTEGRATORS, ResonantModel
 from ..units import TWO_PI
-from ..noise import NoiseEstimate, local_noise
+from ..noise import NoiseEstimate, clip_relative_variance, local_noise
 from ..threads import single_blas_thread
 from .delay import default_max_delay_s, default_weights
 from .guard import g1_g2_guard, repeated_indices, repeated_points, select_band
@@ -314,9 +314,8 @@ def _with_noise(data: FrequencyResponse) -> tuple[FrequencyResponse, _Noise]:
             None,
         )
     rel = est.relative_rms(data)
-    floor = (ESTIMATE_FLOOR * rel) ** 2 * 2.0 * np.abs(data.h) ** 2
-    var = np.maximum(est.variance, floor)
-    n_floor = int(np.count_nonzero(est.variance < floor))
+    var = clip_relative_variance(data.h, est.variance, lo=ESTIMATE_FLOOR)
+    n_floor = int(np.count_nonzero(var > est.variance))
     source = f"{est.describe()}: median {20 / np.log(10) * rel:.3g} dB / {np.degrees(rel):.3g} deg rms"
     if n_floor:
         source += f"; {n_floor} point(s) raised to {ESTIMATE_FLOOR:g}x that (their smoothness is systematic, not accuracy)"

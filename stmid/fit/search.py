@@ -39,7 +39,7 @@ from .delay import default_weights, estimate_delay
 from .options import FitOptions
 from .order import OrderStep, bic, improvement_p_value
 from .prune import PRUNE_NFEV, prune, refine
-from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders
+from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders, weighted_chi2
 from .structured import StructuredFit, refine_structured
 from .support import inadmissible
 from .vectfit import VectorFitResult
@@ -83,9 +83,7 @@ class Candidate:
             return self.fit.chi2, self.fit.layout.size, self.fit.dof
         vf = self.seed.vector_fit
         n_par = 2 * vf.n_poles + 2
-        err = vf.response_h(data.f_hz) - data.h
-        chi2 = float(np.sum((weights * np.abs(err)) ** 2)) * (2.0 if data.variance is not None else 1.0)
-        return chi2, n_par, 2 * len(data) - n_par
+        return weighted_chi2(vf.response_h(data.f_hz), data, weights), n_par, 2 * len(data) - n_par
 
     def rejection(self, data: FrequencyResponse) -> str:
         """Why this candidate is not admissible (empty if it is)."""
@@ -156,7 +154,7 @@ def _candidate(
         for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in extras}):
             try:
                 de = estimate_delay(data, n_poles=n_delay, weights=w_delay, max_delay_s=opts.max_delay_s, n_grid=11)
-            except (InputError, np.linalg.LinAlgError):
+            except InputError:
                 continue
             delays.append(de.delay_s)
             if de.vector_fit is not None:
@@ -188,7 +186,7 @@ def _best_start(
             trial = refine_structured(
                 data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=min(opts.max_nfev, PRUNE_NFEV)
             )
-        except (InputError, np.linalg.LinAlgError, ValueError):
+        except (np.linalg.LinAlgError, ValueError):  # InputError is a ValueError
             continue
         if admissible_only and inadmissible(trial.model, data):
             continue

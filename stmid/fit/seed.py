@@ -18,12 +18,13 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
+from ..noise import clip_relative_variance
 from ..units import TWO_PI
 from .order import bic
 from .structured import PAIR_MAX_FACTOR, ParameterLayout
 from .vectfit import VectorFitResult, vector_fit
 
-__all__ = ["Seed", "seed_from_vector_fit", "best_seed", "seed_chi2", "seed_weights", "grown_seeds", "EXTRA_REAL_POLES"]
+__all__ = ["Seed", "seed_from_vector_fit", "best_seed", "seed_chi2", "weighted_chi2", "seed_weights", "grown_seeds", "EXTRA_REAL_POLES"]
 
 #: Extra real poles tried next to the 2N poles of N pairs.
 EXTRA_REAL_POLES = (0, 1, 2, 3)
@@ -90,13 +91,17 @@ def _far_root_delay_s(vf: VectorFitResult, f_max: float) -> float:
     return float(np.sum(np.real(1.0 / far_z))) - float(np.sum(np.real(1.0 / far_p)))
 
 
-def seed_chi2(model: ResonantModel, data: FrequencyResponse, weights: NDArray[np.float64]) -> float:
-    """Weighted sum of squared complex residuals of ``model`` on ``data`` (a
-    chi-square when ``weights = 1/sigma`` of known complex variances: each
-    real part then has variance ``sigma^2 / 2``)."""
-    err = model.evaluate_s(1j * TWO_PI * data.f_hz) - data.h
+def weighted_chi2(model_h: NDArray[np.complex128], data: FrequencyResponse, weights: NDArray[np.float64]) -> float:
+    """Weighted sum of squared complex residuals of a model response on
+    ``data`` (a chi-square when ``weights = 1/sigma`` of known complex
+    variances: each real part then has variance ``sigma^2 / 2``)."""
     scale = 2.0 if data.variance is not None else 1.0
-    return float(np.sum((weights * np.abs(err)) ** 2)) * scale
+    return float(np.sum((weights * np.abs(model_h - data.h)) ** 2)) * scale
+
+
+def seed_chi2(model: ResonantModel, data: FrequencyResponse, weights: NDArray[np.float64]) -> float:
+    """:func:`weighted_chi2` of a structured ``model``."""
+    return weighted_chi2(model.evaluate_s(1j * TWO_PI * data.f_hz), data, weights)
 
 
 #: Range of the seeds' relative noise, in multiples of its median.
@@ -106,17 +111,15 @@ SEED_SIGMA_RANGE = (0.5, 4.0)
 def seed_weights(data: FrequencyResponse) -> NDArray[np.float64]:
     """Vector-fitting weights of the seeds: ``1/sigma``, with the relative
     noise ``sigma/|h|`` clipped to :data:`SEED_SIGMA_RANGE` times its median
-    (``1/|h|``, relative error, without variances). The seeds only need the
-    structure right: neither a few points with a tiny variance (very high SNR)
-    nor the points near a resonance, where a variance estimated from the data
-    also holds the local model's bias, may decide it alone."""
-    mag = np.maximum(np.abs(data.h), 1e-300)
+    (:func:`stmid.noise.clip_relative_variance`; ``1/|h|``, relative error,
+    without variances). The seeds only need the structure right: neither a
+    few points with a tiny variance (very high SNR) nor the points near a
+    resonance, where a variance estimated from the data also holds the local
+    model's bias, may decide it alone."""
     if data.variance is None:
-        return 1.0 / mag
-    rel = np.sqrt(data.variance) / mag
-    med = max(float(np.median(rel)), 1e-300)
+        return 1.0 / np.maximum(np.abs(data.h), 1e-300)
     lo, hi = SEED_SIGMA_RANGE
-    return 1.0 / (np.clip(rel, lo * med, hi * med) * mag)
+    return 1.0 / np.sqrt(clip_relative_variance(data.h, data.variance, lo=lo, hi=hi))
 
 
 def vf_orders(modes: int, n_points: int) -> list[int]:
@@ -149,7 +152,7 @@ def best_seed(
                 continue
             try:
                 vfs.append(vector_fit(data.f_hz, data.h, n_poles=n, weights=w_vf, delay_s=delay_s))
-            except (InputError, np.linalg.LinAlgError):
+            except InputError:
                 # an order the data cannot carry: the other orders still seed
                 continue
     best: Seed | None = None

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
+from ..noise import clip_relative_variance
 from .structured import POLE_DAMPING_BOUNDS
 
 __all__ = ["pair_is_supported", "unsupported_pairs", "inadmissible", "cancelled_pairs", "doublet_effect", "MIN_LOG_STEP"]
@@ -34,9 +35,8 @@ MIN_POINTS_IN_BAND = 2
 MIN_LOG_STEP = 0.7
 #: ... and it must exceed the noise of that change this many times.
 STEP_NOISE_FACTOR = 4.0
-#: The per-point noise variance that test uses is capped at this multiple of
-#: the median one.
-NOISE_CAP = 9.0
+#: The relative noise that test uses is capped at this multiple of the median one.
+NOISE_CAP = 3.0
 #: A pole/zero pair doublet changing the response by less than this many
 #: times the median relative noise (nepers), and at most by
 #: DOUBLET_MIN_EFFECT (0.1: 0.9 dB, 5.7 deg), is noise fitted by a doublet.
@@ -72,12 +72,12 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
     step = abs(np.log(g.h[j] / g.h[i]))
     noise = 0.0
     if g.variance is not None:
-        rel2 = g.variance / np.abs(g.h) ** 2
         # capped at a few times the typical noise: where resonances crowd a
         # sparse grid, a variance estimated from the data holds the local
         # model's bias and would hide the very steps that show them
-        cap = NOISE_CAP * float(np.median(rel2))
-        noise = float(np.sqrt(min(rel2[i], cap) + min(rel2[j], cap)))
+        pts = [i, j]
+        capped = clip_relative_variance(g.h, g.variance, hi=NOISE_CAP)[pts]
+        noise = float(np.sqrt(np.sum(capped / np.abs(g.h[pts]) ** 2)))
     return bool(step >= max(MIN_LOG_STEP, STEP_NOISE_FACTOR * noise))
 
 
