@@ -13,7 +13,7 @@ import sys
 import time
 from collections.abc import Callable, Sequence
 
-__all__ = ["child_cpu_s", "cpu_min_s", "python_cmd"]
+__all__ = ["child_cpu_s", "cpu_min_s", "python_cmd", "TIMED_SOURCE"]
 
 
 def python_cmd(*args: str) -> list[str]:
@@ -44,3 +44,22 @@ def child_cpu_s(
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         best = min(best, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
     return best
+
+
+#: Source of ``timed(owner, name, key)`` for the child programs of the
+#: ``bench_cli_*`` scripts: wraps ``owner.name`` so that its CPU seconds add
+#: up in ``spent[key]`` and its calls in ``spent[key + "_calls"]`` (``spent``,
+#: a dict, and ``time`` must exist in the child).
+TIMED_SOURCE = r"""
+def timed(owner, name, key):
+    orig = getattr(owner, name)
+    spent.setdefault(key + "_calls", 0)
+    def wrapper(*a, **k):
+        t0 = time.process_time()
+        try:
+            return orig(*a, **k)
+        finally:
+            spent[key] += time.process_time() - t0
+            spent[key + "_calls"] += 1
+    setattr(owner, name, wrapper)
+"""

@@ -24,6 +24,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from _cpu import TIMED_SOURCE
+
 GOAL_TOTAL_CPU_S = 1.5
 GOAL_SAVE_CPU_S = 0.3
 
@@ -33,18 +35,8 @@ import json, sys, time
 import stmid.cli  # first, as the console script does (it sets the BLAS thread defaults)
 import matplotlib.figure
 import stmid.fit, stmid.plot.bode, stmid.plot.fit
-spent = {"fit_plant": 0.0, "draw": 0.0, "save": 0.0, "saves": 0}
-def timed(owner, name, key):
-    orig = getattr(owner, name)
-    def wrapper(*a, **k):
-        t0 = time.process_time()
-        try:
-            return orig(*a, **k)
-        finally:
-            spent[key] += time.process_time() - t0
-            if key == "save":
-                spent["saves"] += 1
-    setattr(owner, name, wrapper)
+spent = {"fit_plant": 0.0, "draw": 0.0, "save": 0.0}
+""" + TIMED_SOURCE + r"""
 timed(stmid.fit, "fit_plant", "fit_plant")
 timed(stmid.plot.bode, "plot_division", "draw")
 timed(stmid.plot.fit, "plot_fit", "draw")
@@ -78,7 +70,7 @@ def report(label: str, r: dict[str, float]) -> None:
     print(f"  total CPU            {r['total']:6.2f} s")
     print(f"  fit_plant            {r['fit_plant']:6.2f} s")
     print(f"  draw 2 figures       {r['draw']:6.2f} s")
-    print(f"  save {r['saves']} figures       {r['save']:6.2f} s  ({r['save'] / max(r['saves'], 1):.3f} s per save)")
+    print(f"  save {r['save_calls']} figures       {r['save']:6.2f} s  ({r['save'] / max(r['save_calls'], 1):.3f} s per save)")
     print(f"  imports, I/O, rest   {rest:6.2f} s")
     print(f"  command without fit  {r['total'] - r['fit_plant']:6.2f} s")
 
@@ -97,7 +89,7 @@ def main() -> None:
         results[label] = min((measure(root, campaign) for _ in range(args.repeat)), key=lambda r: r["total"])
         report(f"{label} ({root})", results[label])
     r = results["this checkout"]
-    per_save = r["save"] / max(r["saves"], 1)
+    per_save = r["save"] / max(r["save_calls"], 1)
     print(f"goal: total <= {GOAL_TOTAL_CPU_S} CPU-s: {'met' if r['total'] <= GOAL_TOTAL_CPU_S else 'NOT met'} "
           f"({r['total']:.2f}; without fit_plant {r['total'] - r['fit_plant']:.2f}); "
           f"a save <= {GOAL_SAVE_CPU_S} CPU-s: {'met' if per_save <= GOAL_SAVE_CPU_S else 'NOT met'} ({per_save:.3f})")
@@ -105,7 +97,7 @@ def main() -> None:
         o = results["compared checkout"]
         print(f"ratio compared/this: total {o['total'] / r['total']:.2f}x, "
               f"without fit {(o['total'] - o['fit_plant']) / (r['total'] - r['fit_plant']):.2f}x, "
-              f"per save {o['save'] / max(o['saves'], 1) / per_save:.2f}x")
+              f"per save {o['save'] / max(o['save_calls'], 1) / per_save:.2f}x")
 
 
 if __name__ == "__main__":

@@ -21,6 +21,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from _cpu import TIMED_SOURCE
+
 # Executed in the child: wraps the parts with CPU timers, then runs the CLI.
 _CHILD = r"""
 import contextlib, json, sys, time
@@ -28,15 +30,7 @@ import stmid.cli  # first, as the console script does
 import matplotlib.figure
 import stmid.pimap, stmid.plot.pimap
 spent = {"pi_map": 0.0, "draw": 0.0, "save": 0.0}
-def timed(owner, name, key):
-    orig = getattr(owner, name)
-    def wrapper(*a, **k):
-        t0 = time.process_time()
-        try:
-            return orig(*a, **k)
-        finally:
-            spent[key] += time.process_time() - t0
-    setattr(owner, name, wrapper)
+""" + TIMED_SOURCE + r"""
 timed(stmid.pimap, "pi_map", "pi_map")
 timed(stmid.plot.pimap, "plot_pi_map", "draw")
 timed(matplotlib.figure.Figure, "savefig", "save")
