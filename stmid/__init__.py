@@ -44,7 +44,7 @@ _LAZY: dict[str, str] = {
     "RobustDesign": ".design",
     "robust_pi_design": ".design",
     "FitResult": ".fit.result",
-    "FitWarning": ".fit.result",
+    "FitWarning": ".errors",
     "fit_plant": ".fit.pipeline",
     "PIMap": ".pimap.result",
     "pi_map": ".pimap.family",
@@ -55,8 +55,9 @@ _LAZY: dict[str, str] = {
 
 if TYPE_CHECKING:  # pragma: no cover - for type checkers and IDEs only
     from .design import RobustDesign, robust_pi_design
+    from .errors import FitWarning
     from .fit.pipeline import fit_plant
-    from .fit.result import FitResult, FitWarning
+    from .fit.result import FitResult
     from .frd import FrequencyResponse, variance_from_coherence
     from .io.campaign import load_campaign
     from .io.read import read_frf, write_frf

@@ -23,6 +23,7 @@ __all__ = [
     "DivisionError",
     "OutputError",
     "TipCrash",
+    "FitWarning",
 ]
 
 
@@ -109,6 +110,11 @@ class OutputError(InputError, OSError):
 class FitError(InputError, ArithmeticError):
     """The fit met a numerical failure it could not work around (a singular
     system, non-finite residuals); the message says what to try instead."""
+
+
+class FitWarning(UserWarning):
+    """A fit result is suspect: not converged, parameters on bounds, residual
+    far above the noise, data masked by the guard."""
 
 
 class TipCrash(StmidError):

@@ -9,7 +9,7 @@ import pytest
 from _fit_data import DELAY_ATOL_S, assert_recovers, moved, noisy_response
 
 from stmid.errors import InputError
-from stmid.fit import FitWarning, fit_plant
+from stmid.fit import FitWarning, fit_plant, report_text
 from stmid.reference import lyding, omicron, pyadkin
 
 
@@ -146,7 +146,7 @@ def test_non_convergence_is_flagged_with_fitwarning():
     assert not r.converged
     assert any(issubclass(w.category, FitWarning) and "converge" in str(w.message) for w in rec)
     assert any("converge" in w for w in r.warnings)
-    assert "NOT CONVERGED" in r.report()
+    assert "NOT CONVERGED" in report_text(r)
 
 
 def test_complex_residuals_end_to_end():

@@ -16,10 +16,11 @@ import pytest
 from _fit_data import noisy_response
 from _fit_result import small_result
 
+from stmid.cli.fit import write_fit_outputs
+from stmid.covariance import ParameterCovariance
 from stmid.fit import advice_for, fit_plant
 from stmid.fit.order import OrderStep
-from stmid.fit.report import format_report_md, model_json_text, write_fit_outputs
-from stmid.fit.uncertainty import ParameterCovariance
+from stmid.fit.report import format_report_md, model_json_text, report_text
 from stmid.io.modelfile import read_model
 from stmid.model import ResonantModel
 from stmid.reference import omicron
@@ -89,7 +90,7 @@ def test_without_variances_the_order_column_is_rss_without_p_values():
     assert "| chi2" not in md and "| p-value" not in md
     assert "not a chi-square, so no p-values" in md
     assert "* variances: none; residuals unweighted" in md and "scaled by RSS/dof" in md
-    assert "variances: none;" in r.report()
+    assert "variances: none;" in report_text(r)
 
 
 def test_with_estimated_variances_the_p_values_say_what_they_rest_on():
@@ -118,7 +119,7 @@ def test_each_warning_once_with_what_to_try_next():
         "structured refinement did not converge: max_nfev reached",
     )
     r = small_result(warnings=warn, converged=False, at_bound=("pole_pair_0_damping",))
-    for text in (format_report_md(r), r.report()):
+    for text in (format_report_md(r), report_text(r)):
         assert text.count("did not converge: max_nfev reached") == 1
         assert text.count("parameters on their bounds") == 1  # at_bound does not add it again
         assert "NOT CONVERGED" in text or "**NO**" in text

@@ -9,6 +9,7 @@ Parametric stage (SPEC §3-4, :func:`stmid.fit.fit_plant`): ``model.json``
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import warnings
 from pathlib import Path
@@ -18,10 +19,11 @@ from ..errors import InputError
 from .convert import add_phase_options
 
 if TYPE_CHECKING:  # pragma: no cover
+    from ..fit.result import FitResult
     from ..frd import FrequencyResponse
     from ..loop import PlantEstimate
 
-__all__ = ["register", "run"]
+__all__ = ["register", "run", "write_fit_outputs"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -103,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--columns/--channel/--phase-sign/--phase-offset-deg apply to --plant; "
                          "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
-    from ..fit.report import write_fit_outputs
+    from ..fit.report import report_text
     from .progress import progress_printer
 
     out = Path(args.out)
@@ -125,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
     for msg in result.warnings:
         print(f"stmid: warning: {msg}", file=sys.stderr)
     print("\n".join(lines))
-    print(result.report())
+    print(report_text(result))
     print(f"wrote {out / 'plant_frf.csv'}, {out / 'bode.png'}, {out / 'model.json'}, {out / 'fit.png'} and {out / 'report.md'}")
     return 0
 
@@ -174,3 +176,26 @@ def _plant_stage(
     axes[0].legend(loc="best", fontsize=8)
     save_figure(fixed_margins(fig), stage / "bode.png", dpi=110)
     return [f"plant {path}: {len(g)} points, {g.f_hz[0]:g}-{g.f_hz[-1]:g} Hz"], g
+
+
+def write_fit_outputs(
+    result: FitResult, out_dir: str | os.PathLike[str], *, source: str = "", title: str = ""
+) -> list[Path]:
+    """Write ``model.json``, ``fit.png`` and ``report.md`` of ``result`` into
+    ``out_dir`` (``stmid fit`` passes its atomic output directory's stage;
+    each file is also written atomically on its own). Returns the three paths."""
+    from ..fit.report import format_report_md, model_json_text
+    from ..io.atomic import atomic_path, atomic_write_text
+    from ..plot.figure import save_figure
+    from ..plot.fit import plot_fit
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [out / "model.json", out / "fit.png", out / "report.md"]
+    json_text = model_json_text(result)
+    fig = plot_fit(result, title=title)
+    with atomic_path(paths[1]) as tmp:
+        save_figure(fig, tmp, dpi=110, format="png")
+    atomic_write_text(paths[0], json_text)
+    atomic_write_text(paths[2], format_report_md(result, source=source))
+    return paths

@@ -1,26 +1,42 @@
 """Parametric fitting of plant responses (SPEC §4).
 
-One job per module: :mod:`.delay` (delay estimation), :mod:`.vectfit`
-(vector fitting), :mod:`.lstsq` (Levy / Sanathanan-Koerner least squares),
-:mod:`.structured` (nonlinear refinement of the resonant model),
-:mod:`.order` (order-selection statistics), :mod:`.uncertainty` (covariance
-from the Jacobian), :mod:`.guard` (band, masks, G1/G2 low-frequency guard),
-:mod:`.result` (:class:`FitResult`, :class:`FitWarning`), :mod:`.advice`
-(what a report says about its reliability, what to try next), :mod:`.pipeline`
-(:func:`fit_plant`, all steps together) and :mod:`.report` (model.json,
-fit.png, report.md).
+One job per module (docs/architecture.md and docs/fitting.md draw the flow):
+
+* numerics: :mod:`.vectfit` with :mod:`.vf_linalg` and :mod:`.vf_kernel`
+  (vector fitting), :mod:`.delay` (delay estimation), :mod:`.structured`
+  (nonlinear refinement of the resonant model), :mod:`.order`
+  (order-selection statistics), :mod:`.uncertainty` (covariance from the
+  Jacobian);
+* the pipeline's steps: :mod:`.guard` (band, masks, G1/G2 low-frequency
+  guard), :mod:`.integrators`, :mod:`.seed` (start models from vector fits),
+  :mod:`.support` (does the data carry a pair), :mod:`.prune`, :mod:`.search`
+  (the order search), :mod:`.options`, and :mod:`.pipeline`
+  (:func:`fit_plant`, all steps together);
+* the result and its texts: :mod:`.result` (:class:`FitResult`),
+  :mod:`.advice` (what a report says about its reliability, what to try
+  next), :mod:`.report` (model.json, report.md and console text). Writing the
+  files is the command's job (:mod:`stmid.cli.fit`), drawing them
+  :mod:`stmid.plot.fit`'s.
 """
 
 from __future__ import annotations
 
+from ..errors import FitWarning
+from .advice import advice_for, summary_warnings
 from .delay import DelayEstimate, delay_from_phase_slope, estimate_delay
 from .guard import GuardResult, g1_g2_guard, select_band
 from .pipeline import fit_plant, select_order
+from .report import report_text
+from .result import FitResult
 from .search import OrderSelection
-from .result import FitResult, FitWarning
 from .structured import StructuredFit, refine_structured
-from .advice import advice_for, summary_warnings
-from .uncertainty import ParameterCovariance, bound_parameters, fit_covariance, model_uncertainty, parameter_covariance
+from .uncertainty import (
+    ParameterCovariance,
+    bound_parameters,
+    fit_covariance,
+    model_uncertainty,
+    parameter_covariance,
+)
 from .vectfit import VectorFitResult, vector_fit
 
 __all__ = [
@@ -44,6 +60,7 @@ __all__ = [
     "bound_parameters",
     "advice_for",
     "summary_warnings",
+    "report_text",
     "VectorFitResult",
     "vector_fit",
 ]

@@ -140,6 +140,7 @@ def estimate_delay(
     asymptote: Asymptote = "constant",
     n_grid: int = 21,
     initial_poles_rad_s: ArrayLike | None = None,
+    max_iterations: int = 10,
 ) -> DelayEstimate:
     """Joint delay: minimise the weighted vector-fit residual of ``h e^{sT}``
     over ``0 <= T <= max_delay_s``.
@@ -164,6 +165,8 @@ def estimate_delay(
         Grid size of the bracketing scan (>= 3).
     initial_poles_rad_s
         Starting poles for the first grid point.
+    max_iterations
+        Relocations of each vector fit (warm-started: a few suffice).
 
     Returns
     -------
@@ -191,7 +194,7 @@ def estimate_delay(
             delay_s=t,
             asymptote=asymptote,
             initial_poles_rad_s=state["poles"],
-            max_iterations=10,
+            max_iterations=max_iterations,
             tol=1e-4,
         )
         state["poles"] = vf.poles_rad_s

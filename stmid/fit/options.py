@@ -28,6 +28,8 @@ class FitOptions:
         Function-evaluation budget of each structured refinement.
     alpha
         Significance level for adding a mode and for keeping a doubtful factor.
+    tol
+        ``xtol``, ``ftol`` and ``gtol`` of each structured refinement.
     """
 
     max_delay_s: float
@@ -35,3 +37,4 @@ class FitOptions:
     method: FitMethod
     max_nfev: int
     alpha: float
+    tol: float = 1e-10

@@ -38,9 +38,10 @@ from numpy.typing import ArrayLike
 from ..errors import FitError, InputError
 from ..frd import FrequencyResponse
 from ..model import MAX_INTEGRATORS, ResonantModel
-from ..units import TWO_PI
 from ..noise import NoiseEstimate, clip_relative_variance, local_noise
 from ..threads import single_blas_thread
+from ..units import TWO_PI
+from .advice import advice_for
 from .delay import default_max_delay_s, default_weights
 from .guard import g1_g2_guard, repeated_indices, repeated_points, select_band
 from .integrators import detect_integrators, remove_integrators
@@ -50,7 +51,6 @@ from .result import FitResult, FitWarning, fit_figures
 from .search import Candidate, OrderSelection, auto_order, forced_order, max_modes_for
 from .structured import ResidualKind
 from .support import unsupported_pairs
-from .advice import advice_for
 from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]

@@ -27,8 +27,6 @@ __all__ = ["refine", "prune", "removal_candidates"]
 
 #: Restarts of a refinement that exhausted its evaluation budget.
 RESTARTS = 2
-#: Evaluation budget of each trial refinement while pruning.
-PRUNE_NFEV = 100
 #: A zero pair with |damping| above this is tried as a double real zero.
 DOUBLE_REAL_DAMPING = 0.98
 #: A real factor whose frequency is uncertain by more than this fraction is doubtful.
@@ -39,14 +37,17 @@ def refine(data: FrequencyResponse, seed: ResonantModel, opts: FitOptions) -> St
     """Complex-residual refinement, then (``residual="log"``) a log-residual
     polish from there, restarted at most :data:`RESTARTS` times when the
     evaluation budget runs out on a long curved valley."""
-    first = refine_structured(data, seed, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev)
+    first = refine_structured(data, seed, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
+                              tol=opts.tol)
     if opts.residual == "complex":
         return first
-    second = refine_structured(data, first.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev)
+    second = refine_structured(data, first.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
+                              tol=opts.tol)
     for _ in range(RESTARTS):
         if second.converged:
             break
-        second = refine_structured(data, second.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev)
+        second = refine_structured(data, second.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
+                              tol=opts.tol)
     if not first.converged and not second.converged:
         return replace(second, converged=False, message=first.message)
     return second
@@ -103,15 +104,15 @@ def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[Reso
 def prune(data: FrequencyResponse, fit: StructuredFit, opts: FitOptions) -> StructuredFit:
     """Drop doubtful factors while the chi-square rise is not significant
     (p >= ``opts.alpha``, the order search's level: a doubtful factor must
-    earn its place as a pole pair does). Trials are short complex-residual
-    refinements (:data:`PRUNE_NFEV` evaluations); the pruned model, if any, is
-    refined fully at the end."""
+    earn its place as a pole pair does). Trials are complex-residual
+    refinements with the budget of ``opts`` (the order search's short one);
+    the pruned model, if any, is refined with :func:`refine` at the end."""
     if not removal_candidates(fit, data):
         return fit
 
     def quick(m: ResonantModel) -> StructuredFit:
         return refine_structured(
-            data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=min(opts.max_nfev, PRUNE_NFEV)
+            data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev, tol=opts.tol
         )
 
     cur = quick(fit.model)

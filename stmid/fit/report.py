@@ -1,24 +1,23 @@
-"""Outputs of a plant fit: ``model.json`` (SPEC §7), ``fit.png`` and
-``report.md`` (parameter table, figures, warnings).
+"""The texts of a plant fit: ``model.json`` (SPEC §7), ``report.md``
+(parameter table, figures, warnings) and the console report.
 
-:func:`format_report_md` builds the Markdown text; :func:`write_fit_outputs`
-writes the three files into a directory, each atomically
-(:mod:`stmid.io.atomic`), so a failure leaves no half-written file.
+:func:`model_json_text`, :func:`format_report_md` and :func:`report_text`
+build text only; ``stmid fit`` (:mod:`stmid.cli.fit`) writes the files, with
+``fit.png`` from :func:`stmid.plot.fit.plot_fit`, through one atomic output
+directory.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import os
-from pathlib import Path
 
 from ..numfmt import format_value
 from ..units import DB_PER_NEPER
 from .advice import figures_text, summary_warnings, variance_kind, variance_statement
 from .result import FitResult
 
-__all__ = ["format_report_md", "write_fit_outputs", "model_json_text", "STRONG_CORRELATION"]
+__all__ = ["format_report_md", "report_text", "model_json_text", "STRONG_CORRELATION"]
 
 #: Parameter correlations above this magnitude are listed in report.md.
 STRONG_CORRELATION = 0.95
@@ -29,6 +28,27 @@ def model_json_text(result: FitResult) -> str:
     """``model.json`` text: :meth:`FitResult.to_dict` (non-finite numbers as
     null), indented."""
     return json.dumps(result.to_dict(), indent=2, allow_nan=False) + "\n"
+
+
+def report_text(result: FitResult) -> str:
+    """Plain-text report (what ``stmid fit`` prints): the parameter table
+    (Tables 3.1/3.2 layout), fit figures, where the variances came from,
+    notes, and each warning once with what to try next."""
+    band, rms, chi = figures_text(result)
+    lines = [
+        result.model.format_table(uncertainty=result.uncertainty, at_bound=result.at_bound),
+        "",
+        f"method {result.method}, {result.modes} mode(s), residual {result.residual}, "
+        f"{'converged' if result.converged else 'NOT CONVERGED'} after {result.iterations} iterations",
+        f"band {band}, {result.fit['n_points']} points; rms {rms}; chi2/dof {chi}",
+        f"variances: {variance_statement(result)}",
+    ]
+    lines += [f"note: {n}" for n in result.notes]
+    for w, advice in summary_warnings(result):
+        lines.append(f"warning: {w}")
+        if advice:
+            lines.append(f"  try: {advice}")
+    return "\n".join(lines)
 
 
 def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.png") -> str:
@@ -130,26 +150,3 @@ def _order_table(result: FitResult, kind: str) -> list[str]:
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     return lines
-
-
-def write_fit_outputs(
-    result: FitResult, out_dir: str | os.PathLike[str], *, source: str = "", title: str = ""
-) -> list[Path]:
-    """Write ``model.json``, ``fit.png`` and ``report.md`` into ``out_dir``.
-
-    Each file is written atomically; returns the three paths.
-    """
-    from ..io.atomic import atomic_path, atomic_write_text
-    from ..plot.figure import save_figure
-    from ..plot.fit import plot_fit
-
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = [out / "model.json", out / "fit.png", out / "report.md"]
-    json_text = model_json_text(result)
-    fig = plot_fit(result, title=title)
-    with atomic_path(paths[1]) as tmp:
-        save_figure(fig, tmp, dpi=110, format="png")
-    atomic_write_text(paths[0], json_text)
-    atomic_write_text(paths[2], format_report_md(result, source=source))
-    return paths

@@ -1,27 +1,29 @@
-"""`FitResult`: what a plant fit returns (SPEC §4, §7), and `FitWarning`."""
+"""`FitResult`: what a plant fit returns (SPEC §4, §7).
+
+Its text forms live above it: :mod:`stmid.fit.advice` (what it says about its
+own reliability) and :mod:`stmid.fit.report` (report.md, the console report,
+model.json text). :class:`~stmid.errors.FitWarning` is re-exported here.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from types import MappingProxyType
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ..covariance import NULL_MEANS, ParameterCovariance
+from ..errors import FitWarning
 from ..frd import FrequencyResponse
+from ..io.jsontext import json_finite
 from ..model import ResonantModel
 from ..units import DB_PER_NEPER
 from .order import OrderStep
 
-if TYPE_CHECKING:  # pragma: no cover
-    from .uncertainty import ParameterCovariance
-
 __all__ = ["FitWarning", "FitResult", "fit_figures"]
-
-
-class FitWarning(UserWarning):
-    """A fit result is suspect: not converged, parameters on bounds, residual
-    far above the noise, data masked by the guard."""
 
 
 def fit_figures(
@@ -100,11 +102,15 @@ class FitResult:
     noise_rms
         rms of the estimated relative noise per real component (nepers, the
         same in radians of phase), or None.
+
+    The result is immutable: ``uncertainty`` and ``fit`` are read-only
+    mappings (their lists become tuples); :meth:`to_dict` gives plain JSON
+    types.
     """
 
     model: ResonantModel
-    uncertainty: dict[str, Any] | None
-    fit: dict[str, Any]
+    uncertainty: Mapping[str, Any] | None
+    fit: Mapping[str, Any]
     converged: bool
     iterations: int
     warnings: tuple[str, ...]
@@ -122,6 +128,11 @@ class FitResult:
     at_bound: tuple[str, ...] = ()
     variance_source: str = ""
     noise_rms: float | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "fit", _read_only(self.fit))
+        if self.uncertainty is not None:
+            object.__setattr__(self, "uncertainty", _read_only(self.uncertainty))
 
     @property
     def chi2_per_dof(self) -> float | None:
@@ -156,8 +167,6 @@ class FitResult:
         and ``uncertainty.null_means`` when a standard deviation is null. The
         result is valid JSON: non-finite numbers become null.
         """
-        from ..io.modelfile import json_finite
-
         fit = dict(self.fit)
         if self.variance_source:
             fit["variance_source"] = self.variance_source
@@ -175,8 +184,6 @@ class FitResult:
         keys listed in :meth:`to_dict` (before null replacement)."""
         if self.uncertainty is None:
             return None
-        from .uncertainty import NULL_MEANS
-
         u = dict(self.uncertainty)
         u["at_bound"] = list(self.at_bound)
         if self.covariance is not None:
@@ -186,33 +193,21 @@ class FitResult:
             u["null_means"] = NULL_MEANS
         return u
 
-    def report(self) -> str:
-        """Plain-text report: the parameter table (Tables 3.1/3.2 layout),
-        fit figures, where the variances came from, notes, and each warning
-        once with what to try next."""
-        from .advice import figures_text, summary_warnings, variance_statement
-
-        band, rms, chi = figures_text(self)
-        lines = [
-            self.model.format_table(uncertainty=self.uncertainty, at_bound=self.at_bound),
-            "",
-            f"method {self.method}, {self.modes} mode(s), residual {self.residual}, "
-            f"{'converged' if self.converged else 'NOT CONVERGED'} after {self.iterations} iterations",
-            f"band {band}, {self.fit['n_points']} points; rms {rms}; chi2/dof {chi}",
-            f"variances: {variance_statement(self)}",
-        ]
-        lines += [f"note: {n}" for n in self.notes]
-        for w, advice in summary_warnings(self):
-            lines.append(f"warning: {w}")
-            if advice:
-                lines.append(f"  try: {advice}")
-        return "\n".join(lines)
-
 
 def _all_finite(d: Any) -> bool:
-    """Whether every number in a nested dict/list is finite."""
-    if isinstance(d, dict):
+    """Whether every number in a nested mapping/list is finite."""
+    if isinstance(d, Mapping):
         return all(_all_finite(v) for v in d.values())
     if isinstance(d, list | tuple):
         return all(_all_finite(v) for v in d)
     return d is None or np.isfinite(float(d))
+
+
+def _read_only(d: Any) -> Any:
+    """A read-only copy of nested mappings and lists (mappings become
+    ``MappingProxyType`` views of new dicts, lists and tuples tuples)."""
+    if isinstance(d, Mapping):
+        return MappingProxyType({k: _read_only(v) for k, v in d.items()})
+    if isinstance(d, list | tuple):
+        return tuple(_read_only(v) for v in d)
+    return d

@@ -38,7 +38,7 @@ from ..model import ResonantModel
 from .delay import default_weights, estimate_delay
 from .options import FitOptions
 from .order import OrderStep, bic, improvement_p_value
-from .prune import PRUNE_NFEV, prune, refine
+from .prune import prune, refine
 from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders, weighted_chi2
 from .structured import StructuredFit, refine_structured
 from .support import inadmissible
@@ -53,9 +53,20 @@ MIN_REL_DROP = 0.02
 #: A previous fit with chi2/dof below this passes its delay on without a new
 #: joint search.
 GOOD_HINT_CHI2_DOF = 10.0
-#: Evaluation budget of a candidate's refinements during the search (the
-#: chosen model is refined with the full budget afterwards).
-SEARCH_NFEV = 150
+#: Evaluation budget and tolerance of a candidate's refinements during the
+#: search (the chosen model is refined with the full budget and tolerance
+#: afterwards). The search compares chi-squares whose significant differences
+#: are many percent; it needs them to about 1e-6, not 1e-10. On the example
+#: campaigns and the real exports of the tests these settings choose the same
+#: orders, and give the same final fits, as 150 evaluations at 1e-10.
+SEARCH_NFEV = 40
+SEARCH_TOL = 1e-6
+#: Relocations at each delay of the joint delay scan (every grid point starts
+#: from the poles of the previous one, see :func:`stmid.fit.delay.estimate_delay`),
+#: when the seeds are refined afterwards; ``method="vectfit"`` keeps 10, as its
+#: result is a vector fit.
+DELAY_SCAN_ITERATIONS = 3
+VECTFIT_DELAY_SCAN_ITERATIONS = 10
 #: Consecutive refused orders that end the search.
 MAX_MISSES = 2
 #: Above this chi2/dof of the larger model the residual is model error, not
@@ -149,11 +160,14 @@ def _candidate(
         orders = vf_orders(modes, len(data))
         if not orders:
             return None
-        w_delay = seed_weights(data) if opts.method == "structured" else weights
+        refined = opts.method == "structured"
+        w_delay = seed_weights(data) if refined else weights
+        n_iter = DELAY_SCAN_ITERATIONS if refined else VECTFIT_DELAY_SCAN_ITERATIONS
         extras = (1, 2) if not delays or modes <= 1 else (1,)
         for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in extras}):
             try:
-                de = estimate_delay(data, n_poles=n_delay, weights=w_delay, max_delay_s=opts.max_delay_s, n_grid=11)
+                de = estimate_delay(data, n_poles=n_delay, weights=w_delay, max_delay_s=opts.max_delay_s, n_grid=11,
+                                    max_iterations=n_iter)
             except InputError:
                 continue
             delays.append(de.delay_s)
@@ -165,26 +179,32 @@ def _candidate(
         return None
     if opts.method != "structured":
         return Candidate(modes, seed, None)
-    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, opts, admissible_only)
+    quick = search_options(opts)
+    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
     if start is None:
         return None
-    quick = replace(opts, max_nfev=min(opts.max_nfev, SEARCH_NFEV))
     fit = prune(data, refine(data, start, quick), quick)
     return Candidate(modes, seed if seed is not None else previous.seed, fit)
+
+
+def search_options(opts: FitOptions) -> FitOptions:
+    """``opts`` with the search's budget and tolerance (:data:`SEARCH_NFEV`,
+    :data:`SEARCH_TOL`), never above the caller's."""
+    return replace(opts, max_nfev=min(opts.max_nfev, SEARCH_NFEV), tol=max(opts.tol, SEARCH_TOL))
 
 
 def _best_start(
     data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions, admissible_only: bool
 ) -> ResonantModel | None:
-    """The start model whose short complex-residual refinement scores the
-    lowest BIC (the trials are as short as the pruning's), among the
+    """The start model whose complex-residual refinement (with the budget of
+    ``opts``, the search's short one) scores the lowest BIC, among the
     admissible ones if ``admissible_only``."""
     best: tuple[float, ResonantModel] | None = None
     n_obs = 2 * len(data)
     for m in starts:
         try:
             trial = refine_structured(
-                data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=min(opts.max_nfev, PRUNE_NFEV)
+                data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev, tol=opts.tol
             )
         except (np.linalg.LinAlgError, ValueError):  # InputError is a ValueError
             continue

@@ -26,6 +26,11 @@ from .vectfit import VectorFitResult, vector_fit
 
 __all__ = ["Seed", "seed_from_vector_fit", "best_seed", "seed_chi2", "weighted_chi2", "seed_weights", "grown_seeds", "EXTRA_REAL_POLES"]
 
+#: Relocations of each seed's vector fit when the seed is refined afterwards:
+#: it needs the structure right, the refinement does the rest (30, the vector
+#: fit's default and what ``method="vectfit"`` keeps, gives the same final fits
+#: on the example campaigns and the tests' real exports).
+SEED_VF_ITERATIONS = 10
 #: Extra real poles tried next to the 2N poles of N pairs.
 EXTRA_REAL_POLES = (0, 1, 2, 3)
 #: Zeros beyond this multiple of f_max are dropped from the seed.
@@ -140,18 +145,20 @@ def best_seed(
     """The lowest-BIC seed with exactly ``modes`` pole pairs among vector fits
     of :func:`vf_orders` at each delay of ``delays_s`` (plus the already
     ``fitted`` ones), or None if no vector fit gives that many pairs. The
-    vector fits use :func:`seed_weights` when ``robust`` (the seed is refined
-    afterwards), else ``weights`` like the BIC."""
+    vector fits use :func:`seed_weights` and :data:`SEED_VF_ITERATIONS` when
+    ``robust`` (the seed is refined afterwards), else ``weights`` like the BIC
+    and the vector fit's own iteration limit."""
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
     n_obs = 2 * len(data)
     vfs = list(fitted)
     w_vf = seed_weights(data) if robust else weights
+    iterations = {"max_iterations": SEED_VF_ITERATIONS} if robust else {}
     for delay_s in delays_s:
         for n in vf_orders(modes, len(data)):
             if any(v.n_poles == n and v.delay_s == delay_s for v in vfs):
                 continue
             try:
-                vfs.append(vector_fit(data.f_hz, data.h, n_poles=n, weights=w_vf, delay_s=delay_s))
+                vfs.append(vector_fit(data.f_hz, data.h, n_poles=n, weights=w_vf, delay_s=delay_s, **iterations))
             except InputError:
                 # an order the data cannot carry: the other orders still seed
                 continue

@@ -4,7 +4,9 @@ All parameters of :class:`~stmid.ResonantModel` are refined together with
 :func:`scipy.optimize.least_squares` (trust-region reflective, bounds):
 
 * ``ln|C|`` (the sign of C is kept from the start model),
-* the delay ``T`` in microseconds (``0 <= T <= max_delay``),
+* the delay ``T`` in units of :data:`DELAY_UNIT_S` (microseconds: the
+  other parameters are of order one, so is a delay of a few µs;
+  ``0 <= T <= max_delay``),
 * real poles as ``ln p`` (stable, ``p > 0``),
 * real zeros as ``nu = f_ref / z`` (either sign, so a zero may cross to the
   right half-plane through infinity),
@@ -33,6 +35,7 @@ chi-square of the fit. The Jacobian is analytic (derivatives of ``ln G``).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -57,14 +60,20 @@ PAIR_MAX_FACTOR = 2.0
 #: Bounds of the damping ratios.
 POLE_DAMPING_BOUNDS = (1e-6, 0.999)
 ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
+#: Unit of the delay entry of the parameter vector (s): microseconds.
+DELAY_UNIT_S = 1e-6
+#: A delay parameter below this (in :data:`DELAY_UNIT_S`) is zero.
+DELAY_ZERO = 1e-9
+#: Half-width of the bounds that pin the delay parameter when it is not fitted.
+PINNED_DELAY_HALF_WIDTH = 1e-12
 
 
 @dataclass(frozen=True)
 class ParameterLayout:
     """How a parameter vector maps onto a :class:`~stmid.ResonantModel`.
 
-    Vector order: ``ln|C|, T_us, ln p_k..., nu_j..., (ln f, zeta) per pole
-    pair..., (ln f, zeta) per zero pair...``.
+    Vector order: ``ln|C|, T / DELAY_UNIT_S, ln p_k..., nu_j..., (ln f, zeta)
+    per pole pair..., (ln f, zeta) per zero pair...``.
     """
 
     sign: float
@@ -82,6 +91,10 @@ class ParameterLayout:
 
     def slices(self) -> dict[str, slice]:
         """Slices of the groups ``lnc``, ``delay``, ``rp``, ``rz``, ``pp``, ``zp``."""
+        return dict(self._slices)
+
+    @cached_property
+    def _slices(self) -> dict[str, slice]:
         i = 2
         out = {"lnc": slice(0, 1), "delay": slice(1, 2)}
         out["rp"] = slice(i, i + self.n_real_poles)
@@ -108,7 +121,7 @@ class ParameterLayout:
 
     def pack(self, model: ResonantModel) -> NDArray[np.float64]:
         """Parameter vector of ``model``."""
-        x = [np.log(abs(model.dc_gain)), model.delay_s * 1e6]
+        x = [np.log(abs(model.dc_gain)), model.delay_s * (1.0 / DELAY_UNIT_S)]
         x += [np.log(p) for p in model.real_poles_hz]
         x += [self.f_ref_hz / z for z in model.real_zeros_hz]
         for p in model.pole_pairs:
@@ -124,7 +137,7 @@ class ParameterLayout:
         zp = x[sl["zp"]].reshape(-1, 2)
         return ResonantModel(
             dc_gain=self.sign * float(np.exp(x[0])),
-            delay_s=float(x[1]) * 1e-6 if x[1] > 1e-9 else 0.0,
+            delay_s=float(x[1]) * DELAY_UNIT_S if x[1] > DELAY_ZERO else 0.0,
             real_poles_hz=tuple(float(np.exp(v)) for v in x[sl["rp"]]),
             real_zeros_hz=tuple(self.f_ref_hz / float(v) for v in x[sl["rz"]]),
             pole_pairs=tuple(Pair(float(np.exp(a)), float(b)) for a, b in pp),
@@ -136,21 +149,26 @@ class ParameterLayout:
         self, x: NDArray[np.float64], s: NDArray[np.complex128]
     ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
         """``ln G(s)`` (principal value not taken: a sum of factor logs) and
-        ``d ln G / d x``, shape (N,) and (N, size)."""
-        sl = self.slices()
-        jac = np.zeros((s.size, self.size), dtype=complex)
-        lng = np.full(s.size, x[0], dtype=complex) + (np.log(self.sign + 0j))
+        ``d ln G / d x``, shape (N,) and (N, size).
+
+        Each factor group is one array expression over all its factors
+        (``N x count``), summed over the factors: the cost is a few numpy
+        calls per group, not per factor."""
+        sl = self._slices
+        jac = np.empty((s.size, self.size), dtype=complex)
         jac[:, 0] = 1.0
-        lng += -s * x[1] * 1e-6
-        jac[:, 1] = -s * 1e-6 if self.fit_delay else 0.0
-        for k, v in zip(range(sl["rp"].start, sl["rp"].stop), x[sl["rp"]]):
-            y = s / (TWO_PI * np.exp(v))
-            lng -= np.log1p(y)
-            jac[:, k] = y / (1.0 + y)
-        s_ref = s / (TWO_PI * self.f_ref_hz)
-        for k, v in zip(range(sl["rz"].start, sl["rz"].stop), x[sl["rz"]]):
-            lng += np.log1p(v * s_ref)
-            jac[:, k] = s_ref / (1.0 + v * s_ref)
+        jac[:, 1] = -s * DELAY_UNIT_S if self.fit_delay else 0.0
+        lng = (x[0] + np.log(self.sign + 0j)) - s * (x[1] * DELAY_UNIT_S)
+        rp = x[sl["rp"]]
+        if rp.size:
+            y = s[:, None] / (TWO_PI * np.exp(rp))[None, :]
+            lng -= np.log1p(y).sum(axis=1)
+            jac[:, sl["rp"]] = y / (1.0 + y)
+        rz = x[sl["rz"]]
+        if rz.size:
+            s_ref = (s / (TWO_PI * self.f_ref_hz))[:, None]
+            lng += np.log1p(rz[None, :] * s_ref).sum(axis=1)
+            jac[:, sl["rz"]] = s_ref / (1.0 + rz[None, :] * s_ref)
         for sign, key in ((-1.0, "pp"), (1.0, "zp")):
             vals = x[sl[key]].reshape(-1, 2)
             if vals.size == 0:
@@ -170,9 +188,9 @@ class ParameterLayout:
         sl = self.slices()
         lo = np.full(self.size, -np.inf)
         hi = np.full(self.size, np.inf)
-        lo[1], hi[1] = 0.0, max(max_delay_s * 1e6, 1e-9)
+        lo[1], hi[1] = 0.0, max(max_delay_s * (1.0 / DELAY_UNIT_S), DELAY_ZERO)
         if not self.fit_delay:
-            lo[1], hi[1] = -1e-12, 1e-12
+            lo[1], hi[1] = -PINNED_DELAY_HALF_WIDTH, PINNED_DELAY_HALF_WIDTH
         f_lo, f_hi = np.log(f_min_hz / 10.0), np.log(f_max_hz * PAIR_MAX_FACTOR)
         lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / 100.0), np.log(f_max_hz * 10.0)
         nu_max = self.f_ref_hz / (f_min_hz / 100.0)
@@ -199,7 +217,9 @@ class StructuredFit:
     chi2
         Weighted sum of squared residuals (a chi-square when variances are known).
     dof
-        ``2N - size``.
+        ``2 N_used - P_free``: two real residuals per point with a non-zero
+        weight, less the free parameters (``size``, less one when the delay
+        is held fixed).
     known_variance
         Whether the weights came from measured variances.
     residual
@@ -254,6 +274,7 @@ def refine_structured(
     max_delay_s: float | None = None,
     max_nfev: int = 400,
     f_ref_hz: float | None = None,
+    tol: float = 1e-10,
 ) -> StructuredFit:
     """Refine every parameter of ``initial`` against ``g``.
 
@@ -277,6 +298,8 @@ def refine_structured(
         Function-evaluation budget of the optimiser.
     f_ref_hz
         Scale of the real-zero parameter ``nu = f_ref/z``; default ``f_max``.
+    tol
+        ``xtol``, ``ftol`` and ``gtol`` of the optimiser.
 
     Returns
     -------
@@ -353,9 +376,9 @@ def refine_structured(
         method="trf",
         x_scale="jac",
         max_nfev=max_nfev,
-        xtol=1e-10,
-        ftol=1e-10,
-        gtol=1e-10,
+        xtol=tol,
+        ftol=tol,
+        gtol=tol,
     )
     r, jac = fun_and_jac(sol.x)
     names = parameter_names(layout)

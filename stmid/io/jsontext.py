@@ -14,16 +14,17 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["json_text", "finite_or_null"]
+__all__ = ["json_text", "finite_or_null", "json_finite"]
 
 
 def _reason(value: float) -> str:
     return f"not a finite number ({value!r})"
 
 
-def finite_or_null(doc: Any) -> Any:
-    """``doc`` with every non-finite float replaced by None (recursively);
-    in a mapping, ``key`` gets a sibling ``key_null_reason``."""
+def finite_or_null(doc: Any, *, reasons: bool = True) -> Any:
+    """``doc`` with every non-finite float replaced by None (recursively;
+    numpy scalars and arrays become Python numbers and lists); with
+    ``reasons``, in a mapping ``key`` gets a sibling ``key_null_reason``."""
     if isinstance(doc, np.generic):
         doc = doc.item()
     if isinstance(doc, float):
@@ -32,15 +33,21 @@ def finite_or_null(doc: Any) -> Any:
         out: dict[str, Any] = {}
         for k, v in doc.items():
             item = v.item() if isinstance(v, np.generic) else v
-            out[k] = finite_or_null(item)
-            if isinstance(item, float) and not math.isfinite(item):
+            out[k] = finite_or_null(item, reasons=reasons)
+            if reasons and isinstance(item, float) and not math.isfinite(item):
                 out[f"{k}_null_reason"] = _reason(item)
         return out
     if isinstance(doc, list | tuple):
-        return [finite_or_null(v) for v in doc]
+        return [finite_or_null(v, reasons=reasons) for v in doc]
     if isinstance(doc, np.ndarray):
-        return finite_or_null(doc.tolist())
+        return finite_or_null(doc.tolist(), reasons=reasons)
     return doc
+
+
+def json_finite(doc: Any) -> Any:
+    """``doc`` with every non-finite float replaced by None, no reason keys
+    (model.json says once, in ``null_means``, what a null means)."""
+    return finite_or_null(doc, reasons=False)
 
 
 def json_text(doc: Any, *, indent: int | None = 2) -> str:

@@ -7,19 +7,16 @@ import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-import numpy as np
-
+from ..covariance import ParameterCovariance
 from ..errors import InputError
 from ..model import MODEL_SCHEMA_VERSION, ResonantModel
 from .atomic import atomic_write_text
 from .files import read_text_file
+from .jsontext import json_finite
 from .limits import clip, load_json
 from .schema import Integer, Items, Number, Table, Text, validate
-
-if TYPE_CHECKING:  # pragma: no cover
-    from ..fit.uncertainty import ParameterCovariance
 
 __all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "read_scanner", "json_finite", "SCHEMA"]
 
@@ -99,7 +96,7 @@ def read_model(path: str | os.PathLike[str]) -> ResonantModel:
 
 def read_model_covariance(path: str | os.PathLike[str]) -> ParameterCovariance | None:
     """The ``uncertainty.covariance`` block of a ``model.json`` as a
-    :class:`~stmid.fit.uncertainty.ParameterCovariance`, or None when the file
+    :class:`~stmid.covariance.ParameterCovariance`, or None when the file
     has none (older files, vector fits). ``null`` entries come back as ``inf``
     on the diagonal of an undetermined parameter and NaN elsewhere.
 
@@ -109,8 +106,6 @@ def read_model_covariance(path: str | os.PathLike[str]) -> ParameterCovariance |
         Missing or malformed file, or a malformed covariance block; the
         message names the file.
     """
-    from ..fit.uncertainty import ParameterCovariance
-
     d = read_json(path, what="model JSON")
     unc = d.get("uncertainty") if isinstance(d, Mapping) else None
     block = unc.get("covariance") if isinstance(unc, Mapping) else None
@@ -135,20 +130,6 @@ def write_model(
     numbers in ``fit``/``uncertainty`` are written as null."""
     text = json.dumps(json_finite(model.to_dict(fit=fit, uncertainty=uncertainty)), indent=2, allow_nan=False)
     atomic_write_text(path, text + "\n")
-
-
-def json_finite(v: Any) -> Any:
-    """Replace NaN/inf floats (also numpy floats) by None, recursively (JSON
-    has no NaN); numpy scalars become Python numbers."""
-    if isinstance(v, np.generic):
-        v = v.item()
-    if isinstance(v, float):
-        return v if math.isfinite(v) else None
-    if isinstance(v, Mapping):
-        return {k: json_finite(x) for k, x in v.items()}
-    if isinstance(v, list | tuple):
-        return [json_finite(x) for x in v]
-    return v
 
 
 def read_scanner(name: str) -> tuple[ResonantModel, str]:

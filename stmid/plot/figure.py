@@ -99,11 +99,16 @@ def _space(gap_in: float, n: int, avail_in: float) -> float:
 
 
 def log_frequency_axis(ax: Axes) -> None:
-    """Logarithmic x axis with minor ticks (and minor grid) at 2 and 5 of each decade."""
-    from matplotlib.ticker import LogLocator
+    """Logarithmic x axis with minor ticks (and minor grid) at 2 and 5 of each
+    decade, decades labelled in plain text with SI prefixes (``100``, ``1k``,
+    ``10k``; the unit is in the axis label). matplotlib's default log labels
+    are mathtext (``10^3``), whose parser costs about 0.1 CPU-s to build on a
+    command's first save."""
+    from matplotlib.ticker import EngFormatter, LogLocator
 
     ax.set_xscale("log")
     ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
+    ax.xaxis.set_major_formatter(EngFormatter(places=0, sep=""))
 
 
 def save_figure(
