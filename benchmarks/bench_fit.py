@@ -1,111 +1,111 @@
-"""Vector fitting speed and accuracy: stmid against scikit-rf's VectorFitting.
+"""What a whole plant fit costs, in units of one vector fit (issue: the fit
+pipeline should cost no more than a few vector fits at the chosen order).
 
-Both fit the same noisy data, in the same run: a Lyding-like and a
-Pyadkin-like plant (SPEC §3) on a 600-point log grid 10 Hz-20 kHz with
-closed-loop-like complex noise (2 % relative at low frequency, 0.5 % above a
-few hundred Hz). scikit-rf's vector fitting has no delay, so the known delay is
-removed from the data for both. Both use the same order, log-spaced complex
-starting poles and the same unweighted criterion (absolute complex error;
-scikit-rf's regular API has no per-point weights); stmid is also shown with
-inverse-noise weights, which it supports.
+For each case, in one process and on the same data:
 
-Error: rms of ``|fit - truth| / |truth|`` against the noise-free response
-(model error) and rms of ``|fit - data| / |data|`` (residual). Time: best of
-``REPEATS`` runs of the whole fit (pole relocation plus final residues).
+* ``fit_plant`` CPU seconds (minimum of ``REPEATS`` runs, one BLAS thread as
+  in the library), with the number of ``vector_fit`` calls, structured
+  refinements and their function evaluations counted;
+* one ``vector_fit`` at the chosen order (``2 modes + real poles`` of the
+  result, the pipeline's default iterations) on the same data and weights;
+* the ratio: fit_plant / vector_fit.
 
-Run: ``python benchmarks/bench_fit.py`` (needs ``pip install scikit-rf``).
+Cases: the three example campaigns of ``data/`` (division, then the fit), a
+dense 10 000-point Pyadkin response with noise, and the real exports in
+``tests/data/real``.
+
+Run: ``python benchmarks/bench_fit.py`` from the repository root.
 """
 
 from __future__ import annotations
 
-import logging
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
+from _cpu import cpu_min_s
 
+import stmid.fit.delay as delay_mod
+import stmid.fit.prune as prune_mod
+import stmid.fit.search as search_mod
+import stmid.fit.seed as seed_mod
+from stmid.fit import FitWarning, fit_plant
+from stmid.fit.seed import seed_weights
+from stmid.fit.structured import refine_structured
 from stmid.fit.vectfit import vector_fit
-from stmid.reference import lyding, pyadkin
+from stmid.frd import FrequencyResponse
+from stmid.io.campaign import load_campaign
+from stmid.io.read import read_frf
+from stmid.noise import local_noise
+from stmid.reference import pyadkin
+from stmid.threads import single_blas_thread
 
-REPEATS = 5
-
-
-def _data(model, seed):
-    f = np.geomspace(10.0, 20000.0, 600)
-    truth = model.response(f).h * np.exp(2j * np.pi * f * model.delay_s)
-    rel = 0.005 + 0.015 * 40.0 / (40.0 + f)
-    var = (rel * np.abs(truth)) ** 2
-    rng = np.random.default_rng(seed)
-    h = truth + np.sqrt(var / 2) * (rng.standard_normal(f.size) + 1j * rng.standard_normal(f.size))
-    return f, h, truth, var
+ROOT = Path(__file__).resolve().parents[1]
+REPEATS = 3
+COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0}
 
 
-def _errors(fit_h, h, truth):
-    return (
-        float(np.sqrt(np.mean(np.abs((fit_h - truth) / truth) ** 2))),
-        float(np.sqrt(np.mean(np.abs((fit_h - h) / h) ** 2))),
-    )
+def _counting_vf(*args, **kwargs):
+    COUNTS["vector_fit"] += 1
+    return vector_fit(*args, **kwargs)
 
 
-def _best_time(fn):
-    best, out = np.inf, None
-    for _ in range(REPEATS):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+def _counting_refine(*args, **kwargs):
+    r = refine_structured(*args, **kwargs)
+    COUNTS["refine"] += 1
+    COUNTS["nfev"] += r.nfev
+    return r
 
 
-def run_stmid(f, h, n_poles, weights=None):
-    vf = vector_fit(f, h, n_poles=n_poles, weights=weights, asymptote="constant", max_iterations=100, tol=1e-6)
-    return vf.response_h(f), vf.iterations
+for mod in (seed_mod, delay_mod):
+    mod.vector_fit = _counting_vf
+for mod in (prune_mod, search_mod):
+    mod.refine_structured = _counting_refine
 
 
-def run_skrf(f, h, n_real, n_cmplx):
-    import skrf
-    from skrf.vectorFitting import VectorFitting
+def _cases():
+    for name in ("pyadkin", "lyding", "omicron"):
+        est = load_campaign(ROOT / "data" / name).plant()
+        yield f"data/{name} (campaign)", est.g
+    f = np.geomspace(10, 20_000, 10_000)
+    h = pyadkin().response(f).h
+    rng = np.random.default_rng(0)
+    noise = 0.005 * np.abs(h) * (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)) / np.sqrt(2)
+    yield "pyadkin, 10 000 points", FrequencyResponse(f, h + noise, (0.005 * np.abs(h)) ** 2)
+    real = ROOT / "tests" / "data" / "real"
+    for fname, kw in (
+        ("bode100_lc_filter_gain.csv", {}),
+        ("waveforms_ad2_converter_openloop.csv", {"channel": "Channel 2"}),
+        ("sr785_ligo40m_cm_servo_olg.dat", {"columns": ["freq_hz", "mag_db", "phase_deg"]}),
+        ("speakerbench_L16RNX_0g_impedance.zma", {"columns": ["freq_hz", "mag_lin", "phase_deg"]}),
+    ):
+        yield fname, read_frf(real / fname, **kw)
 
-    freq = skrf.Frequency.from_f(f, unit="hz")
-    net = skrf.Network(frequency=freq, s=h.reshape(-1, 1, 1))
-    vf = VectorFitting(net)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        vf.vector_fit(
-            n_poles_real=n_real, n_poles_cmplx=n_cmplx, init_pole_spacing="log", parameter_type="s",
-            fit_constant=True, fit_proportional=False,
-        )
-    return vf.get_model_response(0, 0, f), len(getattr(vf, "d_res_history", []))
+
+def _cpu(fun):
+    """Smallest CPU seconds of REPEATS calls, and the last result."""
+    out = []
+    best = cpu_min_s(lambda: out.append(fun()), repeat=REPEATS)
+    return best, out[-1]
 
 
 def main() -> None:
-    logging.getLogger("skrf").setLevel(logging.ERROR)
-    logging.disable(logging.WARNING)
-    print(f"{'case':10s} {'fitter':24s} {'time ms':>9s} {'iter':>5s} {'model err':>10s} {'residual':>10s}")
-    ratios, ratios_w = [], []
-    for model, seed, n_real, n_cmplx in ((lyding(), 1, 1, 5), (pyadkin(), 2, 1, 3)):
-        f, h, truth, var = _data(model, seed)
-        n = n_real + 2 * n_cmplx
-        t_s, (h_s, it_s) = _best_time(lambda: run_stmid(f, h, n))
-        t_w, (h_w, it_w) = _best_time(lambda: run_stmid(f, h, n, 1 / np.sqrt(var)))
-        t_k, (h_k, it_k) = _best_time(lambda: run_skrf(f, h, n_real, n_cmplx))
-        e_s, e_w, e_k = _errors(h_s, h, truth), _errors(h_w, h, truth), _errors(h_k, h, truth)
-        for label, t, it, e in (
-            ("stmid (unweighted)", t_s, it_s, e_s),
-            ("stmid (1/sigma weights)", t_w, it_w, e_w),
-            ("scikit-rf VectorFitting", t_k, it_k, e_k),
-        ):
-            print(f"{model.name:10s} {label:24s} {1e3 * t:9.2f} {it:5d} {e[0]:10.3e} {e[1]:10.3e}")
-        ratios.append(t_k / t_s)
-        ratios_w.append(t_k / t_w)
-        print(
-            f"{model.name:10s} speed ratio scikit-rf/stmid = {t_k / t_s:.1f}x same criterion, "
-            f"{t_k / t_w:.1f}x stmid weighted; model error stmid/scikit-rf = {e_s[0] / e_k[0]:.3f} "
-            f"(same criterion), {e_w[0] / e_k[0]:.3f} (stmid weighted)"
-        )
-    print(
-        f"geometric-mean speed ratio: {np.exp(np.mean(np.log(ratios))):.1f}x (same criterion), "
-        f"{np.exp(np.mean(np.log(ratios_w))):.1f}x (stmid weighted, lower error)"
-    )
+    print(f"{'case':42s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'NLS':>4s} "
+          f"{'nfev':>5s} {'1 VF s':>7s} {'ratio':>6s}")
+    with single_blas_thread(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        for label, g in _cases():
+            for key in COUNTS:
+                COUNTS[key] = 0
+            t_fit, r = _cpu(lambda: fit_plant(g))
+            counts = {k: v // REPEATS for k, v in COUNTS.items()}
+            data = r.data if r.data.variance is not None else r.data.with_(variance=local_noise(r.data).variance)
+            n_poles = max(1, 2 * r.modes + len(r.model.real_poles_hz))
+            t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
+                                              delay_s=r.model.delay_s))
+            print(f"{label:42s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} "
+                  f"{counts['refine']:4d} {counts['nfev']:5d} {t_vf:7.4f} {t_fit / t_vf:6.1f}")
 
 
 if __name__ == "__main__":

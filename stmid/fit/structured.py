@@ -46,6 +46,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
+from .delay import default_max_delay_s
 
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
 
@@ -293,7 +294,8 @@ def refine_structured(
     fit_delay
         Refine the delay (else it stays at ``initial.delay_s``).
     max_delay_s
-        Upper bound of the delay; default ten periods of ``f_max``.
+        Upper bound of the delay; default
+        :func:`~stmid.fit.delay.default_max_delay_s` (ten periods of ``f_max``).
     max_nfev
         Function-evaluation budget of the optimiser.
     f_ref_hz
@@ -306,7 +308,6 @@ def refine_structured(
     StructuredFit
     """
     f = g.f_hz
-    s = 1j * TWO_PI * f
     f_ref = float(f[-1]) if f_ref_hz is None else float(f_ref_hz)
     layout = ParameterLayout.of(initial, f_ref_hz=f_ref, fit_delay=fit_delay)
     if 2 * len(g) <= layout.size:
@@ -314,7 +315,7 @@ def refine_structured(
             f"{len(g)} points are too few for a model with {layout.size} parameters "
             f"(need more than {layout.size // 2})"
         )
-    t_max = 10.0 / float(f[-1]) if max_delay_s is None else float(max_delay_s)
+    t_max = default_max_delay_s(float(f[-1])) if max_delay_s is None else float(max_delay_s)
     lo, hi = layout.bounds(float(f[0]), float(f[-1]), max(t_max, initial.delay_s))
     x0 = layout.pack(initial)
     if not fit_delay:
@@ -325,53 +326,11 @@ def refine_structured(
     span = hi - lo
     eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
     x0 = np.clip(x0, lo + eps, hi - eps)
-    sig = residual_sigma(g, residual)
-    wt = 1.0 / sig
-    # complex residual at the poorly measured points of a log fit
-    noisy = np.zeros(f.shape, dtype=bool)
-    if residual == "log" and g.variance is not None:
-        noisy = np.sqrt(g.variance) > LOG_MAX_REL_STD * np.abs(g.h)
-        wt[noisy] = 1.0 / residual_sigma(g, "complex")[noisy]
-    if weights is not None:
-        extra = np.asarray(weights, dtype=float)
-        if extra.shape != f.shape or np.any(extra < 0) or not np.all(np.isfinite(extra)):
-            raise InputError("weights must be finite, >= 0 and one per frequency")
-        wt = wt * extra
-    ln_h = np.log(g.h.astype(complex))
-    delay_factor = -s * fixed_delay
-
-    def fun_and_jac(x):
-        lng, dj = layout.log_response_and_jacobian(x, s)
-        lng = lng + delay_factor
-        if residual == "log":
-            d = lng - ln_h
-            d = d.real + 1j * np.angle(np.exp(1j * d.imag))
-            r = wt * d
-            j = wt[:, None] * dj
-            if noisy.any():
-                gm = np.exp(lng[noisy])
-                r[noisy] = wt[noisy] * (gm - g.h[noisy])
-                j[noisy] = (wt[noisy] * gm)[:, None] * dj[noisy]
-        else:
-            gm = np.exp(lng)
-            r = wt * (gm - g.h)
-            j = (wt * gm)[:, None] * dj
-        return np.concatenate([r.real, r.imag]), np.vstack([j.real, j.imag])
-
-    cache: dict[str, tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]]] = {}
-
-    def cached(x):
-        key = "last"
-        if key in cache and np.array_equal(cache[key][0], x):
-            return cache[key][1]
-        out = fun_and_jac(x)
-        cache[key] = (x.copy(), out)
-        return out
-
+    res = _Residual.of(g, layout, residual, weights, fixed_delay)
     sol = scipy.optimize.least_squares(
-        lambda x: cached(x)[0],
+        lambda x: res.cached(x)[0],
         x0,
-        jac=lambda x: cached(x)[1],
+        jac=lambda x: res.cached(x)[1],
         bounds=(lo, hi),
         method="trf",
         x_scale="jac",
@@ -380,7 +339,7 @@ def refine_structured(
         ftol=tol,
         gtol=tol,
     )
-    r, jac = fun_and_jac(sol.x)
+    r, jac = res.evaluate(sol.x)
     names = parameter_names(layout)
     # A delay on its lower bound (zero) is physical, not a symptom.
     at_bound = tuple(
@@ -390,7 +349,7 @@ def refine_structured(
     if not fit_delay:
         model = _with_delay(model, fixed_delay)
     n_free = layout.size - (0 if fit_delay else 1)
-    n_used = int(np.count_nonzero(wt > 0))
+    n_used = int(np.count_nonzero(res.wt > 0))
     if not fit_delay:
         jac = jac.copy()
         jac[:, 1] = 0.0
@@ -408,6 +367,70 @@ def refine_structured(
         message=str(sol.message),
         at_bound=at_bound,
     )
+
+
+@dataclass
+class _Residual:
+    """The weighted residual vector of :func:`refine_structured` and its
+    Jacobian (module docstring): real parts then imaginary parts, ``"log"``
+    with the complex residual at the ``noisy`` points; the last evaluation is
+    kept, as ``least_squares`` asks for the residual and the Jacobian at the
+    same point one after the other."""
+
+    layout: ParameterLayout
+    kind: ResidualKind
+    s: NDArray[np.complex128]
+    h: NDArray[np.complex128]
+    ln_h: NDArray[np.complex128]
+    wt: NDArray[np.float64]
+    noisy: NDArray[np.bool_]
+    delay_factor: NDArray[np.complex128]
+    _last: tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None
+
+    @classmethod
+    def of(cls, g: FrequencyResponse, layout: ParameterLayout, kind: ResidualKind, weights: ArrayLike | None,
+           fixed_delay_s: float) -> _Residual:
+        """Weights ``1/sigma`` of :func:`residual_sigma` (complex ones at the
+        points a log fit measures poorly), times the extra ``weights``."""
+        f = g.f_hz
+        wt = 1.0 / residual_sigma(g, kind)
+        noisy = np.zeros(f.shape, dtype=bool)
+        if kind == "log" and g.variance is not None:
+            noisy = np.sqrt(g.variance) > LOG_MAX_REL_STD * np.abs(g.h)
+            wt[noisy] = 1.0 / residual_sigma(g, "complex")[noisy]
+        if weights is not None:
+            extra = np.asarray(weights, dtype=float)
+            if extra.shape != f.shape or np.any(extra < 0) or not np.all(np.isfinite(extra)):
+                raise InputError("weights must be finite, >= 0 and one per frequency")
+            wt = wt * extra
+        s = 1j * TWO_PI * f
+        return cls(layout, kind, s, g.h, np.log(g.h.astype(complex)), wt, noisy, -s * fixed_delay_s)
+
+    def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Residual vector (2N,) and Jacobian (2N, size) at ``x``."""
+        lng, dj = self.layout.log_response_and_jacobian(x, self.s)
+        lng = lng + self.delay_factor
+        wt, noisy = self.wt, self.noisy
+        if self.kind == "log":
+            d = lng - self.ln_h
+            d = d.real + 1j * np.angle(np.exp(1j * d.imag))
+            r = wt * d
+            j = wt[:, None] * dj
+            if noisy.any():
+                gm = np.exp(lng[noisy])
+                r[noisy] = wt[noisy] * (gm - self.h[noisy])
+                j[noisy] = (wt[noisy] * gm)[:, None] * dj[noisy]
+        else:
+            gm = np.exp(lng)
+            r = wt * (gm - self.h)
+            j = (wt * gm)[:, None] * dj
+        return np.concatenate([r.real, r.imag]), np.vstack([j.real, j.imag])
+
+    def cached(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """:meth:`evaluate`, reusing the last evaluation at the same ``x``."""
+        if self._last is None or not np.array_equal(self._last[0], x):
+            self._last = (x.copy(), self.evaluate(x))
+        return self._last[1]
 
 
 def _with_delay(model: ResonantModel, delay_s: float) -> ResonantModel:
