@@ -429,6 +429,47 @@ def table_to_response(
     """
     cols, blame, vendor = _columns(table, columns, sidecar)
     where: dict[str, Any] = {"path": table.path, "line": blame}
+    freq, per_trace = _frequency_columns(cols, where)
+    traces = _traces(cols)
+    # With a columns= hint there is a single trace, so channel= has nothing to pick.
+    trace = _pick(traces, channel if columns is None else None, where)
+    read = _ColumnReader(table)
+    f_col, f_hz = _frequency(table, freq, per_trace, trace, where)
+    h, form, h_cols = _complex_response(cols, trace, where, read)
+    variance, coherence, extra_cols, coherence_step = _extras(table, traces, trace, h, where, read)
+    used = [f_col, *h_cols, *extra_cols]
+    meta = dict(table.meta)
+    if vendor is not None:
+        meta["dialect"] = vendor
+    meta.update(
+        {
+            "trace": trace.name,
+            "form": form,
+            "columns": tuple(c.header for c in used),
+            "header_line": table.header_line,
+            "first_data_line": int(table.lines[0]),
+        }
+    )
+    if coherence_step is not None:
+        meta["coherence_step"] = coherence_step
+    return FrequencyResponse(f_hz, h, variance, coherence, name=name, meta=meta)
+
+
+@dataclass(frozen=True)
+class _ColumnReader:
+    """A column of the table's numbers, checked finite (errors name the line)."""
+
+    table: Table
+
+    def __call__(self, c: Column) -> NDArray[np.float64]:
+        x = self.table.values[:, c.index]
+        check_finite(x, self.table.lines, self.table.path, f"{c.header!r} (column {c.index + 1})")
+        return x
+
+
+def _frequency_columns(cols: list[Column], where: dict[str, Any]) -> tuple[list[Column], dict[str, Column] | None]:
+    """The frequency columns: one shared, or one per trace (``per_trace``, by
+    lower-case trace name) in wide multi-trace files."""
     freq = [c for c in cols if c.meaning in FREQ_SCALE]
     if not freq:
         raise FormatError(
@@ -444,11 +485,13 @@ def table_to_response(
             expected="one frequency column; pass columns= to choose",
             **where,
         )
-    traces = _traces(cols)
-    # With a columns= hint there is a single trace, so channel= has nothing to pick.
-    trace = _pick(traces, channel if columns is None else None, where)
-    v, lines, path = table.values, table.lines, table.path
+    return freq, per_trace
 
+
+def _frequency(
+    table: Table, freq: list[Column], per_trace: dict[str, Column] | None, trace: Any, where: dict[str, Any]
+) -> tuple[Column, NDArray[np.float64]]:
+    """The trace's frequency column and its values in Hz."""
     f_col = freq[0]
     if per_trace is not None:
         # Wide multi-trace files (Asylum tune): each trace has its own frequency column.
@@ -459,59 +502,67 @@ def table_to_response(
                 **where,
             )
         f_col = per_trace[trace.name.lower()]
-    f_raw = v[:, f_col.index]
-    check_finite(f_raw, lines, path, f"frequency in column {f_col.index + 1}")
+    f_raw = table.values[:, f_col.index]
+    check_finite(f_raw, table.lines, table.path, f"frequency in column {f_col.index + 1}")
     f_hz = f_raw * FREQ_SCALE[f_col.meaning]
-    check_frequencies(f_hz, lines, path)
+    check_frequencies(f_hz, table.lines, table.path)
+    return f_col, f_hz
 
-    def col(c: Column) -> NDArray[np.float64]:
-        x = v[:, c.index]
-        check_finite(x, lines, path, f"{c.header!r} (column {c.index + 1})")
-        return x
 
-    used: list[Column] = [f_col]
+def _complex_response(
+    cols: list[Column], trace: Any, where: dict[str, Any], read: _ColumnReader
+) -> tuple[NDArray[np.complex128], str, list[Column]]:
+    """``h`` of the trace (re/im, or magnitude and phase), the form's name and
+    the columns used."""
+    lines, path = read.table.lines, read.table.path
     re_c, im_c = _one(trace, ["re"], where), _one(trace, ["im"], where)
     if re_c is not None and im_c is not None:
-        h = complex_from_parts(col(re_c), col(im_c))
-        used += [re_c, im_c]
-        form = "re/im"
+        return complex_from_parts(read(re_c), read(im_c)), "re/im", [re_c, im_c]
+    mag_c, ph_c = _one(trace, _MAG, where), _one(trace, _PHASE, where)
+    if mag_c is None or ph_c is None:  # pragma: no cover - _pick returns complete traces
+        raise _incomplete(trace, where)
+    if ph_c.meaning == "phase":
+        fix = hint_for(cols)
+        raise FormatError(
+            f"phase column {ph_c.header!r} does not state its unit",
+            expected="'(deg)', '(°)', '(*)' or '(rad)' in the header, or a hint naming the unit: "
+            f"columns={fix!r} (CLI: --columns {' '.join(fix)}), or phase_rad",
+            **where,
+        )
+    mag = read(mag_c)
+    if mag_c.meaning == "mag_db":
+        with np.errstate(over="ignore"):
+            mag = mag_from_db(mag)
+        check_finite(mag, lines, path, f"10**({mag_c.header!r}/20)")
     else:
-        mag_c, ph_c = _one(trace, _MAG, where), _one(trace, _PHASE, where)
-        if mag_c is None or ph_c is None:  # pragma: no cover - _pick returns complete traces
-            raise _incomplete(trace, where)
-        if ph_c.meaning == "phase":
-            fix = hint_for(cols)
-            raise FormatError(
-                f"phase column {ph_c.header!r} does not state its unit",
-                expected="'(deg)', '(°)', '(*)' or '(rad)' in the header, or a hint naming the unit: "
-                f"columns={fix!r} (CLI: --columns {' '.join(fix)}), or phase_rad",
-                **where,
-            )
-        mag = col(mag_c)
-        if mag_c.meaning == "mag_db":
-            with np.errstate(over="ignore"):
-                mag = mag_from_db(mag)
-            check_finite(mag, lines, path, f"10**({mag_c.header!r}/20)")
-        else:
-            check_range(mag, lines, path, f"magnitude {mag_c.header!r} (column {mag_c.index + 1})",
-                        0.0, np.inf)
-        ph = col(ph_c)
-        ph_rad = rad_from_deg(ph) if ph_c.meaning == "phase_deg" else ph
-        h = mag * np.exp(1j * ph_rad)
-        used += [mag_c, ph_c]
-        form = f"{mag_c.meaning}/{ph_c.meaning}"
-    # Coherence/variance of the trace, else an unnamed shared one.
+        check_range(mag, lines, path, f"magnitude {mag_c.header!r} (column {mag_c.index + 1})", 0.0, np.inf)
+    ph = read(ph_c)
+    ph_rad = rad_from_deg(ph) if ph_c.meaning == "phase_deg" else ph
+    return mag * np.exp(1j * ph_rad), f"{mag_c.meaning}/{ph_c.meaning}", [mag_c, ph_c]
+
+
+def _extras(
+    table: Table, traces: list[Any], trace: Any, h: NDArray[np.complex128], where: dict[str, Any], read: _ColumnReader
+) -> tuple[NDArray[np.float64] | None, NDArray[np.float64] | None, list[Column], float | None]:
+    """Variance and coherence of the trace, else of an unnamed shared trace
+    (a variance from standard-deviation columns when none is given), the
+    columns used and the coherence's printed step."""
+    lines, path = table.lines, table.path
     shared = next((t for t in traces if t.name == "" and t is not trace), None)
+
+    def find(meaning: str) -> Column | None:
+        c = _one(trace, [meaning], where)
+        return _one(shared, [meaning], where) if c is None and shared is not None else c
+
     extras: dict[str, NDArray[np.float64] | None] = {}
+    used: list[Column] = []
     coherence_step: float | None = None
     for meaning in _EXTRA:
-        c = _one(trace, [meaning], where)
-        if c is None and shared is not None:
-            c = _one(shared, [meaning], where)
+        c = find(meaning)
         if c is None:
             extras[meaning] = None
             continue
-        x = col(c)
+        x = read(c)
         hi = 1.0 if meaning == "coherence" else np.inf
         check_range(x, lines, path, f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, hi)
         extras[meaning] = x
@@ -521,29 +572,10 @@ def table_to_response(
     if extras["variance"] is None:
         stds: dict[str, NDArray[np.float64]] = {}
         for meaning in _STD:
-            c = _one(trace, [meaning], where)
-            if c is None and shared is not None:
-                c = _one(shared, [meaning], where)
+            c = find(meaning)
             if c is not None:
-                stds[meaning] = col(c)
-                check_range(stds[meaning], lines, path,
-                            f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, np.inf)
+                stds[meaning] = read(c)
+                check_range(stds[meaning], lines, path, f"{meaning} {c.header!r} (column {c.index + 1})", 0.0, np.inf)
                 used.append(c)
         extras["variance"] = variance_from_std(h, stds)
-    meta = dict(table.meta)
-    if vendor is not None:
-        meta["dialect"] = vendor
-    meta.update(
-        {
-            "trace": trace.name,
-            "form": form,
-            "columns": tuple(c.header for c in used),
-            "header_line": table.header_line,
-            "first_data_line": int(lines[0]),
-        }
-    )
-    if coherence_step is not None:
-        meta["coherence_step"] = coherence_step
-    return FrequencyResponse(
-        f_hz, h, extras["variance"], extras["coherence"], name=name, meta=meta
-    )
+    return extras["variance"], extras["coherence"], used, coherence_step
