@@ -50,6 +50,7 @@ from ..model import ResonantModel
 from ..units import TWO_PI
 from .bounds import model_magnitude_bounds
 from .controller import ControllerShape
+from .search import brent_min
 from .plant import PIMapWarning, PlantGrid, SparseGridWarning, model_phase_rad, some
 
 __all__ = [
@@ -67,11 +68,12 @@ __all__ = [
 MAX_PHASE_STEP_DEG = 45.0
 #: Most steps of a crossing or peak search (each stops earlier at its tolerance).
 _MAX_ITER = 60
-#: Width in log w (i.e. relative in w) at which the golden-section search of a
-#: ringing peak stops; a crossing's bracket may go 1000 times narrower.
-#: Near the optimum the peak value varies with the square of the offset, and
-#: |G_lp| at a crossing at most ~1/zeta times the offset, so either is then
-#: exact to well below 1e-9 relative.
+#: Width in log w (i.e. relative in w) at which the search of a ringing peak
+#: stops at the latest (it stops earlier once the value has converged, see
+#: :func:`stmid.pimap.search.brent_min`); a crossing's bracket may go 1000
+#: times narrower. Near the optimum the peak value varies with the square of
+#: the offset, and |G_lp| at a crossing at most ~1/zeta times the offset, so
+#: either is then exact to well below 1e-9 relative.
 _LOG_W_TOL = 1e-9
 #: Phase error (rad) at which a crossing counts as located: with the phase
 #: turning by at least ~0.1 rad per unit of log w at a crossing, w is then exact
@@ -165,30 +167,6 @@ def _lower_at(
     return lower
 
 
-def _golden_min(
-    fun, a: NDArray[np.float64], b: NDArray[np.float64], iters: int = _MAX_ITER, tol: float = _LOG_W_TOL
-) -> NDArray[np.float64]:
-    """Vectorised golden-section minimisation of ``fun`` on ``[a, b]`` (log w),
-    until every bracket is narrower than ``tol`` (at most ``iters`` steps);
-    returns the best point evaluated in the final bracket."""
-    r = (math.sqrt(5.0) - 1.0) / 2.0
-    c, d = b - r * (b - a), a + r * (b - a)
-    fc, fd = fun(c), fun(d)
-    for _ in range(iters):
-        if np.all(b - a <= tol):
-            break
-        left = fc < fd  # minimum in [a, d]
-        a, b = np.where(left, a, c), np.where(left, d, b)
-        c_next = np.where(left, b - r * (b - a), d)
-        d_next = np.where(left, c, a + r * (b - a))
-        f_new = fun(np.where(left, c_next, d_next))
-        fc, fd = np.where(left, f_new, fd), np.where(left, fc, f_new)
-        c, d = c_next, d_next
-    # the better of the two interior points: an evaluated one, so that a minimum
-    # at the end of a threshold set (inf beyond it) is not lost to the midpoint
-    return np.where(fc <= fd, c, d)
-
-
 @dataclass(frozen=True)
 class RingingCurve:
     """``ki`` where ``max |G_img|`` first exceeds ``gamma`` and the peak frequency."""
@@ -201,6 +179,34 @@ class RingingCurve:
 _N_REFINE = 3
 
 
+def _peak_may_set_minimum(
+    plant: PlantGrid,
+    shape: ControllerShape,
+    wc: NDArray[np.float64],
+    w_lo: NDArray[np.float64],
+    w_hi: NDArray[np.float64],
+    gamma: float,
+    ki_grid: NDArray[np.float64],
+) -> NDArray[np.bool_]:
+    """Brackets ``[w_lo, w_hi]`` whose ringing threshold ``r(w)`` can fall
+    below ``ki_grid`` (the smallest grid value of its row, which the row's
+    ``ki_ring`` does not exceed).
+
+    From ``|1 + ki G_lp| >= 1 - ki |G_lp|``, ``|G_img| > gamma`` needs
+    ``ki (|C P| + gamma |G_lp|) > gamma``, so ``r(w) >= gamma / (|P| (|C| +
+    gamma |G|))``, and over the bracket at least that with the largest
+    ``|P|`` and ``|G|`` there (:mod:`stmid.pimap.bounds`). With notches (no
+    bound on ``|P|``) every bracket is kept.
+    """
+    p_range = shape.magnitude_range(w_lo, w_hi, wc)
+    if p_range is None:
+        return np.ones(wc.size, dtype=bool)
+    _, g_hi = model_magnitude_bounds(plant.model, w_lo, w_hi)
+    with np.errstate(divide="ignore", over="ignore"):
+        r_min = gamma / (p_range[1] * (plant.dc_gain + gamma * g_hi))
+    return r_min <= ki_grid * (1.0 + _BOUND_SLACK)
+
+
 def ringing_curve(
     plant: PlantGrid, shape: ControllerShape, wc_rad_s: NDArray[np.float64], gamma: float
 ) -> RingingCurve:
@@ -208,8 +214,9 @@ def ringing_curve(
 
     On measured data the infimum is over the grid. With a model, the
     ``_N_REFINE`` smallest local minima of ``r(w)`` in each row are refined
-    between their neighbouring grid points by golden-section search on the
-    exact model, so that closed-loop peaks sharper than the grid are not
+    between their neighbouring grid points by Brent's method on the exact
+    model (:func:`~stmid.pimap.search.brent_min`, starting from the three
+    grid values), so that closed-loop peaks sharper than the grid are not
     under-estimated.
 
     Parameters
@@ -244,14 +251,17 @@ def ringing_curve(
             cand = np.argpartition(vals, n - 1, axis=1)[:, :n] + 1
             rr = np.repeat(rows, n)
             cc = cand.ravel()
-            use = np.isfinite(lower[rr, cc])
+            use = np.isfinite(vals[rr, cc - 1])  # grid local minima only
+            rr, cc = rr[use], cc[use]
+            use = _peak_may_set_minimum(plant, shape, wc[rr], w[cc - 1], w[cc + 1], gamma, best[rr])
             rr, cc = rr[use], cc[use]
             if rr.size:
                 wcr = wc[rr]
-                x = _golden_min(
-                    lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma), lw[cc - 1], lw[cc + 1]
+                x, val = brent_min(
+                    lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma),
+                    lw[cc - 1], lw[cc], lw[cc + 1], lower[rr, cc - 1], lower[rr, cc], lower[rr, cc + 1],
+                    tol=_LOG_W_TOL, max_iter=_MAX_ITER,
                 )
-                val = _lower_at(plant, shape, np.exp(x), wcr, gamma)
                 row_min = np.full(rows.size, np.inf)
                 np.minimum.at(row_min, rr, val)
                 at_min = val == row_min[rr]
