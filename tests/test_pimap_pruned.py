@@ -8,7 +8,8 @@ exact phase (``ki_stab = min 1/|G_lp|``), and every local minimum of the
 per-point ringing threshold that could be the smallest is polished with
 scipy's bounded Brent minimiser, or by bisection to the frequency where the
 threshold set ends when the minimum is there (the threshold jumps to inf). Values must agree to 1e-9 (relative).
-The bounds themselves are checked against dense sampling.
+The bounds themselves (on |G|, and on the ringing threshold that decides
+which peaks are searched) are checked against dense sampling.
 """
 
 from __future__ import annotations
@@ -164,3 +165,34 @@ def test_magnitude_bounds_hold_on_dense_samples(make):
     mag = np.abs(model.evaluate_s(1j * TWO_PI * f_lo))
     np.testing.assert_allclose(lo, mag, rtol=1e-12, atol=0)
     np.testing.assert_allclose(hi, mag, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("make", [pyadkin, lyding, omicron], ids=lambda f: f.__name__)
+def test_ringing_bound_never_drops_a_peak_that_can_set_the_minimum(make):
+    """A bracket is dropped from the peak search only when the ringing
+    threshold (the quadratic written out directly) stays above the row's
+    grid value everywhere in it, on 2001 samples per bracket; and the bound
+    does drop brackets whose threshold is far above."""
+    from stmid.pimap.controller import ControllerShape
+    from stmid.pimap.curves import _peak_may_set_minimum
+
+    model = make()
+    g = plant_grid(model)
+    shape = ControllerShape()
+    rng = np.random.default_rng(11)
+    n = 120
+    f_lo = np.exp(rng.uniform(math.log(50.0), math.log(2e5), n))
+    for pair in model.pole_pairs + model.zero_pairs:  # where the threshold dips
+        f_lo = np.append(f_lo, pair.hz * np.array([0.98, 0.999, 1.0]))
+    f_hi = f_lo * np.exp(rng.uniform(1e-4, 0.05, f_lo.size))
+    wc = 10 ** rng.uniform(2.0, 6.0, f_lo.size)
+    t = np.linspace(0.0, 1.0, 2001)
+    dense_min = np.array([
+        np.min(_ring_lower(model, TWO_PI * (a + t * (b - a)), k)) for a, b, k in zip(f_lo, f_hi, wc)
+    ])
+    ok = np.isfinite(dense_min)
+    for factor in (1.0 + 1e-9, 2.0):  # the grid value is at or above the true minimum
+        keep = _peak_may_set_minimum(g, shape, wc[ok], TWO_PI * f_lo[ok], TWO_PI * f_hi[ok], GAMMA, factor * dense_min[ok])
+        assert keep.all()
+    keep = _peak_may_set_minimum(g, shape, wc[ok], TWO_PI * f_lo[ok], TWO_PI * f_hi[ok], GAMMA, 0.3 * dense_min[ok])
+    assert 0 < np.sum(~keep)  # a row minimum 3x lower rules such brackets out
