@@ -123,7 +123,11 @@ class ControllerShape:
             return integrator_response(w) + 1.0 / wc
         return integrator_response(w, self.discretisation, self.fs_hz) + 1.0 / wc
 
-    def _filter(self, w: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    def _filter(self, w: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.float64]] | None:
+        """Hold, delay and notches in series with the PI, or None when there
+        are none (continuous analysis without notches: ``P`` is the PI alone)."""
+        if self.analysis == "continuous" and not self.notches:
+            return None
         h = np.ones(w.shape, dtype=complex)
         ph = np.zeros(w.shape)
         if self.analysis == "sampled":
@@ -152,13 +156,17 @@ class ControllerShape:
         w = np.asarray(w_rad_s, dtype=float)
         wc = np.asarray(wc_rad_s, dtype=float)
         pi = self._pi(w, wc)
-        h, ph = self._filter(w)
-        return pi * h, np.angle(pi) + ph
+        filt = self._filter(w)
+        if filt is None:
+            return pi, np.angle(pi)
+        return pi * filt[0], np.angle(pi) + filt[1]
 
     def value(self, w_rad_s: ArrayLike, wc_rad_s: ArrayLike) -> NDArray[np.complex128]:
         """``P`` alone (what :meth:`response` returns first, without the phase)."""
         w = np.asarray(w_rad_s, dtype=float)
-        return self._pi(w, np.asarray(wc_rad_s, dtype=float)) * self._filter(w)[0]
+        pi = self._pi(w, np.asarray(wc_rad_s, dtype=float))
+        filt = self._filter(w)
+        return pi if filt is None else pi * filt[0]
 
     def magnitude_range(
         self, w_lo: NDArray[np.float64], w_hi: NDArray[np.float64], wc_rad_s: NDArray[np.float64]

@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -60,6 +60,7 @@ __all__ = [
     "stability_curve",
     "ringing_curve",
     "bandwidth_curve",
+    "map_rows",
     "StabilityCurve",
     "RingingCurve",
 ]
@@ -157,6 +158,57 @@ def _chunks(n_wc: int, n_w: int) -> list[slice]:
     return [slice(i, min(i + step, n_wc)) for i in range(0, n_wc, step)]
 
 
+class _Loop:
+    """``P`` and what the curves derive from it on the whole grid, for a
+    chunk of corner frequencies: each array is computed once, when a curve
+    first needs it, and shared by the others (one map evaluates ``P`` on the
+    grid once, not once per curve)."""
+
+    def __init__(self, plant: PlantGrid, shape: ControllerShape, wc: NDArray[np.float64]) -> None:
+        self.plant, self.shape, self.wc = plant, shape, wc
+        self._p: NDArray[np.complex128] | None = None
+        self._phase: NDArray[np.float64] | None = None
+        self._cp2: NDArray[np.float64] | None = None
+        self._glp: NDArray[np.complex128] | None = None
+
+    @property
+    def p(self) -> NDArray[np.complex128]:
+        """``P(j w; wc)``, shape (chunk, N)."""
+        if self._p is None:
+            self._p = self.shape.value(self.plant.w_rad_s[None, :], self.wc[:, None])
+        return self._p
+
+    @property
+    def phase_rad(self) -> NDArray[np.float64]:
+        """Continuous phase of ``G_lp = P G``, shape (chunk, N)."""
+        if self._phase is None:
+            p, php = self.shape.response(self.plant.w_rad_s[None, :], self.wc[:, None])
+            if self._p is None:
+                self._p = p
+            self._phase = self.plant.phase_rad[None, :] + php
+        return self._phase
+
+    @property
+    def cp2(self) -> NDArray[np.float64]:
+        """``|C P|^2``."""
+        if self._cp2 is None:
+            p = self.p
+            self._cp2 = self.plant.dc_gain**2 * (p.real**2 + p.imag**2)
+        return self._cp2
+
+    @property
+    def glp(self) -> NDArray[np.complex128]:
+        """``G_lp = P G``."""
+        if self._glp is None:
+            self._glp = self.p * self.plant.g[None, :]
+        return self._glp
+
+
+def _loops(plant: PlantGrid, shape: ControllerShape, wc_rad_s: NDArray[np.float64]) -> list[tuple[slice, _Loop]]:
+    """The corner frequencies in chunks of at most ``_CHUNK`` grid values each."""
+    return [(sl, _Loop(plant, shape, wc_rad_s[sl])) for sl in _chunks(wc_rad_s.size, plant.f_hz.size)]
+
+
 def _lower_at(
     plant: PlantGrid, shape: ControllerShape, w: NDArray[np.float64], wc: NDArray[np.float64], gamma: float
 ) -> NDArray[np.float64]:
@@ -177,6 +229,20 @@ class RingingCurve:
 
 #: Local minima of the per-frequency lower ends refined off the grid (models).
 _N_REFINE = 3
+
+
+def _smallest_local_minima(lower: NDArray[np.float64], n: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """``(rows, cols)`` of the ``n`` smallest finite grid local minima of each
+    row of ``lower`` (interior points not above either neighbour)."""
+    inner = lower[:, 1:-1]
+    loc = (inner <= lower[:, :-2]) & (inner <= lower[:, 2:]) & np.isfinite(inner)
+    rr, cc = np.nonzero(loc)
+    cc += 1
+    order = np.lexsort((lower[rr, cc], rr))  # by row, then by value
+    rr, cc = rr[order], cc[order]
+    rank = np.arange(rr.size) - np.searchsorted(rr, rr, side="left")
+    keep = rank < n
+    return rr[keep], cc[keep]
 
 
 def _peak_may_set_minimum(
@@ -230,50 +296,44 @@ def ringing_curve(
     gamma
         Threshold on ``|G_img|`` relative to its DC value 1 (linear).
     """
-    w = plant.w_rad_s
-    lw = np.log(w)
     ki = np.full(wc_rad_s.shape, np.nan)
     fpk = np.full(wc_rad_s.shape, np.nan)
-    for sl in _chunks(wc_rad_s.size, w.size):
-        wc = wc_rad_s[sl]
-        p = shape.value(w[None, :], wc[:, None])
-        cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
-        lower, _ = threshold_sets(cp2, p * plant.g[None, :], gamma, with_upper=False)
-        rows = np.arange(lower.shape[0])
-        k = np.argmin(lower, axis=1)
-        best = lower[rows, k]
-        wbest = w[k]
-        if plant.model is not None and w.size >= 3:
-            inner = lower[:, 1:-1]
-            loc = (inner <= lower[:, :-2]) & (inner <= lower[:, 2:]) & np.isfinite(inner)
-            vals = np.where(loc, inner, np.inf)
-            n = min(_N_REFINE, vals.shape[1])
-            cand = np.argpartition(vals, n - 1, axis=1)[:, :n] + 1
-            rr = np.repeat(rows, n)
-            cc = cand.ravel()
-            use = np.isfinite(vals[rr, cc - 1])  # grid local minima only
-            rr, cc = rr[use], cc[use]
-            use = _peak_may_set_minimum(plant, shape, wc[rr], w[cc - 1], w[cc + 1], gamma, best[rr])
-            rr, cc = rr[use], cc[use]
-            if rr.size:
-                wcr = wc[rr]
-                x, val = brent_min(
-                    lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma),
-                    lw[cc - 1], lw[cc], lw[cc + 1], lower[rr, cc - 1], lower[rr, cc], lower[rr, cc + 1],
-                    tol=_LOG_W_TOL, max_iter=_MAX_ITER,
-                )
-                row_min = np.full(rows.size, np.inf)
-                np.minimum.at(row_min, rr, val)
-                at_min = val == row_min[rr]
-                x_min = np.full(rows.size, np.nan)
-                x_min[rr[at_min]] = x[at_min]
-                upd = row_min < best
-                best = np.where(upd, row_min, best)
-                wbest = np.where(upd, np.exp(x_min), wbest)
-        found = np.isfinite(best)
-        ki[sl] = np.where(found, best, np.nan)
-        fpk[sl] = np.where(found, wbest / TWO_PI, np.nan)
+    for sl, loop in _loops(plant, shape, wc_rad_s):
+        ki[sl], fpk[sl] = _ringing_rows(loop, gamma)
     return RingingCurve(ki, fpk)
+
+
+def _ringing_rows(loop: _Loop, gamma: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(ki_ring, f_peak_hz)`` of one chunk (:func:`ringing_curve`)."""
+    plant, shape, wc = loop.plant, loop.shape, loop.wc
+    w = plant.w_rad_s
+    lower, _ = threshold_sets(loop.cp2, loop.glp, gamma, with_upper=False)
+    rows = np.arange(lower.shape[0])
+    k = np.argmin(lower, axis=1)
+    best = lower[rows, k]
+    wbest = w[k]
+    if plant.model is not None and w.size >= 3:
+        rr, cc = _smallest_local_minima(lower, _N_REFINE)
+        use = _peak_may_set_minimum(plant, shape, wc[rr], w[cc - 1], w[cc + 1], gamma, best[rr])
+        rr, cc = rr[use], cc[use]
+        if rr.size:
+            lw = np.log(w)
+            wcr = wc[rr]
+            x, val = brent_min(
+                lambda lx: _lower_at(plant, shape, np.exp(lx), wcr, gamma),
+                lw[cc - 1], lw[cc], lw[cc + 1], lower[rr, cc - 1], lower[rr, cc], lower[rr, cc + 1],
+                tol=_LOG_W_TOL, max_iter=_MAX_ITER,
+            )
+            row_min = np.full(rows.size, np.inf)
+            np.minimum.at(row_min, rr, val)
+            at_min = val == row_min[rr]
+            x_min = np.full(rows.size, np.nan)
+            x_min[rr[at_min]] = x[at_min]
+            upd = row_min < best
+            best = np.where(upd, row_min, best)
+            wbest = np.where(upd, np.exp(x_min), wbest)
+    found = np.isfinite(best)
+    return np.where(found, best, np.nan), np.where(found, wbest / TWO_PI, np.nan)
 
 
 def bandwidth_curve(
@@ -284,21 +344,27 @@ def bandwidth_curve(
     ``plant`` must contain ``bandwidth_hz`` as a grid point
     (:meth:`PlantGrid.with_point`).
     """
+    band = _band_end(plant, bandwidth_hz)
+    out = np.full(wc_rad_s.shape, np.nan)
+    head = replace(plant, f_hz=plant.f_hz[:band], g=plant.g[:band], phase_rad=plant.phase_rad[:band])
+    for sl, loop in _loops(head, shape, wc_rad_s):
+        out[sl] = _bandwidth_rows(loop, band)
+    return out
+
+
+def _band_end(plant: PlantGrid, bandwidth_hz: float) -> int:
+    """Number of grid points at or below ``bandwidth_hz`` (which must be one)."""
     if not np.any(np.isclose(plant.f_hz, bandwidth_hz, rtol=1e-12, atol=0.0)):
         raise InputError(f"the plant grid must contain the bandwidth frequency {bandwidth_hz:g} Hz")
-    keep = plant.f_hz <= bandwidth_hz * (1 + 1e-12)
-    w = plant.w_rad_s[keep]
-    g = plant.g[keep]
-    out = np.full(wc_rad_s.shape, np.nan)
-    gamma = 1.0 / math.sqrt(2.0)
-    for sl in _chunks(wc_rad_s.size, w.size):
-        p = shape.value(w[None, :], wc_rad_s[sl, None])
-        cp2 = plant.dc_gain**2 * (p.real**2 + p.imag**2)
-        lower, upper = threshold_sets(cp2, p * g[None, :], gamma)
-        lo = lower.max(axis=1)
-        hi = upper.min(axis=1)
-        out[sl] = np.where(np.isfinite(lo) & (lo <= hi), lo, np.nan)
-    return out
+    return int(np.count_nonzero(plant.f_hz <= bandwidth_hz * (1 + 1e-12)))
+
+
+def _bandwidth_rows(loop: _Loop, band: int) -> NDArray[np.float64]:
+    """``ki_bw`` of one chunk from the first ``band`` grid points (:func:`bandwidth_curve`)."""
+    lower, upper = threshold_sets(loop.cp2[:, :band], loop.glp[:, :band], 1.0 / math.sqrt(2.0))
+    lo = lower.max(axis=1)
+    hi = upper.min(axis=1)
+    return np.where(np.isfinite(lo) & (lo <= hi), lo, np.nan)
 
 
 @dataclass(frozen=True)
@@ -414,50 +480,82 @@ def stability_curve(
     ``MAX_PHASE_STEP_DEG`` of phase (or several multiples of 360 deg) and that
     decide ``ki_stab`` are returned in ``unresolved_hz``.
     """
-    w = plant.w_rad_s
-    lw = np.log(w)
     ki = np.full(wc_rad_s.shape, np.nan)
     fx = np.full(wc_rad_s.shape, np.nan)
     unresolved: list[float] = []
-    for sl in _chunks(wc_rad_s.size, w.size):
-        wc = wc_rad_s[sl]
-        p, php = shape.response(w[None, :], wc[:, None])
-        phase = plant.phase_rad[None, :] + php
-        rows, cols, target, mult = _crossings(phase)
-        if rows.size == 0:
-            continue
-        if plant.model is not None:
-            mag = np.zeros(rows.size)
-            need = _may_set_minimum(plant.model, shape, wc, rows, w[cols], w[cols + 1])
-            wx = np.sqrt(w[cols] * w[cols + 1])  # reported only where refined
-            wx[need] = _refine(plant, shape, wc[rows[need]], w[cols[need]], w[cols[need] + 1], target[need])
-            gx = plant.exact_value(wx[need])
-            px = shape.value(wx[need], wc[rows[need]])
-            mag[need] = np.abs(gx * px)
-        else:
-            ph0, ph1 = phase[rows, cols], phase[rows, cols + 1]
-            t = (target - ph0) / (ph1 - ph0)
-            glp = np.abs(p * plant.g[None, :])
-            lm = np.log(glp[rows, cols]) + t * (np.log(glp[rows, cols + 1]) - np.log(glp[rows, cols]))
-            wx = np.exp(lw[cols] + t * (lw[cols + 1] - lw[cols]))
-            mag = np.exp(lm)
-        with np.errstate(divide="ignore"):
-            cand = 1.0 / mag  # inf for the crossings skipped as unable to set the minimum
-        # Smallest candidate of each row: sort by (row, candidate), keep the first.
-        order = np.lexsort((cand, rows))
-        first = np.ones(order.size, dtype=bool)
-        first[1:] = rows[order][1:] != rows[order][:-1]
-        sel = order[first]
-        ki_c = np.full(wc.shape, np.nan)
-        fx_c = np.full(wc.shape, np.nan)
-        ki_c[rows[sel]] = cand[sel]
-        fx_c[rows[sel]] = wx[sel] / TWO_PI
-        ki[sl], fx[sl] = ki_c, fx_c
-        if plant.model is None:
-            step = np.abs(phase[rows[sel], cols[sel] + 1] - phase[rows[sel], cols[sel]])
-            bad = (step > math.radians(MAX_PHASE_STEP_DEG)) | (mult[sel] > 1)
-            unresolved.extend((wx[sel][bad] / TWO_PI).tolist())
+    for sl, loop in _loops(plant, shape, wc_rad_s):
+        ki[sl], fx[sl], bad_hz = _stability_rows(loop)
+        unresolved.extend(bad_hz.tolist())
     return StabilityCurve(ki, fx, np.unique(np.asarray(unresolved, dtype=float)))
+
+
+def _stability_rows(loop: _Loop) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """``(ki_stab, f_crossing_hz, unresolved_hz)`` of one chunk (:func:`stability_curve`)."""
+    plant, shape, wc = loop.plant, loop.shape, loop.wc
+    w = plant.w_rad_s
+    ki = np.full(wc.shape, np.nan)
+    fx = np.full(wc.shape, np.nan)
+    phase = loop.phase_rad
+    rows, cols, target, mult = _crossings(phase)
+    if rows.size == 0:
+        return ki, fx, np.empty(0)
+    if plant.model is not None:
+        mag = np.zeros(rows.size)
+        need = _may_set_minimum(plant.model, shape, wc, rows, w[cols], w[cols + 1])
+        wx = np.sqrt(w[cols] * w[cols + 1])  # reported only where refined
+        wx[need] = _refine(plant, shape, wc[rows[need]], w[cols[need]], w[cols[need] + 1], target[need])
+        gx = plant.exact_value(wx[need])
+        px = shape.value(wx[need], wc[rows[need]])
+        mag[need] = np.abs(gx * px)
+    else:
+        lw = np.log(w)
+        ph0, ph1 = phase[rows, cols], phase[rows, cols + 1]
+        t = (target - ph0) / (ph1 - ph0)
+        glp = np.abs(loop.glp[rows, cols]), np.abs(loop.glp[rows, cols + 1])
+        lm = np.log(glp[0]) + t * (np.log(glp[1]) - np.log(glp[0]))
+        wx = np.exp(lw[cols] + t * (lw[cols + 1] - lw[cols]))
+        mag = np.exp(lm)
+    with np.errstate(divide="ignore"):
+        cand = 1.0 / mag  # inf for the crossings skipped as unable to set the minimum
+    # Smallest candidate of each row: sort by (row, candidate), keep the first.
+    order = np.lexsort((cand, rows))
+    first = np.ones(order.size, dtype=bool)
+    first[1:] = rows[order][1:] != rows[order][:-1]
+    sel = order[first]
+    ki[rows[sel]] = cand[sel]
+    fx[rows[sel]] = wx[sel] / TWO_PI
+    if plant.model is not None:
+        return ki, fx, np.empty(0)
+    step = np.abs(phase[rows[sel], cols[sel] + 1] - phase[rows[sel], cols[sel]])
+    bad = (step > math.radians(MAX_PHASE_STEP_DEG)) | (mult[sel] > 1)
+    return ki, fx, wx[sel][bad] / TWO_PI
+
+
+def map_rows(
+    plant: PlantGrid,
+    shape: ControllerShape,
+    wc_rad_s: NDArray[np.float64],
+    *,
+    gammas: tuple[float, ...],
+    bandwidth_hz: float,
+) -> tuple[StabilityCurve, tuple[RingingCurve, ...], NDArray[np.float64]]:
+    """:func:`stability_curve`, :func:`ringing_curve` at each of ``gammas`` and
+    :func:`bandwidth_curve` together, the same values, with ``P`` and ``G_lp``
+    on the grid computed once per chunk of corner frequencies for all of them."""
+    band = _band_end(plant, bandwidth_hz)
+    n = wc_rad_s.size
+    ki, fx = np.full(n, np.nan), np.full(n, np.nan)
+    rings = [(np.full(n, np.nan), np.full(n, np.nan)) for _ in gammas]
+    bw = np.full(n, np.nan)
+    unresolved: list[float] = []
+    for sl, loop in _loops(plant, shape, wc_rad_s):
+        ki[sl], fx[sl], bad_hz = _stability_rows(loop)
+        unresolved.extend(bad_hz.tolist())
+        for (r_ki, r_f), gamma in zip(rings, gammas):
+            r_ki[sl], r_f[sl] = _ringing_rows(loop, gamma)
+        bw[sl] = _bandwidth_rows(loop, band)
+    stab = StabilityCurve(ki, fx, np.unique(np.asarray(unresolved, dtype=float)))
+    return stab, tuple(RingingCurve(*r) for r in rings), bw
 
 
 def warn_unresolved(name: str, unresolved_hz: NDArray[np.float64], *, stacklevel: int) -> None:

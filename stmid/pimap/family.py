@@ -14,7 +14,7 @@ from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI, mag_from_db
 from .controller import Analysis, ControllerShape, Discretisation
-from .curves import bandwidth_curve, ringing_curve, stability_curve, warn_unknown_stability, warn_unresolved
+from .curves import map_rows, warn_unknown_stability, warn_unresolved
 from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
 from .result import PICurves, PIMap
 
@@ -112,14 +112,12 @@ def map_curves(
         )
     pg = plant.below(shape.nyquist_hz) if math.isfinite(shape.nyquist_hz) else plant
     pg = pg.with_point(bandwidth_hz)
-    st = stability_curve(pg, shape, wc_rad_s)
+    gammas = (float(mag_from_db(ringing_db)),) if tuning_db == ringing_db else (
+        float(mag_from_db(ringing_db)), float(mag_from_db(tuning_db)))
+    st, rings, bw = map_rows(pg, shape, wc_rad_s, gammas=gammas, bandwidth_hz=bandwidth_hz)
     warn_unresolved(pg.name, st.unresolved_hz, stacklevel=stacklevel)
-    rg = ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(ringing_db)))
-    if tuning_db == ringing_db:
-        conv = back_off * rg.ki
-    else:
-        conv = back_off * ringing_curve(pg, shape, wc_rad_s, float(mag_from_db(tuning_db))).ki
-    bw = bandwidth_curve(pg, shape, wc_rad_s, bandwidth_hz)
+    rg = rings[0]
+    conv = back_off * rings[-1].ki
     unknown = None
     if pg.model is None:
         # a measured FRD that ends before the crossing: the limit is unknown
