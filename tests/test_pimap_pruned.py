@@ -21,7 +21,7 @@ import pytest
 from scipy.optimize import brentq, minimize_scalar
 
 from stmid.model import ResonantModel
-from stmid.pimap import pi_map, plant_grid
+from stmid.pimap import model_grid, pi_map, plant_grid
 from stmid.pimap.bounds import model_magnitude_bounds
 from stmid.pimap.plant import model_phase_rad
 from stmid.reference import lyding, omicron, pyadkin
@@ -196,3 +196,37 @@ def test_ringing_bound_never_drops_a_peak_that_can_set_the_minimum(make):
         assert keep.all()
     keep = _peak_may_set_minimum(g, shape, wc[ok], TWO_PI * f_lo[ok], TWO_PI * f_hi[ok], GAMMA, 0.3 * dense_min[ok])
     assert 0 < np.sum(~keep)  # a row minimum 3x lower rules such brackets out
+
+
+@pytest.mark.parametrize("measured", [False, True], ids=["model", "frd"])
+def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatch):
+    """map_curves computes P on the grid once for all curves (curves.map_rows);
+    the design code calls stability_curve / ringing_curve / bandwidth_curve
+    one by one. Both, in one chunk or in chunks of 3 corner frequencies, give
+    bitwise the same curves (so the exhaustive checks above hold for both)."""
+    from stmid.pimap import curves
+    from stmid.pimap.controller import ControllerShape
+
+    model = lyding()
+    plant = model.response(model_grid(model, f_min_hz=20.0, f_max_hz=3e5)) if measured else model
+    g = plant_grid(plant, extra_hz=(BW_HZ,)).with_point(BW_HZ)
+    shape = ControllerShape()
+    wc = np.geomspace(1e2, 1e6, 8)
+    gammas = (GAMMA, 10 ** (3 / 20))
+    alone = (
+        curves.stability_curve(g, shape, wc),
+        [curves.ringing_curve(g, shape, wc, gm) for gm in gammas],
+        curves.bandwidth_curve(g, shape, wc, BW_HZ),
+    )
+    one = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
+    monkeypatch.setattr(curves, "_CHUNK", 3 * g.f_hz.size)
+    chunked = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
+    for st, rings, bw in (one, chunked):
+        np.testing.assert_array_equal(st.ki, alone[0].ki)
+        np.testing.assert_array_equal(st.f_crossing_hz, alone[0].f_crossing_hz)
+        np.testing.assert_array_equal(st.unresolved_hz, alone[0].unresolved_hz)
+        for r, r_alone in zip(rings, alone[1]):
+            np.testing.assert_array_equal(r.ki, r_alone.ki)
+            np.testing.assert_array_equal(r.f_peak_hz, r_alone.f_peak_hz)
+        np.testing.assert_array_equal(bw, alone[2])
+    assert np.isfinite(one[0].ki).sum() >= 6 and np.isfinite(one[2]).sum() >= 1  # curves that exist
