@@ -394,8 +394,11 @@ def _refine(
     w_lo: NDArray[np.float64],
     w_hi: NDArray[np.float64],
     target: NDArray[np.float64],
+    phase_lo: NDArray[np.float64],
+    phase_hi: NDArray[np.float64],
 ) -> NDArray[np.float64]:
-    """Crossing w in each bracket ``[w_lo, w_hi]`` of the exact model phase.
+    """Crossing w in each bracket ``[w_lo, w_hi]`` of the exact model phase,
+    whose values at the ends, ``phase_lo`` and ``phase_hi``, the grid already holds.
 
     Regula falsi in log w with the Illinois modification (the kept end's
     function value is halved when the same end is kept twice), which keeps
@@ -413,7 +416,7 @@ def _refine(
         return model_phase_rad(model, w) + php - target
 
     a, b = np.log(w_lo), np.log(w_hi)
-    fa, fb = f(a), f(b)  # of opposite signs (or zero): the phase crosses the target in between
+    fa, fb = phase_lo - target, phase_hi - target  # of opposite signs (or zero): a crossing in between
     ga, gb = fa.copy(), fb.copy()  # true values (fa, fb get halved)
     kept = np.zeros(a.shape, dtype=np.int8)  # +1: a moved last time, -1: b moved
     for _ in range(_MAX_ITER):
@@ -503,7 +506,8 @@ def _stability_rows(loop: _Loop) -> tuple[NDArray[np.float64], NDArray[np.float6
         mag = np.zeros(rows.size)
         need = _may_set_minimum(plant.model, shape, wc, rows, w[cols], w[cols + 1])
         wx = np.sqrt(w[cols] * w[cols + 1])  # reported only where refined
-        wx[need] = _refine(plant, shape, wc[rows[need]], w[cols[need]], w[cols[need] + 1], target[need])
+        r, c = rows[need], cols[need]
+        wx[need] = _refine(plant, shape, wc[r], w[c], w[c + 1], target[need], phase[r, c], phase[r, c + 1])
         gx = plant.exact_value(wx[need])
         px = shape.value(wx[need], wc[rows[need]])
         mag[need] = np.abs(gx * px)
