@@ -7,9 +7,10 @@
    the grid, the ringing and bandwidth thresholds as the per-point roots of
    the quadratic of SPEC §5, no refinement. stmid also locates the crossings
    and ringing peaks that set the curves off the grid; goal: within 2x of
-   the brute force. Prints the CPU times (smallest of ``--repeat`` runs,
-   alternating the two sides), the ratio and the largest relative
-   differences (the brute force is only grid-accurate).
+   the brute force. Prints the CPU times (smallest and median of
+   ``--repeat`` runs, alternating the two sides), the ratio of the smallest
+   and the largest relative differences (the brute force is only
+   grid-accurate).
 
 2. Measured data, the python-control way, per corner frequency wc (what a
    user would write today):
@@ -137,22 +138,26 @@ def _largest_rel(a: np.ndarray, b: np.ndarray) -> str:
 def models_vs_brute_force(n_wc: int, repeat: int) -> None:
     """Section 1 of the module docstring."""
     wc = np.geomspace(1e2, 1e6, n_wc)
-    print(f"models: pi_map against a numpy brute force on the same grid, {n_wc} wc, CPU s (min of {repeat})")
-    print(f"{'model':<9}{'N grid':>8}{'stmid':>9}{'brute':>9}{'ratio':>7}   largest rel. diff stab / ring / bw")
+    print(f"models: pi_map against a numpy brute force on the same grid, {n_wc} wc, "
+          f"CPU s (min and median of {repeat} alternating runs), ratio of the minima")
+    print(f"{'model':<9}{'N grid':>8}{'stmid min/med':>17}{'brute min/med':>17}{'ratio':>7}"
+          "   largest rel. diff stab / ring / bw")
     worst = 0.0
     for name, make in SCANNERS.items():
         model = make()
         f = plant_grid(model, extra_hz=(BW_HZ, wc[0] / (2 * math.pi), wc[-1] / (2 * math.pi))).with_point(BW_HZ).f_hz
-        t_s = t_b = math.inf
+        t_s, t_b = [], []
         for _ in range(repeat):  # alternate the two sides
-            t_s = min(t_s, cpu_min_s(lambda: pi_map(model, wc_rad_s=wc, bandwidth_hz=BW_HZ, ringing_db=RING_DB), 1))
-            t_b = min(t_b, cpu_min_s(lambda: brute_force_map(model, f, wc), 1))
+            t_s.append(cpu_min_s(lambda: pi_map(model, wc_rad_s=wc, bandwidth_hz=BW_HZ, ringing_db=RING_DB), 1))
+            t_b.append(cpu_min_s(lambda: brute_force_map(model, f, wc), 1))
         m = pi_map(model, wc_rad_s=wc, bandwidth_hz=BW_HZ, ringing_db=RING_DB).maps[0]
         stab, ring, bw = brute_force_map(model, f, wc)
         diffs = " / ".join(_largest_rel(a, b) for a, b in
                            ((m.ki_stability, stab), (m.ki_ringing, ring), (m.ki_bandwidth, bw)))
-        worst = max(worst, t_s / t_b)
-        print(f"{name:<9}{f.size:>8}{t_s:>9.4f}{t_b:>9.4f}{t_s / t_b:>7.2f}   {diffs}")
+        ratio = min(t_s) / min(t_b)
+        worst = max(worst, ratio)
+        print(f"{name:<9}{f.size:>8}{min(t_s):>9.4f}/{np.median(t_s):.4f}{min(t_b):>9.4f}/{np.median(t_b):.4f}"
+              f"{ratio:>7.2f}   {diffs}")
     print(f"largest ratio stmid / brute force: {worst:.2f} (goal <= 2): {'met' if worst <= 2 else 'NOT met'}")
 
 
