@@ -204,7 +204,7 @@ def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatc
     the design code calls stability_curve / ringing_curve / bandwidth_curve
     one by one. Both, in one chunk or in chunks of 3 corner frequencies, give
     bitwise the same curves (so the exhaustive checks above hold for both)."""
-    from stmid.pimap import curves
+    from stmid.pimap import curves, loopgrid
     from stmid.pimap.controller import ControllerShape
 
     model = lyding()
@@ -219,7 +219,7 @@ def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatc
         curves.bandwidth_curve(g, shape, wc, BW_HZ),
     )
     one = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
-    monkeypatch.setattr(curves, "_CHUNK", 3 * g.f_hz.size)
+    monkeypatch.setattr(loopgrid, "CHUNK", 3 * g.f_hz.size)
     chunked = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
     for st, rings, bw in (one, chunked):
         np.testing.assert_array_equal(st.ki, alone[0].ki)

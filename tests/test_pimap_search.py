@@ -54,7 +54,7 @@ def test_hyperbolic_valley_narrower_than_the_bracket(s):
     def fun(t):
         return 1.0 + np.sqrt((t - t0) ** 2 + s * s)
 
-    xs, fs = _run(fun, a, x, b)
+    _, fs = _run(fun, a, x, b)
     # within the final bracket (1e-9) of t0: the value is within 1e-9 of 1 + s
     np.testing.assert_allclose(fs, 1.0 + s, rtol=0, atol=2e-9)
 
@@ -65,7 +65,7 @@ def test_symmetric_bracket_is_not_taken_for_convergence():
     has its vertex almost at the middle (it promises nothing), yet the
     minimum 10 + 1e-9 is 5e-8 lower; the search must go on to it."""
     t0, s = 5e-8, 1e-9
-    xs, fs = _run(lambda t: 10.0 + np.sqrt((t - t0) ** 2 + s * s), [-1e-2], [0.0], [1e-2])
+    _, fs = _run(lambda t: 10.0 + np.sqrt((t - t0) ** 2 + s * s), [-1e-2], [0.0], [1e-2])
     np.testing.assert_allclose(fs, 10.0 + s, rtol=0, atol=2e-9)
 
 

@@ -25,7 +25,11 @@ from numpy.typing import NDArray
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
 
-__all__ = ["model_magnitude_bounds"]
+__all__ = ["model_magnitude_bounds", "BOUND_SLACK"]
+
+#: Relative slack with which a bound is compared against a value that would
+#: rule a bracket out (far above rounding, far below any tolerance of a map).
+BOUND_SLACK = 1e-9
 
 
 def _real_factor(w: NDArray[np.float64], f_hz: float) -> NDArray[np.float64]:

@@ -14,9 +14,10 @@ from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI, mag_from_db
 from .controller import Analysis, ControllerShape, Discretisation
-from .curves import map_rows, warn_unknown_stability, warn_unresolved
+from .curves import map_rows
 from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
 from .result import PICurves, PIMap
+from .stability import warn_unknown_stability, warn_unresolved
 
 __all__ = [
     "pi_map",
