@@ -88,11 +88,15 @@ def brent_min(
         active = ~done & (np.abs(x - mid) > tol2 - 0.5 * (b - a))
         if not active.any():
             break
-        with np.errstate(invalid="ignore", over="ignore"):
-            r = (x - w) * (fx - fv)
-            q = (x - v) * (fx - fw)
-            p = (x - v) * q - (x - w) * r
+        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            xw, xv = x - w, x - v
+            r = xw * (fx - fv)
+            q = xv * (fx - fw)
+            p = xv * q - xw * r
             q = 2.0 * (q - r)
+            # the parabola through x, w, v has curvature c2 and its vertex is
+            # ``step`` from x, where it is lower than fx by 0.5 c2 step^2
+            c2 = q / (xw * xv * (w - v))
             p = np.where(q > 0.0, -p, p)
             q = np.abs(q)
             parabolic = (
@@ -102,15 +106,14 @@ def brent_min(
                 & (p < q * (b - x))
             )
             step = np.where(parabolic, p / np.where(parabolic, q, 1.0), 0.0)
-        # converged in value: x, w, v lie within ``local`` of each other and
-        # either the parabola through them promises less than ``rtol |fx|``
-        # or their values agree to that (flat to rounding)
-        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-            c2 = 2.0 * ((fw - fx) / (w - x) - (fv - fx) / (v - x)) / (w - v)
-            gain = 0.5 * c2 * step * step
-            flat = np.maximum(np.abs(fw - fx), np.abs(fv - fx)) <= rtol * np.abs(fx)
-        near = (np.abs(x - w) <= local) & (np.abs(x - v) <= local)
-        done |= active & near & ((parabolic & (gain <= rtol * np.abs(fx))) | flat)
+            # converged in value: x, w, v lie within ``local`` of each other and
+            # either the (convex) parabola through them promises less than
+            # ``rtol |fx|`` or their values agree to that (flat to rounding)
+            small = rtol * np.abs(fx)
+            promise = parabolic & (c2 > 0.0) & (0.5 * c2 * step * step <= small)
+            flat = (np.abs(fw - fx) <= small) & (np.abs(fv - fx) <= small)
+        near = (np.abs(xw) <= local) & (np.abs(xv) <= local)
+        done |= active & near & (promise | flat)
         active &= ~done
         u_par = x + step
         near_end = (u_par - a < tol2) | (b - u_par < tol2)
