@@ -225,10 +225,12 @@ def ringing_curve(
     """``ki_ring(wc)`` (module doc), NaN where no ``ki`` rings.
 
     On measured data the infimum is over the grid. With a model, the
-    ``_N_REFINE`` smallest local minima of ``r(w)`` in each row are refined
-    between their neighbouring grid points by Brent's method on the exact
-    model (:func:`~stmid.pimap.search.brent_min`, starting from the three
-    grid values), so that closed-loop peaks sharper than the grid are not
+    ``_N_REFINE`` smallest local minima of ``r(w)`` in each row, unless a
+    bound shows they cannot beat the row's grid minimum
+    (:func:`_peak_may_set_minimum`), are refined between their neighbouring
+    grid points by Brent's method on the exact model
+    (:func:`~stmid.pimap.search.brent_min`, starting from the three grid
+    values), so that closed-loop peaks sharper than the grid are not
     under-estimated.
 
     Parameters
