@@ -8,7 +8,8 @@ exact phase (``ki_stab = min 1/|G_lp|``), and every local minimum of the
 per-point ringing threshold that could be the smallest is polished with
 scipy's bounded Brent minimiser, or by bisection to the frequency where the
 threshold set ends when the minimum is there (the threshold jumps to inf). Values must agree to 1e-9 (relative).
-The bounds themselves are checked against dense sampling.
+The bounds themselves (on |G|, and on the ringing threshold that decides
+which peaks are searched) are checked against dense sampling.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import pytest
 from scipy.optimize import brentq, minimize_scalar
 
 from stmid.model import ResonantModel
-from stmid.pimap import pi_map, plant_grid
+from stmid.pimap import model_grid, pi_map, plant_grid
 from stmid.pimap.bounds import model_magnitude_bounds
 from stmid.pimap.plant import model_phase_rad
 from stmid.reference import lyding, omicron, pyadkin
@@ -164,3 +165,68 @@ def test_magnitude_bounds_hold_on_dense_samples(make):
     mag = np.abs(model.evaluate_s(1j * TWO_PI * f_lo))
     np.testing.assert_allclose(lo, mag, rtol=1e-12, atol=0)
     np.testing.assert_allclose(hi, mag, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("make", [pyadkin, lyding, omicron], ids=lambda f: f.__name__)
+def test_ringing_bound_never_drops_a_peak_that_can_set_the_minimum(make):
+    """A bracket is dropped from the peak search only when the ringing
+    threshold (the quadratic written out directly) stays above the row's
+    grid value everywhere in it, on 2001 samples per bracket; and the bound
+    does drop brackets whose threshold is far above."""
+    from stmid.pimap.controller import ControllerShape
+    from stmid.pimap.curves import _peak_may_set_minimum
+
+    model = make()
+    g = plant_grid(model)
+    shape = ControllerShape()
+    rng = np.random.default_rng(11)
+    n = 120
+    f_lo = np.exp(rng.uniform(math.log(50.0), math.log(2e5), n))
+    for pair in model.pole_pairs + model.zero_pairs:  # where the threshold dips
+        f_lo = np.append(f_lo, pair.hz * np.array([0.98, 0.999, 1.0]))
+    f_hi = f_lo * np.exp(rng.uniform(1e-4, 0.05, f_lo.size))
+    wc = 10 ** rng.uniform(2.0, 6.0, f_lo.size)
+    t = np.linspace(0.0, 1.0, 2001)
+    dense_min = np.array([
+        np.min(_ring_lower(model, TWO_PI * (a + t * (b - a)), k)) for a, b, k in zip(f_lo, f_hi, wc)
+    ])
+    ok = np.isfinite(dense_min)
+    for factor in (1.0 + 1e-9, 2.0):  # the grid value is at or above the true minimum
+        keep = _peak_may_set_minimum(g, shape, wc[ok], TWO_PI * f_lo[ok], TWO_PI * f_hi[ok], GAMMA, factor * dense_min[ok])
+        assert keep.all()
+    keep = _peak_may_set_minimum(g, shape, wc[ok], TWO_PI * f_lo[ok], TWO_PI * f_hi[ok], GAMMA, 0.3 * dense_min[ok])
+    assert 0 < np.sum(~keep)  # a row minimum 3x lower rules such brackets out
+
+
+@pytest.mark.parametrize("measured", [False, True], ids=["model", "frd"])
+def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatch):
+    """map_curves computes P on the grid once for all curves (curves.map_rows);
+    the design code calls stability_curve / ringing_curve / bandwidth_curve
+    one by one. Both, in one chunk or in chunks of 3 corner frequencies, give
+    bitwise the same curves (so the exhaustive checks above hold for both)."""
+    from stmid.pimap import curves, loopgrid
+    from stmid.pimap.controller import ControllerShape
+
+    model = lyding()
+    plant = model.response(model_grid(model, f_min_hz=20.0, f_max_hz=3e5)) if measured else model
+    g = plant_grid(plant, extra_hz=(BW_HZ,)).with_point(BW_HZ)
+    shape = ControllerShape()
+    wc = np.geomspace(1e2, 1e6, 8)
+    gammas = (GAMMA, 10 ** (3 / 20))
+    alone = (
+        curves.stability_curve(g, shape, wc),
+        [curves.ringing_curve(g, shape, wc, gm) for gm in gammas],
+        curves.bandwidth_curve(g, shape, wc, BW_HZ),
+    )
+    one = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
+    monkeypatch.setattr(loopgrid, "CHUNK", 3 * g.f_hz.size)
+    chunked = curves.map_rows(g, shape, wc, gammas=gammas, bandwidth_hz=BW_HZ)
+    for st, rings, bw in (one, chunked):
+        np.testing.assert_array_equal(st.ki, alone[0].ki)
+        np.testing.assert_array_equal(st.f_crossing_hz, alone[0].f_crossing_hz)
+        np.testing.assert_array_equal(st.unresolved_hz, alone[0].unresolved_hz)
+        for r, r_alone in zip(rings, alone[1]):
+            np.testing.assert_array_equal(r.ki, r_alone.ki)
+            np.testing.assert_array_equal(r.f_peak_hz, r_alone.f_peak_hz)
+        np.testing.assert_array_equal(bw, alone[2])
+    assert np.isfinite(one[0].ki).sum() >= 6 and np.isfinite(one[2]).sum() >= 1  # curves that exist
