@@ -40,10 +40,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from ..io.modelfile import read_scanner
-    from ..io.simulated import read_plan
     from ..sim.campaign import simulate_campaign
     from ..sim.loop import StmLoop
-    from ..sim.plan import plan_to_toml
+    from ..sim.plan import plan_to_toml, read_plan
     from ..sim.sweep import default_plan
 
     model, label = read_scanner(args.scanner)

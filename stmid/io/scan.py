@@ -4,25 +4,42 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING
+from collections.abc import Mapping
+from typing import Protocol
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .atomic import atomic_path
 from .recording import write_columns
 
-if TYPE_CHECKING:  # pragma: no cover
-    from ..sim.scan import ScanResult
-
-__all__ = ["write_scan_series", "write_scan_images", "write_scan_gwy", "GWY_CHANNELS"]
+__all__ = ["ScanImages", "write_scan_series", "write_scan_images", "write_scan_gwy", "GWY_CHANNELS"]
 
 
-def write_scan_series(result: ScanResult, path: str | os.PathLike[str], *, comments: tuple[str, ...] = ()) -> None:
+class ScanImages(Protocol):
+    """What the writers read of a scan (``stmid.sim.scan.ScanResult`` has it; ``io`` does not import ``sim``)."""
+
+    @property
+    def images(self) -> Mapping[str, NDArray[np.float64]]:
+        """The (lines, pixels) maps by key (:data:`GWY_CHANNELS`)."""
+        ...
+
+    @property
+    def width_nm(self) -> float:
+        """Scanned length of a line (nm)."""
+        ...
+
+    def series(self) -> Mapping[str, NDArray[np.float64]]:
+        """The time-series columns, name -> (N,) values."""
+        ...
+
+
+def write_scan_series(result: ScanImages, path: str | os.PathLike[str], *, comments: tuple[str, ...] = ()) -> None:
     """``t_s, x_nm, y_line, y_err, w, ctilde, gain_factor`` (every ``series_every``-th sample), atomically."""
     write_columns(path, result.series(), comments=comments)
 
 
-def write_scan_images(result: ScanResult, path: str | os.PathLike[str]) -> None:
+def write_scan_images(result: ScanImages, path: str | os.PathLike[str]) -> None:
     """The images (lines x pixels) and ``width_nm`` as a NumPy ``.npz``, atomically."""
     with atomic_path(Path(path)) as tmp:
         with open(tmp, "wb") as fh:
@@ -39,7 +56,7 @@ GWY_CHANNELS: dict[str, tuple[str, float, str]] = {
 }
 
 
-def write_scan_gwy(result: ScanResult, path: str | os.PathLike[str], *, height_nm: float) -> None:
+def write_scan_gwy(result: ScanImages, path: str | os.PathLike[str], *, height_nm: float) -> None:
     """The images as a Gwyddion ``.gwy`` file, one channel per map, atomically.
 
     Written with the ``gwyfile`` package (the standard Python writer of the

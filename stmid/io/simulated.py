@@ -31,20 +31,11 @@ from .atomic import atomic_output_dir
 from .jsontext import json_text
 from .campaign import MANIFEST, campaign_toml
 from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
-from .files import read_text_file
 
-__all__ = ["write_simulated_campaign", "read_plan", "file_dialects", "FRF_KEYS"]
+__all__ = ["write_simulated_campaign", "file_dialects", "FRF_KEYS"]
 
 #: The four FRFs, in the order the manifest's ``[files]`` lists them.
 FRF_KEYS = ("r2y", "r2w", "u2y", "u2w")
-
-
-def read_plan(path: str | os.PathLike[str]):
-    """Read a swept-sine plan TOML file (see :func:`stmid.sim.plan.parse_plan`)."""
-    from ..sim.plan import parse_plan
-
-    p = Path(path)
-    return parse_plan(read_text_file(p, what="plan file"), path=p)
 
 
 def file_dialects(dialects: Mapping[str, str] | None) -> dict[str, ExportDialect]:

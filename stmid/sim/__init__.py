@@ -37,6 +37,7 @@ _LAZY: dict[str, str] = {
     "Band": ".plan",
     "SweepPlan": ".plan",
     "parse_plan": ".plan",
+    "read_plan": ".plan",
     "plan_to_toml": ".plan",
     "ScanResult": ".scan",
     "ScanSettings": ".scan",
@@ -61,7 +62,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from .junction import Adc, Junction, PreAmp
     from .hdl import HdlRun, HdlSettings, hdl_loop, simulate_hdl
     from .loop import Recording, StmLoop, default_ki, simulate
-    from .plan import Band, SweepPlan, parse_plan, plan_to_toml
+    from .plan import Band, SweepPlan, parse_plan, plan_to_toml, read_plan
     from .scan import ScanResult, ScanSettings, run_scan
     from .selftune import Dither, SelfTuning, TunedRecording, run_tuned
     from .surface import Surface, builtin_surface, read_surface
@@ -94,6 +95,7 @@ __all__ = [
     "default_plan",
     "hdl_loop",
     "parse_plan",
+    "read_plan",
     "plan_to_toml",
     "read_surface",
     "run_scan",

@@ -25,9 +25,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
-from ..io.files import parse_toml
+from ..io.files import parse_toml, read_text_file
 
-__all__ = ["Spacing", "Band", "SweepPlan", "parse_plan", "plan_to_toml"]
+__all__ = ["Spacing", "Band", "SweepPlan", "parse_plan", "read_plan", "plan_to_toml"]
 
 Spacing = Literal["log", "lin"]
 
@@ -261,6 +261,11 @@ def parse_plan(text: str, *, path: str | os.PathLike[str] | None = None) -> Swee
             f"averages must be an integer >= 2, got {averages!r}", path=src, line=_line_of(text, "averages", None)
         )
     return SweepPlan(tuple(bands), averages, name, source=src)
+
+
+def read_plan(path: str | os.PathLike[str]) -> SweepPlan:
+    """Read and parse a swept-sine plan TOML file (:func:`parse_plan`; errors name ``path``)."""
+    return parse_plan(read_text_file(path, what="plan file"), path=path)
 
 
 def plan_to_toml(plan: SweepPlan) -> str:
