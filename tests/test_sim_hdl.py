@@ -46,6 +46,27 @@ def test_line_count_and_spacing(loop):
     assert passed >= 19
 
 
+def test_truth_record_lists_the_bare_sites_in_time_order(loop):
+    # independent of HdlRun.truth: a plain walk over the per-site record, and the physics of a bare
+    # site: the H leaves within reach (0.1 nm) of the site's centre, and at the site's far edge, half
+    # way to the next centre, the LBH under the tip is at least half that site's drop below phi_H
+    # (linear between centres; drop 1.2 eV with sd 0.15 eV, so half of it exceeds 0.4 eV by 5 sd)
+    run = simulate_hdl(loop, duration_s=6 * OFF.dimer_time_s, settings=OFF, seed=5)
+    events = sorted((int(at), site) for site, at in enumerate(run.depassivated_at[0]) if at >= 0)
+    truth = run.truth(0)
+    assert truth["sites"] == [site for _, site in events] and truth["count"] == len(events) >= 5
+    assert truth["times_s"] == [k * loop.ts_s for k, _ in events]
+    assert truth["n_sites"] == 6 and truth["seed"] == 5 and truth["selftune"] == "off"
+    checked = 0
+    for k, site in events:
+        assert abs(run.x_nm[k] - (site + 0.5) * OFF.lattice_nm) <= OFF.reach_nm + 1e-12
+        edge = np.flatnonzero(run.x_nm < (site + 1) * OFF.lattice_nm)[-1]
+        if edge > k and edge < run.t_s.size - 1:
+            assert run.phi_ev[edge, 0] < loop.junction.phi_ev - 0.4
+            checked += 1
+    assert checked >= len(events) - 1  # all but a site the run ends on
+
+
 def test_pause_gap(loop):
     start, hold, v = 0.04, 0.03, OFF.speed_nm_s
     prog = pause_program(fs_hz=loop.fs_hz, start_s=start, hold_s=hold, slope_per_s=300.0, after_s=0.04)

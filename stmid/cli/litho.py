@@ -168,7 +168,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from ..io.recording import write_columns
     from ..plot.figure import save_figure
     from ..plot.hdl import plot_hdl_run
-    from ..sim.hdl import HdlSettings, hdl_loop, simulate_hdl
+    from ..sim.hdl import HdlSettings, hdl_loop, write_line
 
     model, label = read_scanner(args.scanner)
     if args.dimers < 1:
@@ -179,9 +179,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.design_phi_ev is not None and not (np.isfinite(args.design_phi_ev) and args.design_phi_ev > 0):
         raise InputError(f"--design-phi-ev must be a barrier height > 0 eV, got {args.design_phi_ev!r}")
     loop = hdl_loop(model, design_phi_ev=args.design_phi_ev)
-    duration = args.dimers * settings.dimer_time_s
-    n = int(round(duration * loop.fs_hz))
-    factor = None
     procedure = None
     if args.exact_count is not None:
         if args.program is not None:
@@ -189,39 +186,10 @@ def run_simulate(args: argparse.Namespace) -> int:
         from ..litho.online import ExactCount
 
         procedure = ExactCount(n_dimers=args.exact_count, slope_per_s=args.slope_per_s)
-    if args.program is not None:
-        prog = read_program(args.program)
-        if prog.t_s[-1] - prog.t_s[0] > duration + 1e-9:
-            raise InputError(
-                f"program lasts {prog.t_s[-1] - prog.t_s[0]:.4g} s, longer than the {args.dimers}-dimer line "
-                f"({duration:.4g} s at {args.speed_nm_s:g} nm/s)", path=args.program,
-                expected="more --dimers or a shorter program",
-            )
-        factor = np.interp(np.arange(n) / loop.fs_hz, prog.t_s - prog.t_s[0], prog.factor)
-    run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed,
-                       procedure=procedure, progress=progress_printer("writing the line"))
-    times = run.depassivation_times_s(0)
-    order = np.argsort(run.depassivated_at[0][run.depassivated_at[0] >= 0])
-    sites = np.flatnonzero(run.depassivated_at[0] >= 0)[order]
-    truth = {
-        "count": int(run.count[0]),
-        "times_s": [float(v) for v in times],
-        "sites": [int(v) for v in sites],
-        "n_sites": int(run.site_x_nm.size),
-        "lattice_nm": settings.lattice_nm,
-        "speed_nm_s": settings.speed_nm_s,
-        "selftune": args.selftune,
-        "gain_factor_limits": [float(v) for v in run.factor_limits],
-        "seed": args.seed,
-        "threshold_a": settings.threshold_a,
-        "phi_h_ev": loop.junction.phi_ev,
-        "design_phi_ev": loop.phi_nominal_ev,
-        "exact_count": args.exact_count,
-        "phi_drop_ev": settings.phi_drop_ev,
-        "saturation_y": run.saturation_y,
-        "bias_v": loop.junction.bias_v,
-        "setpoint_a": loop.junction.current_setpoint_a,
-    }
+    program = read_program(args.program) if args.program is not None else None
+    run = write_line(loop, n_dimers=args.dimers, settings=settings, program=program, program_path=args.program,
+                     procedure=procedure, seed=args.seed, progress=progress_printer("writing the line"))
+    truth = run.truth(0)
     comments = (
         f"stmid litho simulate: {label}, {args.dimers} dimers at {settings.lattice_nm:g} nm, "
         f"{settings.speed_nm_s:g} nm/s, self-tuning {args.selftune}, seed {args.seed}",

@@ -118,6 +118,7 @@ designed:
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
@@ -126,6 +127,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..litho.online import ExactCount
+from ..litho.program import SetpointProgram
 from ..model import ResonantModel
 from ..validate import nonnegative as _nonneg
 from ..validate import positive as _pos
@@ -152,6 +154,7 @@ __all__ = [
     "design_ctilde",
     "hdl_loop",
     "simulate_hdl",
+    "write_line",
 ]
 
 #: Lithography bias (V) and set-point current (A), seed §5.2.
@@ -163,6 +166,9 @@ HDL_DITHER_NEPERS = 0.6
 #: ``[1, 4]`` times the factor over an intact W-H site (:func:`simulate_hdl` applies
 #: it so): the LBH only falls from the W-H value (module docstring).
 HDL_TUNING = SelfTuning(factor_min=1.0)
+#: Slack (s) allowed between a setpoint program's length and the line's (float round-off of
+#: ``n / fs``; far below one 20 us sample).
+_PROGRAM_SLACK_S = 1e-9
 
 
 @dataclass(frozen=True)
@@ -279,6 +285,16 @@ class HdlRun:
     factor_limits
         The gain factor's saturation block as applied: the settings' limits times
         ``C~_d / C~_H`` (``HdlSettings.tuning``).
+    settings
+        The :class:`HdlSettings` of the run.
+    junction, design_phi_ev
+        The loop's junction (W-H LBH, bias, set-point current) and the LBH its
+        fixed gains were designed at (eV, :func:`hdl_loop`).
+    seed
+        Seed of noise, site draws and depassivation.
+    exact_count
+        Dimers asked by the run's :class:`~stmid.litho.online.ExactCount`
+        procedure (None: a setpoint program or none).
     """
 
     t_s: NDArray[np.float64]
@@ -297,6 +313,10 @@ class HdlRun:
     log_setpoint: float
     factor_limits: tuple[float, float]
     settings: HdlSettings
+    junction: Junction
+    design_phi_ev: float
+    seed: int | None
+    exact_count: int | None
 
     @property
     def count(self) -> NDArray[np.intp]:
@@ -307,6 +327,40 @@ class HdlRun:
         """Sorted times (s) of the depassivations in ``lane``."""
         k = np.sort(self.depassivated_at[lane][self.depassivated_at[lane] >= 0])
         return self.t_s[k]
+
+    def depassivated_sites(self, lane: int = 0) -> NDArray[np.intp]:
+        """Indices of the sites of ``lane`` that lost their H, in the order they did."""
+        at = self.depassivated_at[lane]
+        sites = np.flatnonzero(at >= 0)
+        return sites[np.argsort(at[sites], kind="stable")]
+
+    def truth(self, lane: int = 0) -> dict[str, object]:
+        """The true depassivations of ``lane`` and the settings of the run, as plain JSON values.
+
+        The record ``stmid litho simulate`` writes as ``truth.json`` (SPEC §7:
+        ``count``, ``times_s``, ``sites`` in time order, ``n_sites``, then the
+        settings), to judge an event detector against.
+        """
+        s = self.settings
+        return {
+            "count": int(self.count[lane]),
+            "times_s": [float(v) for v in self.depassivation_times_s(lane)],
+            "sites": [int(v) for v in self.depassivated_sites(lane)],
+            "n_sites": int(self.site_x_nm.size),
+            "lattice_nm": s.lattice_nm,
+            "speed_nm_s": s.speed_nm_s,
+            "selftune": "on" if s.tuning.enabled else "off",
+            "gain_factor_limits": [float(v) for v in self.factor_limits],
+            "seed": self.seed,
+            "threshold_a": s.threshold_a,
+            "phi_h_ev": self.junction.phi_ev,
+            "design_phi_ev": self.design_phi_ev,
+            "exact_count": self.exact_count,
+            "phi_drop_ev": s.phi_drop_ev,
+            "saturation_y": self.saturation_y,
+            "bias_v": self.junction.bias_v,
+            "setpoint_a": self.junction.current_setpoint_a,
+        }
 
 
 def _program(factor: ArrayLike | None, n: int, lanes: int) -> NDArray[np.float64] | None:
@@ -479,4 +533,49 @@ def simulate_hdl(
         ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,
         site_x_nm=np.arange(n_sites) * s.lattice_nm, crash_index=crash, saturation_y=sat_y,
         log_setpoint=loop.log_setpoint, factor_limits=(tuning.factor_min, tuning.factor_max), settings=s,
+        junction=j, design_phi_ev=loop.phi_nominal_ev, seed=seed,
+        exact_count=procedure.n_dimers if procedure is not None else None,
     )
+
+
+def write_line(
+    loop: StmLoop,
+    *,
+    n_dimers: int,
+    settings: HdlSettings | None = None,
+    program: SetpointProgram | None = None,
+    program_path: str | os.PathLike[str] | None = None,
+    procedure: ExactCount | None = None,
+    seed: int | None = 0,
+    progress: Callable[[float], None] | None = None,
+) -> HdlRun:
+    """Write one line of ``n_dimers`` dimers (:func:`simulate_hdl`, one lane, ``n_dimers *
+    dimer_time_s`` long).
+
+    ``program`` (:mod:`stmid.litho.program`), if given, is resampled onto the loop's
+    samples from its own first sample on (linear interpolation; held at its last value
+    after its end); ``program_path`` names it in errors. ``procedure`` is the
+    exclusive alternative (:class:`~stmid.litho.online.ExactCount`).
+
+    Raises
+    ------
+    InputError
+        ``n_dimers`` < 1, a program longer than the line, or both a program and a procedure.
+    """
+    s = settings or HdlSettings()
+    if int(n_dimers) != n_dimers or n_dimers < 1:
+        raise InputError(f"number of dimers must be >= 1, got {n_dimers}")
+    duration_s = n_dimers * s.dimer_time_s
+    n = int(round(duration_s * loop.fs_hz))
+    factor = None
+    if program is not None:
+        length_s = float(program.t_s[-1] - program.t_s[0])
+        if length_s > duration_s + _PROGRAM_SLACK_S:
+            raise InputError(
+                f"program lasts {length_s:.4g} s, longer than the {n_dimers}-dimer line "
+                f"({duration_s:.4g} s at {s.speed_nm_s:g} nm/s)", path=program_path,
+                expected="more --dimers or a shorter program",
+            )
+        factor = np.interp(np.arange(n) / loop.fs_hz, program.t_s - program.t_s[0], program.factor)
+    return simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=s, setpoint_factor=factor, procedure=procedure,
+                        seed=seed, progress=progress)
