@@ -22,7 +22,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import DivisionError, GridError, InputError
-from .units import DB_PER_NEPER, db_from_mag, hz_to_rad_s, unwrap_deg, wrap_deg
+from .units import (
+    DB_PER_NEPER,
+    complex_from_polar_db,
+    db_from_mag,
+    deg_from_rad,
+    hz_to_rad_s,
+    rad_from_deg,
+    rad_s_to_hz,
+    unwrap_deg,
+    wrap_deg,
+)
 
 if TYPE_CHECKING:  # pragma: no cover
     import control
@@ -186,7 +196,7 @@ class FrequencyResponse:
     @property
     def phase_deg(self) -> NDArray[np.float64]:
         """Phase in degrees, wrapped to (-180, 180]."""
-        return wrap_deg(np.degrees(np.angle(self.h)))
+        return wrap_deg(deg_from_rad(np.angle(self.h)))
 
     @property
     def phase_deg_unwrapped(self) -> NDArray[np.float64]:
@@ -210,7 +220,7 @@ class FrequencyResponse:
         """First-order standard deviation of the phase in degrees, or None."""
         if self.variance is None:
             return None
-        return np.degrees(np.sqrt(self.variance / 2.0) / np.abs(self.h))
+        return deg_from_rad(np.sqrt(self.variance / 2.0) / np.abs(self.h))
 
     # --------------------------------------------------------------- selection
     def with_(self, **changes: Any) -> FrequencyResponse:
@@ -315,7 +325,7 @@ class FrequencyResponse:
             )
         x, xn = np.log(self.f_hz), np.log(f_new)
         logmag = np.interp(xn, x, np.log(np.abs(self.h)))
-        ph = np.interp(xn, x, np.radians(self.phase_deg_unwrapped))
+        ph = np.interp(xn, x, rad_from_deg(self.phase_deg_unwrapped))
         h_new = np.exp(logmag + 1j * ph)
         var = None
         if self.variance is not None:
@@ -447,7 +457,7 @@ class FrequencyResponse:
                 raise InputError(f"only SISO FRD can be converted, got shape {fresp.shape[:2]}")
             fresp = fresp[0, 0]
         omega = np.asarray(sys.omega, dtype=float)
-        return cls(omega / (2 * np.pi), fresp, name=name if name is not None else (sys.name or ""))
+        return cls(rad_s_to_hz(omega), fresp, name=name if name is not None else (sys.name or ""))
 
     def to_dataframe(self) -> pd.DataFrame:
         """DataFrame with columns f_hz, re, im, mag_db, phase_deg (+ variance, coherence)."""
@@ -476,9 +486,7 @@ class FrequencyResponse:
         if {"re", "im"} <= cols:
             h = df["re"].to_numpy(float) + 1j * df["im"].to_numpy(float)
         elif {"mag_db", "phase_deg"} <= cols:
-            h = 10 ** (df["mag_db"].to_numpy(float) / 20) * np.exp(
-                1j * np.radians(df["phase_deg"].to_numpy(float))
-            )
+            h = complex_from_polar_db(df["mag_db"].to_numpy(float), df["phase_deg"].to_numpy(float))
         else:
             raise InputError(
                 "DataFrame needs 're' and 'im' or 'mag_db' and 'phase_deg' columns",

@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .errors import GridError, InputError
 from .frd import FrequencyResponse, variance_from_coherence
-from .units import TWO_PI
+from .units import TWO_PI, db_from_mag, deg_from_rad, hz_to_rad_s
 
 __all__ = [
     "PATHS",
@@ -146,7 +146,7 @@ class PIController:
 
     def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
         """``K`` at ``f_hz`` (Hz): ``K(j 2 pi f)``, or ``K_d(exp(j 2 pi f Ts))``."""
-        w = TWO_PI * np.asarray(f_hz, dtype=float)
+        w = hz_to_rad_s(f_hz)
         return self.ki * (integrator_response(w, self.integrator, self.fs_hz) + 1.0 / self.wc_rad_s)
 
     def describe(self) -> str:
@@ -444,8 +444,8 @@ class Campaign:
             g2=g2,
             rule=rule,
             alignment=al,
-            delta_db=20.0 * np.log10(np.abs(ratio)),
-            delta_deg=np.degrees(np.angle(ratio)),
+            delta_db=db_from_mag(ratio),
+            delta_deg=deg_from_rad(np.angle(ratio)),
             z_score=z_score,
         )
 
@@ -474,8 +474,8 @@ class Campaign:
         if self.declared_pi is not None:
             kd = self.declared_pi.response(k1.f_hz)
             r = np.vstack([k1.h / kd, k2.h / kd])
-            dev_db = 20.0 * np.log10(np.abs(r))
-            dev_deg = np.degrees(np.angle(r))
+            dev_db = db_from_mag(r)
+            dev_deg = deg_from_rad(np.angle(r))
         return ControllerEstimate(k1, k2, self.declared_pi, dev_db, dev_deg)
 
 

@@ -57,6 +57,10 @@ _POLY_PARAMS = 3
 _RATIONAL_PARAMS = 5
 #: Sanathanan-Koerner re-weightings of the local rational fit.
 _SK_STEPS = 2
+#: Floor of the local rational fit's denominator (1 at the window's centre) in the
+#: Sanathanan-Koerner weights; a fit whose denominator comes this close to a pole in the
+#: window is not used (the polynomial estimate is kept).
+_DEN_FLOOR = 1e-3
 
 
 @dataclass(frozen=True)
@@ -130,10 +134,10 @@ def _window_estimates(f_hz: NDArray[np.float64], h: NDArray[np.complex128], m: i
         for _ in range(_SK_STEPS + 1):
             _, x = _residual_ss(wt[..., None] * a_rat, wt * y)
             den = 1.0 + x[:, 3:4] * u + x[:, 4:5] * u * u
-            wt = 1.0 / np.maximum(np.abs(den), 1e-3)
+            wt = 1.0 / np.maximum(np.abs(den), _DEN_FLOOR)
         r_rat = y - np.einsum("nmq,nq->nm", powers, x[:, :3]) / den
         s2_rat = np.sum(np.abs(r_rat) ** 2, axis=1) / (m - _RATIONAL_PARAMS)
-    ok_rat = np.isfinite(s2_rat) & (np.min(np.abs(den), axis=1) > 1e-3)
+    ok_rat = np.isfinite(s2_rat) & (np.min(np.abs(den), axis=1) > _DEN_FLOOR)
     use_rat = ok_rat & (s2_poly > RATIONAL_SWITCH * s2_rat)
     s2 = np.where(use_rat, s2_rat, s2_poly) * scale**2
     dof = np.where(use_rat, 2 * (m - _RATIONAL_PARAMS), 2 * (m - _POLY_PARAMS))

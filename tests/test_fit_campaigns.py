@@ -81,10 +81,11 @@ def test_stated_sigma_without_coherence_matches_monte_carlo():
     import numpy as np
 
     from stmid.loop import Campaign, Hold
+    from stmid.physics import DEFAULT_FS_HZ
 
     gen = _generator()
     sc = gen.SCENARIOS["pyadkin"]
-    hold = Hold(gen.FS_HZ)
+    hold = Hold(DEFAULT_FS_HZ)
     f = gen.grid(sc.model, 10.0, sc.f_max_hz, sc.n_log)
     values, sigmas = [], []
     for seed in range(200, 220):

@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from ..errors import InputError
+from ..physics import DEFAULT_FS_HZ, LATTICE_NM
 from .progress import progress_printer
 from .recording_options import add_recording_options, read_recording_args
 
@@ -25,7 +26,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     a.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7), or a Nanonis .dat time series")
     add_recording_options(a)
     a.add_argument("--speed-nm-s", type=float, help="tip speed along the line in nm/s (for spacings in nm)")
-    a.add_argument("--lattice-nm", type=float, default=0.384, help="dimer spacing (default 0.384 nm)")
+    a.add_argument("--lattice-nm", type=float, default=LATTICE_NM, help=f"dimer spacing (default {LATTICE_NM:g} nm)")
     a.add_argument("--saturation-y", type=float,
                    help="pre-amplifier saturation level of y (default: detect flat tops); with a setpoint_factor "
                         "column it is compared with y - ln(factor), the same level wherever the factor is 1 "
@@ -40,7 +41,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="pause: 1 -> step to LOW -> hold -> ramp back; write: LOW -> ramp up -> write -> step down.",
     )
     g.add_argument("kind", choices=["pause", "write"])
-    g.add_argument("--fs", type=float, default=50_000.0, help="sampling frequency (default 50000 Hz)")
+    g.add_argument("--fs", type=float, default=DEFAULT_FS_HZ,
+                   help=f"sampling frequency (default {DEFAULT_FS_HZ:g} Hz)")
     g.add_argument("--low", type=float, default=0.1, help="low factor (default 0.1)")
     g.add_argument("--slope-per-s", type=float, required=True, help="ramp-up slope of the factor per second")
     g.add_argument("--start-s", type=float, default=0.1, help="pause: time of the step down (default 0.1 s)")
@@ -48,7 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--write-s", type=float, help="write: writing time")
     g.add_argument("--dimers", type=int, help="write: number of dimers to write (needs --speed-nm-s)")
     g.add_argument("--speed-nm-s", type=float, help="tip speed in nm/s")
-    g.add_argument("--lattice-nm", type=float, default=0.384)
+    g.add_argument("--lattice-nm", type=float, default=LATTICE_NM, help=f"dimer spacing (default {LATTICE_NM:g} nm)")
     g.add_argument("--out", required=True, metavar="PROGRAM.csv")
     g.set_defaults(run=run_program)
 
@@ -57,7 +59,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="simulate writing a line of dimers (HDL, +4 V, 1.5 nA) with a scanner's loop",
         description="Writes OUT/recording.csv (t_s, y, w, ...; SPEC 7), OUT/truth.json (true depassivations) "
                     "and OUT/hdl.png. Default tip speed 75 nm/s: the seed's 7.5 nm/s contradicts its 5 ms / "
-                    "0.384 nm spike spacing.",
+                    f"{LATTICE_NM:g} nm spike spacing.",
     )
     m.add_argument("--scanner", required=True, metavar="NAME|MODEL.json", help="lyding, pyadkin, omicron, or a model.json")
     m.add_argument("--dimers", type=int, required=True, help="dimers along the line (sets the run length)")

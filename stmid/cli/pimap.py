@@ -7,6 +7,7 @@ import json
 import math
 
 from ..errors import InputError
+from ..physics import DEFAULT_FS_HZ
 
 __all__ = ["register", "run", "parse_range"]
 
@@ -62,7 +63,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="also map the model with every resonance scaled by 1-S..1+S (plant set, e.g. 0.1)")
     p.add_argument("--n-variants", type=int, default=3, help="plants in --resonance-spread, ends included (default 3)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
-    p.add_argument("--fs", type=float, default=50_000.0, help="sampling frequency for --sampled, Hz (default 50000)")
+    p.add_argument("--fs", type=float, default=DEFAULT_FS_HZ,
+                   help=f"sampling frequency for --sampled, Hz (default {DEFAULT_FS_HZ:g})")
     p.add_argument("--discretisation", choices=["backward_euler", "tustin"], default="backward_euler",
                    help="integrator of the digital PI (default backward_euler)")
     p.add_argument("--extra-delay-samples", type=int, default=0, help="extra whole-sample delay (--sampled)")

@@ -34,6 +34,9 @@ REQUIRED = ("t_s", "y", "w")
 OPTIONAL = ("r", "u", "setpoint_factor")
 #: Largest relative deviation of a time step from the median step.
 UNIFORM_RTOL = 1e-3
+#: Largest relative difference between a given ``fs_hz`` and ``1 / median step`` of ``t_s``
+#: (the same slack as the steps' own uniformity).
+FS_RTOL = UNIFORM_RTOL
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,7 +125,7 @@ def read_recording(
         raise FormatError(f"setpoint_factor must be > 0, got {float(factor[j])!r}", path=p, line=line_no[j],
                           expected="the factor on the setpoint current, e.g. 0.1 to 1")
     fs = 1.0 / med
-    if fs_hz is not None and abs(fs - fs_hz) > 1e-3 * fs_hz:
+    if fs_hz is not None and abs(fs - fs_hz) > FS_RTOL * fs_hz:
         raise FormatError(
             f"sampling frequency from t_s is {fs:.6g} Hz, not the {fs_hz:g} Hz given", path=p
         )

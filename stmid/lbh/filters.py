@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 from ..errors import InputError
+from ..units import TWO_PI
 
 __all__ = ["BandPass", "LyapunovFilter", "LockIn", "check_dither", "gain_at"]
 
@@ -171,20 +172,20 @@ class LyapunovFilter:
     ----------
     fs_hz
         Sampling frequency in Hz.
-    omega_hz
+    dither_hz
         Dither frequency Omega in Hz.
     gamma
         Adaptive gain in 1/s (> 0); the seed uses 30-1000.
     """
 
     fs_hz: float
-    omega_hz: float
+    dither_hz: float
     gamma: float = 100.0
     theta: NDArray[np.float64] = field(default_factory=lambda: np.zeros(2))
     n: int = 0
 
     def __post_init__(self) -> None:
-        check_dither(self.fs_hz, self.omega_hz)
+        check_dither(self.fs_hz, self.dither_hz)
         if not (math.isfinite(self.gamma) and self.gamma > 0):
             raise InputError(f"Lyapunov gain gamma must be > 0, got {self.gamma!r}")
         if self.gamma / self.fs_hz >= 1.0:
@@ -196,7 +197,7 @@ class LyapunovFilter:
 
     def _loop(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
         mu = self.gamma / self.fs_hz
-        dphi = 2.0 * math.pi * self.omega_hz / self.fs_hz
+        dphi = TWO_PI * self.dither_hz / self.fs_hz  # rad per sample
         t1, t2 = float(self.theta[0]), float(self.theta[1])
         n0 = self.n
         out = np.empty(x.size)
@@ -243,47 +244,48 @@ class LockIn:
 
     Parameters
     ----------
-    fs_hz, omega_hz
+    fs_hz, dither_hz
         Sampling and dither frequencies in Hz.
     bandwidth_hz
-        Low-pass bandwidth in Hz (must be below ``omega_hz``; 2 Omega leaks).
+        Low-pass bandwidth in Hz (must be below ``dither_hz``; 2 Omega leaks).
     order
         Low-pass order (default 4).
     ac_hz
-        AC-coupling corner in Hz (default ``omega_hz / 10``).
+        AC-coupling corner in Hz (default ``dither_hz / 10``).
     """
 
     fs_hz: float
-    omega_hz: float
+    dither_hz: float
     bandwidth_hz: float = 100.0
     order: int = 4
     ac_hz: float | None = None
     n: int = 0
 
     def __post_init__(self) -> None:
-        check_dither(self.fs_hz, self.omega_hz)
-        if not (math.isfinite(self.bandwidth_hz) and 0 < self.bandwidth_hz < self.omega_hz):
+        check_dither(self.fs_hz, self.dither_hz)
+        if not (math.isfinite(self.bandwidth_hz) and 0 < self.bandwidth_hz < self.dither_hz):
             raise InputError(
-                f"lock-in bandwidth must be > 0 and below the dither {self.omega_hz:g} Hz, "
+                f"lock-in bandwidth must be > 0 and below the dither {self.dither_hz:g} Hz, "
                 f"got {self.bandwidth_hz!r}"
             )
         if self.order < 1:
             raise InputError(f"lock-in low-pass order must be >= 1, got {self.order}")
-        ac = self.omega_hz / 10.0 if self.ac_hz is None else self.ac_hz
-        if not (0 < ac < self.omega_hz):
-            raise InputError(f"AC-coupling corner must lie in (0, {self.omega_hz:g}) Hz, got {ac!r}")
+        ac = self.dither_hz / 10.0 if self.ac_hz is None else self.ac_hz
+        if not (0 < ac < self.dither_hz):
+            raise InputError(f"AC-coupling corner must lie in (0, {self.dither_hz:g}) Hz, got {ac!r}")
         self._hp = _IIR(*signal.butter(1, ac, btype="highpass", fs=self.fs_hz), prime=True)
-        self._scale = 2.0 / gain_at(self._hp.b, self._hp.a, self.omega_hz, self.fs_hz)
+        self._scale = 2.0 / gain_at(self._hp.b, self._hp.a, self.dither_hz, self.fs_hz)
         b, a = signal.butter(self.order, self.bandwidth_hz, btype="lowpass", fs=self.fs_hz)
         self._lp_s = _IIR(b, a)
         self._lp_c = _IIR(b, a)
 
-    def _phase(self, k: NDArray[np.float64]) -> NDArray[np.float64]:
-        return 2.0 * np.pi * self.omega_hz / self.fs_hz * k
+    def _phase(self, k: NDArray[np.float64] | int) -> NDArray[np.float64]:
+        """``Omega t`` at sample(s) ``k`` (rad)."""
+        return TWO_PI * self.dither_hz / self.fs_hz * k
 
     def step(self, x: float) -> float:
         """One sample; returns the amplitude estimate a1."""
-        ph = 2.0 * math.pi * self.omega_hz / self.fs_hz * self.n
+        ph = float(self._phase(self.n))
         self.n += 1
         v = self._hp.step(float(x))
         xs = self._lp_s.step(v * math.sin(ph))

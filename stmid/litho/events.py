@@ -36,6 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 from ..errors import InputError
+from ..physics import LATTICE_NM  # re-exported: the site pitch the spacings are judged against
 
 __all__ = [
     "LATTICE_NM",
@@ -46,11 +47,12 @@ __all__ = [
     "analyze_events",
 ]
 
-#: Dimer spacing along a row of H:Si(100)-2x1, nm (seed §5.3).
-LATTICE_NM = 0.384
 #: Samples more than this many sigma above the baseline are left out of the
 #: baseline and noise estimates (sigma clipping, three passes).
 CLIP_SIGMA = 2.5
+#: Relative tolerance (of ``1 + |level|``) within which a sample is "at" a flat top or the
+#: saturation level: float round-off of a clipped value, far below any noise.
+LEVEL_RTOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -222,14 +224,14 @@ def analyze_events(
     sat_level = saturation_y
     if sat_level is None:
         top = float(np.max(y))
-        flat = np.abs(y - top) <= 1e-9 * (1.0 + abs(top))
+        flat = np.abs(y - top) <= LEVEL_RTOL * (1.0 + abs(top))
         if any(b - a >= min_flat_samples for a, b in _runs(flat)):
             sat_level = top
     saturations: list[Saturation] = []
     sat_mask = np.zeros(y.size, dtype=bool)
     sat_start = np.full(y.size, -1)  # index of the first sample of the episode, per sample
     if sat_level is not None:
-        at = y >= sat_level - 1e-9 * (1.0 + abs(sat_level))
+        at = y >= sat_level - LEVEL_RTOL * (1.0 + abs(sat_level))
         for a, b in _runs(at):
             if b - a < min_flat_samples:
                 continue

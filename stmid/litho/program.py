@@ -20,15 +20,20 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..physics import LATTICE_NM
 from ..validate import nonnegative as _nonneg
 from ..validate import positive as _positive
-from .events import LATTICE_NM
 
 __all__ = ["SetpointProgram", "pause_program", "write_program", "check_program", "MAX_STEP_UP"]
 
 #: Largest increase of the factor allowed between two samples of a program
 #: not made here (anything larger is a step up).
 MAX_STEP_UP = 0.01
+#: Largest relative deviation of a program's time step from its first (uniform sampling).
+UNIFORM_RTOL = 1e-6
+#: Slack (in samples) when counting the samples of a duration: ``total_s * fs_hz`` a hair
+#: below an integer is that integer.
+_SAMPLE_COUNT_SLACK = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,7 +73,7 @@ def _check_low(low: float) -> float:
 def _piecewise(fs_hz: float, knots: list[tuple[float, float]], total_s: float) -> tuple[NDArray, NDArray]:
     """Sample a piecewise-linear factor given (time, value) knots; a repeated
     time is a step (to the later value)."""
-    n = int(math.floor(total_s * fs_hz + 1e-9)) + 1
+    n = int(math.floor(total_s * fs_hz + _SAMPLE_COUNT_SLACK)) + 1
     if n > MAX_PROGRAM_SAMPLES:
         raise InputError(
             f"program of {total_s:.6g} s at {fs_hz:g} Hz has {n} samples, more than the {MAX_PROGRAM_SAMPLES} "
@@ -162,7 +167,7 @@ def check_program(t_s: ArrayLike, factor: ArrayLike, *, max_step_up: float = MAX
     if t.ndim != 1 or t.shape != f.shape or t.size < 2:
         raise InputError("a program needs at least two samples of t_s and factor")
     dt = np.diff(t)
-    if np.any(dt <= 0) or np.any(np.abs(dt - dt[0]) > 1e-6 * dt[0]):
+    if np.any(dt <= 0) or np.any(np.abs(dt - dt[0]) > UNIFORM_RTOL * dt[0]):
         raise InputError("program time must be uniformly sampled and increasing")
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError("program factor must be finite and > 0 everywhere")

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
+from ..physics import DEFAULT_FS_HZ
 from ..units import TWO_PI
 
 __all__ = ["DigitalPI"]
@@ -46,7 +47,7 @@ class DigitalPI:
 
     ki: float
     wc_rad_s: float
-    fs_hz: float = 50_000.0
+    fs_hz: float = DEFAULT_FS_HZ
 
     def __post_init__(self) -> None:
         for name in ("ki", "wc_rad_s", "fs_hz"):

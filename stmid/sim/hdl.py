@@ -129,6 +129,7 @@ from ..errors import InputError
 from ..litho.online import ExactCount
 from ..litho.program import SetpointProgram
 from ..model import ResonantModel
+from ..physics import DEFAULT_FS_HZ, LATTICE_NM
 from ..validate import nonnegative as _nonneg
 from ..validate import positive as _pos
 from .junction import Junction
@@ -197,7 +198,7 @@ class HdlSettings:
         ``[factor_min, factor_max] * C~_d / C~_H``.
     """
 
-    lattice_nm: float = 0.384
+    lattice_nm: float = LATTICE_NM
     speed_nm_s: float = 75.0
     phi_drop_ev: float = 1.2
     phi_drop_sd_ev: float = 0.15
@@ -226,7 +227,7 @@ class HdlSettings:
 
 def hdl_loop(model: ResonantModel, *, phi_ev: float = 4.0, design_phi_ev: float | None = None,
              bias_v: float = HDL_BIAS_V, setpoint_a: float = HDL_SETPOINT_A, ki: float | None = None,
-             fs_hz: float = 50_000.0) -> StmLoop:
+             fs_hz: float = DEFAULT_FS_HZ) -> StmLoop:
     """The loop of ``model`` at the lithography operating point (+4 V, 1.5 nA, W-H LBH ``phi_ev``).
 
     ``design_phi_ev`` is the LBH at which ``model`` (and so the fixed PI gains,

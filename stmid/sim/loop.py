@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..model import ResonantModel
-from ..physics import K_TUNNEL
+from ..physics import DEFAULT_FS_HZ, K_TUNNEL
 from ..units import TWO_PI
 from .controller import DigitalPI
 from .crash import TipCrash
@@ -110,7 +110,7 @@ class StmLoop:
         cls,
         model: ResonantModel,
         *,
-        fs_hz: float = 50_000.0,
+        fs_hz: float = DEFAULT_FS_HZ,
         ki: float | None = None,
         wc_rad_s: float = DEFAULT_WC_RAD_S,
         junction: Junction | None = None,
@@ -338,7 +338,7 @@ def _closed_loop_poles(a, b, c, pi: DigitalPI) -> NDArray[np.complex128]:
     return np.linalg.eigvals(acl)
 
 
-def default_ki(model: ResonantModel, *, wc_rad_s: float = DEFAULT_WC_RAD_S, fs_hz: float = 50_000.0,
+def default_ki(model: ResonantModel, *, wc_rad_s: float = DEFAULT_WC_RAD_S, fs_hz: float = DEFAULT_FS_HZ,
                bandwidth_hz: float = DEFAULT_BANDWIDTH_HZ, margin: float = 2.0) -> float:
     """A safe default integral gain for ``model`` (signed like its DC gain).
 

@@ -55,8 +55,11 @@ __all__ = [
     "run_tuned_block",
 ]
 
-
 from .junction import _positive as _finite_positive
+
+#: Relative tolerance (of ``1 + |rail|``) within which ``y`` counts as at the rail: the
+#: round-off of a clipped value, far below the pre-amplifier noise.
+_RAIL_RTOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -218,7 +221,7 @@ class LaneTuner:
         """
         hold = None
         if self.rail_y is not None:
-            at = y >= self.rail_y - 1e-9 * (1.0 + abs(self.rail_y))
+            at = y >= self.rail_y - _RAIL_RTOL * (1.0 + abs(self.rail_y))
             if at.any():
                 hold = np.concatenate([at, at])
         amp = self.tracker.step(np.concatenate([y, w]), hold)
