@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Protocol
 
 import numpy as np
@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 from .atomic import atomic_path
 from .recording import write_columns
 
-__all__ = ["ScanImages", "write_scan_series", "write_scan_images", "write_scan_gwy", "GWY_CHANNELS"]
+__all__ = ["GWY_CHANNELS", "ScanImages", "write_scan_gwy", "write_scan_images", "write_scan_series"]
 
 
 class ScanImages(Protocol):

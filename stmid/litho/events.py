@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 from ..errors import InputError
-from ..physics import LATTICE_NM  # re-exported: the site pitch the spacings are judged against
+from ..physics import LATTICE_NM
 
 __all__ = [
     "LATTICE_NM",

@@ -49,12 +49,6 @@ class SetpointProgram:
         """Sampling frequency of the program."""
         return 1.0 / float(self.t_s[1] - self.t_s[0])
 
-    def high_time_s(self, level: float = 1.0) -> float:
-        """Total time at or above ``level`` (minus a rounding margin)."""
-        return float(np.sum(self.factor >= level - 1e-12)) / self.fs_hz
-
-
-
 
 def _ramp_s(low: float, slope_per_s: float) -> float:
     return (1.0 - low) / slope_per_s

@@ -10,7 +10,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from ..sim.scan import ScanResult
 
-__all__ = ["IMAGE_LABELS", "plot_scan_image", "plot_scan"]
+__all__ = ["IMAGE_LABELS", "plot_scan_image"]
 
 #: Colour-bar label (with units) of each image of :class:`~stmid.sim.scan.ScanResult`.
 IMAGE_LABELS = {
@@ -41,16 +41,3 @@ def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, tit
     fig.colorbar(im, ax=ax, label=IMAGE_LABELS[key])
     return fig
 
-
-def plot_scan(result: ScanResult, *, keys: tuple[str, ...] = ("topography_a", "current_error", "lbh_ev"),
-              title: str = "") -> Figure:
-    """The images ``keys`` of one scan side by side."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(4.6 * len(keys), 4.0), layout="constrained")
-    axes = fig.subplots(1, len(keys), squeeze=False)[0]
-    for ax, key in zip(axes, keys):
-        plot_scan_image(result, key, ax=ax)
-    if title:
-        fig.suptitle(title)
-    return fig
