@@ -4,12 +4,11 @@ Truth is the simulator's own record of which site lost its H and when
 (``HdlRun.depassivated_at``), independent of the detectors under test.
 """
 
-import collections
 import math
-from dataclasses import replace
 
 import numpy as np
 import pytest
+from _hdl_lines import line, onset_and_peak, perfect_after
 
 from stmid.errors import InputError
 from stmid.litho.events import LATTICE_NM, analyze_events
@@ -20,6 +19,37 @@ from stmid.sim.hdl import HDL_TUNING, HdlSettings, design_ctilde, hdl_loop, simu
 from stmid.sim.selftune import SelfTuning, ctilde_truth
 
 OFF = HdlSettings(tuning=SelfTuning(enabled=False))
+
+# Thresholds of the self-tuning comparisons (law off against on, same draws). Each states the
+# physical claim (a ratio below 1, a difference of one sign) and sits 4 standard deviations of
+# its seed-to-seed spread beyond the mean over seeds 1-16 (1-12 for the 48-line runs), as
+# scripts/hdl_selftune_spread.py prints them (rounded outwards), so they hold for any seed,
+# not just above seed 1's output;
+# for a normal statistic a 4-sd band is crossed by chance once in ~30000 seeds.
+# PI designed at the writing junction, 8 lines x 40 dimers (1.2 eV | 1.4 eV drop):
+#   width ratio on/off      mean 0.902 | 0.897, sd 0.013 | 0.014 -> < 0.955 (max seen 0.921)
+#   onset difference (Np)   mean 0.049 | 0.064, sd 0.0055 | 0.0072 -> > 0.025
+#   rise difference (Np)    mean -0.033 | -0.049, sd 0.0038 | 0.0060 -> < -0.015
+#   peak difference (Np)    mean 0.016 | 0.015, sd 0.0021 | 0.0026 -> > 0 (5.8 sd below)
+#   saturations on - off    mean 0.06 | 0.69, sd 1.0 | 2.4 -> |diff| <= 4 | 10
+MATCHED_WIDTH_RATIO_MAX = 0.955
+MATCHED_ONSET_CHANGE_MIN_NP = 0.025
+MATCHED_RISE_CHANGE_MAX_NP = -0.015
+MATCHED_SATURATION_DIFF_MAX = {1.2: 4, 1.4: 10}
+# PI designed at 6 eV, written at 4 eV, 24 lines x 40 dimers, 1.4 eV drop:
+#   width ratio mean 0.844 sd 0.0071 -> < 0.875; saturation episodes ratio mean 0.787 sd 0.040
+#   -> <= 0.95 (max seen 0.858: the former 0.85 failed seed 4); samples at the rail ratio mean
+#   0.681 sd 0.028 -> <= 0.795
+ELSEWHERE_WIDTH_RATIO_MAX = 0.875
+ELSEWHERE_SATURATION_RATIO_MAX = 0.95
+ELSEWHERE_RAIL_RATIO_MAX = 0.795
+# True-LBH factor imposed at once / 12 samples late, 48 lines x 40 dimers, 1.4 eV: instant/off
+#   mean 0.769 sd 0.039 -> <= 0.925; late/off mean 0.967 sd 0.024 -> >= 0.87 (seeds 1-12)
+INSTANT_SATURATION_RATIO_MAX = 0.925
+LATE_SATURATION_RATIO_MIN = 0.87
+# A dimer or two more or fewer on 320 or 960 sites (a site skipped after a saturated spike):
+# measured on - off between -1 and +1 over seeds 1-16.
+COUNT_SLACK = 2
 
 
 @pytest.fixture(scope="module")
@@ -111,18 +141,11 @@ def test_bad_program(loop):
 
 
 def _line(loop, *, on, drop_ev, seed=1, lanes=8):
-    """``lanes`` lines x 40 dimers at ``drop_ev``, law on or off: the run, mean half-height width (s),
-    saturations."""
-    s = HdlSettings(tuning=replace(HDL_TUNING, enabled=on), phi_drop_ev=drop_ev)
-    run = simulate_hdl(loop, duration_s=40 * s.dimer_time_s, settings=s, n_lanes=lanes, seed=seed)
-    widths, sats = [], 0
-    for lane in range(lanes):
-        res = analyze_events(run.t_s, run.y[:, lane], fs_hz=loop.fs_hz, speed_nm_s=s.speed_nm_s,
-                             saturation_y=run.saturation_y)
-        assert abs(res.count - int(run.count[lane])) <= 1
-        widths += [sp.width_s for sp in res.spikes]
-        sats += len(res.saturations)
-    return run, float(np.mean(widths)), sats
+    """:func:`_hdl_lines.line` with the detector's count within 1 of the truth in every lane:
+    the run, mean half-height width (s), saturations."""
+    run, width_s, sats, detected = line(loop, on=on, drop_ev=drop_ev, seed=seed, lanes=lanes)
+    assert np.all(np.abs(detected - run.count) <= 1)
+    return run, width_s, sats
 
 
 @pytest.fixture(scope="module")
@@ -137,37 +160,29 @@ def lines(loop):
     return get
 
 
-def _onset_and_peak(run):
-    """(L, S) ``y - ln(R i_d)`` at each depassivation and its peak over the next 1.2 ms (NaN: kept its H)."""
-    y0 = np.full(run.depassivated_at.shape, np.nan)
-    peak = np.full(run.depassivated_at.shape, np.nan)
-    for lane, site in zip(*np.nonzero(run.depassivated_at >= 0)):
-        k = run.depassivated_at[lane, site]
-        y0[lane, site] = run.y[k, lane] - run.log_setpoint
-        peak[lane, site] = np.max(run.y[k : k + 60, lane]) - run.log_setpoint
-    return y0, peak
-
-
 @pytest.mark.parametrize("drop_ev", [1.2, 1.4])
 def test_selftune_matched_pi_shortens_spikes_but_not_saturations(lines, drop_ev):
     # Same seeded lines (noise, thresholds, drops identical), law off and on (HDL_TUNING).
     # Measured, seed 1: mean half-height width 1.248 -> 1.141 ms (1.2 eV), 1.260 -> 1.135 ms
-    # (1.4 eV); saturation episodes 6 -> 5 and 30 -> 29. Seeds 1-6 together: 27 -> 28 episodes
-    # (1.2 eV) and 217 -> 222 (1.4 eV): the law does NOT reduce saturations here (docs/hdl.md).
+    # (1.4 eV); saturation episodes 6 -> 5 and 30 -> 29. Seeds 1-16 together: 56 -> 57 episodes
+    # (1.2 eV) and 540 -> 551 (1.4 eV): the law does NOT reduce saturations here (docs/hdl.md).
+    # Thresholds: module constants (4 sd of the seed-to-seed spread beyond the 16-seed mean).
     (off, w_off, n_off), (on, w_on, n_on) = lines(False, drop_ev), lines(True, drop_ev)
-    assert int(on.count.sum()) >= int(off.count.sum()) - 2
+    assert int(on.count.sum()) >= int(off.count.sum()) - COUNT_SLACK
     assert np.nanmedian(on.gain_factor[2000:]) > 1.0  # the lowered LBH raises the gains
-    assert w_on < 0.93 * w_off  # measured 0.914 and 0.901
-    assert abs(n_on - n_off) <= 2  # equal within the count's noise
+    assert w_on < MATCHED_WIDTH_RATIO_MAX * w_off  # shorter spikes
+    # equal within the count's noise; at 8 lines this band only excludes a large change, the
+    # 16-seed sums above are the evidence that there is none
+    assert abs(n_on - n_off) <= MATCHED_SATURATION_DIFF_MAX[drop_ev]
     # Why, spike by spike (the 320 depassivations of both runs, paired by site): with the higher
     # gain the loop holds the current nearer the set-point as the LBH recovers between dimers, so
     # the H leaves from a higher onset; the rise above the onset is smaller, but the peak, which
     # is what meets the rail, is not lower. Measured (nepers) onset -0.394 -> -0.352, rise
     # 1.658 -> 1.627, peak 1.263 -> 1.275 (1.2 eV); -0.474 -> -0.414, 2.014 -> 1.965,
     # 1.539 -> 1.551 (1.4 eV); seeds 2-3 the same signs.
-    (y0_off, pk_off), (y0_on, pk_on) = _onset_and_peak(off), _onset_and_peak(on)
-    assert np.nanmean(y0_on - y0_off) > 0.03
-    assert np.nanmean((pk_on - y0_on) - (pk_off - y0_off)) < -0.02
+    (y0_off, pk_off), (y0_on, pk_on) = onset_and_peak(off), onset_and_peak(on)
+    assert np.nanmean(y0_on - y0_off) > MATCHED_ONSET_CHANGE_MIN_NP
+    assert np.nanmean((pk_on - y0_on) - (pk_off - y0_off)) < MATCHED_RISE_CHANGE_MAX_NP
     assert np.nanmean(pk_on - pk_off) > 0.0
 
 
@@ -201,38 +216,35 @@ def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
     np.testing.assert_allclose(on.factor_limits, (math.sqrt(1.5), 4.0 * math.sqrt(1.5)), rtol=1e-12)
     hold = round(HDL_TUNING.hold_s * loop6.fs_hz)
     assert np.nanmin(on.gain_factor[hold + 1:]) >= math.sqrt(1.5) * (1 - 1e-12)
-    assert int(on.count.sum()) >= int(off.count.sum()) - 2
-    assert w_on < 0.9 * w_off  # measured 0.846
-    assert n_on <= 0.85 * n_off  # measured 0.772
-    assert rail_on <= 0.8 * rail_off  # measured 0.669
+    # thresholds: module constants (4 sd of the seed-to-seed spread beyond the 16-seed mean)
+    assert int(on.count.sum()) >= int(off.count.sum()) - COUNT_SLACK
+    assert w_on < ELSEWHERE_WIDTH_RATIO_MAX * w_off  # measured 0.846
+    assert n_on <= ELSEWHERE_SATURATION_RATIO_MAX * n_off  # measured 0.772
+    assert rail_on <= ELSEWHERE_RAIL_RATIO_MAX * rail_off  # measured 0.669
 
 
-def test_only_an_instant_lbh_estimate_would_cut_saturations(loop, lines, monkeypatch):
+def test_only_an_instant_lbh_estimate_would_cut_saturations(loop, monkeypatch):
     # The best (4.16) can do: the factor sqrt(phi_H / phi) from the true LBH under the tip
     # (C~ proportional to sqrt(phi), eq. 4.15), imposed with a latency of 0 or 12 samples
     # (0.24 ms, one period of the 4 kHz dither, the least a C~ estimate needs to see the change).
-    # Measured at 1.4 eV, 8 x 40 dimers: saturations 30 off, 24 instant, 30 late (seed 1);
-    # 35/29/37 (seed 2), 42/35/42 (seed 3). The spike peaks 0.26 ms after the H leaves.
+    # The spike peaks 0.26 ms after the H leaves. 48 lines x 40 dimers at 1.4 eV, law off, same
+    # draws (48 lanes cost about what 8 do; 8 lines scatter too much: instant/off 0.68-0.92 over
+    # seeds 1-16). Seeds 1-12 (scripts/hdl_selftune_spread.py --cases instant):
+    # instant/off mean 0.769 sd 0.039, late/off mean 0.967 sd 0.024; seed 1: 219 off, 171
+    # instant, 209 late. Thresholds 4 sd beyond the means: instant <= 0.925 off (fewer), late
+    # >= 0.87 off (most of the cut lost); an instant estimate that did not help, or a latency
+    # that did not matter, fails one of them.
     import stmid.sim.hdl as hdl
 
+    lanes = 48
     step = hdl.run_tuned_block
-    _, _, n_off = lines(False, 1.4)
+    _, _, n_off = _line(loop, on=False, drop_ev=1.4, lanes=lanes)
     sats = {}
-    def perfect_after(delay):
-        past = collections.deque(maxlen=delay + 1)
-
-        def perfect(lp, st, **kw):
-            past.append(1.0 / kw["k_ratio"][0])
-            kw["factor"] = (past[0] if len(past) > delay else np.ones_like(past[-1]))[None, :]
-            return step(lp, st, **kw)
-
-        return perfect
-
     for delay in (0, 12):
-        monkeypatch.setattr(hdl, "run_tuned_block", perfect_after(delay))
-        _, _, sats[delay] = _line(loop, on=False, drop_ev=1.4)
-    assert sats[0] <= 0.85 * n_off
-    assert sats[12] >= n_off - 1
+        monkeypatch.setattr(hdl, "run_tuned_block", perfect_after(step, delay))
+        _, _, sats[delay] = _line(loop, on=False, drop_ev=1.4, lanes=lanes)
+    assert sats[0] <= INSTANT_SATURATION_RATIO_MAX * n_off
+    assert sats[12] >= LATE_SATURATION_RATIO_MIN * n_off
 
 
 def test_crash_floor():
