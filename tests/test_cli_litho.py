@@ -9,6 +9,7 @@ import pytest
 
 from stmid.cli import main
 from stmid.io.recording import write_columns
+from stmid.physics import LATTICE_NM
 
 sys.path.insert(0, str(Path(__file__).parent))
 from test_litho_events import FS, SPEED, hdl_line  # noqa: E402
@@ -23,7 +24,7 @@ def test_analyze_writes_events_and_summary(tmp_path, capsys):
     summ = json.loads((out / "summary.json").read_text())
     assert summ["count"] == len(t_ev)
     assert summ["saturations"] == len(clipped)
-    assert summ["spacing_nm_mean"] == pytest.approx(0.384, rel=0.03)
+    assert summ["spacing_nm_mean"] == pytest.approx(LATTICE_NM, rel=0.03)
     lines = [ln for ln in (out / "events.csv").read_text().splitlines() if not ln.startswith("#")]
     assert lines[0] == "t_s,height,width_s,saturated"
     rows = np.array([[float(c) for c in ln.split(",")] for ln in lines[1:]])
@@ -40,7 +41,7 @@ def test_program_cli(tmp_path):
     lines = [ln for ln in out.read_text().splitlines() if not ln.startswith("#")]
     assert lines[0] == "t_s,setpoint_factor"
     f = np.array([float(ln.split(",")[1]) for ln in lines[1:]])
-    assert (f >= 1 - 1e-12).sum() / FS == pytest.approx(3 * 0.384 / 75, abs=2 / FS)
+    assert (f >= 1 - 1e-12).sum() / FS == pytest.approx(3 * LATTICE_NM / 75, abs=2 / FS)
 
 
 @pytest.mark.parametrize("args, match", [

@@ -9,6 +9,7 @@ import pytest
 from stmid.cli import main
 from stmid.errors import TipCrash
 from stmid.io.recording import read_recording, write_columns
+from stmid.physics import LATTICE_NM
 
 
 def test_simulate_then_analyze(tmp_path, capsys):
@@ -21,12 +22,12 @@ def test_simulate_then_analyze(tmp_path, capsys):
     csv = pd.read_csv(sim / "recording.csv", comment="#")
     k = np.searchsorted(csv["t_s"].to_numpy(), truth["times_s"])
     np.testing.assert_allclose(csv["t_s"].to_numpy()[k], truth["times_s"], rtol=0, atol=1e-12)
-    assert truth["sites"] == np.floor(csv["x_nm"].to_numpy()[k] / 0.384).astype(int).tolist()
+    assert truth["sites"] == np.floor(csv["x_nm"].to_numpy()[k] / LATTICE_NM).astype(int).tolist()
     assert truth["count"] == len(truth["times_s"]) == len(set(truth["sites"]))
     assert np.all(np.diff(truth["times_s"]) > 0)
     # the settings: the command's defaults and the HDL operating point (+4 V, 1.5 nA, W-H 4 eV; the
     # 1 V/nA pre-amplifier clips at 10 V, y = ln 10)
-    expect = {"lattice_nm": 0.384, "speed_nm_s": 75.0, "selftune": "off", "seed": 1, "threshold_a": 0.8e-9,
+    expect = {"lattice_nm": LATTICE_NM, "speed_nm_s": 75.0, "selftune": "off", "seed": 1, "threshold_a": 0.8e-9,
               "phi_h_ev": 4.0, "design_phi_ev": 4.0, "exact_count": None, "phi_drop_ev": 1.2,
               "bias_v": 4.0, "setpoint_a": 1.5e-9, "saturation_y": np.log(10.0), "gain_factor_limits": [1.0, 4.0]}
     assert set(truth) == set(expect) | {"count", "times_s", "sites", "n_sites"}
@@ -34,13 +35,13 @@ def test_simulate_then_analyze(tmp_path, capsys):
         assert truth[key] == (pytest.approx(value, rel=1e-12) if isinstance(value, float) else value), key
     rec = read_recording(sim / "recording.csv")
     assert rec.fs_hz == pytest.approx(50_000.0, rel=1e-9)
-    assert rec.duration_s == pytest.approx(30 * 0.384 / 75.0, abs=2e-5)
+    assert rec.duration_s == pytest.approx(30 * LATTICE_NM / 75.0, abs=2e-5)
     assert (sim / "hdl.png").stat().st_size > 0
     out = tmp_path / "ev"
     assert main(["litho", "analyze", str(sim / "recording.csv"), "--speed-nm-s", "75", "--out", str(out)]) == 0
     summ = json.loads((out / "summary.json").read_text())
     assert abs(summ["count"] - truth["count"]) <= 1
-    assert summ["spacing_nm_mean"] == pytest.approx(0.384, rel=0.03)
+    assert summ["spacing_nm_mean"] == pytest.approx(LATTICE_NM, rel=0.03)
     assert "dimers depassivated" in capsys.readouterr().out
 
 
