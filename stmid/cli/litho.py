@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from ..errors import InputError
+from ..physics import DEFAULT_FS_HZ, LATTICE_NM
 from .progress import progress_printer
 from .recording_options import add_recording_options, read_recording_args
 
@@ -25,7 +26,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     a.add_argument("recording", help="CSV with columns t_s, y, w (SPEC 7), or a Nanonis .dat time series")
     add_recording_options(a)
     a.add_argument("--speed-nm-s", type=float, help="tip speed along the line in nm/s (for spacings in nm)")
-    a.add_argument("--lattice-nm", type=float, default=0.384, help="dimer spacing (default 0.384 nm)")
+    a.add_argument("--lattice-nm", type=float, default=LATTICE_NM, help=f"dimer spacing (default {LATTICE_NM:g} nm)")
     a.add_argument("--saturation-y", type=float,
                    help="pre-amplifier saturation level of y (default: detect flat tops); with a setpoint_factor "
                         "column it is compared with y - ln(factor), the same level wherever the factor is 1 "
@@ -40,7 +41,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="pause: 1 -> step to LOW -> hold -> ramp back; write: LOW -> ramp up -> write -> step down.",
     )
     g.add_argument("kind", choices=["pause", "write"])
-    g.add_argument("--fs", type=float, default=50_000.0, help="sampling frequency (default 50000 Hz)")
+    g.add_argument("--fs", type=float, default=DEFAULT_FS_HZ,
+                   help=f"sampling frequency (default {DEFAULT_FS_HZ:g} Hz)")
     g.add_argument("--low", type=float, default=0.1, help="low factor (default 0.1)")
     g.add_argument("--slope-per-s", type=float, required=True, help="ramp-up slope of the factor per second")
     g.add_argument("--start-s", type=float, default=0.1, help="pause: time of the step down (default 0.1 s)")
@@ -48,7 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--write-s", type=float, help="write: writing time")
     g.add_argument("--dimers", type=int, help="write: number of dimers to write (needs --speed-nm-s)")
     g.add_argument("--speed-nm-s", type=float, help="tip speed in nm/s")
-    g.add_argument("--lattice-nm", type=float, default=0.384)
+    g.add_argument("--lattice-nm", type=float, default=LATTICE_NM, help=f"dimer spacing (default {LATTICE_NM:g} nm)")
     g.add_argument("--out", required=True, metavar="PROGRAM.csv")
     g.set_defaults(run=run_program)
 
@@ -57,7 +59,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="simulate writing a line of dimers (HDL, +4 V, 1.5 nA) with a scanner's loop",
         description="Writes OUT/recording.csv (t_s, y, w, ...; SPEC 7), OUT/truth.json (true depassivations) "
                     "and OUT/hdl.png. Default tip speed 75 nm/s: the seed's 7.5 nm/s contradicts its 5 ms / "
-                    "0.384 nm spike spacing.",
+                    f"{LATTICE_NM:g} nm spike spacing.",
     )
     m.add_argument("--scanner", required=True, metavar="NAME|MODEL.json", help="lyding, pyadkin, omicron, or a model.json")
     m.add_argument("--dimers", type=int, required=True, help="dimers along the line (sets the run length)")
@@ -168,7 +170,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from ..io.recording import write_columns
     from ..plot.figure import save_figure
     from ..plot.hdl import plot_hdl_run
-    from ..sim.hdl import HdlSettings, hdl_loop, simulate_hdl
+    from ..sim.hdl import HdlSettings, hdl_loop, write_line
 
     model, label = read_scanner(args.scanner)
     if args.dimers < 1:
@@ -179,9 +181,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.design_phi_ev is not None and not (np.isfinite(args.design_phi_ev) and args.design_phi_ev > 0):
         raise InputError(f"--design-phi-ev must be a barrier height > 0 eV, got {args.design_phi_ev!r}")
     loop = hdl_loop(model, design_phi_ev=args.design_phi_ev)
-    duration = args.dimers * settings.dimer_time_s
-    n = int(round(duration * loop.fs_hz))
-    factor = None
     procedure = None
     if args.exact_count is not None:
         if args.program is not None:
@@ -189,39 +188,10 @@ def run_simulate(args: argparse.Namespace) -> int:
         from ..litho.online import ExactCount
 
         procedure = ExactCount(n_dimers=args.exact_count, slope_per_s=args.slope_per_s)
-    if args.program is not None:
-        prog = read_program(args.program)
-        if prog.t_s[-1] - prog.t_s[0] > duration + 1e-9:
-            raise InputError(
-                f"program lasts {prog.t_s[-1] - prog.t_s[0]:.4g} s, longer than the {args.dimers}-dimer line "
-                f"({duration:.4g} s at {args.speed_nm_s:g} nm/s)", path=args.program,
-                expected="more --dimers or a shorter program",
-            )
-        factor = np.interp(np.arange(n) / loop.fs_hz, prog.t_s - prog.t_s[0], prog.factor)
-    run = simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=settings, setpoint_factor=factor, seed=args.seed,
-                       procedure=procedure, progress=progress_printer("writing the line"))
-    times = run.depassivation_times_s(0)
-    order = np.argsort(run.depassivated_at[0][run.depassivated_at[0] >= 0])
-    sites = np.flatnonzero(run.depassivated_at[0] >= 0)[order]
-    truth = {
-        "count": int(run.count[0]),
-        "times_s": [float(v) for v in times],
-        "sites": [int(v) for v in sites],
-        "n_sites": int(run.site_x_nm.size),
-        "lattice_nm": settings.lattice_nm,
-        "speed_nm_s": settings.speed_nm_s,
-        "selftune": args.selftune,
-        "gain_factor_limits": [float(v) for v in run.factor_limits],
-        "seed": args.seed,
-        "threshold_a": settings.threshold_a,
-        "phi_h_ev": loop.junction.phi_ev,
-        "design_phi_ev": loop.phi_nominal_ev,
-        "exact_count": args.exact_count,
-        "phi_drop_ev": settings.phi_drop_ev,
-        "saturation_y": run.saturation_y,
-        "bias_v": loop.junction.bias_v,
-        "setpoint_a": loop.junction.current_setpoint_a,
-    }
+    program = read_program(args.program) if args.program is not None else None
+    run = write_line(loop, n_dimers=args.dimers, settings=settings, program=program, program_path=args.program,
+                     procedure=procedure, seed=args.seed, progress=progress_printer("writing the line"))
+    truth = run.truth(0)
     comments = (
         f"stmid litho simulate: {label}, {args.dimers} dimers at {settings.lattice_nm:g} nm, "
         f"{settings.speed_nm_s:g} nm/s, self-tuning {args.selftune}, seed {args.seed}",
