@@ -60,7 +60,7 @@ from numpy.typing import NDArray
 from .errors import InputError, StmidError
 from .frd import FrequencyResponse
 from .model import ResonantModel
-from .pimap.controller import Analysis, ControllerShape, Discretisation
+from .pimap.controller import ControllerShape
 from .pimap.curves import ringing_curve, stability_curve
 from .pimap.family import DEFAULT_WC_RAD_S, map_curves, wc_grid
 from .pimap.plant import PlantGrid, plant_grid
@@ -391,13 +391,6 @@ def robust_pi_design(
     ringing_db: float = 5.0,
     max_sensitivity_db: float = 6.0,
     bandwidth_hz: float = 200.0,
-    notch_hz: Sequence[float] = (),
-    notch_damping: float = 0.1,
-    notch_depth_db: float = 20.0,
-    analysis: Analysis = "continuous",
-    fs_hz: float | None = None,
-    discretisation: Discretisation = "backward_euler",
-    extra_delay_samples: int = 0,
     controller: ControllerShape | None = None,
     frd_dc_gain: float | None = None,
     wc_rad_s: NDArray[np.float64] | None = None,
@@ -424,14 +417,11 @@ def robust_pi_design(
         Bound on ``||S||_inf`` (dB, > 0; 6 dB is a modulus margin of 0.5).
     bandwidth_hz
         Bandwidth used to report ``ki_bandwidth`` and admissibility (Hz).
-    notch_hz, notch_damping, notch_depth_db
-        Fixed notch filters in series (see :class:`~stmid.pimap.Notch`).
-    analysis, fs_hz, discretisation, extra_delay_samples
-        Continuous or sampled-data loop (:class:`~stmid.pimap.ControllerShape`).
     controller
-        All of the controller settings above as one
-        :class:`~stmid.pimap.ControllerShape` (instead of those keywords, not
-        together with them).
+        The controller around the PI, as for :func:`~stmid.pimap.pi_map`:
+        continuous or sampled-data loop and fixed notch filters in series
+        (:class:`~stmid.pimap.ControllerShape`, :class:`~stmid.pimap.Notch`);
+        default continuous, no notch.
     frd_dc_gain
         Signed DC gain of measured plants (default: lowest-frequency point).
     wc_rad_s
@@ -471,16 +461,12 @@ def robust_pi_design(
             raise InputError(f"{name} must be > 0, got {v!r}")
     if not (0 <= margin_db < min(ringing_db, max_sensitivity_db)):
         raise InputError(f"margin_db must be in [0, {min(ringing_db, max_sensitivity_db):g}), got {margin_db!r}")
-    shape = ControllerShape.resolve(
-        controller, analysis=analysis, fs_hz=fs_hz, discretisation=discretisation,
-        extra_delay_samples=extra_delay_samples, notch_hz=notch_hz, notch_damping=notch_damping,
-        notch_depth_db=notch_depth_db,
-    )
+    shape = ControllerShape.resolve(controller)
     wc = wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else np.asarray(wc_rad_s, dtype=float)
     items = [plants] if isinstance(plants, ResonantModel | FrequencyResponse) else list(plants)
     if not items:
         raise InputError("no plant given")
-    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *notch_hz)
+    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *(n.hz for n in shape.notches))
     full: list[PlantGrid] = []
     coarse: list[PlantGrid] = []
     for p in items:

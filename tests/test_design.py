@@ -13,7 +13,7 @@ from stmid.design import DesignWarning, robust_pi_design
 from stmid.errors import InputError
 from stmid.io import write_frf
 from stmid.io.modelfile import write_model
-from stmid.pimap import pi_map, resonance_variants
+from stmid.pimap import ControllerShape, pi_map, resonance_variants
 from stmid.reference import lyding, pyadkin
 from test_pimap import truth_grid
 
@@ -99,7 +99,7 @@ def test_design_reaches_the_map_optimum():
 
 def test_notch_design_verified_by_brute_force():
     """PI + fixed notch (456 Hz, 10 dB deep) on the Lyding model."""
-    d = robust_pi_design(lyding(), notch_hz=[456.0], notch_depth_db=10.0)
+    d = robust_pi_design(lyding(), controller=ControllerShape.make(notch_hz=[456.0], notch_depth_db=10.0))
     assert d.admissible and d.controller.notches[0].hz == 456.0
     lp = Loop(lyding(), truth_grid(lyding()), d.ki, d.kp, notches=[(456.0, 0.1, 10.0)])
     assert lp.stable()
@@ -123,7 +123,7 @@ def test_sampled_design_verified_with_discrete_pi():
     (backward Euler) times the hold on an independent grid below Nyquist."""
     control = pytest.importorskip("control")
     fs = 50_000.0
-    d = robust_pi_design(pyadkin(), dc_gain_db=[48.0, 60.0], analysis="sampled", fs_hz=fs)
+    d = robust_pi_design(pyadkin(), dc_gain_db=[48.0, 60.0], controller=ControllerShape.make(analysis="sampled", fs_hz=fs))
     assert d.admissible
     f = np.geomspace(1.0, 0.4999 * fs, 20_000)
     s = 1j * TWO_PI * f
@@ -174,12 +174,3 @@ def test_cli_design(tmp_path, capsys):
     rc = main(["design", str(bad), "--json", str(tmp_path / "x.json")])
     assert rc == 2 and f"{bad}:3:" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
-
-
-def test_design_takes_one_controller_shape_or_the_keywords_alike():
-    from stmid.pimap import ControllerShape
-
-    kw = dict(notch_hz=(8250.0,), notch_damping=0.2, notch_depth_db=15.0)
-    a = robust_pi_design(pyadkin(), **kw)
-    b = robust_pi_design(pyadkin(), controller=ControllerShape.make(**kw))
-    assert (a.ki, a.wc_rad_s) == (b.ki, b.wc_rad_s)

@@ -22,7 +22,7 @@ from scipy.optimize import brentq
 
 from stmid import ResonantModel
 from stmid.errors import InputError
-from stmid.pimap import PIMap, SparseGridWarning, pi_map, wc_grid
+from stmid.pimap import ControllerShape, PIMap, SparseGridWarning, pi_map, wc_grid
 from stmid.reference import lyding, omicron, pyadkin
 
 TWO_PI = 2 * math.pi
@@ -232,7 +232,7 @@ def test_sampled_matches_discrete_pi_brute_force():
     ts = 1 / fs
     model = pyadkin().with_dc_gain_db(53.1)
     wc_list = np.array([3e3, 3e4])
-    m = pi_map(model, wc_rad_s=wc_list, analysis="sampled", fs_hz=fs).maps[0]
+    m = pi_map(model, wc_rad_s=wc_list, controller=ControllerShape.make(analysis="sampled", fs_hz=fs)).maps[0]
     f = np.geomspace(1.0, 0.4999 * fs, N_TRUTH)
     s = 1j * TWO_PI * f
     hold = (1 - np.exp(-s * ts)) / (s * ts)
@@ -254,7 +254,7 @@ def test_sampled_matches_discrete_pi_brute_force():
         x = lu.real[j] + t * (lu.real[j + 1] - lu.real[j])
         assert m.ki_stability[i] == pytest.approx(np.min(-1 / x), rel=1e-4)
     # Nearly continuous at a very high fs.
-    fast = pi_map(model, wc_rad_s=wc_list, analysis="sampled", fs_hz=5e7).maps[0]
+    fast = pi_map(model, wc_rad_s=wc_list, controller=ControllerShape.make(analysis="sampled", fs_hz=5e7)).maps[0]
     cont = pi_map(model, wc_rad_s=wc_list).maps[0]
     np.testing.assert_allclose(fast.ki_stability, cont.ki_stability, rtol=2e-3)
     np.testing.assert_allclose(fast.ki_ringing, cont.ki_ringing, rtol=2e-3)
@@ -308,7 +308,7 @@ def test_bad_input():
     with pytest.raises(InputError, match="bandwidth_hz"):
         pi_map(model, bandwidth_hz=-1.0)
     with pytest.raises(InputError, match="Nyquist"):
-        pi_map(model, analysis="sampled", fs_hz=300.0)
+        pi_map(model, controller=ControllerShape.make(analysis="sampled", fs_hz=300.0))
     frd = model.response(np.geomspace(10, 150, 50))
     with pytest.raises(InputError, match="data range"):
         pi_map(frd)
@@ -522,19 +522,3 @@ def test_best_is_the_largest_admissible_ki_on_the_grid():
     assert (b.wc_min_rad_s, b.wc_max_rad_s) == (wc[ok[0]], wc[ok[-1]])
     # per map, the map's own limit is at least the robust one
     assert pm.best(0).ki >= b.ki and pm.best(1).ki >= b.ki
-
-
-def test_one_controller_shape_gives_the_same_map_as_the_keywords():
-    from stmid.pimap import ControllerShape
-
-    wc = wc_grid(1e3, 1e5, 5)
-    kw = dict(analysis="sampled", fs_hz=50_000.0, discretisation="tustin", extra_delay_samples=1,
-              notch_hz=(8250.0,), notch_damping=0.2, notch_depth_db=15.0)
-    by_keywords = pi_map(pyadkin(), wc_rad_s=wc, **kw)
-    by_shape = pi_map(pyadkin(), wc_rad_s=wc, controller=ControllerShape.make(**kw))
-    for a, b in zip(by_keywords.maps, by_shape.maps):
-        np.testing.assert_array_equal(a.ki_stability, b.ki_stability)
-        np.testing.assert_array_equal(a.ki_ringing, b.ki_ringing)
-    assert by_shape.controller == by_keywords.controller
-    with pytest.raises(InputError, match="not both: analysis, fs_hz"):
-        pi_map(pyadkin(), wc_rad_s=wc, controller=ControllerShape.make(**kw), analysis="sampled", fs_hz=50_000.0)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from stmid.errors import InputError
-from stmid.pimap import ki_crit_vs_dc_gain
+from stmid.pimap import ControllerShape, ki_crit_vs_dc_gain
 from stmid.reference import pyadkin
 from stmid.sim.loop import StmLoop
 from stmid.sim.scan import SERIES_COLUMNS, ScanSettings, ringing_ratio, run_scan
@@ -24,7 +24,8 @@ def high_gain_loop():
     # PI gains near the stability margin: 0.9 x ki_stab at the surface's C (pimap,
     # sampled-data analysis); on the patch (C~ 50 % higher) 1.35 x that is beyond it.
     m = pyadkin()
-    kc = ki_crit_vs_dc_gain(m, dc_gain_db=[20 * math.log10(m.dc_gain)], wc_rad_s=1e4, analysis="sampled", fs_hz=FS)
+    kc = ki_crit_vs_dc_gain(m, dc_gain_db=[20 * math.log10(m.dc_gain)], wc_rad_s=1e4,
+                            controller=ControllerShape.make(analysis="sampled", fs_hz=FS))
     loop = StmLoop.from_model(m, ki=0.9 * float(kc.ki_stability[0]), fs_hz=FS)
     # the simulator's own linearisation agrees: stable on the surface, unstable on the patch
     from stmid.sim.junction import Junction

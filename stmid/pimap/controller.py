@@ -212,22 +212,15 @@ class ControllerShape:
         return cls(analysis, fs_hz, discretisation, extra_delay_samples, notches)
 
     @classmethod
-    def resolve(cls, controller: ControllerShape | None, **settings) -> ControllerShape:
-        """``controller`` when given, else :meth:`make` of ``settings``: the one
-        place where ``pi_map`` and ``robust_pi_design`` turn their controller
-        arguments into a shape. Giving both ``controller`` and a setting that
-        differs from its default is an error (which would win is not obvious)."""
+    def resolve(cls, controller: ControllerShape | None) -> ControllerShape:
+        """``controller``, or the default shape (continuous analysis, no notch)
+        when None: what ``pi_map``, ``ki_crit_vs_dc_gain`` and
+        ``robust_pi_design`` do with their ``controller`` argument."""
         if controller is None:
-            return cls.make(**settings)
+            return cls.make()
         if not isinstance(controller, ControllerShape):
-            raise InputError(f"controller must be a ControllerShape, got {type(controller).__name__}")
-        defaults = cls.make.__kwdefaults__
-
-        def norm(v):
-            return tuple(v) if isinstance(v, (list, tuple)) else v
-
-        changed = sorted(k for k, v in settings.items() if norm(v) != norm(defaults[k]))
-        if changed:
-            raise InputError("give the controller either as controller= or as settings, not both: "
-                             + ", ".join(changed))
+            raise InputError(
+                f"controller must be a ControllerShape, got {type(controller).__name__}",
+                expected='ControllerShape.make(analysis="sampled", fs_hz=..., notch_hz=(...), ...)',
+            )
         return controller

@@ -13,7 +13,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI, mag_from_db
-from .controller import Analysis, ControllerShape, Discretisation
+from .controller import ControllerShape
 from .curves import map_rows
 from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
 from .result import PICurves, PIMap
@@ -140,13 +140,6 @@ def pi_map(
     ringing_db: float = 5.0,
     tuning_db: float = 5.0,
     back_off: float = 0.5,
-    analysis: Analysis = "continuous",
-    fs_hz: float | None = None,
-    discretisation: Discretisation = "backward_euler",
-    extra_delay_samples: int = 0,
-    notch_hz: Sequence[float] = (),
-    notch_damping: float = 0.1,
-    notch_depth_db: float = 20.0,
     controller: ControllerShape | None = None,
     f_hz: ArrayLike | None = None,
     frd_dc_gain: float | None = None,
@@ -173,15 +166,14 @@ def pi_map(
     tuning_db, back_off
         Conventional tuning ``ki_conv = back_off * ki_ring(tuning_db)``
         (defaults 5 dB and 0.5).
-    analysis, fs_hz, discretisation, extra_delay_samples
-        Continuous analysis (default) or sampled-data at ``fs_hz``
-        (:class:`~stmid.pimap.controller.ControllerShape`).
-    notch_hz, notch_damping, notch_depth_db
-        Fixed notch filters in series with the PI (maps of ``K = ki (1/s + 1/wc) N(s)``,
-        :class:`~stmid.pimap.Notch`); none by default (the seed's maps).
     controller
-        All of the controller settings above as one :class:`ControllerShape`
-        (instead of those keywords, not together with them).
+        The controller around the PI as one
+        :class:`~stmid.pimap.controller.ControllerShape`: continuous analysis
+        or sampled-data at ``fs_hz`` (discretisation, extra delay samples),
+        and fixed notch filters in series (maps of ``K = ki (1/s + 1/wc) N(s)``,
+        :class:`~stmid.pimap.Notch`), e.g. ``ControllerShape.make(analysis=
+        "sampled", fs_hz=50e3, notch_hz=(8250.0,))``. Default: continuous, no
+        notch (the seed's maps).
     f_hz
         Analysis grid for models (Hz); default an automatic grid
         (:func:`~stmid.pimap.plant.model_grid`).
@@ -201,11 +193,7 @@ def pi_map(
         Measured data too sparse at a crossing that sets ``ki_stability``.
     """
     _check_settings(bandwidth_hz, ringing_db, tuning_db, back_off)
-    shape = ControllerShape.resolve(
-        controller, analysis=analysis, fs_hz=fs_hz, discretisation=discretisation,
-        extra_delay_samples=extra_delay_samples, notch_hz=notch_hz, notch_damping=notch_damping,
-        notch_depth_db=notch_depth_db,
-    )
+    shape = ControllerShape.resolve(controller)
     wc = np.asarray(wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else wc_rad_s, dtype=float)
     wc = np.atleast_1d(wc)
     _check_wc(wc)
@@ -263,16 +251,15 @@ def ki_crit_vs_dc_gain(
     dc_gain_db: ArrayLike,
     wc_rad_s: float = 1e4,
     ringing_db: float = 10.0,
-    analysis: Analysis = "continuous",
-    fs_hz: float | None = None,
+    controller: ControllerShape | None = None,
 ) -> KiCritCurve:
     """``ki_ring`` and ``ki_stab`` at one ``wc`` for several DC gains (Fig. 3.11:
-    ``wc = 10 krad/s``, 10 dB threshold)."""
+    ``wc = 10 krad/s``, 10 dB threshold), with the controller of :func:`pi_map`."""
     gains = np.atleast_1d(np.asarray(dc_gain_db, dtype=float))
+    shape = ControllerShape.resolve(controller)
     m = pi_map(
         plant, wc_rad_s=[float(wc_rad_s)], dc_gain_db=list(gains), ringing_db=ringing_db,
-        tuning_db=ringing_db, analysis=analysis, fs_hz=fs_hz,
-        bandwidth_hz=_safe_bandwidth(plant, fs_hz),
+        tuning_db=ringing_db, controller=shape, bandwidth_hz=_safe_bandwidth(plant, shape.fs_hz),
     )
     return KiCritCurve(
         gains,
