@@ -57,7 +57,8 @@ __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is
 
 #: Most pole pairs a forced order may ask for (the ladder fits every order below).
 MAX_FORCED_MODES = 20
-#: A real pole below f_min / this is a candidate integrator (the bound is f_min / 100).
+#: A real pole below f_min / this is a candidate integrator (its bound is
+#: f_min / structured.REAL_MIN_DIVISOR = f_min / 100).
 LOW_POLE_FACTOR = 50.0
 #: chi2 rise allowed when a parameter fewer fits (the 95 % point of chi2(1) is 3.84).
 CHI2_ONE_FEWER = 3.84

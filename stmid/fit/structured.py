@@ -55,9 +55,14 @@ ResidualKind = Literal["log", "complex"]
 #: residual at that point (SNR 20 dB; see the module docstring).
 LOG_MAX_REL_STD = 0.1
 
-#: Pair frequencies are bounded to ``[f_min/10, PAIR_MAX_FACTOR * f_max]``:
+#: Pair frequencies are bounded to ``[f_min / PAIR_MIN_DIVISOR, PAIR_MAX_FACTOR * f_max]``:
 #: a pair far above the band is indistinguishable from delay and gain.
 PAIR_MAX_FACTOR = 2.0
+PAIR_MIN_DIVISOR = 10.0
+#: Real pole and zero corners are bounded to ``[f_min / REAL_MIN_DIVISOR,
+#: REAL_MAX_FACTOR * f_max]`` (a real zero's ``|z|``, through ``nu = f_ref/z``).
+REAL_MIN_DIVISOR = 100.0
+REAL_MAX_FACTOR = 10.0
 #: Bounds of the damping ratios.
 POLE_DAMPING_BOUNDS = (1e-6, 0.999)
 ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
@@ -183,18 +188,20 @@ class ParameterLayout:
         return lng, jac
 
     def bounds(self, f_min_hz: float, f_max_hz: float, max_delay_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Lower and upper bounds: real corners within [f_min/100, 10 f_max],
-        pairs within [f_min/10, PAIR_MAX_FACTOR f_max], dampings as in the
-        module docstring, ``0 <= T <= max_delay_s``."""
+        """Lower and upper bounds: real pole corners within ``[f_min /
+        REAL_MIN_DIVISOR, REAL_MAX_FACTOR f_max]``, real zeros above ``f_min /
+        REAL_MIN_DIVISOR`` in magnitude, pairs within ``[f_min /
+        PAIR_MIN_DIVISOR, PAIR_MAX_FACTOR f_max]``, dampings as in the module
+        docstring, ``0 <= T <= max_delay_s``."""
         sl = self.slices()
         lo = np.full(self.size, -np.inf)
         hi = np.full(self.size, np.inf)
         lo[1], hi[1] = 0.0, max(max_delay_s * (1.0 / DELAY_UNIT_S), DELAY_ZERO)
         if not self.fit_delay:
             lo[1], hi[1] = -PINNED_DELAY_HALF_WIDTH, PINNED_DELAY_HALF_WIDTH
-        f_lo, f_hi = np.log(f_min_hz / 10.0), np.log(f_max_hz * PAIR_MAX_FACTOR)
-        lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / 100.0), np.log(f_max_hz * 10.0)
-        nu_max = self.f_ref_hz / (f_min_hz / 100.0)
+        f_lo, f_hi = np.log(f_min_hz / PAIR_MIN_DIVISOR), np.log(f_max_hz * PAIR_MAX_FACTOR)
+        lo[sl["rp"]], hi[sl["rp"]] = np.log(f_min_hz / REAL_MIN_DIVISOR), np.log(f_max_hz * REAL_MAX_FACTOR)
+        nu_max = self.f_ref_hz / (f_min_hz / REAL_MIN_DIVISOR)
         lo[sl["rz"]], hi[sl["rz"]] = -nu_max, nu_max
         for key, (dlo, dhi) in (("pp", POLE_DAMPING_BOUNDS), ("zp", ZERO_DAMPING_BOUNDS)):
             idx = np.arange(sl[key].start, sl[key].stop)
