@@ -439,30 +439,17 @@ def simulate_hdl(
     prog = _program(setpoint_factor, n, lanes)
     rng = np.random.default_rng(seed)
     t = np.arange(n) * ts
-    x = t * s.speed_nm_s
-    n_sites = int(math.floor(x[-1] / s.lattice_nm)) + 1
-    site_of = np.minimum((x / s.lattice_nm).astype(np.intp), n_sites - 1)
-    near = np.abs(x - (site_of + 0.5) * s.lattice_nm) <= s.reach_nm
     j = loop.junction
     phi_h = j.phi_ev
-    drop = np.clip(s.phi_drop_ev + s.phi_drop_sd_ev * rng.standard_normal((lanes, n_sites)), 0.0, 0.95 * phi_h)
-    thr_ratio = s.threshold_a * np.exp(s.threshold_ln_sd * rng.standard_normal((lanes, n_sites))) / j.current_setpoint_a
+    line = _Line.draw(s, t, lanes, phi_h, j.current_setpoint_a, rng)
+    x, site_of, near, n_sites = line.x_nm, line.site_of, line.near, line.n_sites
     p_event = -math.expm1(-s.rate_per_s * ts)
     k_h = j.k_per_a
     gap_set = j.gap_setpoint_a
     floor = j.crash_gap_a
-
     r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
     dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
-    # the saturation block acts relative to the factor over an intact W-H site (the highest LBH on
-    # the line), C~_d / C~_H: 1 when the gains were designed at the writing junction
-    c_h = ctilde_truth(loop, s.dither.hz)
-    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz, c_h=c_h)
-    f_h = cd / c_h
-    tuning = replace(s.tuning, ctilde_d=cd, factor_min=s.tuning.factor_min * f_h,
-                     factor_max=s.tuning.factor_max * f_h)
-    sat_y = rail_log_v(loop)
-    tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=fs, dither_hz=s.dither.hz, ctilde_d=cd, rail_y=sat_y)
+    tuner, tuning, sat_y = _writing_tuner(loop, s, lanes)
     state = procedure.start(n_lanes=lanes, fs_hz=fs) if procedure is not None else None
 
     f0 = prog[0] if prog is not None else (state.factor if state is not None else np.ones(lanes))
@@ -481,10 +468,7 @@ def simulate_hdl(
     zeros = np.zeros((1, lanes))
     lane_idx = np.arange(lanes)
     alive = np.ones(lanes, dtype=bool)
-    # LBH under the tip: linear between site centres (sites -1 and n_sites: passivated)
-    u = x / s.lattice_nm - 0.5
-    left = np.floor(u).astype(np.intp)
-    frac = u - left
+    left, frac = line.left, line.frac
     lowered = np.zeros((lanes, n_sites + 2))  # LBH drop of each bare site, column j + 1 for site j
     every = max(1, n // 100)
     for i in range(n):
@@ -510,9 +494,9 @@ def simulate_hdl(
         out["g"][i], out["c"][i], out["phi"][i], out["i"][i] = blk.factor[0], blk.ctilde[0], phi, ratio * j.current_setpoint_a
         if state is not None:
             state.update(y - (loop.log_setpoint + np.log(fac)))
-        fire = near[i] & alive & ~bare & (ratio > thr_ratio[:, site]) & (u_event[i] < p_event)
+        fire = near[i] & alive & ~bare & (ratio > line.threshold_ratio[:, site]) & (u_event[i] < p_event)
         depass[lane_idx[fire], site] = i
-        lowered[fire, site + 1] = drop[fire, site]
+        lowered[fire, site + 1] = line.drop_ev[fire, site]
         bad = alive & ~(gap_true >= floor)
         if bad.any():
             lane = int(np.argmax(bad))
@@ -580,3 +564,48 @@ def write_line(
         factor = np.interp(np.arange(n) / loop.fs_hz, program.t_s - program.t_s[0], program.factor)
     return simulate_hdl(loop, duration_s=n / loop.fs_hz, settings=s, setpoint_factor=factor, procedure=procedure,
                         seed=seed, progress=progress)
+
+@dataclass(frozen=True)
+class _Line:
+    """The line being written: the tip's position at each sample, the site
+    under it and whether it is within reach of that site's centre, the
+    interpolation of the LBH between site centres, and each site's random
+    LBH drop and (relative) current threshold per lane."""
+
+    x_nm: NDArray[np.float64]
+    site_of: NDArray[np.intp]
+    near: NDArray[np.bool_]
+    left: NDArray[np.intp]
+    frac: NDArray[np.float64]
+    n_sites: int
+    drop_ev: NDArray[np.float64]
+    threshold_ratio: NDArray[np.float64]
+
+    @classmethod
+    def draw(cls, s: HdlSettings, t_s: NDArray[np.float64], lanes: int, phi_h_ev: float, setpoint_a: float,
+             rng: np.random.Generator) -> _Line:
+        x = t_s * s.speed_nm_s
+        n_sites = int(math.floor(x[-1] / s.lattice_nm)) + 1
+        site_of = np.minimum((x / s.lattice_nm).astype(np.intp), n_sites - 1)
+        near = np.abs(x - (site_of + 0.5) * s.lattice_nm) <= s.reach_nm
+        drop = np.clip(s.phi_drop_ev + s.phi_drop_sd_ev * rng.standard_normal((lanes, n_sites)), 0.0, 0.95 * phi_h_ev)
+        thr_ratio = s.threshold_a * np.exp(s.threshold_ln_sd * rng.standard_normal((lanes, n_sites))) / setpoint_a
+        # LBH under the tip: linear between site centres (sites -1 and n_sites: passivated)
+        u = x / s.lattice_nm - 0.5
+        left = np.floor(u).astype(np.intp)
+        return cls(x, site_of, near, left, u - left, n_sites, drop, thr_ratio)
+
+
+def _writing_tuner(loop: StmLoop, s: HdlSettings, lanes: int) -> tuple[LaneTuner, SelfTuning, float]:
+    """The lanes' self-tuner, its settings with the saturation limits made
+    relative to the factor over an intact W-H site (the highest LBH on the
+    line), ``C~_d / C~_H`` -- 1 when the gains were designed at the writing
+    junction -- and the rail of ``y``."""
+    c_h = ctilde_truth(loop, s.dither.hz)
+    cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz, c_h=c_h)
+    f_h = cd / c_h
+    tuning = replace(s.tuning, ctilde_d=cd, factor_min=s.tuning.factor_min * f_h,
+                     factor_max=s.tuning.factor_max * f_h)
+    sat_y = rail_log_v(loop)
+    tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=loop.fs_hz, dither_hz=s.dither.hz, ctilde_d=cd, rail_y=sat_y)
+    return tuner, tuning, sat_y
