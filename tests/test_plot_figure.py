@@ -181,3 +181,30 @@ def test_the_canvas_check_sees_clipped_labels():
     ax = fig.subplots(1, 1)
     ax.set_ylabel("a label that needs room")
     assert _outside_canvas(fixed_margins(fig, Margins(left_in=0.05)))
+
+
+def _labels(ax, which):
+    """The non-empty tick labels of the x axis, as drawn."""
+    ax.figure.canvas.draw()
+    ticks = ax.xaxis.get_minorticklabels() if which == "minor" else ax.xaxis.get_majorticklabels()
+    lo, hi = sorted(ax.get_xlim())
+    return [t.get_text() for t in ticks if t.get_text() and lo <= t.get_position()[0] <= hi]
+
+
+def test_log_frequency_labels_are_plain_si_text():
+    # decades over several decades, minor ticks unlabelled; SI prefixes, no mathtext
+    fig = new_figure(6.0, 3.0)
+    ax = fig.subplots()
+    log_frequency_axis(ax)
+    ax.plot([10.0, 20e3], [0.0, 1.0])
+    ax.set_xlim(10.0, 20e3)
+    assert _labels(ax, "major") == ["10", "100", "1k", "10k"]
+    assert _labels(ax, "minor") == []
+    # less than a decade (1-5 GHz): the ticks at 2 and 5 are labelled too
+    fig = new_figure(6.0, 3.0)
+    ax = fig.subplots()
+    log_frequency_axis(ax)
+    ax.plot([1e9, 5e9], [0.0, 1.0])
+    ax.set_xlim(1e9, 5e9)
+    assert _labels(ax, "major") == ["1G"]
+    assert _labels(ax, "minor") == ["2G", "5G"]

@@ -29,7 +29,7 @@ def bode_axes(fig: Figure, col: int = 0, ncols: int = 1) -> tuple[Axes, Axes]:
     ax_m = fig.add_subplot(2, ncols, 1 + col)
     ax_p = fig.add_subplot(2, ncols, 1 + ncols + col, sharex=ax_m)
     log_frequency_axis(ax_m)
-    ax_m.tick_params(labelbottom=False)
+    ax_m.tick_params(which="both", labelbottom=False)
     ax_m.set_ylabel("Magnitude (dB)")
     ax_p.set_ylabel("Phase (deg)")
     ax_p.set_xlabel("Frequency (Hz)")

@@ -27,6 +27,9 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["Margins", "new_figure", "fixed_margins", "log_frequency_axis", "save_figure"]
 
+#: A log-frequency axis spanning less than this ratio labels its minor ticks too.
+MINOR_LABEL_SPAN = 10.0
+
 
 @dataclass(frozen=True)
 class Margins:
@@ -100,15 +103,23 @@ def _space(gap_in: float, n: int, avail_in: float) -> float:
 
 def log_frequency_axis(ax: Axes) -> None:
     """Logarithmic x axis with minor ticks (and minor grid) at 2 and 5 of each
-    decade, decades labelled in plain text with SI prefixes (``100``, ``1k``,
-    ``10k``; the unit is in the axis label). matplotlib's default log labels
+    decade, labelled in plain text with SI prefixes (``100``, ``1k``, ``10k``;
+    the unit is in the axis label): the decades always, the minor ticks too
+    when the axis spans less than a decade. matplotlib's default log labels
     are mathtext (``10^3``), whose parser costs about 0.1 CPU-s to build on a
     command's first save."""
-    from matplotlib.ticker import EngFormatter, LogLocator
+    from matplotlib.ticker import EngFormatter, FuncFormatter, LogLocator
+
+    eng = EngFormatter(places=0, sep="")
+
+    def minor(x: float, pos: int | None = None) -> str:
+        lo, hi = sorted(ax.get_xlim())
+        return eng(x) if lo > 0 and hi < MINOR_LABEL_SPAN * lo else ""
 
     ax.set_xscale("log")
     ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
-    ax.xaxis.set_major_formatter(EngFormatter(places=0, sep=""))
+    ax.xaxis.set_major_formatter(eng)
+    ax.xaxis.set_minor_formatter(FuncFormatter(minor))
 
 
 def save_figure(
