@@ -25,7 +25,8 @@ def _probe(code: str, env_changes: dict[str, str | None]) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-_NUMBA = "import json, stmid.sim.kernel, numba; print(json.dumps({'dir': numba.config.CACHE_DIR}))"
+# stmid.sim.engine is what compiles the simulator (stmid.sim.kernel loads its cached machine code)
+_NUMBA = "import json, stmid.sim.engine, numba; print(json.dumps({'dir': numba.config.CACHE_DIR}))"
 
 
 @pytest.mark.skipif(sys.platform in ("win32", "darwin"), reason="XDG layout is the Linux convention")

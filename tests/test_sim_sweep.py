@@ -57,18 +57,11 @@ def _check_truth(loop, res, record):
 
 
 def test_results_do_not_depend_on_scheduling():
-    """Same seed, one thread with one run per batch vs all threads with large
-    batches: identical FRFs to 1e-9; another seed differs."""
-    import numba
-
+    """Same seed, one run per batch vs one large batch: identical FRFs to
+    1e-9; another seed differs."""
     loop = StmLoop.from_model(pyadkin())
     plan = SweepPlan(PLAN.bands[1:4], averages=2)
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        a = run_sweep(loop, plan, seed=7, batch_samples=1)
-    finally:
-        numba.set_num_threads(threads)
+    a = run_sweep(loop, plan, seed=7, batch_samples=1)
     b = run_sweep(loop, plan, seed=7, batch_samples=10**7)
     for k in a.frfs:
         np.testing.assert_allclose(a.frfs[k].h, b.frfs[k].h, rtol=1e-9, atol=0)

@@ -3,17 +3,18 @@
 The per-sample arithmetic is that of :class:`.loop._Stepper` (the lane engine
 of :func:`.loop.run_block`), in the same order of operations, written as
 scalar loops and compiled with numba: a run of a swept-sine point is a few
-thousand to a few hundred thousand samples of a small linear map, nine
+thousand to a few hundred thousand samples of a small linear map, a few
 exponentials (the junction at the Gauss nodes of the interval) and the
 pre-amplifier filter, which is far below numpy's per-call overhead. Runs are
 independent (each starts from its own equilibrium); the results do not depend
-on how they are grouped (:func:`assign_workers`).
+on how they are grouped.
 
-Compiled for one thread, once per user: the parallel
-(``prange``) build took 2.9 CPU-s to compile against 1.2 s serial, and on a
-machine shared by other jobs its threads add CPU time without making the
-command cheaper; the compiled code is cached in the user cache directory
-(:func:`stmid.cache.use_numba_cache`), so only the first run compiles.
+Compiled for one thread, once per user, as a C function on raw pointers
+(``numba.cfunc``) whose machine code :mod:`stmid.native` keeps in the user
+cache directory: a warm start loads it in milliseconds without importing
+numba. (The parallel ``prange`` build took 2.9 CPU-s to compile against 1.2 s
+serial, and on a machine shared by other jobs its threads add CPU time
+without making the command cheaper.)
 
 Sample ``i`` of a run (see :mod:`.loop`): the injection
 ``a env(i) sin(c i)`` (``c = 2 pi f Ts``, raised-cosine fade-in over the
@@ -24,6 +25,19 @@ pre-amplifier gives the node currents and
 ``V[i+1] = sum(nodes * w_r) + a V[i] + noise``, clipped at saturation. A run
 stops at its first sample whose largest node current exceeds the crash limit
 (``ln(i/i_d) > crash_log_ratio``, or not finite).
+
+Where the work goes, and what the engine does about it (the values are those
+of the lane engine's fused matrix, in the same order of summation):
+
+* the fused matrix of :func:`.loop._engine_matrices` is mostly the delay
+  line's shift; the engine multiplies only its ``n + 2`` rows that reach the
+  mechanics and the nodes (the state ``x`` and the two delayed commands the
+  interval sees) and shifts the delay line itself;
+* ``ln`` of the A/D code (an integer) is read from a table filled with the
+  same ``ln`` on first use;
+* the end-of-interval node, which weighs nothing in ``V`` nor in the
+  phasor when the pre-amplifier has a pole, only enters the crash test, which
+  compares its log current with the limit directly (no exponential).
 
 In the measuring windows (after ``n_settle`` samples, ``blocks`` windows of
 ``nb`` samples) the engine accumulates the window lock-ins that
@@ -45,156 +59,67 @@ col   lock-in of
 
 from __future__ import annotations
 
+import ctypes
 import math
 
-from ..cache import use_numba_cache
+import numpy as np
+from numpy.typing import NDArray
 
-use_numba_cache()  # before numba compiles or loads: the cache lives in the user cache directory
+from .loop import StmLoop, _Stepper
 
-import numba  # noqa: E402
-import numpy as np  # noqa: E402
-from numpy.typing import NDArray  # noqa: E402
-
-from .loop import StmLoop, _Stepper  # noqa: E402
-
-__all__ = ["run_jobs", "assign_workers", "N_LOCKIN_COLUMNS"]
+__all__ = ["run_jobs", "N_LOCKIN_COLUMNS"]
 
 N_LOCKIN_COLUMNS = 14
 
-
-@numba.njit(cache=True)  # one signature: run_jobs passes every argument with a fixed dtype
-def _run_jobs(  # pragma: no cover - compiled; checked against the per-sample reference in the tests
-    m, nf, iw, w_r, a_pre, inv_lsb, ln_lsb, qmax, quantise, ki, c1, ts, wlim, vsat, crash_limit,
-    log_sp, v_set, lsb,
-    f0, s0, offsets, is_r, amp, c_arg, ramp, n_settle, nb, woff, boff, plain, trend,
-    dist, noise, rows_re, rows_im, workers,
-    acc, crash_at, crash_peak,
-):
-    n_cols = m.shape[1]
-    q1 = n_cols - nf
-    peak_limit = math.exp(crash_limit)
-    for wk in range(workers.shape[0]):
-        f = np.empty(nf)
-        out = np.empty(n_cols)
-        for slot in range(workers.shape[1]):
-            j = workers[wk, slot]
-            if j < 0:
-                break
-            for i in range(nf):
-                f[i] = f0[j, i]
-            s = s0[j]
-            v = v_set  # equilibrium: the pre-amplifier at its set-point output
-            nv = 0.0  # noise share of v
-            o = offsets[j]
-            n_total = offsets[j + 1] - o
-            b = 0
-            kb = 0
-            for i in range(n_total):
-                env = 1.0
-                if ramp[j] > 1 and i < ramp[j]:
-                    env = 0.5 * (1.0 - math.cos(math.pi * i / ramp[j]))
-                sig = amp[j] * env * math.sin(c_arg[j] * i)
-                if is_r[j]:
-                    sp = log_sp + sig
-                    u = 0.0
-                else:
-                    sp = log_sp
-                    u = sig
-                if quantise:
-                    code = np.rint(v * inv_lsb)
-                    code = max(code, 1.0)
-                    code = min(code, qmax)
-                else:
-                    code = max(v * inv_lsb, 1.0)
-                y = math.log(code) + ln_lsb
-                err = sp - y
-                w = err * c1
-                w += s
-                w *= ki
-                w += u
-                w = min(max(w, -wlim), wlim)
-                s = s + ts * err
-                f[iw] = w
-                for c in range(n_cols):
-                    out[c] = 0.0
-                for r in range(nf):
-                    fr = f[r]
-                    if fr != 0.0:
-                        for c in range(n_cols):
-                            out[c] += fr * m[r, c]
-                for r in range(nf):
-                    f[r] = out[r]
-                acc_v = 0.0
-                cre = 0.0
-                cim = 0.0
-                peak = -np.inf
-                bad = False
-                d = dist[o + i]
-                for k in range(q1):
-                    a = math.exp(out[nf + k] + d)
-                    if a > peak:
-                        peak = a
-                    elif a != a:  # nan
-                        bad = True
-                    acc_v += a * w_r[k]
-                    cre += a * rows_re[j, k]
-                    cim += a * rows_im[j, k]
-                # ln(peak) <= crash_limit, compared as peak <= exp(crash_limit) (no log per sample)
-                if bad or not (peak <= peak_limit):
-                    crash_at[j] = i
-                    crash_peak[j] = math.nan if bad else (math.log(peak) if peak > 0.0 else -np.inf)
-                    break
-                if i >= n_settle[j]:
-                    # window b, sample kb of its basis: counters instead of a division per sample
-                    if i == n_settle[j]:
-                        b = woff[j]
-                        kb = boff[j]
-                    elif kb == boff[j] + nb[j] - 1:
-                        b += 1
-                        kb = boff[j]
-                    else:
-                        kb += 1
-                    pc = plain[kb, 0]
-                    ps = plain[kb, 1]
-                    acc[b, 0] += y * pc
-                    acc[b, 1] += y * ps
-                    acc[b, 2] += w * trend[kb, 0]
-                    acc[b, 3] += w * trend[kb, 1]
-                    vr = max(v, lsb) / v_set
-                    lv = math.log(vr)
-                    acc[b, 4] += lv * pc
-                    acc[b, 5] += lv * ps
-                    acc[b, 6] += vr * pc
-                    acc[b, 7] += vr * ps
-                    acc[b, 8] += nv / v_set * pc
-                    acc[b, 9] += nv / v_set * ps
-                    acc[b, 10] += cre * pc
-                    acc[b, 11] += cre * ps
-                    acc[b, 12] += cim * pc
-                    acc[b, 13] += cim * ps
-                nv = a_pre * nv + noise[o + i]
-                v_new = acc_v + a_pre * v + noise[o + i]
-                v = min(max(v_new, -vsat), vsat)
+#: Layout of the engine's small parameter arrays and its pointer arguments
+#: (:mod:`.engine` reads them in this order).
+PRM = ("a_pre", "inv_lsb", "ln_lsb", "qmax", "ki", "c1", "ts", "wlim", "vsat", "crash_limit", "log_sp",
+       "v_set", "lsb")
+DIMS = ("n", "kd", "q1", "n_exp", "n_jobs", "quantise", "n_basis", "n_windows", "n_samples", "n_table")
+JOB_F = ("s0", "amp", "c_arg")
+JOB_I = ("start", "length", "is_r", "ramp", "n_settle", "nb", "woff", "boff")
+#: Pointer arguments of the C function, in order (all float64 except the int64 ones).
+ARGS = ("prm", "dims", "mech", "w_r", "job_f", "job_i", "f0", "rows_re", "rows_im", "plain", "trend",
+        "dist", "noise", "log_table", "scratch", "acc", "crash_at", "crash_peak")
+INT_ARGS = frozenset({"dims", "job_i", "crash_at"})
 
 
-def assign_workers(lengths: NDArray[np.int64], n_workers: int) -> NDArray[np.int64]:
-    """Runs to threads, longest first onto the least loaded thread.
+def _kernel():
+    """The engine as a C function (:mod:`stmid.native`: cached machine code, else compiled)."""
+    from pathlib import Path
 
-    Returns ``(n_workers, k)`` run indices, padded with ``-1``.
-    """
-    lengths = np.asarray(lengths, dtype=np.int64)
-    n_workers = max(1, min(int(n_workers), lengths.size))
-    load = np.zeros(n_workers, dtype=np.int64)
-    lists: list[list[int]] = [[] for _ in range(n_workers)]
-    for j in np.argsort(-lengths, kind="stable"):
-        wk = int(np.argmin(load))
-        lists[wk].append(int(j))
-        load[wk] += lengths[j]
-    width = max(len(x) for x in lists)
-    out = np.full((n_workers, width), -1, dtype=np.int64)
-    for wk, x in enumerate(lists):
-        out[wk, : len(x)] = x
-    return out
+    from ..native import native_kernel
+
+    def build():
+        from .engine import compile_engine
+
+        return compile_engine()
+
+    here = Path(__file__).parent
+    return native_kernel("sweep", sources=(here / "engine.py", Path(__file__)), build=build,
+                         argtypes=[ctypes.c_void_p] * len(ARGS))
+
+
+_LOG_TABLES: dict[tuple[float, float], NDArray[np.float64]] = {}
+
+
+def _log_table(qmax: float, ln_lsb: float) -> NDArray[np.float64]:
+    """``ln(code) + ln(lsb)`` per A/D code, filled by the engine on first use (0 = not yet)."""
+    key = (qmax, ln_lsb)
+    if key not in _LOG_TABLES:
+        _LOG_TABLES[key] = np.zeros(int(qmax) + 1)
+    return _LOG_TABLES[key]
+
+
+def _mechanics_rows(loop: StmLoop, st: _Stepper) -> NDArray[np.float64]:
+    """The rows of the fused matrix that reach the mechanics and the nodes:
+    the state's ``n``, then ``w[i-kd]`` and ``w[i-kd-1]``; their columns: the
+    new state's ``n``, then the nodes'."""
+    p = loop.path
+    n, kd, nf = p.order, p.kd, st.nf
+    rows = [*range(n), st.iw + kd, st.iw + kd + 1]
+    cols = [*range(n), *range(nf, st.m.shape[1])]
+    return np.ascontiguousarray(st.m[np.ix_(rows, cols)])
 
 
 def run_jobs(
@@ -230,26 +155,38 @@ def run_jobs(
     """
     e = loop._engine
     st = _Stepper(loop)
-    offsets = np.ascontiguousarray(runs["offsets"], dtype=np.int64)
+    p = loop.path
+    offsets = np.asarray(runs["offsets"], dtype=np.int64)
     n_jobs = offsets.size - 1
-    acc = np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS))
-    crash_at = np.full(n_jobs, -1, dtype=np.int64)
-    crash_peak = np.zeros(n_jobs)
-    workers = assign_workers(np.diff(offsets), 1)
-    rows = runs["rows"]
-    _run_jobs(
-        np.ascontiguousarray(st.m), int(st.nf), int(st.iw), np.ascontiguousarray(st.w_r),
-        float(st.a_pre), float(st.inv_lsb), float(st.ln_lsb), float(st.qmax), bool(st.quantise), float(st.ki),
-        float(st.c1), float(st.ts), float(st.wlim), float(st.vsat), float(loop.junction.crash_log_ratio),
-        float(loop.log_setpoint), float(e["v_set"]), float(loop.adc.lsb_v),
-        np.ascontiguousarray(runs["f0"], dtype=float), np.ascontiguousarray(runs["s0"], dtype=float), offsets,
-        np.ascontiguousarray(runs["is_r"], dtype=np.bool_), np.ascontiguousarray(runs["amp"], dtype=float),
-        np.ascontiguousarray(runs["c_arg"], dtype=float), np.ascontiguousarray(runs["ramp"], dtype=np.int64),
-        np.ascontiguousarray(runs["n_settle"], dtype=np.int64), np.ascontiguousarray(runs["nb"], dtype=np.int64),
-        np.ascontiguousarray(runs["woff"], dtype=np.int64), np.ascontiguousarray(runs["boff"], dtype=np.int64),
-        np.ascontiguousarray(runs["plain"], dtype=float), np.ascontiguousarray(runs["trend"], dtype=float),
-        np.ascontiguousarray(dist, dtype=float), np.ascontiguousarray(noise, dtype=float),
-        np.ascontiguousarray(rows.real), np.ascontiguousarray(rows.imag), workers,
-        acc, crash_at, crash_peak,
-    )
-    return {"lockins": acc, "crash_at": crash_at, "crash_peak": crash_peak}
+    rows = np.asarray(runs["rows"])
+    q1 = rows.shape[1]
+    # nodes with no weight in V nor in the phasor need no exponential
+    n_exp = q1 if (st.w_r[-1] != 0.0 or np.any(rows[:, -1] != 0.0)) else q1 - 1
+    a = {
+        "prm": np.array([st.a_pre, st.inv_lsb, st.ln_lsb, st.qmax, st.ki, st.c1, st.ts, st.wlim, st.vsat,
+                         loop.junction.crash_log_ratio, loop.log_setpoint, e["v_set"], loop.adc.lsb_v], dtype=float),
+        "mech": _mechanics_rows(loop, st),
+        "w_r": np.ascontiguousarray(st.w_r, dtype=float),
+        "job_f": np.stack([runs["s0"], runs["amp"], runs["c_arg"]], axis=1).astype(float),
+        "job_i": np.stack([offsets[:-1], np.diff(offsets), runs["is_r"], runs["ramp"], runs["n_settle"], runs["nb"],
+                           runs["woff"][:-1], runs["boff"][:-1]], axis=1).astype(np.int64),
+        "f0": np.ascontiguousarray(runs["f0"], dtype=float),
+        "rows_re": np.ascontiguousarray(rows.real),
+        "rows_im": np.ascontiguousarray(rows.imag),
+        "plain": np.ascontiguousarray(runs["plain"], dtype=float),
+        "trend": np.ascontiguousarray(runs["trend"], dtype=float),
+        "dist": np.ascontiguousarray(dist, dtype=float),
+        "noise": np.ascontiguousarray(noise, dtype=float),
+        "log_table": _log_table(st.qmax, st.ln_lsb) if st.quantise else np.zeros(1),
+        "scratch": np.zeros(2 * p.order + p.kd + 2 + q1),
+        "acc": np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS)),
+        "crash_at": np.full(n_jobs, -1, dtype=np.int64),
+        "crash_peak": np.zeros(n_jobs),
+    }
+    a["dims"] = np.array([p.order, p.kd, q1, n_exp, n_jobs, int(st.quantise), a["plain"].shape[0], a["acc"].shape[0],
+                          a["dist"].size, a["log_table"].size], dtype=np.int64)
+    for name in ("dist", "noise"):
+        if a[name].size != offsets[-1]:
+            raise ValueError(f"{name} has {a[name].size} samples, the runs {offsets[-1]}")
+    _kernel()(*[a[name].ctypes.data for name in ARGS])
+    return {"lockins": a["acc"], "crash_at": a["crash_at"], "crash_peak": a["crash_peak"]}

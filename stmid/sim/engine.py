@@ -1,0 +1,183 @@
+"""The sweep engine's time loop, compiled by numba as a C function (see :mod:`.kernel`).
+
+Imported only to compile (a cold start): :func:`compile_engine` returns the
+``numba.cfunc``; :mod:`stmid.native` keeps its machine code. The arguments
+are raw pointers laid out as :data:`.kernel.ARGS`, :data:`.kernel.PRM`,
+:data:`.kernel.DIMS`, :data:`.kernel.JOB_F` and :data:`.kernel.JOB_I` say;
+:func:`.kernel.run_jobs` documents what they hold.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..cache import use_numba_cache
+
+use_numba_cache()  # before numba compiles: its cache lives in the user cache directory
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+from numba import types as nt  # noqa: E402
+
+from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, N_LOCKIN_COLUMNS  # noqa: E402
+
+__all__ = ["compile_engine"]
+
+_N_JOB_F, _N_JOB_I = len(JOB_F), len(JOB_I)
+
+
+def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, trend,
+               dist, noise, log_table, scratch, acc, crash_at, crash_peak):  # pragma: no cover
+    """The engine (compiled; checked against the per-sample reference in the tests).
+
+    Raw pointers, indexed by hand (row-major): numba then compiles no array
+    machinery, which halves the compile time of a cold start.
+    """
+    n, kd, q1, n_exp, n_jobs, quantise = dims[0], dims[1], dims[2], dims[3], dims[4], dims[5]
+    a_pre, inv_lsb, ln_lsb, qmax, ki, c1 = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
+    ts, wlim, vsat, crash_limit, log_sp, v_set, lsb = prm[6], prm[7], prm[8], prm[9], prm[10], prm[11], prm[12]
+    nf = n + kd + 2
+    n_cols = n + q1
+    x = 0  # scratch layout: the state x (n), the delay line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_cols)
+    delay = n
+    out = nf
+    peak_limit = math.exp(crash_limit)
+    for j in range(n_jobs):
+        s = job_f[j * _N_JOB_F]
+        amp = job_f[j * _N_JOB_F + 1]
+        c_arg = job_f[j * _N_JOB_F + 2]
+        ji = j * _N_JOB_I
+        o = job_i[ji]
+        n_total = job_i[ji + 1]
+        is_r = job_i[ji + 2] != 0
+        ramp = job_i[ji + 3]
+        n_settle = job_i[ji + 4]
+        nb = job_i[ji + 5]
+        woff = job_i[ji + 6]
+        boff = job_i[ji + 7]
+        for r in range(nf):
+            scratch[r] = f0[j * nf + r]
+        v = v_set  # equilibrium: the pre-amplifier at its set-point output
+        nv = 0.0  # noise share of v
+        b = 0
+        kb = 0
+        for i in range(n_total):
+            env = 1.0
+            if ramp > 1 and i < ramp:
+                env = 0.5 * (1.0 - math.cos(math.pi * i / ramp))
+            sig = amp * env * math.sin(c_arg * i)
+            if is_r:
+                sp = log_sp + sig
+                u = 0.0
+            else:
+                sp = log_sp
+                u = sig
+            if quantise:
+                code = np.rint(v * inv_lsb)
+                code = code if code > 1.0 else 1.0  # clip to the A/D range (conditionals: no min/max overloads)
+                code = code if code < qmax else qmax
+                k_code = int(code)
+                y = log_table[k_code]
+                if y == 0.0:  # first use of this code (an entry that is 0 is computed each time: harmless)
+                    y = math.log(code) + ln_lsb
+                    log_table[k_code] = y
+            else:
+                y = v * inv_lsb
+                y = math.log(y if y > 1.0 else 1.0) + ln_lsb
+            err = sp - y
+            w = err * c1
+            w += s
+            w *= ki
+            w += u
+            w = w if w > -wlim else -wlim
+            w = w if w < wlim else wlim
+            s = s + ts * err
+            scratch[delay] = w
+            w_new = scratch[delay + kd]
+            w_old = scratch[delay + kd + 1]
+            for c in range(n_cols):
+                scratch[out + c] = 0.0
+            for r in range(n):
+                xr = scratch[x + r]
+                for c in range(n_cols):
+                    scratch[out + c] += xr * mech[r * n_cols + c]
+            for c in range(n_cols):
+                scratch[out + c] += w_new * mech[n * n_cols + c]
+            for c in range(n_cols):
+                scratch[out + c] += w_old * mech[(n + 1) * n_cols + c]
+            for r in range(kd + 1, 0, -1):
+                scratch[delay + r] = scratch[delay + r - 1]
+            for r in range(n):
+                scratch[x + r] = scratch[out + r]
+            acc_v = 0.0
+            cre = 0.0
+            cim = 0.0
+            peak = -np.inf
+            bad = False
+            d = dist[o + i]
+            for k in range(n_exp):
+                a = math.exp(scratch[out + n + k] + d)
+                if a > peak:
+                    peak = a
+                elif a != a:  # nan
+                    bad = True
+                acc_v += a * w_r[k]
+                cre += a * rows_re[j * q1 + k]
+                cim += a * rows_im[j * q1 + k]
+            # ln(peak) <= crash_limit, compared as peak <= exp(crash_limit) (no log per sample)
+            crashed = bad or not (peak <= peak_limit)
+            for k in range(n_exp, q1):  # nodes that weigh nothing: their log current against the limit
+                lk = scratch[out + n + k] + d
+                if lk != lk:
+                    bad = True
+                    crashed = True
+                elif not (lk <= crash_limit):
+                    crashed = True
+            if crashed:
+                log_peak = math.log(peak) if peak > 0.0 else -np.inf
+                for k in range(n_exp, q1):
+                    lk = scratch[out + n + k] + d
+                    log_peak = lk if lk > log_peak else log_peak
+                crash_at[j] = i
+                crash_peak[j] = math.nan if bad else log_peak
+                break
+            if i >= n_settle:
+                # window b, sample kb of its basis: counters instead of a division per sample
+                if i == n_settle:
+                    b = woff
+                    kb = boff
+                elif kb == boff + nb - 1:
+                    b += 1
+                    kb = boff
+                else:
+                    kb += 1
+                pc = plain[2 * kb]
+                ps = plain[2 * kb + 1]
+                ab = b * N_LOCKIN_COLUMNS
+                acc[ab] += y * pc
+                acc[ab + 1] += y * ps
+                acc[ab + 2] += w * trend[2 * kb]
+                acc[ab + 3] += w * trend[2 * kb + 1]
+                vr = (v if v > lsb else lsb) / v_set
+                lv = math.log(vr)
+                acc[ab + 4] += lv * pc
+                acc[ab + 5] += lv * ps
+                acc[ab + 6] += vr * pc
+                acc[ab + 7] += vr * ps
+                acc[ab + 8] += nv / v_set * pc
+                acc[ab + 9] += nv / v_set * ps
+                acc[ab + 10] += cre * pc
+                acc[ab + 11] += cre * ps
+                acc[ab + 12] += cim * pc
+                acc[ab + 13] += cim * ps
+            nv = a_pre * nv + noise[o + i]
+            v_new = acc_v + a_pre * v + noise[o + i]
+            v_new = v_new if v_new > -vsat else -vsat
+            v = v_new if v_new < vsat else vsat
+
+
+def compile_engine():
+    """numba ``cfunc`` of :func:`_step_runs` (compiles: about a second)."""
+    f64p, i64p = nt.CPointer(nt.float64), nt.CPointer(nt.int64)
+    sig = nt.void(*[i64p if a in INT_ARGS else f64p for a in ARGS])
+    return numba.cfunc(sig, error_model="numpy", boundscheck=False)(_step_runs)

@@ -1,0 +1,145 @@
+"""The simulator's machine code kept in the cache directory (stmid.native).
+
+Truth: numba's own compiled function of the same engine on the same inputs
+(its ``cfunc.ctypes``), bit for bit; the files in a fresh cache directory;
+a fresh interpreter's ``sys.modules``.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from stmid import native
+
+# A small campaign (Omicron; analog and digital channels, a split point), its
+# u2y and, with --numba, the same through numba's own machine code of the
+# engine (cfunc.ctypes), and whether numba was imported, as JSON.
+_RUN = r"""
+import ctypes, json, sys
+import numpy as np
+from stmid.reference import omicron
+from stmid.sim import kernel
+from stmid.sim.loop import StmLoop
+from stmid.sim.plan import Band, SweepPlan
+from stmid.sim.sweep import run_sweep
+loop = StmLoop.from_model(omicron())
+plan = SweepPlan((Band(f_start_hz=200.0, f_stop_hz=5000.0, points=3, amplitude_r=0.05, amplitude_u=1e-5,
+                       periods=10, settle_min_s=0.005),), averages=2)
+def u2y(record):
+    return [[z.real, z.imag] for z in run_sweep(loop, plan, seed=4, record=record).frfs["u2y"].h]
+got = {"h": u2y("analog") + u2y("digital"), "numba": "numba" in sys.modules}
+if "--numba" in sys.argv:
+    from stmid.sim.engine import compile_engine
+    cfunc = compile_engine()
+    numbas = ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * len(kernel.ARGS))(cfunc.address)
+    kernel._kernel = lambda: numbas
+    got["numbas"] = u2y("analog") + u2y("digital")
+print(json.dumps(got))
+"""
+
+
+def _run(cache: Path, *args: str) -> dict:
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache), "OPENBLAS_NUM_THREADS": "1"}
+    out = subprocess.run([sys.executable, "-c", _RUN, *args], check=True, capture_output=True, text=True, env=env)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_cold_run_stores_the_object_and_warm_run_loads_it_without_numba(tmp_path):
+    cold = _run(tmp_path, "--numba")
+    assert cold["numba"] and cold["h"] == cold["numbas"]  # cached machine code = numba's, to the last bit
+    objects = sorted((tmp_path / "native").glob("sweep-*.o"))
+    assert len(objects) == 1
+    meta = json.loads(objects[0].with_suffix(".json").read_text())
+    assert set(meta) == {"symbol", "sha256"}
+    warm = _run(tmp_path)
+    assert not warm["numba"]
+    assert warm["h"] == cold["h"]
+
+
+def _tiny_build():
+    import numba
+    from numba import types as nt
+
+    def twice_plus(x, y, n):  # y[i] = 2 x[i] + exp(x[i])
+        for i in range(n):
+            y[i] = 2.0 * x[i] + math.exp(x[i])
+
+    sig = nt.void(nt.CPointer(nt.float64), nt.CPointer(nt.float64), nt.int64)
+    return numba.cfunc(sig, error_model="numpy")(twice_plus)
+
+
+def _tiny(tmp_path, monkeypatch, calls):
+    src = tmp_path / "tiny.py"
+    src.write_text("tiny kernel\n")
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(native, "_LOADED", {})
+
+    def build():
+        calls.append(1)
+        return _tiny_build()
+
+    fun = native.native_kernel("tiny", sources=[src], build=build, argtypes=[ctypes.c_void_p, ctypes.c_void_p,
+                                                                           ctypes.c_int64])
+    x = np.array([0.0, 0.5, -1.0])
+    y = np.zeros(3)
+    fun(x.ctypes.data, y.ctypes.data, 3)
+    np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
+    return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
+
+
+def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
+    calls: list[int] = []
+    (obj,) = _tiny(tmp_path, monkeypatch, calls)
+    assert calls == [1]
+    _tiny(tmp_path, monkeypatch, calls)
+    assert calls == [1]  # loaded, not built
+    obj.write_bytes(obj.read_bytes()[:64])  # does not match its checksum any more
+    _tiny(tmp_path, monkeypatch, calls)
+    assert calls == [1, 1]
+
+
+def test_externals_outside_the_allowed_set_are_named():
+    ir = (
+        "declare double @llvm.exp.f64(double)\n"
+        "declare double @exp(double)\n"
+        "declare void @numba_gil_ensure(ptr)\n"
+        "declare ptr @PyErr_Occurred()\n"
+        "declare ptr @NRT_MemInfo_alloc_safe_aligned(i64, i32)\n"
+        "@PyExc_SystemError = external global i8\n"
+        "@numba_foreign = external global i8\n"
+    )
+    assert native.undeclared_externals(ir) == ["NRT_MemInfo_alloc_safe_aligned", "numba_foreign"]
+
+
+def test_key_follows_the_sources(tmp_path):
+    src = tmp_path / "k.py"
+    src.write_text("a = 1\n")
+    k1 = native.kernel_key("k", [src])
+    assert native.kernel_key("k", [src]) == k1
+    assert native.kernel_key("other", [src]) != k1
+    src.write_text("a = 2\n")
+    assert native.kernel_key("k", [src]) != k1
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX permissions")
+def test_a_read_only_cache_still_runs(tmp_path, monkeypatch):
+    (tmp_path / "cache").mkdir()
+    (tmp_path / "cache").chmod(0o500)
+    try:
+        if os.access(tmp_path / "cache", os.W_OK):
+            pytest.skip("running as a user who can write anywhere")
+        calls: list[int] = []
+        assert _tiny(tmp_path, monkeypatch, calls) == []
+        _tiny(tmp_path, monkeypatch, calls)
+        assert calls == [1, 1]  # nothing stored: built each time
+    finally:
+        (tmp_path / "cache").chmod(0o700)
