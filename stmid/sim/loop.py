@@ -279,12 +279,16 @@ class StmLoop:
         """DC displacement per command volt (Å/V) = ``-A_H gamma``."""
         return self.model.dc_gain / (K_TUNNEL * math.sqrt(self.phi_nominal_ev))
 
-    def disturbance_a(self, t_s: NDArray[np.float64]) -> NDArray[np.float64]:
-        """``d0 + h`` (Å) at times ``t_s``: drift plus topography (eq. 3.4)."""
+    def disturbance_a(self, t_s: NDArray[np.float64], *, out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+        """``d0 + h`` (Å) at times ``t_s``: drift plus topography (eq. 3.4);
+        written into ``out`` if given (which may be ``t_s`` itself)."""
         t = np.asarray(t_s, dtype=float)
-        out = self.drift_a_per_s * t
+        topo = None
         if self.topography_a > 0 and self.topography_hz > 0:
-            out = out + self.topography_a * np.sin(TWO_PI * self.topography_hz * t)
+            topo = self.topography_a * np.sin(TWO_PI * self.topography_hz * t)
+        out = np.multiply(t, self.drift_a_per_s, out=out)
+        if topo is not None:
+            out += topo
         return out
 
     def equilibrium_command_v(self, disturbance_a: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -33,12 +33,12 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
 
 from ..errors import InputError
 from ..model import Pair, ResonantModel
 from ..physics import A_H_DEFAULT
 from ..units import TWO_PI
+from .matexp import expm
 
 __all__ = [
     "A_H_DEFAULT",

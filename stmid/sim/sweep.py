@@ -202,19 +202,29 @@ class SweepResult:
     jobs: tuple[Job, ...] = field(repr=False, default=())
 
 
-def _job_disturbance(loop: StmLoop, job: Job) -> NDArray[np.float64]:
-    """``k (d0 + h)`` (nepers) at the run's samples, and so its timeline."""
-    t = job.t_start_s + np.arange(job.n_total) * loop.ts_s
-    return loop.junction.k_per_a * loop.disturbance_a(t)
+def _job_disturbance(loop: StmLoop, job: Job, out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """``k (d0 + h)`` (nepers) at the run's samples, and so its timeline
+    (written into ``out``, of the run's length, if given)."""
+    out = np.multiply(np.arange(job.n_total), loop.ts_s, out=out)
+    out += job.t_start_s
+    loop.disturbance_a(out, out=out)
+    out *= loop.junction.k_per_a
+    return out
 
 
-def _job_noise(loop: StmLoop, job: Job, seed: int | None) -> NDArray[np.float64]:
-    """Pre-amplifier noise (V) of the run, its own stream seeded by ``(seed, run)``."""
+def _job_noise(loop: StmLoop, job: Job, seed: int | None, out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """Pre-amplifier noise (V) of the run, its own stream seeded by ``(seed, run)``
+    (written into ``out``, of the run's length, if given)."""
     std = loop._engine["noise_std_v"]
+    if out is None:
+        out = np.empty(job.n_total)
     if std <= 0:
-        return np.zeros(job.n_total)
+        out[:] = 0.0
+        return out
     rng = np.random.default_rng(None if seed is None else [int(seed), job.index])
-    return rng.standard_normal(job.n_total) * std
+    rng.standard_normal(out=out)
+    out *= std
+    return out
 
 
 def _job_w0(loop: StmLoop, job: Job) -> float:
@@ -263,7 +273,7 @@ class _JobData:
         self.phasor_row = _phasor_row(loop, job)
 
 
-def _sine_fit_basis(arg: NDArray[np.float64]) -> NDArray[np.float64]:
+def _sine_fit_basis(arg: NDArray[np.float64], cos_sin: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None) -> NDArray[np.float64]:
     """(nb, 2) weights giving (Re, Im) of a window's phasor by least squares.
 
     The window's samples are fitted with ``c cos(arg) + s sin(arg) + o + d k``
@@ -272,10 +282,12 @@ def _sine_fit_basis(arg: NDArray[np.float64]) -> NDArray[np.float64]:
     are orthogonal, so without a trend this is the plain lock-in
     ``(2/N) sum x exp(-j arg)``; the trend term keeps the slow ramp of ``w``
     that tracks the tip's drift out of the low-frequency points.
+    ``cos_sin``: ``cos(arg)`` and ``sin(arg)`` if already computed.
     """
     n = arg.size
     k = (np.arange(n) - 0.5 * (n - 1)) / max(0.5 * n, 1.0)  # trend, scaled to [-1, 1]
-    design = np.stack([np.cos(arg), np.sin(arg), np.ones_like(arg), k])  # (4, nb)
+    cos, sin = (np.cos(arg), np.sin(arg)) if cos_sin is None else cos_sin
+    design = np.stack([cos, sin, np.ones_like(arg), k])  # (4, nb)
     rows = np.linalg.solve(design @ design.T, design)  # least-squares rows, (4, nb)
     return np.stack([rows[0], -rows[1]], axis=1)
 
@@ -285,8 +297,9 @@ def _bases(loop: StmLoop, job: Job) -> tuple[NDArray[np.float64], NDArray[np.flo
     the trend-removing ones (:func:`_sine_fit_basis`) of the run's windows."""
     nb = job.n_block
     arg = TWO_PI * job.f_hz * loop.ts_s * (job.n_settle + np.arange(nb))
-    plain = np.stack([np.cos(arg), -np.sin(arg)], axis=1) * (2.0 / nb)
-    return plain, _sine_fit_basis(arg)
+    cos, sin = np.cos(arg), np.sin(arg)
+    plain = np.stack([cos, -sin], axis=1) * (2.0 / nb)
+    return plain, _sine_fit_basis(arg, (cos, sin))
 
 
 def _lockins(loop: StmLoop, job: Job, d: _JobData) -> NDArray[np.float64]:
@@ -412,8 +425,11 @@ def run_sweep(
     if progress is not None:
         progress(0.0)  # before the first batch (which, on a new machine, also compiles the engine)
     basis_cache: dict[tuple[float, int, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
-    # batches of similar length (longest first), so the threads stay balanced
+    # batches of similar length (longest first)
     order = sorted(jobs, key=lambda j: -j.n_total)
+    # the batches' disturbance and noise, written in place (one allocation, no concatenation)
+    buf_size = max(batch_samples, order[0].n_total) if order else 0
+    dist_buf, noise_buf = np.empty(buf_size), np.empty(buf_size)
     k = 0
     while k < len(order):
         batch = [order[k]]
@@ -446,11 +462,11 @@ def run_sweep(
             "trend": np.concatenate([b[1] for b in bases]),
             "rows": np.stack([_phasor_row(loop, job) for job in batch]),
         }
-        out = run_jobs(
-            loop, runs=runs,
-            dist=np.concatenate([_job_disturbance(loop, job) for job in batch]),
-            noise=np.concatenate([_job_noise(loop, job, seed) for job in batch]),
-        )
+        dist, noise = dist_buf[:size], noise_buf[:size]
+        for job, o0, o1 in zip(batch, runs["offsets"], runs["offsets"][1:]):
+            _job_disturbance(loop, job, out=dist[o0:o1])
+            _job_noise(loop, job, seed, out=noise[o0:o1])
+        out = run_jobs(loop, runs=runs, dist=dist, noise=noise)
         for b, job in enumerate(batch):
             at = int(out["crash_at"][b])
             if at >= 0:
