@@ -69,12 +69,9 @@ class StateSpace:
     def frequency_response(self, f_hz: NDArray[np.float64]) -> NDArray[np.complex128]:
         """``C (sI - A)^-1 B + D`` at ``s = j 2 pi f_hz``."""
         f = np.atleast_1d(np.asarray(f_hz, dtype=float))
-        out = np.empty(f.shape, dtype=complex)
-        eye = np.eye(self.order)
-        for i, fi in enumerate(f):
-            s = 1j * TWO_PI * fi
-            out[i] = self.c @ np.linalg.solve(s * eye - self.a, self.b) + self.d if self.order else self.d
-        return out
+        if not self.order:
+            return np.full(f.shape, self.d, dtype=complex)
+        return _resolvent_response(self.a, self.b, self.c, 1j * TWO_PI * f) + self.d
 
 
 def _series(first: StateSpace, second: StateSpace) -> StateSpace:
@@ -435,9 +432,13 @@ def discrete_response(
 ) -> NDArray[np.complex128]:
     """``c (zI - A)^-1 b`` at ``z = exp(j 2 pi f Ts)``; ``f_hz`` shape (N,)."""
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    return _resolvent_response(a, b, c, np.exp(1j * TWO_PI * f * ts_s))
+
+
+def _resolvent_response(
+    a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64], s: NDArray[np.complex128]
+) -> NDArray[np.complex128]:
+    """``c (s I - A)^-1 b`` at each of the points ``s`` (N,): one stacked solve."""
     eye = np.eye(a.shape[0])
-    out = np.empty(f.shape, dtype=complex)
-    for i, fi in enumerate(f):
-        z = np.exp(1j * TWO_PI * fi * ts_s)
-        out[i] = c @ np.linalg.solve(z * eye - a, b)
-    return out
+    x = np.linalg.solve(s[:, None, None] * eye - a, np.broadcast_to(b[:, None], (s.size, b.size, 1)))
+    return np.array([c @ xi for xi in x[:, :, 0]], dtype=complex).reshape(s.shape)
