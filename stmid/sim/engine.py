@@ -19,7 +19,7 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types as nt  # noqa: E402
 
-from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, N_LOCKIN_COLUMNS  # noqa: E402
+from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS  # noqa: E402
 
 __all__ = ["compile_engine"]
 
@@ -37,10 +37,12 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     a_pre, inv_lsb, ln_lsb, qmax, ki, c1 = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
     ts, wlim, vsat, crash_limit, log_sp, v_set, lsb = prm[6], prm[7], prm[8], prm[9], prm[10], prm[11], prm[12]
     nf = n + kd + 2
-    n_cols = n + q1
-    x = 0  # scratch layout: the state x (n), the delay line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_cols)
-    delay = n
-    out = nf
+    n_pad = -(-(n + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK
+    # scratch layout: the state x (n) and the two commands the interval sees, the delay
+    # line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_pad: the new x, the nodes, padding)
+    x = 0
+    delay = n + 2
+    out = delay + kd + 2
     peak_limit = math.exp(crash_limit)
     for j in range(n_jobs):
         s = job_f[j * _N_JOB_F]
@@ -55,8 +57,10 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
         nb = job_i[ji + 5]
         woff = job_i[ji + 6]
         boff = job_i[ji + 7]
-        for r in range(nf):
-            scratch[r] = f0[j * nf + r]
+        for r in range(n):
+            scratch[x + r] = f0[j * nf + r]
+        for r in range(kd + 2):
+            scratch[delay + r] = f0[j * nf + n + r]
         v = v_set  # equilibrium: the pre-amplifier at its set-point output
         nv = 0.0  # noise share of v
         b = 0
@@ -95,16 +99,31 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
             scratch[delay] = w
             w_new = scratch[delay + kd]
             w_old = scratch[delay + kd + 1]
-            for c in range(n_cols):
-                scratch[out + c] = 0.0
-            for r in range(n):
-                xr = scratch[x + r]
-                for c in range(n_cols):
-                    scratch[out + c] += xr * mech[r * n_cols + c]
-            for c in range(n_cols):
-                scratch[out + c] += w_new * mech[n * n_cols + c]
-            for c in range(n_cols):
-                scratch[out + c] += w_old * mech[(n + 1) * n_cols + c]
+            # out = [x, w_new, w_old] @ mech, 8 columns at a time summed in registers
+            # (SIMD), each over the rows in order from 0.0: the lane engine's sums
+            scratch[x + n] = w_new
+            scratch[x + n + 1] = w_old
+            for c0 in range(0, n_pad, 8):
+                t0 = t1 = t2 = t3 = t4 = t5 = t6 = t7 = 0.0
+                for r in range(n + 2):
+                    xr = scratch[x + r]
+                    m = r * n_pad + c0
+                    t0 += xr * mech[m]
+                    t1 += xr * mech[m + 1]
+                    t2 += xr * mech[m + 2]
+                    t3 += xr * mech[m + 3]
+                    t4 += xr * mech[m + 4]
+                    t5 += xr * mech[m + 5]
+                    t6 += xr * mech[m + 6]
+                    t7 += xr * mech[m + 7]
+                scratch[out + c0] = t0
+                scratch[out + c0 + 1] = t1
+                scratch[out + c0 + 2] = t2
+                scratch[out + c0 + 3] = t3
+                scratch[out + c0 + 4] = t4
+                scratch[out + c0 + 5] = t5
+                scratch[out + c0 + 6] = t6
+                scratch[out + c0 + 7] = t7
             for r in range(kd + 1, 0, -1):
                 scratch[delay + r] = scratch[delay + r - 1]
             for r in range(n):

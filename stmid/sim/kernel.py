@@ -82,6 +82,8 @@ JOB_I = ("start", "length", "is_r", "ramp", "n_settle", "nb", "woff", "boff")
 ARGS = ("prm", "dims", "mech", "w_r", "job_f", "job_i", "f0", "rows_re", "rows_im", "plain", "trend",
         "dist", "noise", "log_table", "scratch", "acc", "crash_at", "crash_peak")
 INT_ARGS = frozenset({"dims", "job_i", "crash_at"})
+#: The engine's matrix is padded with zero columns to a multiple of this (its SIMD block).
+MECH_COLUMN_BLOCK = 8
 
 
 def _kernel():
@@ -114,12 +116,16 @@ def _log_table(qmax: float, ln_lsb: float) -> NDArray[np.float64]:
 def _mechanics_rows(loop: StmLoop, st: _Stepper) -> NDArray[np.float64]:
     """The rows of the fused matrix that reach the mechanics and the nodes:
     the state's ``n``, then ``w[i-kd]`` and ``w[i-kd-1]``; their columns: the
-    new state's ``n``, then the nodes'."""
+    new state's ``n``, then the nodes', then zeros up to a multiple of
+    :data:`MECH_COLUMN_BLOCK`."""
     p = loop.path
     n, kd, nf = p.order, p.kd, st.nf
     rows = [*range(n), st.iw + kd, st.iw + kd + 1]
     cols = [*range(n), *range(nf, st.m.shape[1])]
-    return np.ascontiguousarray(st.m[np.ix_(rows, cols)])
+    width = -(-len(cols) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK
+    out = np.zeros((len(rows), width))
+    out[:, : len(cols)] = st.m[np.ix_(rows, cols)]
+    return out
 
 
 def run_jobs(
@@ -178,7 +184,7 @@ def run_jobs(
         "dist": np.ascontiguousarray(dist, dtype=float),
         "noise": np.ascontiguousarray(noise, dtype=float),
         "log_table": _log_table(st.qmax, st.ln_lsb) if st.quantise else np.zeros(1),
-        "scratch": np.zeros(2 * p.order + p.kd + 2 + q1),
+        "scratch": np.zeros(p.order + 2 + p.kd + 2 + -(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK),
         "acc": np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS)),
         "crash_at": np.full(n_jobs, -1, dtype=np.int64),
         "crash_peak": np.zeros(n_jobs),
