@@ -39,11 +39,12 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     nf = n + kd + 2
     n_pad = -(-(n + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK
     # scratch layout: the state x (n) and the two commands the interval sees, the delay
-    # line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_pad: the new x, the nodes, padding)
+    # line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_pad: the new x, the nodes, padding),
+    # the weighted nodes' currents (n_pad)
     x = 0
     delay = n + 2
     out = delay + kd + 2
-    peak_limit = math.exp(crash_limit)
+    cur = out + n_pad
     for j in range(n_jobs):
         s = job_f[j * _N_JOB_F]
         amp = job_f[j * _N_JOB_F + 1]
@@ -128,38 +129,34 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
                 scratch[delay + r] = scratch[delay + r - 1]
             for r in range(n):
                 scratch[x + r] = scratch[out + r]
-            acc_v = 0.0
-            cre = 0.0
-            cim = 0.0
-            peak = -np.inf
-            bad = False
+            # the nodes' log currents ln(i/i_d): the run crashes at the first sample where
+            # the largest exceeds the limit or one is not finite (compared as logs:
+            # no exponential of the end-of-interval node, which weighs nothing)
             d = dist[o + i]
-            for k in range(n_exp):
-                a = math.exp(scratch[out + n + k] + d)
-                if a > peak:
-                    peak = a
-                elif a != a:  # nan
-                    bad = True
-                acc_v += a * w_r[k]
-                cre += a * rows_re[j * q1 + k]
-                cim += a * rows_im[j * q1 + k]
-            # ln(peak) <= crash_limit, compared as peak <= exp(crash_limit) (no log per sample)
-            crashed = bad or not (peak <= peak_limit)
-            for k in range(n_exp, q1):  # nodes that weigh nothing: their log current against the limit
+            log_peak = -np.inf
+            bad = False
+            for k in range(q1):
                 lk = scratch[out + n + k] + d
                 if lk != lk:
                     bad = True
-                    crashed = True
-                elif not (lk <= crash_limit):
-                    crashed = True
-            if crashed:
-                log_peak = math.log(peak) if peak > 0.0 else -np.inf
-                for k in range(n_exp, q1):
-                    lk = scratch[out + n + k] + d
-                    log_peak = lk if lk > log_peak else log_peak
+                elif lk > log_peak:
+                    log_peak = lk
+            if bad or not (log_peak <= crash_limit):
                 crash_at[j] = i
                 crash_peak[j] = math.nan if bad else log_peak
                 break
+            # the weighted nodes' currents, then their sums in order (the exponentials
+            # in a loop of their own: little is live across the calls)
+            for k in range(n_exp):
+                scratch[cur + k] = math.exp(scratch[out + n + k] + d)
+            acc_v = 0.0
+            cre = 0.0
+            cim = 0.0
+            for k in range(n_exp):
+                a = scratch[cur + k]
+                acc_v += a * w_r[k]
+                cre += a * rows_re[j * q1 + k]
+                cim += a * rows_im[j * q1 + k]
             if i >= n_settle:
                 # window b, sample kb of its basis: counters instead of a division per sample
                 if i == n_settle:

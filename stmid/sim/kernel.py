@@ -184,7 +184,7 @@ def run_jobs(
         "dist": np.ascontiguousarray(dist, dtype=float),
         "noise": np.ascontiguousarray(noise, dtype=float),
         "log_table": _log_table(st.qmax, st.ln_lsb) if st.quantise else np.zeros(1),
-        "scratch": np.zeros(p.order + 2 + p.kd + 2 + -(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK),
+        "scratch": np.zeros(p.order + 2 + p.kd + 2 + 2 * (-(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK)),
         "acc": np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS)),
         "crash_at": np.full(n_jobs, -1, dtype=np.int64),
         "crash_peak": np.zeros(n_jobs),
