@@ -19,7 +19,7 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types as nt  # noqa: E402
 
-from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS  # noqa: E402
+from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK  # noqa: E402
 
 __all__ = ["compile_engine"]
 
@@ -40,11 +40,12 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     n_pad = -(-(n + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK
     # scratch layout: the state x (n) and the two commands the interval sees, the delay
     # line (kd + 2; [k] = w[i - k] once w[i] is in), out (n_pad: the new x, the nodes, padding),
-    # the weighted nodes' currents (n_pad)
+    # the weighted nodes' currents (n_pad), the injection's next samples (SIG_CHUNK)
     x = 0
     delay = n + 2
     out = delay + kd + 2
     cur = out + n_pad
+    sig_buf = cur + n_pad  # the injection, SIG_CHUNK samples ahead
     for j in range(n_jobs):
         s = job_f[j * _N_JOB_F]
         amp = job_f[j * _N_JOB_F + 1]
@@ -66,11 +67,18 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
         nv = 0.0  # noise share of v
         b = 0
         kb = 0
+        sig_start = 0
+        sig_end = 0
         for i in range(n_total):
-            env = 1.0
-            if ramp > 1 and i < ramp:
-                env = 0.5 * (1.0 - math.cos(math.pi * i / ramp))
-            sig = amp * env * math.sin(c_arg * i)
+            if i == sig_end:  # the injection of the next SIG_CHUNK samples (libm calls in a loop of their own)
+                sig_start = i
+                sig_end = min(n_total, i + SIG_CHUNK)
+                for t in range(i, sig_end):
+                    env = 1.0
+                    if ramp > 1 and t < ramp:
+                        env = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
+                    scratch[sig_buf + t - i] = amp * env * math.sin(c_arg * t)
+            sig = scratch[sig_buf + i - sig_start]
             if is_r:
                 sp = log_sp + sig
                 u = 0.0

@@ -84,6 +84,8 @@ ARGS = ("prm", "dims", "mech", "w_r", "job_f", "job_i", "f0", "rows_re", "rows_i
 INT_ARGS = frozenset({"dims", "job_i", "crash_at"})
 #: The engine's matrix is padded with zero columns to a multiple of this (its SIMD block).
 MECH_COLUMN_BLOCK = 8
+#: Samples of the injection the engine computes ahead, in a loop of their own.
+SIG_CHUNK = 64
 
 
 def _kernel():
@@ -184,7 +186,8 @@ def run_jobs(
         "dist": np.ascontiguousarray(dist, dtype=float),
         "noise": np.ascontiguousarray(noise, dtype=float),
         "log_table": _log_table(st.qmax, st.ln_lsb) if st.quantise else np.zeros(1),
-        "scratch": np.zeros(p.order + 2 + p.kd + 2 + 2 * (-(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK)),
+        "scratch": np.zeros(p.order + 2 + p.kd + 2 + 2 * (-(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK)
+                            + SIG_CHUNK),
         "acc": np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS)),
         "crash_at": np.full(n_jobs, -1, dtype=np.int64),
         "crash_peak": np.zeros(n_jobs),
