@@ -10,15 +10,16 @@ installs every lowering registry of its target and imports scipy.linalg for
 its BLAS check; for a command that runs for half a second that is most of its
 cost.
 
-The object is keyed by the kernel's source (the defining module's file), the
+The object is keyed by the files that define the kernel (and this one), the
 platform, Python, llvmlite and the host CPU (name and features); any change
-builds a new one. What the object may call is checked before it is written:
+builds a new one, and a file that does not match its recorded checksum is
+rebuilt. What the object may call is checked before it is written:
 C maths functions, the CPython API, and the three numba runtime entry points
 of the cfunc wrapper's error path (:data:`_RUNTIME_IR` defines them here:
 taking and releasing the GIL, and a destructor call that a kernel working on
 raw pointers never reaches). Anything else, or any failure of llvmlite, and
-the kernel runs through numba's own ``cfunc.ctypes`` instead (same IR, same
-machine code path).
+the kernel runs on numba's own machine code of the same IR (``cfunc.address``)
+instead, compiled again by each process.
 
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both.
@@ -40,7 +41,7 @@ from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["native_kernel", "kernel_key", "ALLOWED_EXTERNALS"]
+__all__ = ["ALLOWED_EXTERNALS", "kernel_key", "native_kernel", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -73,8 +74,8 @@ ALLOWED_EXTERNALS = frozenset(
     {"exp", "log", "sin", "cos", "sincos", "pow", "sqrt", "fabs", "floor", "ceil", "rint", "fmod", "abort",
      *_RUNTIME}
 )
-_DECLARED = re.compile(r"^declare\b[^@]*@\"?([\w.$]+)\"?", re.M)
-_EXTERNAL_GLOBAL = re.compile(r"^@\"?([\w.$]+)\"? = external\b", re.M)
+_DECLARED = re.compile(r"^declare\b[^@]*@\"?([\w.$]+)\"?", re.MULTILINE)
+_EXTERNAL_GLOBAL = re.compile(r"^@\"?([\w.$]+)\"? = external\b", re.MULTILINE)
 
 _LOADED: dict[str, Callable[..., Any]] = {}
 _ENGINES: list[Any] = []  # the MCJIT engines own the loaded code: kept alive for the process

@@ -27,17 +27,24 @@ stops at its first sample whose largest node current exceeds the crash limit
 (``ln(i/i_d) > crash_log_ratio``, or not finite).
 
 Where the work goes, and what the engine does about it (the values are those
-of the lane engine's fused matrix, in the same order of summation):
+of the lane engine's fused matrix, in the same order of summation, so the
+results are the same to the last bit; per loop sample on a shared 2-core
+machine: Pyadkin 90 ns, Lyding 86 ns, Omicron 75 ns, of which the C
+library's exponentials are about a third):
 
 * the fused matrix of :func:`.loop._engine_matrices` is mostly the delay
   line's shift; the engine multiplies only its ``n + 2`` rows that reach the
   mechanics and the nodes (the state ``x`` and the two delayed commands the
-  interval sees) and shifts the delay line itself;
+  interval sees), 8 columns at a time in registers (SIMD; the matrix is
+  padded with zero columns), and shifts the delay line itself;
 * ``ln`` of the A/D code (an integer) is read from a table filled with the
   same ``ln`` on first use;
-* the end-of-interval node, which weighs nothing in ``V`` nor in the
-  phasor when the pre-amplifier has a pole, only enters the crash test, which
-  compares its log current with the limit directly (no exponential).
+* the crash test compares the nodes' largest log current with the limit
+  (no exponential of the end-of-interval node, which weighs nothing in
+  ``V`` nor in the phasor when the pre-amplifier has a pole);
+* the C library calls (``exp`` of the nodes, the injection's ``sin``, 64
+  samples ahead) sit in loops of their own: every floating-point register
+  is caller-saved, so little should be live across them.
 
 In the measuring windows (after ``n_settle`` samples, ``blocks`` windows of
 ``nb`` samples) the engine accumulates the window lock-ins that
@@ -60,14 +67,13 @@ col   lock-in of
 from __future__ import annotations
 
 import ctypes
-import math
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .loop import StmLoop, _Stepper
 
-__all__ = ["run_jobs", "N_LOCKIN_COLUMNS"]
+__all__ = ["N_LOCKIN_COLUMNS", "run_jobs"]
 
 N_LOCKIN_COLUMNS = 14
 
