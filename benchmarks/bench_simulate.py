@@ -2,8 +2,12 @@
 
 For each reference scanner's default campaign, runs ``stmid simulate
 --scanner NAME --out DIR`` in a fresh interpreter twice with a new, empty
-numba cache directory (``NUMBA_CACHE_DIR``): the first run compiles the
-engine (cold), the second loads it from the cache (warm). Prints the
+numba cache directory (``NUMBA_CACHE_DIR``, where the engine's machine code
+is kept too): the first run compiles the engine (cold), the second loads it
+from the cache (warm). The children may write bytecode (``__pycache__``, as
+an installed package has it; ``PYTHONDONTWRITEBYTECODE`` is dropped from
+their environment): without it every run compiles stmid's sources again,
+0.04-0.07 CPU-s that no installed copy pays. Prints the
 experiment's physical duration (what the command reports), the CPU seconds
 of each whole command (imports, compilation or cache load, simulation,
 writing the four files) and their ratios, x real time. Goals: >= 100x warm,
@@ -32,8 +36,10 @@ _LINE = re.compile(r"simulated ([0-9.]+) s of experiment in ([0-9.]+) s")
 
 
 def run_command(scanner: str, out_dir: str, cache_dir: str, root: str) -> tuple[float, float, float]:
-    """(physical s, command CPU s, simulation wall s as the command reports it) with ``root``'s stmid."""
+    """(physical s, command CPU s, simulation wall s as the command reports it) with ``root``'s stmid
+    and numba's cache in ``cache_dir``."""
     env = {**os.environ, "NUMBA_CACHE_DIR": cache_dir, "PYTHONPATH": root}
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     done = subprocess.run(
         [sys.executable, "-m", "stmid", "simulate", "--scanner", scanner, "--out", out_dir],
