@@ -130,16 +130,12 @@ def test_key_follows_the_sources(tmp_path):
     assert native.kernel_key("k", [src]) != k1
 
 
-@pytest.mark.skipif(sys.platform == "win32", reason="POSIX permissions")
-def test_a_read_only_cache_still_runs(tmp_path, monkeypatch):
-    (tmp_path / "cache").mkdir()
-    (tmp_path / "cache").chmod(0o500)
-    try:
-        if os.access(tmp_path / "cache", os.W_OK):
-            pytest.skip("running as a user who can write anywhere")
-        calls: list[int] = []
-        assert _tiny(tmp_path, monkeypatch, calls) == []
-        _tiny(tmp_path, monkeypatch, calls)
-        assert calls == [1, 1]  # nothing stored: built each time
-    finally:
-        (tmp_path / "cache").chmod(0o700)
+def test_an_unwritable_cache_still_runs(tmp_path, monkeypatch):
+    """The cache directory cannot be made (its parent is a file): the kernel
+    is built, runs, and is built again next time (nothing stored)."""
+    (tmp_path / "cache").write_text("a file, not a directory\n")
+    monkeypatch.setattr(native, "cache_dir", lambda: tmp_path / "cache" / "native")
+    calls: list[int] = []
+    assert _tiny(tmp_path, monkeypatch, calls) == []
+    _tiny(tmp_path, monkeypatch, calls)
+    assert calls == [1, 1]
