@@ -66,6 +66,11 @@ define void @NRT_MemInfo_call_dtor(ptr %mi) {
   unreachable
 }
 """
+#: The same for an LLVM with typed pointers (llvmlite before 0.44 / LLVM 15).
+_RUNTIME_IR_TYPED = (
+    _RUNTIME_IR.replace("ptr %state", "i32* %state").replace("ptr %mi", "i8* %mi")
+    .replace("store i32 %s, ptr", "store i32 %s, i32*").replace("load i32, ptr", "load i32, i32*")
+)
 _RUNTIME = ("numba_gil_ensure", "numba_gil_release", "NRT_MemInfo_call_dtor")
 #: External symbols an object may use besides LLVM intrinsics and the CPython
 #: API (``Py*``, ``_Py*``): C maths (what llvm.exp/log/sin... lower to) and
@@ -120,8 +125,16 @@ def undeclared_externals(ir: str) -> list[str]:
     return sorted(n for n in names if not (n.startswith(("llvm.", "Py", "_Py")) or n in ALLOWED_EXTERNALS))
 
 
+def _runtime_module(llvm):
+    """The runtime functions as an LLVM module, in the pointer syntax this LLVM reads."""
+    try:
+        return llvm.parse_assembly(_RUNTIME_IR)
+    except RuntimeError:
+        return llvm.parse_assembly(_RUNTIME_IR_TYPED)
+
+
 def _load_object(llvm, data: bytes, symbol: str, argtypes: Sequence[Any]) -> Callable[..., Any]:
-    engine = llvm.create_mcjit_compiler(llvm.parse_assembly(_RUNTIME_IR), _target_machine(llvm))
+    engine = llvm.create_mcjit_compiler(_runtime_module(llvm), _target_machine(llvm))
     engine.add_object_file(llvm.ObjectFileRef.from_data(data))
     engine.finalize_object()
     address = engine.get_function_address(symbol)
@@ -160,8 +173,10 @@ def native_kernel(
     sources
         Files that define the kernel (part of the key: editing one rebuilds).
     build
-        Returns the ``numba.cfunc`` of the kernel (called only on a cache miss;
-        it imports numba and compiles).
+        ``build(cache=...)`` returns the ``numba.cfunc`` of the kernel (called
+        only on a cache miss; it imports numba and compiles); ``cache=True``
+        when this module cannot keep the object (no usable llvmlite), so that
+        numba's own cache does.
     argtypes
         ctypes types of the C signature (the kernel returns void).
 
@@ -174,6 +189,7 @@ def native_kernel(
         return _LOADED[name]
     try:
         llvm = _llvm()
+        _runtime_module(llvm)
         key = kernel_key(name, sources)
     except (ImportError, OSError, RuntimeError):
         llvm = key = None
@@ -189,7 +205,7 @@ def native_kernel(
         except (OSError, ValueError, KeyError, TypeError, RuntimeError):
             fun = None  # missing, unreadable or stale: build it
     if fun is None:
-        cfunc = build()
+        cfunc = build(cache=key is None)
         ir = cfunc.inspect_llvm()
         if key is not None and not undeclared_externals(ir):
             fun = _build_object(llvm, ir, cfunc.native_name, argtypes, obj_path, meta_path)
@@ -208,7 +224,7 @@ def _build_object(
     try:
         data = _target_machine(llvm).emit_object(llvm.parse_assembly(ir))
         fun = _load_object(llvm, data, symbol, argtypes)
-    except RuntimeError:
+    except (RuntimeError, OSError, ValueError):
         return None
     try:
         _write_atomic(obj_path, data)  # the object first: a reader needs both

@@ -82,8 +82,8 @@ def _tiny(tmp_path, monkeypatch, calls):
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setattr(native, "_LOADED", {})
 
-    def build():
-        calls.append(1)
+    def build(*, cache):
+        calls.append(cache)
         return _tiny_build()
 
     fun = native.native_kernel("tiny", sources=[src], build=build, argtypes=[ctypes.c_void_p, ctypes.c_void_p,
@@ -96,14 +96,14 @@ def _tiny(tmp_path, monkeypatch, calls):
 
 
 def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
-    calls: list[int] = []
+    calls: list[bool] = []
     (obj,) = _tiny(tmp_path, monkeypatch, calls)
-    assert calls == [1]
+    assert calls == [False]
     _tiny(tmp_path, monkeypatch, calls)
-    assert calls == [1]  # loaded, not built
+    assert calls == [False]  # loaded, not built
     obj.write_bytes(obj.read_bytes()[:64])  # does not match its checksum any more
     _tiny(tmp_path, monkeypatch, calls)
-    assert calls == [1, 1]
+    assert calls == [False, False]
 
 
 def test_externals_outside_the_allowed_set_are_named():
@@ -134,7 +134,17 @@ def test_an_unwritable_cache_still_runs(tmp_path, monkeypatch):
     is built, runs, and is built again next time (nothing stored)."""
     (tmp_path / "cache").write_text("a file, not a directory\n")
     monkeypatch.setattr(native, "cache_dir", lambda: tmp_path / "cache" / "native")
-    calls: list[int] = []
+    calls: list[bool] = []
     assert _tiny(tmp_path, monkeypatch, calls) == []
     _tiny(tmp_path, monkeypatch, calls)
-    assert calls == [1, 1]
+    assert calls == [False, False]
+
+
+def test_without_llvmlite_numbas_own_cache_is_asked_for(tmp_path, monkeypatch):
+    def no_llvmlite():
+        raise ImportError("no llvmlite")
+
+    monkeypatch.setattr(native, "_llvm", no_llvmlite)
+    calls: list[bool] = []
+    assert _tiny(tmp_path, monkeypatch, calls) == []  # runs on numba's machine code, nothing of ours stored
+    assert calls == [True]

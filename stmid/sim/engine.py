@@ -200,8 +200,9 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
             v = v_new if v_new < vsat else vsat
 
 
-def compile_engine():
-    """numba ``cfunc`` of :func:`_step_runs` (compiles: about a second)."""
+def compile_engine(*, cache: bool = False):
+    """numba ``cfunc`` of :func:`_step_runs` (compiles: about a second);
+    ``cache``: in numba's own cache too (when :mod:`stmid.native` cannot keep it)."""
     f64p, i64p = nt.CPointer(nt.float64), nt.CPointer(nt.int64)
     sig = nt.void(*[i64p if a in INT_ARGS else f64p for a in ARGS])
-    return numba.cfunc(sig, error_model="numpy", boundscheck=False)(_step_runs)
+    return numba.cfunc(sig, error_model="numpy", boundscheck=False, cache=cache)(_step_runs)

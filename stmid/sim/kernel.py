@@ -100,10 +100,10 @@ def _kernel():
 
     from ..native import native_kernel
 
-    def build():
+    def build(*, cache: bool):
         from .engine import compile_engine
 
-        return compile_engine()
+        return compile_engine(cache=cache)
 
     here = Path(__file__).parent
     return native_kernel("sweep", sources=(here / "engine.py", Path(__file__)), build=build,
