@@ -227,19 +227,20 @@ def _job_noise(loop: StmLoop, job: Job, seed: int | None, out: NDArray[np.float6
     return out
 
 
-def _job_w0(loop: StmLoop, job: Job) -> float:
-    """Equilibrium command at the run's start (holds the gap against the drift so far)."""
-    return float(loop.equilibrium_command_v(loop.disturbance_a(np.array([job.t_start_s])))[0])
+def _jobs_w0(loop: StmLoop, jobs: list[Job]) -> NDArray[np.float64]:
+    """Equilibrium command at each run's start (holds the gap against the drift so far)."""
+    return loop.equilibrium_command_v(loop.disturbance_a(np.array([job.t_start_s for job in jobs])))
 
 
-def _phasor_row(loop: StmLoop, job: Job) -> NDArray[np.complex128]:
-    """(q + 1,) weights turning a sample's node currents into the continuous
-    lock-in's phasor over that sampling interval (last node: the interval's
-    end, weight 0)."""
+def _phasor_rows(loop: StmLoop, jobs: list[Job]) -> NDArray[np.complex128]:
+    """(J, q + 1) weights turning a sample's node currents into the continuous
+    lock-in's phasor over that sampling interval, per run (last node: the
+    interval's end, weight 0)."""
     p = loop.path
-    row = np.zeros(p.sigma_s.size + 1, dtype=complex)
-    row[:-1] = p.weights_s / loop.ts_s * np.exp(-1j * TWO_PI * job.f_hz * p.sigma_s)
-    return row
+    rows = np.zeros((len(jobs), p.sigma_s.size + 1), dtype=complex)
+    arg = (-1j * TWO_PI * np.array([job.f_hz for job in jobs]))[:, None] * p.sigma_s
+    rows[:, :-1] = p.weights_s / loop.ts_s * np.exp(arg)
+    return rows
 
 
 def _injection(loop: StmLoop, job: Job) -> NDArray[np.float64]:
@@ -264,13 +265,13 @@ class _JobData:
         self.setpoint = loop.log_setpoint + (sig if job.injection == "r" else 0.0) + np.zeros(n)
         self.command = sig if job.injection == "u" else np.zeros(n)
         self.dist = _job_disturbance(loop, job)
-        self.w0 = _job_w0(loop, job)
+        self.w0 = float(_jobs_w0(loop, [job])[0])
         self.noise = _job_noise(loop, job, seed)
         self.y = np.empty(n)
         self.w = np.empty(n)
         self.v = np.empty(n)
         self.cur = np.empty(n, dtype=complex)
-        self.phasor_row = _phasor_row(loop, job)
+        self.phasor_row = _phasor_rows(loop, [job])[0]
 
 
 def _sine_fit_basis(arg: NDArray[np.float64], cos_sin: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None) -> NDArray[np.float64]:
@@ -445,7 +446,7 @@ def run_sweep(
             if key not in basis_cache:
                 basis_cache[key] = _bases(loop, job)
             bases.append(basis_cache[key])
-        w0 = np.array([_job_w0(loop, job) for job in batch])
+        w0 = _jobs_w0(loop, batch)
         runs = {
             "offsets": np.concatenate([[0], np.cumsum([job.n_total for job in batch])]),
             "f0": np.outer(w0, f_unit),
@@ -460,7 +461,7 @@ def run_sweep(
             "boff": np.concatenate([[0], np.cumsum([job.n_block for job in batch])]),
             "plain": np.concatenate([b[0] for b in bases]),
             "trend": np.concatenate([b[1] for b in bases]),
-            "rows": np.stack([_phasor_row(loop, job) for job in batch]),
+            "rows": _phasor_rows(loop, batch),
         }
         dist, noise = dist_buf[:size], noise_buf[:size]
         for job, o0, o1 in zip(batch, runs["offsets"], runs["offsets"][1:]):
