@@ -31,7 +31,9 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     """The engine (compiled; checked against the per-sample reference in the tests).
 
     Raw pointers, indexed by hand (row-major): numba then compiles no array
-    machinery, which halves the compile time of a cold start.
+    machinery (with arrays and conditionals as min/max the compile took
+    1.15 CPU-s, now 0.85-0.95). The scratch layout below is what
+    :func:`.kernel.run_jobs` allocates.
     """
     n, kd, q1, n_exp, n_jobs, quantise = dims[0], dims[1], dims[2], dims[3], dims[4], dims[5]
     a_pre, inv_lsb, ln_lsb, qmax, ki, c1 = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]

@@ -192,6 +192,7 @@ def run_jobs(
         "dist": np.ascontiguousarray(dist, dtype=float),
         "noise": np.ascontiguousarray(noise, dtype=float),
         "log_table": _log_table(st.qmax, st.ln_lsb) if st.quantise else np.zeros(1),
+        # the engine's scratch: x and the two delayed commands, the delay line, out, the currents, the injection
         "scratch": np.zeros(p.order + 2 + p.kd + 2 + 2 * (-(-(p.order + q1) // MECH_COLUMN_BLOCK) * MECH_COLUMN_BLOCK)
                             + SIG_CHUNK),
         "acc": np.zeros((int(runs["woff"][-1]), N_LOCKIN_COLUMNS)),
