@@ -46,17 +46,12 @@ from typing import Literal
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg import lapack
 
 from ..errors import InputError
 from ..model import ResonantModel
 from ..units import TWO_PI
-from .vf_linalg import lstsq_truncated, r_factor, work_size
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
-
-#: Below this magnitude the relaxed ``d~`` is fixed (Gustavsen 2006, TOLlow).
-_D_TILDE_MIN = 1e-8
 
 Asymptote = Literal["none", "constant", "linear"]
 
@@ -406,24 +401,17 @@ def vector_fit(
     hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
     wh = w * hn
     beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
-    work = np.empty(work_size(f.size, 2 * n + n_extra + 1))
-    conditions: list[float] = []
-    ranks: list[int] = []
-    converged = False
-    it = 0
-    for it in range(1, max_iterations + 1):
-        step = _relocate(om, wh, w, beta, poles, n_extra, relaxed, work)
-        conditions.append(step.condition)
-        ranks.append(step.rank)
-        if step.poles is None:
-            break  # degenerate relocation: keep the previous poles
-        new = step.poles
-        change = _pole_change(poles, new)
-        poles = new
-        if change < tol:
-            converged = True
-            break
-    x = _fit_residues(om, wh, w, poles, n_extra)
+    from .vf_linalg import BLOCK_FREQS  # compiled (numba): imported on first use only
+    from .vf_relocation import fit_residues, relocate_poles
+
+    om, w, wh = (np.ascontiguousarray(a) for a in (om, w, wh))
+    n_steps = max(int(max_iterations), 0)
+    conditions = np.empty(n_steps)
+    ranks = np.empty(n_steps, dtype=np.int64)
+    poles, it, converged = relocate_poles(
+        om, w, wh, beta, poles, n_extra, bool(relaxed), n_steps, float(tol), BLOCK_FREQS, conditions, ranks
+    )
+    x = fit_residues(om, w, wh, poles, n_extra, BLOCK_FREQS)
     fit_n = _model_values(om, poles, x, n_extra)
     err_n = fit_n - hn
     rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
@@ -447,158 +435,18 @@ def vector_fit(
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
-        condition_numbers=tuple(conditions),
-        ranks=tuple(ranks),
+        condition_numbers=tuple(conditions[:it].tolist()),
+        ranks=tuple(ranks[:it].tolist()),
         full_rank=n + 1 if relaxed else n,
     )
-
-
-def _split_poles(poles: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
-    """Ordered poles as the compiled kernels take them: the upper poles of
-    the pairs, and the real poles (contiguous arrays)."""
-    n2 = 2 * _n_pairs(poles)
-    return np.ascontiguousarray(poles[0:n2:2]), np.ascontiguousarray(poles[n2:].real)
 
 
 def _model_values(om, poles, x, n_extra) -> NDArray[np.complex128]:
     """The fitted rational function at ``s = j om`` (real basis coefficients
     ``x``, then ``d, e``), evaluated by :func:`~stmid.fit.vf_kernel.model_values`."""
     from .vf_kernel import model_values
+    from .vf_relocation import split_poles
 
     out = np.empty(om.size, dtype=complex)
-    model_values(om, *_split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
+    model_values(om, *split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
     return out
-
-
-def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> float:
-    """Largest relative distance from each new pole to the nearest old one."""
-    if old.size == 0:
-        return 0.0
-    dist = np.abs(new[:, None] - old[None, :]).min(axis=1)
-    return float(np.max(dist / np.maximum(np.abs(new), 1e-12)))
-
-
-@dataclass(frozen=True)
-class _Relocation:
-    """Outcome of one relocation step: the new poles (``None`` when the step
-    was degenerate and the old poles are kept) and the small system's
-    condition number and numerical rank."""
-
-    poles: NDArray[np.complex128] | None
-    condition: float
-    rank: int
-
-
-def _rows(
-    om: NDArray[np.float64],
-    w: NDArray[np.float64],
-    wh: NDArray[np.complex128],
-    poles: NDArray[np.complex128],
-    n_extra: int,
-    sigma: bool,
-    re_phi_sum: NDArray[np.float64] | None = None,
-):
-    """Row filler for :func:`~stmid.fit.vf_linalg.r_factor`: the weighted real
-    rows (real parts, then imaginary parts) of
-
-    * ``sigma=True``: ``[w phi, w, w s | -w h phi, -w h]`` (relocation, columns
-      of ``c, d, e | c~, d~``);
-    * ``sigma=False``: ``[w phi, w, w s | w h]`` (residues, last column the
-      right-hand side),
-
-    written by the compiled :func:`~stmid.fit.vf_kernel.fill_rows`.
-    ``om`` is the (scaled) angular frequency, ``s = j om``. ``re_phi_sum``
-    (if given) accumulates ``sum_k Re phi(s_k)``, the coefficients of the
-    relaxed non-triviality row.
-    """
-    from .vf_kernel import fill_rows  # numba: imported on first use only
-
-    up, real = _split_poles(poles)
-    acc = np.zeros(poles.size) if re_phi_sum is None else re_phi_sum
-
-    def fill(k0: int, k1: int, out: NDArray[np.float64]) -> None:
-        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, out, acc)
-
-    return fill
-
-
-def _relocate(om, wh, w, beta, poles, n_extra, relaxed, work=None) -> _Relocation:
-    """One pole-relocation step: zeros of the scaling function sigma(s).
-
-    Fast relaxed VF (Deschrijver, Mrozowski, Dhaene & De Zutter, IEEE MWCL
-    18(6), 2008): the triangular factor of the whole weighted real system
-    ``[A_f | A_sigma]`` is computed by Householder QR
-    (:func:`~stmid.fit.vf_linalg.r_factor`); its trailing block ``R22``
-    alone multiplies ``c~, d~`` once ``c, d, e`` are eliminated. The small
-    system ``[R22; beta row] x = [0; beta N]`` (Gustavsen 2006: relaxed
-    non-triviality row ``Re sum_k sigma(s_k) = N``, weighted by
-    ``beta = |w h| / N``) is solved by truncated SVD with the columns scaled
-    by the column norms of the full system. A non-finite solution or
-    eigenvalue makes the step degenerate (old poles kept).
-    """
-    n = poles.size
-    n_s = om.size
-    nf = n + n_extra
-    re_phi = np.zeros(n)
-    r = r_factor(n_s, nf + n + 1, _rows(om, w, wh, poles, n_extra, True, re_phi), work)
-    tail = r[:, nf:]
-    col_norm = np.sqrt(np.einsum("ij,ij->j", tail, tail))
-    r22 = r[nf:, nf:]
-    if relaxed:
-        a = np.empty((n + 2, n + 1))
-        a[: n + 1] = r22
-        a[n + 1, :n] = beta * re_phi
-        a[n + 1, n] = beta * n_s
-        b = np.zeros(n + 2)
-        b[-1] = beta * n_s
-        sol = lstsq_truncated(a, b, col_norm)
-        ct, dt = sol.x[:n], float(sol.x[n])
-        if abs(dt) < _D_TILDE_MIN:
-            dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            sol = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n])
-            ct = sol.x
-    else:
-        dt = 1.0
-        sol = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n])
-        ct = sol.x
-    if sol.rank == 0 or not (np.all(np.isfinite(ct)) and np.isfinite(dt)):
-        return _Relocation(None, sol.condition, sol.rank)
-    # The basis coefficients are exactly the c row of the block state space.
-    a_mat, b_vec = _block_ab(poles)
-    h_mat = a_mat - np.outer(b_vec, ct / dt)
-    if not np.all(np.isfinite(h_mat)):
-        return _Relocation(None, sol.condition, sol.rank)
-    wr, wi, _, _, info = lapack.dgeev(h_mat, compute_vl=0, compute_vr=0, overwrite_a=1)
-    if info != 0 or not (np.all(np.isfinite(wr)) and np.all(np.isfinite(wi))):
-        return _Relocation(None, sol.condition, sol.rank)
-    return _Relocation(_stable_ordered(wr, wi), sol.condition, sol.rank)
-
-
-def _stable_ordered(wr: NDArray[np.float64], wi: NDArray[np.float64]) -> NDArray[np.complex128]:
-    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
-    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
-    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|``, then real poles by
-    ``|a|``. A pair with ``|Im| <= 1e-7 |a|`` becomes two real poles, as in
-    :func:`_order_poles`."""
-    mag = np.hypot(wr, wi)
-    near_real = np.abs(wi) <= 1e-7 * mag
-    pair = ~near_real & (wi > 0)
-    up = -np.abs(wr[pair]) + 1j * wi[pair]
-    up = up[np.argsort(mag[pair], kind="stable")]
-    real = np.sort(np.abs(wr[near_real]))
-    out = np.empty(2 * up.size + real.size, dtype=complex)
-    out[0 : 2 * up.size : 2] = up
-    out[1 : 2 * up.size : 2] = np.conj(up)
-    out[2 * up.size :] = -real
-    return out
-
-
-def _fit_residues(om, wh, w, poles, n_extra) -> NDArray[np.float64]:
-    """Residues (real basis coefficients), d and e for fixed poles: the
-    triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``, solved by
-    truncated SVD (columns scaled by the full system's column norms)."""
-    n = poles.size
-    nf = n + n_extra
-    r = r_factor(om.size, nf + 1, _rows(om, w, wh, poles, n_extra, False))
-    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, :nf], r[:, :nf]))
-    return lstsq_truncated(r[:nf, :nf], r[:nf, nf], col_norm).x

@@ -1,34 +1,42 @@
-"""Orthogonal-factorisation kernels of vector fitting (:mod:`stmid.fit.vectfit`).
+"""Orthogonal-factorisation kernels of vector fitting (:mod:`stmid.fit.vectfit`; numba).
 
 Two jobs, both on tall real least-squares systems built from a frequency
 response (SPEC §4, vector fitting):
 
-* :func:`r_factor` -- the triangular factor ``R`` of ``M = Q R`` for a matrix
-  whose rows are produced a block of frequencies at a time. The blocks are
-  folded into ``R`` one after the other (``R_new = qr([R_old; M_block])``,
-  the sequential form of the tall-skinny QR of Demmel, Grigori, Hoemmen &
-  Langou, SIAM J. Sci. Comput. 34(1), 2012), so the working set stays in
-  cache and the full matrix is never stored. Each fold is a Householder QR
-  (LAPACK ``dgeqrt``); no Gram matrix ``M^T M`` is formed, so the condition
-  number is not squared.
+* :func:`r_factor` -- the triangular factor ``R`` of ``M = Q R`` for the
+  vector-fitting matrix, whose rows :func:`~stmid.fit.vf_kernel.fill_rows`
+  writes a block of frequencies at a time. The blocks are folded into ``R``
+  one after the other (``R_new = qr([R_old; M_block])``, the sequential form
+  of the tall-skinny QR of Demmel, Grigori, Hoemmen & Langou, SIAM J. Sci.
+  Comput. 34(1), 2012), so the working set stays in cache and the full matrix
+  is never stored. Each fold is a Householder QR (LAPACK ``dgeqrt``); no Gram
+  matrix ``M^T M`` is formed, so the condition number is not squared.
 * :func:`lstsq_truncated` -- the rank-revealing solve of the small system
-  that is left (a few tens of unknowns): column scaling, SVD, singular values
-  below ``RANK_RTOL * s_max`` dropped (minimum-norm solution in the retained
-  subspace, Golub & Van Loan, *Matrix Computations*, 4th ed., §5.5). It
-  returns the condition number and the numerical rank alongside the solution.
+  that is left (a few tens of unknowns): column scaling, singular values,
+  those below ``RANK_RTOL * s_max`` dropped (minimum-norm solution in the
+  retained subspace, Golub & Van Loan, *Matrix Computations*, 4th ed., §5.5).
+  It returns the condition number and the numerical rank alongside the
+  solution. At full rank the truncated-SVD solution is the least-squares
+  solution, which is then computed from Givens rotations (Golub & Van Loan
+  §5.2.5) of the nearly triangular system instead of from singular vectors.
+
+Both are compiled (:mod:`stmid.fit.vf_lapack` gives them LAPACK) so that a
+relocation step does not go back to the interpreter between its parts.
 """
 
 from __future__ import annotations
 
-import functools
-from collections.abc import Callable
-from dataclasses import dataclass
+from ..cache import use_numba_cache
 
-import numpy as np
-from numpy.typing import NDArray
-from scipy.linalg import lapack
+use_numba_cache()  # before the first cached decoration
 
-__all__ = ["RANK_RTOL", "SmallSolution", "lstsq_truncated", "r_factor", "work_size"]
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .vf_kernel import fill_rows  # noqa: E402
+from .vf_lapack import geqrt, singular_values, svd  # noqa: E402
+
+__all__ = ["BLOCK_FREQS", "RANK_RTOL", "lstsq_truncated", "r_factor", "work_size"]
 
 #: Relative singular-value threshold of the numerical rank. Rounding in a
 #: Householder QR of a column-scaled matrix leaves null directions near
@@ -45,122 +53,163 @@ BLOCK_FREQS = 1024
 #: Inner block size of ``dgeqrt`` (fastest measured for 20-45 columns).
 _DGEQRT_NB = 8
 
-#: ``fill(k0, k1, out)`` writes the ``2 (k1 - k0)`` real rows of frequencies
-#: ``k0 .. k1-1`` into ``out`` (a Fortran-ordered view of that many rows).
-RowFiller = Callable[[int, int, NDArray[np.float64]], None]
 
-
-def r_factor(
-    n_freqs: int,
-    n_cols: int,
-    fill: RowFiller,
-    work: NDArray[np.float64] | None = None,
-    *,
-    block_freqs: int = BLOCK_FREQS,
-) -> NDArray[np.float64]:
-    """Upper-triangular ``R`` (``n_cols x n_cols``) of the ``2 n_freqs x n_cols``
-    matrix whose rows ``fill`` produces, folded block by block.
-
-    ``R^T R = M^T M`` holds mathematically, but ``R`` comes from Householder
-    reflections of ``M`` itself, so its columnwise backward error is of
-    order ``eps * ||M_j||``. Requires ``2 n_freqs >= n_cols``. ``work``
-    (1-D, at least :func:`work_size` doubles) is reused when given, so that
-    repeated calls do not map fresh pages.
-    """
-    block = max(int(block_freqs), n_cols)
-    first = min(n_freqs, block)
-    if 2 * first < n_cols:
-        raise ValueError(f"{2 * first} rows cannot give a {n_cols}-column triangular factor")
-    size = work_size(n_freqs, n_cols, block_freqs=block_freqs)
-    if work is None or work.size < size:
-        work = np.empty(size)
-    nb = min(_DGEQRT_NB, n_cols)
-    below = _strictly_lower(n_cols)
-    r = None
-    k0 = 0
-    while k0 < n_freqs:
-        k1 = min(n_freqs, k0 + block)
-        top = 0 if r is None else n_cols
-        rows = top + 2 * (k1 - k0)
-        a = work[: rows * n_cols].reshape((rows, n_cols), order="F")  # contiguous: LAPACK works in place
-        if r is not None:
-            a[:n_cols] = r
-        fill(k0, k1, a[top:])
-        qr, _, info = lapack.dgeqrt(nb, a, overwrite_a=1)
-        _check_info(info)
-        r = qr[:n_cols].copy()
-        r[below] = 0.0
-        k0 = k1
-    return r
-
-
-def work_size(n_freqs: int, n_cols: int, *, block_freqs: int = BLOCK_FREQS) -> int:
+@numba.njit(cache=True, nogil=True)
+def work_size(n_freqs, n_cols, block_freqs):  # pragma: no cover - compiled
     """Doubles of workspace :func:`r_factor` needs for this problem size."""
-    block = max(int(block_freqs), n_cols)
+    block = max(block_freqs, n_cols)
     rows = 2 * n_freqs if n_freqs <= block else n_cols + 2 * block
     return rows * n_cols
 
 
-@functools.lru_cache(maxsize=64)
-def _strictly_lower(n: int) -> NDArray[np.bool_]:
-    """Mask of the entries below the diagonal (where dgeqrt leaves its
-    Householder vectors)."""
-    return np.tri(n, n, -1, dtype=bool)
+@numba.njit(cache=True, nogil=True)
+def r_factor(om, w, wh, up, real, n_extra, sigma, re_phi, work, block_freqs):  # pragma: no cover - compiled
+    """Upper-triangular ``R`` (``n_cols x n_cols``, column-major) of the
+    ``2 N x n_cols`` matrix of :func:`~stmid.fit.vf_kernel.fill_rows` (same
+    arguments; ``n_cols = 2 n + n_extra + 1`` with ``sigma``, ``n + n_extra +
+    1`` without), folded ``block_freqs`` frequencies at a time.
 
-
-def _check_info(info: int) -> None:
-    if info != 0:  # pragma: no cover - dgeqrt only fails on illegal arguments
-        raise ValueError(f"LAPACK dgeqrt returned info={info}")
-
-
-@dataclass(frozen=True)
-class SmallSolution:
-    """Solution of a small least-squares system and what the SVD says about it.
-
-    Attributes
-    ----------
-    x
-        Minimum-norm solution in the retained singular subspace (unscaled
-        unknowns); NaN when the SVD failed.
-    condition
-        ``s_max / s_min`` of the column-scaled matrix (``inf`` if ``s_min = 0``
-        or the SVD failed).
-    rank
-        Number of singular values above ``RANK_RTOL * s_max``.
+    ``R^T R = M^T M`` holds mathematically, but ``R`` comes from Householder
+    reflections of ``M`` itself, so its columnwise backward error is of order
+    ``eps * ||M_j||``. Requires ``2 N >= n_cols``. ``work`` (1-D, at least
+    :func:`work_size` doubles) holds the blocks; ``re_phi`` accumulates
+    ``sum_k Re phi(s_k)``. Raises ``ValueError`` only for arguments that no
+    caller in stmid passes (LAPACK's illegal-argument ``info``).
     """
+    n_freqs = om.size
+    n = 2 * up.size + real.size
+    n_cols = n + n_extra + (n + 1 if sigma else 1)
+    block = max(block_freqs, n_cols)
+    if 2 * min(n_freqs, block) < n_cols or work.size < work_size(n_freqs, n_cols, block_freqs):
+        raise ValueError("r_factor: too few rows or too small a workspace")
+    nb = min(_DGEQRT_NB, n_cols)
+    t = np.empty(nb * n_cols)
+    lwork = np.empty(nb * n_cols)
+    r = np.zeros((n_cols, n_cols)).T  # column-major
+    top = 0
+    k0 = 0
+    while k0 < n_freqs:
+        k1 = min(n_freqs, k0 + block)
+        rows = top + 2 * (k1 - k0)
+        a = work[: rows * n_cols].reshape((n_cols, rows)).T  # column-major view: LAPACK works in place
+        for j in range(n_cols):
+            for i in range(top):
+                a[i, j] = r[i, j] if i <= j else 0.0
+        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, a[top:], re_phi)
+        if geqrt(a, nb, t, lwork) != 0:
+            raise ValueError("LAPACK dgeqrt rejected its arguments")
+        for j in range(n_cols):
+            for i in range(j + 1):
+                r[i, j] = a[i, j]
+        top = n_cols
+        k0 = k1
+    return r
 
-    x: NDArray[np.float64]
-    condition: float
-    rank: int
+
+@numba.njit(cache=True, nogil=True)
+def _column_major_copy(a):  # pragma: no cover - compiled
+    """A column-major copy of the 2-D ``a`` (LAPACK overwrites its input)."""
+    out = np.empty((a.shape[1], a.shape[0])).T
+    for j in range(a.shape[1]):
+        for i in range(a.shape[0]):
+            out[i, j] = a[i, j]
+    return out
 
 
-def lstsq_truncated(
-    a: NDArray[np.float64],
-    b: NDArray[np.float64],
-    scale: NDArray[np.float64] | None = None,
-    *,
-    rtol: float = RANK_RTOL,
-) -> SmallSolution:
-    """``argmin |a x - b|`` by truncated SVD of ``a / scale`` (columns divided).
+@numba.njit(cache=True, nogil=True)
+def _givens_solve(q, b):  # pragma: no cover - compiled
+    """Least-squares solution of ``q y = b`` for a column-major ``q`` (m x k,
+    m >= k) of full column rank: Givens rotations zero the entries below the
+    diagonal (only the non-zero ones: one pass over each extra row of a
+    triangle plus a few rows), then back substitution. ``q`` and ``b`` are
+    overwritten."""
+    m, k = q.shape
+    for j in range(k):
+        for i in range(j + 1, m):
+            if q[i, j] != 0.0:
+                rr = np.hypot(q[j, j], q[i, j])
+                c, s = q[j, j] / rr, q[i, j] / rr
+                for col in range(j, k):
+                    x, y = q[j, col], q[i, col]
+                    q[j, col], q[i, col] = c * x + s * y, c * y - s * x
+                x, y = b[j], b[i]
+                b[j], b[i] = c * x + s * y, c * y - s * x
+                q[i, j] = 0.0
+    y = np.empty(k)
+    for j in range(k - 1, -1, -1):
+        acc = b[j]
+        for col in range(j + 1, k):
+            acc -= q[j, col] * y[col]
+        y[j] = acc / q[j, j]
+    return y
 
-    ``scale`` defaults to the column norms of ``a``. When ``a`` is a block of
-    the triangular factor of a larger matrix, pass that matrix's column norms:
-    the rank is then judged against the size of the columns before the
-    elimination, which is where the rounding error comes from. Zero scales
-    become 1. Never raises on rank deficiency; a failed SVD (non-finite input)
-    gives ``x = NaN``, rank 0.
+
+@numba.njit(cache=True, nogil=True)
+def _truncated_svd_solve(a_scaled, b, rtol):  # pragma: no cover - compiled
+    """``y = V_r S_r^-1 U_r^T b`` over the singular values above ``rtol *
+    s_max``, with that rank and ``s_max / s_min``; ``a_scaled`` destroyed."""
+    m, k = a_scaled.shape
+    p = min(m, k)
+    sv = np.empty(p)
+    u = np.empty((p, m)).T
+    vt = np.empty((k, p)).T
+    if svd(a_scaled, sv, u, vt) != 0:  # pragma: no cover - gesdd's own convergence failure
+        return np.full(k, np.nan), np.inf, 0
+    rank = 0
+    for i in range(p):
+        if sv[i] > rtol * sv[0]:
+            rank += 1
+    cond = sv[0] / sv[p - 1] if sv[p - 1] > 0 else np.inf
+    y = np.zeros(k)
+    for i in range(rank):
+        c = 0.0
+        for r in range(m):
+            c += u[r, i] * b[r]
+        c /= sv[i]
+        for j in range(k):
+            y[j] += vt[i, j] * c
+    return y, cond, rank
+
+
+@numba.njit(cache=True, nogil=True)
+def lstsq_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
+    """``argmin |a x - b|`` by truncated SVD of ``a / scale`` (columns divided);
+    returns ``(x, condition, rank)``.
+
+    ``a`` (m x k) is a block of the triangular factor of a larger matrix,
+    ``scale`` that matrix's column norms: the rank is then judged against the
+    size of the columns before the elimination, which is where the rounding
+    error comes from. Zero scales become 1. The condition number is ``s_max /
+    s_min`` of the scaled matrix (``inf`` if ``s_min = 0``), the rank the
+    number of singular values above ``rtol * s_max``. Never raises on rank
+    deficiency; non-finite input gives ``x = NaN``, rank 0; a zero matrix
+    ``x = 0``, rank 0. ``a``, ``b`` and ``scale`` are not modified.
     """
-    scale = np.sqrt(np.einsum("ij,ij->j", a, a)) if scale is None else np.array(scale, dtype=float)
-    scale[~(scale > 0)] = 1.0
-    a_scaled = a / scale
-    if not np.all(np.isfinite(a_scaled)):
-        return SmallSolution(np.full(a.shape[1], np.nan), np.inf, 0)
-    u, sv, vt, info = lapack.dgesdd(a_scaled, compute_uv=1, full_matrices=0)
-    if info != 0:  # pragma: no cover - gesdd's own convergence failure
-        return SmallSolution(np.full(a.shape[1], np.nan), np.inf, 0)
-    if sv.size == 0 or not sv[0] > 0:
-        return SmallSolution(np.zeros(a.shape[1]), np.inf, 0)
-    rank = int(np.count_nonzero(sv > rtol * sv[0]))
-    cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else np.inf
-    y = vt[:rank].T @ ((u[:, :rank].T @ b) / sv[:rank])
-    return SmallSolution(y / scale, cond, rank)
+    m, k = a.shape
+    sc = np.empty(k)
+    for j in range(k):
+        sc[j] = scale[j] if scale[j] > 0 else 1.0
+    a_scaled = np.empty((k, m)).T  # column-major
+    finite = True
+    for j in range(k):
+        for i in range(m):
+            a_scaled[i, j] = a[i, j] / sc[j]
+            finite &= np.isfinite(a_scaled[i, j])
+    if not finite:
+        return np.full(k, np.nan), np.inf, 0
+    p = min(m, k)
+    sv = np.empty(p)
+    if p == 0 or singular_values(_column_major_copy(a_scaled), sv) != 0:
+        return np.full(k, np.nan), np.inf, 0
+    if not sv[0] > 0:
+        return np.zeros(k), np.inf, 0
+    rank = 0
+    for i in range(p):
+        if sv[i] > rtol * sv[0]:
+            rank += 1
+    if rank == k:
+        cond = sv[0] / sv[p - 1]
+        y = _givens_solve(a_scaled, b.copy())
+    else:
+        y, cond, rank = _truncated_svd_solve(a_scaled, b, rtol)
+    return y / sc, cond, rank

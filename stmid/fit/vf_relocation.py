@@ -1,0 +1,251 @@
+"""Compiled pole relocation of vector fitting (numba; imported on first use).
+
+One job: the iteration of :func:`stmid.fit.vectfit.vector_fit` on scaled
+data -- relocation steps until the poles settle, then the residues for the
+final poles -- in compiled code from start to end, so that a step costs its
+arithmetic (one tall QR, one small SVD, one small eigenproblem) and not the
+interpreter's dispatch of two dozen small array operations.
+
+Poles are ordered as :mod:`stmid.fit.vectfit` keeps them: complex pairs as
+``a, conj(a)`` (``Im a > 0``) first, then the real poles; frequencies are the
+scaled ``om = omega / omega_ref``, ``s = j om``. The equations are those of
+:mod:`stmid.fit.vectfit` (Gustavsen & Semlyen 1999; relaxed non-triviality,
+Gustavsen 2006; the trailing block of the QR factor, Deschrijver et al. 2008).
+"""
+
+from __future__ import annotations
+
+from ..cache import use_numba_cache
+
+use_numba_cache()  # before the first cached decoration
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .vf_lapack import eigenvalues  # noqa: E402
+from .vf_linalg import RANK_RTOL, lstsq_truncated, r_factor, work_size  # noqa: E402
+
+__all__ = ["relocate_poles", "fit_residues", "split_poles"]
+
+#: Below this magnitude the relaxed ``d~`` is fixed (Gustavsen 2006, TOLlow).
+D_TILDE_MIN = 1e-8
+
+#: A pair whose ``|Im| <= NEAR_REAL * |a|`` is two real poles.
+NEAR_REAL = 1e-7
+
+
+@numba.njit(cache=True, nogil=True)
+def split_poles(poles):  # pragma: no cover - compiled
+    """Ordered poles as the row builder takes them: the upper poles of the
+    pairs (complex) and the real poles (float), contiguous."""
+    n2 = 0
+    for p in poles:
+        if p.imag > 0:
+            n2 += 2
+    return poles[0:n2:2].copy(), poles[n2:].real.copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def _column_norms(r, j0):  # pragma: no cover - compiled
+    """Euclidean norms of the columns ``j0 ..`` of ``r``."""
+    out = np.empty(r.shape[1] - j0)
+    for j in range(j0, r.shape[1]):
+        acc = 0.0
+        for i in range(r.shape[0]):
+            acc += r[i, j] * r[i, j]
+        out[j - j0] = np.sqrt(acc)
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _scaling_function(r, nf, n, n_s, re_phi, beta, relaxed):  # pragma: no cover - compiled
+    """Coefficients ``c~`` and ``d~`` of sigma from the trailing block ``R22``
+    of the relocation's triangular factor ``r``, with the condition number
+    and rank of the small system solved (:func:`lstsq_truncated`).
+
+    Relaxed: ``[R22; beta row] x = [0; beta N]``, the row being
+    ``Re sum_k sigma(s_k) = N`` (Gustavsen 2006) weighted by ``beta``; when
+    ``|d~| < D_TILDE_MIN`` it is fixed there and ``R22 [c~] = -R22[:, n] d~``
+    solved instead. Not relaxed: ``d~ = 1``. The columns are scaled by the
+    full system's column norms (those of ``r``)."""
+    col_norm = _column_norms(r, nf)
+    r22 = r[nf:, nf:]
+    if relaxed:
+        a = np.zeros((n + 1, n + 2)).T
+        for j in range(n + 1):
+            for i in range(n + 1):
+                a[i, j] = r22[i, j]
+        for j in range(n):
+            a[n + 1, j] = beta * re_phi[j]
+        a[n + 1, n] = beta * n_s
+        b = np.zeros(n + 2)
+        b[n + 1] = beta * n_s
+        x, cond, rank = lstsq_truncated(a, b, col_norm, RANK_RTOL)
+        dt = x[n]
+        if abs(dt) < D_TILDE_MIN:
+            dt = np.copysign(D_TILDE_MIN, dt) if dt != 0 else D_TILDE_MIN
+            x, cond, rank = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n], RANK_RTOL)
+        return x[:n].copy(), dt, cond, rank
+    x, cond, rank = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n], RANK_RTOL)
+    return x, 1.0, cond, rank
+
+
+@numba.njit(cache=True, nogil=True)
+def _sigma_zeros(poles, ct, dt, wr, wi):  # pragma: no cover - compiled
+    """Zeros of ``sigma(s) = sum c~ phi(s) + d~``: eigenvalues (into ``wr``,
+    ``wi``) of ``A - b c~^T / d~`` with ``A, b`` the real block state space of
+    Gustavsen & Semlyen (1999) for the ordered poles (``[[Re a, Im a],
+    [-Im a, Re a]]`` and ``b = [2, 0]`` per pair, ``a`` and 1 per real pole),
+    whose ``c`` row the real basis coefficients are. False when that matrix
+    or its eigenvalues are not finite."""
+    n = poles.size
+    g = ct / dt
+    h = np.zeros((n, n)).T
+    b = np.empty(n)
+    j = 0
+    while j < n:
+        p = poles[j]
+        if p.imag > 0:
+            h[j, j] = h[j + 1, j + 1] = p.real
+            h[j, j + 1] = p.imag
+            h[j + 1, j] = -p.imag
+            b[j], b[j + 1] = 2.0, 0.0
+            j += 2
+        else:
+            h[j, j] = p.real
+            b[j] = 1.0
+            j += 1
+    for col in range(n):
+        for i in range(n):
+            h[i, col] = h[i, col] - b[i] * g[col]
+            if not np.isfinite(h[i, col]):
+                return False
+    if eigenvalues(h, wr, wi) != 0:
+        return False
+    for i in range(n):
+        if not (np.isfinite(wr[i]) and np.isfinite(wi[i])):
+            return False
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
+def _stable_ordered(wr, wi):  # pragma: no cover - compiled
+    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
+    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
+    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|`` (stable sort), then real
+    poles by ``|a|``. A pair with ``|Im| <= NEAR_REAL |a|`` becomes two real
+    poles."""
+    n = wr.size
+    pair_mag = np.empty(n)
+    pair_idx = np.empty(n, np.int64)
+    reals = np.empty(n)
+    n_pair = 0
+    n_real = 0
+    for i in range(n):
+        mag = np.hypot(wr[i], wi[i])
+        if abs(wi[i]) <= NEAR_REAL * mag:
+            # insertion into the sorted real magnitudes
+            v = abs(wr[i])
+            k = n_real
+            while k > 0 and reals[k - 1] > v:
+                reals[k] = reals[k - 1]
+                k -= 1
+            reals[k] = v
+            n_real += 1
+        elif wi[i] > 0:
+            k = n_pair  # stable insertion by magnitude
+            while k > 0 and pair_mag[k - 1] > mag:
+                pair_mag[k] = pair_mag[k - 1]
+                pair_idx[k] = pair_idx[k - 1]
+                k -= 1
+            pair_mag[k] = mag
+            pair_idx[k] = i
+            n_pair += 1
+    out = np.empty(2 * n_pair + n_real, np.complex128)
+    for k in range(n_pair):
+        i = pair_idx[k]
+        out[2 * k] = complex(-abs(wr[i]), wi[i])
+        out[2 * k + 1] = complex(-abs(wr[i]), -wi[i])
+    for k in range(n_real):
+        out[2 * n_pair + k] = complex(-reals[k], 0.0)
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _pole_change(old, new):  # pragma: no cover - compiled
+    """Largest relative distance from each new pole to the nearest old one."""
+    worst = 0.0
+    for p in new:
+        dist = np.inf
+        for q in old:
+            dist = min(dist, abs(p - q))
+        worst = max(worst, dist / max(abs(p), 1e-12))
+    return worst
+
+
+@numba.njit(cache=True, nogil=True)
+def _relocate(om, w, wh, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
+    """One relocation step: ``(new poles, condition, rank)``; the new poles
+    are ``None``-like (the old ones, flag False) when the step is degenerate
+    (rank 0, non-finite scaling function or eigenvalues)."""
+    n = poles.size
+    nf = n + n_extra
+    up, real = split_poles(poles)
+    re_phi = np.zeros(n)
+    r = r_factor(om, w, wh, up, real, n_extra, True, re_phi, work, block_freqs)
+    ct, dt, cond, rank = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
+    if rank == 0 or not np.isfinite(dt):
+        return poles, False, cond, rank
+    for c in ct:
+        if not np.isfinite(c):
+            return poles, False, cond, rank
+    wr = np.empty(n)
+    wi = np.empty(n)
+    if not _sigma_zeros(poles, ct, dt, wr, wi):
+        return poles, False, cond, rank
+    return _stable_ordered(wr, wi), True, cond, rank
+
+
+@numba.njit(cache=True, nogil=True)
+def relocate_poles(
+    om, w, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks
+):  # pragma: no cover - compiled
+    """Relocate the ordered ``poles`` until ``max |a_new - a_old| / |a_new| <
+    tol`` or ``max_iterations`` steps, stopping early (old poles kept) at a
+    degenerate step. ``w`` are the weights, ``wh = w h``, ``beta`` the weight
+    of the relaxation row. Each step's condition number and rank go into
+    ``conditions`` and ``ranks`` (length >= ``max_iterations``). Returns
+    ``(poles, steps done, converged)``."""
+    n = poles.size
+    work = np.empty(work_size(om.size, 2 * n + n_extra + 1, block_freqs))
+    converged = False
+    steps = 0
+    for it in range(max_iterations):
+        new, ok, cond, rank = _relocate(om, w, wh, beta, poles, n_extra, relaxed, work, block_freqs)
+        conditions[it] = cond
+        ranks[it] = rank
+        steps = it + 1
+        if not ok:
+            break
+        change = _pole_change(poles, new)
+        poles = new
+        if change < tol:
+            converged = True
+            break
+    return poles, steps, converged
+
+
+@numba.njit(cache=True, nogil=True)
+def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - compiled
+    """Residues (real basis coefficients), then ``d`` and ``e``, for fixed
+    poles: the triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``,
+    solved by :func:`lstsq_truncated` (columns scaled by the full system's
+    column norms)."""
+    n = poles.size
+    nf = n + n_extra
+    up, real = split_poles(poles)
+    work = np.empty(work_size(om.size, nf + 1, block_freqs))
+    r = r_factor(om, w, wh, up, real, n_extra, False, np.zeros(n), work, block_freqs)
+    col_norm = _column_norms(r[:, :nf], 0)
+    x, _, _ = lstsq_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL)
+    return x
