@@ -277,12 +277,21 @@ def starting_poles(
     return np.array(out, dtype=complex)
 
 
+def _same_roots(a: NDArray[np.complex128], b: NDArray[np.complex128], *, rtol: float) -> bool:
+    """True when the finite root sets ``a`` and ``b`` (equal sizes), each
+    sorted lexicographically, agree to ``|a - b| <= rtol |b|`` (what
+    ``np.allclose(a, b, rtol=rtol, atol=0)`` says for finite input, without
+    its generic checks)."""
+    b = np.sort_complex(b)
+    return bool((np.abs(np.sort_complex(a) - b) <= rtol * np.abs(b)).all())
+
+
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0."""
     p = np.asarray(poles, complex)
     near_real = np.abs(p.imag) <= 1e-7 * np.maximum(np.abs(p), 1e-300)
     up, low = p[~near_real & (p.imag > 0)], p[~near_real & (p.imag < 0)]
-    if up.size == low.size and np.allclose(np.sort_complex(np.conj(low)), np.sort_complex(up), rtol=1e-9, atol=0):
+    if up.size == low.size and _same_roots(np.conj(low), up, rtol=1e-9):
         # eigenvalues of a real matrix: pairs are already exact conjugates
         real = p[near_real].real + 0j
     else:
@@ -361,13 +370,16 @@ def vector_fit(
     hh = np.asarray(h, dtype=complex)
     if f.ndim != 1 or hh.shape != f.shape:
         raise InputError(f"f_hz and h must be 1-D of equal length, got {f.shape} and {hh.shape}")
-    if not (np.all(np.isfinite(f)) and np.all(np.isfinite(hh))):
+    if not (np.isfinite(f).all() and np.isfinite(hh).all()):
         raise InputError("vector fitting needs finite frequencies and responses")
-    if np.any(f <= 0):
+    if f.size and not f.min() > 0:
         raise InputError("vector fitting needs frequencies > 0 Hz")
-    w = np.ones(f.size) if weights is None else np.asarray(weights, dtype=float)
-    if w.shape != f.shape or np.any(~np.isfinite(w)) or np.any(w < 0):
-        raise InputError("weights must be finite, >= 0 and one per frequency")
+    if weights is None:
+        w = np.ones(f.size)
+    else:
+        w = np.asarray(weights, dtype=float)
+        if w.shape != f.shape or not (np.isfinite(w).all() and (w >= 0).all()):
+            raise InputError("weights must be finite, >= 0 and one per frequency")
     if initial_poles_rad_s is None:
         if n_poles is None:
             raise InputError("give n_poles or initial_poles_rad_s")
@@ -402,7 +414,7 @@ def vector_fit(
     wh = w * hn
     beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
     from .vf_linalg import BLOCK_FREQS  # compiled (numba): imported on first use only
-    from .vf_relocation import fit_residues, relocate_poles
+    from .vf_relocation import fit_residues, relocate_poles, residual_rms
 
     om, w, wh = (np.ascontiguousarray(a) for a in (om, w, wh))
     n_steps = max(int(max_iterations), 0)
@@ -412,10 +424,8 @@ def vector_fit(
         om, w, wh, beta, poles, n_extra, bool(relaxed), n_steps, float(tol), BLOCK_FREQS, conditions, ranks
     )
     x = fit_residues(om, w, wh, poles, n_extra, BLOCK_FREQS)
-    fit_n = _model_values(om, poles, x, n_extra)
-    err_n = fit_n - hn
-    rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
-    rms_rel = float(np.sqrt(np.mean(np.abs(err_n / np.where(hn == 0, 1, hn)) ** 2)))
+    rms_n, rms_rel = residual_rms(om, w, np.ascontiguousarray(hn), poles, x, n_extra)
+    rms = float(np.ldexp(rms_n, e_h))
     x = np.ldexp(x, e_h)
     if not (np.all(np.isfinite(x)) and np.isfinite(rms)):
         raise InputError(
@@ -431,7 +441,7 @@ def vector_fit(
         d=d,
         e=e / w_ref,
         rms=rms,
-        rms_rel=rms_rel,
+        rms_rel=float(rms_rel),
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
@@ -439,14 +449,3 @@ def vector_fit(
         ranks=tuple(ranks[:it].tolist()),
         full_rank=n + 1 if relaxed else n,
     )
-
-
-def _model_values(om, poles, x, n_extra) -> NDArray[np.complex128]:
-    """The fitted rational function at ``s = j om`` (real basis coefficients
-    ``x``, then ``d, e``), evaluated by :func:`~stmid.fit.vf_kernel.model_values`."""
-    from .vf_kernel import model_values
-    from .vf_relocation import split_poles
-
-    out = np.empty(om.size, dtype=complex)
-    model_values(om, *split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
-    return out

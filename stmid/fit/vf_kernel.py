@@ -1,9 +1,8 @@
 """Compiled row builder of vector fitting (numba; imported on first use).
 
 One job: write the weighted real rows of the vector-fitting least-squares
-systems (:mod:`stmid.fit.vectfit`) for a block of frequencies, in one pass
-over the data, straight into the Fortran-ordered block that
-:func:`stmid.fit.vf_linalg.r_factor` factors. The basis is the real-coefficient
+systems (:mod:`stmid.fit.vectfit`) for a block of frequencies straight into
+the column-major block that :func:`stmid.fit.vf_linalg.r_factor` factors. The basis is the real-coefficient
 one of Gustavsen & Semlyen (IEEE TPWRD 14(3), 1999): for a pole pair
 ``a, conj(a)`` the columns ``1/(s-a) + 1/(s-conj a)`` and
 ``j/(s-a) - j/(s-conj a)``, for a real pole ``1/(s-a)``, at ``s = j omega``.
@@ -41,87 +40,111 @@ def _real_column(o, ar):  # pragma: no cover - compiled
     return ar * d, -o * d
 
 
-@numba.njit(cache=True, nogil=True)
-def fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, out, re_phi):  # pragma: no cover - compiled
-    """Rows of frequencies ``k0 .. k1-1`` into ``out`` (``2 (k1-k0)`` rows:
-    real parts, then imaginary parts).
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def fill_rows(om, w, whr, whi, up, real, n_extra, sigma, k0, k1, buf, ld, top, re_phi, tmp):  # pragma: no cover - compiled
+    """Rows of frequencies ``k0 .. k1-1`` (``2 (k1-k0)`` rows: real parts,
+    then imaginary parts) into the column-major matrix held by the 1-D
+    ``buf`` with leading dimension ``ld``, from row ``top`` on.
 
     Columns: the basis at the poles (pairs ``up`` with ``Im > 0`` first, then
     ``real``) times ``w``; ``w`` if ``n_extra >= 1``; ``w s`` if
     ``n_extra == 2``; then with ``sigma`` the basis times ``-w h`` and
     ``-w h``, without it ``w h`` (a right-hand side). ``om`` is the angular
-    frequency (``s = j om``), ``wh = w h``. ``re_phi`` accumulates the real
-    parts of the basis, ``sum_k Re phi_j(s_k)``.
+    frequency (``s = j om``), ``whr + j whi = w h``. ``re_phi`` accumulates
+    the real parts of the basis, ``sum_k Re phi_j(s_k)`` (in the order of
+    ``k``); ``tmp`` holds at least ``2 (k1-k0)`` doubles of scratch.
+
+    Each column is written by its own unit-stride loop over the frequencies
+    (division by zero gives inf, no exception: ``error_model="numpy"``), which
+    the compiler turns into SIMD code.
     """
     npair = up.size
     n = 2 * npair + real.size
     nf = n + n_extra
     c = k1 - k0
-    for j in range(npair):
-        ar = -up[j].real
-        ai = up[j].imag
-        for i in range(c):
-            k = k0 + i
-            wk = w[k]
-            p1r, p1i, p2r, p2i = _pair_columns(om[k], ar, ai)
-            re_phi[2 * j] += p1r
-            re_phi[2 * j + 1] += p2r
-            out[i, 2 * j], out[c + i, 2 * j] = wk * p1r, wk * p1i
-            out[i, 2 * j + 1], out[c + i, 2 * j + 1] = wk * p2r, wk * p2i
-            if sigma:
-                hr, hi = wh[k].real, wh[k].imag
-                out[i, nf + 2 * j] = hi * p1i - hr * p1r
-                out[c + i, nf + 2 * j] = -(hr * p1i + hi * p1r)
-                out[i, nf + 2 * j + 1] = hi * p2i - hr * p2r
-                out[c + i, nf + 2 * j + 1] = -(hr * p2i + hi * p2r)
-    for j in range(real.size):
-        col = 2 * npair + j
-        ar = -real[j]
-        for i in range(c):
-            k = k0 + i
-            wk = w[k]
-            gr, gi = _real_column(om[k], ar)
-            re_phi[col] += gr
-            out[i, col], out[c + i, col] = wk * gr, wk * gi
-            if sigma:
-                hr, hi = wh[k].real, wh[k].imag
-                out[i, nf + col] = hi * gi - hr * gr
-                out[c + i, nf + col] = -(hr * gi + hi * gr)
-    for i in range(c):
-        k = k0 + i
-        if n_extra >= 1:
-            out[i, n], out[c + i, n] = w[k], 0.0
-        if n_extra == 2:
-            out[i, n + 1], out[c + i, n + 1] = 0.0, w[k] * om[k]
-        if sigma:
-            out[i, nf + n], out[c + i, nf + n] = -wh[k].real, -wh[k].imag
+    o, wk, hr, hi = om[k0:k1], w[k0:k1], whr[k0:k1], whi[k0:k1]
+    t1, t2 = tmp[:c], tmp[c : 2 * c]
+    for j in range(npair + real.size):
+        col = 2 * j if j < npair else npair + j  # pairs take two columns
+        b1 = col * ld + top
+        f_r, f_i = buf[b1 : b1 + c], buf[b1 + c : b1 + 2 * c]
+        s1 = (nf + col) * ld + top
+        s_r, s_i = buf[s1 : s1 + c], buf[s1 + c : s1 + 2 * c]
+        if j < npair:
+            ar, ai = -up[j].real, up[j].imag
+            b2, s2 = b1 + ld, s1 + ld
+            f2_r, f2_i = buf[b2 : b2 + c], buf[b2 + c : b2 + 2 * c]
+            s2_r, s2_i = buf[s2 : s2 + c], buf[s2 + c : s2 + 2 * c]
+            for i in range(c):
+                p1r, p1i, p2r, p2i = _pair_columns(o[i], ar, ai)
+                t1[i], t2[i] = p1r, p2r
+                f_r[i], f_i[i] = wk[i] * p1r, wk[i] * p1i
+                f2_r[i], f2_i[i] = wk[i] * p2r, wk[i] * p2i
+                if sigma:
+                    s_r[i] = hi[i] * p1i - hr[i] * p1r
+                    s_i[i] = -(hr[i] * p1i + hi[i] * p1r)
+                    s2_r[i] = hi[i] * p2i - hr[i] * p2r
+                    s2_i[i] = -(hr[i] * p2i + hi[i] * p2r)
+            acc1, acc2 = re_phi[col], re_phi[col + 1]
+            for i in range(c):
+                acc1 += t1[i]
+                acc2 += t2[i]
+            re_phi[col], re_phi[col + 1] = acc1, acc2
         else:
-            out[i, nf], out[c + i, nf] = wh[k].real, wh[k].imag
+            ar = -real[j - npair]
+            for i in range(c):
+                gr, gi = _real_column(o[i], ar)
+                t1[i] = gr
+                f_r[i], f_i[i] = wk[i] * gr, wk[i] * gi
+                if sigma:
+                    s_r[i] = hi[i] * gi - hr[i] * gr
+                    s_i[i] = -(hr[i] * gi + hi[i] * gr)
+            acc1 = re_phi[col]
+            for i in range(c):
+                acc1 += t1[i]
+            re_phi[col] = acc1
+    if n_extra >= 1:  # d: real rows w, imaginary rows 0
+        b1 = n * ld + top
+        for i in range(c):
+            buf[b1 + i], buf[b1 + c + i] = wk[i], 0.0
+    if n_extra == 2:  # e s: real rows 0, imaginary rows w om
+        b1 = (n + 1) * ld + top
+        for i in range(c):
+            buf[b1 + i], buf[b1 + c + i] = 0.0, wk[i] * o[i]
+    last = (nf + n if sigma else nf) * ld + top
+    sign = -1.0 if sigma else 1.0
+    for i in range(c):
+        buf[last + i] = sign * hr[i]
+        buf[last + c + i] = sign * hi[i]
 
 
-@numba.njit(cache=True, nogil=True)
-def model_values(om, up, real, x, n_extra, out):  # pragma: no cover - compiled
-    """``out[k] = sum_j x_j phi_j(j om_k) + d + j om_k e``: the rational model
-    with real basis coefficients ``x`` (layout of :func:`fill_rows`; ``d, e``
-    follow the pole coefficients as ``n_extra`` says)."""
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def model_values(om, up, real, x, n_extra, out_r, out_i):  # pragma: no cover - compiled
+    """``out_r[k] + j out_i[k] = sum_j x_j phi_j(j om_k) + d + j om_k e``: the
+    rational model with real basis coefficients ``x`` (layout of
+    :func:`fill_rows`; ``d, e`` follow the pole coefficients as ``n_extra``
+    says). Summed pole by pole, each pole in a unit-stride (SIMD) loop over
+    the frequencies."""
     npair = up.size
     n = 2 * npair + real.size
+    out_r[:] = 0.0
+    out_i[:] = 0.0
+    for j in range(npair):
+        ar, ai = -up[j].real, up[j].imag
+        cr, ci = x[2 * j], x[2 * j + 1]
+        for k in range(om.size):
+            p1r, p1i, p2r, p2i = _pair_columns(om[k], ar, ai)
+            out_r[k] += cr * p1r + ci * p2r
+            out_i[k] += cr * p1i + ci * p2i
+    for j in range(real.size):
+        ar = -real[j]
+        c = x[2 * npair + j]
+        for k in range(om.size):
+            gr, gi = _real_column(om[k], ar)
+            out_r[k] += c * gr
+            out_i[k] += c * gi
     for k in range(om.size):
-        o = om[k]
-        accr = 0.0
-        acci = 0.0
-        for j in range(npair):
-            p1r, p1i, p2r, p2i = _pair_columns(o, -up[j].real, up[j].imag)
-            cr, ci = x[2 * j], x[2 * j + 1]
-            accr += cr * p1r + ci * p2r
-            acci += cr * p1i + ci * p2i
-        for j in range(real.size):
-            gr, gi = _real_column(o, -real[j])
-            c = x[2 * npair + j]
-            accr += c * gr
-            acci += c * gi
         if n_extra >= 1:
-            accr += x[n]
+            out_r[k] += x[n]
         if n_extra == 2:
-            acci += x[n + 1] * o
-        out[k] = complex(accr, acci)
+            out_i[k] += x[n + 1] * om[k]

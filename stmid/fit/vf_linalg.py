@@ -63,7 +63,7 @@ def work_size(n_freqs, n_cols, block_freqs):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def r_factor(om, w, wh, up, real, n_extra, sigma, re_phi, work, block_freqs):  # pragma: no cover - compiled
+def r_factor(om, w, whr, whi, up, real, n_extra, sigma, re_phi, work, block_freqs):  # pragma: no cover - compiled
     """Upper-triangular ``R`` (``n_cols x n_cols``, column-major) of the
     ``2 N x n_cols`` matrix of :func:`~stmid.fit.vf_kernel.fill_rows` (same
     arguments; ``n_cols = 2 n + n_extra + 1`` with ``sigma``, ``n + n_extra +
@@ -85,6 +85,7 @@ def r_factor(om, w, wh, up, real, n_extra, sigma, re_phi, work, block_freqs):  #
     nb = min(_DGEQRT_NB, n_cols)
     t = np.empty(nb * n_cols)
     lwork = np.empty(nb * n_cols)
+    scratch = np.empty(2 * min(n_freqs, block))
     r = np.zeros((n_cols, n_cols)).T  # column-major
     top = 0
     k0 = 0
@@ -95,7 +96,7 @@ def r_factor(om, w, wh, up, real, n_extra, sigma, re_phi, work, block_freqs):  #
         for j in range(n_cols):
             for i in range(top):
                 a[i, j] = r[i, j] if i <= j else 0.0
-        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, a[top:], re_phi)
+        fill_rows(om, w, whr, whi, up, real, n_extra, sigma, k0, k1, work, rows, top, re_phi, scratch)
         if geqrt(a, nb, t, lwork) != 0:
             raise ValueError("LAPACK dgeqrt rejected its arguments")
         for j in range(n_cols):

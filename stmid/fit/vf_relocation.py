@@ -22,10 +22,11 @@ use_numba_cache()  # before the first cached decoration
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .vf_kernel import model_values  # noqa: E402
 from .vf_lapack import eigenvalues  # noqa: E402
 from .vf_linalg import RANK_RTOL, lstsq_truncated, r_factor, work_size  # noqa: E402
 
-__all__ = ["relocate_poles", "fit_residues", "split_poles"]
+__all__ = ["relocate_poles", "fit_residues", "residual_rms", "split_poles"]
 
 #: Below this magnitude the relaxed ``d~`` is fixed (Gustavsen 2006, TOLlow).
 D_TILDE_MIN = 1e-8
@@ -184,7 +185,7 @@ def _pole_change(old, new):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def _relocate(om, w, wh, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
+def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
     """One relocation step: ``(new poles, condition, rank)``; the new poles
     are ``None``-like (the old ones, flag False) when the step is degenerate
     (rank 0, non-finite scaling function or eigenvalues)."""
@@ -192,7 +193,7 @@ def _relocate(om, w, wh, beta, poles, n_extra, relaxed, work, block_freqs):  # p
     nf = n + n_extra
     up, real = split_poles(poles)
     re_phi = np.zeros(n)
-    r = r_factor(om, w, wh, up, real, n_extra, True, re_phi, work, block_freqs)
+    r = r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs)
     ct, dt, cond, rank = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
     if rank == 0 or not np.isfinite(dt):
         return poles, False, cond, rank
@@ -218,10 +219,11 @@ def relocate_poles(
     ``(poles, steps done, converged)``."""
     n = poles.size
     work = np.empty(work_size(om.size, 2 * n + n_extra + 1, block_freqs))
+    whr, whi = wh.real.copy(), wh.imag.copy()
     converged = False
     steps = 0
     for it in range(max_iterations):
-        new, ok, cond, rank = _relocate(om, w, wh, beta, poles, n_extra, relaxed, work, block_freqs)
+        new, ok, cond, rank = _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
         conditions[it] = cond
         ranks[it] = rank
         steps = it + 1
@@ -245,7 +247,28 @@ def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - 
     nf = n + n_extra
     up, real = split_poles(poles)
     work = np.empty(work_size(om.size, nf + 1, block_freqs))
-    r = r_factor(om, w, wh, up, real, n_extra, False, np.zeros(n), work, block_freqs)
+    r = r_factor(om, w, wh.real.copy(), wh.imag.copy(), up, real, n_extra, False, np.zeros(n), work, block_freqs)
     col_norm = _column_norms(r[:, :nf], 0)
     x, _, _ = lstsq_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL)
     return x
+
+
+@numba.njit(cache=True, nogil=True)
+def residual_rms(om, w, h, poles, x, n_extra):  # pragma: no cover - compiled
+    """rms of the fit error ``e = f - h`` of the model with real basis
+    coefficients ``x`` (then ``d, e``): weighted, ``sqrt(sum w^2 |e|^2 /
+    sum w^2)``, and relative, ``sqrt(mean |e / h|^2)`` (``h = 0`` counted
+    as 1)."""
+    up, real = split_poles(poles)
+    fit_r = np.empty(om.size)
+    fit_i = np.empty(om.size)
+    model_values(om, up, real, x, n_extra, fit_r, fit_i)
+    sum_we = 0.0
+    sum_w = 0.0
+    sum_rel = 0.0
+    for k in range(om.size):
+        err = complex(fit_r[k], fit_i[k]) - h[k]
+        sum_we += (w[k] * abs(err)) ** 2
+        sum_w += w[k] ** 2
+        sum_rel += abs(err / (h[k] if h[k] != 0 else 1.0)) ** 2
+    return np.sqrt(sum_we / sum_w), np.sqrt(sum_rel / om.size)
