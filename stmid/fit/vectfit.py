@@ -40,6 +40,7 @@ stateful.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Literal
 
@@ -277,43 +278,23 @@ def starting_poles(
     return np.array(out, dtype=complex)
 
 
-def _same_roots(a: NDArray[np.complex128], b: NDArray[np.complex128], *, rtol: float) -> bool:
-    """True when the finite root sets ``a`` and ``b`` (equal sizes), each
-    sorted lexicographically, agree to ``|a - b| <= rtol |b|`` (what
-    ``np.allclose(a, b, rtol=rtol, atol=0)`` says for finite input, without
-    its generic checks)."""
-    b = np.sort_complex(b)
-    return bool((np.abs(np.sort_complex(a) - b) <= rtol * np.abs(b)).all())
-
-
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0."""
-    p = np.asarray(poles, complex)
-    near_real = np.abs(p.imag) <= 1e-7 * np.maximum(np.abs(p), 1e-300)
-    up, low = p[~near_real & (p.imag > 0)], p[~near_real & (p.imag < 0)]
-    if up.size == low.size and _same_roots(np.conj(low), up, rtol=1e-9):
-        # eigenvalues of a real matrix: pairs are already exact conjugates
-        real = p[near_real].real + 0j
-    else:
-        p = _conjugate_clean(p)
-        real, up = p[p.imag == 0], p[p.imag > 0]
-    up = up[np.argsort(np.abs(up), kind="stable")]
-    up = np.where(up.real > 0, -up.real + 1j * up.imag, up)
-    real = np.sort(-np.abs(real.real)) [::-1] + 0j
-    out = np.empty(2 * up.size + real.size, dtype=complex)
-    out[0 : 2 * up.size : 2] = up
-    out[1 : 2 * up.size : 2] = np.conj(up)
-    out[2 * up.size :] = real
-    return out
+    """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0
+    (sorted by ``|a|``), then the real poles (by ``|a|``); poles that are not
+    closed under conjugation are paired up first (:func:`_conjugate_clean`)."""
+    order_paired_poles = _compiled().order_paired_poles
+    p = np.ascontiguousarray(poles, dtype=complex)
+    out = order_paired_poles(p)
+    return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
 
 
-def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Complex residues from the real basis coefficients (ordered poles)."""
-    n2 = 2 * _n_pairs(poles)
-    res = np.asarray(x, dtype=complex).copy()
-    res[0:n2:2] = x[0:n2:2] + 1j * x[1:n2:2]
-    res[1:n2:2] = np.conj(res[0:n2:2])
-    return res
+@functools.cache
+def _compiled():
+    """:mod:`stmid.fit.vf_relocation`, imported on first use (it compiles or
+    loads numba code; ``import stmid`` stays free of numba)."""
+    from . import vf_relocation
+
+    return vf_relocation
 
 
 def vector_fit(
@@ -398,41 +379,25 @@ def vector_fit(
         )
     if poles0.ndim != 1 or poles0.size < 1:
         raise InputError(f"vector fitting needs at least one starting pole, got shape {poles0.shape}")
-    if not (np.all(np.isfinite(poles0)) and np.isfinite(delay_s)):
+    if not (np.isfinite(poles0).all() and np.isfinite(delay_s)):
         raise InputError("starting poles and delay_s must be finite")
+    fit_scaled = _compiled().fit_scaled
     w_ref = TWO_PI * float(f.max())
     om = TWO_PI * f / w_ref
     hd = hh * np.exp(1j * TWO_PI * f * delay_s) if delay_s else hh
     poles = _order_poles(poles0 / w_ref)
-
-    # The problem is homogeneous in w and in h: solve it for w and h scaled
-    # by powers of two (exact) so that max w = max |w h| ~ 1 -- no overflow or
-    # underflow in the column norms -- and scale c, d, e back at the end.
-    w = np.ldexp(w, -np.frexp(w.max())[1])
-    e_h = int(np.frexp(np.max(w * np.abs(hd)))[1])
-    hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
-    wh = w * hn
-    beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
-    from .vf_linalg import BLOCK_FREQS  # compiled (numba): imported on first use only
-    from .vf_relocation import fit_residues, relocate_poles, residual_rms
-
-    om, w, wh = (np.ascontiguousarray(a) for a in (om, w, wh))
     n_steps = max(int(max_iterations), 0)
     conditions = np.empty(n_steps)
     ranks = np.empty(n_steps, dtype=np.int64)
-    poles, it, converged = relocate_poles(
-        om, w, wh, beta, poles, n_extra, bool(relaxed), n_steps, float(tol), BLOCK_FREQS, conditions, ranks
+    poles, res, x, rms, rms_rel, it, converged, finite = fit_scaled(
+        om, np.ascontiguousarray(w), np.ascontiguousarray(hd), poles, n_extra, bool(relaxed), n_steps,
+        float(tol), conditions, ranks,
     )
-    x = fit_residues(om, w, wh, poles, n_extra, BLOCK_FREQS)
-    rms_n, rms_rel = residual_rms(om, w, np.ascontiguousarray(hn), poles, x, n_extra)
-    rms = float(np.ldexp(rms_n, e_h))
-    x = np.ldexp(x, e_h)
-    if not (np.all(np.isfinite(x)) and np.isfinite(rms)):
+    if not finite:
         raise InputError(
             f"vector fitting failed: the residues for {n} poles are not finite "
             "(the response or its weights overflow double precision)"
         )
-    res = _residue_coefficients(x[:n], poles)
     d = float(x[n]) if n_extra >= 1 else 0.0
     e = float(x[n + 1]) if n_extra == 2 else 0.0
     return VectorFitResult(
@@ -440,7 +405,7 @@ def vector_fit(
         residues=res * w_ref,
         d=d,
         e=e / w_ref,
-        rms=rms,
+        rms=float(rms),
         rms_rel=float(rms_rel),
         iterations=it,
         converged=converged,

@@ -19,6 +19,10 @@ response (SPEC §4, vector fitting):
   solution. At full rank the truncated-SVD solution is the least-squares
   solution, which is then computed from Givens rotations (Golub & Van Loan
   §5.2.5) of the nearly triangular system instead of from singular vectors.
+  :func:`solve_triangular_truncated` is the same solve for a square
+  triangular system whose condition number is not wanted: full rank is
+  then proven by ``||T||_F ||T^-1||_F`` (an upper bound of ``s_max / s_min``)
+  without any singular value.
 
 Both are compiled (:mod:`stmid.fit.vf_lapack` gives them LAPACK) so that a
 relocation step does not go back to the interpreter between its parts.
@@ -36,7 +40,7 @@ import numpy as np  # noqa: E402
 from .vf_kernel import fill_rows  # noqa: E402
 from .vf_lapack import geqrt, singular_values, svd  # noqa: E402
 
-__all__ = ["BLOCK_FREQS", "RANK_RTOL", "lstsq_truncated", "r_factor", "work_size"]
+__all__ = ["BLOCK_FREQS", "RANK_RTOL", "lstsq_truncated", "solve_triangular_truncated", "r_factor", "work_size"]
 
 #: Relative singular-value threshold of the numerical rank. Rounding in a
 #: Householder QR of a column-scaled matrix leaves null directions near
@@ -136,12 +140,20 @@ def _givens_solve(q, b):  # pragma: no cover - compiled
                 x, y = b[j], b[i]
                 b[j], b[i] = c * x + s * y, c * y - s * x
                 q[i, j] = 0.0
+    return _back_substitute(q, b)
+
+
+@numba.njit(cache=True, nogil=True)
+def _back_substitute(t, b):  # pragma: no cover - compiled
+    """``y`` with ``T y = b`` for the leading ``k x k`` upper triangle of ``t``
+    (``k`` = its number of columns)."""
+    k = t.shape[1]
     y = np.empty(k)
     for j in range(k - 1, -1, -1):
         acc = b[j]
         for col in range(j + 1, k):
-            acc -= q[j, col] * y[col]
-        y[j] = acc / q[j, j]
+            acc -= t[j, col] * y[col]
+        y[j] = acc / t[j, j]
     return y
 
 
@@ -214,3 +226,48 @@ def lstsq_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
     else:
         y, cond, rank = _truncated_svd_solve(a_scaled, b, rtol)
     return y / sc, cond, rank
+
+
+@numba.njit(cache=True, nogil=True)
+def solve_triangular_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
+    """:func:`lstsq_truncated` for a square upper-triangular ``a`` when only
+    the solution is wanted.
+
+    With ``T = a / scale``, ``s_max / s_min <= ||T||_F ||T^-1||_F``; when
+    that bound is below ``1 / rtol`` every singular value is above ``rtol
+    s_max``, so the truncated-SVD solution is the plain solution, got by back
+    substitution (``T^-1`` costs ``k^3 / 3`` flops, an SVD about ``20 k^3``).
+    Otherwise (or if ``a`` is not triangular) :func:`lstsq_truncated` decides.
+    """
+    k = a.shape[0]
+    if a.shape[1] != k:
+        return lstsq_truncated(a, b, scale, rtol)[0]
+    sc = np.empty(k)
+    for j in range(k):
+        sc[j] = scale[j] if scale[j] > 0 else 1.0
+    t = np.empty((k, k)).T
+    norm_t = 0.0
+    for j in range(k):
+        for i in range(k):
+            t[i, j] = a[i, j] / sc[j]
+            if i > j and t[i, j] != 0.0:
+                return lstsq_truncated(a, b, scale, rtol)[0]
+            norm_t += t[i, j] * t[i, j]
+    # T^-1 column by column (upper triangular), and its Frobenius norm
+    inv = np.zeros((k, k)).T
+    norm_inv = 0.0
+    for j in range(k):
+        if not (t[j, j] != 0.0 and np.isfinite(t[j, j])):
+            return lstsq_truncated(a, b, scale, rtol)[0]
+        inv[j, j] = 1.0 / t[j, j]
+        for i in range(j - 1, -1, -1):
+            acc = 0.0
+            for m in range(i + 1, j + 1):
+                acc += t[i, m] * inv[m, j]
+            inv[i, j] = -acc / t[i, i]
+        for i in range(j + 1):
+            norm_inv += inv[i, j] * inv[i, j]
+    bound = np.sqrt(norm_t) * np.sqrt(norm_inv)
+    if not bound * rtol < 1.0:  # also catches inf and NaN
+        return lstsq_truncated(a, b, scale, rtol)[0]
+    return _back_substitute(t, b) / sc

@@ -19,14 +19,16 @@ from ..cache import use_numba_cache
 
 use_numba_cache()  # before the first cached decoration
 
+import math  # noqa: E402
+
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .vf_kernel import model_values  # noqa: E402
 from .vf_lapack import eigenvalues  # noqa: E402
-from .vf_linalg import RANK_RTOL, lstsq_truncated, r_factor, work_size  # noqa: E402
+from .vf_linalg import BLOCK_FREQS, RANK_RTOL, lstsq_truncated, r_factor, solve_triangular_truncated, work_size  # noqa: E402
 
-__all__ = ["relocate_poles", "fit_residues", "residual_rms", "split_poles"]
+__all__ = ["fit_scaled", "order_paired_poles", "relocate_poles", "fit_residues", "residual_rms", "split_poles"]
 
 #: Below this magnitude the relaxed ``d~`` is fixed (Gustavsen 2006, TOLlow).
 D_TILDE_MIN = 1e-8
@@ -130,12 +132,13 @@ def _sigma_zeros(poles, ct, dt, wr, wi):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def _stable_ordered(wr, wi):  # pragma: no cover - compiled
-    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
-    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
-    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|`` (stable sort), then real
-    poles by ``|a|``. A pair with ``|Im| <= NEAR_REAL |a|`` becomes two real
-    poles."""
+def _stable_ordered(wr, wi, mag_floor):  # pragma: no cover - compiled
+    """Roots ``wr + j wi`` closed under conjugation (eigenvalues of a real
+    matrix, LAPACK ``dgeev``: pairs exact conjugates) as ordered stable
+    poles: unstable ones reflected (``Re -> -|Re|``), pairs ``a, conj a`` with
+    ``Im a > 0`` sorted by ``|a|`` (stable sort), then real poles by ``|a|``.
+    A pair with ``|Im| <= NEAR_REAL max(|a|, mag_floor)`` becomes two real
+    poles; of the other pairs only the upper root is read."""
     n = wr.size
     pair_mag = np.empty(n)
     pair_idx = np.empty(n, np.int64)
@@ -144,7 +147,7 @@ def _stable_ordered(wr, wi):  # pragma: no cover - compiled
     n_real = 0
     for i in range(n):
         mag = np.hypot(wr[i], wi[i])
-        if abs(wi[i]) <= NEAR_REAL * mag:
+        if abs(wi[i]) <= NEAR_REAL * max(mag, mag_floor):
             # insertion into the sorted real magnitudes
             v = abs(wr[i])
             k = n_real
@@ -204,7 +207,7 @@ def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
     wi = np.empty(n)
     if not _sigma_zeros(poles, ct, dt, wr, wi):
         return poles, False, cond, rank
-    return _stable_ordered(wr, wi), True, cond, rank
+    return _stable_ordered(wr, wi, 0.0), True, cond, rank
 
 
 @numba.njit(cache=True, nogil=True)
@@ -241,16 +244,15 @@ def relocate_poles(
 def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - compiled
     """Residues (real basis coefficients), then ``d`` and ``e``, for fixed
     poles: the triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``,
-    solved by :func:`lstsq_truncated` (columns scaled by the full system's
-    column norms)."""
+    solved by :func:`solve_triangular_truncated` (columns scaled by the full
+    system's column norms)."""
     n = poles.size
     nf = n + n_extra
     up, real = split_poles(poles)
     work = np.empty(work_size(om.size, nf + 1, block_freqs))
     r = r_factor(om, w, wh.real.copy(), wh.imag.copy(), up, real, n_extra, False, np.zeros(n), work, block_freqs)
     col_norm = _column_norms(r[:, :nf], 0)
-    x, _, _ = lstsq_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL)
-    return x
+    return solve_triangular_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -272,3 +274,114 @@ def residual_rms(om, w, h, poles, x, n_extra):  # pragma: no cover - compiled
         sum_w += w[k] ** 2
         sum_rel += abs(err / (h[k] if h[k] != 0 else 1.0)) ** 2
     return np.sqrt(sum_we / sum_w), np.sqrt(sum_rel / om.size)
+
+
+@numba.njit(cache=True, nogil=True)
+def _lexicographic_sort(z):  # pragma: no cover - compiled
+    """``z`` sorted by real part, then imaginary part (as ``np.sort_complex``)."""
+    out = z.copy()
+    for i in range(1, out.size):
+        v = out[i]
+        k = i
+        while k > 0 and (out[k - 1].real > v.real or (out[k - 1].real == v.real and out[k - 1].imag > v.imag)):
+            out[k] = out[k - 1]
+            k -= 1
+        out[k] = v
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def order_paired_poles(p):  # pragma: no cover - compiled
+    """Starting poles in the order of :func:`_stable_ordered` when they are
+    closed under conjugation -- the lexicographically sorted upper roots and
+    conjugated lower roots (``|Im| > NEAR_REAL |a|``) agree to ``1e-9``
+    relative; otherwise an empty array (the caller pairs them up itself)."""
+    n = p.size
+    up = np.empty(n, np.complex128)
+    low = np.empty(n, np.complex128)
+    n_up = 0
+    n_low = 0
+    for z in p:
+        if abs(z.imag) <= NEAR_REAL * max(abs(z), 1e-300):
+            continue
+        if z.imag > 0:
+            up[n_up] = z
+            n_up += 1
+        else:
+            low[n_low] = np.conj(z)
+            n_low += 1
+    if n_up != n_low:
+        return np.empty(0, np.complex128)
+    a = _lexicographic_sort(low[:n_low])
+    b = _lexicographic_sort(up[:n_up])
+    for i in range(n_up):
+        if not abs(a[i] - b[i]) <= 1e-9 * abs(b[i]):
+            return np.empty(0, np.complex128)
+    return _stable_ordered(p.real.copy(), p.imag.copy(), 1e-300)
+
+
+@numba.njit(cache=True, nogil=True)
+def _power_of_two_exponent(x):  # pragma: no cover - compiled
+    """``e`` with ``x = m 2^e``, ``0.5 <= m < 1`` (``np.frexp``); 0 for 0."""
+    return math.frexp(x)[1]
+
+
+@numba.njit(cache=True, nogil=True)
+def _complex_residues(x, poles):  # pragma: no cover - compiled
+    """Complex residues from the real basis coefficients (ordered poles):
+    ``x_1 + j x_2`` and its conjugate for a pair, ``x`` for a real pole."""
+    out = np.empty(poles.size, np.complex128)
+    j = 0
+    while j < poles.size:
+        if poles[j].imag > 0:
+            out[j] = complex(x[j], x[j + 1])
+            out[j + 1] = complex(x[j], -x[j + 1])
+            j += 2
+        else:
+            out[j] = x[j]
+            j += 1
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks):  # pragma: no cover - compiled
+    """The whole vector fit on scaled frequencies ``om = omega / omega_ref``
+    for ordered starting ``poles``, weights ``w`` and delay-free data ``hd``.
+
+    The problem is homogeneous in ``w`` and in ``h``: it is solved for ``w``
+    and ``h`` scaled by powers of two (exact) so that ``max w = max |w h| ~
+    1`` -- no overflow or underflow in the column norms -- and ``c, d, e``
+    are scaled back at the end. Then :func:`relocate_poles` (``conditions``,
+    ``ranks`` filled), :func:`fit_residues`, :func:`residual_rms`.
+
+    Returns ``(poles, complex residues, x, rms, rms_rel, steps, converged,
+    finite)`` with ``x`` the real coefficients (basis, then ``d, e``), ``rms``
+    in units of ``hd`` and ``finite`` False when ``x`` or ``rms`` overflowed.
+    """
+    block_freqs = BLOCK_FREQS
+    n_s = om.size
+    e_w = _power_of_two_exponent(np.max(w))
+    ws = np.empty(n_s)
+    for k in range(n_s):
+        ws[k] = math.ldexp(w[k], -e_w)
+    big = 0.0
+    for k in range(n_s):
+        big = max(big, ws[k] * abs(hd[k]))
+    e_h = _power_of_two_exponent(big)
+    hn = np.empty(n_s, np.complex128)
+    wh = np.empty(n_s, np.complex128)
+    for k in range(n_s):
+        hn[k] = complex(math.ldexp(hd[k].real, -e_h), math.ldexp(hd[k].imag, -e_h))
+        wh[k] = ws[k] * hn[k]
+    beta = np.linalg.norm(wh) / n_s  # weight of the relaxation row
+    poles, steps, converged = relocate_poles(
+        om, ws, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks
+    )
+    x = fit_residues(om, ws, wh, poles, n_extra, block_freqs)
+    rms_n, rms_rel = residual_rms(om, ws, hn, poles, x, n_extra)
+    rms = math.ldexp(rms_n, e_h)
+    finite = np.isfinite(rms)
+    for j in range(x.size):
+        x[j] = math.ldexp(x[j], e_h)
+        finite &= np.isfinite(x[j])
+    return poles, _complex_residues(x, poles), x, rms, rms_rel, steps, converged, finite
