@@ -41,7 +41,7 @@ stateful.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -109,9 +109,25 @@ class VectorFitResult:
     iterations: int
     converged: bool
     delay_s: float = 0.0
-    condition_numbers: tuple[float, ...] = ()
     ranks: tuple[int, ...] = ()
     full_rank: int = 0
+    #: Per iteration the condition number, or NaN with the small system's
+    #: triangle beside it in ``_triangles`` (its ``s_max / s_min`` is the
+    #: condition number, computed on first access of ``condition_numbers``).
+    _conditions: tuple[float, ...] = field(default=(), repr=False)
+    _triangles: tuple[NDArray[np.float64] | None, ...] = field(default=(), repr=False, compare=False)
+
+    @functools.cached_property
+    def condition_numbers(self) -> tuple[float, ...]:
+        """Per relocation iteration, ``s_max / s_min`` of the column-scaled small
+        system (see the class docstring)."""
+        out = []
+        for cond, tri in zip(self._conditions, self._triangles):
+            if tri is not None:
+                sv = np.linalg.svd(tri, compute_uv=False)
+                cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else np.inf
+            out.append(cond)
+        return tuple(out)
 
     @property
     def rank_deficient(self) -> bool:
@@ -389,9 +405,10 @@ def vector_fit(
     n_steps = max(int(max_iterations), 0)
     conditions = np.empty(n_steps)
     ranks = np.empty(n_steps, dtype=np.int64)
+    triangles = np.empty((n_steps, n + 1, n + 1))
     poles, res, x, rms, rms_rel, it, converged, finite = fit_scaled(
         om, np.ascontiguousarray(w), np.ascontiguousarray(hd), poles, n_extra, bool(relaxed), n_steps,
-        float(tol), conditions, ranks,
+        float(tol), conditions, ranks, triangles,
     )
     if not finite:
         raise InputError(
@@ -410,7 +427,10 @@ def vector_fit(
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
-        condition_numbers=tuple(conditions[:it].tolist()),
         ranks=tuple(ranks[:it].tolist()),
         full_rank=n + 1 if relaxed else n,
+        _conditions=tuple(conditions[:it].tolist()),
+        _triangles=tuple(
+            triangles[i, :k, :k] if np.isnan(c) else None for i, (c, k) in enumerate(zip(conditions[:it], ranks[:it]))
+        ),
     )

@@ -19,9 +19,8 @@ response (SPEC §4, vector fitting):
   solution. At full rank the truncated-SVD solution is the least-squares
   solution, which is then computed from Givens rotations (Golub & Van Loan
   §5.2.5) of the nearly triangular system instead of from singular vectors.
-  :func:`solve_triangular_truncated` is the same solve for a square
-  triangular system whose condition number is not wanted: full rank is
-  then proven by ``||T||_F ||T^-1||_F`` (an upper bound of ``s_max / s_min``)
+  When the caller can do without the condition number now, full rank is
+  proven by ``||T||_F ||T^-1||_F`` (an upper bound of ``s_max / s_min``)
   without any singular value.
 
 Both are compiled (:mod:`stmid.fit.vf_lapack` gives them LAPACK) so that a
@@ -40,7 +39,7 @@ import numpy as np  # noqa: E402
 from .vf_kernel import fill_rows  # noqa: E402
 from .vf_lapack import geqrt, singular_values, svd  # noqa: E402
 
-__all__ = ["BLOCK_FREQS", "RANK_RTOL", "lstsq_truncated", "solve_triangular_truncated", "r_factor", "work_size"]
+__all__ = ["BLOCK_FREQS", "RANK_RTOL", "condition_bound", "lstsq_truncated", "r_factor", "work_size"]
 
 #: Relative singular-value threshold of the numerical rank. Rounding in a
 #: Householder QR of a column-scaled matrix leaves null directions near
@@ -122,12 +121,11 @@ def _column_major_copy(a):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def _givens_solve(q, b):  # pragma: no cover - compiled
-    """Least-squares solution of ``q y = b`` for a column-major ``q`` (m x k,
-    m >= k) of full column rank: Givens rotations zero the entries below the
-    diagonal (only the non-zero ones: one pass over each extra row of a
-    triangle plus a few rows), then back substitution. ``q`` and ``b`` are
-    overwritten."""
+def _givens_triangularize(q, b):  # pragma: no cover - compiled
+    """Givens rotations (Golub & Van Loan §5.2.5) that zero the entries of
+    the column-major ``q`` (m x k, m >= k) below the diagonal -- only the
+    non-zero ones: one pass over each extra row of a triangle plus a few rows
+    -- applied to ``b`` as well; both overwritten."""
     m, k = q.shape
     for j in range(k):
         for i in range(j + 1, m):
@@ -140,7 +138,6 @@ def _givens_solve(q, b):  # pragma: no cover - compiled
                 x, y = b[j], b[i]
                 b[j], b[i] = c * x + s * y, c * y - s * x
                 q[i, j] = 0.0
-    return _back_substitute(q, b)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -155,6 +152,33 @@ def _back_substitute(t, b):  # pragma: no cover - compiled
             acc -= t[j, col] * y[col]
         y[j] = acc / t[j, j]
     return y
+
+
+@numba.njit(cache=True, nogil=True)
+def condition_bound(t):  # pragma: no cover - compiled
+    """``||T||_F ||T^-1||_F`` for the upper triangle ``T`` of the square
+    ``t``: an upper bound of ``s_max / s_min`` (``inf`` when a diagonal entry
+    is zero or not finite). ``T^-1`` costs ``k^3 / 3`` flops, an SVD about
+    ``20 k^3``."""
+    k = t.shape[0]
+    norm_t = 0.0
+    for j in range(k):
+        for i in range(j + 1):
+            norm_t += t[i, j] * t[i, j]
+    inv = np.zeros((k, k)).T
+    norm_inv = 0.0
+    for j in range(k):
+        if not (t[j, j] != 0.0 and np.isfinite(t[j, j])):
+            return np.inf
+        inv[j, j] = 1.0 / t[j, j]
+        for i in range(j - 1, -1, -1):
+            acc = 0.0
+            for m in range(i + 1, j + 1):
+                acc += t[i, m] * inv[m, j]
+            inv[i, j] = -acc / t[i, i]
+        for i in range(j + 1):
+            norm_inv += inv[i, j] * inv[i, j]
+    return np.sqrt(norm_t) * np.sqrt(norm_inv)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -185,9 +209,16 @@ def _truncated_svd_solve(a_scaled, b, rtol):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def lstsq_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
+def _no_triangle():  # pragma: no cover - compiled
+    """The empty column-major matrix :func:`lstsq_truncated` returns when it
+    computed the condition number itself."""
+    return np.empty((0, 0)).T
+
+
+@numba.njit(cache=True, nogil=True)
+def lstsq_truncated(a, b, scale, rtol, prove_rank):  # pragma: no cover - compiled
     """``argmin |a x - b|`` by truncated SVD of ``a / scale`` (columns divided);
-    returns ``(x, condition, rank)``.
+    returns ``(x, condition, rank, triangle)``.
 
     ``a`` (m x k) is a block of the triangular factor of a larger matrix,
     ``scale`` that matrix's column norms: the rank is then judged against the
@@ -197,6 +228,14 @@ def lstsq_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
     number of singular values above ``rtol * s_max``. Never raises on rank
     deficiency; non-finite input gives ``x = NaN``, rank 0; a zero matrix
     ``x = 0``, rank 0. ``a``, ``b`` and ``scale`` are not modified.
+
+    With ``prove_rank`` (and ``m >= k``) the scaled system is first reduced
+    to a triangle ``T`` by Givens rotations; when :func:`condition_bound`
+    ``(T) < 1 / rtol`` every singular value is above ``rtol s_max``, the
+    truncated-SVD solution is the plain one (back substitution), and no
+    singular value is computed: the condition number is then returned as
+    NaN with ``T`` (k x k, whose ``s_max / s_min`` it is) for the caller to
+    evaluate if it wants it. Otherwise ``triangle`` is empty.
     """
     m, k = a.shape
     sc = np.empty(k)
@@ -209,65 +248,28 @@ def lstsq_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
             a_scaled[i, j] = a[i, j] / sc[j]
             finite &= np.isfinite(a_scaled[i, j])
     if not finite:
-        return np.full(k, np.nan), np.inf, 0
+        return np.full(k, np.nan), np.inf, 0, _no_triangle()
+    if prove_rank and m >= k:
+        q = _column_major_copy(a_scaled)
+        rhs = b.copy()
+        _givens_triangularize(q, rhs)
+        if condition_bound(q[:k, :k]) * rtol < 1.0:
+            return _back_substitute(q, rhs) / sc, np.nan, k, _column_major_copy(q[:k, :k])
     p = min(m, k)
     sv = np.empty(p)
     if p == 0 or singular_values(_column_major_copy(a_scaled), sv) != 0:
-        return np.full(k, np.nan), np.inf, 0
+        return np.full(k, np.nan), np.inf, 0, _no_triangle()
     if not sv[0] > 0:
-        return np.zeros(k), np.inf, 0
+        return np.zeros(k), np.inf, 0, _no_triangle()
     rank = 0
     for i in range(p):
         if sv[i] > rtol * sv[0]:
             rank += 1
     if rank == k:
         cond = sv[0] / sv[p - 1]
-        y = _givens_solve(a_scaled, b.copy())
+        rhs = b.copy()
+        _givens_triangularize(a_scaled, rhs)
+        y = _back_substitute(a_scaled, rhs)
     else:
         y, cond, rank = _truncated_svd_solve(a_scaled, b, rtol)
-    return y / sc, cond, rank
-
-
-@numba.njit(cache=True, nogil=True)
-def solve_triangular_truncated(a, b, scale, rtol):  # pragma: no cover - compiled
-    """:func:`lstsq_truncated` for a square upper-triangular ``a`` when only
-    the solution is wanted.
-
-    With ``T = a / scale``, ``s_max / s_min <= ||T||_F ||T^-1||_F``; when
-    that bound is below ``1 / rtol`` every singular value is above ``rtol
-    s_max``, so the truncated-SVD solution is the plain solution, got by back
-    substitution (``T^-1`` costs ``k^3 / 3`` flops, an SVD about ``20 k^3``).
-    Otherwise (or if ``a`` is not triangular) :func:`lstsq_truncated` decides.
-    """
-    k = a.shape[0]
-    if a.shape[1] != k:
-        return lstsq_truncated(a, b, scale, rtol)[0]
-    sc = np.empty(k)
-    for j in range(k):
-        sc[j] = scale[j] if scale[j] > 0 else 1.0
-    t = np.empty((k, k)).T
-    norm_t = 0.0
-    for j in range(k):
-        for i in range(k):
-            t[i, j] = a[i, j] / sc[j]
-            if i > j and t[i, j] != 0.0:
-                return lstsq_truncated(a, b, scale, rtol)[0]
-            norm_t += t[i, j] * t[i, j]
-    # T^-1 column by column (upper triangular), and its Frobenius norm
-    inv = np.zeros((k, k)).T
-    norm_inv = 0.0
-    for j in range(k):
-        if not (t[j, j] != 0.0 and np.isfinite(t[j, j])):
-            return lstsq_truncated(a, b, scale, rtol)[0]
-        inv[j, j] = 1.0 / t[j, j]
-        for i in range(j - 1, -1, -1):
-            acc = 0.0
-            for m in range(i + 1, j + 1):
-                acc += t[i, m] * inv[m, j]
-            inv[i, j] = -acc / t[i, i]
-        for i in range(j + 1):
-            norm_inv += inv[i, j] * inv[i, j]
-    bound = np.sqrt(norm_t) * np.sqrt(norm_inv)
-    if not bound * rtol < 1.0:  # also catches inf and NaN
-        return lstsq_truncated(a, b, scale, rtol)[0]
-    return _back_substitute(t, b) / sc
+    return y / sc, cond, rank, _no_triangle()

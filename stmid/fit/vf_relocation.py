@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 
 from .vf_kernel import model_values  # noqa: E402
 from .vf_lapack import eigenvalues  # noqa: E402
-from .vf_linalg import BLOCK_FREQS, RANK_RTOL, lstsq_truncated, r_factor, solve_triangular_truncated, work_size  # noqa: E402
+from .vf_linalg import BLOCK_FREQS, RANK_RTOL, lstsq_truncated, r_factor, work_size  # noqa: E402
 
 __all__ = ["fit_scaled", "order_paired_poles", "relocate_poles", "fit_residues", "residual_rms", "split_poles"]
 
@@ -64,7 +64,8 @@ def _column_norms(r, j0):  # pragma: no cover - compiled
 def _scaling_function(r, nf, n, n_s, re_phi, beta, relaxed):  # pragma: no cover - compiled
     """Coefficients ``c~`` and ``d~`` of sigma from the trailing block ``R22``
     of the relocation's triangular factor ``r``, with the condition number
-    and rank of the small system solved (:func:`lstsq_truncated`).
+    and rank of the small system solved and its triangle when the condition
+    number was left for later (:func:`lstsq_truncated` with ``prove_rank``).
 
     Relaxed: ``[R22; beta row] x = [0; beta N]``, the row being
     ``Re sum_k sigma(s_k) = N`` (Gustavsen 2006) weighted by ``beta``; when
@@ -83,14 +84,14 @@ def _scaling_function(r, nf, n, n_s, re_phi, beta, relaxed):  # pragma: no cover
         a[n + 1, n] = beta * n_s
         b = np.zeros(n + 2)
         b[n + 1] = beta * n_s
-        x, cond, rank = lstsq_truncated(a, b, col_norm, RANK_RTOL)
+        x, cond, rank, tri = lstsq_truncated(a, b, col_norm, RANK_RTOL, True)
         dt = x[n]
         if abs(dt) < D_TILDE_MIN:
             dt = np.copysign(D_TILDE_MIN, dt) if dt != 0 else D_TILDE_MIN
-            x, cond, rank = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n], RANK_RTOL)
-        return x[:n].copy(), dt, cond, rank
-    x, cond, rank = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n], RANK_RTOL)
-    return x, 1.0, cond, rank
+            x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n], RANK_RTOL, True)
+        return x[:n].copy(), dt, cond, rank, tri
+    x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n], RANK_RTOL, True)
+    return x, 1.0, cond, rank, tri
 
 
 @numba.njit(cache=True, nogil=True)
@@ -177,58 +178,65 @@ def _stable_ordered(wr, wi, mag_floor):  # pragma: no cover - compiled
 
 @numba.njit(cache=True, nogil=True)
 def _pole_change(old, new):  # pragma: no cover - compiled
-    """Largest relative distance from each new pole to the nearest old one."""
+    """Largest relative distance from each new pole to the nearest old one
+    (nearest by squared distance, one square root per pole)."""
     worst = 0.0
     for p in new:
-        dist = np.inf
+        dist2 = np.inf
         for q in old:
-            dist = min(dist, abs(p - q))
-        worst = max(worst, dist / max(abs(p), 1e-12))
+            d = p - q
+            dist2 = min(dist2, d.real * d.real + d.imag * d.imag)
+        worst = max(worst, np.sqrt(dist2) / max(abs(p), 1e-12))
     return worst
 
 
 @numba.njit(cache=True, nogil=True)
 def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
-    """One relocation step: ``(new poles, condition, rank)``; the new poles
-    are ``None``-like (the old ones, flag False) when the step is degenerate
-    (rank 0, non-finite scaling function or eigenvalues)."""
+    """One relocation step: ``(new poles, ok, condition, rank, triangle)``
+    (:func:`_scaling_function`); the old poles and ``ok = False`` when the
+    step is degenerate (rank 0, non-finite scaling function or eigenvalues)."""
     n = poles.size
     nf = n + n_extra
     up, real = split_poles(poles)
     re_phi = np.zeros(n)
     r = r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs)
-    ct, dt, cond, rank = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
+    ct, dt, cond, rank, tri = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
     if rank == 0 or not np.isfinite(dt):
-        return poles, False, cond, rank
+        return poles, False, cond, rank, tri
     for c in ct:
         if not np.isfinite(c):
-            return poles, False, cond, rank
+            return poles, False, cond, rank, tri
     wr = np.empty(n)
     wi = np.empty(n)
     if not _sigma_zeros(poles, ct, dt, wr, wi):
-        return poles, False, cond, rank
-    return _stable_ordered(wr, wi, 0.0), True, cond, rank
+        return poles, False, cond, rank, tri
+    return _stable_ordered(wr, wi, 0.0), True, cond, rank, tri
 
 
 @numba.njit(cache=True, nogil=True)
 def relocate_poles(
-    om, w, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks
+    om, w, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks, triangles
 ):  # pragma: no cover - compiled
     """Relocate the ordered ``poles`` until ``max |a_new - a_old| / |a_new| <
     tol`` or ``max_iterations`` steps, stopping early (old poles kept) at a
     degenerate step. ``w`` are the weights, ``wh = w h``, ``beta`` the weight
     of the relaxation row. Each step's condition number and rank go into
-    ``conditions`` and ``ranks`` (length >= ``max_iterations``). Returns
-    ``(poles, steps done, converged)``."""
+    ``conditions`` and ``ranks`` (length >= ``max_iterations``); where the
+    condition number was left for later (NaN), the small system's triangle
+    ``T`` (k x k) goes into ``triangles[step, :k, :k]`` (its ``s_max /
+    s_min`` is the condition number). Returns ``(poles, steps done,
+    converged)``."""
     n = poles.size
     work = np.empty(work_size(om.size, 2 * n + n_extra + 1, block_freqs))
     whr, whi = wh.real.copy(), wh.imag.copy()
     converged = False
     steps = 0
     for it in range(max_iterations):
-        new, ok, cond, rank = _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
+        new, ok, cond, rank, tri = _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
         conditions[it] = cond
         ranks[it] = rank
+        k = tri.shape[0]
+        triangles[it, :k, :k] = tri
         steps = it + 1
         if not ok:
             break
@@ -244,15 +252,15 @@ def relocate_poles(
 def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - compiled
     """Residues (real basis coefficients), then ``d`` and ``e``, for fixed
     poles: the triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``,
-    solved by :func:`solve_triangular_truncated` (columns scaled by the full
-    system's column norms)."""
+    solved by :func:`lstsq_truncated` (columns scaled by the full system's
+    column norms; no condition number)."""
     n = poles.size
     nf = n + n_extra
     up, real = split_poles(poles)
     work = np.empty(work_size(om.size, nf + 1, block_freqs))
     r = r_factor(om, w, wh.real.copy(), wh.imag.copy(), up, real, n_extra, False, np.zeros(n), work, block_freqs)
     col_norm = _column_norms(r[:, :nf], 0)
-    return solve_triangular_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL)
+    return lstsq_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL, True)[0]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -344,7 +352,7 @@ def _complex_residues(x, poles):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True)
-def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks):  # pragma: no cover - compiled
+def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks, triangles):  # pragma: no cover - compiled
     """The whole vector fit on scaled frequencies ``om = omega / omega_ref``
     for ordered starting ``poles``, weights ``w`` and delay-free data ``hd``.
 
@@ -352,7 +360,7 @@ def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditio
     and ``h`` scaled by powers of two (exact) so that ``max w = max |w h| ~
     1`` -- no overflow or underflow in the column norms -- and ``c, d, e``
     are scaled back at the end. Then :func:`relocate_poles` (``conditions``,
-    ``ranks`` filled), :func:`fit_residues`, :func:`residual_rms`.
+    ``ranks``, ``triangles`` filled), :func:`fit_residues`, :func:`residual_rms`.
 
     Returns ``(poles, complex residues, x, rms, rms_rel, steps, converged,
     finite)`` with ``x`` the real coefficients (basis, then ``d, e``), ``rms``
@@ -375,7 +383,7 @@ def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditio
         wh[k] = ws[k] * hn[k]
     beta = np.linalg.norm(wh) / n_s  # weight of the relaxation row
     poles, steps, converged = relocate_poles(
-        om, ws, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks
+        om, ws, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks, triangles
     )
     x = fit_residues(om, ws, wh, poles, n_extra, block_freqs)
     rms_n, rms_rel = residual_rms(om, ws, hn, poles, x, n_extra)
