@@ -11,11 +11,14 @@ platformdirs' ``user_cache_dir`` does: ``$XDG_CACHE_HOME/stmid`` or
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import os
 import sys
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-__all__ = ["user_cache_dir", "use_numba_cache"]
+__all__ = ["user_cache_dir", "use_numba_cache", "numba_cache_keyed_by"]
 
 
 def user_cache_dir() -> Path:
@@ -44,3 +47,31 @@ def use_numba_cache() -> str:
     if numba_config is not None and not getattr(numba_config, "CACHE_DIR", ""):
         numba_config.CACHE_DIR = chosen
     return chosen
+
+
+
+@contextlib.contextmanager
+def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
+    """While the block runs, cached numba functions decorated in it keep their
+    compiled code under ``use_numba_cache()/src-<digest>``, the digest being
+    that of the contents of ``sources``; yields that directory.
+
+    numba invalidates a cached function when *its own* source file changes,
+    not when a compiled function it calls (and inlines) from another file
+    does. Importing a group of modules that call each other in this block
+    keys all their caches by all their sources, so an edit anywhere in the
+    group recompiles the group instead of running stale code.
+    """
+    import numba.core.config as numba_config
+
+    base = use_numba_cache()
+    digest = hashlib.sha1()
+    for path in sources:
+        digest.update(Path(path).read_bytes())
+    keyed = os.path.join(getattr(numba_config, "CACHE_DIR", "") or base, f"src-{digest.hexdigest()[:16]}")
+    previous = numba_config.CACHE_DIR
+    numba_config.CACHE_DIR = keyed
+    try:
+        yield keyed
+    finally:
+        numba_config.CACHE_DIR = previous

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
@@ -304,12 +305,21 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
 
 
+#: The compiled modules of vector fitting; they call (and inline) each other.
+_COMPILED_SOURCES = ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py")
+
+
 @functools.cache
 def _compiled():
     """:mod:`stmid.fit.vf_relocation`, imported on first use (it compiles or
-    loads numba code; ``import stmid`` stays free of numba)."""
-    from . import vf_relocation
+    loads numba code; ``import stmid`` stays free of numba), with the numba
+    cache of all compiled vector-fitting modules keyed by all their sources
+    (:func:`stmid.cache.numba_cache_keyed_by`)."""
+    from ..cache import numba_cache_keyed_by
 
+    here = Path(__file__).parent
+    with numba_cache_keyed_by(here / name for name in _COMPILED_SOURCES):
+        from . import vf_relocation
     return vf_relocation
 
 

@@ -19,7 +19,7 @@ import numba  # noqa: E402
 __all__ = ["fill_rows", "model_values"]
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _pair_columns(o, ar, ai):  # pragma: no cover - compiled
     """``g1 + g2`` and ``j (g1 - g2)`` at ``s = j o`` for the pair with
     ``-Re a = ar``, ``Im a = ai`` (``g1 = 1/(s-a)``, ``g2 = 1/(s-conj a)``),
@@ -33,14 +33,22 @@ def _pair_columns(o, ar, ai):  # pragma: no cover - compiled
     return g1r + g2r, g1i + g2i, g2i - g1i, g1r - g2r
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _real_column(o, ar):  # pragma: no cover - compiled
     """``1/(j o - a)`` for the real pole ``a = -ar``, as real and imaginary parts."""
     d = 1.0 / (ar * ar + o * o)
     return ar * d, -o * d
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+#: One compiled signature (contiguous 1-D arrays; flags and offsets at run
+#: time), so that callers' constant arguments do not each compile a copy.
+_FILL_ROWS_SIGNATURE = (
+    "void(float64[::1], float64[::1], float64[::1], float64[::1], complex128[::1], float64[::1], int64,"
+    " boolean, int64, int64, float64[::1], int64, int64, float64[::1], float64[::1])"
+)
+
+
+@numba.njit(_FILL_ROWS_SIGNATURE, cache=True, nogil=True, error_model="numpy")
 def fill_rows(om, w, whr, whi, up, real, n_extra, sigma, k0, k1, buf, ld, top, re_phi, tmp):  # pragma: no cover - compiled
     """Rows of frequencies ``k0 .. k1-1`` (``2 (k1-k0)`` rows: real parts,
     then imaginary parts) into the column-major matrix held by the 1-D

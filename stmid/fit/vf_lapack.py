@@ -52,7 +52,7 @@ _N = ord("N")
 _S = ord("S")
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _lead(a):  # pragma: no cover - compiled
     """Leading dimension of a column-major 2-D array or view (its column
     stride in elements); -1 if the rows are not contiguous."""
@@ -61,14 +61,14 @@ def _lead(a):  # pragma: no cover - compiled
     return max(1, a.strides[1] // a.itemsize) if a.shape[1] > 1 else max(1, a.shape[0])
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _ints(v0, v1, v2, v3):  # pragma: no cover - compiled
     out = np.empty(5, np.intc)
     out[0], out[1], out[2], out[3], out[4] = v0, v1, v2, v3, 0
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def geqrt(a, nb, t, work):  # pragma: no cover - compiled
     """In-place blocked Householder QR of the column-major ``a`` (m x n,
     m >= n): ``R`` in the upper triangle, the reflectors below (LAPACK
@@ -87,7 +87,7 @@ def geqrt(a, nb, t, work):  # pragma: no cover - compiled
     return ints[4]
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _gesdd(jobz, a, s, u, vt):  # pragma: no cover - compiled
     """``dgesdd`` with a workspace query; ``a`` (column-major) is destroyed."""
     m, n = a.shape
@@ -119,7 +119,7 @@ def _gesdd(jobz, a, s, u, vt):  # pragma: no cover - compiled
     return ints[4]
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def singular_values(a, s):  # pragma: no cover - compiled
     """Singular values of the column-major ``a`` into ``s`` (descending,
     ``min(m, n)`` of them); ``a`` is destroyed. Returns ``info``."""
@@ -127,7 +127,7 @@ def singular_values(a, s):  # pragma: no cover - compiled
     return _gesdd(_N, a, s, dummy, dummy)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def svd(a, s, u, vt):  # pragma: no cover - compiled
     """Thin SVD ``a = u diag(s) vt`` (``jobz = 'S'``) of the column-major
     ``a`` (m x n, k = min(m, n)): ``u`` m x k and ``vt`` k x n column-major;
@@ -135,7 +135,7 @@ def svd(a, s, u, vt):  # pragma: no cover - compiled
     return _gesdd(_S, a, s, u, vt)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def eigenvalues(h, wr, wi):  # pragma: no cover - compiled
     """Eigenvalues ``wr + j wi`` of the real column-major ``h`` (n x n; no
     eigenvectors; complex pairs consecutive, positive imaginary part first,

@@ -57,7 +57,7 @@ BLOCK_FREQS = 1024
 _DGEQRT_NB = 8
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def work_size(n_freqs, n_cols, block_freqs):  # pragma: no cover - compiled
     """Doubles of workspace :func:`r_factor` needs for this problem size."""
     block = max(block_freqs, n_cols)
@@ -65,7 +65,13 @@ def work_size(n_freqs, n_cols, block_freqs):  # pragma: no cover - compiled
     return rows * n_cols
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(
+    "float64[::1, :](float64[::1], float64[::1], float64[::1], float64[::1], complex128[::1], float64[::1], int64,"
+    " boolean, float64[::1], float64[::1], int64)",
+    cache=True,
+    nogil=True,
+    error_model="numpy",
+)  # one signature: constant flags at the call sites do not each compile a copy
 def r_factor(om, w, whr, whi, up, real, n_extra, sigma, re_phi, work, block_freqs):  # pragma: no cover - compiled
     """Upper-triangular ``R`` (``n_cols x n_cols``, column-major) of the
     ``2 N x n_cols`` matrix of :func:`~stmid.fit.vf_kernel.fill_rows` (same
@@ -110,7 +116,7 @@ def r_factor(om, w, whr, whi, up, real, n_extra, sigma, re_phi, work, block_freq
     return r
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _column_major_copy(a):  # pragma: no cover - compiled
     """A column-major copy of the 2-D ``a`` (LAPACK overwrites its input)."""
     out = np.empty((a.shape[1], a.shape[0])).T
@@ -120,7 +126,7 @@ def _column_major_copy(a):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _givens_triangularize(q, b):  # pragma: no cover - compiled
     """Givens rotations (Golub & Van Loan §5.2.5) that zero the entries of
     the column-major ``q`` (m x k, m >= k) below the diagonal -- only the
@@ -140,7 +146,7 @@ def _givens_triangularize(q, b):  # pragma: no cover - compiled
                 q[i, j] = 0.0
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _back_substitute(t, b):  # pragma: no cover - compiled
     """``y`` with ``T y = b`` for the leading ``k x k`` upper triangle of ``t``
     (``k`` = its number of columns)."""
@@ -154,7 +160,7 @@ def _back_substitute(t, b):  # pragma: no cover - compiled
     return y
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def condition_bound(t):  # pragma: no cover - compiled
     """``||T||_F ||T^-1||_F`` for the upper triangle ``T`` of the square
     ``t``: an upper bound of ``s_max / s_min`` (``inf`` when a diagonal entry
@@ -181,7 +187,7 @@ def condition_bound(t):  # pragma: no cover - compiled
     return np.sqrt(norm_t) * np.sqrt(norm_inv)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _truncated_svd_solve(a_scaled, b, rtol):  # pragma: no cover - compiled
     """``y = V_r S_r^-1 U_r^T b`` over the singular values above ``rtol *
     s_max``, with that rank and ``s_max / s_min``; ``a_scaled`` destroyed."""
@@ -208,14 +214,19 @@ def _truncated_svd_solve(a_scaled, b, rtol):  # pragma: no cover - compiled
     return y, cond, rank
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def _no_triangle():  # pragma: no cover - compiled
     """The empty column-major matrix :func:`lstsq_truncated` returns when it
     computed the condition number itself."""
     return np.empty((0, 0)).T
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(
+    "Tuple((float64[::1], float64, int64, float64[::1, :]))(float64[:, :], float64[::1], float64[::1], float64, boolean)",
+    cache=True,
+    nogil=True,
+    error_model="numpy",
+)  # one signature for the F-ordered system and the triangular-factor views
 def lstsq_truncated(a, b, scale, rtol, prove_rank):  # pragma: no cover - compiled
     """``argmin |a x - b|`` by truncated SVD of ``a / scale`` (columns divided);
     returns ``(x, condition, rank, triangle)``.

@@ -37,7 +37,7 @@ D_TILDE_MIN = 1e-8
 NEAR_REAL = 1e-7
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def split_poles(poles):  # pragma: no cover - compiled
     """Ordered poles as the row builder takes them: the upper poles of the
     pairs (complex) and the real poles (float), contiguous."""
@@ -48,7 +48,7 @@ def split_poles(poles):  # pragma: no cover - compiled
     return poles[0:n2:2].copy(), poles[n2:].real.copy()
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _column_norms(r, j0):  # pragma: no cover - compiled
     """Euclidean norms of the columns ``j0 ..`` of ``r``."""
     out = np.empty(r.shape[1] - j0)
@@ -60,7 +60,7 @@ def _column_norms(r, j0):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _scaling_function(r, nf, n, n_s, re_phi, beta, relaxed):  # pragma: no cover - compiled
     """Coefficients ``c~`` and ``d~`` of sigma from the trailing block ``R22``
     of the relocation's triangular factor ``r``, with the condition number
@@ -88,13 +88,13 @@ def _scaling_function(r, nf, n, n_s, re_phi, beta, relaxed):  # pragma: no cover
         dt = x[n]
         if abs(dt) < D_TILDE_MIN:
             dt = np.copysign(D_TILDE_MIN, dt) if dt != 0 else D_TILDE_MIN
-            x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n], RANK_RTOL, True)
+            x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n].copy(), RANK_RTOL, True)
         return x[:n].copy(), dt, cond, rank, tri
-    x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n], RANK_RTOL, True)
+    x, cond, rank, tri = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n].copy(), RANK_RTOL, True)
     return x, 1.0, cond, rank, tri
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _sigma_zeros(poles, ct, dt, wr, wi):  # pragma: no cover - compiled
     """Zeros of ``sigma(s) = sum c~ phi(s) + d~``: eigenvalues (into ``wr``,
     ``wi``) of ``A - b c~^T / d~`` with ``A, b`` the real block state space of
@@ -132,7 +132,7 @@ def _sigma_zeros(poles, ct, dt, wr, wi):  # pragma: no cover - compiled
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _stable_ordered(wr, wi, mag_floor):  # pragma: no cover - compiled
     """Roots ``wr + j wi`` closed under conjugation (eigenvalues of a real
     matrix, LAPACK ``dgeev``: pairs exact conjugates) as ordered stable
@@ -176,7 +176,7 @@ def _stable_ordered(wr, wi, mag_floor):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _pole_change(old, new):  # pragma: no cover - compiled
     """Largest relative distance from each new pole to the nearest old one
     (nearest by squared distance, one square root per pole)."""
@@ -190,7 +190,7 @@ def _pole_change(old, new):  # pragma: no cover - compiled
     return worst
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
     """One relocation step: ``(new poles, ok, condition, rank, triangle)``
     (:func:`_scaling_function`); the old poles and ``ok = False`` when the
@@ -213,7 +213,7 @@ def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
     return _stable_ordered(wr, wi, 0.0), True, cond, rank, tri
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def relocate_poles(
     om, w, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks, triangles
 ):  # pragma: no cover - compiled
@@ -248,7 +248,7 @@ def relocate_poles(
     return poles, steps, converged
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - compiled
     """Residues (real basis coefficients), then ``d`` and ``e``, for fixed
     poles: the triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``,
@@ -263,7 +263,7 @@ def fit_residues(om, w, wh, poles, n_extra, block_freqs):  # pragma: no cover - 
     return lstsq_truncated(r[:nf, :nf], r[:nf, nf].copy(), col_norm, RANK_RTOL, True)[0]
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def residual_rms(om, w, h, poles, x, n_extra):  # pragma: no cover - compiled
     """rms of the fit error ``e = f - h`` of the model with real basis
     coefficients ``x`` (then ``d, e``): weighted, ``sqrt(sum w^2 |e|^2 /
@@ -284,7 +284,7 @@ def residual_rms(om, w, h, poles, x, n_extra):  # pragma: no cover - compiled
     return np.sqrt(sum_we / sum_w), np.sqrt(sum_rel / om.size)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _lexicographic_sort(z):  # pragma: no cover - compiled
     """``z`` sorted by real part, then imaginary part (as ``np.sort_complex``)."""
     out = z.copy()
@@ -298,7 +298,7 @@ def _lexicographic_sort(z):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def order_paired_poles(p):  # pragma: no cover - compiled
     """Starting poles in the order of :func:`_stable_ordered` when they are
     closed under conjugation -- the lexicographically sorted upper roots and
@@ -328,13 +328,13 @@ def order_paired_poles(p):  # pragma: no cover - compiled
     return _stable_ordered(p.real.copy(), p.imag.copy(), 1e-300)
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _power_of_two_exponent(x):  # pragma: no cover - compiled
     """``e`` with ``x = m 2^e``, ``0.5 <= m < 1`` (``np.frexp``); 0 for 0."""
     return math.frexp(x)[1]
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _complex_residues(x, poles):  # pragma: no cover - compiled
     """Complex residues from the real basis coefficients (ordered poles):
     ``x_1 + j x_2`` and its conjugate for a pair, ``x`` for a real pole."""
@@ -351,7 +351,7 @@ def _complex_residues(x, poles):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks, triangles):  # pragma: no cover - compiled
     """The whole vector fit on scaled frequencies ``om = omega / omega_ref``
     for ordered starting ``poles``, weights ``w`` and delay-free data ``hd``.
