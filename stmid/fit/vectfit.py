@@ -26,13 +26,21 @@ by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
 
 Numerics: the weighted real system is never squared into
 normal equations. Its triangular factor comes from a blocked Householder QR
-(:mod:`stmid.fit.vf_linalg`, rows built by the compiled
-:mod:`stmid.fit.vf_kernel`); the small system left for ``c~, d~`` is solved by
-a truncated SVD, so over-order and noise-free data (where that system is
-rank-deficient: rank = true order + 1) give the minimum-norm scaling function
-instead of an exception. Each iteration's condition number and numerical rank
-are kept in the result; a relocation that yields non-finite poles keeps the
-previous ones.
+(:mod:`stmid.fit.vf_linalg`, rows built by :mod:`stmid.fit.vf_kernel`); the
+small system left for ``c~, d~`` is solved by a truncated SVD, so over-order
+and noise-free data (where that system is rank-deficient: rank = true order +
+1) give the minimum-norm scaling function instead of an exception; when
+``||T||_F ||T^-1||_F`` of its triangle proves full rank the same solution
+comes from back substitution. Each iteration's condition number and numerical
+rank are kept in the result; a relocation that yields non-finite poles keeps
+the previous ones.
+
+Speed: after the input checks the whole fit is one compiled call
+(:func:`stmid.fit.vf_relocation.fit_scaled`, numba, LAPACK through
+:mod:`stmid.fit.vf_lapack`), so that a relocation costs its QR, its small SVD
+or triangle and its eigenvalues, not two dozen interpreted array operations.
+The compiled code is cached in the user cache directory, keyed by its sources
+(first use ever: about 17 CPU-s of compilation; then about 0.35 s to load).
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
