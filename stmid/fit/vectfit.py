@@ -123,7 +123,7 @@ class VectorFitResult:
     #: Per iteration the condition number, or NaN with the small system's
     #: triangle beside it in ``_triangles`` (its ``s_max / s_min`` is the
     #: condition number, computed on first access of ``condition_numbers``).
-    _conditions: tuple[float, ...] = field(default=(), repr=False)
+    _conditions: tuple[float, ...] = field(default=(), repr=False, compare=False)
     _triangles: tuple[NDArray[np.float64] | None, ...] = field(default=(), repr=False, compare=False)
 
     @functools.cached_property
