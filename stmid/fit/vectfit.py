@@ -26,13 +26,21 @@ by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
 
 Numerics: the weighted real system is never squared into
 normal equations. Its triangular factor comes from a blocked Householder QR
-(:mod:`stmid.fit.vf_linalg`, rows built by the compiled
-:mod:`stmid.fit.vf_kernel`); the small system left for ``c~, d~`` is solved by
-a truncated SVD, so over-order and noise-free data (where that system is
-rank-deficient: rank = true order + 1) give the minimum-norm scaling function
-instead of an exception. Each iteration's condition number and numerical rank
-are kept in the result; a relocation that yields non-finite poles keeps the
-previous ones.
+(:mod:`stmid.fit.vf_linalg`, rows built by :mod:`stmid.fit.vf_kernel`); the
+small system left for ``c~, d~`` is solved by a truncated SVD, so over-order
+and noise-free data (where that system is rank-deficient: rank = true order +
+1) give the minimum-norm scaling function instead of an exception; when
+``||T||_F ||T^-1||_F`` of its triangle proves full rank the same solution
+comes from back substitution. Each iteration's condition number and numerical
+rank are kept in the result; a relocation that yields non-finite poles keeps
+the previous ones.
+
+Speed: after the input checks the whole fit is one compiled call
+(:func:`stmid.fit.vf_relocation.fit_scaled`, numba, LAPACK through
+:mod:`stmid.fit.vf_lapack`), so that a relocation costs its QR, its small SVD
+or triangle and its eigenvalues, not two dozen interpreted array operations.
+The compiled code is cached in the user cache directory, keyed by its sources
+(first use ever: about 17 CPU-s of compilation; then about 0.35 s to load).
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
@@ -40,23 +48,20 @@ stateful.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg import lapack
 
 from ..errors import InputError
 from ..model import ResonantModel
 from ..units import TWO_PI
-from .vf_linalg import lstsq_truncated, r_factor, work_size
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
-
-#: Below this magnitude the relaxed ``d~`` is fixed (Gustavsen 2006, TOLlow).
-_D_TILDE_MIN = 1e-8
 
 Asymptote = Literal["none", "constant", "linear"]
 
@@ -113,9 +118,25 @@ class VectorFitResult:
     iterations: int
     converged: bool
     delay_s: float = 0.0
-    condition_numbers: tuple[float, ...] = ()
     ranks: tuple[int, ...] = ()
     full_rank: int = 0
+    #: Per iteration the condition number, or NaN with the small system's
+    #: triangle beside it in ``_triangles`` (its ``s_max / s_min`` is the
+    #: condition number, computed on first access of ``condition_numbers``).
+    _conditions: tuple[float, ...] = field(default=(), repr=False, compare=False)
+    _triangles: tuple[NDArray[np.float64] | None, ...] = field(default=(), repr=False, compare=False)
+
+    @functools.cached_property
+    def condition_numbers(self) -> tuple[float, ...]:
+        """Per relocation iteration, ``s_max / s_min`` of the column-scaled small
+        system (see the class docstring)."""
+        out = []
+        for cond, tri in zip(self._conditions, self._triangles):
+            if tri is not None:
+                sv = np.linalg.svd(tri, compute_uv=False)
+                cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else np.inf
+            out.append(cond)
+        return tuple(out)
 
     @property
     def rank_deficient(self) -> bool:
@@ -283,33 +304,31 @@ def starting_poles(
 
 
 def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0."""
-    p = np.asarray(poles, complex)
-    near_real = np.abs(p.imag) <= 1e-7 * np.maximum(np.abs(p), 1e-300)
-    up, low = p[~near_real & (p.imag > 0)], p[~near_real & (p.imag < 0)]
-    if up.size == low.size and np.allclose(np.sort_complex(np.conj(low)), np.sort_complex(up), rtol=1e-9, atol=0):
-        # eigenvalues of a real matrix: pairs are already exact conjugates
-        real = p[near_real].real + 0j
-    else:
-        p = _conjugate_clean(p)
-        real, up = p[p.imag == 0], p[p.imag > 0]
-    up = up[np.argsort(np.abs(up), kind="stable")]
-    up = np.where(up.real > 0, -up.real + 1j * up.imag, up)
-    real = np.sort(-np.abs(real.real)) [::-1] + 0j
-    out = np.empty(2 * up.size + real.size, dtype=complex)
-    out[0 : 2 * up.size : 2] = up
-    out[1 : 2 * up.size : 2] = np.conj(up)
-    out[2 * up.size :] = real
-    return out
+    """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0
+    (sorted by ``|a|``), then the real poles (by ``|a|``); poles that are not
+    closed under conjugation are paired up first (:func:`_conjugate_clean`)."""
+    order_paired_poles = _compiled().order_paired_poles
+    p = np.ascontiguousarray(poles, dtype=complex)
+    out = order_paired_poles(p)
+    return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
 
 
-def _residue_coefficients(x: NDArray[np.float64], poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Complex residues from the real basis coefficients (ordered poles)."""
-    n2 = 2 * _n_pairs(poles)
-    res = np.asarray(x, dtype=complex).copy()
-    res[0:n2:2] = x[0:n2:2] + 1j * x[1:n2:2]
-    res[1:n2:2] = np.conj(res[0:n2:2])
-    return res
+#: The compiled modules of vector fitting; they call (and inline) each other.
+_COMPILED_SOURCES = ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py")
+
+
+@functools.cache
+def _compiled():
+    """:mod:`stmid.fit.vf_relocation`, imported on first use (it compiles or
+    loads numba code; ``import stmid`` stays free of numba), with the numba
+    cache of all compiled vector-fitting modules keyed by all their sources
+    (:func:`stmid.cache.numba_cache_keyed_by`)."""
+    from ..cache import numba_cache_keyed_by
+
+    here = Path(__file__).parent
+    with numba_cache_keyed_by(here / name for name in _COMPILED_SOURCES):
+        from . import vf_relocation
+    return vf_relocation
 
 
 def vector_fit(
@@ -366,13 +385,16 @@ def vector_fit(
     hh = np.asarray(h, dtype=complex)
     if f.ndim != 1 or hh.shape != f.shape:
         raise InputError(f"f_hz and h must be 1-D of equal length, got {f.shape} and {hh.shape}")
-    if not (np.all(np.isfinite(f)) and np.all(np.isfinite(hh))):
+    if not (np.isfinite(f).all() and np.isfinite(hh).all()):
         raise InputError("vector fitting needs finite frequencies and responses")
-    if np.any(f <= 0):
+    if f.size and not f.min() > 0:
         raise InputError("vector fitting needs frequencies > 0 Hz")
-    w = np.ones(f.size) if weights is None else np.asarray(weights, dtype=float)
-    if w.shape != f.shape or np.any(~np.isfinite(w)) or np.any(w < 0):
-        raise InputError("weights must be finite, >= 0 and one per frequency")
+    if weights is None:
+        w = np.ones(f.size)
+    else:
+        w = np.asarray(weights, dtype=float)
+        if w.shape != f.shape or not (np.isfinite(w).all() and (w >= 0).all()):
+            raise InputError("weights must be finite, >= 0 and one per frequency")
     if initial_poles_rad_s is None:
         if n_poles is None:
             raise InputError("give n_poles or initial_poles_rad_s")
@@ -391,50 +413,26 @@ def vector_fit(
         )
     if poles0.ndim != 1 or poles0.size < 1:
         raise InputError(f"vector fitting needs at least one starting pole, got shape {poles0.shape}")
-    if not (np.all(np.isfinite(poles0)) and np.isfinite(delay_s)):
+    if not (np.isfinite(poles0).all() and np.isfinite(delay_s)):
         raise InputError("starting poles and delay_s must be finite")
+    fit_scaled = _compiled().fit_scaled
     w_ref = TWO_PI * float(f.max())
     om = TWO_PI * f / w_ref
     hd = hh * np.exp(1j * TWO_PI * f * delay_s) if delay_s else hh
     poles = _order_poles(poles0 / w_ref)
-
-    # The problem is homogeneous in w and in h: solve it for w and h scaled
-    # by powers of two (exact) so that max w = max |w h| ~ 1 -- no overflow or
-    # underflow in the column norms -- and scale c, d, e back at the end.
-    w = np.ldexp(w, -np.frexp(w.max())[1])
-    e_h = int(np.frexp(np.max(w * np.abs(hd)))[1])
-    hn = np.ldexp(hd.real, -e_h) + 1j * np.ldexp(hd.imag, -e_h)
-    wh = w * hn
-    beta = float(np.linalg.norm(wh)) / f.size  # weight of the relaxation row
-    work = np.empty(work_size(f.size, 2 * n + n_extra + 1))
-    conditions: list[float] = []
-    ranks: list[int] = []
-    converged = False
-    it = 0
-    for it in range(1, max_iterations + 1):
-        step = _relocate(om, wh, w, beta, poles, n_extra, relaxed, work)
-        conditions.append(step.condition)
-        ranks.append(step.rank)
-        if step.poles is None:
-            break  # degenerate relocation: keep the previous poles
-        new = step.poles
-        change = _pole_change(poles, new)
-        poles = new
-        if change < tol:
-            converged = True
-            break
-    x = _fit_residues(om, wh, w, poles, n_extra)
-    fit_n = _model_values(om, poles, x, n_extra)
-    err_n = fit_n - hn
-    rms = float(np.ldexp(np.sqrt(np.sum((w * np.abs(err_n)) ** 2) / np.sum(w**2)), e_h))
-    rms_rel = float(np.sqrt(np.mean(np.abs(err_n / np.where(hn == 0, 1, hn)) ** 2)))
-    x = np.ldexp(x, e_h)
-    if not (np.all(np.isfinite(x)) and np.isfinite(rms)):
+    n_steps = max(int(max_iterations), 0)
+    conditions = np.empty(n_steps)
+    ranks = np.empty(n_steps, dtype=np.int64)
+    triangles = np.empty((n_steps, n + 1, n + 1))
+    poles, res, x, rms, rms_rel, it, converged, finite = fit_scaled(
+        om, np.ascontiguousarray(w), np.ascontiguousarray(hd), poles, n_extra, bool(relaxed), n_steps,
+        float(tol), conditions, ranks, triangles,
+    )
+    if not finite:
         raise InputError(
             f"vector fitting failed: the residues for {n} poles are not finite "
             "(the response or its weights overflow double precision)"
         )
-    res = _residue_coefficients(x[:n], poles)
     d = float(x[n]) if n_extra >= 1 else 0.0
     e = float(x[n + 1]) if n_extra == 2 else 0.0
     return VectorFitResult(
@@ -442,163 +440,15 @@ def vector_fit(
         residues=res * w_ref,
         d=d,
         e=e / w_ref,
-        rms=rms,
-        rms_rel=rms_rel,
+        rms=float(rms),
+        rms_rel=float(rms_rel),
         iterations=it,
         converged=converged,
         delay_s=float(delay_s),
-        condition_numbers=tuple(conditions),
-        ranks=tuple(ranks),
+        ranks=tuple(ranks[:it].tolist()),
         full_rank=n + 1 if relaxed else n,
+        _conditions=tuple(conditions[:it].tolist()),
+        _triangles=tuple(
+            triangles[i, :k, :k] if np.isnan(c) else None for i, (c, k) in enumerate(zip(conditions[:it], ranks[:it]))
+        ),
     )
-
-
-def _split_poles(poles: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
-    """Ordered poles as the compiled kernels take them: the upper poles of
-    the pairs, and the real poles (contiguous arrays)."""
-    n2 = 2 * _n_pairs(poles)
-    return np.ascontiguousarray(poles[0:n2:2]), np.ascontiguousarray(poles[n2:].real)
-
-
-def _model_values(om, poles, x, n_extra) -> NDArray[np.complex128]:
-    """The fitted rational function at ``s = j om`` (real basis coefficients
-    ``x``, then ``d, e``), evaluated by :func:`~stmid.fit.vf_kernel.model_values`."""
-    from .vf_kernel import model_values
-
-    out = np.empty(om.size, dtype=complex)
-    model_values(om, *_split_poles(poles), np.ascontiguousarray(x, dtype=float), n_extra, out)
-    return out
-
-
-def _pole_change(old: NDArray[np.complex128], new: NDArray[np.complex128]) -> float:
-    """Largest relative distance from each new pole to the nearest old one."""
-    if old.size == 0:
-        return 0.0
-    dist = np.abs(new[:, None] - old[None, :]).min(axis=1)
-    return float(np.max(dist / np.maximum(np.abs(new), 1e-12)))
-
-
-@dataclass(frozen=True)
-class _Relocation:
-    """Outcome of one relocation step: the new poles (``None`` when the step
-    was degenerate and the old poles are kept) and the small system's
-    condition number and numerical rank."""
-
-    poles: NDArray[np.complex128] | None
-    condition: float
-    rank: int
-
-
-def _rows(
-    om: NDArray[np.float64],
-    w: NDArray[np.float64],
-    wh: NDArray[np.complex128],
-    poles: NDArray[np.complex128],
-    n_extra: int,
-    sigma: bool,
-    re_phi_sum: NDArray[np.float64] | None = None,
-):
-    """Row filler for :func:`~stmid.fit.vf_linalg.r_factor`: the weighted real
-    rows (real parts, then imaginary parts) of
-
-    * ``sigma=True``: ``[w phi, w, w s | -w h phi, -w h]`` (relocation, columns
-      of ``c, d, e | c~, d~``);
-    * ``sigma=False``: ``[w phi, w, w s | w h]`` (residues, last column the
-      right-hand side),
-
-    written by the compiled :func:`~stmid.fit.vf_kernel.fill_rows`.
-    ``om`` is the (scaled) angular frequency, ``s = j om``. ``re_phi_sum``
-    (if given) accumulates ``sum_k Re phi(s_k)``, the coefficients of the
-    relaxed non-triviality row.
-    """
-    from .vf_kernel import fill_rows  # numba: imported on first use only
-
-    up, real = _split_poles(poles)
-    acc = np.zeros(poles.size) if re_phi_sum is None else re_phi_sum
-
-    def fill(k0: int, k1: int, out: NDArray[np.float64]) -> None:
-        fill_rows(om, w, wh, up, real, n_extra, sigma, k0, k1, out, acc)
-
-    return fill
-
-
-def _relocate(om, wh, w, beta, poles, n_extra, relaxed, work=None) -> _Relocation:
-    """One pole-relocation step: zeros of the scaling function sigma(s).
-
-    Fast relaxed VF (Deschrijver, Mrozowski, Dhaene & De Zutter, IEEE MWCL
-    18(6), 2008): the triangular factor of the whole weighted real system
-    ``[A_f | A_sigma]`` is computed by Householder QR
-    (:func:`~stmid.fit.vf_linalg.r_factor`); its trailing block ``R22``
-    alone multiplies ``c~, d~`` once ``c, d, e`` are eliminated. The small
-    system ``[R22; beta row] x = [0; beta N]`` (Gustavsen 2006: relaxed
-    non-triviality row ``Re sum_k sigma(s_k) = N``, weighted by
-    ``beta = |w h| / N``) is solved by truncated SVD with the columns scaled
-    by the column norms of the full system. A non-finite solution or
-    eigenvalue makes the step degenerate (old poles kept).
-    """
-    n = poles.size
-    n_s = om.size
-    nf = n + n_extra
-    re_phi = np.zeros(n)
-    r = r_factor(n_s, nf + n + 1, _rows(om, w, wh, poles, n_extra, True, re_phi), work)
-    tail = r[:, nf:]
-    col_norm = np.sqrt(np.einsum("ij,ij->j", tail, tail))
-    r22 = r[nf:, nf:]
-    if relaxed:
-        a = np.empty((n + 2, n + 1))
-        a[: n + 1] = r22
-        a[n + 1, :n] = beta * re_phi
-        a[n + 1, n] = beta * n_s
-        b = np.zeros(n + 2)
-        b[-1] = beta * n_s
-        sol = lstsq_truncated(a, b, col_norm)
-        ct, dt = sol.x[:n], float(sol.x[n])
-        if abs(dt) < _D_TILDE_MIN:
-            dt = np.copysign(_D_TILDE_MIN, dt) if dt != 0 else _D_TILDE_MIN
-            sol = lstsq_truncated(r22[:, :n], -r22[:, n] * dt, col_norm[:n])
-            ct = sol.x
-    else:
-        dt = 1.0
-        sol = lstsq_truncated(r22[:, :n], -r22[:, n], col_norm[:n])
-        ct = sol.x
-    if sol.rank == 0 or not (np.all(np.isfinite(ct)) and np.isfinite(dt)):
-        return _Relocation(None, sol.condition, sol.rank)
-    # The basis coefficients are exactly the c row of the block state space.
-    a_mat, b_vec = _block_ab(poles)
-    h_mat = a_mat - np.outer(b_vec, ct / dt)
-    if not np.all(np.isfinite(h_mat)):
-        return _Relocation(None, sol.condition, sol.rank)
-    wr, wi, _, _, info = lapack.dgeev(h_mat, compute_vl=0, compute_vr=0, overwrite_a=1)
-    if info != 0 or not (np.all(np.isfinite(wr)) and np.all(np.isfinite(wi))):
-        return _Relocation(None, sol.condition, sol.rank)
-    return _Relocation(_stable_ordered(wr, wi), sol.condition, sol.rank)
-
-
-def _stable_ordered(wr: NDArray[np.float64], wi: NDArray[np.float64]) -> NDArray[np.complex128]:
-    """Eigenvalues of a real matrix (LAPACK ``dgeev``: pairs exact conjugates)
-    as ordered stable poles: unstable ones reflected (``Re -> -|Re|``), pairs
-    ``a, conj a`` with ``Im a > 0`` sorted by ``|a|``, then real poles by
-    ``|a|``. A pair with ``|Im| <= 1e-7 |a|`` becomes two real poles, as in
-    :func:`_order_poles`."""
-    mag = np.hypot(wr, wi)
-    near_real = np.abs(wi) <= 1e-7 * mag
-    pair = ~near_real & (wi > 0)
-    up = -np.abs(wr[pair]) + 1j * wi[pair]
-    up = up[np.argsort(mag[pair], kind="stable")]
-    real = np.sort(np.abs(wr[near_real]))
-    out = np.empty(2 * up.size + real.size, dtype=complex)
-    out[0 : 2 * up.size : 2] = up
-    out[1 : 2 * up.size : 2] = np.conj(up)
-    out[2 * up.size :] = -real
-    return out
-
-
-def _fit_residues(om, wh, w, poles, n_extra) -> NDArray[np.float64]:
-    """Residues (real basis coefficients), d and e for fixed poles: the
-    triangular factor of ``[A_f | w h]`` gives ``R11 x = r12``, solved by
-    truncated SVD (columns scaled by the full system's column norms)."""
-    n = poles.size
-    nf = n + n_extra
-    r = r_factor(om.size, nf + 1, _rows(om, w, wh, poles, n_extra, False))
-    col_norm = np.sqrt(np.einsum("ij,ij->j", r[:, :nf], r[:, :nf]))
-    return lstsq_truncated(r[:nf, :nf], r[:nf, nf], col_norm).x
