@@ -382,7 +382,9 @@ def vector_fit(
         Rank deficiency is not an error (see ``VectorFitResult.ranks``).
     """
     f = np.asarray(f_hz, dtype=float)
-    hh = np.asarray(h, dtype=complex)
+    # a writable copy: the compiled fit has one signature, not a second one for
+    # read-only input (a FrequencyResponse's arrays), each costing a compile
+    hh = np.array(h, dtype=complex)
     if f.ndim != 1 or hh.shape != f.shape:
         raise InputError(f"f_hz and h must be 1-D of equal length, got {f.shape} and {hh.shape}")
     if not (np.isfinite(f).all() and np.isfinite(hh).all()):
