@@ -18,7 +18,7 @@ import sys
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-__all__ = ["user_cache_dir", "use_numba_cache", "numba_cache_keyed_by"]
+__all__ = ["user_cache_dir", "use_numba_cache", "numba_cache_keyed_by", "keyed_cache_dir"]
 
 
 def user_cache_dir() -> Path:
@@ -50,6 +50,17 @@ def use_numba_cache() -> str:
 
 
 
+def keyed_cache_dir(sources: Iterable[str | os.PathLike], base: str | None = None) -> Path:
+    """``base/src-<digest>`` (``base`` default :func:`use_numba_cache`), the
+    digest being that of the contents of ``sources``: where
+    :func:`numba_cache_keyed_by` keeps their compiled code. Computed without
+    importing numba."""
+    digest = hashlib.sha1()
+    for path in sources:
+        digest.update(Path(path).read_bytes())
+    return Path(base or use_numba_cache()) / f"src-{digest.hexdigest()[:16]}"
+
+
 @contextlib.contextmanager
 def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     """While the block runs, cached numba functions decorated in it keep their
@@ -65,10 +76,7 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     import numba.core.config as numba_config
 
     base = use_numba_cache()
-    digest = hashlib.sha1()
-    for path in sources:
-        digest.update(Path(path).read_bytes())
-    keyed = os.path.join(getattr(numba_config, "CACHE_DIR", "") or base, f"src-{digest.hexdigest()[:16]}")
+    keyed = str(keyed_cache_dir(sources, getattr(numba_config, "CACHE_DIR", "") or base))
     previous = numba_config.CACHE_DIR
     numba_config.CACHE_DIR = keyed
     try:

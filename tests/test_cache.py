@@ -54,3 +54,21 @@ def test_commands_default_blas_to_one_thread_and_keep_a_user_choice():
     assert _probe(code, unset) == {k: "1" for k in unset}
     got = _probe(code, {**unset, "OPENBLAS_NUM_THREADS": "3"})
     assert got["OPENBLAS_NUM_THREADS"] == "3" and got["MKL_NUM_THREADS"] == "1"
+
+
+def test_compiled_vector_fit_is_found_where_numba_keeps_it(tmp_path, monkeypatch):
+    # numba writes <keyed dir>/<module folder tag>/<module>.<function>-<line>.py3x.nbi
+    from stmid.cache import keyed_cache_dir
+    from stmid.fit import vectfit
+
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    assert not vectfit.compiled_code_cached()
+    here = Path(vectfit.__file__).parent
+    keyed = keyed_cache_dir([here / n for n in vectfit._COMPILED_SOURCES], str(tmp_path))
+    assert keyed.parent == tmp_path and keyed.name.startswith("src-")
+    (keyed / "fit_0123").mkdir(parents=True)
+    (keyed / "fit_0123" / "vf_relocation.fit_scaled-354.py311.nbi").write_bytes(b"")
+    assert vectfit.compiled_code_cached()
+    # another version's sources have another key
+    other = keyed_cache_dir([here / "vectfit.py"], str(tmp_path))
+    assert other != keyed

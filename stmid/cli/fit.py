@@ -106,6 +106,7 @@ def run(args: argparse.Namespace) -> int:
                          "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
     from ..fit.report import report_text
+    from ..fit.vectfit import compiled_code_cached
     from .progress import progress_printer
 
     out = Path(args.out)
@@ -118,6 +119,9 @@ def run(args: argparse.Namespace) -> int:
                                     (args.phase_sign, args.phase_offset_deg))
             g1 = g2 = None
         source = args.campaign if args.campaign is not None else args.plant
+        if not compiled_code_cached():
+            print("stmid: first fit with this stmid version: compiling the vector-fitting code "
+                  "(about 20 CPU-s, once; kept in the user cache directory)", file=sys.stderr)
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
             warnings.simplefilter("ignore", FitWarning)

@@ -317,6 +317,17 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
 _COMPILED_SOURCES = ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py")
 
 
+def compiled_code_cached() -> bool:
+    """Whether the compiled vector fit of this stmid version is in the cache
+    (else the first fit compiles it: about 20 CPU-s, once per version and
+    user; ``stmid fit`` says so before it starts)."""
+    from ..cache import keyed_cache_dir
+
+    here = Path(__file__).parent
+    keyed = keyed_cache_dir(here / name for name in _COMPILED_SOURCES)
+    return any(keyed.glob("*/vf_relocation.fit_scaled-*.nbi"))
+
+
 @functools.cache
 def _compiled():
     """:mod:`stmid.fit.vf_relocation`, imported on first use (it compiles or
