@@ -19,7 +19,6 @@ Run: ``python benchmarks/bench_fit.py`` from the repository root.
 
 from __future__ import annotations
 
-import time
 import warnings
 from pathlib import Path
 
@@ -28,7 +27,6 @@ from _cpu import cpu_min_s
 
 import stmid.fit.delay as delay_mod
 import stmid.fit.prune as prune_mod
-import stmid.fit.search as search_mod
 import stmid.fit.seed as seed_mod
 from stmid.fit import FitWarning, fit_plant
 from stmid.fit.seed import seed_weights
@@ -60,8 +58,8 @@ def _counting_refine(*args, **kwargs):
 
 for mod in (seed_mod, delay_mod):
     mod.vector_fit = _counting_vf
-for mod in (prune_mod, search_mod):
-    mod.refine_structured = _counting_refine
+# every structured refinement of the pipeline goes through prune.refine_step
+prune_mod.refine_structured = _counting_refine
 
 
 def _cases():

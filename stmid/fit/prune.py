@@ -23,7 +23,7 @@ from .structured import StructuredFit, refine_structured
 from .support import pair_is_supported
 from .uncertainty import model_uncertainty, parameter_covariance
 
-__all__ = ["refine", "prune", "removal_candidates"]
+__all__ = ["refine", "refine_step", "prune", "removal_candidates"]
 
 #: Restarts of a refinement that exhausted its evaluation budget.
 RESTARTS = 2
@@ -37,20 +37,24 @@ def refine(data: FrequencyResponse, seed: ResonantModel, opts: FitOptions) -> St
     """Complex-residual refinement, then (``residual="log"``) a log-residual
     polish from there, restarted at most :data:`RESTARTS` times when the
     evaluation budget runs out on a long curved valley."""
-    first = refine_structured(data, seed, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
-                              tol=opts.tol)
+    first = refine_step(data, seed, "complex", opts)
     if opts.residual == "complex":
         return first
-    second = refine_structured(data, first.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
-                              tol=opts.tol)
+    second = refine_step(data, first.model, "log", opts)
     for _ in range(RESTARTS):
         if second.converged:
             break
-        second = refine_structured(data, second.model, residual="log", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
-                              tol=opts.tol)
+        second = refine_step(data, second.model, "log", opts)
     if not first.converged and not second.converged:
         return replace(second, converged=False, message=first.message)
     return second
+
+
+def refine_step(data: FrequencyResponse, model: ResonantModel, residual: str, opts: FitOptions) -> StructuredFit:
+    """:func:`~stmid.fit.structured.refine_structured` with the delay bound,
+    budget and tolerance of ``opts``."""
+    return refine_structured(data, model, residual=residual, max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
+                             tol=opts.tol)
 
 
 def _without(items: tuple, k: int) -> tuple:
@@ -111,9 +115,7 @@ def prune(data: FrequencyResponse, fit: StructuredFit, opts: FitOptions) -> Stru
         return fit
 
     def quick(m: ResonantModel) -> StructuredFit:
-        return refine_structured(
-            data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev, tol=opts.tol
-        )
+        return refine_step(data, m, "complex", opts)
 
     cur = quick(fit.model)
     pruned = False

@@ -38,9 +38,9 @@ from ..model import ResonantModel
 from .delay import default_weights, estimate_delay
 from .options import FitOptions
 from .order import OrderStep, bic, improvement_p_value
-from .prune import prune, refine
+from .prune import prune, refine, refine_step
 from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders, weighted_chi2
-from .structured import StructuredFit, refine_structured
+from .structured import StructuredFit
 from .support import inadmissible
 from .vectfit import VectorFitResult
 
@@ -203,9 +203,7 @@ def _best_start(
     n_obs = 2 * len(data)
     for m in starts:
         try:
-            trial = refine_structured(
-                data, m, residual="complex", max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev, tol=opts.tol
-            )
+            trial = refine_step(data, m, "complex", opts)
         except (np.linalg.LinAlgError, ValueError):  # InputError is a ValueError
             continue
         if admissible_only and inadmissible(trial.model, data):
