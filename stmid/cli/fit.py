@@ -119,14 +119,15 @@ def run(args: argparse.Namespace) -> int:
                                     (args.phase_sign, args.phase_offset_deg))
             g1 = g2 = None
         source = args.campaign if args.campaign is not None else args.plant
-        if not compiled_code_cached():
-            print("stmid: first fit with this stmid version: compiling the vector-fitting code "
-                  "(about 20 CPU-s, once; kept in the user cache directory)", file=sys.stderr)
+        # on a terminal: a progress line, which says so when this first fit of a
+        # stmid version compiles the vector-fitting code (once per version and user)
+        label = "fitting" if compiled_code_cached() else "fitting (first run: compiling, about 20 CPU-s, once)"
+        progress = progress_printer(label)
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
             warnings.simplefilter("ignore", FitWarning)
             result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
-                               integrators=args.integrators, progress=progress_printer("fitting"))
+                               integrators=args.integrators, progress=progress)
         write_fit_outputs(result, stage, source=str(source))
     for msg in result.warnings:
         print(f"stmid: warning: {msg}", file=sys.stderr)

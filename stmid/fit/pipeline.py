@@ -193,6 +193,8 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     if evidence is not None and evidence.count:
         notes.append(evidence.describe())
     search, stride = _search_points(work)
+    if progress is not None:
+        progress(0.0)  # the input is valid: the search starts (and may compile the vector fit first)
     if stride > 1:
         notes.append(f"order search on every {stride}th point ({len(search)} of {len(work)}); the chosen model "
                      "refined on all of them")
