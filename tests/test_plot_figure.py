@@ -17,7 +17,8 @@ matplotlib = pytest.importorskip("matplotlib")
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.image import imread  # noqa: E402
 
-from stmid.plot.figure import Margins, fixed_margins, log_frequency_axis, new_figure, save_figure  # noqa: E402
+from stmid.io.figure import save_figure  # noqa: E402
+from stmid.plot.figure import Margins, fixed_margins, log_frequency_axis, new_figure  # noqa: E402
 
 
 def _extent_in(ax, fig):

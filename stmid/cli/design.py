@@ -71,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
     text = json.dumps(out, indent=1, allow_nan=False) + "\n"
     if args.out:
         from ..pimap import pi_map, wc_grid
-        from ..plot.figure import save_figure
+        from ..io.figure import save_figure
         from ..plot.pimap import plot_pi_map
 
         lo_wc = min(1e2, d.wc_rad_s / 10) if math.isfinite(d.wc_rad_s) else 1e2

@@ -141,7 +141,7 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
     from ..io.campaign import load_campaign
     from ..io.plantfile import write_plant_table
     from ..plot.bode import plot_division
-    from ..plot.figure import save_figure
+    from ..io.figure import save_figure
     from ..quality import agreement, controller_check
 
     camp = load_campaign(path)
@@ -170,7 +170,8 @@ def _plant_stage(
     from ..io.plantfile import format_traces
     from ..io.read import read_frf
     from ..plot.bode import bode_axes, plot_bode
-    from ..plot.figure import fixed_margins, new_figure, save_figure
+    from ..io.figure import save_figure
+    from ..plot.figure import fixed_margins, new_figure
 
     g = read_frf(path, columns=columns, channel=channel, phase_sign=phase[0],
                  phase_offset_deg=phase[1]).with_(name="G")
@@ -191,7 +192,7 @@ def write_fit_outputs(
     each file is also written atomically on its own). Returns the three paths."""
     from ..fit.report import format_report_md, model_json_text
     from ..io.atomic import atomic_path, atomic_write_text
-    from ..plot.figure import save_figure
+    from ..io.figure import save_figure
     from ..plot.fit import plot_fit
 
     out = Path(out_dir)

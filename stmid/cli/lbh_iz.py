@@ -12,6 +12,7 @@ __all__ = ["run_iz"]
 
 def run_iz(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
+    from ..io.figure import save_figure
     from ..io.nanonis import read_nanonis
     from ..io.nanonis_iz import iz_curves
     from ..io.recording import write_columns
@@ -44,7 +45,7 @@ def run_iz(args: argparse.Namespace) -> int:
     )
     with atomic_output_dir(args.out) as stage:
         write_columns(stage / "iz_fits.csv", cols, comments=comments)
-        plot_iz(summary, title=f"{src.name}: ln|I| vs z").savefig(stage / "iz.png", dpi=110)
+        save_figure(plot_iz(summary, title=f"{src.name}: ln|I| vs z"), stage / "iz.png", dpi=110)
     print(f"{src}: {data.experiment}, {len(curves)} current curve(s), {len(curves[0].z_m)} points")
     for f in fits:
         lo, hi = f.z_fit_m

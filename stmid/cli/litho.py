@@ -90,7 +90,7 @@ def run_analyze(args: argparse.Namespace) -> int:
     from ..io.jsontext import json_text
     from ..io.recording import write_columns
     from ..litho.events import analyze_events
-    from ..plot.figure import save_figure
+    from ..io.figure import save_figure
     from ..plot.litho import plot_events
 
     rec = read_recording_args(args.recording, args)
@@ -168,7 +168,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from ..io.modelfile import read_scanner
     from ..io.program import read_program
     from ..io.recording import write_columns
-    from ..plot.figure import save_figure
+    from ..io.figure import save_figure
     from ..plot.hdl import plot_hdl_run
     from ..sim.hdl import HdlSettings, hdl_loop, write_line
 

@@ -163,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
     with atomic_outputs(*outputs) as tmps:  # the plot and the JSON appear together or not at all
         staged = dict(zip(outputs, tmps))
         if args.out:
-            from ..plot.figure import save_figure
+            from ..io.figure import save_figure
             from ..plot.pimap import plot_pi_map
 
             save_figure(plot_pi_map(m), staged[args.out], dpi=120, format=fmt)

@@ -63,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_output_dir
     from ..io.modelfile import read_scanner
     from ..io.scan import write_scan_gwy, write_scan_images, write_scan_series
-    from ..plot.figure import save_figure
+    from ..io.figure import save_figure
     from ..plot.scan import plot_scan_image
     from ..sim.junction import Junction
     from ..sim.loop import StmLoop

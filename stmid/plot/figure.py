@@ -12,20 +12,20 @@ of each decade instead of at 2..9, which halves the tick objects matplotlib
 creates and draws; the minor grid stays readable.
 
 Every stmid figure is a ``matplotlib.figure.Figure`` (no pyplot state); the
-functions here import matplotlib lazily like the plot modules do.
+functions here import matplotlib lazily like the plot modules do. Saving one
+with a single draw is :func:`stmid.io.figure.save_figure`.
 """
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
-from typing import IO, TYPE_CHECKING
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["Margins", "new_figure", "fixed_margins", "log_frequency_axis", "save_figure"]
+__all__ = ["Margins", "new_figure", "fixed_margins", "log_frequency_axis"]
 
 #: A log-frequency axis spanning less than this ratio labels its minor ticks too.
 MINOR_LABEL_SPAN = 10.0
@@ -120,30 +120,3 @@ def log_frequency_axis(ax: Axes) -> None:
     ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
     ax.xaxis.set_major_formatter(eng)
     ax.xaxis.set_minor_formatter(FuncFormatter(minor))
-
-
-def save_figure(
-    fig: Figure, target: str | os.PathLike[str] | IO[bytes], *, dpi: float = 110, format: str | None = None
-) -> None:
-    """Write ``fig`` with one draw.
-
-    A figure that still carries a layout engine (constrained or tight) has
-    the layout run once and the engine detached for the save (and attached
-    again afterwards), so that ``savefig`` does not draw the figure a second
-    time to run the engine; a figure from :func:`new_figure` is saved as it is.
-    """
-    engine = fig.get_layout_engine()
-    if engine is None:
-        fig.savefig(target, dpi=dpi, format=format)
-        return
-    screen_dpi = fig.dpi
-    fig.set_dpi(dpi)  # lay out at the saving resolution, as savefig's own pass does
-    try:
-        engine.execute(fig)
-    finally:
-        fig.set_dpi(screen_dpi)
-    fig.set_layout_engine(None)
-    try:
-        fig.savefig(target, dpi=dpi, format=format)
-    finally:
-        fig.set_layout_engine(engine)

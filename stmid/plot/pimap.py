@@ -104,7 +104,7 @@ def plot_pi_map(
         c = m.maps[i]
         col = _COLORS[n % len(_COLORS)] if several else "tab:blue"
         tag = (f" ({c.plant}, {c.dc_gain_db:.1f} dB)" if named else f" ({c.dc_gain_db:.1f} dB)") if several else ""
-        ax.plot(c.ki_stability, wc, "-", color=col, lw=1.8, label=f"stability $k_{{i,stab}}$" + tag)
+        ax.plot(c.ki_stability, wc, "-", color=col, lw=1.8, label="stability $k_{i,stab}$" + tag)
         ax.plot(c.ki_ringing, wc, "--", color=col, lw=1.5, label=f"ringing {m.ringing_db:g} dB" + tag)
         ax.plot(c.ki_bandwidth, wc, ":", color=col, lw=1.8, label=f"bandwidth {m.bandwidth_hz:g} Hz" + tag)
         ax.plot(

@@ -2,8 +2,8 @@
 
 Imported only to compile (a cold start): :func:`compile_engine` returns the
 ``numba.cfunc``; :mod:`stmid.native` keeps its machine code. The arguments
-are raw pointers laid out as :data:`.kernel.ARGS`, :data:`.kernel.PRM`,
-:data:`.kernel.DIMS`, :data:`.kernel.JOB_F` and :data:`.kernel.JOB_I` say;
+are raw pointers laid out as :data:`.engine_layout.ARGS`, :data:`.engine_layout.PRM`,
+:data:`.engine_layout.DIMS`, :data:`.engine_layout.JOB_F` and :data:`.engine_layout.JOB_I` say;
 :func:`.kernel.run_jobs` documents what they hold.
 """
 
@@ -19,7 +19,7 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types as nt  # noqa: E402
 
-from .kernel import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK  # noqa: E402
+from .engine_layout import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK  # noqa: E402
 
 __all__ = ["compile_engine"]
 

@@ -71,28 +71,10 @@ import ctypes
 import numpy as np
 from numpy.typing import NDArray
 
+from .engine_layout import ARGS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
 from .loop import StmLoop, _Stepper
 
-__all__ = ["N_LOCKIN_COLUMNS", "run_jobs"]
-
-N_LOCKIN_COLUMNS = 14
-
-#: Layout of the engine's small parameter arrays and its pointer arguments
-#: (:mod:`.engine` reads them in this order).
-PRM = ("a_pre", "inv_lsb", "ln_lsb", "qmax", "ki", "c1", "ts", "wlim", "vsat", "crash_limit", "log_sp",
-       "v_set", "lsb")
-DIMS = ("n", "kd", "q1", "n_exp", "n_jobs", "quantise", "n_basis", "n_windows", "n_samples", "n_table")
-JOB_F = ("s0", "amp", "c_arg")
-JOB_I = ("start", "length", "is_r", "ramp", "n_settle", "nb", "woff", "boff")
-#: Pointer arguments of the C function, in order (all float64 except the int64 ones).
-ARGS = ("prm", "dims", "mech", "w_r", "job_f", "job_i", "f0", "rows_re", "rows_im", "plain", "trend",
-        "dist", "noise", "log_table", "scratch", "acc", "crash_at", "crash_peak")
-INT_ARGS = frozenset({"dims", "job_i", "crash_at"})
-#: The engine's matrix is padded with zero columns to a multiple of this (its SIMD block).
-MECH_COLUMN_BLOCK = 8
-#: Samples of the injection the engine computes ahead, in a loop of their own.
-SIG_CHUNK = 64
-
+__all__ = ["N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
 
 def _kernel():
     """The engine as a C function (:mod:`stmid.native`: cached machine code, else compiled)."""
@@ -106,7 +88,7 @@ def _kernel():
         return compile_engine(cache=cache)
 
     here = Path(__file__).parent
-    return native_kernel("sweep", sources=(here / "engine.py", Path(__file__)), build=build,
+    return native_kernel("sweep", sources=(here / "engine.py", here / "engine_layout.py", Path(__file__)), build=build,
                          argtypes=[ctypes.c_void_p] * len(ARGS))
 
 
