@@ -1,5 +1,5 @@
-"""What a whole plant fit costs, in units of one vector fit (issue: the fit
-pipeline should cost no more than a few vector fits at the chosen order).
+"""What a whole plant fit costs, in units of one vector fit at the chosen order
+(the goal: no more than a few).
 
 For each case, in one process and on the same data:
 

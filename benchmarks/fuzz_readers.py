@@ -4,7 +4,7 @@ Builds the fixed-seed corpus of ``tests/_fuzz.py`` (mutants of the real exports 
 ``tests/data/real/``, of an stmid FRF CSV, of the test campaigns and of the
 reference models), runs every case in a worker process with a per-case time
 limit (a case that does not finish is a hang: the worker is stopped and a new
-one started) and prints, per reader, the counts of the issue's table:
+one started) and prints, per reader, the counts:
 tried / clean error / accepted, sane / defects, then the distinct defects.
 
 Usage::

@@ -33,8 +33,8 @@ HERE = Path(__file__).resolve().parent
 REAL = HERE / "data" / "real"
 CAMPAIGNS = HERE / "data" / "campaigns"
 
-#: Longest error message accepted as one clean line (the issue asks that a
-#: message quotes at most ~200 characters of a file line; paths add the rest).
+#: Longest error message accepted as one clean line (a message quotes at most
+#: ~200 characters of a file line, io/limits.py; paths add the rest).
 MAX_MESSAGE = 600
 
 #: Real exports and the read_frf keywords they need (tests/test_io_read.py).
@@ -47,7 +47,7 @@ REAL_FILES: dict[str, dict[str, object]] = {
     "speakerbench_L16RNX_0g_impedance.zma": {"columns": "freq_hz,mag_lin,phase_deg"},
 }
 
-# Physical ranges of the model contract (issue text, restated independently).
+# Physical ranges a model file may hold (io/modelfile.py), restated here independently.
 _F_RANGE_HZ = (1e-6, 1e12)
 _GAIN_RANGE = (1e-12, 1e12)
 _DAMPING_RANGE = (-1.0, 10.0)

@@ -13,7 +13,7 @@ from stmid.numfmt import format_pm, format_value
 @pytest.mark.parametrize(
     "value,sd,unit,expected",
     [
-        # the example: sd 520 kHz -> 0.52 MHz, value to the 10 kHz digit
+        # a GHz resonance known to 520 kHz: sd 0.52 MHz, value to the 10 kHz digit
         (3927419922.0, 5.2e5, "Hz", "3.92742 GHz ± 0.52 MHz"),
         (468.0, 0.05, "Hz", "468.000 Hz ± 50 mHz"),
         (8249.997, 0.05, "Hz", "8.249997 kHz ± 50 mHz"),
