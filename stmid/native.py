@@ -21,6 +21,15 @@ raw pointers never reaches). Anything else, or any failure of llvmlite, and
 the kernel runs on numba's own machine code of the same IR (``cfunc.address``)
 instead, compiled again by each process.
 
+A kernel whose compiled code allocates arrays, or calls numba's C helpers
+or foreign libraries through named symbols, gives ``native_kernel`` its
+``symbols``: their addresses are registered with llvmlite before the object
+is loaded and their names extend the allowed externals of that kernel. numba's
+own C runtime (NRT allocation, its C helpers, as numba registers them) comes
+from :func:`numba_c_runtime`, which loads numba's two C extension modules
+without importing the ``numba`` package; an object that uses it is keyed by
+those two files as well.
+
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both.
 """
@@ -29,19 +38,22 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import importlib.machinery
+import importlib.util
 import json
 import os
 import platform
 import re
 import sys
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "kernel_key", "native_kernel", "undeclared_externals"]
+__all__ = ["ALLOWED_EXTERNALS", "is_cached", "kernel_key", "native_kernel", "numba_c_runtime",
+           "numba_runtime_files", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -76,7 +88,7 @@ _RUNTIME = ("numba_gil_ensure", "numba_gil_release", "NRT_MemInfo_call_dtor")
 #: API (``Py*``, ``_Py*``): C maths (what llvm.exp/log/sin... lower to) and
 #: the runtime functions above.
 ALLOWED_EXTERNALS = frozenset(
-    {"exp", "log", "sin", "cos", "sincos", "pow", "sqrt", "fabs", "floor", "ceil", "rint", "fmod", "abort",
+    {"exp", "log", "sin", "cos", "sincos", "pow", "sqrt", "hypot", "fabs", "floor", "ceil", "rint", "fmod", "abort",
      *_RUNTIME}
 )
 _DECLARED = re.compile(r"^declare\b[^@]*@\"?([\w.$]+)\"?", re.MULTILINE)
@@ -118,23 +130,87 @@ def kernel_key(name: str, sources: Sequence[str | os.PathLike[str]]) -> str:
     return h.hexdigest()[:24]
 
 
-def undeclared_externals(ir: str) -> list[str]:
+def undeclared_externals(ir: str, also_allowed: Iterable[str] = ()) -> list[str]:
     """External functions and globals of LLVM IR ``ir`` outside
-    :data:`ALLOWED_EXTERNALS`, intrinsics and the CPython API."""
+    :data:`ALLOWED_EXTERNALS`, ``also_allowed``, intrinsics and the CPython API."""
+    allowed = ALLOWED_EXTERNALS | frozenset(also_allowed)
     names = set(_DECLARED.findall(ir)) | set(_EXTERNAL_GLOBAL.findall(ir))
-    return sorted(n for n in names if not (n.startswith(("llvm.", "Py", "_Py")) or n in ALLOWED_EXTERNALS))
+    return sorted(n for n in names if not (n.startswith(("llvm.", "Py", "_Py")) or n in allowed))
 
 
-def _runtime_module(llvm):
-    """The runtime functions as an LLVM module, in the pointer syntax this LLVM reads."""
+#: numba's C extension modules holding its runtime: (module name, prefix
+#: numba gives the C names of their ``c_helpers``; numba.core.base and
+#: numba.core.runtime.nrt register them so).
+_NUMBA_C_MODULES = (("numba._helperlib", "numba_"), ("numba.core.runtime._nrt_python", "NRT_"))
+
+
+def _numba_extension_path(module: str) -> Path:
+    """File of numba's C extension ``module``, found without importing numba."""
+    spec = importlib.util.find_spec("numba")
+    if spec is None or not spec.submodule_search_locations:
+        raise ImportError("numba is not installed")
+    *packages, leaf = module.split(".")[1:]
+    folder = Path(next(iter(spec.submodule_search_locations)), *packages)
+    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+        if (folder / (leaf + suffix)).is_file():
+            return folder / (leaf + suffix)
+    raise ImportError(f"no C extension {module} in {folder}")
+
+
+def numba_runtime_files() -> list[Path]:
+    """The C extension files of numba's runtime (part of the key of an object
+    that calls into them: a new numba builds a new object)."""
+    return [_numba_extension_path(module) for module, _ in _NUMBA_C_MODULES]
+
+
+_NUMBA_C_RUNTIME: dict[str, int] = {}
+
+
+def numba_c_runtime() -> dict[str, int]:
+    """C names and addresses of numba's runtime functions (``NRT_*``, the
+    allocation and reference counting of arrays, and ``numba_*``, its C
+    helpers), as numba itself registers them with llvmlite.
+
+    The two C extension modules are loaded as extension modules under their
+    own names (numba's later import of them gets the same module state), not
+    through the ``numba`` package, whose import costs 0.15 CPU-s and, with a
+    cached function, 0.3 s more. Loading ``_nrt_python`` initialises NRT's
+    memory system with the C allocator, as it does for numba.
+    """
+    if not _NUMBA_C_RUNTIME:
+        found: dict[str, int] = {}
+        for module, prefix in _NUMBA_C_MODULES:
+            loaded = sys.modules.get(module)
+            if loaded is None:
+                path = _numba_extension_path(module)
+                spec = importlib.util.spec_from_file_location(module, path)
+                if spec is None:
+                    raise ImportError(f"cannot load {path}")
+                loaded = importlib.util.module_from_spec(spec)
+            for py_name, address in loaded.c_helpers.items():
+                # nrt.py: names starting with "_" are NRT's internal API, kept as they are
+                found[py_name if prefix == "NRT_" and py_name.startswith("_") else prefix + py_name] = int(address)
+        _NUMBA_C_RUNTIME.update(found)
+    return dict(_NUMBA_C_RUNTIME)
+
+
+def _runtime_module(llvm, provided: Iterable[str] = ()):
+    """The runtime functions as an LLVM module, in the pointer syntax this
+    LLVM reads; an empty module when ``provided`` symbols include them all."""
+    if set(_RUNTIME) <= set(provided):
+        return llvm.parse_assembly("")
     try:
         return llvm.parse_assembly(_RUNTIME_IR)
     except RuntimeError:
         return llvm.parse_assembly(_RUNTIME_IR_TYPED)
 
 
-def _load_object(llvm, data: bytes, symbol: str, argtypes: Sequence[Any]) -> Callable[..., Any]:
-    engine = llvm.create_mcjit_compiler(_runtime_module(llvm), _target_machine(llvm))
+def _load_object(
+    llvm, data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]
+) -> Callable[..., Any]:
+    for name, address in symbols.items():
+        llvm.add_symbol(name, address)
+    engine = llvm.create_mcjit_compiler(_runtime_module(llvm, symbols), _target_machine(llvm))
     engine.add_object_file(llvm.ObjectFileRef.from_data(data))
     engine.finalize_object()
     address = engine.get_function_address(symbol)
@@ -161,8 +237,28 @@ def cache_dir() -> Path:
     return Path(use_numba_cache()) / "native"
 
 
+def _paths(name: str, key: str) -> tuple[Path, Path]:
+    return cache_dir() / f"{name}-{key}.o", cache_dir() / f"{name}-{key}.json"
+
+
+def is_cached(name: str, sources: Sequence[str | os.PathLike[str]]) -> bool:
+    """Whether the object of kernel ``name`` for ``sources`` is in the cache
+    (its record and object file present; the checksum is checked on load).
+    False when llvmlite is not usable (numba's own cache is then in use)."""
+    try:
+        key = kernel_key(name, sources)
+    except (ImportError, OSError, RuntimeError):
+        return False
+    return all(path.is_file() for path in _paths(name, key))
+
+
 def native_kernel(
-    name: str, *, sources: Sequence[str | os.PathLike[str]], build: Callable[[], Any], argtypes: Sequence[Any]
+    name: str,
+    *,
+    sources: Sequence[str | os.PathLike[str]],
+    build: Callable[..., Any],
+    argtypes: Sequence[Any],
+    symbols: Callable[[], Mapping[str, int]] | None = None,
 ) -> Callable[..., Any]:
     """The C-callable kernel ``name``: from the object cache, else compiled.
 
@@ -179,6 +275,12 @@ def native_kernel(
         numba's own cache does.
     argtypes
         ctypes types of the C signature (the kernel returns void).
+    symbols
+        ``symbols()`` gives the external functions the kernel's code calls
+        besides :data:`ALLOWED_EXTERNALS`, as ``{C name: address}``: registered
+        before the object is loaded, and the only other names the object may
+        use. When they include the runtime functions of :data:`_RUNTIME_IR`
+        (numba's own, :func:`numba_c_runtime`), those are used instead.
 
     Returns
     -------
@@ -191,24 +293,26 @@ def native_kernel(
         llvm = _llvm()
         _runtime_module(llvm)
         key = kernel_key(name, sources)
-    except (ImportError, OSError, RuntimeError):
+        extern = dict(symbols()) if symbols is not None else {}
+    except (ImportError, OSError, RuntimeError, AttributeError):
         llvm = key = None
+        extern = {}
     fun = None
     if key is not None:
-        obj_path, meta_path = cache_dir() / f"{name}-{key}.o", cache_dir() / f"{name}-{key}.json"
+        obj_path, meta_path = _paths(name, key)
         try:
             meta = json.loads(meta_path.read_text(encoding="utf-8"))
             data = obj_path.read_bytes()
             if hashlib.sha256(data).hexdigest() != meta["sha256"]:
                 raise ValueError("object file does not match its record")
-            fun = _load_object(llvm, data, meta["symbol"], argtypes)
+            fun = _load_object(llvm, data, meta["symbol"], argtypes, extern)
         except (OSError, ValueError, KeyError, TypeError, RuntimeError):
             fun = None  # missing, unreadable or stale: build it
     if fun is None:
         cfunc = build(cache=key is None)
         ir = cfunc.inspect_llvm()
-        if key is not None and not undeclared_externals(ir):
-            fun = _build_object(llvm, ir, cfunc.native_name, argtypes, obj_path, meta_path)
+        if key is not None and not undeclared_externals(ir, extern):
+            fun = _build_object(llvm, ir, cfunc.native_name, argtypes, extern, obj_path, meta_path)
         if fun is None:  # numba's own machine code of the same IR
             fun = ctypes.CFUNCTYPE(None, *argtypes)(cfunc.address)
             _ENGINES.append(cfunc)
@@ -217,13 +321,13 @@ def native_kernel(
 
 
 def _build_object(
-    llvm, ir: str, symbol: str, argtypes: Sequence[Any], obj_path: Path, meta_path: Path
+    llvm, ir: str, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int], obj_path: Path, meta_path: Path
 ) -> Callable[..., Any] | None:
     """Machine code of the IR ``ir``, loaded and (if the cache is writable)
     stored with its symbol and checksum; None if llvmlite fails."""
     try:
         data = _target_machine(llvm).emit_object(llvm.parse_assembly(ir))
-        fun = _load_object(llvm, data, symbol, argtypes)
+        fun = _load_object(llvm, data, symbol, argtypes, symbols)
     except (RuntimeError, OSError, ValueError):
         return None
     try:

@@ -56,19 +56,30 @@ def test_commands_default_blas_to_one_thread_and_keep_a_user_choice():
     assert got["OPENBLAS_NUM_THREADS"] == "3" and got["MKL_NUM_THREADS"] == "1"
 
 
-def test_compiled_vector_fit_is_found_where_numba_keeps_it(tmp_path, monkeypatch):
-    # numba writes <keyed dir>/<module folder tag>/<module>.<function>-<line>.py3x.nbi
+def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
+    # the native object: <numba cache>/native/vectfit-<key>.o with its record
+    # beside it (stmid.native); where that cannot be kept, numba's own cache of
+    # the C function: <keyed dir>/<module folder tag>/<module>.<function>-<line>.py3x.nbi
+    from stmid import native
     from stmid.cache import keyed_cache_dir
-    from stmid.fit import vectfit
+    from stmid.fit import vectfit, vf_native
 
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
     assert not vectfit.compiled_code_cached()
-    here = Path(vectfit.__file__).parent
-    keyed = keyed_cache_dir([here / n for n in vectfit._COMPILED_SOURCES], str(tmp_path))
+    key = native.kernel_key("vectfit", vf_native._sources())
+    obj, meta = tmp_path / "native" / f"vectfit-{key}.o", tmp_path / "native" / f"vectfit-{key}.json"
+    obj.parent.mkdir()
+    obj.write_bytes(b"")
+    assert not vectfit.compiled_code_cached()  # the object without its record is not usable
+    meta.write_text("{}")
+    assert vectfit.compiled_code_cached()
+    obj.unlink()
+    meta.unlink()
+    keyed = keyed_cache_dir(vf_native.SOURCES, str(tmp_path))
     assert keyed.parent == tmp_path and keyed.name.startswith("src-")
     (keyed / "fit_0123").mkdir(parents=True)
-    (keyed / "fit_0123" / "vf_relocation.fit_scaled-354.py311.nbi").write_bytes(b"")
+    (keyed / "fit_0123" / "vf_entry._entry-54.py311.nbi").write_bytes(b"")
     assert vectfit.compiled_code_cached()
     # another version's sources have another key
-    other = keyed_cache_dir([here / "vectfit.py"], str(tmp_path))
+    other = keyed_cache_dir([Path(vectfit.__file__)], str(tmp_path))
     assert other != keyed

@@ -39,8 +39,9 @@ Speed: after the input checks the whole fit is one compiled call
 (:func:`stmid.fit.vf_relocation.fit_scaled`, numba, LAPACK through
 :mod:`stmid.fit.vf_lapack`), so that a relocation costs its QR, its small SVD
 or triangle and its eigenvalues, not two dozen interpreted array operations.
-The compiled code is cached in the user cache directory, keyed by its sources
-(first use ever: about 17 CPU-s of compilation; then about 0.35 s to load).
+Its machine code is kept in the user cache directory, keyed by its sources
+(:mod:`stmid.fit.vf_native`; first use ever: about 20 CPU-s of compilation;
+then about 10 ms to load, without importing numba).
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
@@ -307,7 +308,7 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """Stable, conjugate-paired pole list: pairs as ``a, conj(a)`` with Im a > 0
     (sorted by ``|a|``), then the real poles (by ``|a|``); poles that are not
     closed under conjugation are paired up first (:func:`_conjugate_clean`)."""
-    order_paired_poles = _compiled().order_paired_poles
+    order_paired_poles = _code().order_paired_poles
     p = np.ascontiguousarray(poles, dtype=complex)
     out = order_paired_poles(p)
     return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
@@ -320,12 +321,25 @@ _COMPILED_SOURCES = ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocat
 def compiled_code_cached() -> bool:
     """Whether the compiled vector fit of this stmid version is in the cache
     (else the first fit compiles it: about 20 CPU-s, once per version and
-    user; ``stmid fit`` says so before it starts)."""
+    user; ``stmid fit`` says so before it starts): the native object of
+    :mod:`stmid.fit.vf_native`, or, where that cannot be kept, numba's own
+    cache of its C function."""
     from ..cache import keyed_cache_dir
+    from . import vf_native
 
-    here = Path(__file__).parent
-    keyed = keyed_cache_dir(here / name for name in _COMPILED_SOURCES)
-    return any(keyed.glob("*/vf_relocation.fit_scaled-*.nbi"))
+    if vf_native.is_cached():
+        return True
+    return any(keyed_cache_dir(vf_native.SOURCES).glob("*/vf_entry._entry-*.nbi"))
+
+
+@functools.cache
+def _code():
+    """The compiled vector fit: ``order_paired_poles`` and ``fit_scaled`` of
+    :mod:`stmid.fit.vf_relocation` run from the cached machine code
+    (:mod:`stmid.fit.vf_native`, no numba import), compiled on first use."""
+    from .vf_native import native_fit
+
+    return native_fit()
 
 
 @functools.cache
@@ -428,7 +442,7 @@ def vector_fit(
         raise InputError(f"vector fitting needs at least one starting pole, got shape {poles0.shape}")
     if not (np.isfinite(poles0).all() and np.isfinite(delay_s)):
         raise InputError("starting poles and delay_s must be finite")
-    fit_scaled = _compiled().fit_scaled
+    fit_scaled = _code().fit_scaled
     w_ref = TWO_PI * float(f.max())
     om = TWO_PI * f / w_ref
     hd = hh * np.exp(1j * TWO_PI * f * delay_s) if delay_s else hh

@@ -25,7 +25,8 @@ import llvmlite.binding as _llvm  # noqa: E402
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types  # noqa: E402
-from numba.extending import get_cython_function_address  # noqa: E402
+
+from .vf_symbols import lapack_symbol, lapack_symbols  # noqa: E402
 
 __all__ = ["geqrt", "singular_values", "svd", "eigenvalues"]
 
@@ -34,11 +35,14 @@ _DBL = types.CPointer(types.float64)
 _CHR = types.CPointer(types.uint8)
 
 
+for _symbol, _address in lapack_symbols().items():
+    _llvm.add_symbol(_symbol, _address)
+
+
 def _external(name: str, *args):
-    """``scipy.linalg.cython_lapack.<name>`` as a numba external function."""
-    symbol = f"stmid_cython_lapack_{name}"
-    _llvm.add_symbol(symbol, get_cython_function_address("scipy.linalg.cython_lapack", name))
-    return types.ExternalFunction(symbol, types.void(*args))
+    """``scipy.linalg.cython_lapack.<name>`` as a numba external function
+    (its address registered above, :mod:`stmid.fit.vf_symbols`)."""
+    return types.ExternalFunction(lapack_symbol(name), types.void(*args))
 
 
 # dgeqrt(m, n, nb, a, lda, t, ldt, work, info)

@@ -1,0 +1,146 @@
+"""The compiled vector fit loaded as native object code, without numba.
+
+One job: run :func:`stmid.fit.vf_relocation.order_paired_poles` and
+:func:`stmid.fit.vf_relocation.fit_scaled` -- the same compiled code -- from
+the machine code :mod:`stmid.native` keeps in the user cache directory, so
+that a warm ``stmid fit`` neither imports numba (0.15 CPU-s) nor loads numba's
+cache (0.3 s: numba installs its lowering registries first). The entry point
+is the C function of :mod:`stmid.fit.vf_entry` on raw pointers (:data:`ARGS`,
+:data:`DIMS`); its code calls SciPy's LAPACK (:mod:`stmid.fit.vf_symbols`)
+and numba's C runtime (array allocation and its C helpers,
+:func:`stmid.native.numba_c_runtime`), whose addresses are registered
+before the object is loaded.
+
+:class:`NativeFit` has the two functions' call signatures and results. A
+call whose compiled code did not finish (an exception inside, which the C
+function cannot raise) runs numba's own function on the same input instead,
+which raises it.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["ARGS", "DIMS", "SOURCES", "NativeFit", "is_cached", "native_fit"]
+
+#: The C function's arguments, in order (all pointers).
+ARGS = ("dims", "tol", "om", "w", "hd", "poles", "conditions", "ranks", "triangles", "out_poles", "out_res",
+        "out_x", "out_f")
+#: Slots of ``dims`` (int64): the job and sizes in, the results' counts and flags out.
+DIMS = ("job", "n_freqs", "n_poles", "n_extra", "relaxed", "max_iterations", "triangle_side",
+        "done", "n_out", "steps", "converged", "finite")
+JOB_ORDER, JOB_FIT = 0, 1
+_D = {name: i for i, name in enumerate(DIMS)}
+
+_HERE = Path(__file__).parent
+#: Files whose compiled code the object is (its cache key, with numba's runtime).
+SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py",
+                                          "vf_entry.py", "vf_native.py", "vf_symbols.py"))
+_NAME = "vectfit"
+
+
+def _sources() -> list[Path]:
+    from ..native import numba_runtime_files
+
+    return [*SOURCES, *numba_runtime_files()]
+
+
+def _symbols() -> dict[str, int]:
+    from ..native import numba_c_runtime
+    from .vf_symbols import lapack_symbols
+
+    return {**numba_c_runtime(), **lapack_symbols()}
+
+
+def _build(*, cache: bool):
+    from ..cache import numba_cache_keyed_by
+
+    with numba_cache_keyed_by(SOURCES):
+        from .vf_entry import compile_entry
+
+        return compile_entry(cache=cache)
+
+
+def is_cached() -> bool:
+    """Whether the object of the compiled vector fit is in the cache."""
+    from ..native import is_cached as object_cached
+
+    try:
+        return object_cached(_NAME, _sources())
+    except ImportError:
+        return False
+
+
+def native_fit() -> NativeFit:
+    """The compiled vector fit from the object cache (built on a miss)."""
+    from ..native import native_kernel
+
+    fun = native_kernel(_NAME, sources=_sources(), build=_build, argtypes=[ctypes.c_void_p] * len(ARGS),
+                        symbols=_symbols)
+    return NativeFit(fun)
+
+
+class NativeFit:
+    """``order_paired_poles`` and ``fit_scaled`` of
+    :mod:`stmid.fit.vf_relocation` through the C function ``fun``."""
+
+    def __init__(self, fun) -> None:
+        self._fun = fun
+
+    def _call(self, dims: NDArray[np.int64], **arrays: NDArray) -> None:
+        self._fun(*[(dims if name == "dims" else arrays[name]).ctypes.data for name in ARGS])
+
+    def order_paired_poles(self, p: NDArray[np.complex128]) -> NDArray[np.complex128]:
+        """As :func:`stmid.fit.vf_relocation.order_paired_poles`."""
+        p = np.ascontiguousarray(p, dtype=np.complex128)
+        dims = np.zeros(len(DIMS), np.int64)
+        dims[_D["job"]], dims[_D["n_poles"]] = JOB_ORDER, p.size
+        out = np.empty(p.size, np.complex128)
+        empty = np.empty(1)
+        self._call(dims, tol=empty, om=empty, w=empty, hd=empty, poles=p, conditions=empty, ranks=empty,
+                   triangles=empty, out_poles=out, out_res=empty, out_x=empty, out_f=empty)
+        if not dims[_D["done"]]:
+            return _numba_code().order_paired_poles(p)
+        return out[: dims[_D["n_out"]]]
+
+    def fit_scaled(self, om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks, triangles):
+        """As :func:`stmid.fit.vf_relocation.fit_scaled` (same arguments and
+        results; ``conditions``, ``ranks`` and ``triangles`` C-contiguous,
+        filled in place)."""
+        om, w = (np.ascontiguousarray(a, dtype=np.float64) for a in (om, w))
+        hd, poles = (np.ascontiguousarray(a, dtype=np.complex128) for a in (hd, poles))
+        n, n_it = poles.size, conditions.size
+        if not (om.size == w.size == hd.size and ranks.size == n_it == triangles.shape[0]
+                and triangles.ndim == 3 and triangles.shape[1] == triangles.shape[2]
+                and all(a.flags.c_contiguous for a in (conditions, ranks, triangles))
+                and conditions.dtype == triangles.dtype == np.float64 and ranks.dtype == np.int64):
+            raise ValueError("fit_scaled: arrays of inconsistent shapes or types")
+        if int(max_iterations) != n_it:  # the C function takes one count for both
+            return _numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
+                                            ranks, triangles)
+        dims = np.zeros(len(DIMS), np.int64)
+        for slot, value in (("job", JOB_FIT), ("n_freqs", om.size), ("n_poles", n), ("n_extra", n_extra),
+                            ("relaxed", int(bool(relaxed))), ("max_iterations", n_it),
+                            ("triangle_side", triangles.shape[1])):
+            dims[_D[slot]] = value
+        out_poles = np.empty(n, np.complex128)
+        out_res = np.empty(n, np.complex128)
+        out_x = np.empty(n + int(n_extra))
+        out_f = np.empty(2)
+        self._call(dims, tol=np.array([float(tol)]), om=om, w=w, hd=hd, poles=poles, conditions=conditions,
+                   ranks=ranks, triangles=triangles, out_poles=out_poles, out_res=out_res, out_x=out_x, out_f=out_f)
+        if not dims[_D["done"]]:
+            return _numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
+                                            ranks, triangles)
+        return (out_poles, out_res, out_x, float(out_f[0]), float(out_f[1]), int(dims[_D["steps"]]),
+                bool(dims[_D["converged"]]), bool(dims[_D["finite"]]))
+
+
+def _numba_code():
+    from .vectfit import _compiled
+
+    return _compiled()
