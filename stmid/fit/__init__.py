@@ -2,8 +2,11 @@
 
 One job per module (docs/architecture.md and docs/fitting.md draw the flow):
 
-* numerics: :mod:`.vectfit` with :mod:`.vf_linalg` and :mod:`.vf_kernel`
-  (vector fitting), :mod:`.delay` (delay estimation), :mod:`.structured`
+* numerics: :mod:`.vectfit` (vector fitting; its compiled core is
+  :mod:`.vf_relocation` with :mod:`.vf_linalg`, :mod:`.vf_kernel` and
+  :mod:`.vf_lapack`, run from a cached native object by :mod:`.vf_native`,
+  :mod:`.vf_entry` and :mod:`.vf_symbols`), :mod:`.delay` (delay
+  estimation), :mod:`.structured`
   (nonlinear refinement of the resonant model), :mod:`.order`
   (order-selection statistics), :mod:`.uncertainty` (covariance from the
   Jacobian);
