@@ -68,7 +68,9 @@ def _start_fit(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
     env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="Agg")
     proc = subprocess.Popen(
         [sys.executable, "-c", "import sys; from stmid.cli import main; sys.exit(main())",
-         "fit", str(CAMPAIGN), "--out", str(out)],
+         # a forced 10-mode ladder: seconds of fitting, so the signal lands inside it
+         # however fast the machine (the automatic order ends in about a second)
+         "fit", str(CAMPAIGN), "--modes", "10", "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
     )
     return proc, out
