@@ -82,7 +82,7 @@ def _wait_for_staging(tmp_path: Path, proc: subprocess.Popen, limit_s: float = 6
             _, err = proc.communicate()
             pytest.fail(f"the fit did not open its staging folder (exit {proc.returncode}): {err[-300:]}")
         time.sleep(0.02)
-    time.sleep(0.3)  # well inside the campaign/fit stage
+    time.sleep(0.1)  # inside the campaign/fit stage (a PNG and a fit follow)
 
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
@@ -46,6 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..design import robust_pi_design
     from ..io.atomic import atomic_outputs
+    from ..io.jsontext import json_text
     from ..pimap import dc_gain_grid
 
     gains = list(args.dc_gain_db or [])
@@ -73,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
     )
     out = d.to_dict()
     out["inputs"] = [str(p) for p in args.plants]
-    text = json.dumps(out, indent=1, allow_nan=False) + "\n"
+    text = json_text(out, indent=1)  # valid JSON: a non-finite number is null with a reason
     if args.out:
         from ..pimap import pi_map, wc_grid
         from ..plot.pimap import plot_pi_map

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
 import numpy as np
@@ -118,6 +117,7 @@ def summary(m) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from ..io.atomic import atomic_outputs
+    from ..io.jsontext import json_text
     from ..pimap import pi_map, wc_grid
 
     if (args.model is None) == (args.frf is None):
@@ -148,7 +148,7 @@ def run(args: argparse.Namespace) -> int:
         extra_delay_samples=args.extra_delay_samples,
         frd_dc_gain=args.frf_dc_gain,
     )
-    text = json.dumps(m.to_dict(), indent=1, allow_nan=False) + "\n"
+    text = json_text(m.to_dict(), indent=1)  # valid JSON: a non-finite number is null with a reason
     outputs = [x for x in (args.out, args.json) if x]
     with atomic_outputs(*outputs) as tmps:  # the plot and the JSON appear together or not at all
         staged = dict(zip(outputs, tmps))

@@ -25,7 +25,6 @@ never mistaken for output.
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import errno
 import os
 import secrets
@@ -200,6 +199,8 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
 # ------------------------------------------------------------------ one folder
 def _exchange(a: Path, b: Path) -> bool:
     """Swap two paths atomically (Linux ``renameat2(RENAME_EXCHANGE)``); False if unsupported."""
+    import ctypes
+
     try:
         libc = ctypes.CDLL(None, use_errno=True)
         renameat2 = libc.renameat2
