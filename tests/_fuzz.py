@@ -234,6 +234,16 @@ def m_deep_json_header(rng: random.Random, data: bytes) -> bytes:
     return b"".join(lines)
 
 
+def m_meta_values(rng: random.Random, data: bytes) -> bytes:
+    """stmid FRF CSV only: a hostile value for a meta key stmid uses (``coherence_step``)."""
+    value = rng.choice([b'"abc"', b"[0.001]", b"true", b"0", b"-1", b"2.5", b"NaN", b"1e-400", b"{}", b"null"])
+    lines = _lines(data)
+    for i, x in enumerate(lines):
+        if x.startswith(b"# meta:"):
+            lines[i] = b'# meta: {"coherence_step": ' + value + b"}\n"
+    return b"".join(lines)
+
+
 # ------------------------------------------------------------------- verdicts
 def _classify(call: Callable[[], object], sane: Callable[[object], str | None]) -> str:
     from stmid.errors import StmidError
@@ -330,7 +340,7 @@ def frf_cases(rng: random.Random, n: int) -> Iterator[Case]:
     seeds.append(("stmid.csv", _stmid_csv_seed(), {}, ".csv"))
     for _ in range(n):
         name, data, kw, suffix = rng.choice(seeds)
-        mutators = BYTE_MUTATORS + ((m_deep_json_header,) * 3 if name == "stmid.csv" else ())
+        mutators = BYTE_MUTATORS + ((m_deep_json_header, m_meta_values) * 2 if name == "stmid.csv" else ())
         mut = rng.choice(mutators)
         yield _frf_case(name, mut(rng, data), kw, mut.__name__, suffix)
 

@@ -164,3 +164,17 @@ def test_a_text_header_above_headerless_looking_data_is_still_a_header(tmp_path)
     fr = read_frf(p, columns=SR785_COLUMNS)
     assert len(fr) == len(ref) == 101
     np.testing.assert_array_equal(fr.h, ref.h)
+
+
+@pytest.mark.parametrize("step", ['"abc"', "[0.001]", "true", "0", "2.5", "NaN"])
+def test_a_bad_coherence_step_in_the_meta_header_is_refused(tmp_path, step):
+    fr = read_frf(SR785, columns=SR785_COLUMNS)
+    lines = format_frfcsv(fr).splitlines()
+    lines[2] = '# meta: {"coherence_step": ' + step + "}"
+    p = tmp_path / "meta.csv"
+    p.write_text("\n".join(lines) + "\n")
+    with pytest.raises(FormatError, match=r"meta\.csv:3: '# meta:' coherence_step must be a finite number"):
+        read_frf(p)
+    lines[2] = '# meta: {"coherence_step": 0.001, "note": [1, "x"]}'
+    p.write_text("\n".join(lines) + "\n")
+    assert read_frf(p).meta["coherence_step"] == 0.001

@@ -33,6 +33,7 @@ from ..errors import FormatError
 from ..frd import FrequencyResponse
 from .table import check_finite, check_frequencies, check_range, complex_from_parts
 from .limits import MAX_JSON_BYTES, check_points, clip, load_json
+from .schema import Number, Table, validate
 from .text import split_lines
 
 __all__ = ["MAGIC", "VERSION", "is_frfcsv", "format_frfcsv", "parse_frfcsv"]
@@ -41,6 +42,8 @@ __all__ = ["MAGIC", "VERSION", "is_frfcsv", "format_frfcsv", "parse_frfcsv"]
 MAGIC = "# stmid-frf"
 VERSION = 1
 _OPTIONAL = ("variance", "coherence")
+#: Meta keys stmid itself uses after reading, checked (others are kept as they are).
+META_SCHEMA = Table({"coherence_step": Number(1e-300, 1.0)}, open=True)
 
 
 def is_frfcsv(text: str) -> bool:
@@ -127,6 +130,10 @@ def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyRespons
             if key == "name" and isinstance(parsed, str):
                 name = parsed
             elif key == "meta" and isinstance(parsed, dict):
+                try:
+                    validate(parsed, META_SCHEMA, path=p, error=FormatError)
+                except FormatError as exc:
+                    raise FormatError(f"'# meta:' {exc.message}", path=p, line=k + 1, expected=exc.expected) from None
                 meta = parsed
             else:
                 raise FormatError(
