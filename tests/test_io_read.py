@@ -1,4 +1,4 @@
-"""read_frf on the real third-party exports in ../shared/data/real/ (MANIFEST.md).
+"""read_frf on the real third-party exports in tests/data/real/ (MANIFEST.md there).
 
 Truth for each file comes from the raw text of specific lines, split with
 plain ``str.split`` here and converted with the formula the manifest states
@@ -16,11 +16,7 @@ import pytest
 
 from stmid import FormatError, read_frf
 
-REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "real"
-
-pytestmark = pytest.mark.skipif(
-    not REAL.is_dir(), reason=f"real exports folder {REAL} is missing (shared/ beside the repo)"
-)
+REAL = Path(__file__).resolve().parent / "data" / "real"  # in the repo: a missing file fails, never skips
 
 RTOL = 1e-12  # the reader does the same float arithmetic; only rounding order may differ
 
