@@ -51,7 +51,6 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Literal
 
 import numpy as np
@@ -314,10 +313,6 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
 
 
-#: The compiled modules of vector fitting; they call (and inline) each other.
-_COMPILED_SOURCES = ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py")
-
-
 def compiled_code_cached() -> bool:
     """Whether the compiled vector fit of this stmid version is in the cache
     (else the first fit compiles it: about 20 CPU-s, once per version and
@@ -349,9 +344,9 @@ def _compiled():
     cache of all compiled vector-fitting modules keyed by all their sources
     (:func:`stmid.cache.numba_cache_keyed_by`)."""
     from ..cache import numba_cache_keyed_by
+    from .vf_native import NUMBA_SOURCES
 
-    here = Path(__file__).parent
-    with numba_cache_keyed_by(here / name for name in _COMPILED_SOURCES):
+    with numba_cache_keyed_by(NUMBA_SOURCES):
         from . import vf_relocation
     return vf_relocation
 

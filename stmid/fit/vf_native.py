@@ -37,9 +37,11 @@ JOB_ORDER, JOB_FIT = 0, 1
 _D = {name: i for i, name in enumerate(DIMS)}
 
 _HERE = Path(__file__).parent
+#: The numba modules of vector fitting; they call (and inline) each other, so
+#: their numba cache is keyed by all of them (:func:`stmid.cache.numba_cache_keyed_by`).
+NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py"))
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
-SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py",
-                                          "vf_entry.py", "vf_native.py", "vf_symbols.py"))
+SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_native.py", "vf_symbols.py"))
 _NAME = "vectfit"
 
 
