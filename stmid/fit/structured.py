@@ -391,6 +391,7 @@ class _Residual:
     ln_h: NDArray[np.complex128]
     wt: NDArray[np.float64]
     noisy: NDArray[np.bool_]
+    any_noisy: bool
     delay_factor: NDArray[np.complex128]
     _last: tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None
 
@@ -411,7 +412,7 @@ class _Residual:
                 raise InputError("weights must be finite, >= 0 and one per frequency")
             wt = wt * extra
         s = 1j * TWO_PI * f
-        return cls(layout, kind, s, g.h, np.log(g.h.astype(complex)), wt, noisy, -s * fixed_delay_s)
+        return cls(layout, kind, s, g.h, np.log(g.h.astype(complex)), wt, noisy, bool(noisy.any()), -s * fixed_delay_s)
 
     def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Residual vector (2N,) and Jacobian (2N, size) at ``x``."""
@@ -423,7 +424,7 @@ class _Residual:
             d = d.real + 1j * np.angle(np.exp(1j * d.imag))
             r = wt * d
             j = wt[:, None] * dj
-            if noisy.any():
+            if self.any_noisy:
                 gm = np.exp(lng[noisy])
                 r[noisy] = wt[noisy] * (gm - self.h[noisy])
                 j[noisy] = (wt[noisy] * gm)[:, None] * dj[noisy]
