@@ -130,9 +130,9 @@ class FitResult:
     noise_rms: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "fit", _read_only(self.fit))
+        object.__setattr__(self, "fit", _frozen(self.fit))
         if self.uncertainty is not None:
-            object.__setattr__(self, "uncertainty", _read_only(self.uncertainty))
+            object.__setattr__(self, "uncertainty", _frozen(self.uncertainty))
 
     @property
     def chi2_per_dof(self) -> float | None:
@@ -203,11 +203,11 @@ def _all_finite(d: Any) -> bool:
     return d is None or np.isfinite(float(d))
 
 
-def _read_only(d: Any) -> Any:
+def _frozen(d: Any) -> Any:
     """A read-only copy of nested mappings and lists (mappings become
     ``MappingProxyType`` views of new dicts, lists and tuples tuples)."""
     if isinstance(d, Mapping):
-        return MappingProxyType({k: _read_only(v) for k, v in d.items()})
+        return MappingProxyType({k: _frozen(v) for k, v in d.items()})
     if isinstance(d, list | tuple):
-        return tuple(_read_only(v) for v in d)
+        return tuple(_frozen(v) for v in d)
     return d

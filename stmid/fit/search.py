@@ -63,10 +63,9 @@ SEARCH_NFEV = 40
 SEARCH_TOL = 1e-6
 #: Relocations at each delay of the joint delay scan (every grid point starts
 #: from the poles of the previous one, see :func:`stmid.fit.delay.estimate_delay`),
-#: when the seeds are refined afterwards; ``method="vectfit"`` keeps 10, as its
-#: result is a vector fit.
+#: when the seeds are refined afterwards; ``method="vectfit"`` keeps
+#: :func:`~stmid.fit.delay.estimate_delay`'s default, as its result is a vector fit.
 DELAY_SCAN_ITERATIONS = 3
-VECTFIT_DELAY_SCAN_ITERATIONS = 10
 #: Consecutive refused orders that end the search.
 MAX_MISSES = 2
 #: Above this chi2/dof of the larger model the residual is model error, not
@@ -162,12 +161,12 @@ def _candidate(
             return None
         refined = opts.method == "structured"
         w_delay = seed_weights(data) if refined else weights
-        n_iter = DELAY_SCAN_ITERATIONS if refined else VECTFIT_DELAY_SCAN_ITERATIONS
+        iterations = {"max_iterations": DELAY_SCAN_ITERATIONS} if refined else {}
         extras = (1, 2) if not delays or modes <= 1 else (1,)
         for n_delay in sorted({min(orders, key=lambda n: abs(n - (2 * modes + e))) for e in extras}):
             try:
                 de = estimate_delay(data, n_poles=n_delay, weights=w_delay, max_delay_s=opts.max_delay_s, n_grid=11,
-                                    max_iterations=n_iter)
+                                    **iterations)
             except InputError:
                 continue
             delays.append(de.delay_s)
