@@ -88,8 +88,8 @@ _RUNTIME = ("numba_gil_ensure", "numba_gil_release", "NRT_MemInfo_call_dtor")
 #: API (``Py*``, ``_Py*``): C maths (what llvm.exp/log/sin... lower to) and
 #: the runtime functions above.
 ALLOWED_EXTERNALS = frozenset(
-    {"exp", "log", "sin", "cos", "sincos", "pow", "sqrt", "hypot", "fabs", "floor", "ceil", "rint", "fmod", "abort",
-     *_RUNTIME}
+    {"exp", "log", "log1p", "sin", "cos", "sincos", "atan", "atan2", "pow", "sqrt", "hypot", "fabs", "floor", "ceil",
+     "rint", "fmod", "abort", *_RUNTIME}
 )
 _DECLARED = re.compile(r"^declare\b[^@]*@\"?([\w.$]+)\"?", re.MULTILINE)
 _EXTERNAL_GLOBAL = re.compile(r"^@\"?([\w.$]+)\"? = external\b", re.MULTILINE)

@@ -66,7 +66,7 @@ def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
 
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
     assert not vectfit.compiled_code_cached()
-    key = native.kernel_key("vectfit", vf_native._sources())
+    key = native.kernel_key("vectfit", vf_native.KERNEL.key_files())
     obj, meta = tmp_path / "native" / f"vectfit-{key}.o", tmp_path / "native" / f"vectfit-{key}.json"
     obj.parent.mkdir()
     obj.write_bytes(b"")

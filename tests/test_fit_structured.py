@@ -8,30 +8,58 @@ import numpy as np
 import pytest
 
 from stmid.errors import InputError
-from stmid.fit.structured import ParameterLayout, refine_structured
+from stmid.fit.structured import DELAY_UNIT_S, LOG_MAX_REL_STD, ParameterLayout, _Residual, refine_structured
+from stmid.frd import FrequencyResponse
 from stmid.model import Pair
 from stmid.reference import lyding, omicron, pyadkin
-from stmid.units import TWO_PI
 
 from _fit_data import noisy_response
 
 
+def _residual_case(factory, kind):
+    """A model, data from it with a 2 % error, and variances that make the
+    top decade noisy (complex residuals there in a log fit)."""
+    m = replace(factory(), real_zeros_hz=(-3000.0, 700.0))  # real zeros of both signs as well
+    f = np.geomspace(10, 20000, 80)
+    h = m.response(f).h * (1.0 + 0.02 * np.exp(1j * np.linspace(0.0, 7.0, f.size)))
+    var = (np.abs(h) * np.where(f > 2000.0, 0.3, 0.01)) ** 2
+    return m, FrequencyResponse(f, h, var)
+
+
+@pytest.mark.parametrize("kind", ["log", "complex"])
+@pytest.mark.parametrize("fit_delay", [True, False])
 @pytest.mark.parametrize("factory", [lyding, pyadkin, omicron])
-def test_analytic_jacobian_matches_finite_differences(factory):
-    m = factory()
-    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
-    x = lay.pack(m)
-    s = 1j * TWO_PI * np.geomspace(10, 20000, 50)
-    lng, jac = lay.log_response_and_jacobian(x, s)
-    # ln G itself against the model's own evaluation (principal branch aside).
-    np.testing.assert_allclose(np.exp(lng), m.evaluate_s(s), rtol=1e-10)
+def test_compiled_residual_is_the_models_and_its_jacobian_the_finite_differences(factory, kind, fit_delay):
+    m, g = _residual_case(factory, kind)
+    lay = ParameterLayout.of(replace(m, dc_gain=-m.dc_gain), f_ref_hz=20000.0, fit_delay=fit_delay)
+    fixed_delay_s = 0.0 if fit_delay else 2e-6
+    x = lay.pack(replace(m, dc_gain=-m.dc_gain)) * 1.01
+    res = _Residual(g, lay, kind, None, fixed_delay_s)
+    r, jac = res.evaluate(x)
+    # the residual against ResonantModel's own evaluation (module docstring of stmid.fit.structured)
+    model = replace(lay.unpack(x), delay_s=lay.unpack(x).delay_s + fixed_delay_s)
+    gm = model.response(g.f_hz).h
+    sig_ln = np.sqrt(g.variance / 2) / np.abs(g.h)
+    noisy = (np.sqrt(g.variance) > LOG_MAX_REL_STD * np.abs(g.h)) if kind == "log" else np.ones(len(g), bool)
+    assert 0 < noisy.sum() < len(g) or kind == "complex"
+    want = np.log(gm / g.h) / sig_ln
+    want[noisy] = ((gm - g.h) / np.sqrt(g.variance / 2))[noisy]
+    np.testing.assert_allclose(r, np.concatenate([want.real, want.imag]), rtol=1e-9, atol=1e-9 * np.max(np.abs(r)))
     for k in range(lay.size):
-        h = 1e-6 * max(1.0, abs(x[k]))
+        step = 1e-6 * max(1.0, abs(x[k]))
         xp, xm = x.copy(), x.copy()
-        xp[k] += h
-        xm[k] -= h
-        fd = (lay.log_response_and_jacobian(xp, s)[0] - lay.log_response_and_jacobian(xm, s)[0]) / (2 * h)
-        np.testing.assert_allclose(jac[:, k], fd, rtol=1e-5, atol=1e-7 * np.max(np.abs(fd)) + 1e-12)
+        xp[k] += step
+        xm[k] -= step
+        fd = (res.evaluate(xp)[0] - res.evaluate(xm)[0]) / (2 * step)
+        if k == 1 and not fit_delay:
+            fd = 0.0 * fd  # a fixed delay is no parameter: its column is zero
+        np.testing.assert_allclose(jac[:, k], fd, rtol=1e-5, atol=1e-7 * np.max(np.abs(jac)) + 1e-12)
+
+
+def test_the_compiled_delay_unit_is_the_layouts():
+    from stmid.fit import sf_kernel
+
+    assert sf_kernel._DELAY_UNIT_S == DELAY_UNIT_S
 
 
 def test_pack_unpack_round_trip():

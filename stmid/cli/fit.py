@@ -106,6 +106,7 @@ def run(args: argparse.Namespace) -> int:
                          "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
     from ..fit.report import report_text
+    from ..fit.sf_native import is_cached as residual_cached
     from ..fit.vectfit import compiled_code_cached
     from .progress import progress_printer
 
@@ -120,8 +121,9 @@ def run(args: argparse.Namespace) -> int:
             g1 = g2 = None
         source = args.campaign if args.campaign is not None else args.plant
         # on a terminal: a progress line, which says so when this first fit of a
-        # stmid version compiles the vector-fitting code (once per version and user)
-        label = "fitting" if compiled_code_cached() else "fitting (first run: compiling, about 20 CPU-s, once)"
+        # stmid version compiles the vector fit and the structured residual (once per version and user)
+        cached = compiled_code_cached() and residual_cached()
+        label = "fitting" if cached else "fitting (first run: compiling, about 20 CPU-s, once)"
         progress = progress_printer(label)
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json

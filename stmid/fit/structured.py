@@ -151,42 +151,6 @@ class ParameterLayout:
             name=name,
         )
 
-    def log_response_and_jacobian(
-        self, x: NDArray[np.float64], s: NDArray[np.complex128]
-    ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``ln G(s)`` (principal value not taken: a sum of factor logs) and
-        ``d ln G / d x``, shape (N,) and (N, size).
-
-        Each factor group is one array expression over all its factors
-        (``N x count``), summed over the factors: the cost is a few numpy
-        calls per group, not per factor."""
-        sl = self._slices
-        jac = np.empty((s.size, self.size), dtype=complex)
-        jac[:, 0] = 1.0
-        jac[:, 1] = -s * DELAY_UNIT_S if self.fit_delay else 0.0
-        lng = (x[0] + np.log(self.sign + 0j)) - s * (x[1] * DELAY_UNIT_S)
-        rp = x[sl["rp"]]
-        if rp.size:
-            y = s[:, None] / (TWO_PI * np.exp(rp))[None, :]
-            lng -= np.log1p(y).sum(axis=1)
-            jac[:, sl["rp"]] = y / (1.0 + y)
-        rz = x[sl["rz"]]
-        if rz.size:
-            s_ref = (s / (TWO_PI * self.f_ref_hz))[:, None]
-            lng += np.log1p(rz[None, :] * s_ref).sum(axis=1)
-            jac[:, sl["rz"]] = s_ref / (1.0 + rz[None, :] * s_ref)
-        for sign, key in ((-1.0, "pp"), (1.0, "zp")):
-            vals = x[sl[key]].reshape(-1, 2)
-            if vals.size == 0:
-                continue
-            xx = s[:, None] / (TWO_PI * np.exp(vals[:, 0]))[None, :]
-            zeta = vals[:, 1][None, :]
-            q = xx * xx + 2.0 * zeta * xx + 1.0
-            lng += sign * np.log(q).sum(axis=1)
-            jac[:, sl[key].start : sl[key].stop : 2] = sign * (-(2.0 * xx * xx + 2.0 * zeta * xx) / q)
-            jac[:, sl[key].start + 1 : sl[key].stop : 2] = sign * (2.0 * xx / q)
-        return lng, jac
-
     def bounds(self, f_min_hz: float, f_max_hz: float, max_delay_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Lower and upper bounds: real pole corners within ``[f_min /
         REAL_MIN_DIVISOR, REAL_MAX_FACTOR f_max]``, real zeros above ``f_min /
@@ -333,7 +297,7 @@ def refine_structured(
     span = hi - lo
     eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
     x0 = np.clip(x0, lo + eps, hi - eps)
-    res = _Residual.of(g, layout, residual, weights, fixed_delay)
+    res = _Residual(g, layout, residual, weights, fixed_delay)
     sol = scipy.optimize.least_squares(
         lambda x: res.cached(x)[0],
         x0,
@@ -376,30 +340,20 @@ def refine_structured(
     )
 
 
-@dataclass
 class _Residual:
     """The weighted residual vector of :func:`refine_structured` and its
     Jacobian (module docstring): real parts then imaginary parts, ``"log"``
-    with the complex residual at the ``noisy`` points; the last evaluation is
+    with the complex residual at the ``noisy`` points, computed by the
+    compiled kernel of :mod:`stmid.fit.sf_kernel`; the last evaluation is
     kept, as ``least_squares`` asks for the residual and the Jacobian at the
     same point one after the other."""
 
-    layout: ParameterLayout
-    kind: ResidualKind
-    s: NDArray[np.complex128]
-    h: NDArray[np.complex128]
-    ln_h: NDArray[np.complex128]
-    wt: NDArray[np.float64]
-    noisy: NDArray[np.bool_]
-    any_noisy: bool
-    delay_factor: NDArray[np.complex128]
-    _last: tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None
-
-    @classmethod
-    def of(cls, g: FrequencyResponse, layout: ParameterLayout, kind: ResidualKind, weights: ArrayLike | None,
-           fixed_delay_s: float) -> _Residual:
+    def __init__(self, g: FrequencyResponse, layout: ParameterLayout, kind: ResidualKind,
+                 weights: ArrayLike | None, fixed_delay_s: float) -> None:
         """Weights ``1/sigma`` of :func:`residual_sigma` (complex ones at the
         points a log fit measures poorly), times the extra ``weights``."""
+        from .sf_native import native_residual
+
         f = g.f_hz
         wt = 1.0 / residual_sigma(g, kind)
         noisy = np.zeros(f.shape, dtype=bool)
@@ -411,28 +365,18 @@ class _Residual:
             if extra.shape != f.shape or np.any(extra < 0) or not np.all(np.isfinite(extra)):
                 raise InputError("weights must be finite, >= 0 and one per frequency")
             wt = wt * extra
-        s = 1j * TWO_PI * f
-        return cls(layout, kind, s, g.h, np.log(g.h.astype(complex)), wt, noisy, bool(noisy.any()), -s * fixed_delay_s)
+        om = TWO_PI * f
+        self.wt = wt
+        self._kernel = native_residual().bind(
+            (layout.n_real_poles, layout.n_real_zeros, layout.n_pole_pairs, layout.n_zero_pairs),
+            f_ref_hz=layout.f_ref_hz, sign=layout.sign, fit_delay=layout.fit_delay, log_kind=kind == "log",
+            om=om, ln_h=np.log(g.h.astype(complex)), h=g.h, wt=wt, noisy=noisy, delay=-1j * om * fixed_delay_s,
+        )
+        self._last: tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None
 
     def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Residual vector (2N,) and Jacobian (2N, size) at ``x``."""
-        lng, dj = self.layout.log_response_and_jacobian(x, self.s)
-        lng = lng + self.delay_factor
-        wt, noisy = self.wt, self.noisy
-        if self.kind == "log":
-            d = lng - self.ln_h
-            d = d.real + 1j * np.angle(np.exp(1j * d.imag))
-            r = wt * d
-            j = wt[:, None] * dj
-            if self.any_noisy:
-                gm = np.exp(lng[noisy])
-                r[noisy] = wt[noisy] * (gm - self.h[noisy])
-                j[noisy] = (wt[noisy] * gm)[:, None] * dj[noisy]
-        else:
-            gm = np.exp(lng)
-            r = wt * (gm - self.h)
-            j = (wt * gm)[:, None] * dj
-        return np.concatenate([r.real, r.imag]), np.vstack([j.real, j.imag])
+        return self._kernel.evaluate(x)
 
     def cached(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """:meth:`evaluate`, reusing the last evaluation at the same ``x``."""

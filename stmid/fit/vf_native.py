@@ -25,7 +25,9 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["ARGS", "DIMS", "SOURCES", "NativeFit", "is_cached", "native_fit"]
+from .cached_kernel import CachedKernel
+
+__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "is_cached", "native_fit"]
 
 #: The C function's arguments, in order (all pointers).
 ARGS = ("dims", "tol", "om", "w", "hd", "poles", "conditions", "ranks", "triangles", "out_poles", "out_res",
@@ -42,13 +44,6 @@ _HERE = Path(__file__).parent
 NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py"))
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
 SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_native.py", "vf_symbols.py"))
-_NAME = "vectfit"
-
-
-def _sources() -> list[Path]:
-    from ..native import numba_runtime_files
-
-    return [*SOURCES, *numba_runtime_files()]
 
 
 def _symbols() -> dict[str, int]:
@@ -58,32 +53,17 @@ def _symbols() -> dict[str, int]:
     return {**numba_c_runtime(), **lapack_symbols()}
 
 
-def _build(*, cache: bool):
-    from ..cache import numba_cache_keyed_by
-
-    with numba_cache_keyed_by(SOURCES):
-        from .vf_entry import compile_entry
-
-        return compile_entry(cache=cache)
+KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=_symbols)
 
 
 def is_cached() -> bool:
     """Whether the object of the compiled vector fit is in the cache."""
-    from ..native import is_cached as object_cached
-
-    try:
-        return object_cached(_NAME, _sources())
-    except ImportError:
-        return False
+    return KERNEL.is_cached()
 
 
 def native_fit() -> NativeFit:
     """The compiled vector fit from the object cache (built on a miss)."""
-    from ..native import native_kernel
-
-    fun = native_kernel(_NAME, sources=_sources(), build=_build, argtypes=[ctypes.c_void_p] * len(ARGS),
-                        symbols=_symbols)
-    return NativeFit(fun)
+    return NativeFit(KERNEL.load([ctypes.c_void_p] * len(ARGS)))
 
 
 class NativeFit:

@@ -1,0 +1,63 @@
+"""A compiled kernel of the fit kept as native object code (:mod:`stmid.native`).
+
+The vector fit (:mod:`stmid.fit.vf_native`) and the structured residual
+(:mod:`stmid.fit.sf_native`) are each a numba ``cfunc`` whose machine code
+the user cache directory keeps; :class:`CachedKernel` is what they share:
+the cache key (the kernel's source files and numba's C runtime), the build
+(importing the module that defines the ``cfunc`` compiles it, with numba's
+own cache keyed by the same sources) and the check whether a warm start has it.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+__all__ = ["CachedKernel"]
+
+
+@dataclass(frozen=True)
+class CachedKernel:
+    """The kernel ``name``, defined by ``sources``; ``entry_module`` (a module
+    of this package) has ``compile_entry(*, cache)`` returning its ``cfunc``
+    (numba's cache of what it compiles is keyed by ``sources`` too);
+    ``symbols()`` gives the externals its code calls, as for
+    :func:`stmid.native.native_kernel`."""
+
+    name: str
+    sources: tuple[Path, ...]
+    entry_module: str
+    symbols: Callable[[], Mapping[str, int]] | None = None
+
+    def key_files(self) -> list[Path]:
+        """The files of the cache key: the sources and numba's C runtime."""
+        from ..native import numba_runtime_files
+
+        return [*self.sources, *numba_runtime_files()]
+
+    def build(self, *, cache: bool):
+        """Compile the ``cfunc`` (imports numba)."""
+        from ..cache import numba_cache_keyed_by
+
+        with numba_cache_keyed_by(self.sources):
+            entry = importlib.import_module(f".{self.entry_module}", __package__)
+            return entry.compile_entry(cache=cache)
+
+    def is_cached(self) -> bool:
+        """Whether the object is in the cache (a warm start loads it without numba)."""
+        from ..native import is_cached as object_cached
+
+        try:
+            return object_cached(self.name, self.key_files())
+        except ImportError:
+            return False
+
+    def load(self, argtypes: Sequence[Any]) -> Callable[..., Any]:
+        """The ctypes function: from the object cache, else compiled first."""
+        from ..native import native_kernel
+
+        return native_kernel(self.name, sources=self.key_files(), build=self.build, argtypes=argtypes,
+                             symbols=self.symbols)
