@@ -1,7 +1,7 @@
 """Nonlinear refinement of the structured resonant model (SPEC §3-4).
 
-All parameters of :class:`~stmid.ResonantModel` are refined together with
-:func:`scipy.optimize.least_squares` (trust-region reflective, bounds):
+All parameters of :class:`~stmid.ResonantModel` are refined together by
+bounded Levenberg-Marquardt (:func:`stmid.fit.bounded_lm.least_squares_bounded`):
 
 * ``ln|C|`` (the sign of C is kept from the start model),
 * the delay ``T`` in units of :data:`DELAY_UNIT_S` (microseconds: the
@@ -39,13 +39,13 @@ from functools import cached_property
 from typing import Literal
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
+from .bounded_lm import least_squares_bounded
 from .delay import default_max_delay_s
 
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
@@ -199,7 +199,7 @@ class StructuredFit:
     nfev
         Function evaluations.
     converged
-        ``least_squares`` reported convergence (status > 0).
+        A tolerance of the optimiser was met within its evaluation budget.
     message
         Optimiser message.
     at_bound
@@ -298,19 +298,8 @@ def refine_structured(
     eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
     x0 = np.clip(x0, lo + eps, hi - eps)
     res = _Residual(g, layout, residual, weights, fixed_delay)
-    sol = scipy.optimize.least_squares(
-        lambda x: res.cached(x)[0],
-        x0,
-        jac=lambda x: res.cached(x)[1],
-        bounds=(lo, hi),
-        method="trf",
-        x_scale="jac",
-        max_nfev=max_nfev,
-        xtol=tol,
-        ftol=tol,
-        gtol=tol,
-    )
-    r, jac = res.evaluate(sol.x)
+    sol = least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=max_nfev, tol=tol)
+    r, jac = sol.r, sol.jac
     names = parameter_names(layout)
     # A delay on its lower bound (zero) is physical, not a symptom.
     at_bound = tuple(
@@ -334,7 +323,7 @@ def refine_structured(
         known_variance=g.variance is not None,
         residual=residual,
         nfev=int(sol.nfev),
-        converged=bool(sol.status > 0),
+        converged=sol.converged,
         message=str(sol.message),
         at_bound=at_bound,
     )
@@ -344,9 +333,8 @@ class _Residual:
     """The weighted residual vector of :func:`refine_structured` and its
     Jacobian (module docstring): real parts then imaginary parts, ``"log"``
     with the complex residual at the ``noisy`` points, computed by the
-    compiled kernel of :mod:`stmid.fit.sf_kernel`; the last evaluation is
-    kept, as ``least_squares`` asks for the residual and the Jacobian at the
-    same point one after the other."""
+    compiled kernel of :mod:`stmid.fit.sf_kernel` (both in one call, as
+    :func:`~stmid.fit.bounded_lm.least_squares_bounded` takes them)."""
 
     def __init__(self, g: FrequencyResponse, layout: ParameterLayout, kind: ResidualKind,
                  weights: ArrayLike | None, fixed_delay_s: float) -> None:
@@ -372,17 +360,10 @@ class _Residual:
             f_ref_hz=layout.f_ref_hz, sign=layout.sign, fit_delay=layout.fit_delay, log_kind=kind == "log",
             om=om, ln_h=np.log(g.h.astype(complex)), h=g.h, wt=wt, noisy=noisy, delay=-1j * om * fixed_delay_s,
         )
-        self._last: tuple[NDArray[np.float64], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None
 
     def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Residual vector (2N,) and Jacobian (2N, size) at ``x``."""
         return self._kernel.evaluate(x)
-
-    def cached(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """:meth:`evaluate`, reusing the last evaluation at the same ``x``."""
-        if self._last is None or not np.array_equal(self._last[0], x):
-            self._last = (x.copy(), self.evaluate(x))
-        return self._last[1]
 
 
 def _with_delay(model: ResonantModel, delay_s: float) -> ResonantModel:
