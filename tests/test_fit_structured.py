@@ -163,3 +163,57 @@ def test_log_fit_takes_complex_residuals_where_snr_is_low(monkeypatch):
     assert abs(hybrid[:, 0].mean() - truth[0]) < 3 * se[0]
     assert abs(log_only[:, 0].mean() - truth[0]) > 3 * log_only[:, 0].std(ddof=1) / np.sqrt(20)
     assert np.all(np.abs(hybrid.mean(axis=0) - truth) < np.abs(log_only.mean(axis=0) - truth))
+
+
+def _solve_case(factory, kind):
+    m, g = _residual_case(factory, kind)
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    lo, hi = lay.bounds(float(g.f_hz[0]), float(g.f_hz[-1]), 1e-4)
+    x0 = np.clip(lay.pack(m) * 1.02, lo + 1e-9, hi - 1e-9)
+    return lay, _Residual(g, lay, kind, None, 0.0), x0, lo, hi
+
+
+@pytest.mark.parametrize("kind", ["log", "complex"])
+@pytest.mark.parametrize("factory", [lyding, pyadkin, omicron])
+def test_compiled_refinement_takes_the_reference_methods_steps(factory, kind):
+    # the compiled solver (sf_kernel.solve) against bounded_lm's numpy
+    # reference on the same residual: same evaluations, same solution
+    from stmid.fit.bounded_lm import least_squares_bounded
+
+    _, res, x0, lo, hi = _solve_case(factory, kind)
+    want = least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=400, tol=1e-10)
+    got = res.solve(x0, lo, hi, max_nfev=400, tol=1e-10)
+    assert got.status == want.status and got.converged
+    assert got.nfev == want.nfev
+    np.testing.assert_allclose(got.x, want.x, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(got.r @ got.r, want.r @ want.r, rtol=1e-12)
+    np.testing.assert_allclose(got.jac, res.evaluate(got.x)[1], rtol=1e-12, atol=1e-14)
+    np.testing.assert_array_equal(got.active_mask, want.active_mask)
+
+
+@pytest.mark.parametrize("factory", [lyding, pyadkin, omicron])
+def test_compiled_refinement_recovers_the_model_of_exact_data(factory):
+    m = factory()
+    f = np.geomspace(10, 20000, 120)
+    g = FrequencyResponse(f, m.response(f).h, None)
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    lo, hi = lay.bounds(10.0, 20000.0, 1e-4)
+    res = _Residual(g, lay, "log", None, 0.0)
+    sol = res.solve(np.clip(lay.pack(m) * 1.01, lo + 1e-9, hi - 1e-9), lo, hi, max_nfev=400, tol=1e-12)
+    assert sol.converged
+    assert sol.r @ sol.r < 1e-16 * len(f)
+    # the same model (pairs of a kind may trade places: compare them sorted)
+    got, want = lay.unpack(sol.x).to_dict(), m.to_dict()
+    assert got["dc_gain"] == pytest.approx(want["dc_gain"], rel=1e-8)
+    assert got["delay_s"] == pytest.approx(want["delay_s"], rel=1e-7, abs=1e-13)
+    np.testing.assert_allclose(got["real_poles_hz"], want["real_poles_hz"], rtol=1e-7)
+    np.testing.assert_allclose(got["real_zeros_hz"], want["real_zeros_hz"], rtol=1e-7)
+    for key in ("pole_pairs", "zero_pairs"):
+        for name in ("hz", "damping"):
+            np.testing.assert_allclose([p[name] for p in got[key]], [p[name] for p in want[key]], rtol=1e-7)
+
+
+def test_compiled_refinement_needs_a_start_inside_its_bounds():
+    _, res, x0, lo, hi = _solve_case(pyadkin, "log")
+    with pytest.raises(ValueError, match="strictly inside"):
+        res.solve(np.where(np.arange(x0.size) == 1, hi, x0), lo, hi, max_nfev=10, tol=1e-10)

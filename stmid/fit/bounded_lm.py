@@ -2,8 +2,11 @@
 structured refinement (:mod:`stmid.fit.structured`).
 
 Minimises ``F(x) = |r(x)|^2`` subject to ``lo <= x <= hi``, with the
-residual and its Jacobian from one call ``fun(x) -> (r, J)`` (the compiled
-kernel of :mod:`stmid.fit.sf_kernel`). Each iteration:
+residual and its Jacobian from one call ``fun(x) -> (r, J)``. The structured
+refinement runs the compiled copy of this method, :func:`stmid.fit.sf_kernel.solve`,
+on its compiled residual (one call a refinement, no Python between the
+steps); :func:`least_squares_bounded` here is the reference it is tested
+against, written with numpy for any residual function. Each iteration:
 
 * scaling ``D``: the largest column norms of ``J`` seen so far (Moré 1978,
   "The Levenberg-Marquardt algorithm: implementation and theory"), so that the
@@ -39,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["BoundedFit", "least_squares_bounded", "TO_BOUND"]
+__all__ = ["BoundedFit", "active_mask", "least_squares_bounded", "TO_BOUND"]
 
 #: Largest fraction of the distance to a bound one step may cover.
 TO_BOUND = 0.995
@@ -145,7 +148,15 @@ def least_squares_bounded(
             if short:
                 status = 3
                 break
-    active = np.zeros(n_par, dtype=int)
+    return BoundedFit(x=x, r=r, jac=jac, nfev=nfev, status=status, active_mask=active_mask(x, lo, hi, tol))
+
+
+def active_mask(x: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64], tol: float) -> NDArray[np.int_]:
+    """-1 where ``x`` is within ``tol max(1, |bound|)`` of its lower bound, +1
+    of its upper one, else 0 (as ``scipy.optimize.least_squares`` marks them)."""
+    active = np.zeros(x.size, dtype=int)
+    fin_lo, fin_hi = np.isfinite(lo), np.isfinite(hi)
+    lo_f, hi_f = np.where(fin_lo, lo, 0.0), np.where(fin_hi, hi, 0.0)
     active[fin_lo & (x <= lo_f + tol * np.maximum(1.0, np.abs(lo_f)))] = -1
     active[fin_hi & (x >= hi_f - tol * np.maximum(1.0, np.abs(hi_f)))] = 1
-    return BoundedFit(x=x, r=r, jac=jac, nfev=nfev, status=status, active_mask=active)
+    return active

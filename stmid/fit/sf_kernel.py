@@ -1,4 +1,5 @@
-"""The structured fit's residual and Jacobian as a C function (numba ``cfunc``).
+"""The structured fit's residual, its Jacobian and its bounded least-squares
+solver as a C function (numba ``cfunc``).
 
 Imported only to compile (a cold start, or where the machine code cannot be
 kept): :func:`compile_entry` returns the ``numba.cfunc`` whose machine code
@@ -24,46 +25,59 @@ Each factor's corner is computed once, then its terms are added over the
 points (factors outer, points inner); the last pass forms the weighted log
 residual (phase wrapped to (-pi, pi]) or, for ``"complex"`` and at the noisy
 points of a log fit, ``w (G - h)`` with the Jacobian ``w G d ln G``.
+
+:func:`solve` is the bounded Levenberg-Marquardt method of
+:mod:`stmid.fit.bounded_lm` on this residual, step for step (that module is
+its reference, written with numpy; the tests hold the two together), with
+the SVD from SciPy's LAPACK (:func:`stmid.fit.vf_lapack.svd`) and every other
+product an explicit loop: one call runs a whole refinement.
 """
 
 from __future__ import annotations
 
-import math
+from ..cache import use_numba_cache
 
-import numba
-import numpy as np
-from numba import types as nt
+use_numba_cache()  # before the first cached decoration (vf_lapack's)
 
-from .sf_native import ARGS, DIMS
+import math  # noqa: E402
 
-__all__ = ["compile_entry"]
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+from numba import types as nt  # noqa: E402
+
+from .bounded_lm import INITIAL_DAMPING, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
+from .sf_native import ARGS, DIMS, JOB_SOLVE  # noqa: E402
+from .vf_lapack import svd  # noqa: E402
+
+__all__ = ["compile_entry", "residual_jacobian", "solve"]
 
 _D = {name: i for i, name in enumerate(DIMS)}
 _N_DIMS = len(DIMS)
-_NF, _NPAR, _NRP, _NRZ, _NPP, _NZP, _FITD, _LOG = (
-    _D[k] for k in ("n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs",
-                    "fit_delay", "log_kind")
+_JOB, _NF, _NPAR, _NRP, _NRZ, _NPP, _NZP, _FITD, _LOG, _MAXF, _NFEV, _STATUS = (
+    _D[k] for k in ("job", "n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs",
+                    "fit_delay", "log_kind", "max_nfev", "nfev", "status")
 )
 _TWO_PI = 2.0 * math.pi
 #: stmid.fit.structured.DELAY_UNIT_S (a constant of the compiled code; checked by the tests).
 _DELAY_UNIT_S = 1e-6
+#: solve's status when LAPACK's SVD fails (the caller raises LinAlgError).
+SVD_FAILED = -1
+_JIT = {"nogil": True, "error_model": "numpy"}
 
 
 def compile_entry(*, cache: bool = False):
-    """The ``numba.cfunc`` ``void(voidptr * len(ARGS))`` of the residual and Jacobian."""
+    """The ``numba.cfunc`` ``void(voidptr * len(ARGS))``: job ``JOB_SOLVE``
+    runs :func:`solve`, any other job one :func:`residual_jacobian`."""
     signature = nt.void(*[nt.voidptr] * len(ARGS))
-    return numba.cfunc(signature, cache=cache, nogil=True, error_model="numpy")(_entry)
+    return numba.cfunc(signature, cache=cache, **_JIT)(_entry)
 
 
-def _entry(dims_p, consts_p, x_p, om_p, ln_h_p, h_p, wt_p, noisy_p, delay_p, r_p, j_p):  # pragma: no cover - compiled
-    """Residual ``r`` (2N: real parts, then imaginary parts) and Jacobian
-    ``J`` (2N x P, row-major) at ``x``; see the module docstring."""
+def _entry(dims_p, consts_p, x_p, lo_p, hi_p, om_p, ln_h_p, h_p, wt_p, noisy_p, delay_p, r_p,
+           j_p):  # pragma: no cover - compiled
     dims = numba.carray(dims_p, _N_DIMS, np.int64)
     n = dims[_NF]
     n_par = dims[_NPAR]
-    consts = numba.carray(consts_p, 2, np.float64)
-    f_ref_hz = consts[0]
-    negative = consts[1] < 0.0
+    consts = numba.carray(consts_p, 3, np.float64)
     x = numba.carray(x_p, n_par, np.float64)
     om = numba.carray(om_p, n, np.float64)
     ln_h = numba.carray(ln_h_p, n, np.complex128)
@@ -73,6 +87,25 @@ def _entry(dims_p, consts_p, x_p, om_p, ln_h_p, h_p, wt_p, noisy_p, delay_p, r_p
     delay = numba.carray(delay_p, n, np.complex128)
     r = numba.carray(r_p, 2 * n, np.float64)
     jac = numba.carray(j_p, (2 * n, n_par), np.float64)
+    if dims[_JOB] != JOB_SOLVE:
+        residual_jacobian(dims, consts[0], consts[1], x, om, ln_h, h, wt, noisy, delay, r, jac)
+        return
+    lo = numba.carray(lo_p, n_par, np.float64)
+    hi = numba.carray(hi_p, n_par, np.float64)
+    nfev, status = solve(dims, consts[0], consts[1], consts[2], dims[_MAXF], x, lo, hi, om, ln_h, h, wt, noisy,
+                         delay, r, jac)
+    dims[_NFEV] = nfev
+    dims[_STATUS] = status
+
+
+@numba.njit(**_JIT)
+def residual_jacobian(dims, f_ref_hz, sign, x, om, ln_h, h, wt, noisy, delay, r, jac):  # pragma: no cover - compiled
+    """Residual ``r`` (2N: real parts, then imaginary parts) and Jacobian
+    ``jac`` (2N x P, row-major) at ``x`` into the given arrays; ``dims`` holds
+    the sizes (:data:`stmid.fit.sf_native.DIMS`), ``sign`` that of C."""
+    n = dims[_NF]
+    n_par = dims[_NPAR]
+    negative = sign < 0.0
     # r holds ln G (real part, then imaginary part) until the last pass
     phase0 = math.pi if negative else 0.0
     fit_delay = dims[_FITD] != 0
@@ -148,3 +181,142 @@ def _entry(dims_p, consts_p, x_p, om_p, ln_h_p, h_p, wt_p, noisy_p, delay_p, r_p
                 b = jac[n + k, p]
                 jac[k, p] = gr * a - gi * b
                 jac[n + k, p] = gr * b + gi * a
+
+
+@numba.njit(**_JIT)
+def _dot(a, b):  # pragma: no cover - compiled
+    total = 0.0
+    for i in range(a.size):
+        total += a[i] * b[i]
+    return total
+
+
+@numba.njit(**_JIT)
+def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy, delay, r,
+          jac):  # pragma: no cover - compiled
+    """:func:`stmid.fit.bounded_lm.least_squares_bounded` of the residual from
+    ``x`` (strictly inside ``lo``-``hi``; the solution is written back), the
+    solution's residual and Jacobian into ``r`` and ``jac``. Returns
+    ``(nfev, status)``, status :data:`SVD_FAILED` if LAPACK failed."""
+    n2, n_par = jac.shape
+    xc = x.copy()
+    rc = np.empty(n2)
+    jc = np.empty((n2, n_par))
+    x_try = np.empty(n_par)
+    r_try = np.empty(n2)
+    j_try = np.empty((n2, n_par))
+    residual_jacobian(dims, f_ref_hz, sign, xc, om, ln_h, h, wt, noisy, delay, rc, jc)
+    nfev = 1
+    cost = _dot(rc, rc)
+    fin_lo = np.empty(n_par, np.bool_)
+    fin_hi = np.empty(n_par, np.bool_)
+    lo_f = np.zeros(n_par)
+    hi_f = np.zeros(n_par)
+    for p in range(n_par):
+        fin_lo[p] = not math.isinf(lo[p])
+        fin_hi[p] = not math.isinf(hi[p])
+        if fin_lo[p]:
+            lo_f[p] = lo[p]
+        if fin_hi[p]:
+            hi_f[p] = hi[p]
+    scale = np.zeros(n_par)
+    grad = np.empty(n_par)
+    free = np.empty(n_par, np.int64)
+    low = np.empty(n_par)
+    high = np.empty(n_par)
+    step = np.empty(n_par)
+    lin = np.empty(n2)
+    damping = INITIAL_DAMPING
+    growth = 2.0
+    status = 0
+    while status == 0 and nfev < max_nfev:
+        n_free = 0
+        g_max = 0.0
+        for p in range(n_par):
+            norm2 = 0.0
+            g = 0.0
+            for k in range(n2):
+                norm2 += jc[k, p] * jc[k, p]
+                g += jc[k, p] * rc[k]
+            scale[p] = max(scale[p], math.sqrt(norm2))
+            if scale[p] == 0.0:
+                scale[p] = 1.0
+            grad[p] = g
+            held = (fin_lo[p] and xc[p] <= lo_f[p] + ON_BOUND_RTOL * max(1.0, abs(lo_f[p])) and g > 0) or (
+                fin_hi[p] and xc[p] >= hi_f[p] - ON_BOUND_RTOL * max(1.0, abs(hi_f[p])) and g < 0)
+            if not held:
+                free[n_free] = p
+                n_free += 1
+                g_max = max(g_max, abs(g) / scale[p])
+        if g_max < tol:
+            status = 1
+            break
+        n_k = min(n2, n_free)
+        a = np.empty((n_free, n2)).T  # column-major, as LAPACK takes it
+        for c in range(n_free):
+            p = free[c]
+            for k in range(n2):
+                a[k, c] = jc[k, p] / scale[p]
+        sv = np.empty(n_k)
+        u = np.empty((n_k, n2)).T
+        vt = np.empty((n_free, n_k)).T
+        if svd(a, sv, u, vt) != 0:
+            status = SVD_FAILED
+            break
+        ut_r = np.zeros(n_k)
+        for c in range(n_k):
+            for k in range(n2):
+                ut_r[c] += u[k, c] * rc[k]
+        for p in range(n_par):
+            low[p] = xc[p] - TO_BOUND * (xc[p] - lo_f[p]) if fin_lo[p] else -np.inf
+            high[p] = xc[p] + TO_BOUND * (hi_f[p] - xc[p]) if fin_hi[p] else np.inf
+        coef = np.empty(n_k)
+        while nfev < max_nfev:
+            for c in range(n_k):
+                coef[c] = sv[c] / (sv[c] * sv[c] + damping) * ut_r[c]
+            step[:] = 0.0
+            for j in range(n_free):
+                total = 0.0
+                for c in range(n_k):
+                    total += vt[c, j] * coef[c]
+                step[free[j]] = -total / scale[free[j]]
+            dx2 = 0.0
+            x2 = 0.0
+            for p in range(n_par):
+                x_try[p] = min(max(xc[p] + step[p], low[p]), high[p])
+                step[p] = x_try[p] - xc[p]
+                dx2 += step[p] * step[p]
+                x2 += xc[p] * xc[p]
+            for k in range(n2):
+                total = rc[k]
+                for p in range(n_par):
+                    total += jc[k, p] * step[p]
+                lin[k] = total
+            predicted = cost - _dot(lin, lin)
+            residual_jacobian(dims, f_ref_hz, sign, x_try, om, ln_h, h, wt, noisy, delay, r_try, j_try)
+            nfev += 1
+            cost_try = _dot(r_try, r_try)
+            actual = cost - cost_try if math.isfinite(cost_try) else -np.inf
+            ratio = actual / predicted if predicted > 0 else -1.0
+            short = math.sqrt(dx2) < tol * (tol + math.sqrt(x2))
+            if actual > 0:
+                damping *= max(1.0 / 3.0, 1.0 - (2.0 * ratio - 1.0) ** 3) if ratio > 0 else 1.0
+                growth = 2.0
+                if actual < tol * cost and ratio > 0.25:
+                    status = 2
+                elif short:
+                    status = 3
+                xc, x_try = x_try, xc
+                rc, r_try = r_try, rc
+                jc, j_try = j_try, jc
+                cost = cost_try
+                break
+            damping *= growth
+            growth *= 2.0
+            if short:
+                status = 3
+                break
+    x[:] = xc
+    r[:] = rc
+    jac[:, :] = jc
+    return nfev, status

@@ -1,12 +1,15 @@
-"""The structured fit's residual and Jacobian, compiled and loaded as native
-object code without numba.
+"""The structured fit's residual, Jacobian and solver, compiled and loaded as
+native object code without numba.
 
-:func:`native_residual` gives :class:`NativeResidual`, which evaluates the
-weighted residual vector and its Jacobian of :func:`stmid.fit.structured.refine_structured`
-with the C function of :mod:`stmid.fit.sf_kernel` (machine code kept by
-:mod:`stmid.native` in the user cache directory; compiled on first use). It
-is pure arithmetic on the caller's buffers: no allocation, no runtime calls,
-nothing that can fail inside.
+:func:`native_residual` gives :class:`NativeResidual`; its :meth:`~NativeResidual.bind`
+fixes one problem of :func:`stmid.fit.structured.refine_structured` (the
+data, weights and model structure) and returns a :class:`BoundResidual`, which
+evaluates the weighted residual and its Jacobian at a parameter vector, or
+runs a whole bounded Levenberg-Marquardt refinement in one call
+(:func:`stmid.fit.sf_kernel.solve`). The machine code is the C function of
+:mod:`stmid.fit.sf_kernel`, kept by :mod:`stmid.native` in the user cache
+directory (compiled on first use); it calls SciPy's LAPACK for the SVD and
+numba's C runtime for its work arrays (:func:`stmid.native.numba_c_runtime`).
 """
 
 from __future__ import annotations
@@ -16,39 +19,54 @@ import functools
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
+from .bounded_lm import BoundedFit, active_mask
 from .cached_kernel import CachedKernel
 
-__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeResidual", "is_cached", "native_residual"]
+__all__ = ["ARGS", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
+           "is_cached", "native_residual"]
 
 #: The C function's arguments, in order (all pointers).
-ARGS = ("dims", "consts", "x", "om", "ln_h", "h", "wt", "noisy", "delay", "out_r", "out_j")
-#: Slots of ``dims`` (int64).
-DIMS = ("n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs", "fit_delay",
-        "log_kind")
-
-_X, _R, _J = (ARGS.index(name) for name in ("x", "out_r", "out_j"))
+ARGS = ("dims", "consts", "x", "lo", "hi", "om", "ln_h", "h", "wt", "noisy", "delay", "out_r", "out_j")
+#: Slots of ``dims`` (int64): the job, sizes and budget in, the evaluations and status out.
+DIMS = ("job", "n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs", "fit_delay",
+        "log_kind", "max_nfev", "nfev", "status")
+#: Slots of ``consts`` (float64).
+CONSTS = ("f_ref_hz", "sign", "tol")
+JOB_EVALUATE, JOB_SOLVE = 0, 1
+_D = {name: i for i, name in enumerate(DIMS)}
+_SLOT = {name: i for i, name in enumerate(ARGS)}
 
 _HERE = Path(__file__).parent
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
-SOURCES = (_HERE / "sf_kernel.py", _HERE / "sf_native.py")
-KERNEL = CachedKernel("structured_residual", SOURCES, "sf_kernel")
+SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bounded_lm.py", "vf_lapack.py",
+                                          "vf_symbols.py"))
+
+
+def _symbols() -> dict[str, int]:
+    from ..native import numba_c_runtime
+    from .vf_symbols import lapack_symbols
+
+    return {**numba_c_runtime(), **lapack_symbols()}
+
+
+KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=_symbols)
 
 
 def is_cached() -> bool:
-    """Whether the object of the compiled residual is in the cache."""
+    """Whether the object of the compiled structured fit is in the cache."""
     return KERNEL.is_cached()
 
 
 @functools.cache
 def native_residual() -> NativeResidual:
-    """The compiled residual from the object cache (built on a miss; loaded once a process)."""
+    """The compiled structured fit from the object cache (built on a miss; loaded once a process)."""
     return NativeResidual(KERNEL.load([ctypes.c_void_p] * len(ARGS)))
 
 
 class NativeResidual:
-    """Residual and Jacobian of one structured-fit problem through the C function ``fun``."""
+    """The structured-fit problems of the C function ``fun``."""
 
     def __init__(self, fun) -> None:
         self._fun = fun
@@ -74,9 +92,12 @@ class NativeResidual:
         noisy points and the fixed delay's factor ``-s T``."""
         n = int(np.size(om))
         n_par = 2 + counts[0] + counts[1] + 2 * (counts[2] + counts[3])
-        dims = np.array([n, n_par, *counts, int(bool(fit_delay)), int(bool(log_kind))], np.int64)
+        dims = np.zeros(len(DIMS), np.int64)
+        for slot, value in (("n_freqs", n), ("n_params", n_par), ("n_real_poles", counts[0]),
+                            ("n_real_zeros", counts[1]), ("n_pole_pairs", counts[2]), ("n_zero_pairs", counts[3]),
+                            ("fit_delay", int(bool(fit_delay))), ("log_kind", int(bool(log_kind)))):
+            dims[_D[slot]] = value
         arrays = {
-            "consts": np.array([float(f_ref_hz), float(sign)]),
             "om": np.ascontiguousarray(om, np.float64),
             "ln_h": np.ascontiguousarray(ln_h, np.complex128),
             "h": np.ascontiguousarray(h, np.complex128),
@@ -85,30 +106,63 @@ class NativeResidual:
             "delay": np.ascontiguousarray(delay, np.complex128),
         }
         for name, a in arrays.items():
-            if name != "consts" and a.shape != (n,):
+            if a.shape != (n,):
                 raise ValueError(f"structured residual: {name} has shape {a.shape}, expected ({n},)")
-        return BoundResidual(self._fun, dims, arrays)
+        consts = np.array([float(f_ref_hz), float(sign), 0.0])
+        return BoundResidual(self._fun, dims, consts, arrays)
 
 
 class BoundResidual:
-    """:meth:`NativeResidual.bind`'s result: ``evaluate(x)`` gives fresh
-    arrays ``(r, J)``, shape (2N,) and (2N, P)."""
+    """One problem of :meth:`NativeResidual.bind`: :meth:`evaluate` and :meth:`solve`."""
 
-    def __init__(self, fun, dims: NDArray[np.int64], arrays: dict[str, NDArray]) -> None:
+    def __init__(self, fun, dims: NDArray[np.int64], consts: NDArray[np.float64], arrays: dict[str, NDArray]) -> None:
         self._fun = fun
-        self._keep = (dims, arrays)  # the buffers the pointers below point into
-        buffers = {"dims": dims, **arrays}
+        self._dims = dims
+        self._consts = consts
+        self._keep = arrays  # the buffers the pointers below point into
+        buffers = {"dims": dims, "consts": consts, **arrays}
         self._pointers = [buffers[name].ctypes.data if name in buffers else 0 for name in ARGS]
-        self._n, self._n_par = int(dims[0]), int(dims[1])
+        self.n_freqs, self.n_params = int(dims[_D["n_freqs"]]), int(dims[_D["n_params"]])
 
-    def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Residual and Jacobian at ``x`` (length P)."""
-        xx = np.ascontiguousarray(x, np.float64)
-        if xx.shape != (self._n_par,):
-            raise ValueError(f"structured residual: x has shape {xx.shape}, expected ({self._n_par},)")
-        r = np.empty(2 * self._n)
-        jac = np.empty((2 * self._n, self._n_par))
+    def _vector(self, x: ArrayLike, what: str) -> NDArray[np.float64]:
+        out = np.array(x, dtype=np.float64)  # a copy: the kernel may write into it
+        if out.shape != (self.n_params,):
+            raise ValueError(f"structured residual: {what} has shape {out.shape}, expected ({self.n_params},)")
+        return out
+
+    def _run(self, job: int, x, r, jac, lo=None, hi=None) -> None:
+        self._dims[_D["job"]] = job
         pointers = self._pointers
-        pointers[_X], pointers[_R], pointers[_J] = xx.ctypes.data, r.ctypes.data, jac.ctypes.data
+        pointers[_SLOT["x"]], pointers[_SLOT["out_r"]], pointers[_SLOT["out_j"]] = (
+            x.ctypes.data, r.ctypes.data, jac.ctypes.data)
+        pointers[_SLOT["lo"]] = 0 if lo is None else lo.ctypes.data
+        pointers[_SLOT["hi"]] = 0 if hi is None else hi.ctypes.data
         self._fun(*pointers)
+
+    def evaluate(self, x: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Residual (2N,) and Jacobian (2N, P) at ``x``."""
+        xx = self._vector(x, "x")
+        r, jac = np.empty(2 * self.n_freqs), np.empty((2 * self.n_freqs, self.n_params))
+        self._run(JOB_EVALUATE, xx, r, jac)
         return r, jac
+
+    def solve(self, x0: ArrayLike, lo: ArrayLike, hi: ArrayLike, *, max_nfev: int, tol: float) -> BoundedFit:
+        """:func:`stmid.fit.bounded_lm.least_squares_bounded` of this residual
+        from ``x0`` (strictly inside the bounds), compiled: the same method
+        and result in one call."""
+        x = self._vector(x0, "x0")
+        lo_v, hi_v = self._vector(lo, "lo"), self._vector(hi, "hi")
+        if not (np.all(lo_v < x) and np.all(x < hi_v)):
+            raise ValueError("structured residual: x0 must lie strictly inside the bounds")
+        if max_nfev < 1:
+            raise ValueError(f"structured residual: max_nfev must be >= 1, got {max_nfev}")
+        r, jac = np.empty(2 * self.n_freqs), np.empty((2 * self.n_freqs, self.n_params))
+        self._dims[_D["max_nfev"]] = int(max_nfev)
+        self._dims[_D["nfev"]] = 0
+        self._consts[2] = float(tol)
+        self._run(JOB_SOLVE, x, r, jac, lo_v, hi_v)
+        status = int(self._dims[_D["status"]])
+        if status < 0:
+            raise np.linalg.LinAlgError("SVD did not converge in the structured refinement")
+        return BoundedFit(x=x, r=r, jac=jac, nfev=int(self._dims[_D["nfev"]]), status=status,
+                          active_mask=active_mask(x, lo_v, hi_v, tol))

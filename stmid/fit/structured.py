@@ -1,7 +1,8 @@
 """Nonlinear refinement of the structured resonant model (SPEC §3-4).
 
 All parameters of :class:`~stmid.ResonantModel` are refined together by
-bounded Levenberg-Marquardt (:func:`stmid.fit.bounded_lm.least_squares_bounded`):
+bounded Levenberg-Marquardt (:mod:`stmid.fit.bounded_lm`, compiled with the
+residual in :mod:`stmid.fit.sf_kernel`):
 
 * ``ln|C|`` (the sign of C is kept from the start model),
 * the delay ``T`` in units of :data:`DELAY_UNIT_S` (microseconds: the
@@ -45,7 +46,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
-from .bounded_lm import least_squares_bounded
+from .bounded_lm import BoundedFit
 from .delay import default_max_delay_s
 
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
@@ -298,7 +299,7 @@ def refine_structured(
     eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
     x0 = np.clip(x0, lo + eps, hi - eps)
     res = _Residual(g, layout, residual, weights, fixed_delay)
-    sol = least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=max_nfev, tol=tol)
+    sol = res.solve(x0, lo, hi, max_nfev=max_nfev, tol=tol)
     r, jac = sol.r, sol.jac
     names = parameter_names(layout)
     # A delay on its lower bound (zero) is physical, not a symptom.
@@ -333,8 +334,8 @@ class _Residual:
     """The weighted residual vector of :func:`refine_structured` and its
     Jacobian (module docstring): real parts then imaginary parts, ``"log"``
     with the complex residual at the ``noisy`` points, computed by the
-    compiled kernel of :mod:`stmid.fit.sf_kernel` (both in one call, as
-    :func:`~stmid.fit.bounded_lm.least_squares_bounded` takes them)."""
+    compiled kernel of :mod:`stmid.fit.sf_kernel`, which also runs the whole
+    refinement."""
 
     def __init__(self, g: FrequencyResponse, layout: ParameterLayout, kind: ResidualKind,
                  weights: ArrayLike | None, fixed_delay_s: float) -> None:
@@ -364,6 +365,13 @@ class _Residual:
     def evaluate(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Residual vector (2N,) and Jacobian (2N, size) at ``x``."""
         return self._kernel.evaluate(x)
+
+    def solve(self, x0: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64], *, max_nfev: int,
+              tol: float) -> BoundedFit:
+        """The bounded Levenberg-Marquardt refinement of
+        :func:`stmid.fit.bounded_lm.least_squares_bounded` on this residual,
+        compiled (:func:`stmid.fit.sf_kernel.solve`)."""
+        return self._kernel.solve(x0, lo, hi, max_nfev=max_nfev, tol=tol)
 
 
 def _with_delay(model: ResonantModel, delay_s: float) -> ResonantModel:
