@@ -123,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
         # on a terminal: a progress line, which says so when this first fit of a
         # stmid version compiles the vector fit and the structured residual (once per version and user)
         cached = compiled_code_cached() and residual_cached()
-        label = "fitting" if cached else "fitting (first run: compiling, about 20 CPU-s, once)"
+        label = "fitting" if cached else "fitting (first run: compiling, about 25 CPU-s, once)"
         progress = progress_printer(label)
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
