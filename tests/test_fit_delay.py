@@ -64,3 +64,27 @@ def test_bad_input():
         delay_from_phase_slope(g, rational_h=np.ones(2))
     with pytest.raises(InputError, match="n_grid"):
         estimate_delay(g, n_poles=1, n_grid=2)
+
+
+@pytest.mark.parametrize(
+    ("fun", "lo", "hi", "where"),
+    [
+        (lambda x: (x - 0.3) ** 2 + 1.0, 0.0, 1.0, 0.3),  # a parabola: one parabolic step
+        (np.cos, 2.0, 4.0, np.pi),
+        (lambda x: abs(x - 0.7), 0.0, 1.0, 0.7),  # a kink: golden-section steps
+        (lambda x: x**3 - x, -2.0, 2.0, 1.0 / np.sqrt(3.0)),  # the local minimum inside
+        (lambda x: -x, 0.0, 1.0, 1.0),  # minimum on the bound
+    ],
+)
+def test_bounded_minimum_finds_the_closed_form_minimum_and_scipys(fun, lo, hi, where):
+    import scipy.optimize
+
+    from stmid.fit.delay import bounded_minimum
+
+    xatol = 1e-6
+    x, fx = bounded_minimum(fun, lo, hi, xatol=xatol)
+    assert lo <= x <= hi
+    assert x == pytest.approx(where, abs=3 * xatol)
+    assert fx == fun(x)
+    ref = scipy.optimize.minimize_scalar(fun, bounds=(lo, hi), method="bounded", options={"xatol": xatol})
+    assert x == pytest.approx(ref.x, abs=3 * xatol)

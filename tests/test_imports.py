@@ -43,7 +43,16 @@ def test_building_every_parser_loads_no_heavy_module_nor_numpy():
 
 def test_probe_sees_a_heavy_import():
     # The probe itself can fail: a command's run-time import is visible to it.
-    assert "scipy.optimize" in _loaded_after("import stmid\nstmid.fit_plant")
+    assert "matplotlib" in _loaded_after("import stmid\nfrom stmid.plot.figure import new_figure\nnew_figure(4, 3)")
+
+
+def test_a_fit_loads_neither_scipy_optimize_nor_the_statistics():
+    # the refinement and the delay search are stmid's own (bounded_lm, delay.bounded_minimum);
+    # the order tests take their distributions from scipy.special
+    code = ("import numpy as np\nimport stmid\nfrom stmid.reference import pyadkin\n"
+            "f = np.geomspace(10, 20000, 60)\nstmid.fit_plant(pyadkin().response(f), modes=1)")
+    loaded = _loaded_after(code)
+    assert "scipy.optimize" not in loaded and "scipy.stats" not in loaded
 
 
 @pytest.mark.parametrize("name", [n for n in stmid.__all__ if not n.startswith("__")])

@@ -9,17 +9,18 @@ Two estimators, each returning a :class:`DelayEstimate`:
   with no ``R`` it uses the top of the band, where a plant whose dynamics lie
   below the band has constant phase.
 * :func:`estimate_delay` - joint: the ``T`` that minimises the weighted
-  residual of a vector fit of ``h e^{sT}`` of a given order (bounded scalar
-  search, poles warm-started from the neighbouring ``T``).
+  residual of a vector fit of ``h e^{sT}`` of a given order (a grid scan,
+  then Brent's bounded search in the bracket, :func:`bounded_minimum`; poles
+  warm-started from the previous ``T``).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
@@ -146,7 +147,8 @@ def estimate_delay(
     over ``0 <= T <= max_delay_s``.
 
     A grid of ``n_grid`` delays (poles warm-started from the previous grid
-    point) brackets the minimum; bounded Brent search refines it.
+    point) brackets the minimum; Brent's bounded search
+    (:func:`bounded_minimum`) refines it to ``1e-3 max_delay_s``.
 
     Parameters
     ----------
@@ -205,10 +207,8 @@ def estimate_delay(
     k = int(np.argmin(costs))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     state["poles"] = run(grid[k]).poles_rad_s
-    opt = scipy.optimize.minimize_scalar(
-        lambda t: run(t).rms, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3 * t_max}
-    )
-    t_best = float(opt.x) if opt.fun <= costs[k] else float(grid[k])
+    t_opt, cost_opt = bounded_minimum(lambda t: run(t).rms, lo, hi, xatol=1e-3 * t_max)
+    t_best = t_opt if cost_opt <= costs[k] else float(grid[k])
     vf = run(t_best)
     return DelayEstimate(
         delay_s=t_best,
@@ -218,6 +218,74 @@ def estimate_delay(
         rms_rel=vf.rms_rel,
         vector_fit=vf,
     )
+
+
+#: The golden section's smaller part, (3 - sqrt(5)) / 2.
+_GOLDEN_STEP = 0.5 * (3.0 - 5.0**0.5)
+_SQRT_EPS = float(np.sqrt(np.finfo(float).eps))
+
+
+def bounded_minimum(fun: Callable[[float], float], lo: float, hi: float, *, xatol: float,
+                    max_evaluations: int = 500) -> tuple[float, float]:
+    """``(x, fun(x))``: a local minimum of ``fun`` on ``[lo, hi]`` by Brent's
+    method (R. P. Brent, *Algorithms for Minimization without Derivatives*,
+    1973, ch. 5; the bounded form of Forsythe, Malcolm & Moler's ``fmin``,
+    which ``scipy.optimize.minimize_scalar(method="bounded")`` also follows):
+    parabolic interpolation through the three best points while its steps
+    shrink, a golden-section step otherwise, until ``x`` is within
+    ``2 tol`` of the bracket's middle, ``tol = sqrt(eps) |x| + xatol / 3``.
+    (Written here because ``scipy.optimize`` alone costs every ``stmid fit``
+    0.17 CPU-s to import, for this one search.)"""
+    a, b = float(lo), float(hi)
+    x = w = v = a + _GOLDEN_STEP * (b - a)
+    fx = fw = fv = fun(x)
+    n_eval = 1
+    d = e = 0.0
+    while n_eval < max_evaluations:
+        middle = 0.5 * (a + b)
+        tol1 = _SQRT_EPS * abs(x) + xatol / 3.0
+        tol2 = 2.0 * tol1
+        if abs(x - middle) <= tol2 - 0.5 * (b - a):
+            break
+        golden = True
+        if abs(e) > tol1:
+            # the parabola through (v, fv), (w, fw), (x, fx): its vertex is x + p / q
+            r = (x - w) * (fx - fv)
+            q = (x - v) * (fx - fw)
+            p = (x - v) * q - (x - w) * r
+            q = 2.0 * (q - r)
+            if q > 0.0:
+                p = -p
+            q = abs(q)
+            e_before, e = e, d
+            # accepted if inside the bracket and shorter than half the step before last
+            if abs(p) < abs(0.5 * q * e_before) and q * (a - x) < p < q * (b - x):
+                d = p / q
+                golden = False
+                if (x + d) - a < tol2 or b - (x + d) < tol2:
+                    d = tol1 if middle >= x else -tol1
+        if golden:
+            e = (a - x) if x >= middle else (b - x)
+            d = _GOLDEN_STEP * e
+        u = x + (d if abs(d) >= tol1 else (tol1 if d >= 0 else -tol1))
+        fu = fun(u)
+        n_eval += 1
+        if fu <= fx:
+            if u >= x:
+                a = x
+            else:
+                b = x
+            v, fv, w, fw, x, fx = w, fw, x, fx, u, fu
+        else:
+            if u < x:
+                a = u
+            else:
+                b = u
+            if fu <= fw or w == x:
+                v, fv, w, fw = w, fw, u, fu
+            elif fu <= fv or v == x or v == w:
+                v, fv = u, fu
+    return x, fx
 
 
 def default_weights(g: FrequencyResponse) -> NDArray[np.float64]:
