@@ -5,7 +5,9 @@ For each case, in one process and on the same data:
 
 * ``fit_plant`` CPU seconds (minimum of ``REPEATS`` runs, one BLAS thread as
   in the library), with the number of ``vector_fit`` calls, structured
-  refinements and their function evaluations counted;
+  refinements and their function evaluations counted, and the CPU seconds
+  spent inside each kind (mean of the runs; the rest is the search's own
+  Python: seeds, pruning, admissibility, uncertainties);
 * one ``vector_fit`` at the chosen order (``2 modes + real poles`` of the
   result, the pipeline's default iterations) on the same data and weights;
 * the ratio: fit_plant / vector_fit.
@@ -19,6 +21,7 @@ Run: ``python benchmarks/bench_fit.py`` from the repository root.
 
 from __future__ import annotations
 
+import time
 import warnings
 from pathlib import Path
 
@@ -41,16 +44,21 @@ from stmid.threads import single_blas_thread
 
 ROOT = Path(__file__).resolve().parents[1]
 REPEATS = 3
-COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0}
+COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0, "vf_s": 0.0, "refine_s": 0.0}
 
 
 def _counting_vf(*args, **kwargs):
+    t0 = time.process_time()
+    out = vector_fit(*args, **kwargs)
+    COUNTS["vf_s"] += time.process_time() - t0
     COUNTS["vector_fit"] += 1
-    return vector_fit(*args, **kwargs)
+    return out
 
 
 def _counting_refine(*args, **kwargs):
+    t0 = time.process_time()
     r = refine_structured(*args, **kwargs)
+    COUNTS["refine_s"] += time.process_time() - t0
     COUNTS["refine"] += 1
     COUNTS["nfev"] += r.nfev
     return r
@@ -89,21 +97,21 @@ def _cpu(fun):
 
 
 def main() -> None:
-    print(f"{'case':42s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'NLS':>4s} "
-          f"{'nfev':>5s} {'1 VF s':>7s} {'ratio':>6s}")
+    print(f"{'case':38s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'in VF':>6s} {'NLS':>4s} "
+          f"{'nfev':>5s} {'in NLS':>6s} {'1 VF s':>7s} {'ratio':>6s}")
     with single_blas_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         for label, g in _cases():
             for key in COUNTS:
                 COUNTS[key] = 0
             t_fit, r = _cpu(lambda: fit_plant(g))
-            counts = {k: v // REPEATS for k, v in COUNTS.items()}
+            counts = {k: v // REPEATS if isinstance(v, int) else v / REPEATS for k, v in COUNTS.items()}
             data = r.data if r.data.variance is not None else r.data.with_(variance=local_noise(r.data).variance)
             n_poles = max(1, 2 * r.modes + len(r.model.real_poles_hz))
             t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
                                               delay_s=r.model.delay_s))
-            print(f"{label:42s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} "
-                  f"{counts['refine']:4d} {counts['nfev']:5d} {t_vf:7.4f} {t_fit / t_vf:6.1f}")
+            print(f"{label:38s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} {counts['vf_s']:6.3f} "
+                  f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f}")
 
 
 if __name__ == "__main__":
