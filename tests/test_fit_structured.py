@@ -217,3 +217,19 @@ def test_compiled_refinement_needs_a_start_inside_its_bounds():
     _, res, x0, lo, hi = _solve_case(pyadkin, "log")
     with pytest.raises(ValueError, match="strictly inside"):
         res.solve(np.where(np.arange(x0.size) == 1, hi, x0), lo, hi, max_nfev=10, tol=1e-10)
+
+
+def test_a_start_with_a_non_finite_residual_is_refused_by_both_solvers():
+    from stmid.fit.bounded_lm import least_squares_bounded
+
+    m, g = _residual_case(pyadkin, "complex")
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    lo, hi = lay.bounds(float(g.f_hz[0]), float(g.f_hz[-1]), 1e-4)
+    x0 = np.clip(lay.pack(m), lo + 1e-9, hi - 1e-9)
+    x0[0] = 800.0  # |C| = e^800 overflows: the complex residual is infinite
+    res = _Residual(g, lay, "complex", None, 0.0)
+    assert not np.isfinite(res.evaluate(x0)[0]).all()
+    with pytest.raises(ValueError, match="not finite at the start"):
+        res.solve(x0, lo, hi, max_nfev=10, tol=1e-10)
+    with pytest.raises(ValueError, match="not finite at the start"):
+        least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=10, tol=1e-10)

@@ -31,7 +31,9 @@ Termination as :func:`scipy.optimize.least_squares` tests it, with one
 tolerance ``tol``: the scaled projected gradient ``max |g_i / D_i| < tol``
 (status 1), a taken step lowering ``F`` by less than ``tol F`` with ``rho >
 0.25`` (status 2), a step shorter than ``tol (tol + |x|)`` (status 3); the
-evaluation budget spent first is status 0 (not converged).
+evaluation budget spent first is status 0 (not converged). A residual that is
+not finite at the start is a ValueError (as SciPy's); at a trial point, a
+refused step.
 """
 
 from __future__ import annotations
@@ -50,6 +52,9 @@ TO_BOUND = 0.995
 INITIAL_DAMPING = 1e-3
 #: A variable this close to a bound (relative to max(1, |bound|)) is on it.
 ON_BOUND_RTOL = 1e-10
+#: Status of the compiled solver when the residual at the start is not finite
+#: (:func:`least_squares_bounded` raises ValueError, as its caller then does).
+NOT_FINITE_AT_START = -2
 
 MESSAGES = {
     0: "the function evaluation budget is exhausted",
@@ -99,6 +104,8 @@ def least_squares_bounded(
     r, jac = fun(x)
     nfev = 1
     cost = float(r @ r)
+    if not np.isfinite(cost):
+        raise ValueError("the residual is not finite at the start point")
     n_par = x.size
     fin_lo, fin_hi = np.isfinite(lo), np.isfinite(hi)
     lo_f, hi_f = np.where(fin_lo, lo, 0.0), np.where(fin_hi, hi, 0.0)

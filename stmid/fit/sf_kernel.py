@@ -45,7 +45,7 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types as nt  # noqa: E402
 
-from .bounded_lm import INITIAL_DAMPING, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
+from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
 from .sf_native import ARGS, DIMS, JOB_SOLVE  # noqa: E402
 from .vf_lapack import svd  # noqa: E402
 
@@ -197,7 +197,8 @@ def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy
     """:func:`stmid.fit.bounded_lm.least_squares_bounded` of the residual from
     ``x`` (strictly inside ``lo``-``hi``; the solution is written back), the
     solution's residual and Jacobian into ``r`` and ``jac``. Returns
-    ``(nfev, status)``, status :data:`SVD_FAILED` if LAPACK failed."""
+    ``(nfev, status)``: status :data:`SVD_FAILED` if LAPACK failed,
+    :data:`~stmid.fit.bounded_lm.NOT_FINITE_AT_START` if the residual at ``x`` is not finite."""
     n2, n_par = jac.shape
     xc = x.copy()
     rc = np.empty(n2)
@@ -208,6 +209,11 @@ def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy
     residual_jacobian(dims, f_ref_hz, sign, xc, om, ln_h, h, wt, noisy, delay, rc, jc)
     nfev = 1
     cost = _dot(rc, rc)
+    if not math.isfinite(cost):
+        x[:] = xc
+        r[:] = rc
+        jac[:, :] = jc
+        return nfev, NOT_FINITE_AT_START
     fin_lo = np.empty(n_par, np.bool_)
     fin_hi = np.empty(n_par, np.bool_)
     lo_f = np.zeros(n_par)

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bounded_lm import BoundedFit, active_mask
+from .bounded_lm import NOT_FINITE_AT_START, BoundedFit, active_mask
 from .cached_kernel import CachedKernel
 
 __all__ = ["ARGS", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
@@ -162,6 +162,8 @@ class BoundResidual:
         self._consts[2] = float(tol)
         self._run(JOB_SOLVE, x, r, jac, lo_v, hi_v)
         status = int(self._dims[_D["status"]])
+        if status == NOT_FINITE_AT_START:
+            raise ValueError("structured residual: the residual is not finite at the start point")
         if status < 0:
             raise np.linalg.LinAlgError("SVD did not converge in the structured refinement")
         return BoundedFit(x=x, r=r, jac=jac, nfev=int(self._dims[_D["nfev"]]), status=status,
