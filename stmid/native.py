@@ -30,6 +30,11 @@ from :func:`numba_c_runtime`, which loads numba's two C extension modules
 without importing the ``numba`` package; an object that uses it is keyed by
 those two files as well.
 
+A kernel may also ship its LLVM IR, made by numba from its sources
+(:mod:`stmid.shipped_ir`): a cache miss then builds the object from that IR
+without importing numba, when the IR is current for those sources and this
+target, and compiles with numba otherwise.
+
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both.
 """
@@ -259,6 +264,8 @@ def native_kernel(
     build: Callable[..., Any],
     argtypes: Sequence[Any],
     symbols: Callable[[], Mapping[str, int]] | None = None,
+    shipped_ir: str | os.PathLike[str] | None = None,
+    ir_sources: Sequence[str | os.PathLike[str]] = (),
 ) -> Callable[..., Any]:
     """The C-callable kernel ``name``: from the object cache, else compiled.
 
@@ -281,6 +288,11 @@ def native_kernel(
         before the object is loaded, and the only other names the object may
         use. When they include the runtime functions of :data:`_RUNTIME_IR`
         (numba's own, :func:`numba_c_runtime`), those are used instead.
+    shipped_ir, ir_sources
+        A file of the kernel's LLVM IR shipped with the package
+        (:mod:`stmid.shipped_ir`) and the files it was made from: on a cache
+        miss the object is built from it, without ``build``, when it is current
+        for ``ir_sources`` and this target (it should be one of ``sources``).
 
     Returns
     -------
@@ -308,6 +320,8 @@ def native_kernel(
             fun = _load_object(llvm, data, meta["symbol"], argtypes, extern)
         except (OSError, ValueError, KeyError, TypeError, RuntimeError):
             fun = None  # missing, unreadable or stale: build it
+    if fun is None and key is not None and shipped_ir is not None:
+        fun = _build_shipped(llvm, shipped_ir, ir_sources, argtypes, extern, obj_path, meta_path)
     if fun is None:
         cfunc = build(cache=key is None)
         ir = cfunc.inspect_llvm()
@@ -318,6 +332,21 @@ def native_kernel(
             _ENGINES.append(cfunc)
     _LOADED[name] = fun
     return fun
+
+
+def _build_shipped(
+    llvm, path: str | os.PathLike[str], ir_sources: Sequence[str | os.PathLike[str]], argtypes: Sequence[Any],
+    symbols: Mapping[str, int], obj_path: Path, meta_path: Path
+) -> Callable[..., Any] | None:
+    """The kernel built from the shipped IR file ``path`` (as
+    :func:`_build_object`); None if that file is not current or uses
+    externals the object may not."""
+    from .shipped_ir import read
+
+    found = read(path, ir_sources, llvm, str(_target_machine(llvm).target_data))
+    if found is None or undeclared_externals(found[0], symbols):
+        return None
+    return _build_object(llvm, *found, argtypes, symbols, obj_path, meta_path)
 
 
 def _build_object(

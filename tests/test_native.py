@@ -2,7 +2,8 @@
 
 Truth: numba's own compiled function of the same engine on the same inputs
 (its ``cfunc.ctypes``), bit for bit; the files in a fresh cache directory;
-a fresh interpreter's ``sys.modules``.
+a fresh interpreter's ``sys.modules``; the digests of the sources a shipped
+IR file was made from.
 """
 
 from __future__ import annotations
@@ -17,7 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from stmid import native
+import pytest
+
+from stmid import native, shipped_ir
 
 # A small campaign (Omicron; analog and digital channels, a split point), its
 # u2y and, with --numba, the same through numba's own machine code of the
@@ -52,9 +55,10 @@ def _run(cache: Path, *args: str) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def test_cold_run_stores_the_object_and_warm_run_loads_it_without_numba(tmp_path):
+def test_cold_run_builds_the_object_from_the_shipped_ir_and_warm_run_loads_it_without_numba(tmp_path):
     cold = _run(tmp_path, "--numba")
-    assert cold["numba"] and cold["h"] == cold["numbas"]  # cached machine code = numba's, to the last bit
+    # built from stmid/sim/engine.ll without numba; = numba's machine code of engine.py now, to the last bit
+    assert not cold["numba"] and cold["h"] == cold["numbas"]
     objects = sorted((tmp_path / "native").glob("sweep-*.o"))
     assert len(objects) == 1
     meta = json.loads(objects[0].with_suffix(".json").read_text())
@@ -148,3 +152,68 @@ def test_without_llvmlite_numbas_own_cache_is_asked_for(tmp_path, monkeypatch):
     calls: list[bool] = []
     assert _tiny(tmp_path, monkeypatch, calls) == []  # runs on numba's machine code, nothing of ours stored
     assert calls == [True]
+
+
+def test_the_shipped_engine_ir_is_made_from_the_sources_as_they_are():
+    from stmid.sim.kernel import IR_FILE, IR_SOURCES
+
+    rec = shipped_ir.record(IR_FILE)
+    assert rec["sources"] == shipped_ir.source_digests(IR_SOURCES), "run python scripts/make_kernel_ir.py"
+    assert rec["symbol"] in IR_FILE.read_text(encoding="utf-8")
+
+
+def _ship_tiny(tmp_path, src):
+    cfunc = _tiny_build()
+    path = tmp_path / "tiny.ll"
+    shipped_ir.write(path, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=[src],
+                     made_by={"numba": "test"})
+    return path
+
+
+def _tiny_shipped(tmp_path, monkeypatch, calls, src, path):
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(native, "_LOADED", {})
+
+    def build(*, cache):
+        calls.append(cache)
+        return _tiny_build()
+
+    fun = native.native_kernel("tiny", sources=[src, path], build=build, shipped_ir=path, ir_sources=[src],
+                               argtypes=[ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64])
+    x = np.array([0.25, -3.0])
+    y = np.zeros(2)
+    fun(x.ctypes.data, y.ctypes.data, 2)
+    np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
+    return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
+
+
+def test_a_current_shipped_ir_is_built_without_numba_and_a_stale_one_is_not_used(tmp_path, monkeypatch):
+    src = tmp_path / "tiny.py"
+    src.write_text("tiny kernel\n")
+    path = _ship_tiny(tmp_path, src)
+    calls: list[bool] = []
+    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 1
+    assert calls == []  # built from the shipped IR
+    src.write_text("tiny kernel, edited\n")  # the IR no longer matches its source: numba compiles
+    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 2
+    assert calls == [False]
+
+
+def test_a_shipped_ir_for_another_target_is_not_used(tmp_path, monkeypatch):
+    src = tmp_path / "tiny.py"
+    src.write_text("tiny kernel\n")
+    path = _ship_tiny(tmp_path, src)
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text.replace(f'target triple = "{native._llvm().get_process_triple()}"',
+                                 'target triple = "aarch64-apple-darwin"'), encoding="utf-8")
+    calls: list[bool] = []
+    _tiny_shipped(tmp_path, monkeypatch, calls, src, path)
+    assert calls == [False]
+
+
+def test_a_file_without_the_record_is_named_and_not_used(tmp_path):
+    path = tmp_path / "plain.ll"
+    path.write_text("; ModuleID = 'x'\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=r"plain\.ll: line 1: expected a line starting with '; stmid shipped IR'"):
+        shipped_ir.record(path)
+    assert shipped_ir.read(path, [], native._llvm(), "") is None

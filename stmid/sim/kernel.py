@@ -67,6 +67,7 @@ col   lock-in of
 from __future__ import annotations
 
 import ctypes
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -74,22 +75,28 @@ from numpy.typing import NDArray
 from .engine_layout import ARGS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
 from .loop import StmLoop, _Stepper
 
-__all__ = ["N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
+__all__ = ["IR_FILE", "IR_SOURCES", "N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
+
+_HERE = Path(__file__).parent
+#: The files numba compiles the engine from, and the engine's LLVM IR made
+#: from them, shipped with the package (``scripts/make_kernel_ir.py`` writes it).
+IR_SOURCES = (_HERE / "engine.py", _HERE / "engine_layout.py")
+IR_FILE = _HERE / "engine.ll"
+
+
+def _build(*, cache: bool):
+    from .engine import compile_engine
+
+    return compile_engine(cache=cache)
+
 
 def _kernel():
-    """The engine as a C function (:mod:`stmid.native`: cached machine code, else compiled)."""
-    from pathlib import Path
-
+    """The engine as a C function (:mod:`stmid.native`: cached machine code,
+    else built from the shipped IR, else compiled by numba)."""
     from ..native import native_kernel
 
-    def build(*, cache: bool):
-        from .engine import compile_engine
-
-        return compile_engine(cache=cache)
-
-    here = Path(__file__).parent
-    return native_kernel("sweep", sources=(here / "engine.py", here / "engine_layout.py", Path(__file__)), build=build,
-                         argtypes=[ctypes.c_void_p] * len(ARGS))
+    return native_kernel("sweep", sources=(*IR_SOURCES, IR_FILE, Path(__file__)), build=_build,
+                         argtypes=[ctypes.c_void_p] * len(ARGS), shipped_ir=IR_FILE, ir_sources=IR_SOURCES)
 
 
 _LOG_TABLES: dict[tuple[float, float], NDArray[np.float64]] = {}

@@ -1,0 +1,92 @@
+"""LLVM IR of a compiled kernel, shipped with the package beside its sources.
+
+A cold start of a compiled kernel (:func:`stmid.native.native_kernel`, an
+empty cache) otherwise imports numba and compiles: for the simulator's engine
+1.3-1.5 CPU-s, of which turning the IR into machine code is 0.08 s; the rest
+is numba's own work (installing its lowering registries, typing, lowering,
+optimising, and a machine-code build of its own that the object cache does
+not use). The IR numba produces from the kernel's Python source is written to
+a file (``scripts/make_kernel_ir.py``) and shipped; a cold start turns it into
+machine code directly, without numba.
+
+The file is LLVM IR text whose first line is a comment holding, as JSON, the
+kernel's C symbol, the SHA-256 of each source file it was made from (by file
+name) and the numba and llvmlite that made it. :func:`read` returns it only
+when every listed source still has that digest (an edited source means numba
+compiles it again, until the file is regenerated), when its target triple
+and data layout are this process's, and when it parses; else ``None``, and
+the caller compiles with numba as before. The IR is numba's (optimised, with
+no CPU-specific attributes: the host's code generator picks the instructions),
+so the machine code built from it is the one built from numba's IR in the
+same process: the results are the same to the last bit.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["HEADER", "read", "record", "source_digests", "write"]
+
+#: What the first line of a shipped IR file starts with (then the JSON record).
+HEADER = "; stmid shipped IR "
+_TARGET = re.compile(r'^target (triple|datalayout) = "([^"]*)"', re.MULTILINE)
+
+
+def source_digests(sources: Sequence[str | os.PathLike[str]]) -> dict[str, str]:
+    """SHA-256 of each file of ``sources``, by file name (names must differ)."""
+    digests = {Path(p).name: hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in sources}
+    if len(digests) != len(sources):
+        raise ValueError(f"source file names must differ: {[Path(p).name for p in sources]}")
+    return digests
+
+
+def write(path: str | os.PathLike[str], *, ir: str, symbol: str, sources: Sequence[str | os.PathLike[str]],
+          made_by: Mapping[str, str]) -> None:
+    """Write ``ir`` (its C entry point ``symbol``) as made from ``sources``,
+    with the versions ``made_by`` (``{"numba": ..., "llvmlite": ...}``) in the
+    record. Written whole (a temporary file renamed) or not at all."""
+    record = {"symbol": symbol, "sources": source_digests(sources), "made_by": dict(made_by)}
+    text = HEADER + json.dumps(record, sort_keys=True) + "\n" + ir
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def record(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The JSON record of the shipped IR file ``path`` (``ValueError`` if it has none)."""
+    with open(path, encoding="utf-8") as fh:
+        first = fh.readline()
+    if not first.startswith(HEADER):
+        raise ValueError(f"{path}: line 1: expected a line starting with {HEADER.strip()!r}")
+    try:
+        return json.loads(first[len(HEADER):])
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path}: line 1: the record is not JSON ({exc})") from None
+
+
+def read(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]], llvm: Any,
+         target_data: str) -> tuple[str, str] | None:
+    """``(ir, symbol)`` of the shipped IR file ``path`` if it was made from
+    ``sources`` as they are now and targets this process (``llvm``:
+    llvmlite.binding; ``target_data``: the data layout of the target machine
+    that will build it); else ``None``."""
+    try:
+        rec = record(path)
+        text = Path(path).read_text(encoding="utf-8")
+        if rec.get("sources") != source_digests(sources):
+            return None
+        target = dict(_TARGET.findall(text))
+        if target.get("triple") != llvm.get_process_triple() or target.get("datalayout") != target_data:
+            return None
+        llvm.parse_assembly(text).verify()
+    except (OSError, ValueError, RuntimeError, UnicodeDecodeError):
+        return None
+    symbol = rec.get("symbol")
+    return (text, symbol) if isinstance(symbol, str) and symbol else None
