@@ -10,6 +10,7 @@ are raw pointers laid out as :data:`.engine_layout.ARGS`, :data:`.engine_layout.
 from __future__ import annotations
 
 import math
+import os
 
 from ..cache import use_numba_cache
 
@@ -24,6 +25,7 @@ from .engine_layout import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LO
 __all__ = ["compile_engine"]
 
 _N_JOB_F, _N_JOB_I = len(JOB_F), len(JOB_I)
+_SLP = "NUMBA_SLP_VECTORIZE"
 
 
 def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, trend,
@@ -204,7 +206,29 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
 
 def compile_engine(*, cache: bool = False):
     """numba ``cfunc`` of :func:`_step_runs` (compiles: about a second);
-    ``cache``: in numba's own cache too (when :mod:`stmid.native` cannot keep it)."""
+    ``cache``: in numba's own cache too (when :mod:`stmid.native` cannot keep it).
+
+    Compiled with LLVM's SLP vectoriser, which numba leaves off unless
+    ``NUMBA_SLP_VECTORIZE`` is set: it turns the 8 column sums of the
+    mechanics into vector operations, lane by lane the same multiplications
+    and additions in the same order (no fast-math), so the same bits; Lyding
+    87 -> 70 ns per sample, Pyadkin 93 -> 80, Omicron 75 -> 70. Switched on
+    through the environment for this compile only (numba re-reads its whole
+    configuration from the environment whenever that changed, so setting
+    ``numba.core.config.SLP_VECTORIZE`` alone may be undone mid-compile).
+    """
+    from numba.core import config
+
     f64p, i64p = nt.CPointer(nt.float64), nt.CPointer(nt.int64)
     sig = nt.void(*[i64p if a in INT_ARGS else f64p for a in ARGS])
-    return numba.cfunc(sig, error_model="numpy", boundscheck=False, cache=cache)(_step_runs)
+    before = os.environ.get(_SLP)
+    os.environ[_SLP] = "1"
+    config.reload_config()
+    try:
+        return numba.cfunc(sig, error_model="numpy", boundscheck=False, cache=cache)(_step_runs)
+    finally:
+        if before is None:
+            os.environ.pop(_SLP, None)
+        else:
+            os.environ[_SLP] = before
+        config.reload_config()

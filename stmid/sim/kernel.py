@@ -29,13 +29,14 @@ stops at its first sample whose largest node current exceeds the crash limit
 Where the work goes, and what the engine does about it (the values are those
 of the lane engine's fused matrix, in the same order of summation, so the
 results are the same to the last bit; per loop sample on a shared 2-core
-machine: Pyadkin 90 ns, Lyding 86 ns, Omicron 75 ns, of which the C
-library's exponentials are about a third):
+machine: Pyadkin 80 ns, Lyding 70 ns, Omicron 70 ns, of which the C
+library's exponentials, sines and logarithms are more than half):
 
 * the fused matrix of :func:`.loop._engine_matrices` is mostly the delay
   line's shift; the engine multiplies only its ``n + 2`` rows that reach the
   mechanics and the nodes (the state ``x`` and the two delayed commands the
-  interval sees), 8 columns at a time in registers (SIMD; the matrix is
+  interval sees), 8 columns at a time in registers (vector instructions from
+  LLVM's SLP vectoriser, :func:`.engine.compile_engine`; the matrix is
   padded with zero columns), and shifts the delay line itself;
 * ``ln`` of the A/D code (an integer) is read from a table filled with the
   same ``ln`` on first use;
