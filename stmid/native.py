@@ -2,20 +2,23 @@
 
 numba compiles a kernel (a ``numba.cfunc`` with a C signature) once; its
 optimised LLVM IR is then turned into machine code by llvmlite (numba's own
-code generator) and stored as an object file. A later process loads that
-object with llvmlite's MCJIT in about 10 ms and calls it through ctypes,
-without importing numba: loading a kernel from numba's own cache costs
-0.4-0.5 CPU-s on top of ``import numba`` (0.14 s) because numba first
-installs every lowering registry of its target and imports scipy.linalg for
-its BLAS check; for a command that runs for half a second that is most of its
-cost.
+code generator) and stored as an object file. A later process links that
+object into memory and calls it through ctypes, without importing numba:
+loading a kernel from numba's own cache costs 0.4-0.5 CPU-s on top of
+``import numba`` (0.14 s) because numba first installs every lowering
+registry of its target and imports scipy.linalg for its BLAS check; for a
+command that runs for half a second that is most of its cost. On Linux x86-64
+the object is linked by :mod:`stmid.elf_object` (a millisecond, no LLVM);
+elsewhere, or for an object that loader does not handle, by llvmlite's MCJIT
+(about 0.03 CPU-s with the import of llvmlite).
 
 The object is keyed by the files that define the kernel (and this one), the
-platform, Python, llvmlite and the host CPU (name and features); any change
-builds a new one, and a file that does not match its recorded checksum is
-rebuilt. What the object may call is checked before it is written:
-C maths functions, the CPython API, and the three numba runtime entry points
-of the cfunc wrapper's error path (:data:`_RUNTIME_IR` defines them here:
+platform, Python and the host CPU (:func:`_host_cpu`: /proc/cpuinfo on
+Linux, LLVM's host CPU name and features elsewhere); any change builds a new
+one, and a file that does not match its recorded checksum is rebuilt. What
+the object may call is checked before it is written: C maths functions, the
+CPython API, and the three numba runtime entry points of the cfunc wrapper's
+error path (:data:`_RUNTIME_IR` defines them and is linked into the object:
 taking and releasing the GIL, and a destructor call that a kernel working on
 raw pointers never reaches). Anything else, or any failure of llvmlite, and
 the kernel runs on numba's own machine code of the same IR (``cfunc.address``)
@@ -23,8 +26,8 @@ instead, compiled again by each process.
 
 A kernel whose compiled code allocates arrays, or calls numba's C helpers
 or foreign libraries through named symbols, gives ``native_kernel`` its
-``symbols``: their addresses are registered with llvmlite before the object
-is loaded and their names extend the allowed externals of that kernel. numba's
+``symbols``: their addresses are given to the linker when the object is
+loaded and their names extend the allowed externals of that kernel. numba's
 own C runtime (NRT allocation, its C helpers, as numba registers them) comes
 from :func:`numba_c_runtime`, which loads numba's two C extension modules
 without importing the ``numba`` package; an object that uses it is keyed by
@@ -57,7 +60,7 @@ from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "is_cached", "kernel_key", "native_kernel", "numba_c_runtime",
+__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "native_kernel", "numba_c_runtime",
            "numba_runtime_files", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
@@ -119,18 +122,53 @@ def _target_machine(llvm):
     )
 
 
+#: Lines of /proc/cpuinfo (Linux) that say which instructions the CPU has
+#: (not its clock or its core's number, which change from read to read).
+_CPU_FIELDS = frozenset({"vendor_id", "cpu family", "model", "model name", "stepping", "flags", "Features",
+                         "CPU implementer", "CPU architecture", "CPU variant", "CPU part", "CPU revision"})
+
+
+def cpu_fingerprint(cpuinfo: str) -> str:
+    """The lines of ``cpuinfo`` (text of /proc/cpuinfo) in :data:`_CPU_FIELDS`,
+    from its first processor; empty if it has none of them."""
+    kept = []
+    for line in cpuinfo.splitlines():
+        if not line.strip():
+            if kept:
+                break
+            continue
+        field, _, value = line.partition(":")
+        if field.strip() in _CPU_FIELDS:
+            kept.append(f"{field.strip()}:{value.strip()}")
+    return "\n".join(kept)
+
+
+def _host_cpu() -> str:
+    """What the machine code depends on besides the platform: on Linux the
+    CPU as /proc/cpuinfo describes it (read without importing llvmlite: a
+    warm start then needs no LLVM at all), else LLVM's host CPU name,
+    features and triple."""
+    if sys.platform.startswith("linux"):
+        try:
+            with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as fh:
+                found = cpu_fingerprint(fh.read(1 << 16))
+        except OSError:
+            found = ""
+        if found:
+            return found
+    llvm = _llvm()
+    return "\n".join((llvm.get_process_triple(), llvm.get_host_cpu_name(), llvm.get_host_cpu_features().flatten()))
+
+
 def kernel_key(name: str, sources: Sequence[str | os.PathLike[str]]) -> str:
     """Cache key of kernel ``name`` defined by the files ``sources``: a hash
-    of their bytes and this module's, the platform, Python, llvmlite and the
-    host CPU."""
-    import llvmlite
-
-    llvm = _llvm()
+    of their bytes and this module's, the platform, Python and the host CPU
+    (:func:`_host_cpu`). Not the llvmlite that builds it: machine code for
+    this CPU stays valid when llvmlite changes."""
     h = hashlib.sha256()
     for path in (*sources, __file__):
         h.update(Path(path).read_bytes())
-    for part in (name, sys.platform, platform.machine(), sys.version, llvmlite.__version__,
-                 llvm.get_process_triple(), llvm.get_host_cpu_name(), llvm.get_host_cpu_features().flatten()):
+    for part in (name, sys.platform, platform.machine(), sys.version, _host_cpu()):
         h.update(b"\0" + str(part).encode())
     return h.hexdigest()[:24]
 
@@ -210,12 +248,31 @@ def _runtime_module(llvm, provided: Iterable[str] = ()):
         return llvm.parse_assembly(_RUNTIME_IR_TYPED)
 
 
-def _load_object(
-    llvm, data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]
-) -> Callable[..., Any]:
+def _elf_loadable() -> bool:
+    """Whether :mod:`stmid.elf_object` can link objects here (Linux on x86-64)."""
+    return sys.platform.startswith("linux") and platform.machine() == "x86_64"
+
+
+def _load_object(data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]) -> Callable[..., Any]:
+    """The C function ``symbol`` of the object ``data``: linked by
+    :mod:`stmid.elf_object` where it can (no LLVM), else by llvmlite's MCJIT."""
+    if _elf_loadable():
+        from .elf_object import UnsupportedObject, load
+
+        try:
+            obj = load(data, symbols)
+        except UnsupportedObject:
+            obj = None
+        if obj is not None:
+            address = obj.symbols.get(symbol)
+            if not address:
+                raise RuntimeError(f"symbol {symbol} not found in the cached object")
+            _ENGINES.append(obj)
+            return ctypes.CFUNCTYPE(None, *argtypes)(address)
+    llvm = _llvm()
     for name, address in symbols.items():
         llvm.add_symbol(name, address)
-    engine = llvm.create_mcjit_compiler(_runtime_module(llvm, symbols), _target_machine(llvm))
+    engine = llvm.create_mcjit_compiler(llvm.parse_assembly(""), _target_machine(llvm))
     engine.add_object_file(llvm.ObjectFileRef.from_data(data))
     engine.finalize_object()
     address = engine.get_function_address(symbol)
@@ -302,12 +359,10 @@ def native_kernel(
     if name in _LOADED:
         return _LOADED[name]
     try:
-        llvm = _llvm()
-        _runtime_module(llvm)
         key = kernel_key(name, sources)
         extern = dict(symbols()) if symbols is not None else {}
     except (ImportError, OSError, RuntimeError, AttributeError):
-        llvm = key = None
+        key = None
         extern = {}
     fun = None
     if key is not None:
@@ -317,9 +372,12 @@ def native_kernel(
             data = obj_path.read_bytes()
             if hashlib.sha256(data).hexdigest() != meta["sha256"]:
                 raise ValueError("object file does not match its record")
-            fun = _load_object(llvm, data, meta["symbol"], argtypes, extern)
-        except (OSError, ValueError, KeyError, TypeError, RuntimeError):
+            fun = _load_object(data, meta["symbol"], argtypes, extern)
+        except (OSError, ValueError, KeyError, TypeError, RuntimeError, ImportError):
             fun = None  # missing, unreadable or stale: build it
+    llvm = _usable_llvm() if fun is None else None
+    if llvm is None:
+        key = None  # nothing of ours can be built: numba's own cache keeps the kernel
     if fun is None and key is not None and shipped_ir is not None:
         fun = _build_shipped(llvm, shipped_ir, ir_sources, argtypes, extern, obj_path, meta_path)
     if fun is None:
@@ -332,6 +390,16 @@ def native_kernel(
             _ENGINES.append(cfunc)
     _LOADED[name] = fun
     return fun
+
+
+def _usable_llvm():
+    """llvmlite.binding, initialised, if it can build objects here; else None."""
+    try:
+        llvm = _llvm()
+        _runtime_module(llvm)
+    except (ImportError, OSError, RuntimeError, AttributeError):
+        return None
+    return llvm
 
 
 def _build_shipped(
@@ -355,8 +423,10 @@ def _build_object(
     """Machine code of the IR ``ir``, loaded and (if the cache is writable)
     stored with its symbol and checksum; None if llvmlite fails."""
     try:
-        data = _target_machine(llvm).emit_object(llvm.parse_assembly(ir))
-        fun = _load_object(llvm, data, symbol, argtypes, symbols)
+        module = llvm.parse_assembly(ir)
+        module.link_in(_runtime_module(llvm, symbols))  # the object defines what it needs of the runtime
+        data = _target_machine(llvm).emit_object(module)
+        fun = _load_object(data, symbol, argtypes, symbols)
     except (RuntimeError, OSError, ValueError):
         return None
     try:

@@ -17,7 +17,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 import pytest
 
 from stmid import native, shipped_ir
@@ -38,7 +37,7 @@ plan = SweepPlan((Band(f_start_hz=200.0, f_stop_hz=5000.0, points=3, amplitude_r
                        periods=10, settle_min_s=0.005),), averages=2)
 def u2y(record):
     return [[z.real, z.imag] for z in run_sweep(loop, plan, seed=4, record=record).frfs["u2y"].h]
-got = {"h": u2y("analog") + u2y("digital"), "numba": "numba" in sys.modules}
+got = {"h": u2y("analog") + u2y("digital"), "numba": "numba" in sys.modules, "llvmlite": "llvmlite" in sys.modules}
 if "--numba" in sys.argv:
     from stmid.sim.engine import compile_engine
     cfunc = compile_engine()
@@ -65,6 +64,8 @@ def test_cold_run_builds_the_object_from_the_shipped_ir_and_warm_run_loads_it_wi
     assert set(meta) == {"symbol", "sha256"}
     warm = _run(tmp_path)
     assert not warm["numba"]
+    # on Linux x86-64 the object is linked by stmid.elf_object: no LLVM either
+    assert warm["llvmlite"] == (not native._elf_loadable())
     assert warm["h"] == cold["h"]
 
 
@@ -217,3 +218,23 @@ def test_a_file_without_the_record_is_named_and_not_used(tmp_path):
     with pytest.raises(ValueError, match=r"plain\.ll: line 1: expected a line starting with '; stmid shipped IR'"):
         shipped_ir.record(path)
     assert shipped_ir.read(path, [], native._llvm(), "") is None
+
+
+def test_without_the_elf_loader_llvmlite_links_the_same_object(tmp_path, monkeypatch):
+    calls: list[bool] = []
+    _tiny(tmp_path, monkeypatch, calls)  # built and stored
+    monkeypatch.setattr(native, "_elf_loadable", lambda: False)
+    _tiny(tmp_path, monkeypatch, calls)  # loaded through MCJIT; values checked inside
+    assert calls == [False]
+
+
+def test_cpu_fingerprint_keeps_what_the_cpu_can_do_not_its_clock():
+    block = ("processor\t: {n}\nvendor_id\t: GenuineIntel\ncpu family\t: 6\nmodel\t\t: 85\n"
+             "model name\t: Xeon\ncpu MHz\t\t: {mhz}\nflags\t\t: fpu sse2 {extra}\n")
+    one = block.format(n=0, mhz="2100.000", extra="avx2") + "\n" + block.format(n=1, mhz="2200.1", extra="avx2")
+    assert native.cpu_fingerprint(one) == (
+        "vendor_id:GenuineIntel\ncpu family:6\nmodel:85\nmodel name:Xeon\nflags:fpu sse2 avx2"
+    )
+    assert native.cpu_fingerprint(block.format(n=0, mhz="900.5", extra="avx2")) == native.cpu_fingerprint(one)
+    assert native.cpu_fingerprint(block.format(n=0, mhz="2100.000", extra="avx512f")) != native.cpu_fingerprint(one)
+    assert native.cpu_fingerprint("processor : 0\nBogoMIPS : 50.00\n") == ""
