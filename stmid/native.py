@@ -52,6 +52,7 @@ import json
 import os
 import platform
 import re
+import struct
 import sys
 import tempfile
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -253,14 +254,60 @@ def _elf_loadable() -> bool:
     return sys.platform.startswith("linux") and platform.machine() == "x86_64"
 
 
+#: C maths functions whose glibc entry point only wraps a core that returns the
+#: same value (and sets ``errno`` on overflow): name -> (core, its symbol version).
+_LIBM_CORES = {"exp": ("__exp_finite", "GLIBC_2.15")}
+#: Arguments on which a core must return exactly what the function does
+#: (ordinary, overflowing, underflowing, subnormal, signed zeros, infinities, NaN).
+_CORE_CHECKS = (0.5, -3.25, 1e-300, 88.7, 709.78, 709.79, 710.0, -745.1, -746.0, -708.5, 0.0, -0.0,
+                float("inf"), float("-inf"), float("nan"))
+_CORES: dict[str, int] = {}
+
+
+def libm_cores() -> dict[str, int]:
+    """Addresses of glibc's cores of :data:`_LIBM_CORES`, for the names whose
+    core returns the same bits as the function on :data:`_CORE_CHECKS`
+    (empty without glibc).
+
+    glibc's ``exp`` calls its core (``__exp_finite``, kept as a compatibility
+    symbol since glibc 2.31) and then sets ``errno`` on overflow, which a
+    kernel never reads; calling the core directly saves that wrapper, about
+    5 % of the simulator's time (8 exponentials per sample for Pyadkin).
+    """
+    if not _CORES and sys.platform.startswith("linux"):
+        try:
+            process = ctypes.CDLL(None)
+            dlvsym = process.dlvsym
+            libm = ctypes.CDLL("libm.so.6")
+        except (OSError, AttributeError):
+            return {}
+        dlvsym.restype = ctypes.c_void_p
+        dlvsym.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_char_p]
+        unary = ctypes.CFUNCTYPE(ctypes.c_double, ctypes.c_double)
+        for name, (core, version) in _LIBM_CORES.items():
+            address = dlvsym(None, core.encode(), version.encode())
+            if not address:
+                continue
+            plain, fast = getattr(libm, name), unary(address)
+            plain.restype, plain.argtypes = ctypes.c_double, [ctypes.c_double]
+            if all(_bits(fast(x)) == _bits(plain(x)) for x in _CORE_CHECKS):
+                _CORES[name] = address
+    return dict(_CORES)
+
+
+def _bits(x: float) -> bytes:
+    return struct.pack("<d", x)
+
+
 def _load_object(data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]) -> Callable[..., Any]:
     """The C function ``symbol`` of the object ``data``: linked by
-    :mod:`stmid.elf_object` where it can (no LLVM), else by llvmlite's MCJIT."""
+    :mod:`stmid.elf_object` where it can (no LLVM; with :func:`libm_cores`),
+    else by llvmlite's MCJIT."""
     if _elf_loadable():
         from .elf_object import UnsupportedObject, load
 
         try:
-            obj = load(data, symbols)
+            obj = load(data, {**libm_cores(), **symbols})
         except UnsupportedObject:
             obj = None
         if obj is not None:

@@ -238,3 +238,20 @@ def test_cpu_fingerprint_keeps_what_the_cpu_can_do_not_its_clock():
     assert native.cpu_fingerprint(block.format(n=0, mhz="900.5", extra="avx2")) == native.cpu_fingerprint(one)
     assert native.cpu_fingerprint(block.format(n=0, mhz="2100.000", extra="avx512f")) != native.cpu_fingerprint(one)
     assert native.cpu_fingerprint("processor : 0\nBogoMIPS : 50.00\n") == ""
+
+
+def test_glibcs_exp_core_returns_exps_bits():
+    """The core the loader links instead of glibc's exp wrapper (libm_cores)
+    against libm's exp itself on 100 000 arguments over the whole range
+    (overflow and underflow included) and the special values."""
+    cores = native.libm_cores()
+    if not cores:
+        pytest.skip("not glibc")
+    unary = ctypes.CFUNCTYPE(ctypes.c_double, ctypes.c_double)
+    libm = ctypes.CDLL("libm.so.6")
+    exp = unary(ctypes.cast(libm.exp, ctypes.c_void_p).value)
+    core = unary(cores["exp"])
+    rng = np.random.default_rng(5)
+    xs = [*rng.uniform(-750.0, 712.0, 100_000), *rng.normal(0.0, 3.0, 1000), 0.0, -0.0, 5e-324,
+          709.782712893384, 709.7827128933841, -745.1332191019411, -745.1332191019412, math.inf, -math.inf, math.nan]
+    assert [np.float64(core(x)).tobytes() for x in xs] == [np.float64(exp(x)).tobytes() for x in xs]
