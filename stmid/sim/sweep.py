@@ -24,6 +24,7 @@ durations, as on the instrument.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable
@@ -92,9 +93,12 @@ class Job:
         return self.n_settle + self.blocks * self.n_block
 
 
+@functools.lru_cache(maxsize=4096)
 def _coherent(f_hz: float, fs_hz: float, periods: int) -> tuple[int, int]:
     """(P, N): ``P >= periods`` whole periods in ``N`` samples, ``P fs / N``
-    within ``FREQ_RTOL`` of ``f_hz`` (best rational approximation)."""
+    within ``FREQ_RTOL`` of ``f_hz`` (best rational approximation). Cached:
+    a command builds its plan's runs twice (:func:`default_plan` checks
+    them), with exact fractions that cost 40 us a point."""
     x = f_hz / fs_hz
     d = max(2, int(math.ceil(periods / x)))
     while True:
