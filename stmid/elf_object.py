@@ -15,7 +15,7 @@ MCJIT.
 
 Only what such an object contains is supported: ELF64, little-endian,
 ``ET_REL``, ``EM_X86_64``, relocations ``R_X86_64_64`` (and ``R_X86_64_NONE``)
-in the loaded sections. The unwind tables (``.eh_frame``) are not loaded:
+in the loaded sections, no constructors or thread-local data. The unwind tables (``.eh_frame``) are not loaded:
 no exception unwinds through these kernels. Anything else raises
 :class:`UnsupportedObject`, and the caller links the object with llvmlite
 instead.
@@ -37,7 +37,10 @@ _SYM = struct.Struct("<IBBHQQ")
 _RELA = struct.Struct("<QQq")
 _ET_REL, _EM_X86_64 = 1, 62
 _SHT_SYMTAB, _SHT_RELA, _SHT_NOBITS, _SHT_X86_64_UNWIND = 2, 4, 8, 0x70000001
-_SHF_WRITE, _SHF_ALLOC = 0x1, 0x2
+_SHT_INIT_ARRAY, _SHT_FINI_ARRAY, _SHT_PREINIT_ARRAY = 14, 15, 16
+_SHF_WRITE, _SHF_ALLOC, _SHF_TLS = 0x1, 0x2, 0x400
+#: Sections of code a loader runs at load or exit (``.ctors.65535`` too): this one runs none.
+_STARTUP_SECTIONS = frozenset({"ctors", "dtors", "init", "fini"})
 _SHN_UNDEF, _SHN_ABS, _SHN_COMMON = 0, 0xFFF1, 0xFFF2
 _R_X86_64_NONE, _R_X86_64_64 = 0, 1
 _STB_LOCAL = 0
@@ -115,7 +118,7 @@ def load(data: bytes, externals: Mapping[str, int] | None = None,
 
 
 def _load(data: bytes, externals: dict[str, int], resolve: Callable[[str], int]) -> LoadedObject:
-    ident, e_type, machine, _, _, _, shoff, _, _, _, _, shentsize, shnum, _ = _EHDR.unpack_from(data, 0)
+    ident, e_type, machine, _, _, _, shoff, _, _, _, _, shentsize, shnum, shstrndx = _EHDR.unpack_from(data, 0)
     if ident[:4] != b"\x7fELF" or ident[4] != 2 or ident[5] != 1:
         raise UnsupportedObject("not a 64-bit little-endian ELF file")
     if e_type != _ET_REL or machine != _EM_X86_64:
@@ -132,7 +135,12 @@ def _load(data: bytes, externals: dict[str, int], resolve: Callable[[str], int])
     # layout: allocated sections into the code (read-only) or the data (writable) mapping
     where: dict[int, tuple[int, int]] = {}  # section index -> (0 code / 1 data, offset)
     sizes = [0, 0]
-    for i, (_, kind, flags, _, _, size, _, _, align, _) in enumerate(sections):
+    names_off = sections[shstrndx][4]
+    for i, (name_off, kind, flags, _, _, size, _, _, align, _) in enumerate(sections):
+        section = _cstr(data, names_off + name_off)
+        if (kind in (_SHT_INIT_ARRAY, _SHT_FINI_ARRAY, _SHT_PREINIT_ARRAY) or flags & _SHF_TLS
+                or section.lstrip(".").split(".")[0] in _STARTUP_SECTIONS):
+            raise UnsupportedObject("the object has constructors, destructors or thread-local data")
         if flags & _SHF_ALLOC and size and kind != _SHT_X86_64_UNWIND:
             m = 1 if flags & _SHF_WRITE else 0
             where[i] = (m, _align(sizes[m], align))

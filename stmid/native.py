@@ -308,7 +308,7 @@ def _load_object(data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Map
 
         try:
             obj = load(data, {**libm_cores(), **symbols})
-        except UnsupportedObject:
+        except (UnsupportedObject, OSError):  # OSError: the code pages could not be made executable
             obj = None
         if obj is not None:
             address = obj.symbols.get(symbol)

@@ -39,8 +39,11 @@ _TARGET = re.compile(r'^target (triple|datalayout) = "([^"]*)"', re.MULTILINE)
 
 
 def source_digests(sources: Sequence[str | os.PathLike[str]]) -> dict[str, str]:
-    """SHA-256 of each file of ``sources``, by file name (names must differ)."""
-    digests = {Path(p).name: hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in sources}
+    """SHA-256 of each file of ``sources`` with its line ends as ``\\n`` (a
+    checkout with CRLF line ends is the same source), by file name (names
+    must differ)."""
+    digests = {Path(p).name: hashlib.sha256(Path(p).read_bytes().replace(b"\r\n", b"\n")).hexdigest()
+               for p in sources}
     if len(digests) != len(sources):
         raise ValueError(f"source file names must differ: {[Path(p).name for p in sources]}")
     return digests

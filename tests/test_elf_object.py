@@ -95,6 +95,10 @@ def test_what_the_loader_cannot_link_is_refused():
         elf_object.load(_object(codemodel="small"))  # PC-relative relocations (R_X86_64_PC32, PLT32)
     with pytest.raises(elf_object.UnsupportedObject, match="undefined symbol 'no_such_function_anywhere'"):
         elf_object.load(_object(_IR.replace("@exp", "@no_such_function_anywhere")))
+    ctor = ("define void @init() {\n  ret void\n}\n@llvm.global_ctors = appending global [1 x { i32, ptr, ptr }] "
+            "[{ i32, ptr, ptr } { i32 65535, ptr @init, ptr null }]\n")
+    with pytest.raises(elf_object.UnsupportedObject, match="constructors"):
+        elf_object.load(_object(_IR + ctor))  # its constructor would never run
     with pytest.raises(elf_object.UnsupportedObject, match="not a 64-bit little-endian ELF"):
         elf_object.load(b"\x00" * 64)
     with pytest.raises(elf_object.UnsupportedObject, match="malformed"):

@@ -9,6 +9,7 @@ IR file was made from.
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import json
 import math
 import os
@@ -161,6 +162,15 @@ def test_the_shipped_engine_ir_is_made_from_the_sources_as_they_are():
     rec = shipped_ir.record(IR_FILE)
     assert rec["sources"] == shipped_ir.source_digests(IR_SOURCES), "run python scripts/make_kernel_ir.py"
     assert rec["symbol"] in IR_FILE.read_text(encoding="utf-8")
+
+
+def test_source_digests_do_not_see_line_ends(tmp_path):
+    lf, crlf, other = tmp_path / "a" / "k.py", tmp_path / "b" / "k.py", tmp_path / "c" / "k.py"
+    for path, text in ((lf, b"x = 1\ny = 2\n"), (crlf, b"x = 1\r\ny = 2\r\n"), (other, b"x = 1\ny = 3\n")):
+        path.parent.mkdir()
+        path.write_bytes(text)
+    assert shipped_ir.source_digests([lf]) == shipped_ir.source_digests([crlf]) != shipped_ir.source_digests([other])
+    assert shipped_ir.source_digests([lf])["k.py"] == hashlib.sha256(b"x = 1\ny = 2\n").hexdigest()
 
 
 def _ship_tiny(tmp_path, src):
