@@ -3,8 +3,10 @@
 For each reference scanner's default campaign, runs ``stmid simulate
 --scanner NAME --out DIR`` in a fresh interpreter twice with a new, empty
 numba cache directory (``NUMBA_CACHE_DIR``, where the engine's machine code
-is kept too): the first run compiles the engine (cold), the second loads it
-from the cache (warm). The children may write bytecode (``__pycache__``, as
+is kept too): the first run builds the engine's machine code (cold: from the
+LLVM IR shipped in ``stmid/sim/engine.ll``, or with numba when that IR is not
+current for this checkout or target), the second loads it from the cache
+(warm). The children may write bytecode (``__pycache__``, as
 an installed package has it; ``PYTHONDONTWRITEBYTECODE`` is dropped from
 their environment): without it every run compiles stmid's sources again,
 0.04-0.07 CPU-s that no installed copy pays. Prints the

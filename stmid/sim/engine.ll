@@ -1,4 +1,4 @@
-; stmid shipped IR {"made_by": {"llvmlite": "0.50.0", "numba": "0.68.1"}, "sources": {"engine.py": "51952b5c25819c76371d523e4e499e7e6a4ccbba3aaf7b06c074b4e38634289e", "engine_layout.py": "3aa880080f81ded7eb30dddea3098d5234276cdc249d173291f2bcbcc5eecfed"}, "symbol": "cfunc._ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a"}
+; stmid shipped IR {"made_by": {"llvmlite": "0.50.0", "numba": "0.68.1"}, "sources": {"engine.py": "712ff90da5a2ed19fc3fc3ac331fd6e52712ee8cbd4ba6c90fda4ee51c0bf12f", "engine_layout.py": "3aa880080f81ded7eb30dddea3098d5234276cdc249d173291f2bcbcc5eecfed"}, "symbol": "cfunc._ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a"}
 ; ModuleID = '_step_runs'
 source_filename = "<string>"
 target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-i128:128-f80:128-n8:16:32:64-S128"
@@ -56,8 +56,8 @@ B0.else.if:
   %.327 = add i64 %.263, 2
   %.333 = sub i64 %.327, %.278.1
   %.339 = sub i64 %.333, %.278.1
-  %.4251077.not = icmp slt i64 %.63, 1
-  br i1 %.4251077.not, label %common.ret, label %B472.endif.lr.ph
+  %.4251078.not = icmp slt i64 %.63, 1
+  br i1 %.4251078.not, label %common.ret, label %B472.endif.lr.ph
 
 B472.endif.lr.ph:                                 ; preds = %B0.else.if
   %const = bitcast i64 9223372036854775804 to i64
@@ -70,21 +70,21 @@ B472.endif.lr.ph:                                 ; preds = %B0.else.if
   %.60 = getelementptr i8, ptr %arg.dims, i64 24
   %.61 = load i64, ptr %.60, align 8
   %0 = tail call i64 @llvm.smax.i64(i64 %.57, i64 -2)
-  %storemerge706 = add i64 %0, 2
+  %storemerge707 = add i64 %0, 2
   %invariant.gep = getelementptr double, ptr %arg.f0, i64 %.55
   %1 = getelementptr double, ptr %arg.scratch, i64 %.262
   %.1446 = fneg double %.186
-  %storemerge710 = lshr exact i64 %.312, 3
-  %.1721 = icmp slt i64 %.55, -1
-  %..320 = select i1 %.1721, i64 0, i64 %.262
-  %.1973 = add nsw i64 %.57, 1
+  %storemerge711 = lshr exact i64 %.312, 3
+  %.1735 = icmp slt i64 %.55, -1
+  %..320 = select i1 %.1735, i64 0, i64 %.262
+  %.1987 = add nsw i64 %.57, 1
   %2 = tail call i64 @llvm.smax.i64(i64 %.57, i64 -1)
-  %storemerge711 = add i64 %2, 1
+  %storemerge712 = add i64 %2, 1
   %const_mat546 = add i64 %const, 3
   %3 = getelementptr double, ptr %arg.scratch, i64 %.327
   %4 = getelementptr double, ptr %3, i64 %.55
   %5 = getelementptr double, ptr %arg.scratch, i64 %.333
-  %.3196 = fneg double %.188
+  %.3210 = fneg double %.188
   %6 = mul i64 %.55, -8
   %7 = shl i64 %.270, 3
   %8 = and i64 %7, -64
@@ -95,7 +95,7 @@ B472.endif.lr.ph:                                 ; preds = %B0.else.if
   %13 = sub i64 %12, %arg.f0110
   %14 = mul i64 %.263, -8
   %15 = add i64 %0, 3
-  %smin = tail call i64 @llvm.smin.i64(i64 %storemerge706, i64 1)
+  %smin = tail call i64 @llvm.smin.i64(i64 %storemerge707, i64 1)
   %16 = sub i64 %15, %smin
   %17 = sub i64 %arg.scratch147, %arg.f0148
   %18 = mul i64 %.263, -8
@@ -103,19 +103,19 @@ B472.endif.lr.ph:                                 ; preds = %B0.else.if
   %n.vec158 = and i64 %.55, %const_mat
   %n.vec174 = and i64 %.55, %const
   %n.vec120 = and i64 %16, -16
-  %ind.end145 = sub i64 %storemerge706, %n.vec120
+  %ind.end145 = sub i64 %storemerge707, %n.vec120
   %n.vec136 = and i64 %16, -4
-  %19 = sub i64 %storemerge706, %n.vec136
+  %19 = sub i64 %storemerge707, %n.vec136
   %20 = insertelement <2 x double> poison, double %.194, i64 0
   %21 = shufflevector <2 x double> %20, <2 x double> poison, <2 x i32> zeroinitializer
   %xtraiter199 = and i64 %..320, 3
   %unroll_iter = and i64 %..320, %const
-  %n.vec73 = and i64 %storemerge711, -16
-  %ind.end = and i64 %storemerge711, 15
-  %ind.end107 = sub i64 %.1973, %n.vec73
-  %n.vec96 = and i64 %storemerge711, -4
-  %22 = and i64 %storemerge711, 3
-  %23 = sub i64 %.1973, %n.vec96
+  %n.vec73 = and i64 %storemerge712, -16
+  %ind.end = and i64 %storemerge712, 15
+  %ind.end107 = sub i64 %.1987, %n.vec73
+  %n.vec96 = and i64 %storemerge712, -4
+  %22 = and i64 %storemerge712, 3
+  %23 = sub i64 %.1987, %n.vec96
   %min.iters.check43 = icmp ult i64 %.55, 4
   %24 = add i64 %11, 159
   %diff.check41 = icmp ult i64 %24, 128
@@ -150,12 +150,12 @@ B472.endif.lr.ph:                                 ; preds = %B0.else.if
   %39 = shl i64 %32, 6
   %40 = sub i64 32, %39
   %41 = mul i64 %32, -64
-  %42 = lshr i64 %storemerge711, 4
+  %42 = lshr i64 %storemerge712, 4
   %43 = mul nsw i64 %42, -16
   %44 = shl i64 %.57, 3
   %45 = add i64 %44, %26
   %scevgep368 = getelementptr i8, ptr %arg.scratch, i64 %45
-  %46 = lshr i64 %storemerge711, 2
+  %46 = lshr i64 %storemerge712, 2
   %47 = mul nsw i64 %46, -4
   %scevgep386 = getelementptr i8, ptr %arg.scratch, i64 %30
   %48 = add i64 %26, 16
@@ -188,67 +188,67 @@ B472.endif.lr.ph:                                 ; preds = %B0.else.if
   br label %B472.endif
 
 B812:                                             ; preds = %B812.preheader239, %B812
-  %.636730732 = phi i64 [ %.643.7, %B812 ], [ %.636730732.unr, %B812.preheader239 ]
-  %66 = shl i64 %.636730732, 3
+  %.636731733 = phi i64 [ %.643.7, %B812 ], [ %.636731733.unr, %B812.preheader239 ]
+  %66 = shl i64 %.636731733, 3
   %scevgep285 = getelementptr i8, ptr %lsr.iv282, i64 %66
   %scevgep286 = getelementptr i8, ptr %scevgep285, i64 -32
   %.674 = load double, ptr %scevgep286, align 8
-  %67 = shl i64 %.636730732, 3
-  %sunkaddr = mul i64 %.636730732, 8
+  %67 = shl i64 %.636731733, 3
+  %sunkaddr = mul i64 %.636731733, 8
   %sunkaddr547 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr
   store double %.674, ptr %sunkaddr547, align 8
   %scevgep289 = getelementptr i8, ptr %lsr.iv282, i64 %67
   %scevgep290 = getelementptr i8, ptr %scevgep289, i64 -24
   %.674.1 = load double, ptr %scevgep290, align 8
-  %68 = shl i64 %.636730732, 3
-  %sunkaddr548 = mul i64 %.636730732, 8
+  %68 = shl i64 %.636731733, 3
+  %sunkaddr548 = mul i64 %.636731733, 8
   %sunkaddr549 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr548
   %sunkaddr550 = getelementptr i8, ptr %sunkaddr549, i64 8
   store double %.674.1, ptr %sunkaddr550, align 8
   %scevgep291 = getelementptr i8, ptr %lsr.iv282, i64 %68
   %scevgep292 = getelementptr i8, ptr %scevgep291, i64 -16
   %.674.2 = load double, ptr %scevgep292, align 8
-  %69 = shl i64 %.636730732, 3
-  %sunkaddr551 = mul i64 %.636730732, 8
+  %69 = shl i64 %.636731733, 3
+  %sunkaddr551 = mul i64 %.636731733, 8
   %sunkaddr552 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr551
   %sunkaddr553 = getelementptr i8, ptr %sunkaddr552, i64 16
   store double %.674.2, ptr %sunkaddr553, align 8
   %scevgep293 = getelementptr i8, ptr %lsr.iv282, i64 %69
   %scevgep294 = getelementptr i8, ptr %scevgep293, i64 -8
   %.674.3 = load double, ptr %scevgep294, align 8
-  %70 = shl i64 %.636730732, 3
-  %sunkaddr554 = mul i64 %.636730732, 8
+  %70 = shl i64 %.636731733, 3
+  %sunkaddr554 = mul i64 %.636731733, 8
   %sunkaddr555 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr554
   %sunkaddr556 = getelementptr i8, ptr %sunkaddr555, i64 24
   store double %.674.3, ptr %sunkaddr556, align 8
   %scevgep284 = getelementptr i8, ptr %lsr.iv282, i64 %70
   %.674.4 = load double, ptr %scevgep284, align 8
-  %71 = shl i64 %.636730732, 3
-  %sunkaddr557 = mul i64 %.636730732, 8
+  %71 = shl i64 %.636731733, 3
+  %sunkaddr557 = mul i64 %.636731733, 8
   %sunkaddr558 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr557
   %sunkaddr559 = getelementptr i8, ptr %sunkaddr558, i64 32
   store double %.674.4, ptr %sunkaddr559, align 8
   %scevgep297 = getelementptr i8, ptr %lsr.iv282, i64 %71
   %scevgep298 = getelementptr i8, ptr %scevgep297, i64 8
   %.674.5 = load double, ptr %scevgep298, align 8
-  %72 = shl i64 %.636730732, 3
-  %sunkaddr560 = mul i64 %.636730732, 8
+  %72 = shl i64 %.636731733, 3
+  %sunkaddr560 = mul i64 %.636731733, 8
   %sunkaddr561 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr560
   %sunkaddr562 = getelementptr i8, ptr %sunkaddr561, i64 40
   store double %.674.5, ptr %sunkaddr562, align 8
   %scevgep295 = getelementptr i8, ptr %lsr.iv282, i64 %72
   %scevgep296 = getelementptr i8, ptr %scevgep295, i64 16
   %.674.6 = load double, ptr %scevgep296, align 8
-  %73 = shl i64 %.636730732, 3
-  %sunkaddr563 = mul i64 %.636730732, 8
+  %73 = shl i64 %.636731733, 3
+  %sunkaddr563 = mul i64 %.636731733, 8
   %sunkaddr564 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr563
   %sunkaddr565 = getelementptr i8, ptr %sunkaddr564, i64 48
   store double %.674.6, ptr %sunkaddr565, align 8
-  %.643.7 = add nuw nsw i64 %.636730732, 8
+  %.643.7 = add nuw nsw i64 %.636731733, 8
   %scevgep287 = getelementptr i8, ptr %lsr.iv282, i64 %73
   %scevgep288 = getelementptr i8, ptr %scevgep287, i64 24
   %.674.7 = load double, ptr %scevgep288, align 8
-  %sunkaddr566 = mul i64 %.636730732, 8
+  %sunkaddr566 = mul i64 %.636731733, 8
   %sunkaddr567 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr566
   %sunkaddr568 = getelementptr i8, ptr %sunkaddr567, i64 56
   store double %.674.7, ptr %sunkaddr568, align 8
@@ -256,8 +256,8 @@ B812:                                             ; preds = %B812.preheader239, 
   br i1 %exitcond.not.7, label %B856.endif, label %B812, !llvm.loop !0
 
 B894:                                             ; preds = %B894.preheader, %B894
-  %lsr.iv324 = phi i64 [ %279, %B894.preheader ], [ %lsr.iv.next325, %B894 ]
-  %lsr.iv321 = phi i64 [ %277, %B894.preheader ], [ %lsr.iv.next322, %B894 ]
+  %lsr.iv324 = phi i64 [ %278, %B894.preheader ], [ %lsr.iv.next325, %B894 ]
+  %lsr.iv321 = phi i64 [ %276, %B894.preheader ], [ %lsr.iv.next322, %B894 ]
   %scevgep329 = getelementptr i8, ptr %lsr.iv327, i64 %lsr.iv324
   %.812 = load double, ptr %scevgep329, align 8
   %sunkaddr569 = getelementptr i8, ptr %arg.scratch, i64 %lsr.iv324
@@ -268,27 +268,27 @@ B894:                                             ; preds = %B894.preheader, %B8
   %.766 = icmp sgt i64 %lsr.iv.next322, 1
   br i1 %.766, label %B894, label %B944.endif, !llvm.loop !2
 
-B1002:                                            ; preds = %B1002.lr.ph, %B3992
-  %sig_end.2.1949 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_end.3.2, %B3992 ]
-  %sig_start.3.1948 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_start.2.2, %B3992 ]
-  %kb.4.1947 = phi i64 [ 0, %B1002.lr.ph ], [ %kb.5.2, %B3992 ]
-  %b.3.1946 = phi i64 [ 0, %B1002.lr.ph ], [ %b.4.2, %B3992 ]
-  %nv.2.1945 = phi double [ 0.000000e+00, %B1002.lr.ph ], [ %.3170, %B3992 ]
-  %v.2.1944 = phi double [ %.194, %B1002.lr.ph ], [ %"$phi4108.2.2.2", %B3992 ]
-  %s.2.1943 = phi double [ %.470, %B1002.lr.ph ], [ %.1499, %B3992 ]
-  %.935835940 = phi i64 [ 0, %B1002.lr.ph ], [ %.942, %B3992 ]
-  %.942 = add nuw nsw i64 %.935835940, 1
-  %.982 = icmp eq i64 %.935835940, %sig_end.2.1949
+B1002:                                            ; preds = %B1002.lr.ph, %B4008
+  %sig_end.2.1950 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_end.3.2, %B4008 ]
+  %sig_start.3.1949 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_start.2.2, %B4008 ]
+  %kb.4.1948 = phi i64 [ 0, %B1002.lr.ph ], [ %kb.5.2, %B4008 ]
+  %b.3.1947 = phi i64 [ 0, %B1002.lr.ph ], [ %b.4.2, %B4008 ]
+  %nv.2.1946 = phi double [ 0.000000e+00, %B1002.lr.ph ], [ %.3184, %B4008 ]
+  %v.2.1945 = phi double [ %.194, %B1002.lr.ph ], [ %"$phi4124.2.2.2", %B4008 ]
+  %s.2.1944 = phi double [ %.470, %B1002.lr.ph ], [ %.1499, %B4008 ]
+  %.935836941 = phi i64 [ 0, %B1002.lr.ph ], [ %.942, %B4008 ]
+  %.942 = add nuw nsw i64 %.935836941, 1
+  %.982 = icmp eq i64 %.935836941, %sig_end.2.1950
   br i1 %.982, label %B1016.endif.endif, label %B1294
 
 B1102:                                            ; preds = %B1102.preheader, %B1216.1
   %lsr.iv334 = phi ptr [ %scevgep333, %B1102.preheader ], [ %scevgep335, %B1216.1 ]
-  %lsr.iv330 = phi i64 [ %282, %B1102.preheader ], [ %lsr.iv.next331, %B1216.1 ]
-  %.1121743745 = phi i64 [ %77, %B1216.1 ], [ %.1121743745.unr, %B1102.preheader ]
+  %lsr.iv330 = phi i64 [ %281, %B1102.preheader ], [ %lsr.iv.next331, %B1216.1 ]
+  %.1121744746 = phi i64 [ %77, %B1216.1 ], [ %.1121744746.unr, %B1102.preheader ]
   %74 = icmp sgt i64 %.518, 1
-  %.1177 = icmp slt i64 %.1121743745, %.518
+  %.1177 = icmp slt i64 %.1121744746, %.518
   %or.cond = select i1 %74, i1 %.1177, i1 false
-  %.1180 = sitofp i64 %.1121743745 to double
+  %.1180 = sitofp i64 %.1121744746 to double
   br i1 %or.cond, label %B1132, label %B1216
 
 B1132:                                            ; preds = %B1102
@@ -308,7 +308,7 @@ B1216:                                            ; preds = %B1102, %B1132
   %.1206 = fmul double %.1205, %.1198
   %scevgep336 = getelementptr i8, ptr %lsr.iv334, i64 -8
   store double %.1206, ptr %scevgep336, align 8
-  %76 = add i64 %.1121743745, 1
+  %76 = add i64 %.1121744746, 1
   %.1177.1 = icmp slt i64 %76, %.518
   %or.cond.1 = select i1 %75, i1 %.1177.1, i1 false
   %.1180.1 = sitofp i64 %76 to double
@@ -336,18 +336,18 @@ B1216.1:                                          ; preds = %B1132.1, %B1216
   br i1 %.1115.1, label %B1102, label %B1294
 
 B1294:                                            ; preds = %B1102.prol.loopexit, %B1016.endif.endif, %B1216.1, %B1002
-  %sig_start.2.2 = phi i64 [ %sig_start.3.1948, %B1002 ], [ %sig_end.2.1949, %B1216.1 ], [ %sig_end.2.1949, %B1016.endif.endif ], [ %sig_end.2.1949, %B1102.prol.loopexit ]
-  %sig_end.3.2 = phi i64 [ %sig_end.2.1949, %B1002 ], [ %.13.i, %B1216.1 ], [ %.13.i, %B1016.endif.endif ], [ %.13.i, %B1102.prol.loopexit ]
+  %sig_start.2.2 = phi i64 [ %sig_start.3.1949, %B1002 ], [ %sig_end.2.1950, %B1216.1 ], [ %sig_end.2.1950, %B1016.endif.endif ], [ %sig_end.2.1950, %B1102.prol.loopexit ]
+  %sig_end.3.2 = phi i64 [ %sig_end.2.1950, %B1002 ], [ %.13.i, %B1216.1 ], [ %.13.i, %B1016.endif.endif ], [ %.13.i, %B1102.prol.loopexit ]
   %78 = icmp eq i64 %.510, 0
   %79 = icmp eq i64 %.65, 0
-  %.1228 = add nsw i64 %.935835940, %.339
+  %.1228 = add nsw i64 %.935836941, %.339
   %.1230 = sub i64 %.1228, %sig_start.2.2
   %.1232 = getelementptr double, ptr %arg.scratch, i64 %.1230
   %.1233 = load double, ptr %.1232, align 8
   %.1241 = fadd double %.192, %.1233
   %spec.select = select i1 %78, double %.192, double %.1241
-  %spec.select704 = select i1 %78, double %.1233, double 0.000000e+00
-  %.1390 = fmul double %.120, %v.2.1944
+  %spec.select705 = select i1 %78, double %.1233, double 0.000000e+00
+  %.1390 = fmul double %.120, %v.2.1945
   br i1 %79, label %B1556, label %B1438.endif
 
 B1498:                                            ; preds = %B1438.endif
@@ -367,594 +367,588 @@ B1556:                                            ; preds = %B1294
 
 B1628:                                            ; preds = %B1498, %B1438.endif, %B1556
   %y.4.2 = phi double [ %.1419, %B1556 ], [ %.1356, %B1438.endif ], [ %.1367, %B1498 ]
-  %80 = icmp slt i64 %.312, 1
+  %80 = icmp sgt i64 %.57, 0
   %.1425 = fsub double %spec.select, %y.4.2
   %.1433 = fmul double %.128, %.1425
-  %.1435 = fadd double %s.2.1943, %.1433
+  %.1435 = fadd double %s.2.1944, %.1433
   %.1437 = fmul double %.126, %.1435
-  %.1439 = fadd double %spec.select704, %.1437
+  %.1439 = fadd double %spec.select705, %.1437
   %.1448 = fcmp ogt double %.1439, %.1446
   %"$phi1700.2.2.2" = select i1 %.1448, double %.1439, double %.1446
   %.1472 = fcmp olt double %"$phi1700.2.2.2", %.186
   %"$phi1720.2.2.2" = select i1 %.1472, double %"$phi1700.2.2.2", double %.186
   %.1495 = fmul double %.184, %.1425
-  %.1499 = fadd double %s.2.1943, %.1495
-  %sunkaddr650 = mul i64 %.55, 8
-  %sunkaddr651 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr650
-  %sunkaddr652 = getelementptr i8, ptr %sunkaddr651, i64 16
-  store double %"$phi1720.2.2.2", ptr %sunkaddr652, align 8
+  %.1499 = fadd double %s.2.1944, %.1495
+  store double %"$phi1720.2.2.2", ptr %1, align 8
+  br i1 %80, label %B1760, label %B1784.endif
+
+B1760:                                            ; preds = %B1628
   %sunkaddr573 = mul i64 %.263, 8
   %sunkaddr574 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr573
-  %81 = load <2 x double>, ptr %sunkaddr574, align 8
-  %sunkaddr575 = mul i64 %.55, 8
+  %.1518 = load double, ptr %sunkaddr574, align 8
+  br label %B1784.endif
+
+B1962:                                            ; preds = %B1962.preheader234, %B1962
+  %lsr.iv347 = phi ptr [ %lsr.iv345, %B1962.preheader234 ], [ %scevgep348, %B1962 ]
+  %.1783752754 = phi i64 [ %.1790.3, %B1962 ], [ 0, %B1962.preheader234 ]
+  %81 = phi <4 x double> [ %111, %B1962 ], [ zeroinitializer, %B1962.preheader234 ]
+  %82 = phi <4 x double> [ %114, %B1962 ], [ zeroinitializer, %B1962.preheader234 ]
+  %sunkaddr575 = mul i64 %.1783752754, 8
   %sunkaddr576 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr575
-  store <2 x double> %81, ptr %sunkaddr576, align 8
-  br i1 %80, label %B2428.endif, label %B1874.endif.preheader
-
-B1874.endif.preheader:                            ; preds = %B1628
-  br label %B1874.endif
-
-B1946:                                            ; preds = %B1946.preheader234, %B1946
-  %lsr.iv347 = phi ptr [ %lsr.iv345, %B1946.preheader234 ], [ %scevgep348, %B1946 ]
-  %.1769751753 = phi i64 [ %.1776.3, %B1946 ], [ 0, %B1946.preheader234 ]
-  %82 = phi <4 x double> [ %112, %B1946 ], [ zeroinitializer, %B1946.preheader234 ]
-  %83 = phi <4 x double> [ %115, %B1946 ], [ zeroinitializer, %B1946.preheader234 ]
-  %sunkaddr577 = mul i64 %.1769751753, 8
-  %sunkaddr578 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr577
-  %.1805 = load double, ptr %sunkaddr578, align 8
-  %84 = load <4 x double>, ptr %lsr.iv347, align 8
-  %85 = insertelement <4 x double> poison, double %.1805, i64 0
-  %86 = shufflevector <4 x double> %85, <4 x double> poison, <4 x i32> zeroinitializer
-  %87 = fmul <4 x double> %86, %84
-  %88 = fadd <4 x double> %82, %87
+  %.1819 = load double, ptr %sunkaddr576, align 8
+  %83 = load <4 x double>, ptr %lsr.iv347, align 8
+  %84 = insertelement <4 x double> poison, double %.1819, i64 0
+  %85 = shufflevector <4 x double> %84, <4 x double> poison, <4 x i32> zeroinitializer
+  %86 = fmul <4 x double> %85, %83
+  %87 = fadd <4 x double> %81, %86
   %scevgep358 = getelementptr i8, ptr %lsr.iv347, i64 32
-  %89 = load <4 x double>, ptr %scevgep358, align 8
-  %90 = fmul <4 x double> %86, %89
-  %91 = fadd <4 x double> %83, %90
-  %sunkaddr579 = mul i64 %.1769751753, 8
-  %sunkaddr580 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr579
-  %sunkaddr581 = getelementptr i8, ptr %sunkaddr580, i64 8
-  %.1805.1 = load double, ptr %sunkaddr581, align 8
+  %88 = load <4 x double>, ptr %scevgep358, align 8
+  %89 = fmul <4 x double> %85, %88
+  %90 = fadd <4 x double> %82, %89
+  %sunkaddr577 = mul i64 %.1783752754, 8
+  %sunkaddr578 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr577
+  %sunkaddr579 = getelementptr i8, ptr %sunkaddr578, i64 8
+  %.1819.1 = load double, ptr %sunkaddr579, align 8
   %scevgep356 = getelementptr i8, ptr %lsr.iv347, i64 %40
   %scevgep357 = getelementptr i8, ptr %scevgep356, i64 -32
-  %92 = load <4 x double>, ptr %scevgep357, align 8
-  %93 = insertelement <4 x double> poison, double %.1805.1, i64 0
-  %94 = shufflevector <4 x double> %93, <4 x double> poison, <4 x i32> zeroinitializer
-  %95 = fmul <4 x double> %94, %92
-  %96 = fadd <4 x double> %88, %95
+  %91 = load <4 x double>, ptr %scevgep357, align 8
+  %92 = insertelement <4 x double> poison, double %.1819.1, i64 0
+  %93 = shufflevector <4 x double> %92, <4 x double> poison, <4 x i32> zeroinitializer
+  %94 = fmul <4 x double> %93, %91
+  %95 = fadd <4 x double> %87, %94
   %scevgep355 = getelementptr i8, ptr %lsr.iv347, i64 %40
-  %97 = load <4 x double>, ptr %scevgep355, align 8
-  %98 = fmul <4 x double> %94, %97
-  %99 = fadd <4 x double> %91, %98
-  %sunkaddr582 = mul i64 %.1769751753, 8
-  %sunkaddr583 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr582
-  %sunkaddr584 = getelementptr i8, ptr %sunkaddr583, i64 16
-  %.1805.2 = load double, ptr %sunkaddr584, align 8
+  %96 = load <4 x double>, ptr %scevgep355, align 8
+  %97 = fmul <4 x double> %93, %96
+  %98 = fadd <4 x double> %90, %97
+  %sunkaddr580 = mul i64 %.1783752754, 8
+  %sunkaddr581 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr580
+  %sunkaddr582 = getelementptr i8, ptr %sunkaddr581, i64 16
+  %.1819.2 = load double, ptr %sunkaddr582, align 8
   %scevgep353 = getelementptr i8, ptr %lsr.iv347, i64 %38
   %scevgep354 = getelementptr i8, ptr %scevgep353, i64 -32
-  %100 = load <4 x double>, ptr %scevgep354, align 8
-  %101 = insertelement <4 x double> poison, double %.1805.2, i64 0
-  %102 = shufflevector <4 x double> %101, <4 x double> poison, <4 x i32> zeroinitializer
-  %103 = fmul <4 x double> %102, %100
-  %104 = fadd <4 x double> %96, %103
+  %99 = load <4 x double>, ptr %scevgep354, align 8
+  %100 = insertelement <4 x double> poison, double %.1819.2, i64 0
+  %101 = shufflevector <4 x double> %100, <4 x double> poison, <4 x i32> zeroinitializer
+  %102 = fmul <4 x double> %101, %99
+  %103 = fadd <4 x double> %95, %102
   %scevgep352 = getelementptr i8, ptr %lsr.iv347, i64 %38
-  %105 = load <4 x double>, ptr %scevgep352, align 8
-  %106 = fmul <4 x double> %102, %105
-  %107 = fadd <4 x double> %99, %106
-  %.1776.3 = add nuw nsw i64 %.1769751753, 4
-  %sunkaddr585 = mul i64 %.1769751753, 8
-  %sunkaddr586 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr585
-  %sunkaddr587 = getelementptr i8, ptr %sunkaddr586, i64 24
-  %.1805.3 = load double, ptr %sunkaddr587, align 8
+  %104 = load <4 x double>, ptr %scevgep352, align 8
+  %105 = fmul <4 x double> %101, %104
+  %106 = fadd <4 x double> %98, %105
+  %.1790.3 = add nuw nsw i64 %.1783752754, 4
+  %sunkaddr583 = mul i64 %.1783752754, 8
+  %sunkaddr584 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr583
+  %sunkaddr585 = getelementptr i8, ptr %sunkaddr584, i64 24
+  %.1819.3 = load double, ptr %sunkaddr585, align 8
   %scevgep350 = getelementptr i8, ptr %lsr.iv347, i64 %36
   %scevgep351 = getelementptr i8, ptr %scevgep350, i64 -32
-  %108 = load <4 x double>, ptr %scevgep351, align 8
-  %109 = insertelement <4 x double> poison, double %.1805.3, i64 0
-  %110 = shufflevector <4 x double> %109, <4 x double> poison, <4 x i32> zeroinitializer
-  %111 = fmul <4 x double> %110, %108
-  %112 = fadd <4 x double> %104, %111
+  %107 = load <4 x double>, ptr %scevgep351, align 8
+  %108 = insertelement <4 x double> poison, double %.1819.3, i64 0
+  %109 = shufflevector <4 x double> %108, <4 x double> poison, <4 x i32> zeroinitializer
+  %110 = fmul <4 x double> %109, %107
+  %111 = fadd <4 x double> %103, %110
   %scevgep349 = getelementptr i8, ptr %lsr.iv347, i64 %36
-  %113 = load <4 x double>, ptr %scevgep349, align 8
-  %114 = fmul <4 x double> %110, %113
-  %115 = fadd <4 x double> %107, %114
+  %112 = load <4 x double>, ptr %scevgep349, align 8
+  %113 = fmul <4 x double> %109, %112
+  %114 = fadd <4 x double> %106, %113
   %scevgep348 = getelementptr i8, ptr %lsr.iv347, i64 %37
-  %niter.ncmp.3 = icmp eq i64 %unroll_iter, %.1776.3
-  br i1 %niter.ncmp.3, label %B2254.loopexit.unr-lcssa, label %B1946
+  %niter.ncmp.3 = icmp eq i64 %unroll_iter, %.1790.3
+  br i1 %niter.ncmp.3, label %B2270.loopexit.unr-lcssa, label %B1962
 
-B2254.loopexit.unr-lcssa:                         ; preds = %B1946
-  %116 = icmp eq i64 %xtraiter199, 0
-  br i1 %116, label %B2254, label %B1946.epil.preheader
+B2270.loopexit.unr-lcssa:                         ; preds = %B1962
+  %115 = icmp eq i64 %xtraiter199, 0
+  br i1 %115, label %B2270, label %B1962.epil.preheader
 
-B1946.epil.preheader:                             ; preds = %B2254.loopexit.unr-lcssa, %B1946.preheader
-  %.1769751753.epil.init = phi i64 [ 0, %B1946.preheader ], [ %.1776.3, %B2254.loopexit.unr-lcssa ]
-  %.epil.init = phi <4 x double> [ zeroinitializer, %B1946.preheader ], [ %112, %B2254.loopexit.unr-lcssa ]
-  %.epil.init201 = phi <4 x double> [ zeroinitializer, %B1946.preheader ], [ %115, %B2254.loopexit.unr-lcssa ]
-  %117 = mul i64 %41, %.1769751753.epil.init
-  %118 = shl i64 %.1769751753.epil.init, 3
-  %scevgep364 = getelementptr i8, ptr %arg.scratch, i64 %118
-  br label %B1946.epil
+B1962.epil.preheader:                             ; preds = %B2270.loopexit.unr-lcssa, %B1962.preheader
+  %.1783752754.epil.init = phi i64 [ 0, %B1962.preheader ], [ %.1790.3, %B2270.loopexit.unr-lcssa ]
+  %.epil.init = phi <4 x double> [ zeroinitializer, %B1962.preheader ], [ %111, %B2270.loopexit.unr-lcssa ]
+  %.epil.init201 = phi <4 x double> [ zeroinitializer, %B1962.preheader ], [ %114, %B2270.loopexit.unr-lcssa ]
+  %116 = mul i64 %41, %.1783752754.epil.init
+  %117 = shl i64 %.1783752754.epil.init, 3
+  %scevgep364 = getelementptr i8, ptr %arg.scratch, i64 %117
+  br label %B1962.epil
 
-B1946.epil:                                       ; preds = %B1946.epil, %B1946.epil.preheader
-  %lsr.iv359 = phi i64 [ %lsr.iv.next360, %B1946.epil ], [ %117, %B1946.epil.preheader ]
-  %119 = phi <4 x double> [ %126, %B1946.epil ], [ %.epil.init, %B1946.epil.preheader ]
-  %120 = phi <4 x double> [ %129, %B1946.epil ], [ %.epil.init201, %B1946.epil.preheader ]
-  %epil.iter = phi i64 [ %epil.iter.next, %B1946.epil ], [ 0, %B1946.epil.preheader ]
-  %121 = shl nuw nsw i64 %epil.iter, 3
-  %scevgep365 = getelementptr i8, ptr %scevgep364, i64 %121
-  %.1805.epil = load double, ptr %scevgep365, align 8
+B1962.epil:                                       ; preds = %B1962.epil, %B1962.epil.preheader
+  %lsr.iv359 = phi i64 [ %lsr.iv.next360, %B1962.epil ], [ %116, %B1962.epil.preheader ]
+  %118 = phi <4 x double> [ %125, %B1962.epil ], [ %.epil.init, %B1962.epil.preheader ]
+  %119 = phi <4 x double> [ %128, %B1962.epil ], [ %.epil.init201, %B1962.epil.preheader ]
+  %epil.iter = phi i64 [ %epil.iter.next, %B1962.epil ], [ 0, %B1962.epil.preheader ]
+  %120 = shl nuw nsw i64 %epil.iter, 3
+  %scevgep365 = getelementptr i8, ptr %scevgep364, i64 %120
+  %.1819.epil = load double, ptr %scevgep365, align 8
   %scevgep363 = getelementptr i8, ptr %lsr.iv345, i64 %lsr.iv359
-  %122 = load <4 x double>, ptr %scevgep363, align 8
-  %123 = insertelement <4 x double> poison, double %.1805.epil, i64 0
-  %124 = shufflevector <4 x double> %123, <4 x double> poison, <4 x i32> zeroinitializer
-  %125 = fmul <4 x double> %124, %122
-  %126 = fadd <4 x double> %119, %125
+  %121 = load <4 x double>, ptr %scevgep363, align 8
+  %122 = insertelement <4 x double> poison, double %.1819.epil, i64 0
+  %123 = shufflevector <4 x double> %122, <4 x double> poison, <4 x i32> zeroinitializer
+  %124 = fmul <4 x double> %123, %121
+  %125 = fadd <4 x double> %118, %124
   %scevgep361 = getelementptr i8, ptr %lsr.iv345, i64 %lsr.iv359
   %scevgep362 = getelementptr i8, ptr %scevgep361, i64 32
-  %127 = load <4 x double>, ptr %scevgep362, align 8
-  %128 = fmul <4 x double> %124, %127
-  %129 = fadd <4 x double> %120, %128
+  %126 = load <4 x double>, ptr %scevgep362, align 8
+  %127 = fmul <4 x double> %123, %126
+  %128 = fadd <4 x double> %119, %127
   %epil.iter.next = add i64 %epil.iter, 1
   %lsr.iv.next360 = sub i64 %lsr.iv359, %39
   %epil.iter.cmp.not = icmp eq i64 %xtraiter199, %epil.iter.next
-  br i1 %epil.iter.cmp.not, label %B2254, label %B1946.epil, !llvm.loop !3
+  br i1 %epil.iter.cmp.not, label %B2270, label %B1962.epil, !llvm.loop !3
 
-B2254:                                            ; preds = %B1946.epil, %B2254.loopexit.unr-lcssa, %B1874.endif
-  %130 = phi <4 x double> [ zeroinitializer, %B1874.endif ], [ %112, %B2254.loopexit.unr-lcssa ], [ %126, %B1946.epil ]
-  %131 = phi <4 x double> [ zeroinitializer, %B1874.endif ], [ %115, %B2254.loopexit.unr-lcssa ], [ %129, %B1946.epil ]
-  %gep1306 = getelementptr double, ptr %3, i64 %.1623774780
-  store <4 x double> %130, ptr %gep1306, align 8
-  %.1931 = getelementptr i8, ptr %gep1306, i64 32
-  store <4 x double> %131, ptr %.1931, align 8
+B2270:                                            ; preds = %B1962.epil, %B2270.loopexit.unr-lcssa, %B1890.endif
+  %129 = phi <4 x double> [ zeroinitializer, %B1890.endif ], [ %111, %B2270.loopexit.unr-lcssa ], [ %125, %B1962.epil ]
+  %130 = phi <4 x double> [ zeroinitializer, %B1890.endif ], [ %114, %B2270.loopexit.unr-lcssa ], [ %128, %B1962.epil ]
+  %gep1307 = getelementptr double, ptr %3, i64 %.1637775781
+  store <4 x double> %129, ptr %gep1307, align 8
+  %.1945 = getelementptr i8, ptr %gep1307, i64 32
+  store <4 x double> %130, ptr %.1945, align 8
   %scevgep346 = getelementptr i8, ptr %lsr.iv345, i64 64
-  %.1617 = icmp sgt i64 %.1616773781, 1
-  br i1 %.1617, label %B1874.endif, label %B2428.endif
+  %.1631 = icmp sgt i64 %.1630774782, 1
+  br i1 %.1631, label %B1890.endif, label %B2444.endif
 
-B2470:                                            ; preds = %B2470.preheader, %B2470
-  %lsr.iv394 = phi ptr [ %scevgep393, %B2470.preheader ], [ %scevgep395, %B2470 ]
-  %lsr.iv390 = phi i64 [ %308, %B2470.preheader ], [ %lsr.iv.next391, %B2470 ]
+B2486:                                            ; preds = %B2486.preheader, %B2486
+  %lsr.iv394 = phi ptr [ %scevgep393, %B2486.preheader ], [ %scevgep395, %B2486 ]
+  %lsr.iv390 = phi i64 [ %308, %B2486.preheader ], [ %lsr.iv.next391, %B2486 ]
   %scevgep396 = getelementptr i8, ptr %lsr.iv394, i64 -8
-  %.2096 = load double, ptr %scevgep396, align 8
-  store double %.2096, ptr %lsr.iv394, align 8
+  %.2110 = load double, ptr %scevgep396, align 8
+  store double %.2110, ptr %lsr.iv394, align 8
   %lsr.iv.next391 = add nsw i64 %lsr.iv390, -1
   %scevgep395 = getelementptr i8, ptr %lsr.iv394, i64 -8
-  %.2053 = icmp samesign ugt i64 %lsr.iv.next391, 1
-  br i1 %.2053, label %B2470, label %B2514.endif, !llvm.loop !5
+  %.2067 = icmp samesign ugt i64 %lsr.iv.next391, 1
+  br i1 %.2067, label %B2486, label %B2530.endif, !llvm.loop !5
 
-B2546:                                            ; preds = %B2546.preheader237, %B2546
-  %.2193794796 = phi i64 [ %.2200.7, %B2546 ], [ %.2193794796.unr, %B2546.preheader237 ]
-  %132 = shl i64 %.2193794796, 3
-  %scevgep453 = getelementptr i8, ptr %scevgep441, i64 %132
+B2562:                                            ; preds = %B2562.preheader237, %B2562
+  %.2207795797 = phi i64 [ %.2214.7, %B2562 ], [ %.2207795797.unr, %B2562.preheader237 ]
+  %131 = shl i64 %.2207795797, 3
+  %scevgep453 = getelementptr i8, ptr %scevgep441, i64 %131
   %scevgep454 = getelementptr i8, ptr %scevgep453, i64 -56
-  %.2229 = load double, ptr %scevgep454, align 8
-  %133 = shl i64 %.2193794796, 3
-  %sunkaddr588 = mul i64 %.2193794796, 8
-  %sunkaddr589 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr588
-  store double %.2229, ptr %sunkaddr589, align 8
-  %scevgep455 = getelementptr i8, ptr %scevgep441, i64 %133
+  %.2243 = load double, ptr %scevgep454, align 8
+  %132 = shl i64 %.2207795797, 3
+  %sunkaddr586 = mul i64 %.2207795797, 8
+  %sunkaddr587 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr586
+  store double %.2243, ptr %sunkaddr587, align 8
+  %scevgep455 = getelementptr i8, ptr %scevgep441, i64 %132
   %scevgep456 = getelementptr i8, ptr %scevgep455, i64 -48
-  %.2229.1 = load double, ptr %scevgep456, align 8
-  %134 = shl i64 %.2193794796, 3
-  %sunkaddr590 = mul i64 %.2193794796, 8
-  %sunkaddr591 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr590
-  %sunkaddr592 = getelementptr i8, ptr %sunkaddr591, i64 8
-  store double %.2229.1, ptr %sunkaddr592, align 8
-  %scevgep451 = getelementptr i8, ptr %scevgep441, i64 %134
+  %.2243.1 = load double, ptr %scevgep456, align 8
+  %133 = shl i64 %.2207795797, 3
+  %sunkaddr588 = mul i64 %.2207795797, 8
+  %sunkaddr589 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr588
+  %sunkaddr590 = getelementptr i8, ptr %sunkaddr589, i64 8
+  store double %.2243.1, ptr %sunkaddr590, align 8
+  %scevgep451 = getelementptr i8, ptr %scevgep441, i64 %133
   %scevgep452 = getelementptr i8, ptr %scevgep451, i64 -40
-  %.2229.2 = load double, ptr %scevgep452, align 8
-  %135 = shl i64 %.2193794796, 3
-  %sunkaddr593 = mul i64 %.2193794796, 8
-  %sunkaddr594 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr593
-  %sunkaddr595 = getelementptr i8, ptr %sunkaddr594, i64 16
-  store double %.2229.2, ptr %sunkaddr595, align 8
-  %scevgep449 = getelementptr i8, ptr %scevgep441, i64 %135
+  %.2243.2 = load double, ptr %scevgep452, align 8
+  %134 = shl i64 %.2207795797, 3
+  %sunkaddr591 = mul i64 %.2207795797, 8
+  %sunkaddr592 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr591
+  %sunkaddr593 = getelementptr i8, ptr %sunkaddr592, i64 16
+  store double %.2243.2, ptr %sunkaddr593, align 8
+  %scevgep449 = getelementptr i8, ptr %scevgep441, i64 %134
   %scevgep450 = getelementptr i8, ptr %scevgep449, i64 -32
-  %.2229.3 = load double, ptr %scevgep450, align 8
-  %136 = shl i64 %.2193794796, 3
-  %sunkaddr596 = mul i64 %.2193794796, 8
-  %sunkaddr597 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr596
-  %sunkaddr598 = getelementptr i8, ptr %sunkaddr597, i64 24
-  store double %.2229.3, ptr %sunkaddr598, align 8
-  %scevgep447 = getelementptr i8, ptr %scevgep441, i64 %136
+  %.2243.3 = load double, ptr %scevgep450, align 8
+  %135 = shl i64 %.2207795797, 3
+  %sunkaddr594 = mul i64 %.2207795797, 8
+  %sunkaddr595 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr594
+  %sunkaddr596 = getelementptr i8, ptr %sunkaddr595, i64 24
+  store double %.2243.3, ptr %sunkaddr596, align 8
+  %scevgep447 = getelementptr i8, ptr %scevgep441, i64 %135
   %scevgep448 = getelementptr i8, ptr %scevgep447, i64 -24
-  %.2229.4 = load double, ptr %scevgep448, align 8
-  %137 = shl i64 %.2193794796, 3
-  %sunkaddr599 = mul i64 %.2193794796, 8
-  %sunkaddr600 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr599
-  %sunkaddr601 = getelementptr i8, ptr %sunkaddr600, i64 32
-  store double %.2229.4, ptr %sunkaddr601, align 8
-  %scevgep445 = getelementptr i8, ptr %scevgep441, i64 %137
+  %.2243.4 = load double, ptr %scevgep448, align 8
+  %136 = shl i64 %.2207795797, 3
+  %sunkaddr597 = mul i64 %.2207795797, 8
+  %sunkaddr598 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr597
+  %sunkaddr599 = getelementptr i8, ptr %sunkaddr598, i64 32
+  store double %.2243.4, ptr %sunkaddr599, align 8
+  %scevgep445 = getelementptr i8, ptr %scevgep441, i64 %136
   %scevgep446 = getelementptr i8, ptr %scevgep445, i64 -16
-  %.2229.5 = load double, ptr %scevgep446, align 8
-  %138 = shl i64 %.2193794796, 3
-  %sunkaddr602 = mul i64 %.2193794796, 8
-  %sunkaddr603 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr602
-  %sunkaddr604 = getelementptr i8, ptr %sunkaddr603, i64 40
-  store double %.2229.5, ptr %sunkaddr604, align 8
-  %scevgep443 = getelementptr i8, ptr %scevgep441, i64 %138
+  %.2243.5 = load double, ptr %scevgep446, align 8
+  %137 = shl i64 %.2207795797, 3
+  %sunkaddr600 = mul i64 %.2207795797, 8
+  %sunkaddr601 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr600
+  %sunkaddr602 = getelementptr i8, ptr %sunkaddr601, i64 40
+  store double %.2243.5, ptr %sunkaddr602, align 8
+  %scevgep443 = getelementptr i8, ptr %scevgep441, i64 %137
   %scevgep444 = getelementptr i8, ptr %scevgep443, i64 -8
-  %.2229.6 = load double, ptr %scevgep444, align 8
-  %139 = shl i64 %.2193794796, 3
-  %sunkaddr605 = mul i64 %.2193794796, 8
-  %sunkaddr606 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr605
-  %sunkaddr607 = getelementptr i8, ptr %sunkaddr606, i64 48
-  store double %.2229.6, ptr %sunkaddr607, align 8
-  %.2200.7 = add nuw nsw i64 %.2193794796, 8
-  %scevgep442 = getelementptr i8, ptr %scevgep441, i64 %139
-  %.2229.7 = load double, ptr %scevgep442, align 8
-  %sunkaddr608 = mul i64 %.2193794796, 8
-  %sunkaddr609 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr608
-  %sunkaddr610 = getelementptr i8, ptr %sunkaddr609, i64 56
-  store double %.2229.7, ptr %sunkaddr610, align 8
-  %exitcond1289.not.7 = icmp eq i64 %.55, %.2200.7
-  br i1 %exitcond1289.not.7, label %B2584.endif, label %B2546, !llvm.loop !7
+  %.2243.6 = load double, ptr %scevgep444, align 8
+  %138 = shl i64 %.2207795797, 3
+  %sunkaddr603 = mul i64 %.2207795797, 8
+  %sunkaddr604 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr603
+  %sunkaddr605 = getelementptr i8, ptr %sunkaddr604, i64 48
+  store double %.2243.6, ptr %sunkaddr605, align 8
+  %.2214.7 = add nuw nsw i64 %.2207795797, 8
+  %scevgep442 = getelementptr i8, ptr %scevgep441, i64 %138
+  %.2243.7 = load double, ptr %scevgep442, align 8
+  %sunkaddr606 = mul i64 %.2207795797, 8
+  %sunkaddr607 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr606
+  %sunkaddr608 = getelementptr i8, ptr %sunkaddr607, i64 56
+  store double %.2243.7, ptr %sunkaddr608, align 8
+  %exitcond1290.not.7 = icmp eq i64 %.55, %.2214.7
+  br i1 %exitcond1290.not.7, label %B2600.endif, label %B2562, !llvm.loop !7
 
-B2668:                                            ; preds = %B2668.outer, %B2722
-  %log_peak.2.2805 = phi double [ %log_peak.3.3, %B2722 ], [ %log_peak.2.2805.ph, %B2668.outer ]
-  %.2342801803 = phi i64 [ %.2349, %B2722 ], [ %.2342801803.ph, %B2668.outer ]
-  %.2349 = add i64 %.2342801803, 1
-  %140 = shl i64 %.2342801803, 3
-  %scevgep457 = getelementptr i8, ptr %4, i64 %140
-  %.2380 = load double, ptr %scevgep457, align 8
-  %.2382 = fadd double %.2245, %.2380
-  %.2388 = fcmp uno double %.2382, 0.000000e+00
-  br i1 %.2388, label %B4119.thread, label %B2722
+B2684:                                            ; preds = %B2684.outer, %B2738
+  %log_peak.2.2806 = phi double [ %log_peak.3.3, %B2738 ], [ %log_peak.2.2806.ph, %B2684.outer ]
+  %.2356802804 = phi i64 [ %.2363, %B2738 ], [ %.2356802804.ph, %B2684.outer ]
+  %.2363 = add i64 %.2356802804, 1
+  %139 = shl i64 %.2356802804, 3
+  %scevgep457 = getelementptr i8, ptr %4, i64 %139
+  %.2394 = load double, ptr %scevgep457, align 8
+  %.2396 = fadd double %.2259, %.2394
+  %.2402 = fcmp uno double %.2396, 0.000000e+00
+  br i1 %.2402, label %B4135.thread, label %B2738
 
-B2722:                                            ; preds = %B2668
-  %.2410 = fcmp ogt double %.2382, %log_peak.2.2805
-  %log_peak.3.3 = select i1 %.2410, double %.2382, double %log_peak.2.2805
-  %exitcond1290.not = icmp eq i64 %.59, %.2349
-  br i1 %exitcond1290.not, label %B2740, label %B2668
+B2738:                                            ; preds = %B2684
+  %.2424 = fcmp ogt double %.2396, %log_peak.2.2806
+  %log_peak.3.3 = select i1 %.2424, double %.2396, double %log_peak.2.2806
+  %exitcond1291.not = icmp eq i64 %.59, %.2363
+  br i1 %exitcond1291.not, label %B2756, label %B2684
 
-B2740:                                            ; preds = %B2722
-  br i1 %bad.2.2806.ph, label %B2796, label %B2744
+B2756:                                            ; preds = %B2738
+  br i1 %bad.2.2807.ph, label %B2812, label %B2760
 
-B2744:                                            ; preds = %B2584.endif, %B2740
-  %log_peak.2.2.lcssa1297 = phi double [ %log_peak.3.3, %B2740 ], [ 0xFFF0000000000000, %B2584.endif ]
-  %.2441 = fcmp ugt double %log_peak.2.2.lcssa1297, %.190
-  br i1 %.2441, label %B2796, label %B2810.endif
+B2760:                                            ; preds = %B2600.endif, %B2756
+  %log_peak.2.2.lcssa1298 = phi double [ %log_peak.3.3, %B2756 ], [ 0xFFF0000000000000, %B2600.endif ]
+  %.2455 = fcmp ugt double %log_peak.2.2.lcssa1298, %.190
+  br i1 %.2455, label %B2812, label %B2826.endif
 
-B2796:                                            ; preds = %B2744, %B2740, %B4119.thread
-  %"$phi2796.2.2.1" = phi double [ 0x7FF8000000000000, %B4119.thread ], [ %log_peak.2.2.lcssa1297, %B2744 ], [ 0x7FF8000000000000, %B2740 ]
-  %.2488 = getelementptr i64, ptr %arg.crash_at, i64 %.4319721094
-  store i64 %.935835940, ptr %.2488, align 8
-  %.2511 = getelementptr double, ptr %arg.crash_peak, i64 %.4319721094
-  store double %"$phi2796.2.2.1", ptr %.2511, align 8
-  br label %B4114
+B2812:                                            ; preds = %B2760, %B2756, %B4135.thread
+  %"$phi2812.2.2.1" = phi double [ 0x7FF8000000000000, %B4135.thread ], [ %log_peak.2.2.lcssa1298, %B2760 ], [ 0x7FF8000000000000, %B2756 ]
+  %.2502 = getelementptr i64, ptr %arg.crash_at, i64 %.4319731095
+  store i64 %.935836941, ptr %.2502, align 8
+  %.2525 = getelementptr double, ptr %arg.crash_peak, i64 %.4319731095
+  store double %"$phi2812.2.2.1", ptr %.2525, align 8
+  br label %B4130
 
-B2842:                                            ; preds = %B2842.preheader236, %B2842
-  %.2608812814 = phi i64 [ %.2615.7, %B2842 ], [ %.2608812814.unr, %B2842.preheader236 ]
-  %141 = shl i64 %.2608812814, 3
-  %scevgep492 = getelementptr i8, ptr %scevgep480, i64 %141
+B2858:                                            ; preds = %B2858.preheader236, %B2858
+  %.2622813815 = phi i64 [ %.2629.7, %B2858 ], [ %.2622813815.unr, %B2858.preheader236 ]
+  %140 = shl i64 %.2622813815, 3
+  %scevgep492 = getelementptr i8, ptr %scevgep480, i64 %140
   %scevgep493 = getelementptr i8, ptr %scevgep492, i64 -56
-  %.2646 = load double, ptr %scevgep493, align 8
-  %.2648 = fadd double %.2245, %.2646
-  %.2649 = tail call double @llvm.exp.f64(double %.2648)
-  %142 = shl i64 %.2608812814, 3
-  %scevgep476 = getelementptr i8, ptr %scevgep464, i64 %142
+  %.2660 = load double, ptr %scevgep493, align 8
+  %.2662 = fadd double %.2259, %.2660
+  %.2663 = tail call double @llvm.exp.f64(double %.2662)
+  %141 = shl i64 %.2622813815, 3
+  %scevgep476 = getelementptr i8, ptr %scevgep464, i64 %141
   %scevgep477 = getelementptr i8, ptr %scevgep476, i64 -56
-  store double %.2649, ptr %scevgep477, align 8
-  %scevgep494 = getelementptr i8, ptr %scevgep480, i64 %142
+  store double %.2663, ptr %scevgep477, align 8
+  %scevgep494 = getelementptr i8, ptr %scevgep480, i64 %141
   %scevgep495 = getelementptr i8, ptr %scevgep494, i64 -48
-  %.2646.1 = load double, ptr %scevgep495, align 8
-  %.2648.1 = fadd double %.2245, %.2646.1
-  %.2649.1 = tail call double @llvm.exp.f64(double %.2648.1)
-  %143 = shl i64 %.2608812814, 3
-  %scevgep478 = getelementptr i8, ptr %scevgep464, i64 %143
+  %.2660.1 = load double, ptr %scevgep495, align 8
+  %.2662.1 = fadd double %.2259, %.2660.1
+  %.2663.1 = tail call double @llvm.exp.f64(double %.2662.1)
+  %142 = shl i64 %.2622813815, 3
+  %scevgep478 = getelementptr i8, ptr %scevgep464, i64 %142
   %scevgep479 = getelementptr i8, ptr %scevgep478, i64 -48
-  store double %.2649.1, ptr %scevgep479, align 8
-  %scevgep490 = getelementptr i8, ptr %scevgep480, i64 %143
+  store double %.2663.1, ptr %scevgep479, align 8
+  %scevgep490 = getelementptr i8, ptr %scevgep480, i64 %142
   %scevgep491 = getelementptr i8, ptr %scevgep490, i64 -40
-  %.2646.2 = load double, ptr %scevgep491, align 8
-  %.2648.2 = fadd double %.2245, %.2646.2
-  %.2649.2 = tail call double @llvm.exp.f64(double %.2648.2)
-  %144 = shl i64 %.2608812814, 3
-  %scevgep474 = getelementptr i8, ptr %scevgep464, i64 %144
+  %.2660.2 = load double, ptr %scevgep491, align 8
+  %.2662.2 = fadd double %.2259, %.2660.2
+  %.2663.2 = tail call double @llvm.exp.f64(double %.2662.2)
+  %143 = shl i64 %.2622813815, 3
+  %scevgep474 = getelementptr i8, ptr %scevgep464, i64 %143
   %scevgep475 = getelementptr i8, ptr %scevgep474, i64 -40
-  store double %.2649.2, ptr %scevgep475, align 8
-  %scevgep488 = getelementptr i8, ptr %scevgep480, i64 %144
+  store double %.2663.2, ptr %scevgep475, align 8
+  %scevgep488 = getelementptr i8, ptr %scevgep480, i64 %143
   %scevgep489 = getelementptr i8, ptr %scevgep488, i64 -32
-  %.2646.3 = load double, ptr %scevgep489, align 8
-  %.2648.3 = fadd double %.2245, %.2646.3
-  %.2649.3 = tail call double @llvm.exp.f64(double %.2648.3)
-  %145 = shl i64 %.2608812814, 3
-  %scevgep472 = getelementptr i8, ptr %scevgep464, i64 %145
+  %.2660.3 = load double, ptr %scevgep489, align 8
+  %.2662.3 = fadd double %.2259, %.2660.3
+  %.2663.3 = tail call double @llvm.exp.f64(double %.2662.3)
+  %144 = shl i64 %.2622813815, 3
+  %scevgep472 = getelementptr i8, ptr %scevgep464, i64 %144
   %scevgep473 = getelementptr i8, ptr %scevgep472, i64 -32
-  store double %.2649.3, ptr %scevgep473, align 8
-  %scevgep486 = getelementptr i8, ptr %scevgep480, i64 %145
+  store double %.2663.3, ptr %scevgep473, align 8
+  %scevgep486 = getelementptr i8, ptr %scevgep480, i64 %144
   %scevgep487 = getelementptr i8, ptr %scevgep486, i64 -24
-  %.2646.4 = load double, ptr %scevgep487, align 8
-  %.2648.4 = fadd double %.2245, %.2646.4
-  %.2649.4 = tail call double @llvm.exp.f64(double %.2648.4)
-  %146 = shl i64 %.2608812814, 3
-  %scevgep470 = getelementptr i8, ptr %scevgep464, i64 %146
+  %.2660.4 = load double, ptr %scevgep487, align 8
+  %.2662.4 = fadd double %.2259, %.2660.4
+  %.2663.4 = tail call double @llvm.exp.f64(double %.2662.4)
+  %145 = shl i64 %.2622813815, 3
+  %scevgep470 = getelementptr i8, ptr %scevgep464, i64 %145
   %scevgep471 = getelementptr i8, ptr %scevgep470, i64 -24
-  store double %.2649.4, ptr %scevgep471, align 8
-  %scevgep484 = getelementptr i8, ptr %scevgep480, i64 %146
+  store double %.2663.4, ptr %scevgep471, align 8
+  %scevgep484 = getelementptr i8, ptr %scevgep480, i64 %145
   %scevgep485 = getelementptr i8, ptr %scevgep484, i64 -16
-  %.2646.5 = load double, ptr %scevgep485, align 8
-  %.2648.5 = fadd double %.2245, %.2646.5
-  %.2649.5 = tail call double @llvm.exp.f64(double %.2648.5)
-  %147 = shl i64 %.2608812814, 3
-  %scevgep468 = getelementptr i8, ptr %scevgep464, i64 %147
+  %.2660.5 = load double, ptr %scevgep485, align 8
+  %.2662.5 = fadd double %.2259, %.2660.5
+  %.2663.5 = tail call double @llvm.exp.f64(double %.2662.5)
+  %146 = shl i64 %.2622813815, 3
+  %scevgep468 = getelementptr i8, ptr %scevgep464, i64 %146
   %scevgep469 = getelementptr i8, ptr %scevgep468, i64 -16
-  store double %.2649.5, ptr %scevgep469, align 8
-  %scevgep482 = getelementptr i8, ptr %scevgep480, i64 %147
+  store double %.2663.5, ptr %scevgep469, align 8
+  %scevgep482 = getelementptr i8, ptr %scevgep480, i64 %146
   %scevgep483 = getelementptr i8, ptr %scevgep482, i64 -8
-  %.2646.6 = load double, ptr %scevgep483, align 8
-  %.2648.6 = fadd double %.2245, %.2646.6
-  %.2649.6 = tail call double @llvm.exp.f64(double %.2648.6)
-  %148 = shl i64 %.2608812814, 3
-  %scevgep466 = getelementptr i8, ptr %scevgep464, i64 %148
+  %.2660.6 = load double, ptr %scevgep483, align 8
+  %.2662.6 = fadd double %.2259, %.2660.6
+  %.2663.6 = tail call double @llvm.exp.f64(double %.2662.6)
+  %147 = shl i64 %.2622813815, 3
+  %scevgep466 = getelementptr i8, ptr %scevgep464, i64 %147
   %scevgep467 = getelementptr i8, ptr %scevgep466, i64 -8
-  store double %.2649.6, ptr %scevgep467, align 8
-  %.2615.7 = add nuw nsw i64 %.2608812814, 8
-  %scevgep481 = getelementptr i8, ptr %scevgep480, i64 %148
-  %.2646.7 = load double, ptr %scevgep481, align 8
-  %.2648.7 = fadd double %.2245, %.2646.7
-  %.2649.7 = tail call double @llvm.exp.f64(double %.2648.7)
-  %149 = shl i64 %.2608812814, 3
-  %scevgep465 = getelementptr i8, ptr %scevgep464, i64 %149
-  store double %.2649.7, ptr %scevgep465, align 8
-  %exitcond1291.not.7 = icmp eq i64 %.61, %.2615.7
-  br i1 %exitcond1291.not.7, label %B2972.preheader, label %B2842, !llvm.loop !8
+  store double %.2663.6, ptr %scevgep467, align 8
+  %.2629.7 = add nuw nsw i64 %.2622813815, 8
+  %scevgep481 = getelementptr i8, ptr %scevgep480, i64 %147
+  %.2660.7 = load double, ptr %scevgep481, align 8
+  %.2662.7 = fadd double %.2259, %.2660.7
+  %.2663.7 = tail call double @llvm.exp.f64(double %.2662.7)
+  %148 = shl i64 %.2622813815, 3
+  %scevgep465 = getelementptr i8, ptr %scevgep464, i64 %148
+  store double %.2663.7, ptr %scevgep465, align 8
+  %exitcond1292.not.7 = icmp eq i64 %.61, %.2629.7
+  br i1 %exitcond1292.not.7, label %B2988.preheader, label %B2858, !llvm.loop !8
 
-B2972.preheader:                                  ; preds = %B2842, %B2842.prol.loopexit, %middle.block
-  %150 = icmp ult i64 %.61, 4
-  br i1 %150, label %B2972.epil.preheader, label %B2972.preheader235
+B2988.preheader:                                  ; preds = %B2858, %B2858.prol.loopexit, %middle.block
+  %149 = icmp ult i64 %.61, 4
+  br i1 %149, label %B2988.epil.preheader, label %B2988.preheader235
 
-B2972.preheader235:                               ; preds = %B2972.preheader
-  br label %B2972
+B2988.preheader235:                               ; preds = %B2988.preheader
+  br label %B2988
 
-B2972:                                            ; preds = %B2972.preheader235, %B2972
-  %acc_v.2.2823 = phi double [ %.2799.3, %B2972 ], [ 0.000000e+00, %B2972.preheader235 ]
-  %.2757819821 = phi i64 [ %.2764.3, %B2972 ], [ 0, %B2972.preheader235 ]
-  %151 = phi <2 x double> [ %187, %B2972 ], [ zeroinitializer, %B2972.preheader235 ]
-  %152 = shl i64 %.2757819821, 3
-  %scevgep502 = getelementptr i8, ptr %scevgep496, i64 %152
+B2988:                                            ; preds = %B2988.preheader235, %B2988
+  %acc_v.2.2824 = phi double [ %.2813.3, %B2988 ], [ 0.000000e+00, %B2988.preheader235 ]
+  %.2771820822 = phi i64 [ %.2778.3, %B2988 ], [ 0, %B2988.preheader235 ]
+  %150 = phi <2 x double> [ %186, %B2988 ], [ zeroinitializer, %B2988.preheader235 ]
+  %151 = shl i64 %.2771820822, 3
+  %scevgep502 = getelementptr i8, ptr %scevgep496, i64 %151
   %scevgep503 = getelementptr i8, ptr %scevgep502, i64 -24
-  %.2793 = load double, ptr %scevgep503, align 8
-  %sunkaddr611 = mul i64 %.2757819821, 8
-  %sunkaddr612 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr611
-  %.2796 = load double, ptr %sunkaddr612, align 8
-  %.2797 = fmul double %.2793, %.2796
-  %.2799 = fadd double %acc_v.2.2823, %.2797
-  %153 = shl i64 %.2757819821, 3
-  %scevgep530 = getelementptr i8, ptr %lsr.iv523, i64 %153
+  %.2807 = load double, ptr %scevgep503, align 8
+  %sunkaddr609 = mul i64 %.2771820822, 8
+  %sunkaddr610 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr609
+  %.2810 = load double, ptr %sunkaddr610, align 8
+  %.2811 = fmul double %.2807, %.2810
+  %.2813 = fadd double %acc_v.2.2824, %.2811
+  %152 = shl i64 %.2771820822, 3
+  %scevgep530 = getelementptr i8, ptr %lsr.iv523, i64 %152
   %scevgep531 = getelementptr i8, ptr %scevgep530, i64 -24
-  %.2808 = load double, ptr %scevgep531, align 8
-  %154 = shl i64 %.2757819821, 3
-  %scevgep520 = getelementptr i8, ptr %lsr.iv513, i64 %154
+  %.2822 = load double, ptr %scevgep531, align 8
+  %153 = shl i64 %.2771820822, 3
+  %scevgep520 = getelementptr i8, ptr %lsr.iv513, i64 %153
   %scevgep521 = getelementptr i8, ptr %scevgep520, i64 -24
-  %.2820 = load double, ptr %scevgep521, align 8
-  %155 = insertelement <2 x double> poison, double %.2793, i64 0
-  %156 = shufflevector <2 x double> %155, <2 x double> poison, <2 x i32> zeroinitializer
-  %157 = insertelement <2 x double> poison, double %.2808, i64 0
-  %158 = insertelement <2 x double> %157, double %.2820, i64 1
-  %159 = fmul <2 x double> %156, %158
-  %160 = fadd <2 x double> %151, %159
-  %161 = shl i64 %.2757819821, 3
-  %scevgep500 = getelementptr i8, ptr %scevgep496, i64 %161
+  %.2834 = load double, ptr %scevgep521, align 8
+  %154 = insertelement <2 x double> poison, double %.2807, i64 0
+  %155 = shufflevector <2 x double> %154, <2 x double> poison, <2 x i32> zeroinitializer
+  %156 = insertelement <2 x double> poison, double %.2822, i64 0
+  %157 = insertelement <2 x double> %156, double %.2834, i64 1
+  %158 = fmul <2 x double> %155, %157
+  %159 = fadd <2 x double> %150, %158
+  %160 = shl i64 %.2771820822, 3
+  %scevgep500 = getelementptr i8, ptr %scevgep496, i64 %160
   %scevgep501 = getelementptr i8, ptr %scevgep500, i64 -16
-  %.2793.1 = load double, ptr %scevgep501, align 8
-  %sunkaddr613 = mul i64 %.2757819821, 8
-  %sunkaddr614 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr613
-  %sunkaddr615 = getelementptr i8, ptr %sunkaddr614, i64 8
-  %.2796.1 = load double, ptr %sunkaddr615, align 8
-  %.2797.1 = fmul double %.2793.1, %.2796.1
-  %.2799.1 = fadd double %.2799, %.2797.1
-  %162 = shl i64 %.2757819821, 3
-  %scevgep528 = getelementptr i8, ptr %lsr.iv523, i64 %162
+  %.2807.1 = load double, ptr %scevgep501, align 8
+  %sunkaddr611 = mul i64 %.2771820822, 8
+  %sunkaddr612 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr611
+  %sunkaddr613 = getelementptr i8, ptr %sunkaddr612, i64 8
+  %.2810.1 = load double, ptr %sunkaddr613, align 8
+  %.2811.1 = fmul double %.2807.1, %.2810.1
+  %.2813.1 = fadd double %.2813, %.2811.1
+  %161 = shl i64 %.2771820822, 3
+  %scevgep528 = getelementptr i8, ptr %lsr.iv523, i64 %161
   %scevgep529 = getelementptr i8, ptr %scevgep528, i64 -16
-  %.2808.1 = load double, ptr %scevgep529, align 8
-  %163 = shl i64 %.2757819821, 3
-  %scevgep518 = getelementptr i8, ptr %lsr.iv513, i64 %163
+  %.2822.1 = load double, ptr %scevgep529, align 8
+  %162 = shl i64 %.2771820822, 3
+  %scevgep518 = getelementptr i8, ptr %lsr.iv513, i64 %162
   %scevgep519 = getelementptr i8, ptr %scevgep518, i64 -16
-  %.2820.1 = load double, ptr %scevgep519, align 8
-  %164 = insertelement <2 x double> poison, double %.2793.1, i64 0
-  %165 = shufflevector <2 x double> %164, <2 x double> poison, <2 x i32> zeroinitializer
-  %166 = insertelement <2 x double> poison, double %.2808.1, i64 0
-  %167 = insertelement <2 x double> %166, double %.2820.1, i64 1
-  %168 = fmul <2 x double> %165, %167
-  %169 = fadd <2 x double> %160, %168
-  %170 = shl i64 %.2757819821, 3
-  %scevgep498 = getelementptr i8, ptr %scevgep496, i64 %170
+  %.2834.1 = load double, ptr %scevgep519, align 8
+  %163 = insertelement <2 x double> poison, double %.2807.1, i64 0
+  %164 = shufflevector <2 x double> %163, <2 x double> poison, <2 x i32> zeroinitializer
+  %165 = insertelement <2 x double> poison, double %.2822.1, i64 0
+  %166 = insertelement <2 x double> %165, double %.2834.1, i64 1
+  %167 = fmul <2 x double> %164, %166
+  %168 = fadd <2 x double> %159, %167
+  %169 = shl i64 %.2771820822, 3
+  %scevgep498 = getelementptr i8, ptr %scevgep496, i64 %169
   %scevgep499 = getelementptr i8, ptr %scevgep498, i64 -8
-  %.2793.2 = load double, ptr %scevgep499, align 8
-  %sunkaddr616 = mul i64 %.2757819821, 8
-  %sunkaddr617 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr616
-  %sunkaddr618 = getelementptr i8, ptr %sunkaddr617, i64 16
-  %.2796.2 = load double, ptr %sunkaddr618, align 8
-  %.2797.2 = fmul double %.2793.2, %.2796.2
-  %.2799.2 = fadd double %.2799.1, %.2797.2
-  %171 = shl i64 %.2757819821, 3
-  %scevgep526 = getelementptr i8, ptr %lsr.iv523, i64 %171
+  %.2807.2 = load double, ptr %scevgep499, align 8
+  %sunkaddr614 = mul i64 %.2771820822, 8
+  %sunkaddr615 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr614
+  %sunkaddr616 = getelementptr i8, ptr %sunkaddr615, i64 16
+  %.2810.2 = load double, ptr %sunkaddr616, align 8
+  %.2811.2 = fmul double %.2807.2, %.2810.2
+  %.2813.2 = fadd double %.2813.1, %.2811.2
+  %170 = shl i64 %.2771820822, 3
+  %scevgep526 = getelementptr i8, ptr %lsr.iv523, i64 %170
   %scevgep527 = getelementptr i8, ptr %scevgep526, i64 -8
-  %.2808.2 = load double, ptr %scevgep527, align 8
-  %172 = shl i64 %.2757819821, 3
-  %scevgep516 = getelementptr i8, ptr %lsr.iv513, i64 %172
+  %.2822.2 = load double, ptr %scevgep527, align 8
+  %171 = shl i64 %.2771820822, 3
+  %scevgep516 = getelementptr i8, ptr %lsr.iv513, i64 %171
   %scevgep517 = getelementptr i8, ptr %scevgep516, i64 -8
-  %.2820.2 = load double, ptr %scevgep517, align 8
-  %173 = insertelement <2 x double> poison, double %.2793.2, i64 0
-  %174 = shufflevector <2 x double> %173, <2 x double> poison, <2 x i32> zeroinitializer
-  %175 = insertelement <2 x double> poison, double %.2808.2, i64 0
-  %176 = insertelement <2 x double> %175, double %.2820.2, i64 1
-  %177 = fmul <2 x double> %174, %176
-  %178 = fadd <2 x double> %169, %177
-  %.2764.3 = add nuw i64 %.2757819821, 4
-  %179 = shl i64 %.2757819821, 3
-  %scevgep497 = getelementptr i8, ptr %scevgep496, i64 %179
-  %.2793.3 = load double, ptr %scevgep497, align 8
-  %sunkaddr619 = mul i64 %.2757819821, 8
-  %sunkaddr620 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr619
-  %sunkaddr621 = getelementptr i8, ptr %sunkaddr620, i64 24
-  %.2796.3 = load double, ptr %sunkaddr621, align 8
-  %.2797.3 = fmul double %.2793.3, %.2796.3
-  %.2799.3 = fadd double %.2799.2, %.2797.3
-  %180 = shl i64 %.2757819821, 3
-  %scevgep525 = getelementptr i8, ptr %lsr.iv523, i64 %180
-  %.2808.3 = load double, ptr %scevgep525, align 8
-  %181 = shl i64 %.2757819821, 3
-  %scevgep515 = getelementptr i8, ptr %lsr.iv513, i64 %181
-  %.2820.3 = load double, ptr %scevgep515, align 8
-  %182 = insertelement <2 x double> poison, double %.2793.3, i64 0
-  %183 = shufflevector <2 x double> %182, <2 x double> poison, <2 x i32> zeroinitializer
-  %184 = insertelement <2 x double> poison, double %.2808.3, i64 0
-  %185 = insertelement <2 x double> %184, double %.2820.3, i64 1
-  %186 = fmul <2 x double> %183, %185
-  %187 = fadd <2 x double> %178, %186
-  %niter221.ncmp.3 = icmp eq i64 %n.vec, %.2764.3
-  br i1 %niter221.ncmp.3, label %B3106.loopexit.unr-lcssa, label %B2972
+  %.2834.2 = load double, ptr %scevgep517, align 8
+  %172 = insertelement <2 x double> poison, double %.2807.2, i64 0
+  %173 = shufflevector <2 x double> %172, <2 x double> poison, <2 x i32> zeroinitializer
+  %174 = insertelement <2 x double> poison, double %.2822.2, i64 0
+  %175 = insertelement <2 x double> %174, double %.2834.2, i64 1
+  %176 = fmul <2 x double> %173, %175
+  %177 = fadd <2 x double> %168, %176
+  %.2778.3 = add nuw i64 %.2771820822, 4
+  %178 = shl i64 %.2771820822, 3
+  %scevgep497 = getelementptr i8, ptr %scevgep496, i64 %178
+  %.2807.3 = load double, ptr %scevgep497, align 8
+  %sunkaddr617 = mul i64 %.2771820822, 8
+  %sunkaddr618 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr617
+  %sunkaddr619 = getelementptr i8, ptr %sunkaddr618, i64 24
+  %.2810.3 = load double, ptr %sunkaddr619, align 8
+  %.2811.3 = fmul double %.2807.3, %.2810.3
+  %.2813.3 = fadd double %.2813.2, %.2811.3
+  %179 = shl i64 %.2771820822, 3
+  %scevgep525 = getelementptr i8, ptr %lsr.iv523, i64 %179
+  %.2822.3 = load double, ptr %scevgep525, align 8
+  %180 = shl i64 %.2771820822, 3
+  %scevgep515 = getelementptr i8, ptr %lsr.iv513, i64 %180
+  %.2834.3 = load double, ptr %scevgep515, align 8
+  %181 = insertelement <2 x double> poison, double %.2807.3, i64 0
+  %182 = shufflevector <2 x double> %181, <2 x double> poison, <2 x i32> zeroinitializer
+  %183 = insertelement <2 x double> poison, double %.2822.3, i64 0
+  %184 = insertelement <2 x double> %183, double %.2834.3, i64 1
+  %185 = fmul <2 x double> %182, %184
+  %186 = fadd <2 x double> %177, %185
+  %niter221.ncmp.3 = icmp eq i64 %n.vec, %.2778.3
+  br i1 %niter221.ncmp.3, label %B3122.loopexit.unr-lcssa, label %B2988
 
-B3106.loopexit.unr-lcssa:                         ; preds = %B2972
-  %188 = icmp eq i64 %xtraiter212, 0
-  br i1 %188, label %B3106, label %B2972.epil.preheader
+B3122.loopexit.unr-lcssa:                         ; preds = %B2988
+  %187 = icmp eq i64 %xtraiter212, 0
+  br i1 %187, label %B3122, label %B2988.epil.preheader
 
-B2972.epil.preheader:                             ; preds = %B3106.loopexit.unr-lcssa, %B2972.preheader
-  %acc_v.2.2823.epil.init = phi double [ 0.000000e+00, %B2972.preheader ], [ %.2799.3, %B3106.loopexit.unr-lcssa ]
-  %.2757819821.epil.init = phi i64 [ 0, %B2972.preheader ], [ %.2764.3, %B3106.loopexit.unr-lcssa ]
-  %.epil.init215 = phi <2 x double> [ zeroinitializer, %B2972.preheader ], [ %187, %B3106.loopexit.unr-lcssa ]
-  %189 = shl i64 %.2757819821.epil.init, 3
-  %scevgep534 = getelementptr i8, ptr %lsr.iv532, i64 %189
-  %scevgep538 = getelementptr i8, ptr %lsr.iv536, i64 %189
-  %scevgep540 = getelementptr i8, ptr %arg.w_r, i64 %189
-  %scevgep543 = getelementptr i8, ptr %scevgep542, i64 %189
-  br label %B2972.epil
+B2988.epil.preheader:                             ; preds = %B3122.loopexit.unr-lcssa, %B2988.preheader
+  %acc_v.2.2824.epil.init = phi double [ 0.000000e+00, %B2988.preheader ], [ %.2813.3, %B3122.loopexit.unr-lcssa ]
+  %.2771820822.epil.init = phi i64 [ 0, %B2988.preheader ], [ %.2778.3, %B3122.loopexit.unr-lcssa ]
+  %.epil.init215 = phi <2 x double> [ zeroinitializer, %B2988.preheader ], [ %186, %B3122.loopexit.unr-lcssa ]
+  %188 = shl i64 %.2771820822.epil.init, 3
+  %scevgep534 = getelementptr i8, ptr %lsr.iv532, i64 %188
+  %scevgep538 = getelementptr i8, ptr %lsr.iv536, i64 %188
+  %scevgep540 = getelementptr i8, ptr %arg.w_r, i64 %188
+  %scevgep543 = getelementptr i8, ptr %scevgep542, i64 %188
+  br label %B2988.epil
 
-B2972.epil:                                       ; preds = %B2972.epil, %B2972.epil.preheader
-  %acc_v.2.2823.epil = phi double [ %.2799.epil, %B2972.epil ], [ %acc_v.2.2823.epil.init, %B2972.epil.preheader ]
-  %190 = phi <2 x double> [ %200, %B2972.epil ], [ %.epil.init215, %B2972.epil.preheader ]
-  %epil.iter213 = phi i64 [ %epil.iter213.next, %B2972.epil ], [ 0, %B2972.epil.preheader ]
+B2988.epil:                                       ; preds = %B2988.epil, %B2988.epil.preheader
+  %acc_v.2.2824.epil = phi double [ %.2813.epil, %B2988.epil ], [ %acc_v.2.2824.epil.init, %B2988.epil.preheader ]
+  %189 = phi <2 x double> [ %199, %B2988.epil ], [ %.epil.init215, %B2988.epil.preheader ]
+  %epil.iter213 = phi i64 [ %epil.iter213.next, %B2988.epil ], [ 0, %B2988.epil.preheader ]
+  %190 = shl nuw nsw i64 %epil.iter213, 3
+  %scevgep544 = getelementptr i8, ptr %scevgep543, i64 %190
+  %.2807.epil = load double, ptr %scevgep544, align 8
   %191 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep544 = getelementptr i8, ptr %scevgep543, i64 %191
-  %.2793.epil = load double, ptr %scevgep544, align 8
+  %scevgep541 = getelementptr i8, ptr %scevgep540, i64 %191
+  %.2810.epil = load double, ptr %scevgep541, align 8
+  %.2811.epil = fmul double %.2807.epil, %.2810.epil
+  %.2813.epil = fadd double %acc_v.2.2824.epil, %.2811.epil
   %192 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep541 = getelementptr i8, ptr %scevgep540, i64 %192
-  %.2796.epil = load double, ptr %scevgep541, align 8
-  %.2797.epil = fmul double %.2793.epil, %.2796.epil
-  %.2799.epil = fadd double %acc_v.2.2823.epil, %.2797.epil
+  %scevgep539 = getelementptr i8, ptr %scevgep538, i64 %192
+  %.2822.epil = load double, ptr %scevgep539, align 8
   %193 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep539 = getelementptr i8, ptr %scevgep538, i64 %193
-  %.2808.epil = load double, ptr %scevgep539, align 8
-  %194 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep535 = getelementptr i8, ptr %scevgep534, i64 %194
-  %.2820.epil = load double, ptr %scevgep535, align 8
-  %195 = insertelement <2 x double> poison, double %.2793.epil, i64 0
-  %196 = shufflevector <2 x double> %195, <2 x double> poison, <2 x i32> zeroinitializer
-  %197 = insertelement <2 x double> poison, double %.2808.epil, i64 0
-  %198 = insertelement <2 x double> %197, double %.2820.epil, i64 1
-  %199 = fmul <2 x double> %196, %198
-  %200 = fadd <2 x double> %190, %199
+  %scevgep535 = getelementptr i8, ptr %scevgep534, i64 %193
+  %.2834.epil = load double, ptr %scevgep535, align 8
+  %194 = insertelement <2 x double> poison, double %.2807.epil, i64 0
+  %195 = shufflevector <2 x double> %194, <2 x double> poison, <2 x i32> zeroinitializer
+  %196 = insertelement <2 x double> poison, double %.2822.epil, i64 0
+  %197 = insertelement <2 x double> %196, double %.2834.epil, i64 1
+  %198 = fmul <2 x double> %195, %197
+  %199 = fadd <2 x double> %189, %198
   %epil.iter213.next = add i64 %epil.iter213, 1
   %epil.iter213.cmp.not = icmp eq i64 %xtraiter212, %epil.iter213.next
-  br i1 %epil.iter213.cmp.not, label %B3106, label %B2972.epil, !llvm.loop !9
+  br i1 %epil.iter213.cmp.not, label %B3122, label %B2988.epil, !llvm.loop !9
 
-B3106:                                            ; preds = %B2972.epil, %B3106.loopexit.unr-lcssa, %B2810.endif
-  %acc_v.2.2.lcssa = phi double [ 0.000000e+00, %B2810.endif ], [ %.2799.3, %B3106.loopexit.unr-lcssa ], [ %.2799.epil, %B2972.epil ]
-  %201 = phi <2 x double> [ zeroinitializer, %B2810.endif ], [ %187, %B3106.loopexit.unr-lcssa ], [ %200, %B2972.epil ]
-  %.2841.not = icmp slt i64 %.935835940, %.525
-  br i1 %.2841.not, label %B3992, label %B3120
+B3122:                                            ; preds = %B2988.epil, %B3122.loopexit.unr-lcssa, %B2826.endif
+  %acc_v.2.2.lcssa = phi double [ 0.000000e+00, %B2826.endif ], [ %.2813.3, %B3122.loopexit.unr-lcssa ], [ %.2813.epil, %B2988.epil ]
+  %200 = phi <2 x double> [ zeroinitializer, %B2826.endif ], [ %186, %B3122.loopexit.unr-lcssa ], [ %199, %B2988.epil ]
+  %.2855.not = icmp slt i64 %.935836941, %.525
+  br i1 %.2855.not, label %B4008, label %B3136
 
-B3120:                                            ; preds = %B3106
-  %.2849 = icmp eq i64 %.935835940, %.525
-  br i1 %.2849, label %B3192, label %B3142
+B3136:                                            ; preds = %B3122
+  %.2863 = icmp eq i64 %.935836941, %.525
+  br i1 %.2863, label %B3208, label %B3158
 
-B3142:                                            ; preds = %B3120
-  %.2869 = icmp eq i64 %kb.4.1947, %.2867
-  br i1 %.2869, label %B3166, label %B3182
+B3158:                                            ; preds = %B3136
+  %.2883 = icmp eq i64 %kb.4.1948, %.2881
+  br i1 %.2883, label %B3182, label %B3198
 
-B3166:                                            ; preds = %B3142
-  %.2874 = add nsw i64 %b.3.1946, 1
-  br label %B3192
+B3182:                                            ; preds = %B3158
+  %.2888 = add nsw i64 %b.3.1947, 1
+  br label %B3208
 
-B3182:                                            ; preds = %B3142
-  %.2889 = add nsw i64 %kb.4.1947, 1
-  br label %B3192
+B3198:                                            ; preds = %B3158
+  %.2903 = add nsw i64 %kb.4.1948, 1
+  br label %B3208
 
-B3192:                                            ; preds = %B3120, %B3182, %B3166
-  %b.5.3 = phi i64 [ %b.3.1946, %B3182 ], [ %.2874, %B3166 ], [ %.539, %B3120 ]
-  %kb.6.3 = phi i64 [ %.2889, %B3182 ], [ %.546, %B3166 ], [ %.546, %B3120 ]
-  %.2896 = shl nsw i64 %kb.6.3, 1
-  %.2898 = getelementptr double, ptr %arg.plain, i64 %.2896
-  %.2905 = or disjoint i64 %.2896, 1
-  %.2907 = getelementptr double, ptr %arg.plain, i64 %.2905
-  %.2919.idx = mul i64 %b.5.3, 112
-  %.2919 = getelementptr i8, ptr %arg.acc, i64 %.2919.idx
-  %.2946 = getelementptr i8, ptr %.2919, i64 16
-  %.2947 = load double, ptr %.2946, align 8
-  %.2951 = getelementptr double, ptr %arg.trend, i64 %.2896
-  %.2962 = getelementptr i8, ptr %.2919, i64 24
-  %.2968 = getelementptr double, ptr %arg.trend, i64 %.2905
-  %.2980 = fcmp ogt double %v.2.1944, %.196
-  %"$phi3492.2.2.3" = select i1 %.2980, double %v.2.1944, double %.196
-  %202 = load <2 x double>, ptr %.2898, align 8
-  %.2908 = load double, ptr %.2907, align 8
-  %203 = load <2 x double>, ptr %.2919, align 8
-  %204 = insertelement <2 x double> poison, double %y.4.2, i64 0
-  %205 = shufflevector <2 x double> %204, <2 x double> poison, <2 x i32> zeroinitializer
-  %206 = insertelement <2 x double> %202, double %.2908, i64 1
-  %207 = fmul <2 x double> %205, %206
-  %208 = fadd <2 x double> %207, %203
-  store <2 x double> %208, ptr %.2919, align 8
-  %.2952 = load double, ptr %.2951, align 8
-  %.2954 = fmul double %"$phi1720.2.2.2", %.2952
-  %.2955 = fadd double %.2947, %.2954
-  store double %.2955, ptr %.2946, align 8
-  %.2969 = load double, ptr %.2968, align 8
-  %209 = load <4 x double>, ptr %.2962, align 8
-  %210 = insertelement <4 x double> poison, double %"$phi1720.2.2.2", i64 0
-  %211 = shufflevector <2 x double> %202, <2 x double> poison, <4 x i32> <i32 poison, i32 0, i32 1, i32 0>
-  %212 = insertelement <4 x double> %211, double %.2969, i64 0
-  %.3046 = getelementptr i8, ptr %.2919, i64 56
-  %213 = insertelement <2 x double> poison, double %"$phi3492.2.2.3", i64 0
-  %214 = insertelement <2 x double> %213, double %nv.2.1945, i64 1
-  %215 = fdiv <2 x double> %214, %21
-  %216 = extractelement <2 x double> %215, i64 0
-  %.3009 = tail call double @llvm.log.f64(double %216)
-  %217 = insertelement <4 x double> %210, double %.3009, i64 1
-  %218 = shufflevector <2 x double> %215, <2 x double> poison, <4 x i32> <i32 0, i32 poison, i32 poison, i32 poison>
-  %219 = shufflevector <4 x double> %217, <4 x double> %218, <4 x i32> <i32 0, i32 1, i32 1, i32 4>
-  %220 = fmul <4 x double> %219, %212
-  %221 = fadd <4 x double> %209, %220
-  store <4 x double> %221, ptr %.2962, align 8
-  %222 = load <4 x double>, ptr %.3046, align 8
-  %223 = shufflevector <2 x double> %215, <2 x double> %201, <4 x i32> <i32 0, i32 1, i32 1, i32 2>
-  %224 = shufflevector <2 x double> %202, <2 x double> poison, <2 x i32> <i32 poison, i32 0>
-  %225 = insertelement <2 x double> %224, double %.2908, i64 0
-  %226 = shufflevector <2 x double> %225, <2 x double> poison, <4 x i32> <i32 0, i32 1, i32 0, i32 1>
-  %227 = fmul <4 x double> %223, %226
-  %228 = fadd <4 x double> %227, %222
-  store <4 x double> %228, ptr %.3046, align 8
-  %.3103 = getelementptr i8, ptr %.2919, i64 88
-  %229 = load <2 x double>, ptr %.3103, align 8
-  %230 = fmul <2 x double> %201, %225
-  %231 = fadd <2 x double> %230, %229
-  store <2 x double> %231, ptr %.3103, align 8
-  %.3133 = getelementptr i8, ptr %.2919, i64 104
-  %.3134 = load double, ptr %.3133, align 8
-  %232 = extractelement <2 x double> %201, i64 1
-  %.3137 = fmul double %232, %.2908
-  %.3142 = fadd double %.3137, %.3134
-  store double %.3142, ptr %.3133, align 8
-  br label %B3992
+B3208:                                            ; preds = %B3136, %B3198, %B3182
+  %b.5.3 = phi i64 [ %b.3.1947, %B3198 ], [ %.2888, %B3182 ], [ %.539, %B3136 ]
+  %kb.6.3 = phi i64 [ %.2903, %B3198 ], [ %.546, %B3182 ], [ %.546, %B3136 ]
+  %.2910 = shl nsw i64 %kb.6.3, 1
+  %.2912 = getelementptr double, ptr %arg.plain, i64 %.2910
+  %.2919 = or disjoint i64 %.2910, 1
+  %.2921 = getelementptr double, ptr %arg.plain, i64 %.2919
+  %.2933.idx = mul i64 %b.5.3, 112
+  %.2933 = getelementptr i8, ptr %arg.acc, i64 %.2933.idx
+  %.2960 = getelementptr i8, ptr %.2933, i64 16
+  %.2961 = load double, ptr %.2960, align 8
+  %.2965 = getelementptr double, ptr %arg.trend, i64 %.2910
+  %.2976 = getelementptr i8, ptr %.2933, i64 24
+  %.2982 = getelementptr double, ptr %arg.trend, i64 %.2919
+  %.2994 = fcmp ogt double %v.2.1945, %.196
+  %"$phi3508.2.2.3" = select i1 %.2994, double %v.2.1945, double %.196
+  %201 = load <2 x double>, ptr %.2912, align 8
+  %.2922 = load double, ptr %.2921, align 8
+  %202 = load <2 x double>, ptr %.2933, align 8
+  %203 = insertelement <2 x double> poison, double %y.4.2, i64 0
+  %204 = shufflevector <2 x double> %203, <2 x double> poison, <2 x i32> zeroinitializer
+  %205 = insertelement <2 x double> %201, double %.2922, i64 1
+  %206 = fmul <2 x double> %204, %205
+  %207 = fadd <2 x double> %206, %202
+  store <2 x double> %207, ptr %.2933, align 8
+  %.2966 = load double, ptr %.2965, align 8
+  %.2968 = fmul double %"$phi1720.2.2.2", %.2966
+  %.2969 = fadd double %.2961, %.2968
+  store double %.2969, ptr %.2960, align 8
+  %.2983 = load double, ptr %.2982, align 8
+  %208 = load <4 x double>, ptr %.2976, align 8
+  %209 = insertelement <4 x double> poison, double %"$phi1720.2.2.2", i64 0
+  %210 = shufflevector <2 x double> %201, <2 x double> poison, <4 x i32> <i32 poison, i32 0, i32 1, i32 0>
+  %211 = insertelement <4 x double> %210, double %.2983, i64 0
+  %.3060 = getelementptr i8, ptr %.2933, i64 56
+  %212 = insertelement <2 x double> poison, double %"$phi3508.2.2.3", i64 0
+  %213 = insertelement <2 x double> %212, double %nv.2.1946, i64 1
+  %214 = fdiv <2 x double> %213, %21
+  %215 = extractelement <2 x double> %214, i64 0
+  %.3023 = tail call double @llvm.log.f64(double %215)
+  %216 = insertelement <4 x double> %209, double %.3023, i64 1
+  %217 = shufflevector <2 x double> %214, <2 x double> poison, <4 x i32> <i32 0, i32 poison, i32 poison, i32 poison>
+  %218 = shufflevector <4 x double> %216, <4 x double> %217, <4 x i32> <i32 0, i32 1, i32 1, i32 4>
+  %219 = fmul <4 x double> %218, %211
+  %220 = fadd <4 x double> %208, %219
+  store <4 x double> %220, ptr %.2976, align 8
+  %221 = load <4 x double>, ptr %.3060, align 8
+  %222 = shufflevector <2 x double> %214, <2 x double> %200, <4 x i32> <i32 0, i32 1, i32 1, i32 2>
+  %223 = shufflevector <2 x double> %201, <2 x double> poison, <2 x i32> <i32 poison, i32 0>
+  %224 = insertelement <2 x double> %223, double %.2922, i64 0
+  %225 = shufflevector <2 x double> %224, <2 x double> poison, <4 x i32> <i32 0, i32 1, i32 0, i32 1>
+  %226 = fmul <4 x double> %222, %225
+  %227 = fadd <4 x double> %226, %221
+  store <4 x double> %227, ptr %.3060, align 8
+  %.3117 = getelementptr i8, ptr %.2933, i64 88
+  %228 = load <2 x double>, ptr %.3117, align 8
+  %229 = fmul <2 x double> %200, %224
+  %230 = fadd <2 x double> %229, %228
+  store <2 x double> %230, ptr %.3117, align 8
+  %.3147 = getelementptr i8, ptr %.2933, i64 104
+  %.3148 = load double, ptr %.3147, align 8
+  %231 = extractelement <2 x double> %200, i64 1
+  %.3151 = fmul double %231, %.2922
+  %.3156 = fadd double %.3151, %.3148
+  store double %.3156, ptr %.3147, align 8
+  br label %B4008
 
-B3992:                                            ; preds = %B3192, %B3106
-  %b.4.2 = phi i64 [ %b.5.3, %B3192 ], [ %b.3.1946, %B3106 ]
-  %kb.5.2 = phi i64 [ %kb.6.3, %B3192 ], [ %kb.4.1947, %B3106 ]
-  %.3161 = fmul double %.118, %nv.2.1945
-  %.3168 = getelementptr double, ptr %arg.noise, i64 %.2242
-  %.3169 = load double, ptr %.3168, align 8
-  %.3170 = fadd double %.3161, %.3169
-  %.3176 = fmul double %.118, %v.2.1944
-  %.3180 = fadd double %.3176, %acc_v.2.2.lcssa
-  %.3191 = fadd double %.3180, %.3169
-  %.3198 = fcmp ogt double %.3191, %.3196
-  %"$phi4088.2.2.2" = select i1 %.3198, double %.3191, double %.3196
-  %.3222 = fcmp olt double %"$phi4088.2.2.2", %.188
-  %"$phi4108.2.2.2" = select i1 %.3222, double %"$phi4088.2.2.2", double %.188
-  %exitcond1293.not = icmp eq i64 %.503, %.942
-  br i1 %exitcond1293.not, label %B4114, label %B1002
+B4008:                                            ; preds = %B3208, %B3122
+  %b.4.2 = phi i64 [ %b.5.3, %B3208 ], [ %b.3.1947, %B3122 ]
+  %kb.5.2 = phi i64 [ %kb.6.3, %B3208 ], [ %kb.4.1948, %B3122 ]
+  %.3175 = fmul double %.118, %nv.2.1946
+  %.3182 = getelementptr double, ptr %arg.noise, i64 %.2256
+  %.3183 = load double, ptr %.3182, align 8
+  %.3184 = fadd double %.3175, %.3183
+  %.3190 = fmul double %.118, %v.2.1945
+  %.3194 = fadd double %.3190, %acc_v.2.2.lcssa
+  %.3205 = fadd double %.3194, %.3183
+  %.3212 = fcmp ogt double %.3205, %.3210
+  %"$phi4104.2.2.2" = select i1 %.3212, double %.3205, double %.3210
+  %.3236 = fcmp olt double %"$phi4104.2.2.2", %.188
+  %"$phi4124.2.2.2" = select i1 %.3236, double %"$phi4104.2.2.2", double %.188
+  %exitcond1294.not = icmp eq i64 %.503, %.942
+  br i1 %exitcond1294.not, label %B4130, label %B1002
 
-B4114:                                            ; preds = %B3992, %B944.endif, %B2796
+B4130:                                            ; preds = %B4008, %B944.endif, %B2812
   %scevgep248 = getelementptr i8, ptr %lsr.iv, i64 %25
   %scevgep328 = getelementptr i8, ptr %lsr.iv327, i64 %25
   %scevgep283 = getelementptr i8, ptr %lsr.iv282, i64 %25
@@ -964,47 +958,47 @@ B4114:                                            ; preds = %B3992, %B944.endif,
   %scevgep524 = getelementptr i8, ptr %lsr.iv523, i64 %63
   %scevgep533 = getelementptr i8, ptr %lsr.iv532, i64 %63
   %scevgep537 = getelementptr i8, ptr %lsr.iv536, i64 %63
-  %exitcond1294.not = icmp eq i64 %.438, %.63
-  br i1 %exitcond1294.not, label %common.ret, label %B472.endif
+  %exitcond1295.not = icmp eq i64 %.438, %.63
+  br i1 %exitcond1295.not, label %common.ret, label %B472.endif
 
-common.ret:                                       ; preds = %B4114, %B0.else.if
+common.ret:                                       ; preds = %B4130, %B0.else.if
   store ptr null, ptr %retptr, align 8
   ret i32 0
 
-B4119.thread:                                     ; preds = %B2668
-  %exitcond1290.not6 = icmp eq i64 %55, %.2342801803
-  %233 = add i64 %.2342801803, 1
-  br i1 %exitcond1290.not6, label %B2796, label %B2668.outer
+B4135.thread:                                     ; preds = %B2684
+  %exitcond1291.not6 = icmp eq i64 %55, %.2356802804
+  %232 = add i64 %.2356802804, 1
+  br i1 %exitcond1291.not6, label %B2812, label %B2684.outer
 
-B2668.outer:                                      ; preds = %B2668.outer.preheader, %B4119.thread
-  %bad.2.2806.ph = phi i1 [ true, %B4119.thread ], [ false, %B2668.outer.preheader ]
-  %log_peak.2.2805.ph = phi double [ %log_peak.2.2805, %B4119.thread ], [ 0xFFF0000000000000, %B2668.outer.preheader ]
-  %.2342801803.ph = phi i64 [ %233, %B4119.thread ], [ 0, %B2668.outer.preheader ]
-  br label %B2668
+B2684.outer:                                      ; preds = %B2684.outer.preheader, %B4135.thread
+  %bad.2.2807.ph = phi i1 [ true, %B4135.thread ], [ false, %B2684.outer.preheader ]
+  %log_peak.2.2806.ph = phi double [ %log_peak.2.2806, %B4135.thread ], [ 0xFFF0000000000000, %B2684.outer.preheader ]
+  %.2356802804.ph = phi i64 [ %232, %B4135.thread ], [ 0, %B2684.outer.preheader ]
+  br label %B2684
 
-B472.endif:                                       ; preds = %B472.endif.lr.ph, %B4114
-  %lsr.iv536 = phi ptr [ %arg.rows_re, %B472.endif.lr.ph ], [ %scevgep537, %B4114 ]
-  %lsr.iv532 = phi ptr [ %arg.rows_im, %B472.endif.lr.ph ], [ %scevgep533, %B4114 ]
-  %lsr.iv523 = phi ptr [ %scevgep522, %B472.endif.lr.ph ], [ %scevgep524, %B4114 ]
-  %lsr.iv513 = phi ptr [ %scevgep512, %B472.endif.lr.ph ], [ %scevgep514, %B4114 ]
-  %lsr.iv327 = phi ptr [ %arg.f0, %B472.endif.lr.ph ], [ %scevgep328, %B4114 ]
-  %lsr.iv318 = phi ptr [ %invariant.gep, %B472.endif.lr.ph ], [ %scevgep319, %B4114 ]
-  %lsr.iv308 = phi ptr [ %scevgep307, %B472.endif.lr.ph ], [ %scevgep309, %B4114 ]
-  %lsr.iv282 = phi ptr [ %scevgep281, %B472.endif.lr.ph ], [ %scevgep283, %B4114 ]
-  %lsr.iv = phi ptr [ %scevgep247, %B472.endif.lr.ph ], [ %scevgep248, %B4114 ]
-  %.4319721094 = phi i64 [ 0, %B472.endif.lr.ph ], [ %.438, %B4114 ]
-  %234 = icmp sgt i64 %.55, 0
-  %235 = mul i64 %14, %.4319721094
-  %236 = add i64 %13, %235
-  %.438 = add nuw nsw i64 %.4319721094, 1
-  %.469.idx = mul i64 %.4319721094, 24
+B472.endif:                                       ; preds = %B472.endif.lr.ph, %B4130
+  %lsr.iv536 = phi ptr [ %arg.rows_re, %B472.endif.lr.ph ], [ %scevgep537, %B4130 ]
+  %lsr.iv532 = phi ptr [ %arg.rows_im, %B472.endif.lr.ph ], [ %scevgep533, %B4130 ]
+  %lsr.iv523 = phi ptr [ %scevgep522, %B472.endif.lr.ph ], [ %scevgep524, %B4130 ]
+  %lsr.iv513 = phi ptr [ %scevgep512, %B472.endif.lr.ph ], [ %scevgep514, %B4130 ]
+  %lsr.iv327 = phi ptr [ %arg.f0, %B472.endif.lr.ph ], [ %scevgep328, %B4130 ]
+  %lsr.iv318 = phi ptr [ %invariant.gep, %B472.endif.lr.ph ], [ %scevgep319, %B4130 ]
+  %lsr.iv308 = phi ptr [ %scevgep307, %B472.endif.lr.ph ], [ %scevgep309, %B4130 ]
+  %lsr.iv282 = phi ptr [ %scevgep281, %B472.endif.lr.ph ], [ %scevgep283, %B4130 ]
+  %lsr.iv = phi ptr [ %scevgep247, %B472.endif.lr.ph ], [ %scevgep248, %B4130 ]
+  %.4319731095 = phi i64 [ 0, %B472.endif.lr.ph ], [ %.438, %B4130 ]
+  %233 = icmp sgt i64 %.55, 0
+  %234 = mul i64 %14, %.4319731095
+  %235 = add i64 %13, %234
+  %.438 = add nuw nsw i64 %.4319731095, 1
+  %.469.idx = mul i64 %.4319731095, 24
   %.469 = getelementptr i8, ptr %arg.job_f, i64 %.469.idx
   %.470 = load double, ptr %.469, align 8
   %.478 = getelementptr i8, ptr %.469, i64 8
   %.479 = load double, ptr %.478, align 8
   %.487 = getelementptr i8, ptr %.469, i64 16
   %.488 = load double, ptr %.487, align 8
-  %.495.idx = shl i64 %.4319721094, 6
+  %.495.idx = shl i64 %.4319731095, 6
   %.495 = getelementptr i8, ptr %arg.job_i, i64 %.495.idx
   %.496 = load i64, ptr %.495, align 8
   %.502 = getelementptr i8, ptr %.495, i64 8
@@ -1021,67 +1015,67 @@ B472.endif:                                       ; preds = %B472.endif.lr.ph, %
   %.539 = load i64, ptr %.538, align 8
   %.545 = getelementptr i8, ptr %.495, i64 56
   %.546 = load i64, ptr %.545, align 8
-  br i1 %234, label %iter.check153, label %B856.endif
+  br i1 %233, label %iter.check153, label %B856.endif
 
 iter.check153:                                    ; preds = %B472.endif
-  %237 = icmp ult i64 %.55, 4
-  %238 = mul i64 %18, %.4319721094
-  %239 = add i64 %17, %238
-  %diff.check149 = icmp ult i64 %239, 128
-  %or.cond182 = select i1 %237, i1 true, i1 %diff.check149
+  %236 = icmp ult i64 %.55, 4
+  %237 = mul i64 %18, %.4319731095
+  %238 = add i64 %17, %237
+  %diff.check149 = icmp ult i64 %238, 128
+  %or.cond182 = select i1 %236, i1 true, i1 %diff.check149
   br i1 %or.cond182, label %B812.preheader, label %vector.main.loop.iter.check155
 
 vector.main.loop.iter.check155:                   ; preds = %iter.check153
-  %240 = icmp ult i64 %.55, 16
-  br i1 %240, label %vec.epilog.ph172, label %vector.body159.preheader
+  %239 = icmp ult i64 %.55, 16
+  br i1 %239, label %vec.epilog.ph172, label %vector.body159.preheader
 
 vector.body159.preheader:                         ; preds = %vector.main.loop.iter.check155
   br label %vector.body159
 
 vector.body159:                                   ; preds = %vector.body159.preheader, %vector.body159
   %index160 = phi i64 [ %index.next165, %vector.body159 ], [ 0, %vector.body159.preheader ]
-  %241 = shl i64 %index160, 3
-  %scevgep254 = getelementptr i8, ptr %lsr.iv, i64 %241
+  %240 = shl i64 %index160, 3
+  %scevgep254 = getelementptr i8, ptr %lsr.iv, i64 %240
   %scevgep255 = getelementptr i8, ptr %scevgep254, i64 -96
-  %242 = shl i64 %index160, 3
-  %scevgep252 = getelementptr i8, ptr %lsr.iv, i64 %242
+  %241 = shl i64 %index160, 3
+  %scevgep252 = getelementptr i8, ptr %lsr.iv, i64 %241
   %scevgep253 = getelementptr i8, ptr %scevgep252, i64 -64
-  %243 = shl i64 %index160, 3
-  %scevgep250 = getelementptr i8, ptr %lsr.iv, i64 %243
+  %242 = shl i64 %index160, 3
+  %scevgep250 = getelementptr i8, ptr %lsr.iv, i64 %242
   %scevgep251 = getelementptr i8, ptr %scevgep250, i64 -32
-  %244 = shl i64 %index160, 3
-  %scevgep249 = getelementptr i8, ptr %lsr.iv, i64 %244
+  %243 = shl i64 %index160, 3
+  %scevgep249 = getelementptr i8, ptr %lsr.iv, i64 %243
   %wide.load161 = load <4 x double>, ptr %scevgep255, align 8
   %wide.load162 = load <4 x double>, ptr %scevgep253, align 8
   %wide.load163 = load <4 x double>, ptr %scevgep251, align 8
   %wide.load164 = load <4 x double>, ptr %scevgep249, align 8
+  %sunkaddr620 = mul i64 %index160, 8
+  %sunkaddr621 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr620
+  store <4 x double> %wide.load161, ptr %sunkaddr621, align 8
   %sunkaddr622 = mul i64 %index160, 8
   %sunkaddr623 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr622
-  store <4 x double> %wide.load161, ptr %sunkaddr623, align 8
-  %sunkaddr624 = mul i64 %index160, 8
-  %sunkaddr625 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr624
-  %sunkaddr626 = getelementptr i8, ptr %sunkaddr625, i64 32
-  store <4 x double> %wide.load162, ptr %sunkaddr626, align 8
-  %sunkaddr627 = mul i64 %index160, 8
-  %sunkaddr628 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr627
-  %sunkaddr629 = getelementptr i8, ptr %sunkaddr628, i64 64
-  store <4 x double> %wide.load163, ptr %sunkaddr629, align 8
-  %sunkaddr630 = mul i64 %index160, 8
-  %sunkaddr631 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr630
-  %sunkaddr632 = getelementptr i8, ptr %sunkaddr631, i64 96
-  store <4 x double> %wide.load164, ptr %sunkaddr632, align 8
+  %sunkaddr624 = getelementptr i8, ptr %sunkaddr623, i64 32
+  store <4 x double> %wide.load162, ptr %sunkaddr624, align 8
+  %sunkaddr625 = mul i64 %index160, 8
+  %sunkaddr626 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr625
+  %sunkaddr627 = getelementptr i8, ptr %sunkaddr626, i64 64
+  store <4 x double> %wide.load163, ptr %sunkaddr627, align 8
+  %sunkaddr628 = mul i64 %index160, 8
+  %sunkaddr629 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr628
+  %sunkaddr630 = getelementptr i8, ptr %sunkaddr629, i64 96
+  store <4 x double> %wide.load164, ptr %sunkaddr630, align 8
   %index.next165 = add nuw i64 %index160, 16
-  %245 = icmp eq i64 %n.vec158, %index.next165
-  br i1 %245, label %middle.block166, label %vector.body159, !llvm.loop !10
+  %244 = icmp eq i64 %n.vec158, %index.next165
+  br i1 %244, label %middle.block166, label %vector.body159, !llvm.loop !10
 
 middle.block166:                                  ; preds = %vector.body159
-  %246 = icmp eq i64 %.55, %n.vec158
-  br i1 %246, label %B856.endif, label %vec.epilog.iter.check170
+  %245 = icmp eq i64 %.55, %n.vec158
+  br i1 %245, label %B856.endif, label %vec.epilog.iter.check170
 
 vec.epilog.iter.check170:                         ; preds = %middle.block166
-  %247 = and i64 %.55, 12
-  %248 = icmp eq i64 %247, 0
-  br i1 %248, label %B812.preheader, label %vec.epilog.ph172, !prof !11
+  %246 = and i64 %.55, 12
+  %247 = icmp eq i64 %246, 0
+  br i1 %247, label %B812.preheader, label %vec.epilog.ph172, !prof !11
 
 vec.epilog.ph172:                                 ; preds = %vector.main.loop.iter.check155, %vec.epilog.iter.check170
   %vec.epilog.resume.val168 = phi i64 [ %n.vec158, %vec.epilog.iter.check170 ], [ 0, %vector.main.loop.iter.check155 ]
@@ -1089,24 +1083,24 @@ vec.epilog.ph172:                                 ; preds = %vector.main.loop.it
 
 vec.epilog.vector.body175:                        ; preds = %vec.epilog.vector.body175, %vec.epilog.ph172
   %index176 = phi i64 [ %vec.epilog.resume.val168, %vec.epilog.ph172 ], [ %index.next178, %vec.epilog.vector.body175 ]
-  %249 = shl i64 %index176, 3
-  %scevgep259 = getelementptr i8, ptr %lsr.iv327, i64 %249
+  %248 = shl i64 %index176, 3
+  %scevgep259 = getelementptr i8, ptr %lsr.iv327, i64 %248
   %wide.load177 = load <4 x double>, ptr %scevgep259, align 8
-  %250 = shl i64 %index176, 3
-  %scevgep256 = getelementptr i8, ptr %arg.scratch, i64 %250
+  %249 = shl i64 %index176, 3
+  %scevgep256 = getelementptr i8, ptr %arg.scratch, i64 %249
   store <4 x double> %wide.load177, ptr %scevgep256, align 8
   %index.next178 = add nuw i64 %index176, 4
-  %251 = icmp eq i64 %n.vec174, %index.next178
-  br i1 %251, label %vec.epilog.middle.block179, label %vec.epilog.vector.body175, !llvm.loop !12
+  %250 = icmp eq i64 %n.vec174, %index.next178
+  br i1 %250, label %vec.epilog.middle.block179, label %vec.epilog.vector.body175, !llvm.loop !12
 
 vec.epilog.middle.block179:                       ; preds = %vec.epilog.vector.body175
-  %252 = icmp eq i64 %.55, %n.vec174
-  br i1 %252, label %B856.endif, label %B812.preheader
+  %251 = icmp eq i64 %.55, %n.vec174
+  br i1 %251, label %B856.endif, label %B812.preheader
 
 B812.preheader:                                   ; preds = %iter.check153, %vec.epilog.iter.check170, %vec.epilog.middle.block179
-  %.636730732.ph = phi i64 [ 0, %iter.check153 ], [ %n.vec158, %vec.epilog.iter.check170 ], [ %n.vec174, %vec.epilog.middle.block179 ]
-  %253 = sub nsw i64 %.55, %.636730732.ph
-  %xtraiter = and i64 %253, 7
+  %.636731733.ph = phi i64 [ 0, %iter.check153 ], [ %n.vec158, %vec.epilog.iter.check170 ], [ %n.vec174, %vec.epilog.middle.block179 ]
+  %252 = sub nsw i64 %.55, %.636731733.ph
+  %xtraiter = and i64 %252, 7
   %lcmp.mod.not = icmp eq i64 %xtraiter, 0
   br i1 %lcmp.mod.not, label %B812.prol.loopexit, label %B812.prol.preheader
 
@@ -1115,88 +1109,88 @@ B812.prol.preheader:                              ; preds = %B812.preheader
 
 B812.prol:                                        ; preds = %B812.prol.preheader, %B812.prol
   %lsr.iv264 = phi i64 [ %xtraiter, %B812.prol.preheader ], [ %lsr.iv.next, %B812.prol ]
-  %.636730732.prol = phi i64 [ %.643.prol, %B812.prol ], [ %.636730732.ph, %B812.prol.preheader ]
-  %.643.prol = add nuw i64 %.636730732.prol, 1
-  %254 = shl i64 %.636730732.prol, 3
-  %scevgep263 = getelementptr i8, ptr %lsr.iv327, i64 %254
+  %.636731733.prol = phi i64 [ %.643.prol, %B812.prol ], [ %.636731733.ph, %B812.prol.preheader ]
+  %.643.prol = add nuw i64 %.636731733.prol, 1
+  %253 = shl i64 %.636731733.prol, 3
+  %scevgep263 = getelementptr i8, ptr %lsr.iv327, i64 %253
   %.674.prol = load double, ptr %scevgep263, align 8
-  %255 = shl i64 %.636730732.prol, 3
-  %scevgep260 = getelementptr i8, ptr %arg.scratch, i64 %255
+  %254 = shl i64 %.636731733.prol, 3
+  %scevgep260 = getelementptr i8, ptr %arg.scratch, i64 %254
   store double %.674.prol, ptr %scevgep260, align 8
   %lsr.iv.next = add nsw i64 %lsr.iv264, -1
   %prol.iter.cmp.not = icmp eq i64 %lsr.iv.next, 0
   br i1 %prol.iter.cmp.not, label %B812.prol.loopexit, label %B812.prol, !llvm.loop !13
 
 B812.prol.loopexit:                               ; preds = %B812.prol, %B812.preheader
-  %.636730732.unr = phi i64 [ %.636730732.ph, %B812.preheader ], [ %.643.prol, %B812.prol ]
-  %256 = sub nsw i64 %.636730732.ph, %.55
-  %257 = icmp ugt i64 %256, -8
-  br i1 %257, label %B856.endif, label %B812.preheader239
+  %.636731733.unr = phi i64 [ %.636731733.ph, %B812.preheader ], [ %.643.prol, %B812.prol ]
+  %255 = sub nsw i64 %.636731733.ph, %.55
+  %256 = icmp ugt i64 %255, -8
+  br i1 %256, label %B856.endif, label %B812.preheader239
 
 B812.preheader239:                                ; preds = %B812.prol.loopexit
   br label %B812
 
 B856.endif:                                       ; preds = %B812, %B812.prol.loopexit, %middle.block166, %vec.epilog.middle.block179, %B472.endif
-  %258 = icmp sgt i64 %.57, -2
-  br i1 %258, label %iter.check115, label %B944.endif
+  %257 = icmp sgt i64 %.57, -2
+  br i1 %257, label %iter.check115, label %B944.endif
 
 iter.check115:                                    ; preds = %B856.endif
-  %259 = icmp ult i64 %16, 4
-  %diff.check111 = icmp ult i64 %236, 128
-  %or.cond183 = select i1 %259, i1 true, i1 %diff.check111
+  %258 = icmp ult i64 %16, 4
+  %diff.check111 = icmp ult i64 %235, 128
+  %or.cond183 = select i1 %258, i1 true, i1 %diff.check111
   br i1 %or.cond183, label %B894.preheader, label %vector.main.loop.iter.check117
 
 vector.main.loop.iter.check117:                   ; preds = %iter.check115
-  %260 = icmp ult i64 %16, 16
-  br i1 %260, label %vec.epilog.ph134, label %vector.body121.preheader
+  %259 = icmp ult i64 %16, 16
+  br i1 %259, label %vec.epilog.ph134, label %vector.body121.preheader
 
 vector.body121.preheader:                         ; preds = %vector.main.loop.iter.check117
   br label %vector.body121
 
 vector.body121:                                   ; preds = %vector.body121.preheader, %vector.body121
   %index122 = phi i64 [ %index.next127, %vector.body121 ], [ 0, %vector.body121.preheader ]
-  %261 = shl i64 %index122, 3
-  %scevgep315 = getelementptr i8, ptr %lsr.iv308, i64 %261
+  %260 = shl i64 %index122, 3
+  %scevgep315 = getelementptr i8, ptr %lsr.iv308, i64 %260
   %scevgep316 = getelementptr i8, ptr %scevgep315, i64 -96
-  %262 = shl i64 %index122, 3
-  %scevgep313 = getelementptr i8, ptr %lsr.iv308, i64 %262
+  %261 = shl i64 %index122, 3
+  %scevgep313 = getelementptr i8, ptr %lsr.iv308, i64 %261
   %scevgep314 = getelementptr i8, ptr %scevgep313, i64 -64
-  %263 = shl i64 %index122, 3
-  %scevgep311 = getelementptr i8, ptr %lsr.iv308, i64 %263
+  %262 = shl i64 %index122, 3
+  %scevgep311 = getelementptr i8, ptr %lsr.iv308, i64 %262
   %scevgep312 = getelementptr i8, ptr %scevgep311, i64 -32
-  %264 = shl i64 %index122, 3
-  %scevgep310 = getelementptr i8, ptr %lsr.iv308, i64 %264
+  %263 = shl i64 %index122, 3
+  %scevgep310 = getelementptr i8, ptr %lsr.iv308, i64 %263
   %wide.load123 = load <4 x double>, ptr %scevgep316, align 8
   %wide.load124 = load <4 x double>, ptr %scevgep314, align 8
   %wide.load125 = load <4 x double>, ptr %scevgep312, align 8
   %wide.load126 = load <4 x double>, ptr %scevgep310, align 8
-  %265 = shl i64 %index122, 3
-  %scevgep305 = getelementptr i8, ptr %scevgep299, i64 %265
+  %264 = shl i64 %index122, 3
+  %scevgep305 = getelementptr i8, ptr %scevgep299, i64 %264
   %scevgep306 = getelementptr i8, ptr %scevgep305, i64 -96
-  %266 = shl i64 %index122, 3
-  %scevgep303 = getelementptr i8, ptr %scevgep299, i64 %266
+  %265 = shl i64 %index122, 3
+  %scevgep303 = getelementptr i8, ptr %scevgep299, i64 %265
   %scevgep304 = getelementptr i8, ptr %scevgep303, i64 -64
-  %267 = shl i64 %index122, 3
-  %scevgep301 = getelementptr i8, ptr %scevgep299, i64 %267
+  %266 = shl i64 %index122, 3
+  %scevgep301 = getelementptr i8, ptr %scevgep299, i64 %266
   %scevgep302 = getelementptr i8, ptr %scevgep301, i64 -32
-  %268 = shl i64 %index122, 3
-  %scevgep300 = getelementptr i8, ptr %scevgep299, i64 %268
+  %267 = shl i64 %index122, 3
+  %scevgep300 = getelementptr i8, ptr %scevgep299, i64 %267
   store <4 x double> %wide.load123, ptr %scevgep306, align 8
   store <4 x double> %wide.load124, ptr %scevgep304, align 8
   store <4 x double> %wide.load125, ptr %scevgep302, align 8
   store <4 x double> %wide.load126, ptr %scevgep300, align 8
   %index.next127 = add nuw i64 %index122, 16
-  %269 = icmp eq i64 %n.vec120, %index.next127
-  br i1 %269, label %middle.block128, label %vector.body121, !llvm.loop !14
+  %268 = icmp eq i64 %n.vec120, %index.next127
+  br i1 %268, label %middle.block128, label %vector.body121, !llvm.loop !14
 
 middle.block128:                                  ; preds = %vector.body121
-  %270 = icmp eq i64 %16, %n.vec120
-  br i1 %270, label %B944.endif, label %vec.epilog.iter.check132
+  %269 = icmp eq i64 %16, %n.vec120
+  br i1 %269, label %B944.endif, label %vec.epilog.iter.check132
 
 vec.epilog.iter.check132:                         ; preds = %middle.block128
-  %271 = and i64 %16, 12
-  %272 = icmp eq i64 %271, 0
-  br i1 %272, label %B894.preheader, label %vec.epilog.ph134, !prof !11
+  %270 = and i64 %16, 12
+  %271 = icmp eq i64 %270, 0
+  br i1 %271, label %B894.preheader, label %vec.epilog.ph134, !prof !11
 
 vec.epilog.ph134:                                 ; preds = %vector.main.loop.iter.check117, %vec.epilog.iter.check132
   %vec.epilog.resume.val130 = phi i64 [ %n.vec120, %vec.epilog.iter.check132 ], [ 0, %vector.main.loop.iter.check117 ]
@@ -1204,58 +1198,58 @@ vec.epilog.ph134:                                 ; preds = %vector.main.loop.it
 
 vec.epilog.vector.body137:                        ; preds = %vec.epilog.vector.body137, %vec.epilog.ph134
   %index138 = phi i64 [ %vec.epilog.resume.val130, %vec.epilog.ph134 ], [ %index.next140, %vec.epilog.vector.body137 ]
-  %273 = shl i64 %index138, 3
-  %scevgep320 = getelementptr i8, ptr %lsr.iv318, i64 %273
+  %272 = shl i64 %index138, 3
+  %scevgep320 = getelementptr i8, ptr %lsr.iv318, i64 %272
   %wide.load139 = load <4 x double>, ptr %scevgep320, align 8
-  %274 = shl i64 %index138, 3
-  %scevgep317 = getelementptr i8, ptr %1, i64 %274
+  %273 = shl i64 %index138, 3
+  %scevgep317 = getelementptr i8, ptr %1, i64 %273
   store <4 x double> %wide.load139, ptr %scevgep317, align 8
   %index.next140 = add nuw i64 %index138, 4
-  %275 = icmp eq i64 %n.vec136, %index.next140
-  br i1 %275, label %vec.epilog.middle.block141, label %vec.epilog.vector.body137, !llvm.loop !15
+  %274 = icmp eq i64 %n.vec136, %index.next140
+  br i1 %274, label %vec.epilog.middle.block141, label %vec.epilog.vector.body137, !llvm.loop !15
 
 vec.epilog.middle.block141:                       ; preds = %vec.epilog.vector.body137
-  %276 = icmp eq i64 %16, %n.vec136
-  br i1 %276, label %B944.endif, label %B894.preheader
+  %275 = icmp eq i64 %16, %n.vec136
+  br i1 %275, label %B944.endif, label %B894.preheader
 
 B894.preheader:                                   ; preds = %iter.check115, %vec.epilog.iter.check132, %vec.epilog.middle.block141
-  %.765735739.ph = phi i64 [ %storemerge706, %iter.check115 ], [ %ind.end145, %vec.epilog.iter.check132 ], [ %19, %vec.epilog.middle.block141 ]
-  %.772736738.ph = phi i64 [ 0, %iter.check115 ], [ %n.vec120, %vec.epilog.iter.check132 ], [ %n.vec136, %vec.epilog.middle.block141 ]
-  %277 = add i64 %.765735739.ph, 1
-  %278 = shl i64 %.772736738.ph, 3
-  %279 = add i64 %26, %278
+  %.765736740.ph = phi i64 [ %storemerge707, %iter.check115 ], [ %ind.end145, %vec.epilog.iter.check132 ], [ %19, %vec.epilog.middle.block141 ]
+  %.772737739.ph = phi i64 [ 0, %iter.check115 ], [ %n.vec120, %vec.epilog.iter.check132 ], [ %n.vec136, %vec.epilog.middle.block141 ]
+  %276 = add i64 %.765736740.ph, 1
+  %277 = shl i64 %.772737739.ph, 3
+  %278 = add i64 %26, %277
   br label %B894
 
 B944.endif:                                       ; preds = %B894, %middle.block128, %vec.epilog.middle.block141, %B856.endif
-  %.929923.not = icmp slt i64 %.503, 1
-  br i1 %.929923.not, label %B4114, label %B1002.lr.ph
+  %.929924.not = icmp slt i64 %.503, 1
+  br i1 %.929924.not, label %B4130, label %B1002.lr.ph
 
 B1002.lr.ph:                                      ; preds = %B944.endif
   %.1183 = uitofp nneg i64 %.518 to double
-  %.2866 = add i64 %.532, -1
-  %.2867 = add i64 %.2866, %.546
+  %.2880 = add i64 %.532, -1
+  %.2881 = add i64 %.2880, %.546
   br label %B1002
 
 B1016.endif.endif:                                ; preds = %B1002
-  %.995 = add nuw nsw i64 %sig_end.2.1949, 64
+  %.995 = add nuw nsw i64 %sig_end.2.1950, 64
   %.13.i = tail call i64 @llvm.smin.i64(i64 %.995, i64 %.503)
-  %.1066 = sub i64 %.13.i, %sig_end.2.1949
-  %.1115744.not = icmp slt i64 %.1066, 1
-  br i1 %.1115744.not, label %B1294, label %B1102.lr.ph
+  %.1066 = sub i64 %.13.i, %sig_end.2.1950
+  %.1115745.not = icmp slt i64 %.1066, 1
+  br i1 %.1115745.not, label %B1294, label %B1102.lr.ph
 
 B1102.lr.ph:                                      ; preds = %B1016.endif.endif
-  %.neg = add i64 %sig_end.2.1949, 1
+  %.neg = add i64 %sig_end.2.1950, 1
   %xtraiter196 = and i64 %.1066, 1
   %lcmp.mod197.not = icmp eq i64 %xtraiter196, 0
   br i1 %lcmp.mod197.not, label %B1102.prol.loopexit, label %B1102.prol
 
 B1102.prol:                                       ; preds = %B1102.lr.ph
-  %280 = icmp sgt i64 %.518, 1
+  %279 = icmp sgt i64 %.518, 1
   %.1124.prol = add nsw i64 %.1066, -1
-  %.1128.prol = add nuw i64 %sig_end.2.1949, 1
-  %.1177.prol = icmp slt i64 %sig_end.2.1949, %.518
-  %or.cond.prol = and i1 %280, %.1177.prol
-  %.1180.prol = sitofp i64 %sig_end.2.1949 to double
+  %.1128.prol = add nuw i64 %sig_end.2.1950, 1
+  %.1177.prol = icmp slt i64 %sig_end.2.1950, %.518
+  %or.cond.prol = and i1 %279, %.1177.prol
+  %.1180.prol = sitofp i64 %sig_end.2.1950 to double
   br i1 %or.cond.prol, label %B1132.prol, label %B1216.prol
 
 B1132.prol:                                       ; preds = %B1102.prol
@@ -1272,23 +1266,23 @@ B1216.prol:                                       ; preds = %B1132.prol, %B1102.
   %.1204.prol = fmul double %.488, %.1180.prol
   %.1205.prol = tail call double @llvm.sin.f64(double %.1204.prol)
   %.1206.prol = fmul double %.1205.prol, %.1198.prol
-  %sunkaddr633 = mul i64 %.339, 8
-  %sunkaddr634 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr633
-  store double %.1206.prol, ptr %sunkaddr634, align 8
+  %sunkaddr631 = mul i64 %.339, 8
+  %sunkaddr632 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr631
+  store double %.1206.prol, ptr %sunkaddr632, align 8
   br label %B1102.prol.loopexit
 
 B1102.prol.loopexit:                              ; preds = %B1216.prol, %B1102.lr.ph
-  %.1114742746.unr = phi i64 [ %.1066, %B1102.lr.ph ], [ %.1124.prol, %B1216.prol ]
-  %.1121743745.unr = phi i64 [ %sig_end.2.1949, %B1102.lr.ph ], [ %.1128.prol, %B1216.prol ]
-  %281 = icmp eq i64 %.503, %.neg
-  br i1 %281, label %B1294, label %B1102.preheader
+  %.1114743747.unr = phi i64 [ %.1066, %B1102.lr.ph ], [ %.1124.prol, %B1216.prol ]
+  %.1121744746.unr = phi i64 [ %sig_end.2.1950, %B1102.lr.ph ], [ %.1128.prol, %B1216.prol ]
+  %280 = icmp eq i64 %.503, %.neg
+  br i1 %280, label %B1294, label %B1102.preheader
 
 B1102.preheader:                                  ; preds = %B1102.prol.loopexit
-  %282 = add i64 %.1114742746.unr, 2
-  %283 = shl i64 %.1121743745.unr, 3
-  %284 = shl i64 %sig_end.2.1949, 3
-  %285 = sub i64 %283, %284
-  %scevgep333 = getelementptr i8, ptr %scevgep332, i64 %285
+  %281 = add i64 %.1114743747.unr, 2
+  %282 = shl i64 %.1121744746.unr, 3
+  %283 = shl i64 %sig_end.2.1950, 3
+  %284 = sub i64 %282, %283
+  %scevgep333 = getelementptr i8, ptr %scevgep332, i64 %284
   br label %B1102
 
 B1438.endif:                                      ; preds = %B1294
@@ -1303,32 +1297,51 @@ B1438.endif:                                      ; preds = %B1294
   %.1360 = fcmp oeq double %.1356, 0.000000e+00
   br i1 %.1360, label %B1498, label %B1628
 
-B1874.endif:                                      ; preds = %B1874.endif.preheader, %B2254
-  %lsr.iv345 = phi ptr [ %arg.mech, %B1874.endif.preheader ], [ %scevgep346, %B2254 ]
-  %.1616773781 = phi i64 [ %.1626, %B2254 ], [ %storemerge710, %B1874.endif.preheader ]
-  %.1623774780 = phi i64 [ %.1630, %B2254 ], [ 0, %B1874.endif.preheader ]
+B1784.endif:                                      ; preds = %B1760, %B1628
+  %"$phi1784.2.2.2" = phi double [ %.1518, %B1760 ], [ %"$phi1720.2.2.2", %B1628 ]
+  %285 = icmp slt i64 %.312, 1
+  %sunkaddr633 = mul i64 %.263, 8
+  %sunkaddr634 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr633
+  %sunkaddr635 = getelementptr i8, ptr %sunkaddr634, i64 8
+  %.1536 = load double, ptr %sunkaddr635, align 8
+  %sunkaddr636 = mul i64 %.55, 8
+  %sunkaddr637 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr636
+  store double %"$phi1784.2.2.2", ptr %sunkaddr637, align 8
+  %sunkaddr638 = mul i64 %.55, 8
+  %sunkaddr639 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr638
+  %sunkaddr640 = getelementptr i8, ptr %sunkaddr639, i64 8
+  store double %.1536, ptr %sunkaddr640, align 8
+  br i1 %285, label %B2444.endif, label %B1890.endif.preheader
+
+B1890.endif.preheader:                            ; preds = %B1784.endif
+  br label %B1890.endif
+
+B1890.endif:                                      ; preds = %B1890.endif.preheader, %B2270
+  %lsr.iv345 = phi ptr [ %arg.mech, %B1890.endif.preheader ], [ %scevgep346, %B2270 ]
+  %.1630774782 = phi i64 [ %.1640, %B2270 ], [ %storemerge711, %B1890.endif.preheader ]
+  %.1637775781 = phi i64 [ %.1644, %B2270 ], [ 0, %B1890.endif.preheader ]
   %286 = icmp sgt i64 %..320, 0
-  %.1626 = add nsw i64 %.1616773781, -1
-  %.1630 = add nuw nsw i64 %.1623774780, 8
-  br i1 %286, label %B1946.preheader, label %B2254
+  %.1640 = add nsw i64 %.1630774782, -1
+  %.1644 = add nuw nsw i64 %.1637775781, 8
+  br i1 %286, label %B1962.preheader, label %B2270
 
-B1946.preheader:                                  ; preds = %B1874.endif
+B1962.preheader:                                  ; preds = %B1890.endif
   %287 = icmp ult i64 %..320, 4
-  br i1 %287, label %B1946.epil.preheader, label %B1946.preheader234
+  br i1 %287, label %B1962.epil.preheader, label %B1962.preheader234
 
-B1946.preheader234:                               ; preds = %B1946.preheader
-  br label %B1946
+B1962.preheader234:                               ; preds = %B1962.preheader
+  br label %B1962
 
-B2428.endif:                                      ; preds = %B2254, %B1628
+B2444.endif:                                      ; preds = %B2270, %B1784.endif
   %288 = icmp ult i64 %2, %const_mat546
-  br i1 %288, label %iter.check68, label %B2514.endif
+  br i1 %288, label %iter.check68, label %B2530.endif
 
-iter.check68:                                     ; preds = %B2428.endif
-  %289 = icmp ult i64 %storemerge711, 4
-  br i1 %289, label %B2470.preheader, label %vector.main.loop.iter.check70
+iter.check68:                                     ; preds = %B2444.endif
+  %289 = icmp ult i64 %storemerge712, 4
+  br i1 %289, label %B2486.preheader, label %vector.main.loop.iter.check70
 
 vector.main.loop.iter.check70:                    ; preds = %iter.check68
-  %290 = icmp ult i64 %storemerge711, 16
+  %290 = icmp ult i64 %storemerge712, 16
   br i1 %290, label %vec.epilog.ph94, label %vector.body74.preheader
 
 vector.body74.preheader:                          ; preds = %vector.main.loop.iter.check70
@@ -1372,13 +1385,13 @@ vector.body74:                                    ; preds = %vector.body74.prehe
   br i1 %299, label %middle.block88, label %vector.body74, !llvm.loop !16
 
 middle.block88:                                   ; preds = %vector.body74
-  %300 = icmp eq i64 %storemerge711, %n.vec73
-  br i1 %300, label %B2514.endif, label %vec.epilog.iter.check92
+  %300 = icmp eq i64 %storemerge712, %n.vec73
+  br i1 %300, label %B2530.endif, label %vec.epilog.iter.check92
 
 vec.epilog.iter.check92:                          ; preds = %middle.block88
-  %301 = and i64 %storemerge711, 12
+  %301 = and i64 %storemerge712, 12
   %302 = icmp eq i64 %301, 0
-  br i1 %302, label %B2470.preheader, label %vec.epilog.ph94, !prof !11
+  br i1 %302, label %B2486.preheader, label %vec.epilog.ph94, !prof !11
 
 vec.epilog.ph94:                                  ; preds = %vector.main.loop.iter.check70, %vec.epilog.iter.check92
   %vec.epilog.resume.val90 = phi i64 [ %n.vec73, %vec.epilog.iter.check92 ], [ 0, %vector.main.loop.iter.check70 ]
@@ -1399,23 +1412,23 @@ vec.epilog.vector.body97:                         ; preds = %vec.epilog.vector.b
   br i1 %306, label %vec.epilog.middle.block103, label %vec.epilog.vector.body97, !llvm.loop !17
 
 vec.epilog.middle.block103:                       ; preds = %vec.epilog.vector.body97
-  %307 = icmp eq i64 %storemerge711, %n.vec96
-  br i1 %307, label %B2514.endif, label %B2470.preheader
+  %307 = icmp eq i64 %storemerge712, %n.vec96
+  br i1 %307, label %B2530.endif, label %B2486.preheader
 
-B2470.preheader:                                  ; preds = %iter.check68, %vec.epilog.iter.check92, %vec.epilog.middle.block103
-  %.2052786790.ph = phi i64 [ %storemerge711, %iter.check68 ], [ %ind.end, %vec.epilog.iter.check92 ], [ %22, %vec.epilog.middle.block103 ]
-  %.2059787789.ph = phi i64 [ %.1973, %iter.check68 ], [ %ind.end107, %vec.epilog.iter.check92 ], [ %23, %vec.epilog.middle.block103 ]
-  %308 = add nuw nsw i64 %.2052786790.ph, 1
-  %309 = shl i64 %.2059787789.ph, 3
+B2486.preheader:                                  ; preds = %iter.check68, %vec.epilog.iter.check92, %vec.epilog.middle.block103
+  %.2066787791.ph = phi i64 [ %storemerge712, %iter.check68 ], [ %ind.end, %vec.epilog.iter.check92 ], [ %22, %vec.epilog.middle.block103 ]
+  %.2073788790.ph = phi i64 [ %.1987, %iter.check68 ], [ %ind.end107, %vec.epilog.iter.check92 ], [ %23, %vec.epilog.middle.block103 ]
+  %308 = add nuw nsw i64 %.2066787791.ph, 1
+  %309 = shl i64 %.2073788790.ph, 3
   %scevgep393 = getelementptr i8, ptr %scevgep392, i64 %309
-  br label %B2470
+  br label %B2486
 
-B2514.endif:                                      ; preds = %B2470, %middle.block88, %vec.epilog.middle.block103, %B2428.endif
+B2530.endif:                                      ; preds = %B2486, %middle.block88, %vec.epilog.middle.block103, %B2444.endif
   %310 = icmp slt i64 %.55, 1
-  br i1 %310, label %B2584.endif, label %iter.check
+  br i1 %310, label %B2600.endif, label %iter.check
 
-iter.check:                                       ; preds = %B2514.endif
-  br i1 %or.cond184, label %B2546.preheader, label %vector.main.loop.iter.check
+iter.check:                                       ; preds = %B2530.endif
+  br i1 %or.cond184, label %B2562.preheader, label %vector.main.loop.iter.check
 
 vector.main.loop.iter.check:                      ; preds = %iter.check
   %311 = icmp ult i64 %.55, 16
@@ -1441,33 +1454,33 @@ vector.body49:                                    ; preds = %vector.body49.prehe
   %wide.load52 = load <4 x double>, ptr %scevgep410, align 8
   %wide.load53 = load <4 x double>, ptr %scevgep408, align 8
   %wide.load54 = load <4 x double>, ptr %scevgep406, align 8
-  %sunkaddr635 = mul i64 %index50, 8
-  %sunkaddr636 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr635
-  store <4 x double> %wide.load51, ptr %sunkaddr636, align 8
-  %sunkaddr637 = mul i64 %index50, 8
-  %sunkaddr638 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr637
-  %sunkaddr639 = getelementptr i8, ptr %sunkaddr638, i64 32
-  store <4 x double> %wide.load52, ptr %sunkaddr639, align 8
-  %sunkaddr640 = mul i64 %index50, 8
-  %sunkaddr641 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr640
-  %sunkaddr642 = getelementptr i8, ptr %sunkaddr641, i64 64
-  store <4 x double> %wide.load53, ptr %sunkaddr642, align 8
+  %sunkaddr641 = mul i64 %index50, 8
+  %sunkaddr642 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr641
+  store <4 x double> %wide.load51, ptr %sunkaddr642, align 8
   %sunkaddr643 = mul i64 %index50, 8
   %sunkaddr644 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr643
-  %sunkaddr645 = getelementptr i8, ptr %sunkaddr644, i64 96
-  store <4 x double> %wide.load54, ptr %sunkaddr645, align 8
+  %sunkaddr645 = getelementptr i8, ptr %sunkaddr644, i64 32
+  store <4 x double> %wide.load52, ptr %sunkaddr645, align 8
+  %sunkaddr646 = mul i64 %index50, 8
+  %sunkaddr647 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr646
+  %sunkaddr648 = getelementptr i8, ptr %sunkaddr647, i64 64
+  store <4 x double> %wide.load53, ptr %sunkaddr648, align 8
+  %sunkaddr649 = mul i64 %index50, 8
+  %sunkaddr650 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr649
+  %sunkaddr651 = getelementptr i8, ptr %sunkaddr650, i64 96
+  store <4 x double> %wide.load54, ptr %sunkaddr651, align 8
   %index.next55 = add nuw i64 %index50, 16
   %316 = icmp eq i64 %n.vec158, %index.next55
   br i1 %316, label %middle.block56, label %vector.body49, !llvm.loop !18
 
 middle.block56:                                   ; preds = %vector.body49
   %317 = icmp eq i64 %.55, %n.vec48
-  br i1 %317, label %B2584.endif, label %vec.epilog.iter.check
+  br i1 %317, label %B2600.endif, label %vec.epilog.iter.check
 
 vec.epilog.iter.check:                            ; preds = %middle.block56
   %318 = and i64 %.55, 12
   %319 = icmp eq i64 %318, 0
-  br i1 %319, label %B2546.preheader, label %vec.epilog.ph, !prof !11
+  br i1 %319, label %B2562.preheader, label %vec.epilog.ph, !prof !11
 
 vec.epilog.ph:                                    ; preds = %vector.main.loop.iter.check, %vec.epilog.iter.check
   %vec.epilog.resume.val = phi i64 [ %n.vec48, %vec.epilog.iter.check ], [ 0, %vector.main.loop.iter.check ]
@@ -1479,9 +1492,9 @@ vec.epilog.ph:                                    ; preds = %vector.main.loop.it
 vec.epilog.vector.body:                           ; preds = %vec.epilog.vector.body, %vec.epilog.ph
   %lsr.iv416 = phi ptr [ %scevgep417, %vec.epilog.vector.body ], [ %scevgep415, %vec.epilog.ph ]
   %lsr.iv413 = phi i64 [ %lsr.iv.next414, %vec.epilog.vector.body ], [ %320, %vec.epilog.ph ]
-  %sunkaddr646 = getelementptr i8, ptr %lsr.iv416, i64 %30
-  %sunkaddr647 = getelementptr i8, ptr %sunkaddr646, i64 32
-  %wide.load61 = load <4 x double>, ptr %sunkaddr647, align 8
+  %sunkaddr652 = getelementptr i8, ptr %lsr.iv416, i64 %30
+  %sunkaddr653 = getelementptr i8, ptr %sunkaddr652, i64 32
+  %wide.load61 = load <4 x double>, ptr %sunkaddr653, align 8
   store <4 x double> %wide.load61, ptr %lsr.iv416, align 8
   %lsr.iv.next414 = add i64 %lsr.iv413, 4
   %scevgep417 = getelementptr i8, ptr %lsr.iv416, i64 32
@@ -1490,65 +1503,65 @@ vec.epilog.vector.body:                           ; preds = %vec.epilog.vector.b
 
 vec.epilog.middle.block:                          ; preds = %vec.epilog.vector.body
   %323 = icmp eq i64 %.55, %n.vec59
-  br i1 %323, label %B2584.endif, label %B2546.preheader
+  br i1 %323, label %B2600.endif, label %B2562.preheader
 
-B2546.preheader:                                  ; preds = %iter.check, %vec.epilog.iter.check, %vec.epilog.middle.block
-  %.2193794796.ph = phi i64 [ 0, %iter.check ], [ %n.vec48, %vec.epilog.iter.check ], [ %n.vec59, %vec.epilog.middle.block ]
-  %324 = sub nsw i64 %.55, %.2193794796.ph
+B2562.preheader:                                  ; preds = %iter.check, %vec.epilog.iter.check, %vec.epilog.middle.block
+  %.2207795797.ph = phi i64 [ 0, %iter.check ], [ %n.vec48, %vec.epilog.iter.check ], [ %n.vec59, %vec.epilog.middle.block ]
+  %324 = sub nsw i64 %.55, %.2207795797.ph
   %xtraiter206 = and i64 %324, 7
   %lcmp.mod207.not = icmp eq i64 %xtraiter206, 0
-  br i1 %lcmp.mod207.not, label %B2546.prol.loopexit, label %B2546.prol.preheader
+  br i1 %lcmp.mod207.not, label %B2562.prol.loopexit, label %B2562.prol.preheader
 
-B2546.prol.preheader:                             ; preds = %B2546.preheader
-  %325 = shl i64 %.2193794796.ph, 3
+B2562.prol.preheader:                             ; preds = %B2562.preheader
+  %325 = shl i64 %.2207795797.ph, 3
   %scevgep419 = getelementptr i8, ptr %arg.scratch, i64 %325
   %326 = mul nsw i64 %xtraiter206, -1
-  br label %B2546.prol
+  br label %B2562.prol
 
-B2546.prol:                                       ; preds = %B2546.prol.preheader, %B2546.prol
-  %lsr.iv423 = phi i64 [ 0, %B2546.prol.preheader ], [ %lsr.iv.next424, %B2546.prol ]
-  %lsr.iv420 = phi ptr [ %scevgep419, %B2546.prol.preheader ], [ %scevgep421, %B2546.prol ]
-  %sunkaddr648 = getelementptr i8, ptr %lsr.iv420, i64 %30
-  %sunkaddr649 = getelementptr i8, ptr %sunkaddr648, i64 32
-  %.2229.prol = load double, ptr %sunkaddr649, align 8
-  store double %.2229.prol, ptr %lsr.iv420, align 8
+B2562.prol:                                       ; preds = %B2562.prol.preheader, %B2562.prol
+  %lsr.iv423 = phi i64 [ 0, %B2562.prol.preheader ], [ %lsr.iv.next424, %B2562.prol ]
+  %lsr.iv420 = phi ptr [ %scevgep419, %B2562.prol.preheader ], [ %scevgep421, %B2562.prol ]
+  %sunkaddr654 = getelementptr i8, ptr %lsr.iv420, i64 %30
+  %sunkaddr655 = getelementptr i8, ptr %sunkaddr654, i64 32
+  %.2243.prol = load double, ptr %sunkaddr655, align 8
+  store double %.2243.prol, ptr %lsr.iv420, align 8
   %scevgep421 = getelementptr i8, ptr %lsr.iv420, i64 8
   %lsr.iv.next424 = add nsw i64 %lsr.iv423, -1
   %prol.iter208.cmp.not = icmp eq i64 %326, %lsr.iv.next424
-  br i1 %prol.iter208.cmp.not, label %B2546.prol.loopexit.loopexit, label %B2546.prol, !llvm.loop !20
+  br i1 %prol.iter208.cmp.not, label %B2562.prol.loopexit.loopexit, label %B2562.prol, !llvm.loop !20
 
-B2546.prol.loopexit.loopexit:                     ; preds = %B2546.prol
-  %327 = sub i64 %.2193794796.ph, %lsr.iv.next424
-  br label %B2546.prol.loopexit
+B2562.prol.loopexit.loopexit:                     ; preds = %B2562.prol
+  %327 = sub i64 %.2207795797.ph, %lsr.iv.next424
+  br label %B2562.prol.loopexit
 
-B2546.prol.loopexit:                              ; preds = %B2546.prol.loopexit.loopexit, %B2546.preheader
-  %.2193794796.unr = phi i64 [ %.2193794796.ph, %B2546.preheader ], [ %327, %B2546.prol.loopexit.loopexit ]
-  %328 = sub nsw i64 %.2193794796.ph, %.55
+B2562.prol.loopexit:                              ; preds = %B2562.prol.loopexit.loopexit, %B2562.preheader
+  %.2207795797.unr = phi i64 [ %.2207795797.ph, %B2562.preheader ], [ %327, %B2562.prol.loopexit.loopexit ]
+  %328 = sub nsw i64 %.2207795797.ph, %.55
   %329 = icmp ugt i64 %328, -8
-  br i1 %329, label %B2584.endif, label %B2546.preheader237
+  br i1 %329, label %B2600.endif, label %B2562.preheader237
 
-B2546.preheader237:                               ; preds = %B2546.prol.loopexit
-  br label %B2546
+B2562.preheader237:                               ; preds = %B2562.prol.loopexit
+  br label %B2562
 
-B2584.endif:                                      ; preds = %B2546, %B2546.prol.loopexit, %middle.block56, %vec.epilog.middle.block, %B2514.endif
+B2600.endif:                                      ; preds = %B2562, %B2562.prol.loopexit, %middle.block56, %vec.epilog.middle.block, %B2530.endif
   %330 = icmp slt i64 %.59, 1
-  %.2242 = add nsw i64 %.935835940, %.496
-  %.2244 = getelementptr double, ptr %arg.dist, i64 %.2242
-  %.2245 = load double, ptr %.2244, align 8
-  br i1 %330, label %B2744, label %B2668.outer.preheader
+  %.2256 = add nsw i64 %.935836941, %.496
+  %.2258 = getelementptr double, ptr %arg.dist, i64 %.2256
+  %.2259 = load double, ptr %.2258, align 8
+  br i1 %330, label %B2760, label %B2684.outer.preheader
 
-B2668.outer.preheader:                            ; preds = %B2584.endif
-  br label %B2668.outer
+B2684.outer.preheader:                            ; preds = %B2600.endif
+  br label %B2684.outer
 
-B2810.endif:                                      ; preds = %B2744
+B2826.endif:                                      ; preds = %B2760
   %331 = icmp sgt i64 %.61, 0
-  br i1 %331, label %B2842.preheader, label %B3106
+  br i1 %331, label %B2858.preheader, label %B3122
 
-B2842.preheader:                                  ; preds = %B2810.endif
-  br i1 %or.cond185, label %B2842.preheader186, label %vector.ph
+B2858.preheader:                                  ; preds = %B2826.endif
+  br i1 %or.cond185, label %B2858.preheader186, label %vector.ph
 
-vector.ph:                                        ; preds = %B2842.preheader
-  %broadcast.splatinsert = insertelement <4 x double> poison, double %.2245, i64 0
+vector.ph:                                        ; preds = %B2858.preheader
+  %broadcast.splatinsert = insertelement <4 x double> poison, double %.2259, i64 0
   %broadcast.splat = shufflevector <4 x double> %broadcast.splatinsert, <4 x double> poison, <4 x i32> zeroinitializer
   br label %vector.body
 
@@ -1568,42 +1581,42 @@ vector.body:                                      ; preds = %vector.body, %vecto
 
 middle.block:                                     ; preds = %vector.body
   %337 = icmp eq i64 %.61, %n.vec
-  br i1 %337, label %B2972.preheader, label %B2842.preheader186
+  br i1 %337, label %B2988.preheader, label %B2858.preheader186
 
-B2842.preheader186:                               ; preds = %B2842.preheader, %middle.block
-  %.2608812814.ph = phi i64 [ 0, %B2842.preheader ], [ %n.vec, %middle.block ]
-  %338 = sub nsw i64 %.61, %.2608812814.ph
+B2858.preheader186:                               ; preds = %B2858.preheader, %middle.block
+  %.2622813815.ph = phi i64 [ 0, %B2858.preheader ], [ %n.vec, %middle.block ]
+  %338 = sub nsw i64 %.61, %.2622813815.ph
   %xtraiter209 = and i64 %338, 7
   %lcmp.mod210.not = icmp eq i64 %xtraiter209, 0
-  br i1 %lcmp.mod210.not, label %B2842.prol.loopexit, label %B2842.prol.preheader
+  br i1 %lcmp.mod210.not, label %B2858.prol.loopexit, label %B2858.prol.preheader
 
-B2842.prol.preheader:                             ; preds = %B2842.preheader186
-  br label %B2842.prol
+B2858.prol.preheader:                             ; preds = %B2858.preheader186
+  br label %B2858.prol
 
-B2842.prol:                                       ; preds = %B2842.prol.preheader, %B2842.prol
-  %lsr.iv462 = phi i64 [ %xtraiter209, %B2842.prol.preheader ], [ %lsr.iv.next463, %B2842.prol ]
-  %.2608812814.prol = phi i64 [ %.2615.prol, %B2842.prol ], [ %.2608812814.ph, %B2842.prol.preheader ]
-  %.2615.prol = add nuw i64 %.2608812814.prol, 1
-  %339 = shl i64 %.2608812814.prol, 3
+B2858.prol:                                       ; preds = %B2858.prol.preheader, %B2858.prol
+  %lsr.iv462 = phi i64 [ %xtraiter209, %B2858.prol.preheader ], [ %lsr.iv.next463, %B2858.prol ]
+  %.2622813815.prol = phi i64 [ %.2629.prol, %B2858.prol ], [ %.2622813815.ph, %B2858.prol.preheader ]
+  %.2629.prol = add nuw i64 %.2622813815.prol, 1
+  %339 = shl i64 %.2622813815.prol, 3
   %scevgep461 = getelementptr i8, ptr %4, i64 %339
-  %.2646.prol = load double, ptr %scevgep461, align 8
-  %.2648.prol = fadd double %.2245, %.2646.prol
-  %.2649.prol = tail call double @llvm.exp.f64(double %.2648.prol)
-  %340 = shl i64 %.2608812814.prol, 3
+  %.2660.prol = load double, ptr %scevgep461, align 8
+  %.2662.prol = fadd double %.2259, %.2660.prol
+  %.2663.prol = tail call double @llvm.exp.f64(double %.2662.prol)
+  %340 = shl i64 %.2622813815.prol, 3
   %scevgep460 = getelementptr i8, ptr %5, i64 %340
-  store double %.2649.prol, ptr %scevgep460, align 8
+  store double %.2663.prol, ptr %scevgep460, align 8
   %lsr.iv.next463 = add nsw i64 %lsr.iv462, -1
   %prol.iter211.cmp.not = icmp eq i64 %lsr.iv.next463, 0
-  br i1 %prol.iter211.cmp.not, label %B2842.prol.loopexit, label %B2842.prol, !llvm.loop !22
+  br i1 %prol.iter211.cmp.not, label %B2858.prol.loopexit, label %B2858.prol, !llvm.loop !22
 
-B2842.prol.loopexit:                              ; preds = %B2842.prol, %B2842.preheader186
-  %.2608812814.unr = phi i64 [ %.2608812814.ph, %B2842.preheader186 ], [ %.2615.prol, %B2842.prol ]
-  %341 = sub nsw i64 %.2608812814.ph, %.61
+B2858.prol.loopexit:                              ; preds = %B2858.prol, %B2858.preheader186
+  %.2622813815.unr = phi i64 [ %.2622813815.ph, %B2858.preheader186 ], [ %.2629.prol, %B2858.prol ]
+  %341 = sub nsw i64 %.2622813815.ph, %.61
   %342 = icmp ugt i64 %341, -8
-  br i1 %342, label %B2972.preheader, label %B2842.preheader236
+  br i1 %342, label %B2988.preheader, label %B2858.preheader236
 
-B2842.preheader236:                               ; preds = %B2842.prol.loopexit
-  br label %B2842
+B2858.preheader236:                               ; preds = %B2858.prol.loopexit
+  br label %B2858
 }
 
 ; Function Attrs: mustprogress nocallback nocreateundeforpoison nofree nosync nounwind speculatable willreturn memory(none)

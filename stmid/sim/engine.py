@@ -110,7 +110,9 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
             w = w if w < wlim else wlim
             s = s + ts * err
             scratch[delay] = w
-            w_new = scratch[delay + kd]
+            # without delay (kd = 0) the command just made, not read back from memory: a wide load
+            # of the slot just written cannot be forwarded from the store (a stall on this path)
+            w_new = scratch[delay + kd] if kd > 0 else w
             w_old = scratch[delay + kd + 1]
             # out = [x, w_new, w_old] @ mech, 8 columns at a time summed in registers
             # (SIMD), each over the rows in order from 0.0: the lane engine's sums
