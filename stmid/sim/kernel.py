@@ -12,7 +12,9 @@ on how they are grouped.
 Compiled for one thread, once per user, as a C function on raw pointers
 (``numba.cfunc``) whose machine code :mod:`stmid.native` keeps in the user
 cache directory: a warm start loads it in milliseconds without importing
-numba. (The parallel ``prange`` build took 2.9 CPU-s to compile against 1.2 s
+numba, a first start builds it from the engine's LLVM IR shipped with the
+package (:data:`IR_FILE`, see :mod:`stmid.shipped_ir`) in 0.1 CPU-s, and
+only an engine whose sources no longer match that IR is compiled by numba. (The parallel ``prange`` build took 2.9 CPU-s to compile against 1.2 s
 serial, and on a machine shared by other jobs its threads add CPU time
 without making the command cheaper.)
 
@@ -29,7 +31,7 @@ stops at its first sample whose largest node current exceeds the crash limit
 Where the work goes, and what the engine does about it (the values are those
 of the lane engine's fused matrix, in the same order of summation, so the
 results are the same to the last bit; per loop sample on a shared 2-core
-machine: Pyadkin 80 ns, Lyding 70 ns, Omicron 70 ns, of which the C
+machine: Pyadkin 74 ns, Lyding 67 ns, Omicron 64 ns, of which the C
 library's exponentials, sines and logarithms are more than half):
 
 * the fused matrix of :func:`.loop._engine_matrices` is mostly the delay
