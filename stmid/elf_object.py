@@ -36,7 +36,7 @@ _SHDR = struct.Struct("<IIQQQQIIQQ")
 _SYM = struct.Struct("<IBBHQQ")
 _RELA = struct.Struct("<QQq")
 _ET_REL, _EM_X86_64 = 1, 62
-_SHT_SYMTAB, _SHT_RELA, _SHT_NOBITS, _SHT_X86_64_UNWIND = 2, 4, 8, 0x70000001
+_SHT_SYMTAB, _SHT_RELA, _SHT_NOBITS, _SHT_REL, _SHT_X86_64_UNWIND = 2, 4, 8, 9, 0x70000001
 _SHT_INIT_ARRAY, _SHT_FINI_ARRAY, _SHT_PREINIT_ARRAY = 14, 15, 16
 _SHF_WRITE, _SHF_ALLOC, _SHF_TLS = 0x1, 0x2, 0x400
 #: Sections of code a loader runs at load or exit (``.ctors.65535`` too): this one runs none.
@@ -181,6 +181,8 @@ def _load(data: bytes, externals: dict[str, int], resolve: Callable[[str], int])
             defined[name] = address
 
     for _, kind, _, _, rel_off, rel_size, _, target, _, _ in sections:
+        if kind == _SHT_REL and target in where:
+            raise UnsupportedObject("relocations without addends (SHT_REL)")
         if kind != _SHT_RELA or target not in where:
             continue
         m, base_off = where[target]

@@ -61,8 +61,8 @@ from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "native_kernel", "numba_c_runtime",
-           "numba_runtime_files", "undeclared_externals"]
+__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores", "native_kernel",
+           "numba_c_runtime", "numba_runtime_files", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -422,10 +422,13 @@ def native_kernel(
             fun = _load_object(data, meta["symbol"], argtypes, extern)
         except (OSError, ValueError, KeyError, TypeError, RuntimeError, ImportError):
             fun = None  # missing, unreadable or stale: build it
-    llvm = _usable_llvm() if fun is None else None
+    if fun is not None:
+        _LOADED[name] = fun
+        return fun
+    llvm = _usable_llvm()
     if llvm is None:
         key = None  # nothing of ours can be built: numba's own cache keeps the kernel
-    if fun is None and key is not None and shipped_ir is not None:
+    if key is not None and shipped_ir is not None:
         fun = _build_shipped(llvm, shipped_ir, ir_sources, argtypes, extern, obj_path, meta_path)
     if fun is None:
         cfunc = build(cache=key is None)
