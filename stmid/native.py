@@ -2,20 +2,23 @@
 
 numba compiles a kernel (a ``numba.cfunc`` with a C signature) once; its
 optimised LLVM IR is then turned into machine code by llvmlite (numba's own
-code generator) and stored as an object file. A later process loads that
-object with llvmlite's MCJIT in about 10 ms and calls it through ctypes,
-without importing numba: loading a kernel from numba's own cache costs
-0.4-0.5 CPU-s on top of ``import numba`` (0.14 s) because numba first
-installs every lowering registry of its target and imports scipy.linalg for
-its BLAS check; for a command that runs for half a second that is most of its
-cost.
+code generator) and stored as an object file. A later process links that
+object into memory and calls it through ctypes, without importing numba:
+loading a kernel from numba's own cache costs 0.4-0.5 CPU-s on top of
+``import numba`` (0.14 s) because numba first installs every lowering
+registry of its target and imports scipy.linalg for its BLAS check; for a
+command that runs for half a second that is most of its cost. On Linux x86-64
+the object is linked by :mod:`stmid.elf_object` (a millisecond, no LLVM);
+elsewhere, or for an object that loader does not handle, by llvmlite's MCJIT
+(about 0.03 CPU-s with the import of llvmlite).
 
 The object is keyed by the files that define the kernel (and this one), the
-platform, Python, llvmlite and the host CPU (name and features); any change
-builds a new one, and a file that does not match its recorded checksum is
-rebuilt. What the object may call is checked before it is written:
-C maths functions, the CPython API, and the three numba runtime entry points
-of the cfunc wrapper's error path (:data:`_RUNTIME_IR` defines them here:
+platform, Python and the host CPU (:func:`_host_cpu`: /proc/cpuinfo on
+Linux, LLVM's host CPU name and features elsewhere); any change builds a new
+one, and a file that does not match its recorded checksum is rebuilt. What
+the object may call is checked before it is written: C maths functions, the
+CPython API, and the three numba runtime entry points of the cfunc wrapper's
+error path (:data:`_RUNTIME_IR` defines them and is linked into the object:
 taking and releasing the GIL, and a destructor call that a kernel working on
 raw pointers never reaches). Anything else, or any failure of llvmlite, and
 the kernel runs on numba's own machine code of the same IR (``cfunc.address``)
@@ -23,12 +26,17 @@ instead, compiled again by each process.
 
 A kernel whose compiled code allocates arrays, or calls numba's C helpers
 or foreign libraries through named symbols, gives ``native_kernel`` its
-``symbols``: their addresses are registered with llvmlite before the object
-is loaded and their names extend the allowed externals of that kernel. numba's
+``symbols``: their addresses are given to the linker when the object is
+loaded and their names extend the allowed externals of that kernel. numba's
 own C runtime (NRT allocation, its C helpers, as numba registers them) comes
 from :func:`numba_c_runtime`, which loads numba's two C extension modules
 without importing the ``numba`` package; an object that uses it is keyed by
 those two files as well.
+
+A kernel may also ship its LLVM IR, made by numba from its sources
+(:mod:`stmid.shipped_ir`): a cache miss then builds the object from that IR
+without importing numba, when the IR is current for those sources and this
+target, and compiles with numba otherwise.
 
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both.
@@ -44,6 +52,7 @@ import json
 import os
 import platform
 import re
+import struct
 import sys
 import tempfile
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -52,8 +61,8 @@ from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "is_cached", "kernel_key", "native_kernel", "numba_c_runtime",
-           "numba_runtime_files", "undeclared_externals"]
+__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores", "native_kernel",
+           "numba_c_runtime", "numba_runtime_files", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -114,18 +123,53 @@ def _target_machine(llvm):
     )
 
 
+#: Lines of /proc/cpuinfo (Linux) that say which instructions the CPU has
+#: (not its clock or its core's number, which change from read to read).
+_CPU_FIELDS = frozenset({"vendor_id", "cpu family", "model", "model name", "stepping", "flags", "Features",
+                         "CPU implementer", "CPU architecture", "CPU variant", "CPU part", "CPU revision"})
+
+
+def cpu_fingerprint(cpuinfo: str) -> str:
+    """The lines of ``cpuinfo`` (text of /proc/cpuinfo) in :data:`_CPU_FIELDS`,
+    from its first processor; empty if it has none of them."""
+    kept = []
+    for line in cpuinfo.splitlines():
+        if not line.strip():
+            if kept:
+                break
+            continue
+        field, _, value = line.partition(":")
+        if field.strip() in _CPU_FIELDS:
+            kept.append(f"{field.strip()}:{value.strip()}")
+    return "\n".join(kept)
+
+
+def _host_cpu() -> str:
+    """What the machine code depends on besides the platform: on Linux the
+    CPU as /proc/cpuinfo describes it (read without importing llvmlite: a
+    warm start then needs no LLVM at all), else LLVM's host CPU name,
+    features and triple."""
+    if sys.platform.startswith("linux"):
+        try:
+            with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as fh:
+                found = cpu_fingerprint(fh.read(1 << 16))
+        except OSError:
+            found = ""
+        if found:
+            return found
+    llvm = _llvm()
+    return "\n".join((llvm.get_process_triple(), llvm.get_host_cpu_name(), llvm.get_host_cpu_features().flatten()))
+
+
 def kernel_key(name: str, sources: Sequence[str | os.PathLike[str]]) -> str:
     """Cache key of kernel ``name`` defined by the files ``sources``: a hash
-    of their bytes and this module's, the platform, Python, llvmlite and the
-    host CPU."""
-    import llvmlite
-
-    llvm = _llvm()
+    of their bytes and this module's, the platform, Python and the host CPU
+    (:func:`_host_cpu`). Not the llvmlite that builds it: machine code for
+    this CPU stays valid when llvmlite changes."""
     h = hashlib.sha256()
     for path in (*sources, __file__):
         h.update(Path(path).read_bytes())
-    for part in (name, sys.platform, platform.machine(), sys.version, llvmlite.__version__,
-                 llvm.get_process_triple(), llvm.get_host_cpu_name(), llvm.get_host_cpu_features().flatten()):
+    for part in (name, sys.platform, platform.machine(), sys.version, _host_cpu()):
         h.update(b"\0" + str(part).encode())
     return h.hexdigest()[:24]
 
@@ -205,12 +249,77 @@ def _runtime_module(llvm, provided: Iterable[str] = ()):
         return llvm.parse_assembly(_RUNTIME_IR_TYPED)
 
 
-def _load_object(
-    llvm, data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]
-) -> Callable[..., Any]:
+def _elf_loadable() -> bool:
+    """Whether :mod:`stmid.elf_object` can link objects here (Linux on x86-64)."""
+    return sys.platform.startswith("linux") and platform.machine() == "x86_64"
+
+
+#: C maths functions whose glibc entry point only wraps a core that returns the
+#: same value (and sets ``errno`` on overflow): name -> (core, its symbol version).
+_LIBM_CORES = {"exp": ("__exp_finite", "GLIBC_2.15")}
+#: Arguments on which a core must return exactly what the function does
+#: (ordinary, overflowing, underflowing, subnormal, signed zeros, infinities, NaN).
+_CORE_CHECKS = (0.5, -3.25, 1e-300, 88.7, 709.78, 709.79, 710.0, -745.1, -746.0, -708.5, 0.0, -0.0,
+                float("inf"), float("-inf"), float("nan"))
+_CORES: dict[str, int] = {}
+
+
+def libm_cores() -> dict[str, int]:
+    """Addresses of glibc's cores of :data:`_LIBM_CORES`, for the names whose
+    core returns the same bits as the function on :data:`_CORE_CHECKS`
+    (empty without glibc).
+
+    glibc's ``exp`` calls its core (``__exp_finite``, kept as a compatibility
+    symbol since glibc 2.31) and then sets ``errno`` on overflow, which a
+    kernel never reads; calling the core directly saves that wrapper, about
+    5 % of the simulator's time (8 exponentials per sample for Pyadkin).
+    """
+    if not _CORES and sys.platform.startswith("linux"):
+        try:
+            process = ctypes.CDLL(None)
+            dlvsym = process.dlvsym
+            libm = ctypes.CDLL("libm.so.6")
+        except (OSError, AttributeError):
+            return {}
+        dlvsym.restype = ctypes.c_void_p
+        dlvsym.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_char_p]
+        unary = ctypes.CFUNCTYPE(ctypes.c_double, ctypes.c_double)
+        for name, (core, version) in _LIBM_CORES.items():
+            address = dlvsym(None, core.encode(), version.encode())
+            if not address:
+                continue
+            plain, fast = getattr(libm, name), unary(address)
+            plain.restype, plain.argtypes = ctypes.c_double, [ctypes.c_double]
+            if all(_bits(fast(x)) == _bits(plain(x)) for x in _CORE_CHECKS):
+                _CORES[name] = address
+    return dict(_CORES)
+
+
+def _bits(x: float) -> bytes:
+    return struct.pack("<d", x)
+
+
+def _load_object(data: bytes, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int]) -> Callable[..., Any]:
+    """The C function ``symbol`` of the object ``data``: linked by
+    :mod:`stmid.elf_object` where it can (no LLVM; with :func:`libm_cores`),
+    else by llvmlite's MCJIT."""
+    if _elf_loadable():
+        from .elf_object import UnsupportedObject, load
+
+        try:
+            obj = load(data, {**libm_cores(), **symbols})
+        except (UnsupportedObject, OSError):  # OSError: the code pages could not be made executable
+            obj = None
+        if obj is not None:
+            address = obj.symbols.get(symbol)
+            if not address:
+                raise RuntimeError(f"symbol {symbol} not found in the cached object")
+            _ENGINES.append(obj)
+            return ctypes.CFUNCTYPE(None, *argtypes)(address)
+    llvm = _llvm()
     for name, address in symbols.items():
         llvm.add_symbol(name, address)
-    engine = llvm.create_mcjit_compiler(_runtime_module(llvm, symbols), _target_machine(llvm))
+    engine = llvm.create_mcjit_compiler(llvm.parse_assembly(""), _target_machine(llvm))
     engine.add_object_file(llvm.ObjectFileRef.from_data(data))
     engine.finalize_object()
     address = engine.get_function_address(symbol)
@@ -259,6 +368,8 @@ def native_kernel(
     build: Callable[..., Any],
     argtypes: Sequence[Any],
     symbols: Callable[[], Mapping[str, int]] | None = None,
+    shipped_ir: str | os.PathLike[str] | None = None,
+    ir_sources: Sequence[str | os.PathLike[str]] = (),
 ) -> Callable[..., Any]:
     """The C-callable kernel ``name``: from the object cache, else compiled.
 
@@ -281,6 +392,11 @@ def native_kernel(
         before the object is loaded, and the only other names the object may
         use. When they include the runtime functions of :data:`_RUNTIME_IR`
         (numba's own, :func:`numba_c_runtime`), those are used instead.
+    shipped_ir, ir_sources
+        A file of the kernel's LLVM IR shipped with the package
+        (:mod:`stmid.shipped_ir`) and the files it was made from: on a cache
+        miss the object is built from it, without ``build``, when it is current
+        for ``ir_sources`` and this target (it should be one of ``sources``).
 
     Returns
     -------
@@ -290,12 +406,10 @@ def native_kernel(
     if name in _LOADED:
         return _LOADED[name]
     try:
-        llvm = _llvm()
-        _runtime_module(llvm)
         key = kernel_key(name, sources)
         extern = dict(symbols()) if symbols is not None else {}
     except (ImportError, OSError, RuntimeError, AttributeError):
-        llvm = key = None
+        key = None
         extern = {}
     fun = None
     if key is not None:
@@ -305,9 +419,17 @@ def native_kernel(
             data = obj_path.read_bytes()
             if hashlib.sha256(data).hexdigest() != meta["sha256"]:
                 raise ValueError("object file does not match its record")
-            fun = _load_object(llvm, data, meta["symbol"], argtypes, extern)
-        except (OSError, ValueError, KeyError, TypeError, RuntimeError):
+            fun = _load_object(data, meta["symbol"], argtypes, extern)
+        except (OSError, ValueError, KeyError, TypeError, RuntimeError, ImportError):
             fun = None  # missing, unreadable or stale: build it
+    if fun is not None:
+        _LOADED[name] = fun
+        return fun
+    llvm = _usable_llvm()
+    if llvm is None:
+        key = None  # nothing of ours can be built: numba's own cache keeps the kernel
+    if key is not None and shipped_ir is not None:
+        fun = _build_shipped(llvm, shipped_ir, ir_sources, argtypes, extern, obj_path, meta_path)
     if fun is None:
         cfunc = build(cache=key is None)
         ir = cfunc.inspect_llvm()
@@ -320,14 +442,41 @@ def native_kernel(
     return fun
 
 
+def _usable_llvm():
+    """llvmlite.binding, initialised, if it can build objects here; else None."""
+    try:
+        llvm = _llvm()
+        _runtime_module(llvm)
+    except (ImportError, OSError, RuntimeError, AttributeError):
+        return None
+    return llvm
+
+
+def _build_shipped(
+    llvm, path: str | os.PathLike[str], ir_sources: Sequence[str | os.PathLike[str]], argtypes: Sequence[Any],
+    symbols: Mapping[str, int], obj_path: Path, meta_path: Path
+) -> Callable[..., Any] | None:
+    """The kernel built from the shipped IR file ``path`` (as
+    :func:`_build_object`); None if that file is not current or uses
+    externals the object may not."""
+    from .shipped_ir import read
+
+    found = read(path, ir_sources, llvm, str(_target_machine(llvm).target_data))
+    if found is None or undeclared_externals(found[0], symbols):
+        return None
+    return _build_object(llvm, *found, argtypes, symbols, obj_path, meta_path)
+
+
 def _build_object(
     llvm, ir: str, symbol: str, argtypes: Sequence[Any], symbols: Mapping[str, int], obj_path: Path, meta_path: Path
 ) -> Callable[..., Any] | None:
     """Machine code of the IR ``ir``, loaded and (if the cache is writable)
     stored with its symbol and checksum; None if llvmlite fails."""
     try:
-        data = _target_machine(llvm).emit_object(llvm.parse_assembly(ir))
-        fun = _load_object(llvm, data, symbol, argtypes, symbols)
+        module = llvm.parse_assembly(ir)
+        module.link_in(_runtime_module(llvm, symbols))  # the object defines what it needs of the runtime
+        data = _target_machine(llvm).emit_object(module)
+        fun = _load_object(data, symbol, argtypes, symbols)
     except (RuntimeError, OSError, ValueError):
         return None
     try:

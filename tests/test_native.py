@@ -2,12 +2,14 @@
 
 Truth: numba's own compiled function of the same engine on the same inputs
 (its ``cfunc.ctypes``), bit for bit; the files in a fresh cache directory;
-a fresh interpreter's ``sys.modules``.
+a fresh interpreter's ``sys.modules``; the digests of the sources a shipped
+IR file was made from.
 """
 
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import json
 import math
 import os
@@ -16,8 +18,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
-from stmid import native
+from stmid import native, shipped_ir
 
 # A small campaign (Omicron; analog and digital channels, a split point), its
 # u2y and, with --numba, the same through numba's own machine code of the
@@ -35,7 +38,7 @@ plan = SweepPlan((Band(f_start_hz=200.0, f_stop_hz=5000.0, points=3, amplitude_r
                        periods=10, settle_min_s=0.005),), averages=2)
 def u2y(record):
     return [[z.real, z.imag] for z in run_sweep(loop, plan, seed=4, record=record).frfs["u2y"].h]
-got = {"h": u2y("analog") + u2y("digital"), "numba": "numba" in sys.modules}
+got = {"h": u2y("analog") + u2y("digital"), "numba": "numba" in sys.modules, "llvmlite": "llvmlite" in sys.modules}
 if "--numba" in sys.argv:
     from stmid.sim.engine import compile_engine
     cfunc = compile_engine()
@@ -52,15 +55,18 @@ def _run(cache: Path, *args: str) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def test_cold_run_stores_the_object_and_warm_run_loads_it_without_numba(tmp_path):
+def test_cold_run_builds_the_object_from_the_shipped_ir_and_warm_run_loads_it_without_numba(tmp_path):
     cold = _run(tmp_path, "--numba")
-    assert cold["numba"] and cold["h"] == cold["numbas"]  # cached machine code = numba's, to the last bit
+    # built from stmid/sim/engine.ll without numba; = numba's machine code of engine.py now, to the last bit
+    assert not cold["numba"] and cold["h"] == cold["numbas"]
     objects = sorted((tmp_path / "native").glob("sweep-*.o"))
     assert len(objects) == 1
     meta = json.loads(objects[0].with_suffix(".json").read_text())
     assert set(meta) == {"symbol", "sha256"}
     warm = _run(tmp_path)
     assert not warm["numba"]
+    # on Linux x86-64 the object is linked by stmid.elf_object: no LLVM either
+    assert warm["llvmlite"] == (not native._elf_loadable())
     assert warm["h"] == cold["h"]
 
 
@@ -148,3 +154,114 @@ def test_without_llvmlite_numbas_own_cache_is_asked_for(tmp_path, monkeypatch):
     calls: list[bool] = []
     assert _tiny(tmp_path, monkeypatch, calls) == []  # runs on numba's machine code, nothing of ours stored
     assert calls == [True]
+
+
+def test_the_shipped_engine_ir_is_made_from_the_sources_as_they_are():
+    from stmid.sim.kernel import IR_FILE, IR_SOURCES
+
+    rec = shipped_ir.record(IR_FILE)
+    assert rec["sources"] == shipped_ir.source_digests(IR_SOURCES), "run python scripts/make_kernel_ir.py"
+    assert rec["symbol"] in IR_FILE.read_text(encoding="utf-8")
+
+
+def test_source_digests_do_not_see_line_ends(tmp_path):
+    lf, crlf, other = tmp_path / "a" / "k.py", tmp_path / "b" / "k.py", tmp_path / "c" / "k.py"
+    for path, text in ((lf, b"x = 1\ny = 2\n"), (crlf, b"x = 1\r\ny = 2\r\n"), (other, b"x = 1\ny = 3\n")):
+        path.parent.mkdir()
+        path.write_bytes(text)
+    assert shipped_ir.source_digests([lf]) == shipped_ir.source_digests([crlf]) != shipped_ir.source_digests([other])
+    assert shipped_ir.source_digests([lf])["k.py"] == hashlib.sha256(b"x = 1\ny = 2\n").hexdigest()
+
+
+def _ship_tiny(tmp_path, src):
+    cfunc = _tiny_build()
+    path = tmp_path / "tiny.ll"
+    shipped_ir.write(path, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=[src],
+                     made_by={"numba": "test"})
+    return path
+
+
+def _tiny_shipped(tmp_path, monkeypatch, calls, src, path):
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(native, "_LOADED", {})
+
+    def build(*, cache):
+        calls.append(cache)
+        return _tiny_build()
+
+    fun = native.native_kernel("tiny", sources=[src, path], build=build, shipped_ir=path, ir_sources=[src],
+                               argtypes=[ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64])
+    x = np.array([0.25, -3.0])
+    y = np.zeros(2)
+    fun(x.ctypes.data, y.ctypes.data, 2)
+    np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
+    return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
+
+
+def test_a_current_shipped_ir_is_built_without_numba_and_a_stale_one_is_not_used(tmp_path, monkeypatch):
+    src = tmp_path / "tiny.py"
+    src.write_text("tiny kernel\n")
+    path = _ship_tiny(tmp_path, src)
+    calls: list[bool] = []
+    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 1
+    assert calls == []  # built from the shipped IR
+    src.write_text("tiny kernel, edited\n")  # the IR no longer matches its source: numba compiles
+    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 2
+    assert calls == [False]
+
+
+def test_a_shipped_ir_for_another_target_is_not_used(tmp_path, monkeypatch):
+    src = tmp_path / "tiny.py"
+    src.write_text("tiny kernel\n")
+    path = _ship_tiny(tmp_path, src)
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text.replace(f'target triple = "{native._llvm().get_process_triple()}"',
+                                 'target triple = "aarch64-apple-darwin"'), encoding="utf-8")
+    calls: list[bool] = []
+    _tiny_shipped(tmp_path, monkeypatch, calls, src, path)
+    assert calls == [False]
+
+
+def test_a_file_without_the_record_is_named_and_not_used(tmp_path):
+    path = tmp_path / "plain.ll"
+    path.write_text("; ModuleID = 'x'\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=r"plain\.ll: line 1: expected a line starting with '; stmid shipped IR'"):
+        shipped_ir.record(path)
+    assert shipped_ir.read(path, [], native._llvm(), "") is None
+
+
+def test_without_the_elf_loader_llvmlite_links_the_same_object(tmp_path, monkeypatch):
+    calls: list[bool] = []
+    _tiny(tmp_path, monkeypatch, calls)  # built and stored
+    monkeypatch.setattr(native, "_elf_loadable", lambda: False)
+    _tiny(tmp_path, monkeypatch, calls)  # loaded through MCJIT; values checked inside
+    assert calls == [False]
+
+
+def test_cpu_fingerprint_keeps_what_the_cpu_can_do_not_its_clock():
+    block = ("processor\t: {n}\nvendor_id\t: GenuineIntel\ncpu family\t: 6\nmodel\t\t: 85\n"
+             "model name\t: Xeon\ncpu MHz\t\t: {mhz}\nflags\t\t: fpu sse2 {extra}\n")
+    one = block.format(n=0, mhz="2100.000", extra="avx2") + "\n" + block.format(n=1, mhz="2200.1", extra="avx2")
+    assert native.cpu_fingerprint(one) == (
+        "vendor_id:GenuineIntel\ncpu family:6\nmodel:85\nmodel name:Xeon\nflags:fpu sse2 avx2"
+    )
+    assert native.cpu_fingerprint(block.format(n=0, mhz="900.5", extra="avx2")) == native.cpu_fingerprint(one)
+    assert native.cpu_fingerprint(block.format(n=0, mhz="2100.000", extra="avx512f")) != native.cpu_fingerprint(one)
+    assert native.cpu_fingerprint("processor : 0\nBogoMIPS : 50.00\n") == ""
+
+
+def test_glibcs_exp_core_returns_exps_bits():
+    """The core the loader links instead of glibc's exp wrapper (libm_cores)
+    against libm's exp itself on 100 000 arguments over the whole range
+    (overflow and underflow included) and the special values."""
+    cores = native.libm_cores()
+    if not cores:
+        pytest.skip("not glibc")
+    unary = ctypes.CFUNCTYPE(ctypes.c_double, ctypes.c_double)
+    libm = ctypes.CDLL("libm.so.6")
+    exp = unary(ctypes.cast(libm.exp, ctypes.c_void_p).value)
+    core = unary(cores["exp"])
+    rng = np.random.default_rng(5)
+    xs = [*rng.uniform(-750.0, 712.0, 100_000), *rng.normal(0.0, 3.0, 1000), 0.0, -0.0, 5e-324,
+          709.782712893384, 709.7827128933841, -745.1332191019411, -745.1332191019412, math.inf, -math.inf, math.nan]
+    assert [np.float64(core(x)).tobytes() for x in xs] == [np.float64(exp(x)).tobytes() for x in xs]

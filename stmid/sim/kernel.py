@@ -12,7 +12,9 @@ on how they are grouped.
 Compiled for one thread, once per user, as a C function on raw pointers
 (``numba.cfunc``) whose machine code :mod:`stmid.native` keeps in the user
 cache directory: a warm start loads it in milliseconds without importing
-numba. (The parallel ``prange`` build took 2.9 CPU-s to compile against 1.2 s
+numba, a first start builds it from the engine's LLVM IR shipped with the
+package (:data:`IR_FILE`, see :mod:`stmid.shipped_ir`) in 0.1 CPU-s, and
+only an engine whose sources no longer match that IR is compiled by numba. (The parallel ``prange`` build took 2.9 CPU-s to compile against 1.2 s
 serial, and on a machine shared by other jobs its threads add CPU time
 without making the command cheaper.)
 
@@ -29,13 +31,14 @@ stops at its first sample whose largest node current exceeds the crash limit
 Where the work goes, and what the engine does about it (the values are those
 of the lane engine's fused matrix, in the same order of summation, so the
 results are the same to the last bit; per loop sample on a shared 2-core
-machine: Pyadkin 90 ns, Lyding 86 ns, Omicron 75 ns, of which the C
-library's exponentials are about a third):
+machine: Pyadkin 74 ns, Lyding 67 ns, Omicron 64 ns, of which the C
+library's exponentials, sines and logarithms are more than half):
 
 * the fused matrix of :func:`.loop._engine_matrices` is mostly the delay
   line's shift; the engine multiplies only its ``n + 2`` rows that reach the
   mechanics and the nodes (the state ``x`` and the two delayed commands the
-  interval sees), 8 columns at a time in registers (SIMD; the matrix is
+  interval sees), 8 columns at a time in registers (vector instructions from
+  LLVM's SLP vectoriser, :func:`.engine.compile_engine`; the matrix is
   padded with zero columns), and shifts the delay line itself;
 * ``ln`` of the A/D code (an integer) is read from a table filled with the
   same ``ln`` on first use;
@@ -67,6 +70,7 @@ col   lock-in of
 from __future__ import annotations
 
 import ctypes
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -74,22 +78,28 @@ from numpy.typing import NDArray
 from .engine_layout import ARGS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
 from .loop import StmLoop, _Stepper
 
-__all__ = ["N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
+__all__ = ["IR_FILE", "IR_SOURCES", "N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
+
+_HERE = Path(__file__).parent
+#: The files numba compiles the engine from, and the engine's LLVM IR made
+#: from them, shipped with the package (``scripts/make_kernel_ir.py`` writes it).
+IR_SOURCES = (_HERE / "engine.py", _HERE / "engine_layout.py")
+IR_FILE = _HERE / "engine.ll"
+
+
+def _build(*, cache: bool):
+    from .engine import compile_engine
+
+    return compile_engine(cache=cache)
+
 
 def _kernel():
-    """The engine as a C function (:mod:`stmid.native`: cached machine code, else compiled)."""
-    from pathlib import Path
-
+    """The engine as a C function (:mod:`stmid.native`: cached machine code,
+    else built from the shipped IR, else compiled by numba)."""
     from ..native import native_kernel
 
-    def build(*, cache: bool):
-        from .engine import compile_engine
-
-        return compile_engine(cache=cache)
-
-    here = Path(__file__).parent
-    return native_kernel("sweep", sources=(here / "engine.py", here / "engine_layout.py", Path(__file__)), build=build,
-                         argtypes=[ctypes.c_void_p] * len(ARGS))
+    return native_kernel("sweep", sources=(*IR_SOURCES, IR_FILE, Path(__file__)), build=_build,
+                         argtypes=[ctypes.c_void_p] * len(ARGS), shipped_ir=IR_FILE, ir_sources=IR_SOURCES)
 
 
 _LOG_TABLES: dict[tuple[float, float], NDArray[np.float64]] = {}
