@@ -23,7 +23,7 @@ from .structured import StructuredFit, refine_structured
 from .support import pair_is_supported
 from .uncertainty import model_uncertainty, parameter_covariance
 
-__all__ = ["refine", "refine_step", "prune", "removal_candidates"]
+__all__ = ["polish", "refine", "refine_step", "prune", "removal_candidates"]
 
 #: Restarts of a refinement that exhausted its evaluation budget.
 RESTARTS = 2
@@ -37,7 +37,12 @@ def refine(data: FrequencyResponse, seed: ResonantModel, opts: FitOptions) -> St
     """Complex-residual refinement, then (``residual="log"``) a log-residual
     polish from there, restarted at most :data:`RESTARTS` times when the
     evaluation budget runs out on a long curved valley."""
-    first = refine_step(data, seed, "complex", opts)
+    return polish(data, refine_step(data, seed, "complex", opts), opts)
+
+
+def polish(data: FrequencyResponse, first: StructuredFit, opts: FitOptions) -> StructuredFit:
+    """:func:`refine` after its complex-residual step ``first`` (done with
+    ``opts``, e.g. when a search compared starts by it)."""
     if opts.residual == "complex":
         return first
     second = refine_step(data, first.model, "log", opts)

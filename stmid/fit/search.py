@@ -38,7 +38,7 @@ from ..model import ResonantModel
 from .delay import default_weights, estimate_delay
 from .options import FitOptions
 from .order import OrderStep, bic, improvement_p_value
-from .prune import prune, refine, refine_step
+from .prune import polish, prune, refine_step
 from .seed import Seed, best_seed, grown_seeds, seed_weights, vf_orders, weighted_chi2
 from .structured import StructuredFit
 from .support import inadmissible
@@ -182,7 +182,8 @@ def _candidate(
     start = _best_start(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
     if start is None:
         return None
-    fit = prune(data, refine(data, start, quick), quick)
+    # the start's complex-residual refinement is refine()'s first step: polish it
+    fit = prune(data, polish(data, start, quick), quick)
     return Candidate(modes, seed if seed is not None else previous.seed, fit)
 
 
@@ -194,11 +195,11 @@ def search_options(opts: FitOptions) -> FitOptions:
 
 def _best_start(
     data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions, admissible_only: bool
-) -> ResonantModel | None:
-    """The start model whose complex-residual refinement (with the budget of
-    ``opts``, the search's short one) scores the lowest BIC, among the
-    admissible ones if ``admissible_only``."""
-    best: tuple[float, ResonantModel] | None = None
+) -> StructuredFit | None:
+    """The complex-residual refinement (with the budget of ``opts``, the
+    search's short one) of the start model that scores the lowest BIC, among
+    the admissible ones if ``admissible_only``."""
+    best: tuple[float, StructuredFit] | None = None
     n_obs = 2 * len(data)
     for m in starts:
         try:
@@ -209,7 +210,7 @@ def _best_start(
             continue
         score = bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance)
         if best is None or score < best[0]:
-            best = (score, trial.model)
+            best = (score, trial)
     return None if best is None else best[1]
 
 
