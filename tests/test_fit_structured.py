@@ -233,3 +233,36 @@ def test_a_start_with_a_non_finite_residual_is_refused_by_both_solvers():
         res.solve(x0, lo, hi, max_nfev=10, tol=1e-10)
     with pytest.raises(ValueError, match="not finite at the start"):
         least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=10, tol=1e-10)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_compiled_refinement_on_random_problems_stays_inside_descends_and_agrees(seed):
+    # random perturbations of a reference model (every parameter by up to
+    # 10 %) on data with 1 % noise: the compiled solver stays inside the
+    # bounds and never ends above its start; where the numpy reference
+    # converges it converges too, to the same sum of squares (their paths may
+    # part in the last digits over a hundred steps of a hard start; a start
+    # may also sit in a valley that 400 evaluations do not leave, Omicron's
+    # right-half-plane zero pair makes some)
+    from stmid.fit.bounded_lm import least_squares_bounded
+
+    rng = np.random.default_rng(seed)
+    factory = (lyding, pyadkin, omicron)[seed % 3]
+    kind = ("log", "complex")[seed % 2]
+    m = factory()
+    f = np.geomspace(10, 20000, 90)
+    h = m.response(f).h * (1.0 + 0.01 * (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)))
+    g = FrequencyResponse(f, h, (0.01 * np.abs(h)) ** 2)
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    lo, hi = lay.bounds(10.0, 20000.0, 1e-4)
+    x0 = lay.pack(m) * (1.0 + 0.1 * rng.uniform(-1.0, 1.0, lay.size))
+    x0 = np.clip(x0, lo + 1e-9 * np.minimum(hi - lo, 1.0), hi - 1e-9 * np.minimum(hi - lo, 1.0))
+    res = _Residual(g, lay, kind, None, 0.0)
+    r0 = res.evaluate(x0)[0]
+    got = res.solve(x0, lo, hi, max_nfev=400, tol=1e-10)
+    want = least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=400, tol=1e-10)
+    assert np.all(got.x >= lo) and np.all(got.x <= hi)
+    assert got.r @ got.r <= r0 @ r0
+    if want.converged:
+        assert got.converged
+        np.testing.assert_allclose(got.r @ got.r, want.r @ want.r, rtol=1e-6)
