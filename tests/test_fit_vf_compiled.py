@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from scipy.linalg import lapack
 
-from stmid.fit import vectfit  # noqa: F401  (keys the compiled modules' cache, then imports them)
-from stmid.fit.vectfit import _compiled
+from stmid.fit import vectfit
+from stmid.fit.vf_native import numba_code
 
-_compiled()
+numba_code()
 from stmid.fit import vf_kernel, vf_lapack, vf_linalg, vf_relocation  # noqa: E402
 
 

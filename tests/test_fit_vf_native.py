@@ -29,7 +29,7 @@ class _Both:
 
     def __init__(self):
         self.native = vf_native.native_fit()
-        self.numba = vectfit._compiled()
+        self.numba = vf_native.numba_code()
         self.calls: list[tuple[str, object, object]] = []
 
     def order_paired_poles(self, p):
@@ -133,7 +133,7 @@ def test_a_warm_process_fits_without_importing_numba_and_agrees_with_numba(monke
     out = subprocess.run([sys.executable, "-c", _WARM], check=True, capture_output=True, text=True, env=env)
     warm = json.loads(out.stdout.strip().splitlines()[-1])
     assert warm["numba"] is False
-    monkeypatch.setattr(vectfit, "_code", vectfit._compiled)  # numba's own code, in this process
+    monkeypatch.setattr(vectfit, "_code", vf_native.numba_code)  # numba's own code, in this process
     f = np.geomspace(10.0, 20000.0, 300)
     m = pyadkin()
     vf = vectfit.vector_fit(f, m.response(f).h, n_poles=9, delay_s=m.delay_s)
@@ -199,7 +199,7 @@ def test_an_exception_inside_the_compiled_code_is_raised_by_numbas_code():
                 np.empty(3, np.int64), np.empty((3, 3, 3)))
 
     with pytest.raises(ValueError) as numba_error:
-        vectfit._compiled().fit_scaled(*args())
+        vf_native.numba_code().fit_scaled(*args())
     with pytest.raises(ValueError) as native_error:
         vf_native.native_fit().fit_scaled(*args())
     assert str(native_error.value) == str(numba_error.value)

@@ -337,20 +337,6 @@ def _code():
     return native_fit()
 
 
-@functools.cache
-def _compiled():
-    """:mod:`stmid.fit.vf_relocation`, imported on first use (it compiles or
-    loads numba code; ``import stmid`` stays free of numba), with the numba
-    cache of all compiled vector-fitting modules keyed by all their sources
-    (:func:`stmid.cache.numba_cache_keyed_by`)."""
-    from ..cache import numba_cache_keyed_by
-    from .vf_native import NUMBA_SOURCES
-
-    with numba_cache_keyed_by(NUMBA_SOURCES):
-        from . import vf_relocation
-    return vf_relocation
-
-
 def vector_fit(
     f_hz: ArrayLike,
     h: ArrayLike,

@@ -17,12 +17,11 @@ import numba
 import numpy as np
 from numba import types as nt
 
-from .vectfit import _compiled
-from .vf_native import ARGS, DIMS, JOB_ORDER
+from .vf_native import ARGS, DIMS, JOB_ORDER, numba_code
 
 __all__ = ["compile_entry"]
 
-_relocation = _compiled()
+_relocation = numba_code()
 order_paired_poles = _relocation.order_paired_poles
 fit_scaled = _relocation.fit_scaled
 
@@ -40,7 +39,7 @@ def compile_entry(*, cache: bool = False):
     ``cache`` keeps numba's own compiled code on disk (used when
     :mod:`stmid.native` cannot keep the object). The modules it calls are
     imported with their numba cache keyed by their sources
-    (:func:`stmid.fit.vectfit._compiled`).
+    (:func:`stmid.fit.vf_native.numba_code`).
     """
     signature = nt.void(*[nt.voidptr] * len(ARGS))
     return numba.cfunc(signature, cache=cache, nogil=True, error_model="numpy")(_entry)

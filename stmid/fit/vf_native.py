@@ -20,6 +20,7 @@ which raises it.
 from __future__ import annotations
 
 import ctypes
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +28,7 @@ from numpy.typing import NDArray
 
 from .cached_kernel import CachedKernel
 
-__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "is_cached", "native_fit"]
+__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "is_cached", "native_fit", "numba_code"]
 
 #: The C function's arguments, in order (all pointers).
 ARGS = ("dims", "tol", "om", "w", "hd", "poles", "conditions", "ranks", "triangles", "out_poles", "out_res",
@@ -86,7 +87,7 @@ class NativeFit:
         self._call(dims, tol=empty, om=empty, w=empty, hd=empty, poles=p, conditions=empty, ranks=empty,
                    triangles=empty, out_poles=out, out_res=empty, out_x=empty, out_f=empty)
         if not dims[_D["done"]]:
-            return _numba_code().order_paired_poles(p)
+            return numba_code().order_paired_poles(p)
         return out[: dims[_D["n_out"]]]
 
     def fit_scaled(self, om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks, triangles):
@@ -102,7 +103,7 @@ class NativeFit:
                 and conditions.dtype == triangles.dtype == np.float64 and ranks.dtype == np.int64):
             raise ValueError("fit_scaled: arrays of inconsistent shapes or types")
         if int(max_iterations) != n_it:  # the C function takes one count for both
-            return _numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
+            return numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
                                             ranks, triangles)
         dims = np.zeros(len(DIMS), np.int64)
         for slot, value in (("job", JOB_FIT), ("n_freqs", om.size), ("n_poles", n), ("n_extra", n_extra),
@@ -116,13 +117,22 @@ class NativeFit:
         self._call(dims, tol=np.array([float(tol)]), om=om, w=w, hd=hd, poles=poles, conditions=conditions,
                    ranks=ranks, triangles=triangles, out_poles=out_poles, out_res=out_res, out_x=out_x, out_f=out_f)
         if not dims[_D["done"]]:
-            return _numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
+            return numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
                                             ranks, triangles)
         return (out_poles, out_res, out_x, float(out_f[0]), float(out_f[1]), int(dims[_D["steps"]]),
                 bool(dims[_D["converged"]]), bool(dims[_D["finite"]]))
 
 
-def _numba_code():
-    from .vectfit import _compiled
+@functools.cache
+def numba_code():
+    """:mod:`stmid.fit.vf_relocation`, numba's own compiled vector fit,
+    imported on first use (it compiles or loads numba code; ``import stmid``
+    stays free of numba), with the numba cache of all compiled
+    vector-fitting modules keyed by all their sources
+    (:func:`stmid.cache.numba_cache_keyed_by`). The native object is made
+    from it; a call the object did not finish runs it."""
+    from ..cache import numba_cache_keyed_by
 
-    return _compiled()
+    with numba_cache_keyed_by(NUMBA_SOURCES):
+        from . import vf_relocation
+    return vf_relocation
