@@ -6,8 +6,11 @@ One job per module (docs/architecture.md and docs/fitting.md draw the flow):
   :mod:`.vf_relocation` with :mod:`.vf_linalg`, :mod:`.vf_kernel` and
   :mod:`.vf_lapack`, run from a cached native object by :mod:`.vf_native`,
   :mod:`.vf_entry` and :mod:`.vf_symbols`), :mod:`.delay` (delay
-  estimation), :mod:`.structured`
-  (nonlinear refinement of the resonant model), :mod:`.order`
+  estimation), :mod:`.structured` (nonlinear refinement of the resonant
+  model; its residual, Jacobian and bounded Levenberg-Marquardt run compiled,
+  :mod:`.sf_kernel` loaded by :mod:`.sf_native`, with the numpy reference of
+  the method in :mod:`.bounded_lm`; :mod:`.cached_kernel` is what the two
+  compiled kernels share), :mod:`.order`
   (order-selection statistics), :mod:`.uncertainty` (covariance from the
   Jacobian);
 * the pipeline's steps: :mod:`.guard` (band, masks, G1/G2 low-frequency
