@@ -65,21 +65,21 @@ def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
     from stmid.fit import vectfit, vf_native
 
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
-    assert not vectfit.compiled_code_cached()
+    assert not vf_native.KERNEL.compiled_somewhere()
     key = native.kernel_key("vectfit", vf_native.KERNEL.key_files())
     obj, meta = tmp_path / "native" / f"vectfit-{key}.o", tmp_path / "native" / f"vectfit-{key}.json"
     obj.parent.mkdir()
     obj.write_bytes(b"")
-    assert not vectfit.compiled_code_cached()  # the object without its record is not usable
+    assert not vf_native.KERNEL.compiled_somewhere()  # the object without its record is not usable
     meta.write_text("{}")
-    assert vectfit.compiled_code_cached()
+    assert vf_native.KERNEL.compiled_somewhere()
     obj.unlink()
     meta.unlink()
     keyed = keyed_cache_dir(vf_native.SOURCES, str(tmp_path))
     assert keyed.parent == tmp_path and keyed.name.startswith("src-")
     (keyed / "fit_0123").mkdir(parents=True)
     (keyed / "fit_0123" / "vf_entry._entry-54.py311.nbi").write_bytes(b"")
-    assert vectfit.compiled_code_cached()
+    assert vf_native.KERNEL.compiled_somewhere()
     # another version's sources have another key
     other = keyed_cache_dir([Path(vectfit.__file__)], str(tmp_path))
     assert other != keyed

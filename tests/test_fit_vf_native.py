@@ -110,7 +110,7 @@ def test_the_cached_machine_code_gives_numbas_results_bit_for_bit(case, monkeypa
             _assert_same_bits(x, y)
     if case == "overflow":
         assert both.calls[-1][1][7] is False  # fit_scaled's "finite"
-    assert vf_native.is_cached() and vectfit.compiled_code_cached()
+    assert vf_native.is_cached() and vf_native.KERNEL.compiled_somewhere()
 
 
 _WARM = r"""
@@ -183,7 +183,7 @@ def test_the_object_may_call_only_lapack_and_numbas_runtime():
         "declare void @dgemm_(ptr)\n"
     )
     assert native.undeclared_externals(ir) == ["NRT_MemInfo_alloc_aligned", "dgemm_", "stmid_cython_lapack_dgeev"]
-    allowed = vf_native._symbols()
+    allowed = vf_native.kernel_symbols()
     assert native.undeclared_externals(ir, allowed) == ["dgemm_"]
 
 

@@ -106,8 +106,6 @@ def run(args: argparse.Namespace) -> int:
                          "a campaign sets them in [format]")
     from ..fit import FitWarning, fit_plant
     from ..fit.report import report_text
-    from ..fit.sf_native import is_cached as residual_cached
-    from ..fit.vectfit import compiled_code_cached
     from .progress import progress_printer
 
     out = Path(args.out)
@@ -121,9 +119,8 @@ def run(args: argparse.Namespace) -> int:
             g1 = g2 = None
         source = args.campaign if args.campaign is not None else args.plant
         # on a terminal: a progress line, which says so when this first fit of a
-        # stmid version compiles the vector fit and the structured residual (once per version and user)
-        cached = compiled_code_cached() and residual_cached()
-        label = "fitting" if cached else "fitting (first run: compiling, about 25 CPU-s, once)"
+        # stmid version compiles the vector fit and the structured refinement (once per version and user)
+        label = "fitting" if _fit_code_compiled() else "fitting (first run: compiling, about 25 CPU-s, once)"
         progress = progress_printer(label)
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
@@ -137,6 +134,14 @@ def run(args: argparse.Namespace) -> int:
     print(report_text(result))
     print(f"wrote {out / 'plant_frf.csv'}, {out / 'bode.png'}, {out / 'model.json'}, {out / 'fit.png'} and {out / 'report.md'}")
     return 0
+
+
+def _fit_code_compiled() -> bool:
+    """Whether the fit's compiled kernels (the vector fit, the structured
+    refinement) are all in the user cache; else this first fit compiles them."""
+    from ..fit import sf_native, vf_native
+
+    return all(kernel.compiled_somewhere() for kernel in (vf_native.KERNEL, sf_native.KERNEL))
 
 
 def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:

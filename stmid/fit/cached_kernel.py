@@ -55,6 +55,16 @@ class CachedKernel:
         except ImportError:
             return False
 
+    def compiled_somewhere(self) -> bool:
+        """Whether a process needs no compile for this kernel: its object is
+        in the cache, or, where that cannot be kept, numba's own cache holds
+        the C function (``<keyed dir>/<folder tag>/<entry module>._entry-<line>.py3x.nbi``)."""
+        from ..cache import keyed_cache_dir
+
+        if self.is_cached():
+            return True
+        return any(keyed_cache_dir(self.sources).glob(f"*/{self.entry_module}._entry-*.nbi"))
+
     def load(self, argtypes: Sequence[Any]) -> Callable[..., Any]:
         """The ctypes function: from the object cache, else compiled first."""
         from ..native import native_kernel

@@ -179,11 +179,11 @@ def _candidate(
     if opts.method != "structured":
         return Candidate(modes, seed, None)
     quick = search_options(opts)
-    start = _best_start(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
-    if start is None:
+    first = _best_start(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
+    if first is None:
         return None
-    # the start's complex-residual refinement is refine()'s first step: polish it
-    fit = prune(data, polish(data, start, quick), quick)
+    # the best start's complex-residual refinement is refine()'s first step: polish it
+    fit = prune(data, polish(data, first, quick), quick)
     return Candidate(modes, seed if seed is not None else previous.seed, fit)
 
 

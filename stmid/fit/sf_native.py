@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .bounded_lm import NOT_FINITE_AT_START, BoundedFit, active_mask
 from .cached_kernel import CachedKernel
+from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
            "is_cached", "native_residual"]
@@ -44,14 +45,7 @@ SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bound
                                           "vf_symbols.py"))
 
 
-def _symbols() -> dict[str, int]:
-    from ..native import numba_c_runtime
-    from .vf_symbols import lapack_symbols
-
-    return {**numba_c_runtime(), **lapack_symbols()}
-
-
-KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=_symbols)
+KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=kernel_symbols)
 
 
 def is_cached() -> bool:

@@ -311,9 +311,7 @@ def refine_structured(
         model = _with_delay(model, fixed_delay)
     n_free = layout.size - (0 if fit_delay else 1)
     n_used = int(np.count_nonzero(res.wt > 0))
-    if not fit_delay:
-        jac = jac.copy()
-        jac[:, 1] = 0.0
+    # (a fixed delay's Jacobian column is zero: the kernel writes it so)
     return StructuredFit(
         model=model,
         layout=layout,

@@ -313,20 +313,6 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
     return out if out.size == p.size else order_paired_poles(_conjugate_clean(p))
 
 
-def compiled_code_cached() -> bool:
-    """Whether the compiled vector fit of this stmid version is in the cache
-    (else the first fit compiles it: about 20 CPU-s, once per version and
-    user; ``stmid fit`` says so before it starts): the native object of
-    :mod:`stmid.fit.vf_native`, or, where that cannot be kept, numba's own
-    cache of its C function."""
-    from ..cache import keyed_cache_dir
-    from . import vf_native
-
-    if vf_native.is_cached():
-        return True
-    return any(keyed_cache_dir(vf_native.SOURCES).glob("*/vf_entry._entry-*.nbi"))
-
-
 @functools.cache
 def _code():
     """The compiled vector fit: ``order_paired_poles`` and ``fit_scaled`` of

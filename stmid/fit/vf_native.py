@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .cached_kernel import CachedKernel
+from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "is_cached", "native_fit", "numba_code"]
 
@@ -47,14 +48,7 @@ NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", 
 SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_native.py", "vf_symbols.py"))
 
 
-def _symbols() -> dict[str, int]:
-    from ..native import numba_c_runtime
-    from .vf_symbols import lapack_symbols
-
-    return {**numba_c_runtime(), **lapack_symbols()}
-
-
-KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=_symbols)
+KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=kernel_symbols)
 
 
 def is_cached() -> bool:

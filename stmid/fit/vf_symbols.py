@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import ctypes
 
-__all__ = ["LAPACK_ROUTINES", "lapack_symbol", "lapack_symbols"]
+__all__ = ["LAPACK_ROUTINES", "kernel_symbols", "lapack_symbol", "lapack_symbols"]
 
 #: The routines of ``scipy.linalg.cython_lapack`` that vector fitting calls.
 LAPACK_ROUTINES = ("dgeqrt", "dgesdd", "dgeev")
@@ -44,3 +44,12 @@ def lapack_symbols() -> dict[str, int]:
             raise ImportError(f"scipy.linalg.cython_lapack.{routine} has no address")
         out[lapack_symbol(routine)] = int(address)
     return out
+
+
+def kernel_symbols() -> dict[str, int]:
+    """The externals of the fit's compiled kernels (the vector fit and the
+    structured refinement): numba's C runtime (:func:`stmid.native.numba_c_runtime`,
+    their work arrays) and :func:`lapack_symbols`."""
+    from ..native import numba_c_runtime
+
+    return {**numba_c_runtime(), **lapack_symbols()}
