@@ -203,10 +203,11 @@ def estimate_delay(
         return vf
 
     grid = np.linspace(0.0, t_max, n_grid)
-    costs = np.array([run(t).rms for t in grid])
+    scan = [run(t) for t in grid]
+    costs = np.array([vf.rms for vf in scan])
     k = int(np.argmin(costs))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
-    state["poles"] = run(grid[k]).poles_rad_s
+    state["poles"] = scan[k].poles_rad_s  # the search starts from the best grid point's poles
     t_opt, cost_opt = bounded_minimum(lambda t: run(t).rms, lo, hi, xatol=1e-3 * t_max)
     t_best = t_opt if cost_opt <= costs[k] else float(grid[k])
     vf = run(t_best)
