@@ -273,3 +273,28 @@ def test_improper_data_take_the_fixed_d_tilde_path_and_fit_with_a_linear_asympto
     vf = vector_fit(f, h, n_poles=12, weights=w, delay_s=m.delay_s, asymptote="linear")
     assert vf.ranks[0] == 12  # true order + 1
     np.testing.assert_allclose(vf.response_h(f), h, rtol=1e-6, atol=0)
+
+
+@pytest.mark.parametrize("n", [1, 2, 5, 9, 16])
+def test_pencil_eigenvalues_are_scipys_bit_for_bit_and_the_zeros_are_cached_copies(n):
+    """The direct LAPACK call behind zeros_rad_s gives scipy.linalg.eigvals'
+    finite values exactly (same dggev), with a singular and a regular B."""
+    import scipy.linalg
+
+    from stmid.fit.vectfit import _finite_eigvals
+
+    rng = np.random.default_rng(n)
+    for e in (0.0, 0.3):
+        a = rng.normal(size=(n + 1, n + 1))
+        b = np.zeros((n + 1, n + 1))
+        b[:n, :n] = np.eye(n)
+        b[n, n] = -e
+        ref = scipy.linalg.eigvals(a, b)
+        np.testing.assert_array_equal(_finite_eigvals(a, b), ref[np.isfinite(ref)])
+    with pytest.raises(ValueError, match="infs or NaNs"):
+        _finite_eigvals(np.full((2, 2), np.nan), np.eye(2))
+    f = log_grid(150)
+    vf = vector_fit(f, pyadkin().response(f).h, n_poles=6)
+    z1 = vf.zeros_rad_s()
+    z1[:] = 0.0  # a caller's edit must not reach the cached zeros
+    assert np.all(vf.zeros_rad_s() != 0.0)

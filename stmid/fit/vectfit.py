@@ -54,7 +54,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-import scipy.linalg
+import scipy.linalg.lapack
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
@@ -172,18 +172,21 @@ class VectorFitResult:
     def zeros_rad_s(self) -> NDArray[np.complex128]:
         """Finite zeros of the rational part (rad/s), from the pencil
         ``[[A - sI, b], [c, d + s e]]``."""
+        return self._zeros.copy()
+
+    @functools.cached_property
+    def _zeros(self) -> NDArray[np.complex128]:
+        """:meth:`zeros_rad_s`, computed once (a seed asks for them twice)."""
         a, b, c, d = self.state_space()
         n = a.shape[0]
+        if n == 0:
+            return np.array([-d / self.e]) if self.e != 0 else np.zeros(0, complex)
         m = np.zeros((n + 1, n + 1))
         m[:n, :n], m[:n, n], m[n, :n], m[n, n] = a, b, c, d
         nmat = np.zeros((n + 1, n + 1))
         nmat[:n, :n] = np.eye(n)
         nmat[n, n] = -self.e
-        if n == 0:
-            return np.array([-d / self.e]) if self.e != 0 else np.zeros(0, complex)
-        w = scipy.linalg.eigvals(m, nmat)
-        w = w[np.isfinite(w)]
-        return _conjugate_clean(w)
+        return _conjugate_clean(_finite_eigvals(m, nmat))
 
     def dc_gain(self) -> float:
         """``f(0)``, the DC value of the rational part (real); not finite when
@@ -210,6 +213,24 @@ class VectorFitResult:
         rp, pp = _group(np.array(poles, complex))
         rz, pz = _group(np.array(zeros, complex))
         return ResonantModel(c, self.delay_s, tuple(rp), tuple(rz), tuple(pp), tuple(pz), name=name)
+
+
+def _finite_eigvals(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.complex128]:
+    """Finite eigenvalues of the real pencil ``a - s b``: LAPACK's ``dggev``
+    (QZ), the routine behind ``scipy.linalg.eigvals(a, b)`` and its values bit
+    for bit, called directly (scipy's checks and wrappers cost 4x the
+    decomposition at these sizes, and every seed of the order search asks)."""
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+        raise ValueError("the pencil holds infs or NaNs")
+    ggev = scipy.linalg.lapack.dggev
+    lwork = int(ggev(a, b, compute_vl=0, compute_vr=0, lwork=-1)[-2][0])
+    alpha_re, alpha_im, beta, _, _, _, info = ggev(a, b, compute_vl=0, compute_vr=0, lwork=lwork)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"generalized eigenvalues (LAPACK dggev) failed, info = {info}")
+    finite = beta != 0
+    with np.errstate(over="ignore"):
+        w = (alpha_re[finite] + 1j * alpha_im[finite]) / beta[finite]
+    return w[np.isfinite(w)]
 
 
 def _group(roots: NDArray[np.complex128]) -> tuple[list[float], list[tuple[float, float]]]:
