@@ -79,6 +79,15 @@ def test_lc_filter_resonance_where_the_manifest_says_and_at_the_noise():
     assert r.rms_db < 0.5 and r.rms_deg < 3.0
     assert r.chi2_per_dof < 3.0**2
     assert not any("far above the estimated noise" in w for w in r.warnings)
+    # every parameter determined by the data: no two coincident real poles
+    # and two coincident real zeros (a pole and a zero too many, which the
+    # pruning's joint removal takes out; before it, 4 of 14 parameters here
+    # had infinite standard deviations)
+    assert not any("not determined" in w for w in r.warnings)
+    for roots in (r.model.real_poles_hz, r.model.real_zeros_hz):
+        x = np.sort(np.abs(roots))
+        assert np.all(np.diff(x) > 0.01 * x[1:]), roots
+    assert np.all(np.isfinite(r.uncertainty["real_poles_hz"])) and np.all(np.isfinite(r.uncertainty["real_zeros_hz"]))
 
 
 def test_servo_levels_where_the_manifest_says_and_its_integrators():

@@ -6,7 +6,8 @@ first with complex residuals (bounded, no phase wrapping, robust far from the
 optimum), then polishes in log residuals. :func:`prune` drops doubtful real
 factors and zero pairs - outside the band, with a frequency uncertain by more
 than 20 %, or a zero pair without support in the data
-(:mod:`stmid.fit.support`) - while the fit does not get significantly worse.
+(:mod:`stmid.fit.support`); a doubtful real pole and a doubtful real zero
+also together - while the fit does not get significantly worse.
 """
 
 from __future__ import annotations
@@ -67,8 +68,9 @@ def _without(items: tuple, k: int) -> tuple:
 
 
 def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[ResonantModel]:
-    """Models with one doubtful factor removed (see module docstring), a zero
-    pair at ``|damping| -> 1`` turned into a double real zero, or a close real
+    """Models with one doubtful factor removed (see module docstring), or a
+    doubtful real pole and a doubtful real zero, a zero pair at
+    ``|damping| -> 1`` turned into a double real zero, or a close real
     pole/zero couple removed. Pole pairs are the order search's business."""
     f_min, f_max = float(data.f_hz[0]), float(data.f_hz[-1])
     m = fit.model
@@ -79,12 +81,15 @@ def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[Reso
         return not (f_min <= abs(f_hz) <= f_max) or not sd <= DOUBTFUL_REL_SD * abs(f_hz)
 
     out: list[ResonantModel] = []
-    for k, (z, sd) in enumerate(zip(m.real_zeros_hz, unc["real_zeros_hz"])):
-        if doubtful(z, sd):
-            out.append(replace(m, real_zeros_hz=_without(m.real_zeros_hz, k)))
-    for k, (p, sd) in enumerate(zip(m.real_poles_hz, unc["real_poles_hz"])):
-        if doubtful(p, sd):
-            out.append(replace(m, real_poles_hz=_without(m.real_poles_hz, k)))
+    zeros = [k for k, (z, sd) in enumerate(zip(m.real_zeros_hz, unc["real_zeros_hz"])) if doubtful(z, sd)]
+    poles = [k for k, (p, sd) in enumerate(zip(m.real_poles_hz, unc["real_poles_hz"])) if doubtful(p, sd)]
+    out.extend(replace(m, real_zeros_hz=_without(m.real_zeros_hz, k)) for k in zeros)
+    out.extend(replace(m, real_poles_hz=_without(m.real_poles_hz, k)) for k in poles)
+    # a doubtful real pole and a doubtful real zero together (the slope above
+    # both unchanged): e.g. two coincident real poles and two coincident real
+    # zeros, each couple undetermined, where one of each is one too many
+    out.extend(replace(m, real_poles_hz=_without(m.real_poles_hz, i), real_zeros_hz=_without(m.real_zeros_hz, k))
+               for i in poles for k in zeros)
     for k, (p, sd) in enumerate(zip(m.zero_pairs, unc["zero_pairs"])):
         if doubtful(p.hz, sd["hz"]) or not pair_is_supported(p, data):
             out.append(replace(m, zero_pairs=_without(m.zero_pairs, k)))
