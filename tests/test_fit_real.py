@@ -146,3 +146,20 @@ def test_sr785_copied_last_row_is_reported():
     msgs = repeated_points(g)
     assert len(msgs) == 1 and "108539 Hz repeats the one at 30 Hz" in msgs[0]
     np.testing.assert_array_equal(g.h[-1], g.h[0])
+
+
+@pytest.mark.parametrize("fname,channel", [("keysight_n5242a_resonator_36mm.s2p", "S21"),
+                                           ("mokugo_fra_47R_100R_shunt.csv", "Math")])
+def test_the_order_after_a_refused_one_is_not_the_refused_model_again(fname, channel):
+    # On both files an order is refused (a pole pair overdamped: two real
+    # poles, not a mode). The next order used to grow the last accepted model
+    # (one pair fewer) by a single pair: the refused order's model again,
+    # refitted and reported a second time under the higher order (same chi2,
+    # same parameter count). Each reported fit is now of its own order.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(read_frf(REAL / fname, channel=channel))
+    refused = [s for s in r.order_steps if not s.accepted and np.isfinite(s.chi2)]
+    assert refused, "the premise: an order is refused on this file"
+    finite = [(round(s.chi2, 6), s.n_params) for s in r.order_steps if np.isfinite(s.chi2)]
+    assert len(set(finite)) == len(finite), r.order_steps

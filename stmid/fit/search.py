@@ -146,8 +146,8 @@ def _candidate(
     admissible_only: bool = True,
 ) -> Candidate | None:
     """Best seed with ``modes`` pole pairs at the given delays, refined and
-    pruned for ``method="structured"``; with a ``previous`` candidate (one
-    pair less) also that model grown by a pair where its residual peaks
+    pruned for ``method="structured"``; when the ``previous`` candidate has
+    one pair less, also that model grown by a pair where its residual peaks
     (:func:`stmid.fit.seed.grown_seeds`), the better start kept. With no delay
     given, or when the previous candidate does not fit well (its delay may
     absorb the modes it lacks), the delay is also estimated jointly with vector
@@ -173,7 +173,10 @@ def _candidate(
             if de.vector_fit is not None:
                 fitted.append(de.vector_fit)
     seed = best_seed(data, weights, modes, delays, fitted=fitted, robust=opts.method == "structured")
-    grown = grown_seeds(previous.model, data, weights) if previous is not None and opts.method == "structured" else []
+    # growth only from one pair less: after a refused order, grown from the
+    # last accepted model it would be the refused order's model once more
+    grows = previous is not None and opts.method == "structured" and len(previous.model.pole_pairs) == modes - 1
+    grown = grown_seeds(previous.model, data, weights) if grows else []
     if seed is None and not grown:
         return None
     if opts.method != "structured":
