@@ -29,8 +29,9 @@ points of a log fit, ``w (G - h)`` with the Jacobian ``w G d ln G``.
 :func:`solve` is the bounded Levenberg-Marquardt method of
 :mod:`stmid.fit.bounded_lm` on this residual, step for step (that module is
 its reference, written with numpy; the tests hold the two together), with
-the SVD from SciPy's LAPACK (:func:`stmid.fit.vf_lapack.svd`) and every other
-product an explicit loop: one call runs a whole refinement.
+the QR and the SVD from SciPy's LAPACK (:func:`stmid.fit.vf_lapack.geqrt`,
+:func:`~stmid.fit.vf_lapack.svd`) and every other product an explicit loop:
+one call runs a whole refinement.
 """
 
 from __future__ import annotations
@@ -47,7 +48,7 @@ from numba import types as nt  # noqa: E402
 
 from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
 from .sf_native import ARGS, DIMS, JOB_SOLVE  # noqa: E402
-from .vf_lapack import svd  # noqa: E402
+from .vf_lapack import geqrt, svd  # noqa: E402
 
 __all__ = ["compile_entry", "residual_jacobian", "solve"]
 
@@ -63,6 +64,8 @@ _DELAY_UNIT_S = 1e-6
 #: solve's status when LAPACK's SVD fails (the caller raises LinAlgError).
 SVD_FAILED = -1
 _JIT = {"nogil": True, "error_model": "numpy"}
+#: Inner block size of the step's ``dgeqrt`` (as :mod:`stmid.fit.vf_linalg`'s).
+_QR_BLOCK = 8
 
 
 def compile_entry(*, cache: bool = False):
@@ -192,6 +195,49 @@ def _dot(a, b):  # pragma: no cover - compiled
 
 
 @numba.njit(**_JIT)
+def _scaled_svd(jc, rc, scale, free, n_free, sv, vt, ut_r):  # pragma: no cover - compiled
+    """:func:`stmid.fit.bounded_lm._scaled_svd` of the free columns of ``jc``
+    divided by ``scale``: ``sv``, ``vt`` (column-major) and ``ut_r`` filled.
+    With more rows than columns: a Householder QR of ``[J D^-1, r]``
+    (LAPACK ``dgeqrt``), then the SVD of its ``n_free`` x ``n_free``
+    triangle; else the thin SVD. Returns LAPACK's ``info``."""
+    n2 = jc.shape[0]
+    if n2 <= n_free:
+        a = np.empty((n_free, n2)).T  # column-major, as LAPACK takes it
+        for c in range(n_free):
+            for k in range(n2):
+                a[k, c] = jc[k, free[c]] / scale[free[c]]
+        u = np.empty((n2, n2)).T
+        info = svd(a, sv, u, vt)
+        for c in range(n2):
+            for k in range(n2):
+                ut_r[c] += u[k, c] * rc[k]
+        return info
+    a = np.empty((n_free + 1, n2)).T
+    for c in range(n_free):
+        for k in range(n2):
+            a[k, c] = jc[k, free[c]] / scale[free[c]]
+    for k in range(n2):
+        a[k, n_free] = rc[k]
+    nb = min(_QR_BLOCK, n_free + 1)
+    t = np.empty(nb * (n_free + 1))
+    work = np.empty(nb * (n_free + 1))
+    info = geqrt(a, nb, t, work)
+    if info != 0:
+        return info
+    tri = np.zeros((n_free, n_free)).T
+    for j in range(n_free):
+        for i in range(j + 1):
+            tri[i, j] = a[i, j]
+    u = np.empty((n_free, n_free)).T
+    info = svd(tri, sv, u, vt)
+    for c in range(n_free):
+        for i in range(n_free):
+            ut_r[c] += u[i, c] * a[i, n_free]
+    return info
+
+
+@numba.njit(**_JIT)
 def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy, delay, r,
           jac):  # pragma: no cover - compiled
     """:func:`stmid.fit.bounded_lm.least_squares_bounded` of the residual from
@@ -258,21 +304,12 @@ def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy
             status = 1
             break
         n_k = min(n2, n_free)
-        a = np.empty((n_free, n2)).T  # column-major, as LAPACK takes it
-        for c in range(n_free):
-            p = free[c]
-            for k in range(n2):
-                a[k, c] = jc[k, p] / scale[p]
         sv = np.empty(n_k)
-        u = np.empty((n_k, n2)).T
         vt = np.empty((n_free, n_k)).T
-        if svd(a, sv, u, vt) != 0:
+        ut_r = np.zeros(n_k)
+        if _scaled_svd(jc, rc, scale, free, n_free, sv, vt, ut_r) != 0:
             status = SVD_FAILED
             break
-        ut_r = np.zeros(n_k)
-        for c in range(n_k):
-            for k in range(n2):
-                ut_r[c] += u[k, c] * rc[k]
         for p in range(n_par):
             low[p] = xc[p] - TO_BOUND * (xc[p] - lo_f[p]) if fin_lo[p] else -np.inf
             high[p] = xc[p] + TO_BOUND * (hi_f[p] - xc[p]) if fin_hi[p] else np.inf
