@@ -13,8 +13,8 @@ For each case, in one process and on the same data:
 * the ratio: fit_plant / vector_fit.
 
 Cases: the three example campaigns of ``data/`` (division, then the fit), a
-dense 10 000-point Pyadkin response with noise, and the real exports in
-``tests/data/real``.
+dense 10 000-point Pyadkin response with noise, and the six real exports of
+``tests/data/real`` (copies of ``../shared/data/real``).
 
 Run: ``python benchmarks/bench_fit.py`` from the repository root.
 """
@@ -85,6 +85,8 @@ def _cases():
         ("waveforms_ad2_converter_openloop.csv", {"channel": "Channel 2"}),
         ("sr785_ligo40m_cm_servo_olg.dat", {"columns": ["freq_hz", "mag_db", "phase_deg"]}),
         ("speakerbench_L16RNX_0g_impedance.zma", {"columns": ["freq_hz", "mag_lin", "phase_deg"]}),
+        ("mokugo_fra_47R_100R_shunt.csv", {"channel": "Math"}),
+        ("keysight_n5242a_resonator_36mm.s2p", {"channel": "S21"}),
     ):
         yield fname, read_frf(real / fname, **kw)
 
