@@ -236,7 +236,9 @@ def relocate_poles(
         conditions[it] = cond
         ranks[it] = rank
         k = tri.shape[0]
-        triangles[it, :k, :k] = tri
+        for i in range(k):  # element by element: a slice assignment compiles numba's
+            for j in range(k):  # shape-mismatch error path, seconds of the first compile
+                triangles[it, i, j] = tri[i, j]
         steps = it + 1
         if not ok:
             break
