@@ -10,7 +10,11 @@ For each case, in one process and on the same data:
   Python: seeds, pruning, admissibility, uncertainties);
 * one ``vector_fit`` at the chosen order (``2 modes + real poles`` of the
   result, the pipeline's default iterations) on the same data and weights;
-* the ratio: fit_plant / vector_fit.
+* the ratio: fit_plant / vector_fit;
+* what the search spends on the chosen order alone, from scratch (joint
+  delay estimate, vector-fit seeds, refinement, pruning:
+  ``search._candidate``), in the same unit: the floor of an order search
+  that knew the order beforehand and tried no other.
 
 Cases: the three example campaigns of ``data/`` (division, then the fit), a
 dense 10 000-point Pyadkin response with noise, and the six real exports of
@@ -32,6 +36,11 @@ import stmid.fit.delay as delay_mod
 import stmid.fit.prune as prune_mod
 import stmid.fit.seed as seed_mod
 from stmid.fit import FitWarning, fit_plant
+from stmid.fit.delay import default_max_delay_s, default_weights
+from stmid.fit.integrators import remove_integrators
+from stmid.fit.options import FitOptions
+from stmid.fit.pipeline import _search_points
+from stmid.fit.search import _candidate
 from stmid.fit.seed import seed_weights
 from stmid.fit.structured import refine_structured
 from stmid.fit.vectfit import vector_fit
@@ -100,7 +109,7 @@ def _cpu(fun):
 
 def main() -> None:
     print(f"{'case':38s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'in VF':>6s} {'NLS':>4s} "
-          f"{'nfev':>5s} {'in NLS':>6s} {'1 VF s':>7s} {'ratio':>6s}")
+          f"{'nfev':>5s} {'in NLS':>6s} {'1 VF s':>7s} {'ratio':>6s} {'1 order':>7s}")
     with single_blas_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         for label, g in _cases():
@@ -112,8 +121,12 @@ def main() -> None:
             n_poles = max(1, 2 * r.modes + len(r.model.real_poles_hz))
             t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
                                               delay_s=r.model.delay_s))
+            search, _ = _search_points(remove_integrators(data, r.model.integrators))
+            opts = FitOptions(default_max_delay_s(float(search.f_hz[-1])), "log", "structured", 400, 1e-3)
+            t_one, _ = _cpu(lambda: _candidate(search, default_weights(search), r.modes, opts, []))
             print(f"{label:38s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} {counts['vf_s']:6.3f} "
-                  f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f}")
+                  f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f} "
+                  f"{t_one / t_vf:7.1f}")
 
 
 if __name__ == "__main__":
