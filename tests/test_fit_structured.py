@@ -266,3 +266,24 @@ def test_compiled_refinement_on_random_problems_stays_inside_descends_and_agrees
     if want.converged:
         assert got.converged
         np.testing.assert_allclose(got.r @ got.r, want.r @ want.r, rtol=1e-6)
+
+
+def test_with_fewer_residuals_than_parameters_both_solvers_take_the_same_steps():
+    # 6 points (12 residuals) for pyadkin's 14 parameters: the step's SVD is
+    # then of J D^-1 itself, not of the triangle of a QR of [J D^-1, r]
+    from stmid.fit.bounded_lm import least_squares_bounded
+
+    m = pyadkin()
+    f = np.geomspace(100.0, 20000.0, 6)
+    g = FrequencyResponse(f, m.response(f).h * (1.0 + 0.01j), None)
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    assert 2 * f.size < lay.size
+    lo, hi = lay.bounds(100.0, 20000.0, 1e-4)
+    x0 = np.clip(lay.pack(m) * 1.02, lo + 1e-9, hi - 1e-9)
+    res = _Residual(g, lay, "log", None, 0.0)
+    want = least_squares_bounded(res.evaluate, x0, lo, hi, max_nfev=50, tol=1e-10)
+    got = res.solve(x0, lo, hi, max_nfev=50, tol=1e-10)
+    assert got.nfev == want.nfev and got.status == want.status
+    np.testing.assert_allclose(got.r @ got.r, want.r @ want.r, rtol=1e-9)
+    np.testing.assert_allclose(got.x, want.x, rtol=1e-8, atol=1e-9)
+    assert got.r @ got.r < 1e-3 * (res.evaluate(x0)[0] @ res.evaluate(x0)[0])

@@ -163,8 +163,9 @@ def _scaled_svd(js: NDArray[np.float64], r: NDArray[np.float64]):
     """``(s, V', U'r)`` of the SVD ``js = U diag(s) V'``: with more rows than
     columns through the triangle of a QR of ``[js, r]``, whose last column
     holds ``Q'r`` (the SVD of the small ``R`` gives ``s`` and ``V``, and
-    ``U'r = U_R' Q'r``; the tall left factor is never formed, 3-5x cheaper at
-    hundreds to thousands of rows), else directly."""
+    ``U'r = U_R' Q'r``; the tall left factor is never formed: in the compiled
+    copy 1.5x cheaper at 258 x 16, 2.8x at 802 x 14, 5.5x at 4000 x 16), else
+    directly."""
     n_rows, n_cols = js.shape
     if n_rows <= n_cols:
         u, sv, vt = np.linalg.svd(js, full_matrices=False)
