@@ -1,13 +1,22 @@
 #!/usr/bin/env python3
-"""Write the simulator engine's LLVM IR shipped with the package (stmid/sim/engine.ll).
+"""Write the compiled kernels' LLVM IR shipped with the package.
 
-numba compiles :func:`stmid.sim.engine.compile_engine` (the C function of the
-sweep engine) and the IR it produces is written with the digests of the
-sources it was made from (:mod:`stmid.shipped_ir`). A cold ``stmid simulate``
-then builds the engine's machine code from this file without numba (about
-0.1 CPU-s instead of 1.4). Run it after editing ``stmid/sim/engine.py`` or
-``stmid/sim/engine_layout.py`` (``tests/test_native.py`` fails until then;
-meanwhile the engine is compiled by numba, as it was before the file existed):
+numba compiles each kernel's C function and the IR it produces is written with
+the digests of the sources it was made from (:mod:`stmid.shipped_ir`):
+
+* ``stmid/sim/engine.ll``, the sweep engine (:func:`stmid.sim.engine.compile_engine`):
+  a cold ``stmid simulate`` builds its machine code without numba in about
+  0.1 CPU-s instead of 1.4;
+* ``stmid/fit/vectfit.ll.gz`` and ``stmid/fit/structured_fit.ll.gz``, the
+  vector fit and the structured refinement (:mod:`stmid.fit.vf_native`,
+  :mod:`stmid.fit.sf_native`): the first fit builds them in about a second
+  instead of compiling for 20 and 7 CPU-s. They call numba's runtime, so
+  they are used only with the numba version that made them.
+
+Run it after editing a kernel's sources (``tests/test_native.py`` and
+``tests/test_fit_vf_native.py`` fail until then; meanwhile numba compiles that
+kernel, as it did before the files existed), with the newest numba release
+(what a fresh install gets):
 
     python scripts/make_kernel_ir.py
 """
@@ -25,13 +34,18 @@ def main() -> None:
     import numba
 
     from stmid import shipped_ir
+    from stmid.fit import sf_native, vf_native
     from stmid.sim.engine import compile_engine
     from stmid.sim.kernel import IR_FILE, IR_SOURCES
 
-    cfunc = compile_engine()
-    shipped_ir.write(IR_FILE, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=IR_SOURCES,
-                     made_by={"numba": numba.__version__, "llvmlite": llvmlite.__version__})
-    print(f"wrote {IR_FILE} ({IR_FILE.stat().st_size} bytes)")
+    made_by = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
+    kernels = [(IR_FILE, compile_engine, IR_SOURCES)]
+    for kernel in (vf_native.KERNEL, sf_native.KERNEL):
+        kernels.append((kernel.shipped_ir, lambda k=kernel: k.build(cache=False), kernel.sources))
+    for path, build, sources in kernels:
+        cfunc = build()
+        shipped_ir.write(path, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=sources, made_by=made_by)
+        print(f"wrote {path} ({path.stat().st_size} bytes)")
 
 
 if __name__ == "__main__":

@@ -9,13 +9,16 @@ not use). The IR numba produces from the kernel's Python source is written to
 a file (``scripts/make_kernel_ir.py``) and shipped; a cold start turns it into
 machine code directly, without numba.
 
-The file is LLVM IR text whose first line is a comment holding, as JSON, the
-kernel's C symbol, the SHA-256 of each source file it was made from (by file
-name) and the numba and llvmlite that made it. :func:`read` returns it only
-when every listed source still has that digest (an edited source means numba
-compiles it again, until the file is regenerated), when its target triple
-and data layout are this process's, and when it parses; else ``None``, and
-the caller compiles with numba as before. The IR is numba's (optimised, with
+The file is LLVM IR text (gzip-compressed when its name ends in ``.gz``)
+whose first line is a comment holding, as JSON, the kernel's C symbol, the
+SHA-256 of each source file it was made from (by file name) and the numba and
+llvmlite that made it. :func:`read` returns it only when every listed source
+still has that digest (an edited source means numba compiles it again, until
+the file is regenerated), when its target triple and data layout are this
+process's, when it parses, and - for IR that calls numba's runtime (``NRT_``
+functions: the arrays a kernel allocates), whose interface is that numba
+version's - when the installed numba is the one that made it; else ``None``,
+and the caller compiles with numba as before. The IR is numba's (optimised, with
 no CPU-specific attributes: the host's code generator picks the instructions),
 so the machine code built from it is the one built from numba's IR in the
 same process: the results are the same to the last bit.
@@ -23,7 +26,9 @@ same process: the results are the same to the last bit.
 
 from __future__ import annotations
 
+import gzip
 import hashlib
+import importlib.metadata
 import json
 import os
 import re
@@ -31,11 +36,25 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["HEADER", "read", "record", "source_digests", "write"]
+__all__ = ["HEADER", "is_current", "read", "record", "source_digests", "write"]
 
 #: What the first line of a shipped IR file starts with (then the JSON record).
 HEADER = "; stmid shipped IR "
 _TARGET = re.compile(r'^target (triple|datalayout) = "([^"]*)"', re.MULTILINE)
+#: A declaration of one of numba's runtime functions in the IR.
+_NUMBA_RUNTIME = re.compile(r"^declare [^@\n]*@NRT_", re.MULTILINE)
+
+
+def _compressed(path: str | os.PathLike[str]) -> bool:
+    return str(path).endswith(".gz")
+
+
+def _text(path: str | os.PathLike[str]) -> str:
+    """The file's text (decompressed if it is gzip)."""
+    if _compressed(path):
+        with gzip.open(path, "rt", encoding="utf-8") as fh:
+            return fh.read()
+    return Path(path).read_text(encoding="utf-8")
 
 
 def source_digests(sources: Sequence[str | os.PathLike[str]]) -> dict[str, str]:
@@ -57,14 +76,18 @@ def write(path: str | os.PathLike[str], *, ir: str, symbol: str, sources: Sequen
     record = {"symbol": symbol, "sources": source_digests(sources), "made_by": dict(made_by)}
     text = HEADER + json.dumps(record, sort_keys=True) + "\n" + ir
     path = Path(path)
+    data = text.encode("utf-8")
+    if _compressed(path):
+        data = gzip.compress(data, compresslevel=9, mtime=0)  # the same IR gives the same bytes
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
+    tmp.write_bytes(data)
     os.replace(tmp, path)
 
 
 def record(path: str | os.PathLike[str]) -> dict[str, Any]:
     """The JSON record of the shipped IR file ``path`` (``ValueError`` if it has none)."""
-    with open(path, encoding="utf-8") as fh:
+    opener = gzip.open if _compressed(path) else open
+    with opener(path, "rt", encoding="utf-8") as fh:
         first = fh.readline()
     if not first.startswith(HEADER):
         raise ValueError(f"{path}: line 1: expected a line starting with {HEADER.strip()!r}")
@@ -74,22 +97,50 @@ def record(path: str | os.PathLike[str]) -> dict[str, Any]:
         raise ValueError(f"{path}: line 1: the record is not JSON ({exc})") from None
 
 
+def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]],
+               triple: str | None = None) -> bool:
+    """Whether the shipped IR file ``path`` was made from ``sources`` as they
+    are now, by the installed numba if it calls numba's runtime, and (given
+    ``triple``, e.g. llvmlite's ``get_process_triple()``) for that target:
+    what :func:`read` checks short of the data layout and parsing, without
+    llvmlite."""
+    try:
+        return _current(record(path), _text(path), sources, triple)
+    except (OSError, ValueError, UnicodeDecodeError, EOFError):
+        return False
+
+
+def _current(rec: Mapping[str, Any], text: str, sources: Sequence[str | os.PathLike[str]], triple: str | None) -> bool:
+    if rec.get("sources") != source_digests(sources):
+        return False
+    if triple is not None and dict(_TARGET.findall(text)).get("triple") != triple:
+        return False
+    if _NUMBA_RUNTIME.search(text):
+        made_by = rec.get("made_by")
+        try:
+            installed = importlib.metadata.version("numba")
+        except importlib.metadata.PackageNotFoundError:
+            return False
+        return isinstance(made_by, Mapping) and made_by.get("numba") == installed
+    return True
+
+
 def read(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]], llvm: Any,
          target_data: str) -> tuple[str, str] | None:
     """``(ir, symbol)`` of the shipped IR file ``path`` if it was made from
     ``sources`` as they are now and targets this process (``llvm``:
     llvmlite.binding; ``target_data``: the data layout of the target machine
-    that will build it); else ``None``."""
+    that will build it), by the installed numba if it calls numba's runtime;
+    else ``None``."""
     try:
         rec = record(path)
-        text = Path(path).read_text(encoding="utf-8")
-        if rec.get("sources") != source_digests(sources):
+        text = _text(path)
+        if not _current(rec, text, sources, llvm.get_process_triple()):
             return None
-        target = dict(_TARGET.findall(text))
-        if target.get("triple") != llvm.get_process_triple() or target.get("datalayout") != target_data:
+        if dict(_TARGET.findall(text)).get("datalayout") != target_data:
             return None
         llvm.parse_assembly(text).verify()
-    except (OSError, ValueError, RuntimeError, UnicodeDecodeError):
+    except (OSError, ValueError, RuntimeError, UnicodeDecodeError, EOFError):
         return None
     symbol = rec.get("symbol")
     return (text, symbol) if isinstance(symbol, str) and symbol else None

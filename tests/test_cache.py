@@ -60,26 +60,32 @@ def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
     # the native object: <numba cache>/native/vectfit-<key>.o with its record
     # beside it (stmid.native); where that cannot be kept, numba's own cache of
     # the C function: <keyed dir>/<module folder tag>/<module>.<function>-<line>.py3x.nbi
-    from stmid import native
+    from dataclasses import replace
+
+    from stmid import native, shipped_ir
     from stmid.cache import keyed_cache_dir
     from stmid.fit import vectfit, vf_native
 
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
-    assert not vf_native.KERNEL.compiled_somewhere()
-    key = native.kernel_key("vectfit", vf_native.KERNEL.key_files())
+    # an empty cache needs no compile when the shipped IR is current (the object is built from it)
+    current = shipped_ir.is_current(vf_native.IR_FILE, vf_native.SOURCES)
+    assert vf_native.KERNEL.compiled_somewhere() == current
+    kernel = replace(vf_native.KERNEL, shipped_ir=None)  # without it: where compiled code is kept
+    assert not kernel.compiled_somewhere()
+    key = native.kernel_key("vectfit", kernel.key_files())
     obj, meta = tmp_path / "native" / f"vectfit-{key}.o", tmp_path / "native" / f"vectfit-{key}.json"
     obj.parent.mkdir()
     obj.write_bytes(b"")
-    assert not vf_native.KERNEL.compiled_somewhere()  # the object without its record is not usable
+    assert not kernel.compiled_somewhere()  # the object without its record is not usable
     meta.write_text("{}")
-    assert vf_native.KERNEL.compiled_somewhere()
+    assert kernel.compiled_somewhere()
     obj.unlink()
     meta.unlink()
     keyed = keyed_cache_dir(vf_native.SOURCES, str(tmp_path))
     assert keyed.parent == tmp_path and keyed.name.startswith("src-")
     (keyed / "fit_0123").mkdir(parents=True)
     (keyed / "fit_0123" / "vf_entry._entry-54.py311.nbi").write_bytes(b"")
-    assert vf_native.KERNEL.compiled_somewhere()
+    assert kernel.compiled_somewhere()
     # another version's sources have another key
     other = keyed_cache_dir([Path(vectfit.__file__)], str(tmp_path))
     assert other != keyed

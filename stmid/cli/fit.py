@@ -138,7 +138,8 @@ def run(args: argparse.Namespace) -> int:
 
 def _fit_code_compiled() -> bool:
     """Whether the fit's compiled kernels (the vector fit, the structured
-    refinement) are all in the user cache; else this first fit compiles them."""
+    refinement) are all in the user cache or can be built from the IR shipped
+    with the package; else this first fit compiles them."""
     from ..fit import sf_native, vf_native
 
     return all(kernel.compiled_somewhere() for kernel in (vf_native.KERNEL, sf_native.KERNEL))

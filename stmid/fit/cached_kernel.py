@@ -5,7 +5,10 @@ The vector fit (:mod:`stmid.fit.vf_native`) and the structured residual
 the user cache directory keeps; :class:`CachedKernel` is what they share:
 the cache key (the kernel's source files and numba's C runtime), the build
 (importing the module that defines the ``cfunc`` compiles it, with numba's
-own cache keyed by the same sources) and the check whether a warm start has it.
+own cache keyed by the same sources), the LLVM IR numba made of it, shipped
+beside the sources (:mod:`stmid.shipped_ir`: a first start builds the object
+from it in about a second, where numba compiles for 7-20 CPU-s), and the check
+whether a start has to compile.
 """
 
 from __future__ import annotations
@@ -25,12 +28,14 @@ class CachedKernel:
     of this package) has ``compile_entry(*, cache)`` returning its ``cfunc``
     (numba's cache of what it compiles is keyed by ``sources`` too);
     ``symbols()`` gives the externals its code calls, as for
-    :func:`stmid.native.native_kernel`."""
+    :func:`stmid.native.native_kernel`; ``shipped_ir`` is the file of the
+    IR numba makes of ``sources`` (``scripts/make_kernel_ir.py`` writes it)."""
 
     name: str
     sources: tuple[Path, ...]
     entry_module: str
     symbols: Callable[[], Mapping[str, int]] | None = None
+    shipped_ir: Path | None = None
 
     def key_files(self) -> list[Path]:
         """The files of the cache key: the sources and numba's C runtime."""
@@ -57,17 +62,28 @@ class CachedKernel:
 
     def compiled_somewhere(self) -> bool:
         """Whether a process needs no compile for this kernel: its object is
-        in the cache, or, where that cannot be kept, numba's own cache holds
-        the C function (``<keyed dir>/<folder tag>/<entry module>._entry-<line>.py3x.nbi``)."""
+        in the cache, or the shipped IR is current for the sources, numba and
+        this target (the object is then built from it), or, where objects
+        cannot be kept, numba's own cache holds the C function
+        (``<keyed dir>/<folder tag>/<entry module>._entry-<line>.py3x.nbi``)."""
         from ..cache import keyed_cache_dir
 
-        if self.is_cached():
+        if self.is_cached() or self._shipped_ir_current():
             return True
         return any(keyed_cache_dir(self.sources).glob(f"*/{self.entry_module}._entry-*.nbi"))
+
+    def _shipped_ir_current(self) -> bool:
+        from .. import shipped_ir
+        from ..native import _usable_llvm
+
+        if self.shipped_ir is None:
+            return False
+        llvm = _usable_llvm()
+        return llvm is not None and shipped_ir.is_current(self.shipped_ir, self.sources, llvm.get_process_triple())
 
     def load(self, argtypes: Sequence[Any]) -> Callable[..., Any]:
         """The ctypes function: from the object cache, else compiled first."""
         from ..native import native_kernel
 
         return native_kernel(self.name, sources=self.key_files(), build=self.build, argtypes=argtypes,
-                             symbols=self.symbols)
+                             symbols=self.symbols, shipped_ir=self.shipped_ir, ir_sources=self.sources)

@@ -45,7 +45,9 @@ SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bound
                                           "vf_symbols.py"))
 
 
-KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=kernel_symbols)
+#: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
+IR_FILE = _HERE / "structured_fit.ll.gz"
+KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=kernel_symbols, shipped_ir=IR_FILE)
 
 
 def is_cached() -> bool:

@@ -48,7 +48,9 @@ NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", 
 SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_native.py", "vf_symbols.py"))
 
 
-KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=kernel_symbols)
+#: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
+IR_FILE = _HERE / "vectfit.ll.gz"
+KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=kernel_symbols, shipped_ir=IR_FILE)
 
 
 def is_cached() -> bool:
