@@ -27,8 +27,10 @@ KERNELS = {"vectfit": vf_native.KERNEL, "structured_fit": sf_native.KERNEL}
 # files are current for this numba.
 _RUN = r"""
 import ctypes, json, sys
+from pathlib import Path
 import numpy as np
-from stmid import shipped_ir
+from stmid import native, shipped_ir
+native.cache_dir = lambda: Path(sys.argv[1])  # an empty object cache (numba's own cache is the usual one)
 from stmid.fit import sf_native, vectfit, vf_native
 from stmid.fit.structured import refine_structured
 from stmid.frd import FrequencyResponse
@@ -71,8 +73,9 @@ def test_the_shipped_ir_is_made_from_the_kernels_sources_as_they_are(name):
 
 
 def test_a_cold_fit_builds_both_kernels_from_the_shipped_ir_without_numba_bit_for_bit(tmp_path):
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path), "OPENBLAS_NUM_THREADS": "1"}
-    out = subprocess.run([sys.executable, "-c", _RUN, "--numba"], check=True, capture_output=True, text=True, env=env)
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    out = subprocess.run([sys.executable, "-c", _RUN, str(tmp_path / "native"), "--numba"], check=True,
+                         capture_output=True, text=True, env=env)
     cold = json.loads(out.stdout.strip().splitlines()[-1])
     # the same machine code as numba's compile of the sources now, to the last bit
     assert cold["shipped"] == cold["numbas"]
