@@ -1,8 +1,9 @@
 """The fit's compiled kernels built from the LLVM IR shipped with the package
 (stmid/fit/vectfit.ll.gz, stmid/fit/structured_fit.ll.gz; stmid.shipped_ir).
 
-Truth: numba's own compile of the same kernels in the same process (their
-``cfunc.address``), bit for bit; the digests of the sources the files were
+Truth: numba's own compile of the same kernels in the same process (the
+vector fit's compiled functions, the structured refinement's ``cfunc``), bit
+for bit; the digests of the sources the files were
 made from; a fresh interpreter's ``sys.modules``; the files in a fresh cache
 directory.
 """
@@ -22,9 +23,9 @@ from stmid.fit import sf_native, vf_native
 KERNELS = {"vectfit": vf_native.KERNEL, "structured_fit": sf_native.KERNEL}
 
 # A vector fit and a structured refinement of pyadkin data; with --numba the
-# same through numba's own machine code of both kernels (compiled here); as
-# JSON, with whether numba was imported before that and whether both shipped
-# files are current for this numba.
+# same through numba's own machine code (compiled here, or from numba's
+# cache); as JSON, with whether numba was imported before that and whether
+# both shipped files are current for this numba.
 _RUN = r"""
 import ctypes, json, sys
 from pathlib import Path
@@ -48,16 +49,14 @@ def run():
 got = {"shipped": run(), "numba": "numba" in sys.modules,
        "current": all(shipped_ir.is_current(k.shipped_ir, k.sources) for k in (vf_native.KERNEL, sf_native.KERNEL))}
 if "--numba" in sys.argv:
-    def compiled(kernel, n_args):
-        cfunc = kernel.build(cache=False)
-        got.setdefault("keep", []).append(cfunc)
-        return ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * n_args)(cfunc.address)
-    vfun = compiled(vf_native.KERNEL, len(vf_native.ARGS))
-    sfun = compiled(sf_native.KERNEL, len(sf_native.ARGS))
-    vectfit._code = lambda: vf_native.NativeFit(vfun)
+    # the vector fit through numba's own compiled functions (those the C
+    # function wraps; numba's cache of them is the rest of the suite's), the
+    # structured refinement through numba's compile of its C function
+    vectfit._code = vf_native.numba_code
+    cfunc = sf_native.KERNEL.build(cache=False)
+    sfun = ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * len(sf_native.ARGS))(cfunc.address)
     sf_native.native_residual = lambda: sf_native.NativeResidual(sfun)
     got["numbas"] = run()
-    del got["keep"]
 print(json.dumps(got))
 """
 
