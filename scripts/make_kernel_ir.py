@@ -14,7 +14,7 @@ the digests of the sources it was made from (:mod:`stmid.shipped_ir`):
   they are used only with the numba version that made them.
 
 Run it after editing a kernel's sources (``tests/test_native.py`` and
-``tests/test_fit_vf_native.py`` fail until then; meanwhile numba compiles that
+``tests/test_fit_shipped_ir.py`` fail until then; meanwhile numba compiles that
 kernel, as it did before the files existed), with the newest numba release
 (what a fresh install gets):
 

@@ -62,7 +62,7 @@ from typing import Any
 from .cache import use_numba_cache
 
 __all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores", "native_kernel",
-           "numba_c_runtime", "numba_runtime_files", "undeclared_externals"]
+           "numba_c_runtime", "numba_runtime_files", "process_triple", "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -440,6 +440,13 @@ def native_kernel(
             _ENGINES.append(cfunc)
     _LOADED[name] = fun
     return fun
+
+
+def process_triple() -> str | None:
+    """LLVM's target triple of this process, or None if llvmlite cannot build
+    objects here (a shipped IR is then of no use)."""
+    llvm = _usable_llvm()
+    return None if llvm is None else str(llvm.get_process_triple())
 
 
 def _usable_llvm():

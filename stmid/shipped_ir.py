@@ -111,6 +111,7 @@ def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike
 
 
 def _current(rec: Mapping[str, Any], text: str, sources: Sequence[str | os.PathLike[str]], triple: str | None) -> bool:
+    """:func:`is_current` of the record ``rec`` and the IR ``text`` of one file."""
     if rec.get("sources") != source_digests(sources):
         return False
     if triple is not None and dict(_TARGET.findall(text)).get("triple") != triple:

@@ -73,13 +73,14 @@ class CachedKernel:
         return any(keyed_cache_dir(self.sources).glob(f"*/{self.entry_module}._entry-*.nbi"))
 
     def _shipped_ir_current(self) -> bool:
+        """Whether a cold start builds the object from the shipped IR."""
         from .. import shipped_ir
-        from ..native import _usable_llvm
+        from ..native import process_triple
 
         if self.shipped_ir is None:
             return False
-        llvm = _usable_llvm()
-        return llvm is not None and shipped_ir.is_current(self.shipped_ir, self.sources, llvm.get_process_triple())
+        triple = process_triple()
+        return triple is not None and shipped_ir.is_current(self.shipped_ir, self.sources, triple)
 
     def load(self, argtypes: Sequence[Any]) -> Callable[..., Any]:
         """The ctypes function: from the object cache, else compiled first."""
