@@ -16,7 +16,7 @@ from stmid.reference import lyding, omicron, pyadkin
 from _fit_data import noisy_response
 
 
-def _residual_case(factory, kind):
+def _residual_case(factory):
     """A model, data from it with a 2 % error, and variances that make the
     top decade noisy (complex residuals there in a log fit)."""
     m = replace(factory(), real_zeros_hz=(-3000.0, 700.0))  # real zeros of both signs as well
@@ -30,7 +30,7 @@ def _residual_case(factory, kind):
 @pytest.mark.parametrize("fit_delay", [True, False])
 @pytest.mark.parametrize("factory", [lyding, pyadkin, omicron])
 def test_compiled_residual_is_the_models_and_its_jacobian_the_finite_differences(factory, kind, fit_delay):
-    m, g = _residual_case(factory, kind)
+    m, g = _residual_case(factory)
     lay = ParameterLayout.of(replace(m, dc_gain=-m.dc_gain), f_ref_hz=20000.0, fit_delay=fit_delay)
     fixed_delay_s = 0.0 if fit_delay else 2e-6
     x = lay.pack(replace(m, dc_gain=-m.dc_gain)) * 1.01
@@ -57,9 +57,10 @@ def test_compiled_residual_is_the_models_and_its_jacobian_the_finite_differences
 
 
 def test_the_compiled_delay_unit_is_the_layouts():
-    from stmid.fit import sf_kernel
+    # one definition (sf_native, a source of the compiled kernel), used by the layout and the kernel
+    from stmid.fit import sf_kernel, sf_native
 
-    assert sf_kernel._DELAY_UNIT_S == DELAY_UNIT_S
+    assert sf_kernel.DELAY_UNIT_S is sf_native.DELAY_UNIT_S is DELAY_UNIT_S == 1e-6
 
 
 def test_pack_unpack_round_trip():
@@ -166,7 +167,7 @@ def test_log_fit_takes_complex_residuals_where_snr_is_low(monkeypatch):
 
 
 def _solve_case(factory, kind):
-    m, g = _residual_case(factory, kind)
+    m, g = _residual_case(factory)
     lay = ParameterLayout.of(m, f_ref_hz=20000.0)
     lo, hi = lay.bounds(float(g.f_hz[0]), float(g.f_hz[-1]), 1e-4)
     x0 = np.clip(lay.pack(m) * 1.02, lo + 1e-9, hi - 1e-9)
@@ -222,7 +223,7 @@ def test_compiled_refinement_needs_a_start_inside_its_bounds():
 def test_a_start_with_a_non_finite_residual_is_refused_by_both_solvers():
     from stmid.fit.bounded_lm import least_squares_bounded
 
-    m, g = _residual_case(pyadkin, "complex")
+    m, g = _residual_case(pyadkin)
     lay = ParameterLayout.of(m, f_ref_hz=20000.0)
     lo, hi = lay.bounds(float(g.f_hz[0]), float(g.f_hz[-1]), 1e-4)
     x0 = np.clip(lay.pack(m), lo + 1e-9, hi - 1e-9)

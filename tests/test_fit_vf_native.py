@@ -110,7 +110,7 @@ def test_the_cached_machine_code_gives_numbas_results_bit_for_bit(case, monkeypa
             _assert_same_bits(x, y)
     if case == "overflow":
         assert both.calls[-1][1][7] is False  # fit_scaled's "finite"
-    assert vf_native.is_cached() and vf_native.KERNEL.compiled_somewhere()
+    assert vf_native.KERNEL.is_cached() and vf_native.KERNEL.compiled_somewhere()
 
 
 _WARM = r"""

@@ -19,7 +19,7 @@ imaginary axis ``s = i w``. With ``t = w / (2 pi p)`` for a corner ``p``:
   (the principal value of each factor, as ``numpy.log``),
   ``d ln q / d ln f = (2 t^2 - 2 i zeta t) / q`` and ``d ln q / d zeta = 2 i t / q``;
 * gain and delay: ``ln|C| + i pi [C < 0] - i w T`` (T in
-  :data:`stmid.fit.structured.DELAY_UNIT_S`).
+  :data:`stmid.fit.sf_native.DELAY_UNIT_S`).
 
 Each factor's corner is computed once, then its terms are added over the
 points (factors outer, points inner); the last pass forms the weighted log
@@ -47,20 +47,20 @@ import numpy as np  # noqa: E402
 from numba import types as nt  # noqa: E402
 
 from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
-from .sf_native import ARGS, DIMS, JOB_SOLVE  # noqa: E402
+from .sf_native import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_SOLVE  # noqa: E402
 from .vf_lapack import geqrt, svd  # noqa: E402
 
 __all__ = ["compile_entry", "residual_jacobian", "solve"]
 
 _D = {name: i for i, name in enumerate(DIMS)}
 _N_DIMS = len(DIMS)
+_N_CONSTS = len(CONSTS)
+_REF, _SIGN, _TOL = (CONSTS.index(k) for k in ("f_ref_hz", "sign", "tol"))
 _JOB, _NF, _NPAR, _NRP, _NRZ, _NPP, _NZP, _FITD, _LOG, _MAXF, _NFEV, _STATUS = (
     _D[k] for k in ("job", "n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs",
                     "fit_delay", "log_kind", "max_nfev", "nfev", "status")
 )
 _TWO_PI = 2.0 * math.pi
-#: stmid.fit.structured.DELAY_UNIT_S (a constant of the compiled code; checked by the tests).
-_DELAY_UNIT_S = 1e-6
 #: solve's status when LAPACK's SVD fails (the caller raises LinAlgError).
 SVD_FAILED = -1
 _JIT = {"nogil": True, "error_model": "numpy"}
@@ -80,7 +80,7 @@ def _entry(dims_p, consts_p, x_p, lo_p, hi_p, om_p, ln_h_p, h_p, wt_p, noisy_p, 
     dims = numba.carray(dims_p, _N_DIMS, np.int64)
     n = dims[_NF]
     n_par = dims[_NPAR]
-    consts = numba.carray(consts_p, 3, np.float64)
+    consts = numba.carray(consts_p, _N_CONSTS, np.float64)
     x = numba.carray(x_p, n_par, np.float64)
     om = numba.carray(om_p, n, np.float64)
     ln_h = numba.carray(ln_h_p, n, np.complex128)
@@ -91,12 +91,12 @@ def _entry(dims_p, consts_p, x_p, lo_p, hi_p, om_p, ln_h_p, h_p, wt_p, noisy_p, 
     r = numba.carray(r_p, 2 * n, np.float64)
     jac = numba.carray(j_p, (2 * n, n_par), np.float64)
     if dims[_JOB] != JOB_SOLVE:
-        residual_jacobian(dims, consts[0], consts[1], x, om, ln_h, h, wt, noisy, delay, r, jac)
+        residual_jacobian(dims, consts[_REF], consts[_SIGN], x, om, ln_h, h, wt, noisy, delay, r, jac)
         return
     lo = numba.carray(lo_p, n_par, np.float64)
     hi = numba.carray(hi_p, n_par, np.float64)
-    nfev, status = solve(dims, consts[0], consts[1], consts[2], dims[_MAXF], x, lo, hi, om, ln_h, h, wt, noisy,
-                         delay, r, jac)
+    nfev, status = solve(dims, consts[_REF], consts[_SIGN], consts[_TOL], dims[_MAXF], x, lo, hi, om, ln_h, h, wt,
+                         noisy, delay, r, jac)
     dims[_NFEV] = nfev
     dims[_STATUS] = status
 
@@ -114,11 +114,11 @@ def residual_jacobian(dims, f_ref_hz, sign, x, om, ln_h, h, wt, noisy, delay, r,
     fit_delay = dims[_FITD] != 0
     for k in range(n):
         r[k] = x[0]
-        r[n + k] = phase0 - om[k] * (x[1] * _DELAY_UNIT_S)
+        r[n + k] = phase0 - om[k] * (x[1] * DELAY_UNIT_S)
         jac[k, 0] = 1.0
         jac[n + k, 0] = 0.0
         jac[k, 1] = 0.0
-        jac[n + k, 1] = -om[k] * _DELAY_UNIT_S if fit_delay else 0.0
+        jac[n + k, 1] = -om[k] * DELAY_UNIT_S if fit_delay else 0.0
     c = 2
     for _ in range(dims[_NRP]):
         inv = 1.0 / (_TWO_PI * math.exp(x[c]))

@@ -25,8 +25,8 @@ from .bounded_lm import NOT_FINITE_AT_START, BoundedFit, active_mask
 from .cached_kernel import CachedKernel
 from .vf_symbols import kernel_symbols
 
-__all__ = ["ARGS", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
-           "is_cached", "native_residual"]
+__all__ = ["ARGS", "CONSTS", "DELAY_UNIT_S", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
+           "native_residual"]
 
 #: The C function's arguments, in order (all pointers).
 ARGS = ("dims", "consts", "x", "lo", "hi", "om", "ln_h", "h", "wt", "noisy", "delay", "out_r", "out_j")
@@ -35,8 +35,12 @@ DIMS = ("job", "n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pa
         "log_kind", "max_nfev", "nfev", "status")
 #: Slots of ``consts`` (float64).
 CONSTS = ("f_ref_hz", "sign", "tol")
+#: Unit of the delay entry of the parameter vector (s): microseconds (a
+#: constant of the compiled code; :mod:`stmid.fit.structured` uses it too).
+DELAY_UNIT_S = 1e-6
 JOB_EVALUATE, JOB_SOLVE = 0, 1
 _D = {name: i for i, name in enumerate(DIMS)}
+_C = {name: i for i, name in enumerate(CONSTS)}
 _SLOT = {name: i for i, name in enumerate(ARGS)}
 
 _HERE = Path(__file__).parent
@@ -48,11 +52,6 @@ SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bound
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
 IR_FILE = _HERE / "structured_fit.ll.gz"
 KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=kernel_symbols, shipped_ir=IR_FILE)
-
-
-def is_cached() -> bool:
-    """Whether the object of the compiled structured fit is in the cache."""
-    return KERNEL.is_cached()
 
 
 @functools.cache
@@ -104,7 +103,8 @@ class NativeResidual:
         for name, a in arrays.items():
             if a.shape != (n,):
                 raise ValueError(f"structured residual: {name} has shape {a.shape}, expected ({n},)")
-        consts = np.array([float(f_ref_hz), float(sign), 0.0])
+        consts = np.zeros(len(CONSTS))
+        consts[_C["f_ref_hz"]], consts[_C["sign"]] = float(f_ref_hz), float(sign)
         return BoundResidual(self._fun, dims, consts, arrays)
 
 
@@ -155,7 +155,7 @@ class BoundResidual:
         r, jac = np.empty(2 * self.n_freqs), np.empty((2 * self.n_freqs, self.n_params))
         self._dims[_D["max_nfev"]] = int(max_nfev)
         self._dims[_D["nfev"]] = 0
-        self._consts[2] = float(tol)
+        self._consts[_C["tol"]] = float(tol)
         self._run(JOB_SOLVE, x, r, jac, lo_v, hi_v)
         status = int(self._dims[_D["status"]])
         if status == NOT_FINITE_AT_START:

@@ -48,6 +48,7 @@ from ..model import Pair, ResonantModel
 from ..units import TWO_PI
 from .bounded_lm import BoundedFit
 from .delay import default_max_delay_s
+from .sf_native import DELAY_UNIT_S  # the compiled residual's unit, defined once there
 
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
 
@@ -67,8 +68,6 @@ REAL_MAX_FACTOR = 10.0
 #: Bounds of the damping ratios.
 POLE_DAMPING_BOUNDS = (1e-6, 0.999)
 ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
-#: Unit of the delay entry of the parameter vector (s): microseconds.
-DELAY_UNIT_S = 1e-6
 #: A delay parameter below this (in :data:`DELAY_UNIT_S`) is zero.
 DELAY_ZERO = 1e-9
 #: Half-width of the bounds that pin the delay parameter when it is not fitted.

@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from .cached_kernel import CachedKernel
 from .vf_symbols import kernel_symbols
 
-__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "is_cached", "native_fit", "numba_code"]
+__all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "native_fit", "numba_code"]
 
 #: The C function's arguments, in order (all pointers).
 ARGS = ("dims", "tol", "om", "w", "hd", "poles", "conditions", "ranks", "triangles", "out_poles", "out_res",
@@ -51,11 +51,6 @@ SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_nat
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
 IR_FILE = _HERE / "vectfit.ll.gz"
 KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=kernel_symbols, shipped_ir=IR_FILE)
-
-
-def is_cached() -> bool:
-    """Whether the object of the compiled vector fit is in the cache."""
-    return KERNEL.is_cached()
 
 
 def native_fit() -> NativeFit:
@@ -89,18 +84,16 @@ class NativeFit:
     def fit_scaled(self, om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions, ranks, triangles):
         """As :func:`stmid.fit.vf_relocation.fit_scaled` (same arguments and
         results; ``conditions``, ``ranks`` and ``triangles`` C-contiguous,
-        filled in place)."""
+        filled in place, each ``max_iterations`` long: ValueError otherwise)."""
         om, w = (np.ascontiguousarray(a, dtype=np.float64) for a in (om, w))
         hd, poles = (np.ascontiguousarray(a, dtype=np.complex128) for a in (hd, poles))
         n, n_it = poles.size, conditions.size
-        if not (om.size == w.size == hd.size and ranks.size == n_it == triangles.shape[0]
+        # the C function takes one count for the iterations and the per-iteration buffers
+        if not (om.size == w.size == hd.size and ranks.size == n_it == triangles.shape[0] == int(max_iterations)
                 and triangles.ndim == 3 and triangles.shape[1] == triangles.shape[2]
                 and all(a.flags.c_contiguous for a in (conditions, ranks, triangles))
                 and conditions.dtype == triangles.dtype == np.float64 and ranks.dtype == np.int64):
             raise ValueError("fit_scaled: arrays of inconsistent shapes or types")
-        if int(max_iterations) != n_it:  # the C function takes one count for both
-            return numba_code().fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditions,
-                                            ranks, triangles)
         dims = np.zeros(len(DIMS), np.int64)
         for slot, value in (("job", JOB_FIT), ("n_freqs", om.size), ("n_poles", n), ("n_extra", n_extra),
                             ("relaxed", int(bool(relaxed))), ("max_iterations", n_it),
