@@ -61,6 +61,10 @@ def keyed_cache_dir(sources: Iterable[str | os.PathLike], base: str | None = Non
     return Path(base or use_numba_cache()) / f"src-{digest.hexdigest()[:16]}"
 
 
+#: The base directory of each :func:`numba_cache_keyed_by` block in effect, outermost first.
+_KEYED_BASES: list[str] = []
+
+
 @contextlib.contextmanager
 def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     """While the block runs, cached numba functions decorated in it keep their
@@ -75,11 +79,17 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     """
     import numba.core.config as numba_config
 
-    base = use_numba_cache()
-    keyed = str(keyed_cache_dir(sources, getattr(numba_config, "CACHE_DIR", "") or base))
+    fallback = use_numba_cache()
+    # a block inside another keys by its own sources under the same base, not
+    # under the outer block's directory: a group then has one cache wherever
+    # it is imported from (inside a kernel's build or on its own)
+    base = _KEYED_BASES[-1] if _KEYED_BASES else (getattr(numba_config, "CACHE_DIR", "") or fallback)
+    keyed = str(keyed_cache_dir(sources, base))
     previous = numba_config.CACHE_DIR
     numba_config.CACHE_DIR = keyed
+    _KEYED_BASES.append(base)
     try:
         yield keyed
     finally:
+        _KEYED_BASES.pop()
         numba_config.CACHE_DIR = previous

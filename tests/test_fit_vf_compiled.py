@@ -210,3 +210,25 @@ def test_numba_cache_is_keyed_by_the_sources_of_the_group(tmp_path, monkeypatch)
         pass
     assert first == again != edited
     assert first.startswith(str(tmp_path / "cache"))
+
+
+def test_a_keyed_block_inside_another_keeps_its_group_where_it_is_kept_alone(tmp_path, monkeypatch):
+    # the vector fit's numba modules are keyed by their own sources whether they
+    # are imported inside a kernel's build (keyed by more files) or alone
+    import numba.core.config as numba_config
+
+    from stmid.cache import keyed_cache_dir, numba_cache_keyed_by
+
+    base = tmp_path / "cache"
+    monkeypatch.setattr(numba_config, "CACHE_DIR", str(base))
+    outer_src, inner_src = tmp_path / "outer.py", tmp_path / "inner.py"
+    outer_src.write_text("a = 1\n")
+    inner_src.write_text("b = 2\n")
+    with numba_cache_keyed_by([inner_src]) as alone:
+        pass
+    with numba_cache_keyed_by([outer_src, inner_src]) as outer:
+        with numba_cache_keyed_by([inner_src]) as nested:
+            assert numba_config.CACHE_DIR == nested
+        assert numba_config.CACHE_DIR == outer  # restored to the outer block's
+    assert numba_config.CACHE_DIR == str(base)
+    assert nested == alone == str(keyed_cache_dir([inner_src], str(base))) != outer
