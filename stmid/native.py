@@ -481,6 +481,7 @@ def _build_object(
     stored with its symbol and checksum; None if llvmlite fails."""
     try:
         module = llvm.parse_assembly(ir)
+        module.verify()
         module.link_in(_runtime_module(llvm, symbols))  # the object defines what it needs of the runtime
         data = _target_machine(llvm).emit_object(module)
         fun = _load_object(data, symbol, argtypes, symbols)

@@ -15,7 +15,7 @@ SHA-256 of each source file it was made from (by file name) and the numba and
 llvmlite that made it. :func:`read` returns it only when every listed source
 still has that digest (an edited source means numba compiles it again, until
 the file is regenerated), when its target triple and data layout are this
-process's, when it parses, and - for IR that calls numba's runtime (``NRT_``
+process's, and - for IR that calls numba's runtime (``NRT_``
 functions: the arrays a kernel allocates), whose interface is that numba
 version's - when the installed numba is the one that made it; else ``None``,
 and the caller compiles with numba as before. The IR is numba's (optimised, with
@@ -88,7 +88,11 @@ def record(path: str | os.PathLike[str]) -> dict[str, Any]:
     """The JSON record of the shipped IR file ``path`` (``ValueError`` if it has none)."""
     opener = gzip.open if _compressed(path) else open
     with opener(path, "rt", encoding="utf-8") as fh:
-        first = fh.readline()
+        return _record_of(fh.readline(), path)
+
+
+def _record_of(first: str, path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The JSON record in ``first``, the first line of the file ``path``."""
     if not first.startswith(HEADER):
         raise ValueError(f"{path}: line 1: expected a line starting with {HEADER.strip()!r}")
     try:
@@ -105,7 +109,8 @@ def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike
     what :func:`read` checks short of the data layout and parsing, without
     llvmlite."""
     try:
-        return _current(record(path), _text(path), sources, triple)
+        text = _text(path)
+        return _current(_record_of(text.partition("\n")[0], path), text, sources, triple)
     except (OSError, ValueError, UnicodeDecodeError, EOFError):
         return False
 
@@ -132,16 +137,17 @@ def read(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]]
     ``sources`` as they are now and targets this process (``llvm``:
     llvmlite.binding; ``target_data``: the data layout of the target machine
     that will build it), by the installed numba if it calls numba's runtime;
-    else ``None``."""
+    else ``None``. Parsing and verifying the IR is left to the build that
+    parses it anyway (:func:`stmid.native.native_kernel` compiles with numba
+    when that fails)."""
     try:
-        rec = record(path)
         text = _text(path)
+        rec = _record_of(text.partition("\n")[0], path)
         if not _current(rec, text, sources, llvm.get_process_triple()):
             return None
         if dict(_TARGET.findall(text)).get("datalayout") != target_data:
             return None
-        llvm.parse_assembly(text).verify()
-    except (OSError, ValueError, RuntimeError, UnicodeDecodeError, EOFError):
+    except (OSError, ValueError, UnicodeDecodeError, EOFError):
         return None
     symbol = rec.get("symbol")
     return (text, symbol) if isinstance(symbol, str) and symbol else None
