@@ -440,5 +440,5 @@ def _resolvent_response(
 ) -> NDArray[np.complex128]:
     """``c (s I - A)^-1 b`` at each of the points ``s`` (N,): one stacked solve."""
     eye = np.eye(a.shape[0])
-    x = np.linalg.solve(s[:, None, None] * eye - a, np.broadcast_to(b[:, None], (s.size, b.size, 1)))
+    x = np.linalg.solve(s[:, None, None] * eye - a, b[:, None])  # b broadcast over the stack
     return np.array([c @ xi for xi in x[:, :, 0]], dtype=complex).reshape(s.shape)
