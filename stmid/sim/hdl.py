@@ -121,13 +121,12 @@ import math
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
-from ..litho.online import ExactCount
-from ..litho.program import SetpointProgram
 from ..model import ResonantModel
 from ..physics import DEFAULT_FS_HZ, LATTICE_NM
 from ..validate import nonnegative as _nonneg
@@ -144,6 +143,10 @@ from .selftune import (
     rail_log_v,
     run_tuned_block,
 )
+
+if TYPE_CHECKING:  # annotations only: sim does not import the litho room at run time
+    from ..litho.online import ExactCount
+    from ..litho.program import SetpointProgram
 
 __all__ = [
     "HDL_BIAS_V",
@@ -449,7 +452,7 @@ def simulate_hdl(
     floor = j.crash_gap_a
     r0 = dither_amplitude(loop, s.dither, width_hz=s.tuning.bandpass_width_hz)
     dither = r0 * np.sin(2.0 * np.pi * s.dither.hz * t)
-    tuner, tuning, sat_y = _writing_tuner(loop, s, lanes)
+    tuner = _writing_tuner(loop, s, lanes)
     state = procedure.start(n_lanes=lanes, fs_hz=fs) if procedure is not None else None
 
     f0 = prog[0] if prog is not None else (state.factor if state is not None else np.ones(lanes))
@@ -516,8 +519,8 @@ def simulate_hdl(
     return HdlRun(
         t_s=t, x_nm=x, y=out["y"], w=out["w"], setpoint_factor=out["factor"], gain_factor=out["g"],
         ctilde=out["c"], phi_ev=out["phi"], current_a=out["i"], depassivated_at=depass,
-        site_x_nm=np.arange(n_sites) * s.lattice_nm, crash_index=crash, saturation_y=sat_y,
-        log_setpoint=loop.log_setpoint, factor_limits=(tuning.factor_min, tuning.factor_max), settings=s,
+        site_x_nm=np.arange(n_sites) * s.lattice_nm, crash_index=crash, saturation_y=tuner.rail_y,
+        log_setpoint=loop.log_setpoint, factor_limits=(tuner.settings.factor_min, tuner.settings.factor_max), settings=s,
         junction=j, design_phi_ev=loop.phi_nominal_ev, seed=seed,
         exact_count=procedure.n_dimers if procedure is not None else None,
     )
@@ -596,16 +599,15 @@ class _Line:
         return cls(x, site_of, near, left, u - left, n_sites, drop, thr_ratio)
 
 
-def _writing_tuner(loop: StmLoop, s: HdlSettings, lanes: int) -> tuple[LaneTuner, SelfTuning, float]:
-    """The lanes' self-tuner, its settings with the saturation limits made
-    relative to the factor over an intact W-H site (the highest LBH on the
-    line), ``C~_d / C~_H`` -- 1 when the gains were designed at the writing
-    junction -- and the rail of ``y``."""
+def _writing_tuner(loop: StmLoop, s: HdlSettings, lanes: int) -> LaneTuner:
+    """The lanes' self-tuner (its ``settings`` and ``rail_y`` are the run's):
+    the saturation limits made relative to the factor over an intact W-H site
+    (the highest LBH on the line), ``C~_d / C~_H`` -- 1 when the gains were
+    designed at the writing junction -- and the rail of ``y``."""
     c_h = ctilde_truth(loop, s.dither.hz)
     cd = s.tuning.ctilde_d if s.tuning.ctilde_d is not None else design_ctilde(loop, s.dither.hz, c_h=c_h)
     f_h = cd / c_h
     tuning = replace(s.tuning, ctilde_d=cd, factor_min=s.tuning.factor_min * f_h,
                      factor_max=s.tuning.factor_max * f_h)
-    sat_y = rail_log_v(loop)
-    tuner = LaneTuner(tuning, n_lanes=lanes, fs_hz=loop.fs_hz, dither_hz=s.dither.hz, ctilde_d=cd, rail_y=sat_y)
-    return tuner, tuning, sat_y
+    return LaneTuner(tuning, n_lanes=lanes, fs_hz=loop.fs_hz, dither_hz=s.dither.hz, ctilde_d=cd,
+                     rail_y=rail_log_v(loop))
