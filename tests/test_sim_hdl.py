@@ -80,7 +80,8 @@ def test_truth_record_lists_the_bare_sites_in_time_order(loop):
     # independent of HdlRun.truth: a plain walk over the per-site record, and the physics of a bare
     # site: the H leaves within reach (0.1 nm) of the site's centre, and at the site's far edge, half
     # way to the next centre, the LBH under the tip is at least half that site's drop below phi_H
-    # (linear between centres; drop 1.2 eV with sd 0.15 eV, so half of it exceeds 0.4 eV by 5 sd)
+    # (linear between centres; drop 1.2 eV with sd 0.15 eV, so half of it, mean 0.6 eV and sd 0.075 eV,
+    # exceeds 0.4 eV by 2.7 sd: 0.4 % of bare sites fall short; seed 5 draws drops of 1.00-1.37 eV)
     run = simulate_hdl(loop, duration_s=6 * OFF.dimer_time_s, settings=OFF, seed=5)
     events = sorted((int(at), site) for site, at in enumerate(run.depassivated_at[0]) if at >= 0)
     truth = run.truth(0)

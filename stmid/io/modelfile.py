@@ -18,7 +18,7 @@ from .jsontext import json_finite
 from .limits import clip, load_json
 from .schema import Integer, Items, Number, Table, Text, validate
 
-__all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "read_scanner", "json_finite", "SCHEMA"]
+__all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "read_scanner", "SCHEMA"]
 
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:

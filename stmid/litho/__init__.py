@@ -10,7 +10,7 @@ from .._lazy import lazy_attributes
 #: counter (:mod:`.online`, used by the simulator) does not load :mod:`.events`
 #: (scipy.signal).
 _LAZY: dict[str, str] = {
-    "LATTICE_NM": ".events",
+    "LATTICE_NM": "..physics",  # defined there: the constant alone loads no scipy
     "EventAnalysis": ".events",
     "Saturation": ".events",
     "Spike": ".events",
@@ -25,7 +25,8 @@ _LAZY: dict[str, str] = {
 }
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .events import LATTICE_NM, EventAnalysis, Saturation, Spike, analyze_events, baseline
+    from ..physics import LATTICE_NM
+    from .events import EventAnalysis, Saturation, Spike, analyze_events, baseline
     from .online import ExactCount, SpikeCounter
     from .program import SetpointProgram, check_program, pause_program, write_program
 
