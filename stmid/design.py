@@ -61,8 +61,8 @@ from .errors import InputError, StmidError
 from .frd import FrequencyResponse
 from .model import ResonantModel
 from .pimap.controller import ControllerShape
-from .pimap.curves import ringing_curve, stability_curve
-from .pimap.family import DEFAULT_WC_RAD_S, map_curves, wc_grid
+from .pimap.curves import map_rows
+from .pimap.family import DEFAULT_WC_RAD_S, map_curves, required_grid_hz, wc_grid
 from .pimap.plant import PlantGrid, plant_grid
 from .pimap.result import PIMap
 from .units import TWO_PI, mag_from_db
@@ -369,8 +369,8 @@ def _start(
     the best wc of the map, scaled down until ||S|| and ||G_img|| hold."""
     up = np.full(wc.shape, np.inf)
     for g in grids:
-        st = stability_curve(g, shape, wc).ki
-        rg = ringing_curve(g, shape, wc, gamma).ki
+        stab, (ring,), _ = map_rows(g, shape, wc, gammas=(gamma,))  # P and G_lp once for both
+        st, rg = stab.ki, ring.ki
         up = np.minimum(up, np.fmin(np.where(np.isnan(st), np.inf, st), np.where(np.isnan(rg), np.inf, rg)))
     if not np.any(np.isfinite(up)):
         raise DesignError("no finite stability or ringing limit on the wc grid: cannot pick a starting PI")
@@ -466,7 +466,7 @@ def robust_pi_design(
     items = [plants] if isinstance(plants, ResonantModel | FrequencyResponse) else list(plants)
     if not items:
         raise InputError("no plant given")
-    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *(n.hz for n in shape.notches))
+    extra = required_grid_hz(bandwidth_hz, wc, shape)
     full: list[PlantGrid] = []
     coarse: list[PlantGrid] = []
     for p in items:

@@ -57,13 +57,7 @@ from .controller import ControllerShape
 from .loopgrid import LoopGrid, loop_chunks
 from .plant import PIMapWarning, PlantGrid, SparseGridWarning
 from .search import brent_min
-from .stability import (
-    StabilityCurve,
-    stability_curve,
-    stability_rows,
-    warn_unknown_stability,
-    warn_unresolved,
-)
+from .stability import StabilityCurve, stability_curve, stability_rows
 
 __all__ = [
     "PIMapWarning",
@@ -75,8 +69,6 @@ __all__ = [
     "map_rows",
     "StabilityCurve",
     "RingingCurve",
-    "warn_unresolved",
-    "warn_unknown_stability",
 ]
 
 #: Most steps of a ringing peak search (it stops earlier at its tolerance).
@@ -321,22 +313,25 @@ def map_rows(
     wc_rad_s: NDArray[np.float64],
     *,
     gammas: tuple[float, ...],
-    bandwidth_hz: float,
-) -> tuple[StabilityCurve, tuple[RingingCurve, ...], NDArray[np.float64]]:
+    bandwidth_hz: float | None = None,
+) -> tuple[StabilityCurve, tuple[RingingCurve, ...], NDArray[np.float64] | None]:
     """:func:`stability_curve`, :func:`ringing_curve` at each of ``gammas`` and
-    :func:`bandwidth_curve` together, the same values, with ``P`` and ``G_lp``
-    on the grid computed once per chunk of corner frequencies for all of them."""
-    band = _band_end(plant, bandwidth_hz)
+    (given ``bandwidth_hz``) :func:`bandwidth_curve` together, the same
+    values, with ``P`` and ``G_lp`` on the grid computed once per chunk of
+    corner frequencies for all of them; without ``bandwidth_hz`` the third
+    result is None."""
+    band = _band_end(plant, bandwidth_hz) if bandwidth_hz is not None else None
     n = wc_rad_s.size
     ki, fx = np.full(n, np.nan), np.full(n, np.nan)
     rings = [(np.full(n, np.nan), np.full(n, np.nan)) for _ in gammas]
-    bw = np.full(n, np.nan)
+    bw = np.full(n, np.nan) if band is not None else None
     unresolved: list[float] = []
     for sl, loop in loop_chunks(plant, shape, wc_rad_s):
         ki[sl], fx[sl], bad_hz = stability_rows(loop)
         unresolved.extend(bad_hz.tolist())
         for (r_ki, r_f), gamma in zip(rings, gammas):
             r_ki[sl], r_f[sl] = _ringing_rows(loop, gamma)
-        bw[sl] = _bandwidth_rows(loop, band)
+        if bw is not None:
+            bw[sl] = _bandwidth_rows(loop, band)
     stab = StabilityCurve(ki, fx, np.unique(np.asarray(unresolved, dtype=float)))
     return stab, tuple(RingingCurve(*r) for r in rings), bw

@@ -23,6 +23,7 @@ __all__ = [
     "pi_map",
     "map_curves",
     "wc_grid",
+    "required_grid_hz",
     "dc_gain_grid",
     "ki_crit_vs_dc_gain",
     "KiCritCurve",
@@ -131,6 +132,13 @@ def map_curves(
     )
 
 
+
+def required_grid_hz(bandwidth_hz: float, wc_rad_s: NDArray[np.float64], shape: ControllerShape) -> tuple[float, ...]:
+    """Frequencies (Hz) a model's grid must hold exactly: the bandwidth
+    threshold, the ends of the corner-frequency range and the notches."""
+    return (bandwidth_hz, wc_rad_s[0] / TWO_PI, wc_rad_s[-1] / TWO_PI, *(n.hz for n in shape.notches))
+
+
 def pi_map(
     plant: Plant | Sequence[Plant],
     *,
@@ -200,7 +208,7 @@ def pi_map(
     plants = [plant] if isinstance(plant, ResonantModel | FrequencyResponse) else list(plant)
     if not plants:
         raise InputError("no plant given")
-    extra = (bandwidth_hz, wc[0] / TWO_PI, wc[-1] / TWO_PI, *(n.hz for n in shape.notches))
+    extra = required_grid_hz(bandwidth_hz, wc, shape)
     maps = []
     for p in plants:
         grid = plant_grid(
