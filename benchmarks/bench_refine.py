@@ -29,7 +29,7 @@ from bench_fit import _cases
 
 from stmid.fit import FitWarning, fit_plant
 from stmid.fit.integrators import remove_integrators
-from stmid.fit.structured import ParameterLayout, _Residual
+from stmid.fit.structured import ParameterLayout, _Residual, refinement_bounds, strictly_inside
 from stmid.threads import single_blas_thread
 
 REPEATS = 5
@@ -44,12 +44,10 @@ def _problem(label, g):
     model = replace(r.model, integrators=0)
     f_max = float(data.f_hz[-1])
     lay = ParameterLayout.of(model, f_ref_hz=f_max)
-    lo, hi = lay.bounds(float(data.f_hz[0]), f_max, max(10.0 / f_max, model.delay_s))
-    span = hi - lo
-    eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
+    lo, hi = refinement_bounds(lay, data.f_hz, model)
     residuals = {kind: _Residual(data, lay, kind, None, 0.0) for kind in ("complex", "log")}
     # each refinement starts strictly inside the bounds, as refine_structured clips its start
-    inside = lambda x: np.clip(x, lo + eps, hi - eps)  # noqa: E731
+    inside = lambda x: strictly_inside(x, lo, hi)  # noqa: E731
     return residuals, inside(lay.pack(model) * 1.02), lo, hi, inside
 
 

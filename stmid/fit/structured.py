@@ -236,6 +236,26 @@ def residual_sigma(g: FrequencyResponse, kind: ResidualKind) -> NDArray[np.float
     return sig / mag if kind == "log" else sig
 
 
+
+def refinement_bounds(
+    layout: ParameterLayout, f_hz: NDArray[np.float64], initial: ResonantModel, max_delay_s: float | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The bounds :func:`refine_structured` refines within on the grid
+    ``f_hz``: :meth:`ParameterLayout.bounds` with the delay up to
+    ``max_delay_s`` (default :func:`~stmid.fit.delay.default_max_delay_s`),
+    or the start's delay if that is larger."""
+    t_max = default_max_delay_s(float(f_hz[-1])) if max_delay_s is None else float(max_delay_s)
+    return layout.bounds(float(f_hz[0]), float(f_hz[-1]), max(t_max, initial.delay_s))
+
+
+def strictly_inside(x: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``x`` clipped 1e-9 of each finite span inside ``(lo, hi)``: where a
+    refinement may start (the solver takes only strictly feasible starts)."""
+    span = hi - lo
+    eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
+    return np.clip(x, lo + eps, hi - eps)
+
+
 def refine_structured(
     g: FrequencyResponse,
     initial: ResonantModel,
@@ -286,17 +306,14 @@ def refine_structured(
             f"{len(g)} points are too few for a model with {layout.size} parameters "
             f"(need more than {layout.size // 2})"
         )
-    t_max = default_max_delay_s(float(f[-1])) if max_delay_s is None else float(max_delay_s)
-    lo, hi = layout.bounds(float(f[0]), float(f[-1]), max(t_max, initial.delay_s))
+    lo, hi = refinement_bounds(layout, f, initial, max_delay_s)
     x0 = layout.pack(initial)
     if not fit_delay:
         x0[1] = 0.0
         fixed_delay = initial.delay_s
     else:
         fixed_delay = 0.0
-    span = hi - lo
-    eps = np.where(np.isfinite(span), 1e-9 * np.maximum(span, 1e-12), 0.0)
-    x0 = np.clip(x0, lo + eps, hi - eps)
+    x0 = strictly_inside(x0, lo, hi)
     res = _Residual(g, layout, residual, weights, fixed_delay)
     sol = res.solve(x0, lo, hi, max_nfev=max_nfev, tol=tol)
     r, jac = sol.r, sol.jac
