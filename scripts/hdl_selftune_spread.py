@@ -38,11 +38,8 @@ from stmid.sim import hdl
 from stmid.sim.hdl import hdl_loop
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from _hdl_lines import line as _line  # the tests' own helpers
-from _hdl_lines import onset_and_peak, perfect_after
-
-#: A sample within this of ``saturation_y`` (ln V) is at the rail (round-off of a clipped value).
-RAIL_SLACK = 1e-9
+from _hdl_lines import DIMERS, perfect_after, samples_at_rail, spike_changes  # the tests' own helpers
+from _hdl_lines import line as _line
 #: The simulator's own step, which :func:`perfect_after` wraps.
 _STEP = hdl.run_tuned_block
 
@@ -56,8 +53,8 @@ def line(loop, *, on: bool, drop_ev: float, seed: int, lanes: int):
 def compare(loop, *, drop_ev: float, seed: int, lanes: int) -> dict[str, float]:
     (off, w_off, n_off), (on, w_on, n_on) = (line(loop, on=x, drop_ev=drop_ev, seed=seed, lanes=lanes)
                                              for x in (False, True))
-    rail_off, rail_on = (int(np.sum(r.y >= r.saturation_y - RAIL_SLACK)) for r in (off, on))
-    (y0_off, pk_off), (y0_on, pk_on) = onset_and_peak(off), onset_and_peak(on)
+    rail_off, rail_on = samples_at_rail(off), samples_at_rail(on)
+    onset, rise, peak = spike_changes(off, on)
     return {
         "width_ratio": w_on / w_off,
         "sat_off": n_off,
@@ -65,9 +62,9 @@ def compare(loop, *, drop_ev: float, seed: int, lanes: int) -> dict[str, float]:
         "sat_ratio": n_on / n_off if n_off else np.nan,
         "rail_ratio": rail_on / rail_off if rail_off else np.nan,
         "count_diff": int(on.count.sum()) - int(off.count.sum()),
-        "onset_diff": float(np.nanmean(y0_on - y0_off)),
-        "rise_diff": float(np.nanmean((pk_on - y0_on) - (pk_off - y0_off))),
-        "peak_diff": float(np.nanmean(pk_on - pk_off)),
+        "onset_diff": onset,
+        "rise_diff": rise,
+        "peak_diff": peak,
     }
 
 
@@ -111,7 +108,7 @@ def main() -> None:
         else:
             rows = [compare(loop, drop_ev=drop, seed=s, lanes=lanes) for s in args.seeds]
         keys = list(rows[0])
-        print(f"\n{name}, drop {drop} eV, {lanes} lines x 40 dimers, seeds {args.seeds[0]}-{args.seeds[-1]}")
+        print(f"\n{name}, drop {drop} eV, {lanes} lines x {DIMERS} dimers, seeds {args.seeds[0]}-{args.seeds[-1]}")
         print("seed " + " ".join(f"{k:>11}" for k in keys))
         for s, r in zip(args.seeds, rows):
             print(f"{s:4d} " + " ".join(f"{r[k]:11.4g}" for k in keys))

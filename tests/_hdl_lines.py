@@ -50,6 +50,23 @@ def onset_and_peak(run: HdlRun):
     return y0, peak
 
 
+#: A sample within this of ``saturation_y`` (ln V) is at the rail (round-off of a clipped value).
+RAIL_SLACK = 1e-9
+
+
+def samples_at_rail(run: HdlRun) -> int:
+    """Samples of all lanes at the rail of ``y``."""
+    return int(np.sum(run.y >= run.saturation_y - RAIL_SLACK))
+
+
+def spike_changes(off: HdlRun, on: HdlRun) -> tuple[float, float, float]:
+    """Law on against off, the depassivations paired by site (:func:`onset_and_peak`):
+    the mean changes (nepers) of the onset, of the rise above it, and of the peak."""
+    (y0_off, pk_off), (y0_on, pk_on) = onset_and_peak(off), onset_and_peak(on)
+    return (float(np.nanmean(y0_on - y0_off)), float(np.nanmean((pk_on - y0_on) - (pk_off - y0_off))),
+            float(np.nanmean(pk_on - pk_off)))
+
+
 def perfect_after(step, delay: int):
     """A ``run_tuned_block`` wrapping ``step`` that imposes the gain factor ``sqrt(phi_H / phi)``
     of the true LBH under the tip (C~ proportional to sqrt(phi), eq. 4.15) ``delay`` samples

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from _hdl_lines import line, onset_and_peak, perfect_after
+from _hdl_lines import line, perfect_after, samples_at_rail, spike_changes
 
 from stmid.errors import InputError
 from stmid.litho.events import LATTICE_NM, analyze_events
@@ -181,10 +181,10 @@ def test_selftune_matched_pi_shortens_spikes_but_not_saturations(lines, drop_ev)
     # is what meets the rail, is not lower. Measured (nepers) onset -0.394 -> -0.352, rise
     # 1.658 -> 1.627, peak 1.263 -> 1.275 (1.2 eV); -0.474 -> -0.414, 2.014 -> 1.965,
     # 1.539 -> 1.551 (1.4 eV); seeds 2-3 the same signs.
-    (y0_off, pk_off), (y0_on, pk_on) = onset_and_peak(off), onset_and_peak(on)
-    assert np.nanmean(y0_on - y0_off) > MATCHED_ONSET_CHANGE_MIN_NP
-    assert np.nanmean((pk_on - y0_on) - (pk_off - y0_off)) < MATCHED_RISE_CHANGE_MAX_NP
-    assert np.nanmean(pk_on - pk_off) > 0.0
+    onset, rise, peak = spike_changes(off, on)
+    assert onset > MATCHED_ONSET_CHANGE_MIN_NP
+    assert rise < MATCHED_RISE_CHANGE_MAX_NP
+    assert peak > 0.0
 
 
 def test_design_barrier_scales_the_loop_and_ctilde_d():
@@ -213,7 +213,7 @@ def test_selftune_cuts_saturations_when_the_pi_was_tuned_elsewhere():
     # writing junction the counts are equal (test above).
     loop6 = hdl_loop(pyadkin(), design_phi_ev=6.0)
     (off, w_off, n_off), (on, w_on, n_on) = (_line(loop6, on=x, drop_ev=1.4, lanes=24) for x in (False, True))
-    rail_off, rail_on = (int(np.sum(r.y >= r.saturation_y - 1e-9)) for r in (off, on))
+    rail_off, rail_on = samples_at_rail(off), samples_at_rail(on)
     np.testing.assert_allclose(on.factor_limits, (math.sqrt(1.5), 4.0 * math.sqrt(1.5)), rtol=1e-12)
     hold = round(HDL_TUNING.hold_s * loop6.fs_hz)
     assert np.nanmin(on.gain_factor[hold + 1:]) >= math.sqrt(1.5) * (1 - 1e-12)
