@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import argparse
 import time
+from importlib.metadata import version
 
-import numba
 import numpy as np
 
 from stmid.reference import scanner
@@ -34,14 +34,14 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="Pyadkin only")
     args = ap.parse_args()
     names = ["pyadkin"] if args.quick else ["lyding", "pyadkin", "omicron"]
-    # the engine is compiled by numba on first use (cached on disk afterwards):
-    # load or compile it outside the timings, and say how long that took
+    # the engine's machine code is loaded from the user cache, else built from its shipped IR
+    # (or compiled by numba where that is stale): outside the timings, saying how long it took
     t0 = time.perf_counter()
     loop = StmLoop.from_model(scanner("pyadkin"))
     tiny = SweepPlan(default_plan(loop).bands[-1:], 2)
     run_sweep(loop, tiny, seed=0)
     print(f"engine load/compile and a {len(tiny.bands[0].frequencies_hz())}-point warm-up: "
-          f"{time.perf_counter() - t0:.1f} s (numba {numba.__version__}, one thread)")
+          f"{time.perf_counter() - t0:.1f} s (numba {version('numba')}, one thread)")
     print()
     print("default campaigns (r and u sweeps, 8 averages)")
     print(f"{'scanner':<9} {'points':>6} {'physical s':>11} {'wall s':>8} {'phys/wall':>10} {'Msamples/s':>11}")
