@@ -85,11 +85,17 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     # it is imported from (inside a kernel's build or on its own)
     base = _KEYED_BASES[-1] if _KEYED_BASES else (getattr(numba_config, "CACHE_DIR", "") or fallback)
     keyed = str(keyed_cache_dir(sources, base))
-    previous = numba_config.CACHE_DIR
-    numba_config.CACHE_DIR = keyed
+    previous, previous_env = numba_config.CACHE_DIR, os.environ.get("NUMBA_CACHE_DIR")
+    # in the environment too: numba re-reads its configuration from there when
+    # a compile changes another setting (sim.engine.compile_engine does)
+    numba_config.CACHE_DIR = os.environ["NUMBA_CACHE_DIR"] = keyed
     _KEYED_BASES.append(base)
     try:
         yield keyed
     finally:
         _KEYED_BASES.pop()
+        if previous_env is None:
+            os.environ.pop("NUMBA_CACHE_DIR", None)
+        else:
+            os.environ["NUMBA_CACHE_DIR"] = previous_env
         numba_config.CACHE_DIR = previous

@@ -265,3 +265,29 @@ def test_glibcs_exp_core_returns_exps_bits():
     xs = [*rng.uniform(-750.0, 712.0, 100_000), *rng.normal(0.0, 3.0, 1000), 0.0, -0.0, 5e-324,
           709.782712893384, 709.7827128933841, -745.1332191019411, -745.1332191019412, math.inf, -math.inf, math.nan]
     assert [np.float64(core(x)).tobytes() for x in xs] == [np.float64(exp(x)).tobytes() for x in xs]
+
+
+_NO_LLVMLITE = r"""
+import json, sys
+from stmid import native
+def no_llvmlite():
+    raise ImportError("no llvmlite")
+native._llvm = no_llvmlite  # objects cannot be kept: numba's own cache keeps the engine
+from stmid.sim import kernel
+kernel._kernel()
+print(json.dumps({"ok": True}))
+"""
+
+
+def test_without_llvmlite_numbas_cache_of_the_engine_is_keyed_by_both_its_sources(tmp_path):
+    # the engine bakes in engine_layout's constants: its numba cache must move when
+    # either file changes, so it lives under the directory keyed by both
+    from stmid.cache import keyed_cache_dir
+    from stmid.sim.kernel import IR_SOURCES
+
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+    subprocess.run([sys.executable, "-c", _NO_LLVMLITE], check=True, capture_output=True, text=True, env=env)
+    keyed = keyed_cache_dir(IR_SOURCES, str(tmp_path))
+    found = list(tmp_path.rglob("*.nbi"))
+    assert [p for p in found if p.name.startswith("engine._step_runs-")], found
+    assert all(keyed in p.parents for p in found), found

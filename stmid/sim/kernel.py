@@ -88,9 +88,14 @@ IR_FILE = _HERE / "engine.ll"
 
 
 def _build(*, cache: bool):
+    """The engine's ``cfunc``; numba's cache of it (where the object cannot be
+    kept) keyed by both its sources: the engine bakes in engine_layout's
+    constants, and numba would notice an edit of engine.py alone."""
+    from ..cache import numba_cache_keyed_by
     from .engine import compile_engine
 
-    return compile_engine(cache=cache)
+    with numba_cache_keyed_by(IR_SOURCES):
+        return compile_engine(cache=cache)
 
 
 def _kernel():
