@@ -1,25 +1,27 @@
-; stmid shipped IR {"made_by": {"llvmlite": "0.50.0", "numba": "0.68.1"}, "sources": {"engine.py": "712ff90da5a2ed19fc3fc3ac331fd6e52712ee8cbd4ba6c90fda4ee51c0bf12f", "engine_layout.py": "3aa880080f81ded7eb30dddea3098d5234276cdc249d173291f2bcbcc5eecfed"}, "symbol": "cfunc._ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a"}
+; stmid shipped IR {"made_by": {"llvmlite": "0.50.0", "numba": "0.68.1"}, "sources": {"engine.py": "5ac9247c00de7e8a4db4bfbd1ba47417f3870e8300be1da5c4b9f235b736e256", "engine_layout.py": "3aa880080f81ded7eb30dddea3098d5234276cdc249d173291f2bcbcc5eecfed"}, "symbol": "cfunc._ZN5stmid3sim6engine10_step_runsB2v1B66c8tJTIeFIjxB2IKSgI4CrvSCKg1MMbCQQPKkLTj8gMEITyVQXZgxD5MoghisCQA_3dE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a"}
 ; ModuleID = '_step_runs'
 source_filename = "<string>"
 target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-i128:128-f80:128-n8:16:32:64-S128"
 target triple = "x86_64-unknown-linux-gnu"
 
-@_ZN08NumbaEnv5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a = common local_unnamed_addr global ptr null
+@_ZN08NumbaEnv5stmid3sim6engine10_step_runsB2v1B66c8tJTIeFIjxB2IKSgI4CrvSCKg1MMbCQQPKkLTj8gMEITyVQXZgxD5MoghisCQA_3dE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a = common local_unnamed_addr global ptr null
 @PyExc_StopIteration = external global i8
 @PyExc_SystemError = external global i8
 @".const.unknown error when calling native function" = internal constant [43 x i8] c"unknown error when calling native function\00"
 @".const.<numba.core.cpu.CPUContext>" = internal constant [28 x i8] c"<numba.core.cpu.CPUContext>\00"
-@_ZN08NumbaEnv5numba7cpython8builtins6ol_min12_3clocals_3e4implB2v2B54c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAw4hWqFpgsIBZmgA_3dE15StarArgUniTupleIxLi2EE = common local_unnamed_addr global ptr null
-@_ZN08NumbaEnv5numba7cpython8builtins6ol_int12_3clocals_3e4implB2v3B54c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAw4hWqFpgsIBZmgA_3dEd = common local_unnamed_addr global ptr null
+@_ZN08NumbaEnv5numba7cpython8builtins6ol_min12_3clocals_3e4implB2v3B54c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAw4hWqFpgsIBZmgA_3dE15StarArgUniTupleIxLi2EE = common local_unnamed_addr global ptr null
+@_ZN08NumbaEnv5numba7cpython8builtins6ol_int12_3clocals_3e4implB2v4B54c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAw4hWqFpgsIBZmgA_3dEd = common local_unnamed_addr global ptr null
 
 ; Function Attrs: nofree norecurse nosync nounwind memory(argmem: readwrite)
-define noundef range(i32 -1, -2) i32 @_ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr noalias writeonly captures(none) %retptr, ptr noalias readnone captures(none) %excinfo, ptr readonly captures(none) %arg.prm, ptr readonly captures(none) %arg.dims, ptr readonly captures(none) %arg.mech, ptr readonly captures(none) %arg.w_r, ptr readonly captures(none) %arg.job_f, ptr readonly captures(none) %arg.job_i, ptr readonly captures(none) %arg.f0, ptr readonly captures(none) %arg.rows_re, ptr readonly captures(none) %arg.rows_im, ptr readonly captures(none) %arg.plain, ptr readonly captures(none) %arg.trend, ptr readonly captures(none) %arg.dist, ptr readonly captures(none) %arg.noise, ptr captures(none) %arg.log_table, ptr captures(none) %arg.scratch, ptr captures(none) %arg.acc, ptr writeonly captures(none) %arg.crash_at, ptr writeonly captures(none) %arg.crash_peak) local_unnamed_addr #0 {
+define noundef range(i32 -1, -2) i32 @_ZN5stmid3sim6engine10_step_runsB2v1B66c8tJTIeFIjxB2IKSgI4CrvSCKg1MMbCQQPKkLTj8gMEITyVQXZgxD5MoghisCQA_3dE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr noalias writeonly captures(none) %retptr, ptr noalias readnone captures(none) %excinfo, ptr readonly captures(none) %arg.prm, ptr readonly captures(none) %arg.dims, ptr readonly captures(none) %arg.mech, ptr readonly captures(none) %arg.w_r, ptr readonly captures(none) %arg.job_f, ptr readonly captures(none) %arg.job_i, ptr readonly captures(none) %arg.f0, ptr readonly captures(none) %arg.rows_re, ptr readonly captures(none) %arg.rows_im, ptr readonly captures(none) %arg.plain, ptr readonly captures(none) %arg.trend, ptr readonly captures(none) %arg.dist, ptr readonly captures(none) %arg.noise, ptr captures(none) %arg.log_table, ptr captures(none) %arg.scratch, ptr captures(none) %arg.acc, ptr writeonly captures(none) %arg.crash_at, ptr writeonly captures(none) %arg.crash_peak) local_unnamed_addr #0 {
 B0.else.if:
   %.55 = load i64, ptr %arg.dims, align 8
   %.56 = getelementptr i8, ptr %arg.dims, i64 8
   %.57 = load i64, ptr %.56, align 8
   %.58 = getelementptr i8, ptr %arg.dims, i64 16
   %.59 = load i64, ptr %.58, align 8
+  %.60 = getelementptr i8, ptr %arg.dims, i64 24
+  %.61 = load i64, ptr %.60, align 8
   %.62 = getelementptr i8, ptr %arg.dims, i64 32
   %.63 = load i64, ptr %.62, align 8
   %.118 = load double, ptr %arg.prm, align 8
@@ -56,1567 +58,1878 @@ B0.else.if:
   %.327 = add i64 %.263, 2
   %.333 = sub i64 %.327, %.278.1
   %.339 = sub i64 %.333, %.278.1
-  %.4251078.not = icmp slt i64 %.63, 1
-  br i1 %.4251078.not, label %common.ret, label %B472.endif.lr.ph
+  %.4761273.not = icmp slt i64 %.63, 1
+  br i1 %.4761273.not, label %common.ret, label %B508.endif.lr.ph
 
-B472.endif.lr.ph:                                 ; preds = %B0.else.if
+B508.endif.lr.ph:                                 ; preds = %B0.else.if
   %const = bitcast i64 9223372036854775804 to i64
-  %arg.scratch109 = ptrtoint ptr %arg.scratch to i64
-  %arg.f0110 = ptrtoint ptr %arg.f0 to i64
-  %arg.scratch147 = ptrtoint ptr %arg.scratch to i64
-  %arg.f0148 = ptrtoint ptr %arg.f0 to i64
+  %arg.scratch149 = ptrtoint ptr %arg.scratch to i64
+  %arg.f0150 = ptrtoint ptr %arg.f0 to i64
+  %arg.scratch187 = ptrtoint ptr %arg.scratch to i64
+  %arg.f0188 = ptrtoint ptr %arg.f0 to i64
   %.64 = getelementptr i8, ptr %arg.dims, i64 40
   %.65 = load i64, ptr %.64, align 8
-  %.60 = getelementptr i8, ptr %arg.dims, i64 24
-  %.61 = load i64, ptr %.60, align 8
+  %.356.1 = ashr i64 %.61, 1
   %0 = tail call i64 @llvm.smax.i64(i64 %.57, i64 -2)
-  %storemerge707 = add i64 %0, 2
+  %storemerge823 = add i64 %0, 2
   %invariant.gep = getelementptr double, ptr %arg.f0, i64 %.55
   %1 = getelementptr double, ptr %arg.scratch, i64 %.262
-  %.1446 = fneg double %.186
-  %storemerge711 = lshr exact i64 %.312, 3
-  %.1735 = icmp slt i64 %.55, -1
-  %..320 = select i1 %.1735, i64 0, i64 %.262
-  %.1987 = add nsw i64 %.57, 1
+  %invariant.gep965 = getelementptr double, ptr %arg.scratch, i64 %.356.1
+  %.1502 = fneg double %.186
+  %storemerge827 = lshr exact i64 %.312, 3
+  %.1790 = icmp slt i64 %.55, -1
+  %..320 = select i1 %.1790, i64 0, i64 %.262
+  %.2042 = add nsw i64 %.57, 1
   %2 = tail call i64 @llvm.smax.i64(i64 %.57, i64 -1)
-  %storemerge712 = add i64 %2, 1
-  %const_mat546 = add i64 %const, 3
+  %storemerge828 = add i64 %2, 1
+  %const_mat628 = add i64 %const, 3
   %3 = getelementptr double, ptr %arg.scratch, i64 %.327
   %4 = getelementptr double, ptr %3, i64 %.55
+  %.2545 = add nsw i64 %.327, %.55
   %5 = getelementptr double, ptr %arg.scratch, i64 %.333
-  %.3210 = fneg double %.188
+  %.3605 = fneg double %.188
   %6 = mul i64 %.55, -8
   %7 = shl i64 %.270, 3
   %8 = and i64 %7, -64
   %9 = sub i64 %6, %8
   %10 = add i64 %.57, %.55
   %11 = shl i64 %10, 3
-  %12 = add i64 %arg.scratch109, 16
-  %13 = sub i64 %12, %arg.f0110
+  %12 = add i64 %arg.scratch149, 16
+  %13 = sub i64 %12, %arg.f0150
   %14 = mul i64 %.263, -8
   %15 = add i64 %0, 3
-  %smin = tail call i64 @llvm.smin.i64(i64 %storemerge707, i64 1)
+  %smin = tail call i64 @llvm.smin.i64(i64 %storemerge823, i64 1)
   %16 = sub i64 %15, %smin
-  %17 = sub i64 %arg.scratch147, %arg.f0148
+  %17 = sub i64 %arg.scratch187, %arg.f0188
   %18 = mul i64 %.263, -8
+  %19 = add i64 %.61, -1
   %const_mat = add i64 %const, -12
-  %n.vec158 = and i64 %.55, %const_mat
-  %n.vec174 = and i64 %.55, %const
-  %n.vec120 = and i64 %16, -16
-  %ind.end145 = sub i64 %storemerge707, %n.vec120
-  %n.vec136 = and i64 %16, -4
-  %19 = sub i64 %storemerge707, %n.vec136
-  %20 = insertelement <2 x double> poison, double %.194, i64 0
-  %21 = shufflevector <2 x double> %20, <2 x double> poison, <2 x i32> zeroinitializer
-  %xtraiter199 = and i64 %..320, 3
+  %n.vec198 = and i64 %.55, %const_mat
+  %n.vec214 = and i64 %.55, %const
+  %n.vec160 = and i64 %16, -16
+  %ind.end185 = sub i64 %storemerge823, %n.vec160
+  %n.vec176 = and i64 %16, -4
+  %20 = sub i64 %storemerge823, %n.vec176
+  %21 = insertelement <2 x double> poison, double %.194, i64 0
+  %22 = shufflevector <2 x double> %21, <2 x double> poison, <2 x i32> zeroinitializer
+  %xtraiter240 = and i64 %..320, 3
   %unroll_iter = and i64 %..320, %const
-  %n.vec73 = and i64 %storemerge712, -16
-  %ind.end = and i64 %storemerge712, 15
-  %ind.end107 = sub i64 %.1987, %n.vec73
-  %n.vec96 = and i64 %storemerge712, -4
-  %22 = and i64 %storemerge712, 3
-  %23 = sub i64 %.1987, %n.vec96
-  %min.iters.check43 = icmp ult i64 %.55, 4
-  %24 = add i64 %11, 159
-  %diff.check41 = icmp ult i64 %24, 128
-  %or.cond184 = select i1 %min.iters.check43, i1 true, i1 %diff.check41
-  %const_mat545 = add i64 %const, -12
-  %n.vec48 = and i64 %.55, %const_mat545
-  %n.vec59 = and i64 %.55, %const
+  %n.vec113 = and i64 %storemerge828, -16
+  %ind.end = and i64 %storemerge828, 15
+  %ind.end147 = sub i64 %.2042, %n.vec113
+  %n.vec136 = and i64 %storemerge828, -4
+  %23 = and i64 %storemerge828, 3
+  %24 = sub i64 %.2042, %n.vec136
+  %min.iters.check74 = icmp ult i64 %.55, 4
+  %25 = add i64 %11, 159
+  %diff.check72 = icmp ult i64 %25, 128
+  %or.cond224 = select i1 %min.iters.check74, i1 true, i1 %diff.check72
+  %const_mat626 = add i64 %const, -12
+  %n.vec81 = and i64 %.55, %const_mat626
+  %n.vec97 = and i64 %.55, %const
+  %xtraiter250 = and i64 %.61, 3
+  %unroll_iter255 = and i64 %.61, %const
+  %const_mat627 = add i64 %const, -12
+  %n.vec50 = and i64 %.61, %const_mat627
+  %n.vec63 = and i64 %.61, %const
   %min.iters.check = icmp ult i64 %.61, 4
   %diff.check = icmp ult i64 %9, 32
-  %or.cond185 = select i1 %min.iters.check, i1 true, i1 %diff.check
-  %n.vec = and i64 %.61, %const
-  %xtraiter212 = and i64 %.61, 3
-  %scevgep247 = getelementptr i8, ptr %arg.f0, i64 96
-  %25 = shl i64 %.263, 3
-  %scevgep281 = getelementptr i8, ptr %arg.f0, i64 32
-  %26 = shl i64 %.55, 3
-  %27 = add i64 %26, 112
-  %scevgep299 = getelementptr i8, ptr %arg.scratch, i64 %27
-  %28 = add i64 %26, 96
-  %scevgep307 = getelementptr i8, ptr %arg.f0, i64 %28
-  %29 = add i64 %.57, %.55
-  %30 = shl i64 %29, 3
-  %31 = add i64 %30, 40
-  %32 = lshr i64 %.270, 3
-  %33 = shl i64 %32, 7
-  %34 = sub i64 %31, %33
-  %scevgep332 = getelementptr i8, ptr %arg.scratch, i64 %34
-  %35 = mul i64 %32, 192
-  %36 = sub i64 32, %35
-  %37 = mul i64 %32, -256
-  %38 = sub i64 32, %33
-  %39 = shl i64 %32, 6
-  %40 = sub i64 32, %39
-  %41 = mul i64 %32, -64
-  %42 = lshr i64 %storemerge712, 4
-  %43 = mul nsw i64 %42, -16
-  %44 = shl i64 %.57, 3
-  %45 = add i64 %44, %26
-  %scevgep368 = getelementptr i8, ptr %arg.scratch, i64 %45
-  %46 = lshr i64 %storemerge712, 2
-  %47 = mul nsw i64 %46, -4
-  %scevgep386 = getelementptr i8, ptr %arg.scratch, i64 %30
-  %48 = add i64 %26, 16
-  %scevgep392 = getelementptr i8, ptr %arg.scratch, i64 %48
-  %49 = add i64 %30, 128
-  %scevgep405 = getelementptr i8, ptr %arg.scratch, i64 %49
-  %50 = lshr i64 %.55, 2
-  %51 = trunc i64 %50 to i61
-  %52 = zext i61 %51 to i64
-  %53 = mul nsw i64 %52, -4
-  %54 = add i64 %30, 88
-  %scevgep441 = getelementptr i8, ptr %arg.scratch, i64 %54
-  %55 = add i64 %.59, -1
-  %56 = sub i64 %54, %39
-  %scevgep464 = getelementptr i8, ptr %arg.scratch, i64 %56
+  %or.cond225 = select i1 %min.iters.check, i1 true, i1 %diff.check
+  %n.vec = and i64 %.61, -4
+  %scevgep296 = getelementptr i8, ptr %arg.f0, i64 96
+  %26 = shl i64 %.263, 3
+  %scevgep330 = getelementptr i8, ptr %arg.f0, i64 32
+  %27 = shl i64 %.55, 3
+  %28 = add i64 %27, 112
+  %scevgep348 = getelementptr i8, ptr %arg.scratch, i64 %28
+  %29 = add i64 %27, 96
+  %scevgep356 = getelementptr i8, ptr %arg.f0, i64 %29
+  %30 = add i64 %.57, %.55
+  %31 = shl i64 %30, 3
+  %32 = add i64 %31, 40
+  %33 = lshr i64 %.270, 3
+  %34 = shl i64 %33, 7
+  %35 = sub i64 %32, %34
+  %scevgep381 = getelementptr i8, ptr %arg.scratch, i64 %35
+  %36 = mul i64 %33, 192
+  %37 = sub i64 32, %36
+  %38 = mul i64 %33, -256
+  %39 = sub i64 32, %34
+  %40 = shl i64 %33, 6
+  %41 = sub i64 32, %40
+  %42 = mul i64 %33, -64
+  %43 = lshr i64 %storemerge828, 4
+  %44 = mul nsw i64 %43, -16
+  %45 = shl i64 %.57, 3
+  %46 = add i64 %45, %27
+  %scevgep417 = getelementptr i8, ptr %arg.scratch, i64 %46
+  %47 = lshr i64 %storemerge828, 2
+  %48 = mul nsw i64 %47, -4
+  %scevgep435 = getelementptr i8, ptr %arg.scratch, i64 %31
+  %49 = add i64 %27, 16
+  %scevgep441 = getelementptr i8, ptr %arg.scratch, i64 %49
+  %50 = add i64 %31, 128
+  %scevgep454 = getelementptr i8, ptr %arg.scratch, i64 %50
+  %51 = lshr i64 %.55, 2
+  %52 = trunc i64 %51 to i61
+  %53 = zext i61 %52 to i64
+  %54 = mul nsw i64 %53, -4
+  %55 = add i64 %31, 88
+  %scevgep490 = getelementptr i8, ptr %arg.scratch, i64 %55
+  %56 = add i64 %.59, -1
   %57 = shl i64 %.55, 4
   %58 = shl i64 %.57, 3
   %59 = add i64 %57, %58
-  %60 = add i64 %59, 88
-  %scevgep480 = getelementptr i8, ptr %arg.scratch, i64 %60
-  %61 = add i64 %30, 56
-  %62 = sub i64 %61, %39
-  %scevgep496 = getelementptr i8, ptr %arg.scratch, i64 %62
-  %scevgep512 = getelementptr i8, ptr %arg.rows_im, i64 24
-  %63 = shl i64 %.59, 3
-  %scevgep522 = getelementptr i8, ptr %arg.rows_re, i64 24
-  %64 = add i64 %30, 32
-  %65 = sub i64 %64, %39
-  %scevgep542 = getelementptr i8, ptr %arg.scratch, i64 %65
-  br label %B472.endif
+  %60 = add i64 %59, 56
+  %scevgep507 = getelementptr i8, ptr %arg.scratch, i64 %60
+  %61 = add i64 %31, 56
+  %62 = sub i64 %61, %40
+  %scevgep515 = getelementptr i8, ptr %arg.scratch, i64 %62
+  %63 = add i64 %31, 32
+  %64 = sub i64 %63, %40
+  %scevgep523 = getelementptr i8, ptr %arg.scratch, i64 %64
+  %65 = shl i64 %.55, 4
+  %66 = shl i64 %.57, 3
+  %67 = add i64 %65, %66
+  %68 = add i64 %67, 32
+  %scevgep526 = getelementptr i8, ptr %arg.scratch, i64 %68
+  %69 = add i64 %31, 128
+  %70 = sub i64 %69, %40
+  %scevgep529 = getelementptr i8, ptr %arg.scratch, i64 %70
+  %71 = add i64 %31, 88
+  %72 = sub i64 %71, %40
+  %scevgep545 = getelementptr i8, ptr %arg.scratch, i64 %72
+  %73 = shl i64 %.55, 4
+  %74 = shl i64 %.57, 3
+  %75 = add i64 %73, %74
+  %76 = add i64 %75, 88
+  %scevgep561 = getelementptr i8, ptr %arg.scratch, i64 %76
+  %77 = add i64 %31, 56
+  %78 = sub i64 %77, %40
+  %scevgep577 = getelementptr i8, ptr %arg.scratch, i64 %78
+  %scevgep593 = getelementptr i8, ptr %arg.rows_im, i64 24
+  %79 = shl i64 %.59, 3
+  %scevgep603 = getelementptr i8, ptr %arg.rows_re, i64 24
+  %80 = add i64 %31, 32
+  %81 = sub i64 %80, %40
+  %scevgep623 = getelementptr i8, ptr %arg.scratch, i64 %81
+  br label %B508.endif
 
-B812:                                             ; preds = %B812.preheader239, %B812
-  %.636731733 = phi i64 [ %.643.7, %B812 ], [ %.636731733.unr, %B812.preheader239 ]
-  %66 = shl i64 %.636731733, 3
-  %scevgep285 = getelementptr i8, ptr %lsr.iv282, i64 %66
-  %scevgep286 = getelementptr i8, ptr %scevgep285, i64 -32
-  %.674 = load double, ptr %scevgep286, align 8
-  %67 = shl i64 %.636731733, 3
-  %sunkaddr = mul i64 %.636731733, 8
-  %sunkaddr547 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr
-  store double %.674, ptr %sunkaddr547, align 8
-  %scevgep289 = getelementptr i8, ptr %lsr.iv282, i64 %67
-  %scevgep290 = getelementptr i8, ptr %scevgep289, i64 -24
-  %.674.1 = load double, ptr %scevgep290, align 8
-  %68 = shl i64 %.636731733, 3
-  %sunkaddr548 = mul i64 %.636731733, 8
-  %sunkaddr549 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr548
-  %sunkaddr550 = getelementptr i8, ptr %sunkaddr549, i64 8
-  store double %.674.1, ptr %sunkaddr550, align 8
-  %scevgep291 = getelementptr i8, ptr %lsr.iv282, i64 %68
-  %scevgep292 = getelementptr i8, ptr %scevgep291, i64 -16
-  %.674.2 = load double, ptr %scevgep292, align 8
-  %69 = shl i64 %.636731733, 3
-  %sunkaddr551 = mul i64 %.636731733, 8
-  %sunkaddr552 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr551
-  %sunkaddr553 = getelementptr i8, ptr %sunkaddr552, i64 16
-  store double %.674.2, ptr %sunkaddr553, align 8
-  %scevgep293 = getelementptr i8, ptr %lsr.iv282, i64 %69
-  %scevgep294 = getelementptr i8, ptr %scevgep293, i64 -8
-  %.674.3 = load double, ptr %scevgep294, align 8
-  %70 = shl i64 %.636731733, 3
-  %sunkaddr554 = mul i64 %.636731733, 8
-  %sunkaddr555 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr554
-  %sunkaddr556 = getelementptr i8, ptr %sunkaddr555, i64 24
-  store double %.674.3, ptr %sunkaddr556, align 8
-  %scevgep284 = getelementptr i8, ptr %lsr.iv282, i64 %70
-  %.674.4 = load double, ptr %scevgep284, align 8
-  %71 = shl i64 %.636731733, 3
-  %sunkaddr557 = mul i64 %.636731733, 8
-  %sunkaddr558 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr557
-  %sunkaddr559 = getelementptr i8, ptr %sunkaddr558, i64 32
-  store double %.674.4, ptr %sunkaddr559, align 8
-  %scevgep297 = getelementptr i8, ptr %lsr.iv282, i64 %71
-  %scevgep298 = getelementptr i8, ptr %scevgep297, i64 8
-  %.674.5 = load double, ptr %scevgep298, align 8
-  %72 = shl i64 %.636731733, 3
-  %sunkaddr560 = mul i64 %.636731733, 8
-  %sunkaddr561 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr560
-  %sunkaddr562 = getelementptr i8, ptr %sunkaddr561, i64 40
-  store double %.674.5, ptr %sunkaddr562, align 8
-  %scevgep295 = getelementptr i8, ptr %lsr.iv282, i64 %72
-  %scevgep296 = getelementptr i8, ptr %scevgep295, i64 16
-  %.674.6 = load double, ptr %scevgep296, align 8
-  %73 = shl i64 %.636731733, 3
-  %sunkaddr563 = mul i64 %.636731733, 8
-  %sunkaddr564 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr563
-  %sunkaddr565 = getelementptr i8, ptr %sunkaddr564, i64 48
-  store double %.674.6, ptr %sunkaddr565, align 8
-  %.643.7 = add nuw nsw i64 %.636731733, 8
-  %scevgep287 = getelementptr i8, ptr %lsr.iv282, i64 %73
-  %scevgep288 = getelementptr i8, ptr %scevgep287, i64 24
-  %.674.7 = load double, ptr %scevgep288, align 8
-  %sunkaddr566 = mul i64 %.636731733, 8
-  %sunkaddr567 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr566
-  %sunkaddr568 = getelementptr i8, ptr %sunkaddr567, i64 56
-  store double %.674.7, ptr %sunkaddr568, align 8
-  %exitcond.not.7 = icmp eq i64 %.55, %.643.7
-  br i1 %exitcond.not.7, label %B856.endif, label %B812, !llvm.loop !0
+B848:                                             ; preds = %B848.preheader288, %B848
+  %.687848850 = phi i64 [ %.694.7, %B848 ], [ %.687848850.unr, %B848.preheader288 ]
+  %82 = shl i64 %.687848850, 3
+  %scevgep334 = getelementptr i8, ptr %lsr.iv331, i64 %82
+  %scevgep335 = getelementptr i8, ptr %scevgep334, i64 -32
+  %.725 = load double, ptr %scevgep335, align 8
+  %83 = shl i64 %.687848850, 3
+  %sunkaddr = mul i64 %.687848850, 8
+  %sunkaddr629 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr
+  store double %.725, ptr %sunkaddr629, align 8
+  %scevgep338 = getelementptr i8, ptr %lsr.iv331, i64 %83
+  %scevgep339 = getelementptr i8, ptr %scevgep338, i64 -24
+  %.725.1 = load double, ptr %scevgep339, align 8
+  %84 = shl i64 %.687848850, 3
+  %sunkaddr630 = mul i64 %.687848850, 8
+  %sunkaddr631 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr630
+  %sunkaddr632 = getelementptr i8, ptr %sunkaddr631, i64 8
+  store double %.725.1, ptr %sunkaddr632, align 8
+  %scevgep340 = getelementptr i8, ptr %lsr.iv331, i64 %84
+  %scevgep341 = getelementptr i8, ptr %scevgep340, i64 -16
+  %.725.2 = load double, ptr %scevgep341, align 8
+  %85 = shl i64 %.687848850, 3
+  %sunkaddr633 = mul i64 %.687848850, 8
+  %sunkaddr634 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr633
+  %sunkaddr635 = getelementptr i8, ptr %sunkaddr634, i64 16
+  store double %.725.2, ptr %sunkaddr635, align 8
+  %scevgep342 = getelementptr i8, ptr %lsr.iv331, i64 %85
+  %scevgep343 = getelementptr i8, ptr %scevgep342, i64 -8
+  %.725.3 = load double, ptr %scevgep343, align 8
+  %86 = shl i64 %.687848850, 3
+  %sunkaddr636 = mul i64 %.687848850, 8
+  %sunkaddr637 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr636
+  %sunkaddr638 = getelementptr i8, ptr %sunkaddr637, i64 24
+  store double %.725.3, ptr %sunkaddr638, align 8
+  %scevgep333 = getelementptr i8, ptr %lsr.iv331, i64 %86
+  %.725.4 = load double, ptr %scevgep333, align 8
+  %87 = shl i64 %.687848850, 3
+  %sunkaddr639 = mul i64 %.687848850, 8
+  %sunkaddr640 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr639
+  %sunkaddr641 = getelementptr i8, ptr %sunkaddr640, i64 32
+  store double %.725.4, ptr %sunkaddr641, align 8
+  %scevgep346 = getelementptr i8, ptr %lsr.iv331, i64 %87
+  %scevgep347 = getelementptr i8, ptr %scevgep346, i64 8
+  %.725.5 = load double, ptr %scevgep347, align 8
+  %88 = shl i64 %.687848850, 3
+  %sunkaddr642 = mul i64 %.687848850, 8
+  %sunkaddr643 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr642
+  %sunkaddr644 = getelementptr i8, ptr %sunkaddr643, i64 40
+  store double %.725.5, ptr %sunkaddr644, align 8
+  %scevgep344 = getelementptr i8, ptr %lsr.iv331, i64 %88
+  %scevgep345 = getelementptr i8, ptr %scevgep344, i64 16
+  %.725.6 = load double, ptr %scevgep345, align 8
+  %89 = shl i64 %.687848850, 3
+  %sunkaddr645 = mul i64 %.687848850, 8
+  %sunkaddr646 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr645
+  %sunkaddr647 = getelementptr i8, ptr %sunkaddr646, i64 48
+  store double %.725.6, ptr %sunkaddr647, align 8
+  %.694.7 = add nuw nsw i64 %.687848850, 8
+  %scevgep336 = getelementptr i8, ptr %lsr.iv331, i64 %89
+  %scevgep337 = getelementptr i8, ptr %scevgep336, i64 24
+  %.725.7 = load double, ptr %scevgep337, align 8
+  %sunkaddr648 = mul i64 %.687848850, 8
+  %sunkaddr649 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr648
+  %sunkaddr650 = getelementptr i8, ptr %sunkaddr649, i64 56
+  store double %.725.7, ptr %sunkaddr650, align 8
+  %exitcond.not.7 = icmp eq i64 %.55, %.694.7
+  br i1 %exitcond.not.7, label %B892.endif, label %B848, !llvm.loop !0
 
-B894:                                             ; preds = %B894.preheader, %B894
-  %lsr.iv324 = phi i64 [ %278, %B894.preheader ], [ %lsr.iv.next325, %B894 ]
-  %lsr.iv321 = phi i64 [ %276, %B894.preheader ], [ %lsr.iv.next322, %B894 ]
-  %scevgep329 = getelementptr i8, ptr %lsr.iv327, i64 %lsr.iv324
-  %.812 = load double, ptr %scevgep329, align 8
-  %sunkaddr569 = getelementptr i8, ptr %arg.scratch, i64 %lsr.iv324
-  %sunkaddr570 = getelementptr i8, ptr %sunkaddr569, i64 16
-  store double %.812, ptr %sunkaddr570, align 8
-  %lsr.iv.next322 = add i64 %lsr.iv321, -1
-  %lsr.iv.next325 = add i64 %lsr.iv324, 8
-  %.766 = icmp sgt i64 %lsr.iv.next322, 1
-  br i1 %.766, label %B894, label %B944.endif, !llvm.loop !2
+B930:                                             ; preds = %B930.preheader, %B930
+  %lsr.iv373 = phi i64 [ %395, %B930.preheader ], [ %lsr.iv.next374, %B930 ]
+  %lsr.iv370 = phi i64 [ %393, %B930.preheader ], [ %lsr.iv.next371, %B930 ]
+  %scevgep378 = getelementptr i8, ptr %lsr.iv376, i64 %lsr.iv373
+  %.863 = load double, ptr %scevgep378, align 8
+  %sunkaddr651 = getelementptr i8, ptr %arg.scratch, i64 %lsr.iv373
+  %sunkaddr652 = getelementptr i8, ptr %sunkaddr651, i64 16
+  store double %.863, ptr %sunkaddr652, align 8
+  %lsr.iv.next371 = add i64 %lsr.iv370, -1
+  %lsr.iv.next374 = add i64 %lsr.iv373, 8
+  %.817 = icmp sgt i64 %lsr.iv.next371, 1
+  br i1 %.817, label %B930, label %B980.endif, !llvm.loop !2
 
-B1002:                                            ; preds = %B1002.lr.ph, %B4008
-  %sig_end.2.1950 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_end.3.2, %B4008 ]
-  %sig_start.3.1949 = phi i64 [ 0, %B1002.lr.ph ], [ %sig_start.2.2, %B4008 ]
-  %kb.4.1948 = phi i64 [ 0, %B1002.lr.ph ], [ %kb.5.2, %B4008 ]
-  %b.3.1947 = phi i64 [ 0, %B1002.lr.ph ], [ %b.4.2, %B4008 ]
-  %nv.2.1946 = phi double [ 0.000000e+00, %B1002.lr.ph ], [ %.3184, %B4008 ]
-  %v.2.1945 = phi double [ %.194, %B1002.lr.ph ], [ %"$phi4124.2.2.2", %B4008 ]
-  %s.2.1944 = phi double [ %.470, %B1002.lr.ph ], [ %.1499, %B4008 ]
-  %.935836941 = phi i64 [ 0, %B1002.lr.ph ], [ %.942, %B4008 ]
-  %.942 = add nuw nsw i64 %.935836941, 1
-  %.982 = icmp eq i64 %.935836941, %sig_end.2.1950
-  br i1 %.982, label %B1016.endif.endif, label %B1294
+B1038:                                            ; preds = %B1038.lr.ph, %B3906
+  %sig_end.2.11121 = phi i64 [ 0, %B1038.lr.ph ], [ %sig_end.3.2, %B3906 ]
+  %sig_start.3.11120 = phi i64 [ 0, %B1038.lr.ph ], [ %sig_start.2.2, %B3906 ]
+  %kb.4.11119 = phi i64 [ 0, %B1038.lr.ph ], [ %kb.5.2, %B3906 ]
+  %b.3.11118 = phi i64 [ 0, %B1038.lr.ph ], [ %b.4.2, %B3906 ]
+  %nv.2.11117 = phi double [ 0.000000e+00, %B1038.lr.ph ], [ %.3579, %B3906 ]
+  %v.2.11116 = phi double [ %.194, %B1038.lr.ph ], [ %"$phi4528.2.2.2", %B3906 ]
+  %s.2.11115 = phi double [ %.521, %B1038.lr.ph ], [ %.1555, %B3906 ]
+  %.9919711112 = phi i64 [ 0, %B1038.lr.ph ], [ %.998, %B3906 ]
+  %.998 = add nuw nsw i64 %.9919711112, 1
+  %.1038 = icmp eq i64 %.9919711112, %sig_end.2.11121
+  br i1 %.1038, label %B1052.endif.endif, label %B1330
 
-B1102:                                            ; preds = %B1102.preheader, %B1216.1
-  %lsr.iv334 = phi ptr [ %scevgep333, %B1102.preheader ], [ %scevgep335, %B1216.1 ]
-  %lsr.iv330 = phi i64 [ %281, %B1102.preheader ], [ %lsr.iv.next331, %B1216.1 ]
-  %.1121744746 = phi i64 [ %77, %B1216.1 ], [ %.1121744746.unr, %B1102.preheader ]
-  %74 = icmp sgt i64 %.518, 1
-  %.1177 = icmp slt i64 %.1121744746, %.518
-  %or.cond = select i1 %74, i1 %.1177, i1 false
-  %.1180 = sitofp i64 %.1121744746 to double
-  br i1 %or.cond, label %B1132, label %B1216
+B1138:                                            ; preds = %B1138.preheader, %B1252.1
+  %lsr.iv383 = phi ptr [ %scevgep382, %B1138.preheader ], [ %scevgep384, %B1252.1 ]
+  %lsr.iv379 = phi i64 [ %398, %B1138.preheader ], [ %lsr.iv.next380, %B1252.1 ]
+  %.1177861863 = phi i64 [ %93, %B1252.1 ], [ %.1177861863.unr, %B1138.preheader ]
+  %90 = icmp sgt i64 %.569, 1
+  %.1233 = icmp slt i64 %.1177861863, %.569
+  %or.cond = select i1 %90, i1 %.1233, i1 false
+  %.1236 = sitofp i64 %.1177861863 to double
+  br i1 %or.cond, label %B1168, label %B1252
 
-B1132:                                            ; preds = %B1102
-  %.1181 = fmul double %.1180, 0x400921FB54442D18
-  %.1187 = fdiv double %.1181, %.1183
-  %.1188 = tail call double @llvm.cos.f64(double %.1187)
-  %.1189 = fsub double 1.000000e+00, %.1188
-  %.1190 = fmul double %.1189, 5.000000e-01
-  br label %B1216
+B1168:                                            ; preds = %B1138
+  %.1237 = fmul double %.1236, 0x400921FB54442D18
+  %.1243 = fdiv double %.1237, %.1239
+  %.1244 = tail call double @llvm.cos.f64(double %.1243)
+  %.1245 = fsub double 1.000000e+00, %.1244
+  %.1246 = fmul double %.1245, 5.000000e-01
+  br label %B1252
 
-B1216:                                            ; preds = %B1102, %B1132
-  %env.2.4 = phi double [ %.1190, %B1132 ], [ 1.000000e+00, %B1102 ]
-  %75 = icmp sgt i64 %.518, 1
-  %.1198 = fmul double %.479, %env.2.4
-  %.1204 = fmul double %.488, %.1180
-  %.1205 = tail call double @llvm.sin.f64(double %.1204)
-  %.1206 = fmul double %.1205, %.1198
-  %scevgep336 = getelementptr i8, ptr %lsr.iv334, i64 -8
-  store double %.1206, ptr %scevgep336, align 8
-  %76 = add i64 %.1121744746, 1
-  %.1177.1 = icmp slt i64 %76, %.518
-  %or.cond.1 = select i1 %75, i1 %.1177.1, i1 false
-  %.1180.1 = sitofp i64 %76 to double
-  br i1 %or.cond.1, label %B1132.1, label %B1216.1
+B1252:                                            ; preds = %B1138, %B1168
+  %env.2.4 = phi double [ %.1246, %B1168 ], [ 1.000000e+00, %B1138 ]
+  %91 = icmp sgt i64 %.569, 1
+  %.1254 = fmul double %.530, %env.2.4
+  %.1260 = fmul double %.539, %.1236
+  %.1261 = tail call double @llvm.sin.f64(double %.1260)
+  %.1262 = fmul double %.1261, %.1254
+  %scevgep385 = getelementptr i8, ptr %lsr.iv383, i64 -8
+  store double %.1262, ptr %scevgep385, align 8
+  %92 = add i64 %.1177861863, 1
+  %.1233.1 = icmp slt i64 %92, %.569
+  %or.cond.1 = select i1 %91, i1 %.1233.1, i1 false
+  %.1236.1 = sitofp i64 %92 to double
+  br i1 %or.cond.1, label %B1168.1, label %B1252.1
 
-B1132.1:                                          ; preds = %B1216
-  %.1181.1 = fmul double %.1180.1, 0x400921FB54442D18
-  %.1187.1 = fdiv double %.1181.1, %.1183
-  %.1188.1 = tail call double @llvm.cos.f64(double %.1187.1)
-  %.1189.1 = fsub double 1.000000e+00, %.1188.1
-  %.1190.1 = fmul double %.1189.1, 5.000000e-01
-  br label %B1216.1
+B1168.1:                                          ; preds = %B1252
+  %.1237.1 = fmul double %.1236.1, 0x400921FB54442D18
+  %.1243.1 = fdiv double %.1237.1, %.1239
+  %.1244.1 = tail call double @llvm.cos.f64(double %.1243.1)
+  %.1245.1 = fsub double 1.000000e+00, %.1244.1
+  %.1246.1 = fmul double %.1245.1, 5.000000e-01
+  br label %B1252.1
 
-B1216.1:                                          ; preds = %B1132.1, %B1216
-  %env.2.4.1 = phi double [ %.1190.1, %B1132.1 ], [ 1.000000e+00, %B1216 ]
-  %.1198.1 = fmul double %.479, %env.2.4.1
-  %.1204.1 = fmul double %.488, %.1180.1
-  %.1205.1 = tail call double @llvm.sin.f64(double %.1204.1)
-  %.1206.1 = fmul double %.1205.1, %.1198.1
-  store double %.1206.1, ptr %lsr.iv334, align 8
-  %lsr.iv.next331 = add i64 %lsr.iv330, -2
-  %scevgep335 = getelementptr i8, ptr %lsr.iv334, i64 16
-  %.1115.1 = icmp sgt i64 %lsr.iv.next331, 2
-  %77 = add i64 %76, 1
-  br i1 %.1115.1, label %B1102, label %B1294
+B1252.1:                                          ; preds = %B1168.1, %B1252
+  %env.2.4.1 = phi double [ %.1246.1, %B1168.1 ], [ 1.000000e+00, %B1252 ]
+  %.1254.1 = fmul double %.530, %env.2.4.1
+  %.1260.1 = fmul double %.539, %.1236.1
+  %.1261.1 = tail call double @llvm.sin.f64(double %.1260.1)
+  %.1262.1 = fmul double %.1261.1, %.1254.1
+  store double %.1262.1, ptr %lsr.iv383, align 8
+  %lsr.iv.next380 = add i64 %lsr.iv379, -2
+  %scevgep384 = getelementptr i8, ptr %lsr.iv383, i64 16
+  %.1171.1 = icmp sgt i64 %lsr.iv.next380, 2
+  %93 = add i64 %92, 1
+  br i1 %.1171.1, label %B1138, label %B1330
 
-B1294:                                            ; preds = %B1102.prol.loopexit, %B1016.endif.endif, %B1216.1, %B1002
-  %sig_start.2.2 = phi i64 [ %sig_start.3.1949, %B1002 ], [ %sig_end.2.1950, %B1216.1 ], [ %sig_end.2.1950, %B1016.endif.endif ], [ %sig_end.2.1950, %B1102.prol.loopexit ]
-  %sig_end.3.2 = phi i64 [ %sig_end.2.1950, %B1002 ], [ %.13.i, %B1216.1 ], [ %.13.i, %B1016.endif.endif ], [ %.13.i, %B1102.prol.loopexit ]
-  %78 = icmp eq i64 %.510, 0
-  %79 = icmp eq i64 %.65, 0
-  %.1228 = add nsw i64 %.935836941, %.339
-  %.1230 = sub i64 %.1228, %sig_start.2.2
-  %.1232 = getelementptr double, ptr %arg.scratch, i64 %.1230
-  %.1233 = load double, ptr %.1232, align 8
-  %.1241 = fadd double %.192, %.1233
-  %spec.select = select i1 %78, double %.192, double %.1241
-  %spec.select705 = select i1 %78, double %.1233, double 0.000000e+00
-  %.1390 = fmul double %.120, %v.2.1945
-  br i1 %79, label %B1556, label %B1438.endif
+B1330:                                            ; preds = %B1138.prol.loopexit, %B1052.endif.endif, %B1252.1, %B1038
+  %sig_start.2.2 = phi i64 [ %sig_start.3.11120, %B1038 ], [ %sig_end.2.11121, %B1252.1 ], [ %sig_end.2.11121, %B1052.endif.endif ], [ %sig_end.2.11121, %B1138.prol.loopexit ]
+  %sig_end.3.2 = phi i64 [ %sig_end.2.11121, %B1038 ], [ %.13.i, %B1252.1 ], [ %.13.i, %B1052.endif.endif ], [ %.13.i, %B1138.prol.loopexit ]
+  %94 = icmp eq i64 %.561, 0
+  %95 = icmp eq i64 %.65, 0
+  %.1284 = add nsw i64 %.9919711112, %.339
+  %.1286 = sub i64 %.1284, %sig_start.2.2
+  %.1288 = getelementptr double, ptr %arg.scratch, i64 %.1286
+  %.1289 = load double, ptr %.1288, align 8
+  %.1297 = fadd double %.192, %.1289
+  %spec.select = select i1 %94, double %.192, double %.1297
+  %spec.select821 = select i1 %94, double %.1289, double 0.000000e+00
+  %.1446 = fmul double %.120, %v.2.11116
+  br i1 %95, label %B1592, label %B1474.endif
 
-B1498:                                            ; preds = %B1438.endif
-  %.1363 = tail call double @llvm.log.f64(double %"$phi1438.2.2.2")
-  %.1367 = fadd double %.122, %.1363
-  %sunkaddr571 = mul i64 %.5.i, 8
-  %sunkaddr572 = getelementptr i8, ptr %arg.log_table, i64 %sunkaddr571
-  store double %.1367, ptr %sunkaddr572, align 8
-  br label %B1628
+B1534:                                            ; preds = %B1474.endif
+  %.1419 = tail call double @llvm.log.f64(double %"$phi1474.2.2.2")
+  %.1423 = fadd double %.122, %.1419
+  %sunkaddr653 = mul i64 %.5.i, 8
+  %sunkaddr654 = getelementptr i8, ptr %arg.log_table, i64 %sunkaddr653
+  store double %.1423, ptr %sunkaddr654, align 8
+  br label %B1664
 
-B1556:                                            ; preds = %B1294
-  %.1395 = fcmp ogt double %.1390, 1.000000e+00
-  %"$phi1606.4.2.3" = select i1 %.1395, double %.1390, double 1.000000e+00
-  %.1413 = tail call double @llvm.log.f64(double %"$phi1606.4.2.3")
-  %.1419 = fadd double %.122, %.1413
-  br label %B1628
+B1592:                                            ; preds = %B1330
+  %.1451 = fcmp ogt double %.1446, 1.000000e+00
+  %"$phi1642.4.2.3" = select i1 %.1451, double %.1446, double 1.000000e+00
+  %.1469 = tail call double @llvm.log.f64(double %"$phi1642.4.2.3")
+  %.1475 = fadd double %.122, %.1469
+  br label %B1664
 
-B1628:                                            ; preds = %B1498, %B1438.endif, %B1556
-  %y.4.2 = phi double [ %.1419, %B1556 ], [ %.1356, %B1438.endif ], [ %.1367, %B1498 ]
-  %80 = icmp sgt i64 %.57, 0
-  %.1425 = fsub double %spec.select, %y.4.2
-  %.1433 = fmul double %.128, %.1425
-  %.1435 = fadd double %s.2.1944, %.1433
-  %.1437 = fmul double %.126, %.1435
-  %.1439 = fadd double %spec.select705, %.1437
-  %.1448 = fcmp ogt double %.1439, %.1446
-  %"$phi1700.2.2.2" = select i1 %.1448, double %.1439, double %.1446
-  %.1472 = fcmp olt double %"$phi1700.2.2.2", %.186
-  %"$phi1720.2.2.2" = select i1 %.1472, double %"$phi1700.2.2.2", double %.186
-  %.1495 = fmul double %.184, %.1425
-  %.1499 = fadd double %s.2.1944, %.1495
-  store double %"$phi1720.2.2.2", ptr %1, align 8
-  br i1 %80, label %B1760, label %B1784.endif
+B1664:                                            ; preds = %B1534, %B1474.endif, %B1592
+  %y.4.2 = phi double [ %.1475, %B1592 ], [ %.1412, %B1474.endif ], [ %.1423, %B1534 ]
+  %96 = icmp sgt i64 %.57, 0
+  %.1481 = fsub double %spec.select, %y.4.2
+  %.1489 = fmul double %.128, %.1481
+  %.1491 = fadd double %s.2.11115, %.1489
+  %.1493 = fmul double %.126, %.1491
+  %.1495 = fadd double %spec.select821, %.1493
+  %.1504 = fcmp ogt double %.1495, %.1502
+  %"$phi1736.2.2.2" = select i1 %.1504, double %.1495, double %.1502
+  %.1528 = fcmp olt double %"$phi1736.2.2.2", %.186
+  %"$phi1756.2.2.2" = select i1 %.1528, double %"$phi1736.2.2.2", double %.186
+  %.1551 = fmul double %.184, %.1481
+  %.1555 = fadd double %s.2.11115, %.1551
+  store double %"$phi1756.2.2.2", ptr %1, align 8
+  br i1 %96, label %B1796, label %B1820.endif
 
-B1760:                                            ; preds = %B1628
-  %sunkaddr573 = mul i64 %.263, 8
-  %sunkaddr574 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr573
-  %.1518 = load double, ptr %sunkaddr574, align 8
-  br label %B1784.endif
+B1796:                                            ; preds = %B1664
+  %sunkaddr655 = mul i64 %.263, 8
+  %sunkaddr656 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr655
+  %.1574 = load double, ptr %sunkaddr656, align 8
+  br label %B1820.endif
 
-B1962:                                            ; preds = %B1962.preheader234, %B1962
-  %lsr.iv347 = phi ptr [ %lsr.iv345, %B1962.preheader234 ], [ %scevgep348, %B1962 ]
-  %.1783752754 = phi i64 [ %.1790.3, %B1962 ], [ 0, %B1962.preheader234 ]
-  %81 = phi <4 x double> [ %111, %B1962 ], [ zeroinitializer, %B1962.preheader234 ]
-  %82 = phi <4 x double> [ %114, %B1962 ], [ zeroinitializer, %B1962.preheader234 ]
-  %sunkaddr575 = mul i64 %.1783752754, 8
-  %sunkaddr576 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr575
-  %.1819 = load double, ptr %sunkaddr576, align 8
-  %83 = load <4 x double>, ptr %lsr.iv347, align 8
-  %84 = insertelement <4 x double> poison, double %.1819, i64 0
-  %85 = shufflevector <4 x double> %84, <4 x double> poison, <4 x i32> zeroinitializer
-  %86 = fmul <4 x double> %85, %83
-  %87 = fadd <4 x double> %81, %86
-  %scevgep358 = getelementptr i8, ptr %lsr.iv347, i64 32
-  %88 = load <4 x double>, ptr %scevgep358, align 8
-  %89 = fmul <4 x double> %85, %88
-  %90 = fadd <4 x double> %82, %89
-  %sunkaddr577 = mul i64 %.1783752754, 8
-  %sunkaddr578 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr577
-  %sunkaddr579 = getelementptr i8, ptr %sunkaddr578, i64 8
-  %.1819.1 = load double, ptr %sunkaddr579, align 8
-  %scevgep356 = getelementptr i8, ptr %lsr.iv347, i64 %40
-  %scevgep357 = getelementptr i8, ptr %scevgep356, i64 -32
-  %91 = load <4 x double>, ptr %scevgep357, align 8
-  %92 = insertelement <4 x double> poison, double %.1819.1, i64 0
-  %93 = shufflevector <4 x double> %92, <4 x double> poison, <4 x i32> zeroinitializer
-  %94 = fmul <4 x double> %93, %91
-  %95 = fadd <4 x double> %87, %94
-  %scevgep355 = getelementptr i8, ptr %lsr.iv347, i64 %40
-  %96 = load <4 x double>, ptr %scevgep355, align 8
-  %97 = fmul <4 x double> %93, %96
-  %98 = fadd <4 x double> %90, %97
-  %sunkaddr580 = mul i64 %.1783752754, 8
-  %sunkaddr581 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr580
-  %sunkaddr582 = getelementptr i8, ptr %sunkaddr581, i64 16
-  %.1819.2 = load double, ptr %sunkaddr582, align 8
-  %scevgep353 = getelementptr i8, ptr %lsr.iv347, i64 %38
-  %scevgep354 = getelementptr i8, ptr %scevgep353, i64 -32
-  %99 = load <4 x double>, ptr %scevgep354, align 8
-  %100 = insertelement <4 x double> poison, double %.1819.2, i64 0
+B1998:                                            ; preds = %B1998.preheader282, %B1998
+  %lsr.iv396 = phi ptr [ %lsr.iv394, %B1998.preheader282 ], [ %scevgep397, %B1998 ]
+  %.1838869871 = phi i64 [ %.1845.3, %B1998 ], [ 0, %B1998.preheader282 ]
+  %97 = phi <4 x double> [ %127, %B1998 ], [ zeroinitializer, %B1998.preheader282 ]
+  %98 = phi <4 x double> [ %130, %B1998 ], [ zeroinitializer, %B1998.preheader282 ]
+  %sunkaddr657 = mul i64 %.1838869871, 8
+  %sunkaddr658 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr657
+  %.1874 = load double, ptr %sunkaddr658, align 8
+  %99 = load <4 x double>, ptr %lsr.iv396, align 8
+  %100 = insertelement <4 x double> poison, double %.1874, i64 0
   %101 = shufflevector <4 x double> %100, <4 x double> poison, <4 x i32> zeroinitializer
   %102 = fmul <4 x double> %101, %99
-  %103 = fadd <4 x double> %95, %102
-  %scevgep352 = getelementptr i8, ptr %lsr.iv347, i64 %38
-  %104 = load <4 x double>, ptr %scevgep352, align 8
+  %103 = fadd <4 x double> %97, %102
+  %scevgep407 = getelementptr i8, ptr %lsr.iv396, i64 32
+  %104 = load <4 x double>, ptr %scevgep407, align 8
   %105 = fmul <4 x double> %101, %104
   %106 = fadd <4 x double> %98, %105
-  %.1790.3 = add nuw nsw i64 %.1783752754, 4
-  %sunkaddr583 = mul i64 %.1783752754, 8
-  %sunkaddr584 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr583
-  %sunkaddr585 = getelementptr i8, ptr %sunkaddr584, i64 24
-  %.1819.3 = load double, ptr %sunkaddr585, align 8
-  %scevgep350 = getelementptr i8, ptr %lsr.iv347, i64 %36
-  %scevgep351 = getelementptr i8, ptr %scevgep350, i64 -32
-  %107 = load <4 x double>, ptr %scevgep351, align 8
-  %108 = insertelement <4 x double> poison, double %.1819.3, i64 0
+  %sunkaddr659 = mul i64 %.1838869871, 8
+  %sunkaddr660 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr659
+  %sunkaddr661 = getelementptr i8, ptr %sunkaddr660, i64 8
+  %.1874.1 = load double, ptr %sunkaddr661, align 8
+  %scevgep405 = getelementptr i8, ptr %lsr.iv396, i64 %41
+  %scevgep406 = getelementptr i8, ptr %scevgep405, i64 -32
+  %107 = load <4 x double>, ptr %scevgep406, align 8
+  %108 = insertelement <4 x double> poison, double %.1874.1, i64 0
   %109 = shufflevector <4 x double> %108, <4 x double> poison, <4 x i32> zeroinitializer
   %110 = fmul <4 x double> %109, %107
   %111 = fadd <4 x double> %103, %110
-  %scevgep349 = getelementptr i8, ptr %lsr.iv347, i64 %36
-  %112 = load <4 x double>, ptr %scevgep349, align 8
+  %scevgep404 = getelementptr i8, ptr %lsr.iv396, i64 %41
+  %112 = load <4 x double>, ptr %scevgep404, align 8
   %113 = fmul <4 x double> %109, %112
   %114 = fadd <4 x double> %106, %113
-  %scevgep348 = getelementptr i8, ptr %lsr.iv347, i64 %37
-  %niter.ncmp.3 = icmp eq i64 %unroll_iter, %.1790.3
-  br i1 %niter.ncmp.3, label %B2270.loopexit.unr-lcssa, label %B1962
+  %sunkaddr662 = mul i64 %.1838869871, 8
+  %sunkaddr663 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr662
+  %sunkaddr664 = getelementptr i8, ptr %sunkaddr663, i64 16
+  %.1874.2 = load double, ptr %sunkaddr664, align 8
+  %scevgep402 = getelementptr i8, ptr %lsr.iv396, i64 %39
+  %scevgep403 = getelementptr i8, ptr %scevgep402, i64 -32
+  %115 = load <4 x double>, ptr %scevgep403, align 8
+  %116 = insertelement <4 x double> poison, double %.1874.2, i64 0
+  %117 = shufflevector <4 x double> %116, <4 x double> poison, <4 x i32> zeroinitializer
+  %118 = fmul <4 x double> %117, %115
+  %119 = fadd <4 x double> %111, %118
+  %scevgep401 = getelementptr i8, ptr %lsr.iv396, i64 %39
+  %120 = load <4 x double>, ptr %scevgep401, align 8
+  %121 = fmul <4 x double> %117, %120
+  %122 = fadd <4 x double> %114, %121
+  %.1845.3 = add nuw nsw i64 %.1838869871, 4
+  %sunkaddr665 = mul i64 %.1838869871, 8
+  %sunkaddr666 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr665
+  %sunkaddr667 = getelementptr i8, ptr %sunkaddr666, i64 24
+  %.1874.3 = load double, ptr %sunkaddr667, align 8
+  %scevgep399 = getelementptr i8, ptr %lsr.iv396, i64 %37
+  %scevgep400 = getelementptr i8, ptr %scevgep399, i64 -32
+  %123 = load <4 x double>, ptr %scevgep400, align 8
+  %124 = insertelement <4 x double> poison, double %.1874.3, i64 0
+  %125 = shufflevector <4 x double> %124, <4 x double> poison, <4 x i32> zeroinitializer
+  %126 = fmul <4 x double> %125, %123
+  %127 = fadd <4 x double> %119, %126
+  %scevgep398 = getelementptr i8, ptr %lsr.iv396, i64 %37
+  %128 = load <4 x double>, ptr %scevgep398, align 8
+  %129 = fmul <4 x double> %125, %128
+  %130 = fadd <4 x double> %122, %129
+  %scevgep397 = getelementptr i8, ptr %lsr.iv396, i64 %38
+  %niter.ncmp.3 = icmp eq i64 %unroll_iter, %.1845.3
+  br i1 %niter.ncmp.3, label %B2306.loopexit.unr-lcssa, label %B1998
 
-B2270.loopexit.unr-lcssa:                         ; preds = %B1962
-  %115 = icmp eq i64 %xtraiter199, 0
-  br i1 %115, label %B2270, label %B1962.epil.preheader
+B2306.loopexit.unr-lcssa:                         ; preds = %B1998
+  %131 = icmp eq i64 %xtraiter240, 0
+  br i1 %131, label %B2306, label %B1998.epil.preheader
 
-B1962.epil.preheader:                             ; preds = %B2270.loopexit.unr-lcssa, %B1962.preheader
-  %.1783752754.epil.init = phi i64 [ 0, %B1962.preheader ], [ %.1790.3, %B2270.loopexit.unr-lcssa ]
-  %.epil.init = phi <4 x double> [ zeroinitializer, %B1962.preheader ], [ %111, %B2270.loopexit.unr-lcssa ]
-  %.epil.init201 = phi <4 x double> [ zeroinitializer, %B1962.preheader ], [ %114, %B2270.loopexit.unr-lcssa ]
-  %116 = mul i64 %41, %.1783752754.epil.init
-  %117 = shl i64 %.1783752754.epil.init, 3
-  %scevgep364 = getelementptr i8, ptr %arg.scratch, i64 %117
-  br label %B1962.epil
+B1998.epil.preheader:                             ; preds = %B2306.loopexit.unr-lcssa, %B1998.preheader
+  %.1838869871.epil.init = phi i64 [ 0, %B1998.preheader ], [ %.1845.3, %B2306.loopexit.unr-lcssa ]
+  %.epil.init = phi <4 x double> [ zeroinitializer, %B1998.preheader ], [ %127, %B2306.loopexit.unr-lcssa ]
+  %.epil.init242 = phi <4 x double> [ zeroinitializer, %B1998.preheader ], [ %130, %B2306.loopexit.unr-lcssa ]
+  %132 = mul i64 %42, %.1838869871.epil.init
+  %133 = shl i64 %.1838869871.epil.init, 3
+  %scevgep413 = getelementptr i8, ptr %arg.scratch, i64 %133
+  br label %B1998.epil
 
-B1962.epil:                                       ; preds = %B1962.epil, %B1962.epil.preheader
-  %lsr.iv359 = phi i64 [ %lsr.iv.next360, %B1962.epil ], [ %116, %B1962.epil.preheader ]
-  %118 = phi <4 x double> [ %125, %B1962.epil ], [ %.epil.init, %B1962.epil.preheader ]
-  %119 = phi <4 x double> [ %128, %B1962.epil ], [ %.epil.init201, %B1962.epil.preheader ]
-  %epil.iter = phi i64 [ %epil.iter.next, %B1962.epil ], [ 0, %B1962.epil.preheader ]
-  %120 = shl nuw nsw i64 %epil.iter, 3
-  %scevgep365 = getelementptr i8, ptr %scevgep364, i64 %120
-  %.1819.epil = load double, ptr %scevgep365, align 8
-  %scevgep363 = getelementptr i8, ptr %lsr.iv345, i64 %lsr.iv359
-  %121 = load <4 x double>, ptr %scevgep363, align 8
-  %122 = insertelement <4 x double> poison, double %.1819.epil, i64 0
-  %123 = shufflevector <4 x double> %122, <4 x double> poison, <4 x i32> zeroinitializer
-  %124 = fmul <4 x double> %123, %121
-  %125 = fadd <4 x double> %118, %124
-  %scevgep361 = getelementptr i8, ptr %lsr.iv345, i64 %lsr.iv359
-  %scevgep362 = getelementptr i8, ptr %scevgep361, i64 32
-  %126 = load <4 x double>, ptr %scevgep362, align 8
-  %127 = fmul <4 x double> %123, %126
-  %128 = fadd <4 x double> %119, %127
+B1998.epil:                                       ; preds = %B1998.epil, %B1998.epil.preheader
+  %lsr.iv408 = phi i64 [ %lsr.iv.next409, %B1998.epil ], [ %132, %B1998.epil.preheader ]
+  %134 = phi <4 x double> [ %141, %B1998.epil ], [ %.epil.init, %B1998.epil.preheader ]
+  %135 = phi <4 x double> [ %144, %B1998.epil ], [ %.epil.init242, %B1998.epil.preheader ]
+  %epil.iter = phi i64 [ %epil.iter.next, %B1998.epil ], [ 0, %B1998.epil.preheader ]
+  %136 = shl nuw nsw i64 %epil.iter, 3
+  %scevgep414 = getelementptr i8, ptr %scevgep413, i64 %136
+  %.1874.epil = load double, ptr %scevgep414, align 8
+  %scevgep412 = getelementptr i8, ptr %lsr.iv394, i64 %lsr.iv408
+  %137 = load <4 x double>, ptr %scevgep412, align 8
+  %138 = insertelement <4 x double> poison, double %.1874.epil, i64 0
+  %139 = shufflevector <4 x double> %138, <4 x double> poison, <4 x i32> zeroinitializer
+  %140 = fmul <4 x double> %139, %137
+  %141 = fadd <4 x double> %134, %140
+  %scevgep410 = getelementptr i8, ptr %lsr.iv394, i64 %lsr.iv408
+  %scevgep411 = getelementptr i8, ptr %scevgep410, i64 32
+  %142 = load <4 x double>, ptr %scevgep411, align 8
+  %143 = fmul <4 x double> %139, %142
+  %144 = fadd <4 x double> %135, %143
   %epil.iter.next = add i64 %epil.iter, 1
-  %lsr.iv.next360 = sub i64 %lsr.iv359, %39
-  %epil.iter.cmp.not = icmp eq i64 %xtraiter199, %epil.iter.next
-  br i1 %epil.iter.cmp.not, label %B2270, label %B1962.epil, !llvm.loop !3
-
-B2270:                                            ; preds = %B1962.epil, %B2270.loopexit.unr-lcssa, %B1890.endif
-  %129 = phi <4 x double> [ zeroinitializer, %B1890.endif ], [ %111, %B2270.loopexit.unr-lcssa ], [ %125, %B1962.epil ]
-  %130 = phi <4 x double> [ zeroinitializer, %B1890.endif ], [ %114, %B2270.loopexit.unr-lcssa ], [ %128, %B1962.epil ]
-  %gep1307 = getelementptr double, ptr %3, i64 %.1637775781
-  store <4 x double> %129, ptr %gep1307, align 8
-  %.1945 = getelementptr i8, ptr %gep1307, i64 32
-  store <4 x double> %130, ptr %.1945, align 8
-  %scevgep346 = getelementptr i8, ptr %lsr.iv345, i64 64
-  %.1631 = icmp sgt i64 %.1630774782, 1
-  br i1 %.1631, label %B1890.endif, label %B2444.endif
-
-B2486:                                            ; preds = %B2486.preheader, %B2486
-  %lsr.iv394 = phi ptr [ %scevgep393, %B2486.preheader ], [ %scevgep395, %B2486 ]
-  %lsr.iv390 = phi i64 [ %308, %B2486.preheader ], [ %lsr.iv.next391, %B2486 ]
-  %scevgep396 = getelementptr i8, ptr %lsr.iv394, i64 -8
-  %.2110 = load double, ptr %scevgep396, align 8
-  store double %.2110, ptr %lsr.iv394, align 8
-  %lsr.iv.next391 = add nsw i64 %lsr.iv390, -1
-  %scevgep395 = getelementptr i8, ptr %lsr.iv394, i64 -8
-  %.2067 = icmp samesign ugt i64 %lsr.iv.next391, 1
-  br i1 %.2067, label %B2486, label %B2530.endif, !llvm.loop !5
-
-B2562:                                            ; preds = %B2562.preheader237, %B2562
-  %.2207795797 = phi i64 [ %.2214.7, %B2562 ], [ %.2207795797.unr, %B2562.preheader237 ]
-  %131 = shl i64 %.2207795797, 3
-  %scevgep453 = getelementptr i8, ptr %scevgep441, i64 %131
-  %scevgep454 = getelementptr i8, ptr %scevgep453, i64 -56
-  %.2243 = load double, ptr %scevgep454, align 8
-  %132 = shl i64 %.2207795797, 3
-  %sunkaddr586 = mul i64 %.2207795797, 8
-  %sunkaddr587 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr586
-  store double %.2243, ptr %sunkaddr587, align 8
-  %scevgep455 = getelementptr i8, ptr %scevgep441, i64 %132
-  %scevgep456 = getelementptr i8, ptr %scevgep455, i64 -48
-  %.2243.1 = load double, ptr %scevgep456, align 8
-  %133 = shl i64 %.2207795797, 3
-  %sunkaddr588 = mul i64 %.2207795797, 8
-  %sunkaddr589 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr588
-  %sunkaddr590 = getelementptr i8, ptr %sunkaddr589, i64 8
-  store double %.2243.1, ptr %sunkaddr590, align 8
-  %scevgep451 = getelementptr i8, ptr %scevgep441, i64 %133
-  %scevgep452 = getelementptr i8, ptr %scevgep451, i64 -40
-  %.2243.2 = load double, ptr %scevgep452, align 8
-  %134 = shl i64 %.2207795797, 3
-  %sunkaddr591 = mul i64 %.2207795797, 8
-  %sunkaddr592 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr591
-  %sunkaddr593 = getelementptr i8, ptr %sunkaddr592, i64 16
-  store double %.2243.2, ptr %sunkaddr593, align 8
-  %scevgep449 = getelementptr i8, ptr %scevgep441, i64 %134
-  %scevgep450 = getelementptr i8, ptr %scevgep449, i64 -32
-  %.2243.3 = load double, ptr %scevgep450, align 8
-  %135 = shl i64 %.2207795797, 3
-  %sunkaddr594 = mul i64 %.2207795797, 8
-  %sunkaddr595 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr594
-  %sunkaddr596 = getelementptr i8, ptr %sunkaddr595, i64 24
-  store double %.2243.3, ptr %sunkaddr596, align 8
-  %scevgep447 = getelementptr i8, ptr %scevgep441, i64 %135
-  %scevgep448 = getelementptr i8, ptr %scevgep447, i64 -24
-  %.2243.4 = load double, ptr %scevgep448, align 8
-  %136 = shl i64 %.2207795797, 3
-  %sunkaddr597 = mul i64 %.2207795797, 8
-  %sunkaddr598 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr597
-  %sunkaddr599 = getelementptr i8, ptr %sunkaddr598, i64 32
-  store double %.2243.4, ptr %sunkaddr599, align 8
-  %scevgep445 = getelementptr i8, ptr %scevgep441, i64 %136
-  %scevgep446 = getelementptr i8, ptr %scevgep445, i64 -16
-  %.2243.5 = load double, ptr %scevgep446, align 8
-  %137 = shl i64 %.2207795797, 3
-  %sunkaddr600 = mul i64 %.2207795797, 8
-  %sunkaddr601 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr600
-  %sunkaddr602 = getelementptr i8, ptr %sunkaddr601, i64 40
-  store double %.2243.5, ptr %sunkaddr602, align 8
-  %scevgep443 = getelementptr i8, ptr %scevgep441, i64 %137
-  %scevgep444 = getelementptr i8, ptr %scevgep443, i64 -8
-  %.2243.6 = load double, ptr %scevgep444, align 8
-  %138 = shl i64 %.2207795797, 3
-  %sunkaddr603 = mul i64 %.2207795797, 8
-  %sunkaddr604 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr603
-  %sunkaddr605 = getelementptr i8, ptr %sunkaddr604, i64 48
-  store double %.2243.6, ptr %sunkaddr605, align 8
-  %.2214.7 = add nuw nsw i64 %.2207795797, 8
-  %scevgep442 = getelementptr i8, ptr %scevgep441, i64 %138
-  %.2243.7 = load double, ptr %scevgep442, align 8
-  %sunkaddr606 = mul i64 %.2207795797, 8
-  %sunkaddr607 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr606
-  %sunkaddr608 = getelementptr i8, ptr %sunkaddr607, i64 56
-  store double %.2243.7, ptr %sunkaddr608, align 8
-  %exitcond1290.not.7 = icmp eq i64 %.55, %.2214.7
-  br i1 %exitcond1290.not.7, label %B2600.endif, label %B2562, !llvm.loop !7
-
-B2684:                                            ; preds = %B2684.outer, %B2738
-  %log_peak.2.2806 = phi double [ %log_peak.3.3, %B2738 ], [ %log_peak.2.2806.ph, %B2684.outer ]
-  %.2356802804 = phi i64 [ %.2363, %B2738 ], [ %.2356802804.ph, %B2684.outer ]
-  %.2363 = add i64 %.2356802804, 1
-  %139 = shl i64 %.2356802804, 3
-  %scevgep457 = getelementptr i8, ptr %4, i64 %139
-  %.2394 = load double, ptr %scevgep457, align 8
-  %.2396 = fadd double %.2259, %.2394
-  %.2402 = fcmp uno double %.2396, 0.000000e+00
-  br i1 %.2402, label %B4135.thread, label %B2738
-
-B2738:                                            ; preds = %B2684
-  %.2424 = fcmp ogt double %.2396, %log_peak.2.2806
-  %log_peak.3.3 = select i1 %.2424, double %.2396, double %log_peak.2.2806
-  %exitcond1291.not = icmp eq i64 %.59, %.2363
-  br i1 %exitcond1291.not, label %B2756, label %B2684
-
-B2756:                                            ; preds = %B2738
-  br i1 %bad.2.2807.ph, label %B2812, label %B2760
-
-B2760:                                            ; preds = %B2600.endif, %B2756
-  %log_peak.2.2.lcssa1298 = phi double [ %log_peak.3.3, %B2756 ], [ 0xFFF0000000000000, %B2600.endif ]
-  %.2455 = fcmp ugt double %log_peak.2.2.lcssa1298, %.190
-  br i1 %.2455, label %B2812, label %B2826.endif
-
-B2812:                                            ; preds = %B2760, %B2756, %B4135.thread
-  %"$phi2812.2.2.1" = phi double [ 0x7FF8000000000000, %B4135.thread ], [ %log_peak.2.2.lcssa1298, %B2760 ], [ 0x7FF8000000000000, %B2756 ]
-  %.2502 = getelementptr i64, ptr %arg.crash_at, i64 %.4319731095
-  store i64 %.935836941, ptr %.2502, align 8
-  %.2525 = getelementptr double, ptr %arg.crash_peak, i64 %.4319731095
-  store double %"$phi2812.2.2.1", ptr %.2525, align 8
-  br label %B4130
-
-B2858:                                            ; preds = %B2858.preheader236, %B2858
-  %.2622813815 = phi i64 [ %.2629.7, %B2858 ], [ %.2622813815.unr, %B2858.preheader236 ]
-  %140 = shl i64 %.2622813815, 3
-  %scevgep492 = getelementptr i8, ptr %scevgep480, i64 %140
-  %scevgep493 = getelementptr i8, ptr %scevgep492, i64 -56
-  %.2660 = load double, ptr %scevgep493, align 8
-  %.2662 = fadd double %.2259, %.2660
-  %.2663 = tail call double @llvm.exp.f64(double %.2662)
-  %141 = shl i64 %.2622813815, 3
-  %scevgep476 = getelementptr i8, ptr %scevgep464, i64 %141
-  %scevgep477 = getelementptr i8, ptr %scevgep476, i64 -56
-  store double %.2663, ptr %scevgep477, align 8
-  %scevgep494 = getelementptr i8, ptr %scevgep480, i64 %141
-  %scevgep495 = getelementptr i8, ptr %scevgep494, i64 -48
-  %.2660.1 = load double, ptr %scevgep495, align 8
-  %.2662.1 = fadd double %.2259, %.2660.1
-  %.2663.1 = tail call double @llvm.exp.f64(double %.2662.1)
-  %142 = shl i64 %.2622813815, 3
-  %scevgep478 = getelementptr i8, ptr %scevgep464, i64 %142
-  %scevgep479 = getelementptr i8, ptr %scevgep478, i64 -48
-  store double %.2663.1, ptr %scevgep479, align 8
-  %scevgep490 = getelementptr i8, ptr %scevgep480, i64 %142
-  %scevgep491 = getelementptr i8, ptr %scevgep490, i64 -40
-  %.2660.2 = load double, ptr %scevgep491, align 8
-  %.2662.2 = fadd double %.2259, %.2660.2
-  %.2663.2 = tail call double @llvm.exp.f64(double %.2662.2)
-  %143 = shl i64 %.2622813815, 3
-  %scevgep474 = getelementptr i8, ptr %scevgep464, i64 %143
-  %scevgep475 = getelementptr i8, ptr %scevgep474, i64 -40
-  store double %.2663.2, ptr %scevgep475, align 8
-  %scevgep488 = getelementptr i8, ptr %scevgep480, i64 %143
-  %scevgep489 = getelementptr i8, ptr %scevgep488, i64 -32
-  %.2660.3 = load double, ptr %scevgep489, align 8
-  %.2662.3 = fadd double %.2259, %.2660.3
-  %.2663.3 = tail call double @llvm.exp.f64(double %.2662.3)
-  %144 = shl i64 %.2622813815, 3
-  %scevgep472 = getelementptr i8, ptr %scevgep464, i64 %144
-  %scevgep473 = getelementptr i8, ptr %scevgep472, i64 -32
-  store double %.2663.3, ptr %scevgep473, align 8
-  %scevgep486 = getelementptr i8, ptr %scevgep480, i64 %144
-  %scevgep487 = getelementptr i8, ptr %scevgep486, i64 -24
-  %.2660.4 = load double, ptr %scevgep487, align 8
-  %.2662.4 = fadd double %.2259, %.2660.4
-  %.2663.4 = tail call double @llvm.exp.f64(double %.2662.4)
-  %145 = shl i64 %.2622813815, 3
-  %scevgep470 = getelementptr i8, ptr %scevgep464, i64 %145
-  %scevgep471 = getelementptr i8, ptr %scevgep470, i64 -24
-  store double %.2663.4, ptr %scevgep471, align 8
-  %scevgep484 = getelementptr i8, ptr %scevgep480, i64 %145
-  %scevgep485 = getelementptr i8, ptr %scevgep484, i64 -16
-  %.2660.5 = load double, ptr %scevgep485, align 8
-  %.2662.5 = fadd double %.2259, %.2660.5
-  %.2663.5 = tail call double @llvm.exp.f64(double %.2662.5)
-  %146 = shl i64 %.2622813815, 3
-  %scevgep468 = getelementptr i8, ptr %scevgep464, i64 %146
-  %scevgep469 = getelementptr i8, ptr %scevgep468, i64 -16
-  store double %.2663.5, ptr %scevgep469, align 8
-  %scevgep482 = getelementptr i8, ptr %scevgep480, i64 %146
-  %scevgep483 = getelementptr i8, ptr %scevgep482, i64 -8
-  %.2660.6 = load double, ptr %scevgep483, align 8
-  %.2662.6 = fadd double %.2259, %.2660.6
-  %.2663.6 = tail call double @llvm.exp.f64(double %.2662.6)
-  %147 = shl i64 %.2622813815, 3
-  %scevgep466 = getelementptr i8, ptr %scevgep464, i64 %147
-  %scevgep467 = getelementptr i8, ptr %scevgep466, i64 -8
-  store double %.2663.6, ptr %scevgep467, align 8
-  %.2629.7 = add nuw nsw i64 %.2622813815, 8
-  %scevgep481 = getelementptr i8, ptr %scevgep480, i64 %147
-  %.2660.7 = load double, ptr %scevgep481, align 8
-  %.2662.7 = fadd double %.2259, %.2660.7
-  %.2663.7 = tail call double @llvm.exp.f64(double %.2662.7)
-  %148 = shl i64 %.2622813815, 3
-  %scevgep465 = getelementptr i8, ptr %scevgep464, i64 %148
-  store double %.2663.7, ptr %scevgep465, align 8
-  %exitcond1292.not.7 = icmp eq i64 %.61, %.2629.7
-  br i1 %exitcond1292.not.7, label %B2988.preheader, label %B2858, !llvm.loop !8
-
-B2988.preheader:                                  ; preds = %B2858, %B2858.prol.loopexit, %middle.block
-  %149 = icmp ult i64 %.61, 4
-  br i1 %149, label %B2988.epil.preheader, label %B2988.preheader235
-
-B2988.preheader235:                               ; preds = %B2988.preheader
-  br label %B2988
-
-B2988:                                            ; preds = %B2988.preheader235, %B2988
-  %acc_v.2.2824 = phi double [ %.2813.3, %B2988 ], [ 0.000000e+00, %B2988.preheader235 ]
-  %.2771820822 = phi i64 [ %.2778.3, %B2988 ], [ 0, %B2988.preheader235 ]
-  %150 = phi <2 x double> [ %186, %B2988 ], [ zeroinitializer, %B2988.preheader235 ]
-  %151 = shl i64 %.2771820822, 3
-  %scevgep502 = getelementptr i8, ptr %scevgep496, i64 %151
-  %scevgep503 = getelementptr i8, ptr %scevgep502, i64 -24
-  %.2807 = load double, ptr %scevgep503, align 8
-  %sunkaddr609 = mul i64 %.2771820822, 8
-  %sunkaddr610 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr609
-  %.2810 = load double, ptr %sunkaddr610, align 8
-  %.2811 = fmul double %.2807, %.2810
-  %.2813 = fadd double %acc_v.2.2824, %.2811
-  %152 = shl i64 %.2771820822, 3
-  %scevgep530 = getelementptr i8, ptr %lsr.iv523, i64 %152
-  %scevgep531 = getelementptr i8, ptr %scevgep530, i64 -24
-  %.2822 = load double, ptr %scevgep531, align 8
-  %153 = shl i64 %.2771820822, 3
-  %scevgep520 = getelementptr i8, ptr %lsr.iv513, i64 %153
-  %scevgep521 = getelementptr i8, ptr %scevgep520, i64 -24
-  %.2834 = load double, ptr %scevgep521, align 8
-  %154 = insertelement <2 x double> poison, double %.2807, i64 0
-  %155 = shufflevector <2 x double> %154, <2 x double> poison, <2 x i32> zeroinitializer
-  %156 = insertelement <2 x double> poison, double %.2822, i64 0
-  %157 = insertelement <2 x double> %156, double %.2834, i64 1
-  %158 = fmul <2 x double> %155, %157
-  %159 = fadd <2 x double> %150, %158
-  %160 = shl i64 %.2771820822, 3
-  %scevgep500 = getelementptr i8, ptr %scevgep496, i64 %160
-  %scevgep501 = getelementptr i8, ptr %scevgep500, i64 -16
-  %.2807.1 = load double, ptr %scevgep501, align 8
-  %sunkaddr611 = mul i64 %.2771820822, 8
-  %sunkaddr612 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr611
-  %sunkaddr613 = getelementptr i8, ptr %sunkaddr612, i64 8
-  %.2810.1 = load double, ptr %sunkaddr613, align 8
-  %.2811.1 = fmul double %.2807.1, %.2810.1
-  %.2813.1 = fadd double %.2813, %.2811.1
-  %161 = shl i64 %.2771820822, 3
-  %scevgep528 = getelementptr i8, ptr %lsr.iv523, i64 %161
-  %scevgep529 = getelementptr i8, ptr %scevgep528, i64 -16
-  %.2822.1 = load double, ptr %scevgep529, align 8
-  %162 = shl i64 %.2771820822, 3
-  %scevgep518 = getelementptr i8, ptr %lsr.iv513, i64 %162
-  %scevgep519 = getelementptr i8, ptr %scevgep518, i64 -16
-  %.2834.1 = load double, ptr %scevgep519, align 8
-  %163 = insertelement <2 x double> poison, double %.2807.1, i64 0
-  %164 = shufflevector <2 x double> %163, <2 x double> poison, <2 x i32> zeroinitializer
-  %165 = insertelement <2 x double> poison, double %.2822.1, i64 0
-  %166 = insertelement <2 x double> %165, double %.2834.1, i64 1
-  %167 = fmul <2 x double> %164, %166
-  %168 = fadd <2 x double> %159, %167
-  %169 = shl i64 %.2771820822, 3
-  %scevgep498 = getelementptr i8, ptr %scevgep496, i64 %169
-  %scevgep499 = getelementptr i8, ptr %scevgep498, i64 -8
-  %.2807.2 = load double, ptr %scevgep499, align 8
-  %sunkaddr614 = mul i64 %.2771820822, 8
-  %sunkaddr615 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr614
-  %sunkaddr616 = getelementptr i8, ptr %sunkaddr615, i64 16
-  %.2810.2 = load double, ptr %sunkaddr616, align 8
-  %.2811.2 = fmul double %.2807.2, %.2810.2
-  %.2813.2 = fadd double %.2813.1, %.2811.2
-  %170 = shl i64 %.2771820822, 3
-  %scevgep526 = getelementptr i8, ptr %lsr.iv523, i64 %170
-  %scevgep527 = getelementptr i8, ptr %scevgep526, i64 -8
-  %.2822.2 = load double, ptr %scevgep527, align 8
-  %171 = shl i64 %.2771820822, 3
-  %scevgep516 = getelementptr i8, ptr %lsr.iv513, i64 %171
-  %scevgep517 = getelementptr i8, ptr %scevgep516, i64 -8
-  %.2834.2 = load double, ptr %scevgep517, align 8
-  %172 = insertelement <2 x double> poison, double %.2807.2, i64 0
-  %173 = shufflevector <2 x double> %172, <2 x double> poison, <2 x i32> zeroinitializer
-  %174 = insertelement <2 x double> poison, double %.2822.2, i64 0
-  %175 = insertelement <2 x double> %174, double %.2834.2, i64 1
-  %176 = fmul <2 x double> %173, %175
-  %177 = fadd <2 x double> %168, %176
-  %.2778.3 = add nuw i64 %.2771820822, 4
-  %178 = shl i64 %.2771820822, 3
-  %scevgep497 = getelementptr i8, ptr %scevgep496, i64 %178
-  %.2807.3 = load double, ptr %scevgep497, align 8
-  %sunkaddr617 = mul i64 %.2771820822, 8
-  %sunkaddr618 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr617
-  %sunkaddr619 = getelementptr i8, ptr %sunkaddr618, i64 24
-  %.2810.3 = load double, ptr %sunkaddr619, align 8
-  %.2811.3 = fmul double %.2807.3, %.2810.3
-  %.2813.3 = fadd double %.2813.2, %.2811.3
-  %179 = shl i64 %.2771820822, 3
-  %scevgep525 = getelementptr i8, ptr %lsr.iv523, i64 %179
-  %.2822.3 = load double, ptr %scevgep525, align 8
-  %180 = shl i64 %.2771820822, 3
-  %scevgep515 = getelementptr i8, ptr %lsr.iv513, i64 %180
-  %.2834.3 = load double, ptr %scevgep515, align 8
-  %181 = insertelement <2 x double> poison, double %.2807.3, i64 0
-  %182 = shufflevector <2 x double> %181, <2 x double> poison, <2 x i32> zeroinitializer
-  %183 = insertelement <2 x double> poison, double %.2822.3, i64 0
-  %184 = insertelement <2 x double> %183, double %.2834.3, i64 1
-  %185 = fmul <2 x double> %182, %184
-  %186 = fadd <2 x double> %177, %185
-  %niter221.ncmp.3 = icmp eq i64 %n.vec, %.2778.3
-  br i1 %niter221.ncmp.3, label %B3122.loopexit.unr-lcssa, label %B2988
-
-B3122.loopexit.unr-lcssa:                         ; preds = %B2988
-  %187 = icmp eq i64 %xtraiter212, 0
-  br i1 %187, label %B3122, label %B2988.epil.preheader
-
-B2988.epil.preheader:                             ; preds = %B3122.loopexit.unr-lcssa, %B2988.preheader
-  %acc_v.2.2824.epil.init = phi double [ 0.000000e+00, %B2988.preheader ], [ %.2813.3, %B3122.loopexit.unr-lcssa ]
-  %.2771820822.epil.init = phi i64 [ 0, %B2988.preheader ], [ %.2778.3, %B3122.loopexit.unr-lcssa ]
-  %.epil.init215 = phi <2 x double> [ zeroinitializer, %B2988.preheader ], [ %186, %B3122.loopexit.unr-lcssa ]
-  %188 = shl i64 %.2771820822.epil.init, 3
-  %scevgep534 = getelementptr i8, ptr %lsr.iv532, i64 %188
-  %scevgep538 = getelementptr i8, ptr %lsr.iv536, i64 %188
-  %scevgep540 = getelementptr i8, ptr %arg.w_r, i64 %188
-  %scevgep543 = getelementptr i8, ptr %scevgep542, i64 %188
-  br label %B2988.epil
-
-B2988.epil:                                       ; preds = %B2988.epil, %B2988.epil.preheader
-  %acc_v.2.2824.epil = phi double [ %.2813.epil, %B2988.epil ], [ %acc_v.2.2824.epil.init, %B2988.epil.preheader ]
-  %189 = phi <2 x double> [ %199, %B2988.epil ], [ %.epil.init215, %B2988.epil.preheader ]
-  %epil.iter213 = phi i64 [ %epil.iter213.next, %B2988.epil ], [ 0, %B2988.epil.preheader ]
-  %190 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep544 = getelementptr i8, ptr %scevgep543, i64 %190
-  %.2807.epil = load double, ptr %scevgep544, align 8
-  %191 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep541 = getelementptr i8, ptr %scevgep540, i64 %191
-  %.2810.epil = load double, ptr %scevgep541, align 8
-  %.2811.epil = fmul double %.2807.epil, %.2810.epil
-  %.2813.epil = fadd double %acc_v.2.2824.epil, %.2811.epil
-  %192 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep539 = getelementptr i8, ptr %scevgep538, i64 %192
-  %.2822.epil = load double, ptr %scevgep539, align 8
-  %193 = shl nuw nsw i64 %epil.iter213, 3
-  %scevgep535 = getelementptr i8, ptr %scevgep534, i64 %193
-  %.2834.epil = load double, ptr %scevgep535, align 8
-  %194 = insertelement <2 x double> poison, double %.2807.epil, i64 0
-  %195 = shufflevector <2 x double> %194, <2 x double> poison, <2 x i32> zeroinitializer
-  %196 = insertelement <2 x double> poison, double %.2822.epil, i64 0
-  %197 = insertelement <2 x double> %196, double %.2834.epil, i64 1
-  %198 = fmul <2 x double> %195, %197
-  %199 = fadd <2 x double> %189, %198
-  %epil.iter213.next = add i64 %epil.iter213, 1
-  %epil.iter213.cmp.not = icmp eq i64 %xtraiter212, %epil.iter213.next
-  br i1 %epil.iter213.cmp.not, label %B3122, label %B2988.epil, !llvm.loop !9
-
-B3122:                                            ; preds = %B2988.epil, %B3122.loopexit.unr-lcssa, %B2826.endif
-  %acc_v.2.2.lcssa = phi double [ 0.000000e+00, %B2826.endif ], [ %.2813.3, %B3122.loopexit.unr-lcssa ], [ %.2813.epil, %B2988.epil ]
-  %200 = phi <2 x double> [ zeroinitializer, %B2826.endif ], [ %186, %B3122.loopexit.unr-lcssa ], [ %199, %B2988.epil ]
-  %.2855.not = icmp slt i64 %.935836941, %.525
-  br i1 %.2855.not, label %B4008, label %B3136
-
-B3136:                                            ; preds = %B3122
-  %.2863 = icmp eq i64 %.935836941, %.525
-  br i1 %.2863, label %B3208, label %B3158
-
-B3158:                                            ; preds = %B3136
-  %.2883 = icmp eq i64 %kb.4.1948, %.2881
-  br i1 %.2883, label %B3182, label %B3198
-
-B3182:                                            ; preds = %B3158
-  %.2888 = add nsw i64 %b.3.1947, 1
-  br label %B3208
-
-B3198:                                            ; preds = %B3158
-  %.2903 = add nsw i64 %kb.4.1948, 1
-  br label %B3208
-
-B3208:                                            ; preds = %B3136, %B3198, %B3182
-  %b.5.3 = phi i64 [ %b.3.1947, %B3198 ], [ %.2888, %B3182 ], [ %.539, %B3136 ]
-  %kb.6.3 = phi i64 [ %.2903, %B3198 ], [ %.546, %B3182 ], [ %.546, %B3136 ]
-  %.2910 = shl nsw i64 %kb.6.3, 1
-  %.2912 = getelementptr double, ptr %arg.plain, i64 %.2910
-  %.2919 = or disjoint i64 %.2910, 1
-  %.2921 = getelementptr double, ptr %arg.plain, i64 %.2919
-  %.2933.idx = mul i64 %b.5.3, 112
-  %.2933 = getelementptr i8, ptr %arg.acc, i64 %.2933.idx
-  %.2960 = getelementptr i8, ptr %.2933, i64 16
-  %.2961 = load double, ptr %.2960, align 8
-  %.2965 = getelementptr double, ptr %arg.trend, i64 %.2910
-  %.2976 = getelementptr i8, ptr %.2933, i64 24
-  %.2982 = getelementptr double, ptr %arg.trend, i64 %.2919
-  %.2994 = fcmp ogt double %v.2.1945, %.196
-  %"$phi3508.2.2.3" = select i1 %.2994, double %v.2.1945, double %.196
-  %201 = load <2 x double>, ptr %.2912, align 8
-  %.2922 = load double, ptr %.2921, align 8
-  %202 = load <2 x double>, ptr %.2933, align 8
-  %203 = insertelement <2 x double> poison, double %y.4.2, i64 0
-  %204 = shufflevector <2 x double> %203, <2 x double> poison, <2 x i32> zeroinitializer
-  %205 = insertelement <2 x double> %201, double %.2922, i64 1
-  %206 = fmul <2 x double> %204, %205
-  %207 = fadd <2 x double> %206, %202
-  store <2 x double> %207, ptr %.2933, align 8
-  %.2966 = load double, ptr %.2965, align 8
-  %.2968 = fmul double %"$phi1720.2.2.2", %.2966
-  %.2969 = fadd double %.2961, %.2968
-  store double %.2969, ptr %.2960, align 8
-  %.2983 = load double, ptr %.2982, align 8
-  %208 = load <4 x double>, ptr %.2976, align 8
-  %209 = insertelement <4 x double> poison, double %"$phi1720.2.2.2", i64 0
-  %210 = shufflevector <2 x double> %201, <2 x double> poison, <4 x i32> <i32 poison, i32 0, i32 1, i32 0>
-  %211 = insertelement <4 x double> %210, double %.2983, i64 0
-  %.3060 = getelementptr i8, ptr %.2933, i64 56
-  %212 = insertelement <2 x double> poison, double %"$phi3508.2.2.3", i64 0
-  %213 = insertelement <2 x double> %212, double %nv.2.1946, i64 1
-  %214 = fdiv <2 x double> %213, %21
-  %215 = extractelement <2 x double> %214, i64 0
-  %.3023 = tail call double @llvm.log.f64(double %215)
-  %216 = insertelement <4 x double> %209, double %.3023, i64 1
-  %217 = shufflevector <2 x double> %214, <2 x double> poison, <4 x i32> <i32 0, i32 poison, i32 poison, i32 poison>
-  %218 = shufflevector <4 x double> %216, <4 x double> %217, <4 x i32> <i32 0, i32 1, i32 1, i32 4>
-  %219 = fmul <4 x double> %218, %211
-  %220 = fadd <4 x double> %208, %219
-  store <4 x double> %220, ptr %.2976, align 8
-  %221 = load <4 x double>, ptr %.3060, align 8
-  %222 = shufflevector <2 x double> %214, <2 x double> %200, <4 x i32> <i32 0, i32 1, i32 1, i32 2>
-  %223 = shufflevector <2 x double> %201, <2 x double> poison, <2 x i32> <i32 poison, i32 0>
-  %224 = insertelement <2 x double> %223, double %.2922, i64 0
-  %225 = shufflevector <2 x double> %224, <2 x double> poison, <4 x i32> <i32 0, i32 1, i32 0, i32 1>
-  %226 = fmul <4 x double> %222, %225
-  %227 = fadd <4 x double> %226, %221
-  store <4 x double> %227, ptr %.3060, align 8
-  %.3117 = getelementptr i8, ptr %.2933, i64 88
-  %228 = load <2 x double>, ptr %.3117, align 8
-  %229 = fmul <2 x double> %200, %224
-  %230 = fadd <2 x double> %229, %228
-  store <2 x double> %230, ptr %.3117, align 8
-  %.3147 = getelementptr i8, ptr %.2933, i64 104
-  %.3148 = load double, ptr %.3147, align 8
-  %231 = extractelement <2 x double> %200, i64 1
-  %.3151 = fmul double %231, %.2922
-  %.3156 = fadd double %.3151, %.3148
-  store double %.3156, ptr %.3147, align 8
-  br label %B4008
-
-B4008:                                            ; preds = %B3208, %B3122
-  %b.4.2 = phi i64 [ %b.5.3, %B3208 ], [ %b.3.1947, %B3122 ]
-  %kb.5.2 = phi i64 [ %kb.6.3, %B3208 ], [ %kb.4.1948, %B3122 ]
-  %.3175 = fmul double %.118, %nv.2.1946
-  %.3182 = getelementptr double, ptr %arg.noise, i64 %.2256
-  %.3183 = load double, ptr %.3182, align 8
-  %.3184 = fadd double %.3175, %.3183
-  %.3190 = fmul double %.118, %v.2.1945
-  %.3194 = fadd double %.3190, %acc_v.2.2.lcssa
-  %.3205 = fadd double %.3194, %.3183
-  %.3212 = fcmp ogt double %.3205, %.3210
-  %"$phi4104.2.2.2" = select i1 %.3212, double %.3205, double %.3210
-  %.3236 = fcmp olt double %"$phi4104.2.2.2", %.188
-  %"$phi4124.2.2.2" = select i1 %.3236, double %"$phi4104.2.2.2", double %.188
-  %exitcond1294.not = icmp eq i64 %.503, %.942
-  br i1 %exitcond1294.not, label %B4130, label %B1002
-
-B4130:                                            ; preds = %B4008, %B944.endif, %B2812
-  %scevgep248 = getelementptr i8, ptr %lsr.iv, i64 %25
-  %scevgep328 = getelementptr i8, ptr %lsr.iv327, i64 %25
-  %scevgep283 = getelementptr i8, ptr %lsr.iv282, i64 %25
-  %scevgep309 = getelementptr i8, ptr %lsr.iv308, i64 %25
-  %scevgep319 = getelementptr i8, ptr %lsr.iv318, i64 %25
-  %scevgep514 = getelementptr i8, ptr %lsr.iv513, i64 %63
-  %scevgep524 = getelementptr i8, ptr %lsr.iv523, i64 %63
-  %scevgep533 = getelementptr i8, ptr %lsr.iv532, i64 %63
-  %scevgep537 = getelementptr i8, ptr %lsr.iv536, i64 %63
-  %exitcond1295.not = icmp eq i64 %.438, %.63
-  br i1 %exitcond1295.not, label %common.ret, label %B472.endif
-
-common.ret:                                       ; preds = %B4130, %B0.else.if
-  store ptr null, ptr %retptr, align 8
-  ret i32 0
-
-B4135.thread:                                     ; preds = %B2684
-  %exitcond1291.not6 = icmp eq i64 %55, %.2356802804
-  %232 = add i64 %.2356802804, 1
-  br i1 %exitcond1291.not6, label %B2812, label %B2684.outer
-
-B2684.outer:                                      ; preds = %B2684.outer.preheader, %B4135.thread
-  %bad.2.2807.ph = phi i1 [ true, %B4135.thread ], [ false, %B2684.outer.preheader ]
-  %log_peak.2.2806.ph = phi double [ %log_peak.2.2806, %B4135.thread ], [ 0xFFF0000000000000, %B2684.outer.preheader ]
-  %.2356802804.ph = phi i64 [ %232, %B4135.thread ], [ 0, %B2684.outer.preheader ]
-  br label %B2684
-
-B472.endif:                                       ; preds = %B472.endif.lr.ph, %B4130
-  %lsr.iv536 = phi ptr [ %arg.rows_re, %B472.endif.lr.ph ], [ %scevgep537, %B4130 ]
-  %lsr.iv532 = phi ptr [ %arg.rows_im, %B472.endif.lr.ph ], [ %scevgep533, %B4130 ]
-  %lsr.iv523 = phi ptr [ %scevgep522, %B472.endif.lr.ph ], [ %scevgep524, %B4130 ]
-  %lsr.iv513 = phi ptr [ %scevgep512, %B472.endif.lr.ph ], [ %scevgep514, %B4130 ]
-  %lsr.iv327 = phi ptr [ %arg.f0, %B472.endif.lr.ph ], [ %scevgep328, %B4130 ]
-  %lsr.iv318 = phi ptr [ %invariant.gep, %B472.endif.lr.ph ], [ %scevgep319, %B4130 ]
-  %lsr.iv308 = phi ptr [ %scevgep307, %B472.endif.lr.ph ], [ %scevgep309, %B4130 ]
-  %lsr.iv282 = phi ptr [ %scevgep281, %B472.endif.lr.ph ], [ %scevgep283, %B4130 ]
-  %lsr.iv = phi ptr [ %scevgep247, %B472.endif.lr.ph ], [ %scevgep248, %B4130 ]
-  %.4319731095 = phi i64 [ 0, %B472.endif.lr.ph ], [ %.438, %B4130 ]
-  %233 = icmp sgt i64 %.55, 0
-  %234 = mul i64 %14, %.4319731095
-  %235 = add i64 %13, %234
-  %.438 = add nuw nsw i64 %.4319731095, 1
-  %.469.idx = mul i64 %.4319731095, 24
-  %.469 = getelementptr i8, ptr %arg.job_f, i64 %.469.idx
-  %.470 = load double, ptr %.469, align 8
-  %.478 = getelementptr i8, ptr %.469, i64 8
-  %.479 = load double, ptr %.478, align 8
-  %.487 = getelementptr i8, ptr %.469, i64 16
-  %.488 = load double, ptr %.487, align 8
-  %.495.idx = shl i64 %.4319731095, 6
-  %.495 = getelementptr i8, ptr %arg.job_i, i64 %.495.idx
-  %.496 = load i64, ptr %.495, align 8
-  %.502 = getelementptr i8, ptr %.495, i64 8
-  %.503 = load i64, ptr %.502, align 8
-  %.509 = getelementptr i8, ptr %.495, i64 16
-  %.510 = load i64, ptr %.509, align 8
-  %.517 = getelementptr i8, ptr %.495, i64 24
-  %.518 = load i64, ptr %.517, align 8
-  %.524 = getelementptr i8, ptr %.495, i64 32
-  %.525 = load i64, ptr %.524, align 8
-  %.531 = getelementptr i8, ptr %.495, i64 40
-  %.532 = load i64, ptr %.531, align 8
-  %.538 = getelementptr i8, ptr %.495, i64 48
-  %.539 = load i64, ptr %.538, align 8
-  %.545 = getelementptr i8, ptr %.495, i64 56
-  %.546 = load i64, ptr %.545, align 8
-  br i1 %233, label %iter.check153, label %B856.endif
-
-iter.check153:                                    ; preds = %B472.endif
-  %236 = icmp ult i64 %.55, 4
-  %237 = mul i64 %18, %.4319731095
-  %238 = add i64 %17, %237
-  %diff.check149 = icmp ult i64 %238, 128
-  %or.cond182 = select i1 %236, i1 true, i1 %diff.check149
-  br i1 %or.cond182, label %B812.preheader, label %vector.main.loop.iter.check155
-
-vector.main.loop.iter.check155:                   ; preds = %iter.check153
-  %239 = icmp ult i64 %.55, 16
-  br i1 %239, label %vec.epilog.ph172, label %vector.body159.preheader
-
-vector.body159.preheader:                         ; preds = %vector.main.loop.iter.check155
-  br label %vector.body159
-
-vector.body159:                                   ; preds = %vector.body159.preheader, %vector.body159
-  %index160 = phi i64 [ %index.next165, %vector.body159 ], [ 0, %vector.body159.preheader ]
-  %240 = shl i64 %index160, 3
-  %scevgep254 = getelementptr i8, ptr %lsr.iv, i64 %240
-  %scevgep255 = getelementptr i8, ptr %scevgep254, i64 -96
-  %241 = shl i64 %index160, 3
-  %scevgep252 = getelementptr i8, ptr %lsr.iv, i64 %241
-  %scevgep253 = getelementptr i8, ptr %scevgep252, i64 -64
-  %242 = shl i64 %index160, 3
-  %scevgep250 = getelementptr i8, ptr %lsr.iv, i64 %242
-  %scevgep251 = getelementptr i8, ptr %scevgep250, i64 -32
-  %243 = shl i64 %index160, 3
-  %scevgep249 = getelementptr i8, ptr %lsr.iv, i64 %243
-  %wide.load161 = load <4 x double>, ptr %scevgep255, align 8
-  %wide.load162 = load <4 x double>, ptr %scevgep253, align 8
-  %wide.load163 = load <4 x double>, ptr %scevgep251, align 8
-  %wide.load164 = load <4 x double>, ptr %scevgep249, align 8
-  %sunkaddr620 = mul i64 %index160, 8
-  %sunkaddr621 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr620
-  store <4 x double> %wide.load161, ptr %sunkaddr621, align 8
-  %sunkaddr622 = mul i64 %index160, 8
-  %sunkaddr623 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr622
-  %sunkaddr624 = getelementptr i8, ptr %sunkaddr623, i64 32
-  store <4 x double> %wide.load162, ptr %sunkaddr624, align 8
-  %sunkaddr625 = mul i64 %index160, 8
-  %sunkaddr626 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr625
-  %sunkaddr627 = getelementptr i8, ptr %sunkaddr626, i64 64
-  store <4 x double> %wide.load163, ptr %sunkaddr627, align 8
-  %sunkaddr628 = mul i64 %index160, 8
-  %sunkaddr629 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr628
-  %sunkaddr630 = getelementptr i8, ptr %sunkaddr629, i64 96
-  store <4 x double> %wide.load164, ptr %sunkaddr630, align 8
-  %index.next165 = add nuw i64 %index160, 16
-  %244 = icmp eq i64 %n.vec158, %index.next165
-  br i1 %244, label %middle.block166, label %vector.body159, !llvm.loop !10
-
-middle.block166:                                  ; preds = %vector.body159
-  %245 = icmp eq i64 %.55, %n.vec158
-  br i1 %245, label %B856.endif, label %vec.epilog.iter.check170
-
-vec.epilog.iter.check170:                         ; preds = %middle.block166
-  %246 = and i64 %.55, 12
-  %247 = icmp eq i64 %246, 0
-  br i1 %247, label %B812.preheader, label %vec.epilog.ph172, !prof !11
-
-vec.epilog.ph172:                                 ; preds = %vector.main.loop.iter.check155, %vec.epilog.iter.check170
-  %vec.epilog.resume.val168 = phi i64 [ %n.vec158, %vec.epilog.iter.check170 ], [ 0, %vector.main.loop.iter.check155 ]
-  br label %vec.epilog.vector.body175
-
-vec.epilog.vector.body175:                        ; preds = %vec.epilog.vector.body175, %vec.epilog.ph172
-  %index176 = phi i64 [ %vec.epilog.resume.val168, %vec.epilog.ph172 ], [ %index.next178, %vec.epilog.vector.body175 ]
-  %248 = shl i64 %index176, 3
-  %scevgep259 = getelementptr i8, ptr %lsr.iv327, i64 %248
-  %wide.load177 = load <4 x double>, ptr %scevgep259, align 8
-  %249 = shl i64 %index176, 3
-  %scevgep256 = getelementptr i8, ptr %arg.scratch, i64 %249
-  store <4 x double> %wide.load177, ptr %scevgep256, align 8
-  %index.next178 = add nuw i64 %index176, 4
-  %250 = icmp eq i64 %n.vec174, %index.next178
-  br i1 %250, label %vec.epilog.middle.block179, label %vec.epilog.vector.body175, !llvm.loop !12
-
-vec.epilog.middle.block179:                       ; preds = %vec.epilog.vector.body175
-  %251 = icmp eq i64 %.55, %n.vec174
-  br i1 %251, label %B856.endif, label %B812.preheader
-
-B812.preheader:                                   ; preds = %iter.check153, %vec.epilog.iter.check170, %vec.epilog.middle.block179
-  %.636731733.ph = phi i64 [ 0, %iter.check153 ], [ %n.vec158, %vec.epilog.iter.check170 ], [ %n.vec174, %vec.epilog.middle.block179 ]
-  %252 = sub nsw i64 %.55, %.636731733.ph
-  %xtraiter = and i64 %252, 7
-  %lcmp.mod.not = icmp eq i64 %xtraiter, 0
-  br i1 %lcmp.mod.not, label %B812.prol.loopexit, label %B812.prol.preheader
-
-B812.prol.preheader:                              ; preds = %B812.preheader
-  br label %B812.prol
-
-B812.prol:                                        ; preds = %B812.prol.preheader, %B812.prol
-  %lsr.iv264 = phi i64 [ %xtraiter, %B812.prol.preheader ], [ %lsr.iv.next, %B812.prol ]
-  %.636731733.prol = phi i64 [ %.643.prol, %B812.prol ], [ %.636731733.ph, %B812.prol.preheader ]
-  %.643.prol = add nuw i64 %.636731733.prol, 1
-  %253 = shl i64 %.636731733.prol, 3
-  %scevgep263 = getelementptr i8, ptr %lsr.iv327, i64 %253
-  %.674.prol = load double, ptr %scevgep263, align 8
-  %254 = shl i64 %.636731733.prol, 3
-  %scevgep260 = getelementptr i8, ptr %arg.scratch, i64 %254
-  store double %.674.prol, ptr %scevgep260, align 8
-  %lsr.iv.next = add nsw i64 %lsr.iv264, -1
-  %prol.iter.cmp.not = icmp eq i64 %lsr.iv.next, 0
-  br i1 %prol.iter.cmp.not, label %B812.prol.loopexit, label %B812.prol, !llvm.loop !13
-
-B812.prol.loopexit:                               ; preds = %B812.prol, %B812.preheader
-  %.636731733.unr = phi i64 [ %.636731733.ph, %B812.preheader ], [ %.643.prol, %B812.prol ]
-  %255 = sub nsw i64 %.636731733.ph, %.55
-  %256 = icmp ugt i64 %255, -8
-  br i1 %256, label %B856.endif, label %B812.preheader239
-
-B812.preheader239:                                ; preds = %B812.prol.loopexit
-  br label %B812
-
-B856.endif:                                       ; preds = %B812, %B812.prol.loopexit, %middle.block166, %vec.epilog.middle.block179, %B472.endif
-  %257 = icmp sgt i64 %.57, -2
-  br i1 %257, label %iter.check115, label %B944.endif
-
-iter.check115:                                    ; preds = %B856.endif
-  %258 = icmp ult i64 %16, 4
-  %diff.check111 = icmp ult i64 %235, 128
-  %or.cond183 = select i1 %258, i1 true, i1 %diff.check111
-  br i1 %or.cond183, label %B894.preheader, label %vector.main.loop.iter.check117
-
-vector.main.loop.iter.check117:                   ; preds = %iter.check115
-  %259 = icmp ult i64 %16, 16
-  br i1 %259, label %vec.epilog.ph134, label %vector.body121.preheader
-
-vector.body121.preheader:                         ; preds = %vector.main.loop.iter.check117
-  br label %vector.body121
-
-vector.body121:                                   ; preds = %vector.body121.preheader, %vector.body121
-  %index122 = phi i64 [ %index.next127, %vector.body121 ], [ 0, %vector.body121.preheader ]
-  %260 = shl i64 %index122, 3
-  %scevgep315 = getelementptr i8, ptr %lsr.iv308, i64 %260
-  %scevgep316 = getelementptr i8, ptr %scevgep315, i64 -96
-  %261 = shl i64 %index122, 3
-  %scevgep313 = getelementptr i8, ptr %lsr.iv308, i64 %261
-  %scevgep314 = getelementptr i8, ptr %scevgep313, i64 -64
-  %262 = shl i64 %index122, 3
-  %scevgep311 = getelementptr i8, ptr %lsr.iv308, i64 %262
-  %scevgep312 = getelementptr i8, ptr %scevgep311, i64 -32
-  %263 = shl i64 %index122, 3
-  %scevgep310 = getelementptr i8, ptr %lsr.iv308, i64 %263
-  %wide.load123 = load <4 x double>, ptr %scevgep316, align 8
-  %wide.load124 = load <4 x double>, ptr %scevgep314, align 8
-  %wide.load125 = load <4 x double>, ptr %scevgep312, align 8
-  %wide.load126 = load <4 x double>, ptr %scevgep310, align 8
-  %264 = shl i64 %index122, 3
-  %scevgep305 = getelementptr i8, ptr %scevgep299, i64 %264
-  %scevgep306 = getelementptr i8, ptr %scevgep305, i64 -96
-  %265 = shl i64 %index122, 3
-  %scevgep303 = getelementptr i8, ptr %scevgep299, i64 %265
-  %scevgep304 = getelementptr i8, ptr %scevgep303, i64 -64
-  %266 = shl i64 %index122, 3
-  %scevgep301 = getelementptr i8, ptr %scevgep299, i64 %266
-  %scevgep302 = getelementptr i8, ptr %scevgep301, i64 -32
-  %267 = shl i64 %index122, 3
-  %scevgep300 = getelementptr i8, ptr %scevgep299, i64 %267
-  store <4 x double> %wide.load123, ptr %scevgep306, align 8
-  store <4 x double> %wide.load124, ptr %scevgep304, align 8
-  store <4 x double> %wide.load125, ptr %scevgep302, align 8
-  store <4 x double> %wide.load126, ptr %scevgep300, align 8
-  %index.next127 = add nuw i64 %index122, 16
-  %268 = icmp eq i64 %n.vec120, %index.next127
-  br i1 %268, label %middle.block128, label %vector.body121, !llvm.loop !14
-
-middle.block128:                                  ; preds = %vector.body121
-  %269 = icmp eq i64 %16, %n.vec120
-  br i1 %269, label %B944.endif, label %vec.epilog.iter.check132
-
-vec.epilog.iter.check132:                         ; preds = %middle.block128
-  %270 = and i64 %16, 12
-  %271 = icmp eq i64 %270, 0
-  br i1 %271, label %B894.preheader, label %vec.epilog.ph134, !prof !11
-
-vec.epilog.ph134:                                 ; preds = %vector.main.loop.iter.check117, %vec.epilog.iter.check132
-  %vec.epilog.resume.val130 = phi i64 [ %n.vec120, %vec.epilog.iter.check132 ], [ 0, %vector.main.loop.iter.check117 ]
-  br label %vec.epilog.vector.body137
-
-vec.epilog.vector.body137:                        ; preds = %vec.epilog.vector.body137, %vec.epilog.ph134
-  %index138 = phi i64 [ %vec.epilog.resume.val130, %vec.epilog.ph134 ], [ %index.next140, %vec.epilog.vector.body137 ]
-  %272 = shl i64 %index138, 3
-  %scevgep320 = getelementptr i8, ptr %lsr.iv318, i64 %272
-  %wide.load139 = load <4 x double>, ptr %scevgep320, align 8
-  %273 = shl i64 %index138, 3
-  %scevgep317 = getelementptr i8, ptr %1, i64 %273
-  store <4 x double> %wide.load139, ptr %scevgep317, align 8
-  %index.next140 = add nuw i64 %index138, 4
-  %274 = icmp eq i64 %n.vec136, %index.next140
-  br i1 %274, label %vec.epilog.middle.block141, label %vec.epilog.vector.body137, !llvm.loop !15
-
-vec.epilog.middle.block141:                       ; preds = %vec.epilog.vector.body137
-  %275 = icmp eq i64 %16, %n.vec136
-  br i1 %275, label %B944.endif, label %B894.preheader
-
-B894.preheader:                                   ; preds = %iter.check115, %vec.epilog.iter.check132, %vec.epilog.middle.block141
-  %.765736740.ph = phi i64 [ %storemerge707, %iter.check115 ], [ %ind.end145, %vec.epilog.iter.check132 ], [ %19, %vec.epilog.middle.block141 ]
-  %.772737739.ph = phi i64 [ 0, %iter.check115 ], [ %n.vec120, %vec.epilog.iter.check132 ], [ %n.vec136, %vec.epilog.middle.block141 ]
-  %276 = add i64 %.765736740.ph, 1
-  %277 = shl i64 %.772737739.ph, 3
-  %278 = add i64 %26, %277
-  br label %B894
-
-B944.endif:                                       ; preds = %B894, %middle.block128, %vec.epilog.middle.block141, %B856.endif
-  %.929924.not = icmp slt i64 %.503, 1
-  br i1 %.929924.not, label %B4130, label %B1002.lr.ph
-
-B1002.lr.ph:                                      ; preds = %B944.endif
-  %.1183 = uitofp nneg i64 %.518 to double
-  %.2880 = add i64 %.532, -1
-  %.2881 = add i64 %.2880, %.546
-  br label %B1002
-
-B1016.endif.endif:                                ; preds = %B1002
-  %.995 = add nuw nsw i64 %sig_end.2.1950, 64
-  %.13.i = tail call i64 @llvm.smin.i64(i64 %.995, i64 %.503)
-  %.1066 = sub i64 %.13.i, %sig_end.2.1950
-  %.1115745.not = icmp slt i64 %.1066, 1
-  br i1 %.1115745.not, label %B1294, label %B1102.lr.ph
-
-B1102.lr.ph:                                      ; preds = %B1016.endif.endif
-  %.neg = add i64 %sig_end.2.1950, 1
-  %xtraiter196 = and i64 %.1066, 1
-  %lcmp.mod197.not = icmp eq i64 %xtraiter196, 0
-  br i1 %lcmp.mod197.not, label %B1102.prol.loopexit, label %B1102.prol
-
-B1102.prol:                                       ; preds = %B1102.lr.ph
-  %279 = icmp sgt i64 %.518, 1
-  %.1124.prol = add nsw i64 %.1066, -1
-  %.1128.prol = add nuw i64 %sig_end.2.1950, 1
-  %.1177.prol = icmp slt i64 %sig_end.2.1950, %.518
-  %or.cond.prol = and i1 %279, %.1177.prol
-  %.1180.prol = sitofp i64 %sig_end.2.1950 to double
-  br i1 %or.cond.prol, label %B1132.prol, label %B1216.prol
-
-B1132.prol:                                       ; preds = %B1102.prol
-  %.1181.prol = fmul double %.1180.prol, 0x400921FB54442D18
-  %.1187.prol = fdiv double %.1181.prol, %.1183
-  %.1188.prol = tail call double @llvm.cos.f64(double %.1187.prol)
-  %.1189.prol = fsub double 1.000000e+00, %.1188.prol
-  %.1190.prol = fmul double %.1189.prol, 5.000000e-01
-  br label %B1216.prol
-
-B1216.prol:                                       ; preds = %B1132.prol, %B1102.prol
-  %env.2.4.prol = phi double [ %.1190.prol, %B1132.prol ], [ 1.000000e+00, %B1102.prol ]
-  %.1198.prol = fmul double %.479, %env.2.4.prol
-  %.1204.prol = fmul double %.488, %.1180.prol
-  %.1205.prol = tail call double @llvm.sin.f64(double %.1204.prol)
-  %.1206.prol = fmul double %.1205.prol, %.1198.prol
-  %sunkaddr631 = mul i64 %.339, 8
-  %sunkaddr632 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr631
-  store double %.1206.prol, ptr %sunkaddr632, align 8
-  br label %B1102.prol.loopexit
-
-B1102.prol.loopexit:                              ; preds = %B1216.prol, %B1102.lr.ph
-  %.1114743747.unr = phi i64 [ %.1066, %B1102.lr.ph ], [ %.1124.prol, %B1216.prol ]
-  %.1121744746.unr = phi i64 [ %sig_end.2.1950, %B1102.lr.ph ], [ %.1128.prol, %B1216.prol ]
-  %280 = icmp eq i64 %.503, %.neg
-  br i1 %280, label %B1294, label %B1102.preheader
-
-B1102.preheader:                                  ; preds = %B1102.prol.loopexit
-  %281 = add i64 %.1114743747.unr, 2
-  %282 = shl i64 %.1121744746.unr, 3
-  %283 = shl i64 %sig_end.2.1950, 3
-  %284 = sub i64 %282, %283
-  %scevgep333 = getelementptr i8, ptr %scevgep332, i64 %284
-  br label %B1102
-
-B1438.endif:                                      ; preds = %B1294
-  %.1273.le = tail call double @llvm.rint.f64(double %.1390)
-  %.1282 = fcmp ogt double %.1273.le, 1.000000e+00
-  %"$phi1418.2.2.2" = select i1 %.1282, double %.1273.le, double 1.000000e+00
-  %.1304 = fcmp olt double %"$phi1418.2.2.2", %.124
-  %"$phi1438.2.2.2" = select i1 %.1304, double %"$phi1418.2.2.2", double %.124
-  %.5.i = fptosi double %"$phi1438.2.2.2" to i64
-  %.1355 = getelementptr double, ptr %arg.log_table, i64 %.5.i
-  %.1356 = load double, ptr %.1355, align 8
-  %.1360 = fcmp oeq double %.1356, 0.000000e+00
-  br i1 %.1360, label %B1498, label %B1628
-
-B1784.endif:                                      ; preds = %B1760, %B1628
-  %"$phi1784.2.2.2" = phi double [ %.1518, %B1760 ], [ %"$phi1720.2.2.2", %B1628 ]
-  %285 = icmp slt i64 %.312, 1
-  %sunkaddr633 = mul i64 %.263, 8
-  %sunkaddr634 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr633
-  %sunkaddr635 = getelementptr i8, ptr %sunkaddr634, i64 8
-  %.1536 = load double, ptr %sunkaddr635, align 8
-  %sunkaddr636 = mul i64 %.55, 8
-  %sunkaddr637 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr636
-  store double %"$phi1784.2.2.2", ptr %sunkaddr637, align 8
-  %sunkaddr638 = mul i64 %.55, 8
-  %sunkaddr639 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr638
-  %sunkaddr640 = getelementptr i8, ptr %sunkaddr639, i64 8
-  store double %.1536, ptr %sunkaddr640, align 8
-  br i1 %285, label %B2444.endif, label %B1890.endif.preheader
-
-B1890.endif.preheader:                            ; preds = %B1784.endif
-  br label %B1890.endif
-
-B1890.endif:                                      ; preds = %B1890.endif.preheader, %B2270
-  %lsr.iv345 = phi ptr [ %arg.mech, %B1890.endif.preheader ], [ %scevgep346, %B2270 ]
-  %.1630774782 = phi i64 [ %.1640, %B2270 ], [ %storemerge711, %B1890.endif.preheader ]
-  %.1637775781 = phi i64 [ %.1644, %B2270 ], [ 0, %B1890.endif.preheader ]
-  %286 = icmp sgt i64 %..320, 0
-  %.1640 = add nsw i64 %.1630774782, -1
-  %.1644 = add nuw nsw i64 %.1637775781, 8
-  br i1 %286, label %B1962.preheader, label %B2270
-
-B1962.preheader:                                  ; preds = %B1890.endif
-  %287 = icmp ult i64 %..320, 4
-  br i1 %287, label %B1962.epil.preheader, label %B1962.preheader234
-
-B1962.preheader234:                               ; preds = %B1962.preheader
-  br label %B1962
-
-B2444.endif:                                      ; preds = %B2270, %B1784.endif
-  %288 = icmp ult i64 %2, %const_mat546
-  br i1 %288, label %iter.check68, label %B2530.endif
-
-iter.check68:                                     ; preds = %B2444.endif
-  %289 = icmp ult i64 %storemerge712, 4
-  br i1 %289, label %B2486.preheader, label %vector.main.loop.iter.check70
-
-vector.main.loop.iter.check70:                    ; preds = %iter.check68
-  %290 = icmp ult i64 %storemerge712, 16
-  br i1 %290, label %vec.epilog.ph94, label %vector.body74.preheader
-
-vector.body74.preheader:                          ; preds = %vector.main.loop.iter.check70
-  br label %vector.body74
-
-vector.body74:                                    ; preds = %vector.body74.preheader, %vector.body74
-  %lsr.iv366 = phi i64 [ 0, %vector.body74.preheader ], [ %lsr.iv.next367, %vector.body74 ]
-  %291 = shl i64 %lsr.iv366, 3
-  %scevgep382 = getelementptr i8, ptr %scevgep368, i64 %291
-  %scevgep383 = getelementptr i8, ptr %scevgep382, i64 -8
-  %292 = shl i64 %lsr.iv366, 3
-  %scevgep380 = getelementptr i8, ptr %scevgep368, i64 %292
-  %scevgep381 = getelementptr i8, ptr %scevgep380, i64 -40
-  %293 = shl i64 %lsr.iv366, 3
-  %scevgep378 = getelementptr i8, ptr %scevgep368, i64 %293
-  %scevgep379 = getelementptr i8, ptr %scevgep378, i64 -72
-  %294 = shl i64 %lsr.iv366, 3
-  %scevgep376 = getelementptr i8, ptr %scevgep368, i64 %294
-  %scevgep377 = getelementptr i8, ptr %scevgep376, i64 -104
-  %wide.load76 = load <4 x double>, ptr %scevgep383, align 8
-  %wide.load77 = load <4 x double>, ptr %scevgep381, align 8
-  %wide.load78 = load <4 x double>, ptr %scevgep379, align 8
-  %wide.load79 = load <4 x double>, ptr %scevgep377, align 8
-  %295 = shl i64 %lsr.iv366, 3
-  %scevgep375 = getelementptr i8, ptr %scevgep368, i64 %295
-  %296 = shl i64 %lsr.iv366, 3
-  %scevgep373 = getelementptr i8, ptr %scevgep368, i64 %296
-  %scevgep374 = getelementptr i8, ptr %scevgep373, i64 -32
-  %297 = shl i64 %lsr.iv366, 3
-  %scevgep371 = getelementptr i8, ptr %scevgep368, i64 %297
-  %scevgep372 = getelementptr i8, ptr %scevgep371, i64 -64
-  %298 = shl i64 %lsr.iv366, 3
-  %scevgep369 = getelementptr i8, ptr %scevgep368, i64 %298
-  %scevgep370 = getelementptr i8, ptr %scevgep369, i64 -96
-  store <4 x double> %wide.load76, ptr %scevgep375, align 8
-  store <4 x double> %wide.load77, ptr %scevgep374, align 8
-  store <4 x double> %wide.load78, ptr %scevgep372, align 8
-  store <4 x double> %wide.load79, ptr %scevgep370, align 8
-  %lsr.iv.next367 = add i64 %lsr.iv366, -16
-  %299 = icmp eq i64 %43, %lsr.iv.next367
-  br i1 %299, label %middle.block88, label %vector.body74, !llvm.loop !16
-
-middle.block88:                                   ; preds = %vector.body74
-  %300 = icmp eq i64 %storemerge712, %n.vec73
-  br i1 %300, label %B2530.endif, label %vec.epilog.iter.check92
-
-vec.epilog.iter.check92:                          ; preds = %middle.block88
-  %301 = and i64 %storemerge712, 12
-  %302 = icmp eq i64 %301, 0
-  br i1 %302, label %B2486.preheader, label %vec.epilog.ph94, !prof !11
-
-vec.epilog.ph94:                                  ; preds = %vector.main.loop.iter.check70, %vec.epilog.iter.check92
-  %vec.epilog.resume.val90 = phi i64 [ %n.vec73, %vec.epilog.iter.check92 ], [ 0, %vector.main.loop.iter.check70 ]
-  %303 = mul i64 %vec.epilog.resume.val90, -1
-  br label %vec.epilog.vector.body97
-
-vec.epilog.vector.body97:                         ; preds = %vec.epilog.vector.body97, %vec.epilog.ph94
-  %lsr.iv384 = phi i64 [ %lsr.iv.next385, %vec.epilog.vector.body97 ], [ %303, %vec.epilog.ph94 ]
-  %304 = shl i64 %lsr.iv384, 3
-  %scevgep388 = getelementptr i8, ptr %scevgep386, i64 %304
-  %scevgep389 = getelementptr i8, ptr %scevgep388, i64 -8
-  %wide.load99 = load <4 x double>, ptr %scevgep389, align 8
-  %305 = shl i64 %lsr.iv384, 3
-  %scevgep387 = getelementptr i8, ptr %scevgep386, i64 %305
-  store <4 x double> %wide.load99, ptr %scevgep387, align 8
-  %lsr.iv.next385 = add i64 %lsr.iv384, -4
-  %306 = icmp eq i64 %47, %lsr.iv.next385
-  br i1 %306, label %vec.epilog.middle.block103, label %vec.epilog.vector.body97, !llvm.loop !17
-
-vec.epilog.middle.block103:                       ; preds = %vec.epilog.vector.body97
-  %307 = icmp eq i64 %storemerge712, %n.vec96
-  br i1 %307, label %B2530.endif, label %B2486.preheader
-
-B2486.preheader:                                  ; preds = %iter.check68, %vec.epilog.iter.check92, %vec.epilog.middle.block103
-  %.2066787791.ph = phi i64 [ %storemerge712, %iter.check68 ], [ %ind.end, %vec.epilog.iter.check92 ], [ %22, %vec.epilog.middle.block103 ]
-  %.2073788790.ph = phi i64 [ %.1987, %iter.check68 ], [ %ind.end107, %vec.epilog.iter.check92 ], [ %23, %vec.epilog.middle.block103 ]
-  %308 = add nuw nsw i64 %.2066787791.ph, 1
-  %309 = shl i64 %.2073788790.ph, 3
-  %scevgep393 = getelementptr i8, ptr %scevgep392, i64 %309
-  br label %B2486
-
-B2530.endif:                                      ; preds = %B2486, %middle.block88, %vec.epilog.middle.block103, %B2444.endif
-  %310 = icmp slt i64 %.55, 1
-  br i1 %310, label %B2600.endif, label %iter.check
-
-iter.check:                                       ; preds = %B2530.endif
-  br i1 %or.cond184, label %B2562.preheader, label %vector.main.loop.iter.check
-
-vector.main.loop.iter.check:                      ; preds = %iter.check
-  %311 = icmp ult i64 %.55, 16
-  br i1 %311, label %vec.epilog.ph, label %vector.body49.preheader
-
-vector.body49.preheader:                          ; preds = %vector.main.loop.iter.check
-  br label %vector.body49
-
-vector.body49:                                    ; preds = %vector.body49.preheader, %vector.body49
-  %index50 = phi i64 [ %index.next55, %vector.body49 ], [ 0, %vector.body49.preheader ]
-  %312 = shl i64 %index50, 3
-  %scevgep411 = getelementptr i8, ptr %scevgep405, i64 %312
-  %scevgep412 = getelementptr i8, ptr %scevgep411, i64 -96
-  %313 = shl i64 %index50, 3
-  %scevgep409 = getelementptr i8, ptr %scevgep405, i64 %313
-  %scevgep410 = getelementptr i8, ptr %scevgep409, i64 -64
-  %314 = shl i64 %index50, 3
-  %scevgep407 = getelementptr i8, ptr %scevgep405, i64 %314
-  %scevgep408 = getelementptr i8, ptr %scevgep407, i64 -32
-  %315 = shl i64 %index50, 3
-  %scevgep406 = getelementptr i8, ptr %scevgep405, i64 %315
-  %wide.load51 = load <4 x double>, ptr %scevgep412, align 8
-  %wide.load52 = load <4 x double>, ptr %scevgep410, align 8
-  %wide.load53 = load <4 x double>, ptr %scevgep408, align 8
-  %wide.load54 = load <4 x double>, ptr %scevgep406, align 8
-  %sunkaddr641 = mul i64 %index50, 8
-  %sunkaddr642 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr641
-  store <4 x double> %wide.load51, ptr %sunkaddr642, align 8
-  %sunkaddr643 = mul i64 %index50, 8
-  %sunkaddr644 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr643
-  %sunkaddr645 = getelementptr i8, ptr %sunkaddr644, i64 32
-  store <4 x double> %wide.load52, ptr %sunkaddr645, align 8
-  %sunkaddr646 = mul i64 %index50, 8
-  %sunkaddr647 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr646
-  %sunkaddr648 = getelementptr i8, ptr %sunkaddr647, i64 64
-  store <4 x double> %wide.load53, ptr %sunkaddr648, align 8
-  %sunkaddr649 = mul i64 %index50, 8
-  %sunkaddr650 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr649
-  %sunkaddr651 = getelementptr i8, ptr %sunkaddr650, i64 96
-  store <4 x double> %wide.load54, ptr %sunkaddr651, align 8
-  %index.next55 = add nuw i64 %index50, 16
-  %316 = icmp eq i64 %n.vec158, %index.next55
-  br i1 %316, label %middle.block56, label %vector.body49, !llvm.loop !18
-
-middle.block56:                                   ; preds = %vector.body49
-  %317 = icmp eq i64 %.55, %n.vec48
-  br i1 %317, label %B2600.endif, label %vec.epilog.iter.check
-
-vec.epilog.iter.check:                            ; preds = %middle.block56
-  %318 = and i64 %.55, 12
-  %319 = icmp eq i64 %318, 0
-  br i1 %319, label %B2562.preheader, label %vec.epilog.ph, !prof !11
+  %lsr.iv.next409 = sub i64 %lsr.iv408, %40
+  %epil.iter.cmp.not = icmp eq i64 %xtraiter240, %epil.iter.next
+  br i1 %epil.iter.cmp.not, label %B2306, label %B1998.epil, !llvm.loop !3
+
+B2306:                                            ; preds = %B1998.epil, %B2306.loopexit.unr-lcssa, %B1926.endif
+  %145 = phi <4 x double> [ zeroinitializer, %B1926.endif ], [ %127, %B2306.loopexit.unr-lcssa ], [ %141, %B1998.epil ]
+  %146 = phi <4 x double> [ zeroinitializer, %B1926.endif ], [ %130, %B2306.loopexit.unr-lcssa ], [ %144, %B1998.epil ]
+  %gep1542 = getelementptr double, ptr %3, i64 %.1692892898
+  store <4 x double> %145, ptr %gep1542, align 8
+  %.2000 = getelementptr i8, ptr %gep1542, i64 32
+  store <4 x double> %146, ptr %.2000, align 8
+  %scevgep395 = getelementptr i8, ptr %lsr.iv394, i64 64
+  %.1686 = icmp sgt i64 %.1685891899, 1
+  br i1 %.1686, label %B1926.endif, label %B2480.endif
+
+B2522:                                            ; preds = %B2522.preheader, %B2522
+  %lsr.iv443 = phi ptr [ %scevgep442, %B2522.preheader ], [ %scevgep444, %B2522 ]
+  %lsr.iv439 = phi i64 [ %425, %B2522.preheader ], [ %lsr.iv.next440, %B2522 ]
+  %scevgep445 = getelementptr i8, ptr %lsr.iv443, i64 -8
+  %.2165 = load double, ptr %scevgep445, align 8
+  store double %.2165, ptr %lsr.iv443, align 8
+  %lsr.iv.next440 = add nsw i64 %lsr.iv439, -1
+  %scevgep444 = getelementptr i8, ptr %lsr.iv443, i64 -8
+  %.2122 = icmp samesign ugt i64 %lsr.iv.next440, 1
+  br i1 %.2122, label %B2522, label %B2566.endif, !llvm.loop !5
+
+B2598:                                            ; preds = %B2598.preheader286, %B2598
+  %.2262912914 = phi i64 [ %.2269.7, %B2598 ], [ %.2262912914.unr, %B2598.preheader286 ]
+  %147 = shl i64 %.2262912914, 3
+  %scevgep502 = getelementptr i8, ptr %scevgep490, i64 %147
+  %scevgep503 = getelementptr i8, ptr %scevgep502, i64 -56
+  %.2298 = load double, ptr %scevgep503, align 8
+  %148 = shl i64 %.2262912914, 3
+  %sunkaddr668 = mul i64 %.2262912914, 8
+  %sunkaddr669 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr668
+  store double %.2298, ptr %sunkaddr669, align 8
+  %scevgep504 = getelementptr i8, ptr %scevgep490, i64 %148
+  %scevgep505 = getelementptr i8, ptr %scevgep504, i64 -48
+  %.2298.1 = load double, ptr %scevgep505, align 8
+  %149 = shl i64 %.2262912914, 3
+  %sunkaddr670 = mul i64 %.2262912914, 8
+  %sunkaddr671 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr670
+  %sunkaddr672 = getelementptr i8, ptr %sunkaddr671, i64 8
+  store double %.2298.1, ptr %sunkaddr672, align 8
+  %scevgep500 = getelementptr i8, ptr %scevgep490, i64 %149
+  %scevgep501 = getelementptr i8, ptr %scevgep500, i64 -40
+  %.2298.2 = load double, ptr %scevgep501, align 8
+  %150 = shl i64 %.2262912914, 3
+  %sunkaddr673 = mul i64 %.2262912914, 8
+  %sunkaddr674 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr673
+  %sunkaddr675 = getelementptr i8, ptr %sunkaddr674, i64 16
+  store double %.2298.2, ptr %sunkaddr675, align 8
+  %scevgep498 = getelementptr i8, ptr %scevgep490, i64 %150
+  %scevgep499 = getelementptr i8, ptr %scevgep498, i64 -32
+  %.2298.3 = load double, ptr %scevgep499, align 8
+  %151 = shl i64 %.2262912914, 3
+  %sunkaddr676 = mul i64 %.2262912914, 8
+  %sunkaddr677 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr676
+  %sunkaddr678 = getelementptr i8, ptr %sunkaddr677, i64 24
+  store double %.2298.3, ptr %sunkaddr678, align 8
+  %scevgep496 = getelementptr i8, ptr %scevgep490, i64 %151
+  %scevgep497 = getelementptr i8, ptr %scevgep496, i64 -24
+  %.2298.4 = load double, ptr %scevgep497, align 8
+  %152 = shl i64 %.2262912914, 3
+  %sunkaddr679 = mul i64 %.2262912914, 8
+  %sunkaddr680 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr679
+  %sunkaddr681 = getelementptr i8, ptr %sunkaddr680, i64 32
+  store double %.2298.4, ptr %sunkaddr681, align 8
+  %scevgep494 = getelementptr i8, ptr %scevgep490, i64 %152
+  %scevgep495 = getelementptr i8, ptr %scevgep494, i64 -16
+  %.2298.5 = load double, ptr %scevgep495, align 8
+  %153 = shl i64 %.2262912914, 3
+  %sunkaddr682 = mul i64 %.2262912914, 8
+  %sunkaddr683 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr682
+  %sunkaddr684 = getelementptr i8, ptr %sunkaddr683, i64 40
+  store double %.2298.5, ptr %sunkaddr684, align 8
+  %scevgep492 = getelementptr i8, ptr %scevgep490, i64 %153
+  %scevgep493 = getelementptr i8, ptr %scevgep492, i64 -8
+  %.2298.6 = load double, ptr %scevgep493, align 8
+  %154 = shl i64 %.2262912914, 3
+  %sunkaddr685 = mul i64 %.2262912914, 8
+  %sunkaddr686 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr685
+  %sunkaddr687 = getelementptr i8, ptr %sunkaddr686, i64 48
+  store double %.2298.6, ptr %sunkaddr687, align 8
+  %.2269.7 = add nuw nsw i64 %.2262912914, 8
+  %scevgep491 = getelementptr i8, ptr %scevgep490, i64 %154
+  %.2298.7 = load double, ptr %scevgep491, align 8
+  %sunkaddr688 = mul i64 %.2262912914, 8
+  %sunkaddr689 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr688
+  %sunkaddr690 = getelementptr i8, ptr %sunkaddr689, i64 56
+  store double %.2298.7, ptr %sunkaddr690, align 8
+  %exitcond1522.not.7 = icmp eq i64 %.55, %.2269.7
+  br i1 %exitcond1522.not.7, label %B2636.endif, label %B2598, !llvm.loop !7
+
+B2720:                                            ; preds = %B2720.outer, %B2774
+  %log_peak.2.2923 = phi double [ %log_peak.3.3, %B2774 ], [ %log_peak.2.2923.ph, %B2720.outer ]
+  %.2411919921 = phi i64 [ %.2418, %B2774 ], [ %.2411919921.ph, %B2720.outer ]
+  %.2418 = add i64 %.2411919921, 1
+  %155 = shl i64 %.2411919921, 3
+  %scevgep506 = getelementptr i8, ptr %4, i64 %155
+  %.2449 = load double, ptr %scevgep506, align 8
+  %.2451 = fadd double %.2314, %.2449
+  %.2457 = fcmp uno double %.2451, 0.000000e+00
+  br i1 %.2457, label %B2792.thread, label %B2774
+
+B2774:                                            ; preds = %B2720
+  %.2479 = fcmp ogt double %.2451, %log_peak.2.2923
+  %log_peak.3.3 = select i1 %.2479, double %.2451, double %log_peak.2.2923
+  %exitcond1523.not = icmp eq i64 %.59, %.2418
+  br i1 %exitcond1523.not, label %B2796, label %B2720
+
+B2792.thread:                                     ; preds = %B2720
+  %exitcond1523.not7 = icmp eq i64 %56, %.2411919921
+  %156 = add i64 %.2411919921, 1
+  br i1 %exitcond1523.not7, label %B4534, label %B2720.outer
+
+B2720.outer:                                      ; preds = %B2720.outer.preheader, %B2792.thread
+  %bad.2.2924.ph = phi i1 [ true, %B2792.thread ], [ false, %B2720.outer.preheader ]
+  %log_peak.2.2923.ph = phi double [ %log_peak.2.2923, %B2792.thread ], [ 0xFFF0000000000000, %B2720.outer.preheader ]
+  %.2411919921.ph = phi i64 [ %156, %B2792.thread ], [ 0, %B2720.outer.preheader ]
+  br label %B2720
+
+B2796:                                            ; preds = %B2774
+  br i1 %bad.2.2924.ph, label %B4534, label %B2808
+
+B2808:                                            ; preds = %B2636.endif, %B2796
+  %log_peak.2.2.lcssa1532 = phi double [ %log_peak.3.3, %B2796 ], [ 0xFFF0000000000000, %B2636.endif ]
+  %.2521 = fcmp ugt double %log_peak.2.2.lcssa1532, %.190
+  br i1 %.2521, label %B4534, label %B2822
+
+B2822:                                            ; preds = %B2808
+  %157 = icmp sgt i64 %.61, 7
+  br i1 %157, label %B2846.endif, label %B3150.endif
+
+B2862:                                            ; preds = %B2862.preheader, %B2862
+  %spread.3.3934 = phi double [ %"$phi3094.3.2.4.3", %B2862 ], [ 0.000000e+00, %B2862.preheader ]
+  %.2656930932 = phi i64 [ %.2663.3, %B2862 ], [ 0, %B2862.preheader ]
+  %158 = shl i64 %.2656930932, 3
+  %scevgep513 = getelementptr i8, ptr %scevgep507, i64 %158
+  %scevgep514 = getelementptr i8, ptr %scevgep513, i64 -24
+  %.2698 = load double, ptr %scevgep514, align 8
+  %.2700 = fadd double %.2314, %.2698
+  %.2702 = fsub double %.2700, %.2552
+  %159 = shl i64 %.2656930932, 3
+  %scevgep521 = getelementptr i8, ptr %scevgep515, i64 %159
+  %scevgep522 = getelementptr i8, ptr %scevgep521, i64 -24
+  store double %.2702, ptr %scevgep522, align 8
+  %.2713 = fcmp ogt double %.2702, 0.000000e+00
+  %.2723 = fneg double %.2702
+  %"$phi3074.3.2.4" = select i1 %.2713, double %.2702, double %.2723
+  %.2737 = fcmp ogt double %spread.3.3934, %"$phi3074.3.2.4"
+  %"$phi3094.3.2.4" = select i1 %.2737, double %spread.3.3934, double %"$phi3074.3.2.4"
+  %160 = shl i64 %.2656930932, 3
+  %scevgep511 = getelementptr i8, ptr %scevgep507, i64 %160
+  %scevgep512 = getelementptr i8, ptr %scevgep511, i64 -16
+  %.2698.1 = load double, ptr %scevgep512, align 8
+  %.2700.1 = fadd double %.2314, %.2698.1
+  %.2702.1 = fsub double %.2700.1, %.2552
+  %161 = shl i64 %.2656930932, 3
+  %scevgep519 = getelementptr i8, ptr %scevgep515, i64 %161
+  %scevgep520 = getelementptr i8, ptr %scevgep519, i64 -16
+  store double %.2702.1, ptr %scevgep520, align 8
+  %.2713.1 = fcmp ogt double %.2702.1, 0.000000e+00
+  %.2723.1 = fneg double %.2702.1
+  %"$phi3074.3.2.4.1" = select i1 %.2713.1, double %.2702.1, double %.2723.1
+  %.2737.1 = fcmp ogt double %"$phi3094.3.2.4", %"$phi3074.3.2.4.1"
+  %"$phi3094.3.2.4.1" = select i1 %.2737.1, double %"$phi3094.3.2.4", double %"$phi3074.3.2.4.1"
+  %162 = shl i64 %.2656930932, 3
+  %scevgep509 = getelementptr i8, ptr %scevgep507, i64 %162
+  %scevgep510 = getelementptr i8, ptr %scevgep509, i64 -8
+  %.2698.2 = load double, ptr %scevgep510, align 8
+  %.2700.2 = fadd double %.2314, %.2698.2
+  %.2702.2 = fsub double %.2700.2, %.2552
+  %163 = shl i64 %.2656930932, 3
+  %scevgep517 = getelementptr i8, ptr %scevgep515, i64 %163
+  %scevgep518 = getelementptr i8, ptr %scevgep517, i64 -8
+  store double %.2702.2, ptr %scevgep518, align 8
+  %.2713.2 = fcmp ogt double %.2702.2, 0.000000e+00
+  %.2723.2 = fneg double %.2702.2
+  %"$phi3074.3.2.4.2" = select i1 %.2713.2, double %.2702.2, double %.2723.2
+  %.2737.2 = fcmp ogt double %"$phi3094.3.2.4.1", %"$phi3074.3.2.4.2"
+  %"$phi3094.3.2.4.2" = select i1 %.2737.2, double %"$phi3094.3.2.4.1", double %"$phi3074.3.2.4.2"
+  %.2663.3 = add nuw nsw i64 %.2656930932, 4
+  %164 = shl i64 %.2656930932, 3
+  %scevgep508 = getelementptr i8, ptr %scevgep507, i64 %164
+  %.2698.3 = load double, ptr %scevgep508, align 8
+  %.2700.3 = fadd double %.2314, %.2698.3
+  %.2702.3 = fsub double %.2700.3, %.2552
+  %scevgep516 = getelementptr i8, ptr %scevgep515, i64 %164
+  store double %.2702.3, ptr %scevgep516, align 8
+  %.2713.3 = fcmp ogt double %.2702.3, 0.000000e+00
+  %.2723.3 = fneg double %.2702.3
+  %"$phi3074.3.2.4.3" = select i1 %.2713.3, double %.2702.3, double %.2723.3
+  %.2737.3 = fcmp ogt double %"$phi3094.3.2.4.2", %"$phi3074.3.2.4.3"
+  %"$phi3094.3.2.4.3" = select i1 %.2737.3, double %"$phi3094.3.2.4.2", double %"$phi3074.3.2.4.3"
+  %niter256.ncmp.3 = icmp eq i64 %unroll_iter255, %.2663.3
+  br i1 %niter256.ncmp.3, label %B3088.unr-lcssa, label %B2862
+
+B3088.unr-lcssa:                                  ; preds = %B2862
+  %165 = icmp eq i64 %xtraiter250, 0
+  br i1 %165, label %B3088, label %B2862.epil.preheader
+
+B2862.epil.preheader:                             ; preds = %B3088.unr-lcssa, %B2846.endif
+  %spread.3.3934.epil.init = phi double [ 0.000000e+00, %B2846.endif ], [ %"$phi3094.3.2.4.3", %B3088.unr-lcssa ]
+  %.2656930932.epil.init = phi i64 [ 0, %B2846.endif ], [ %.2663.3, %B3088.unr-lcssa ]
+  %166 = shl i64 %.2656930932.epil.init, 3
+  %scevgep524 = getelementptr i8, ptr %scevgep523, i64 %166
+  %scevgep527 = getelementptr i8, ptr %scevgep526, i64 %166
+  br label %B2862.epil
+
+B2862.epil:                                       ; preds = %B2862.epil, %B2862.epil.preheader
+  %spread.3.3934.epil = phi double [ %spread.3.3934.epil.init, %B2862.epil.preheader ], [ %"$phi3094.3.2.4.epil", %B2862.epil ]
+  %epil.iter251 = phi i64 [ 0, %B2862.epil.preheader ], [ %epil.iter251.next, %B2862.epil ]
+  %167 = shl nuw nsw i64 %epil.iter251, 3
+  %scevgep528 = getelementptr i8, ptr %scevgep527, i64 %167
+  %.2698.epil = load double, ptr %scevgep528, align 8
+  %.2700.epil = fadd double %.2314, %.2698.epil
+  %.2702.epil = fsub double %.2700.epil, %.2552
+  %168 = shl nuw nsw i64 %epil.iter251, 3
+  %scevgep525 = getelementptr i8, ptr %scevgep524, i64 %168
+  store double %.2702.epil, ptr %scevgep525, align 8
+  %.2713.epil = fcmp ogt double %.2702.epil, 0.000000e+00
+  %.2723.epil = fneg double %.2702.epil
+  %"$phi3074.3.2.4.epil" = select i1 %.2713.epil, double %.2702.epil, double %.2723.epil
+  %.2737.epil = fcmp ogt double %spread.3.3934.epil, %"$phi3074.3.2.4.epil"
+  %"$phi3094.3.2.4.epil" = select i1 %.2737.epil, double %spread.3.3934.epil, double %"$phi3074.3.2.4.epil"
+  %epil.iter251.next = add i64 %epil.iter251, 1
+  %epil.iter251.cmp.not = icmp eq i64 %xtraiter250, %epil.iter251.next
+  br i1 %epil.iter251.cmp.not, label %B3088, label %B2862.epil, !llvm.loop !8
+
+B3088:                                            ; preds = %B2862.epil, %B3088.unr-lcssa
+  %"$phi3094.3.2.4.lcssa" = phi double [ %"$phi3094.3.2.4.3", %B3088.unr-lcssa ], [ %"$phi3094.3.2.4.epil", %B2862.epil ]
+  %.2557 = tail call double @llvm.exp.f64(double %.2552)
+  %.2773 = fcmp ugt double %"$phi3094.3.2.4.lcssa", 3.125000e-02
+  br i1 %.2773, label %B3228.preheader, label %vector.main.loop.iter.check
+
+vector.main.loop.iter.check:                      ; preds = %B3088
+  %169 = icmp ult i64 %.61, 16
+  br i1 %169, label %vec.epilog.ph, label %vector.ph48
+
+vector.ph48:                                      ; preds = %vector.main.loop.iter.check
+  %broadcast.splatinsert51 = insertelement <4 x double> poison, double %.2557, i64 0
+  %broadcast.splat52 = shufflevector <4 x double> %broadcast.splatinsert51, <4 x double> poison, <4 x i32> zeroinitializer
+  br label %vector.body53
+
+vector.body53:                                    ; preds = %vector.body53, %vector.ph48
+  %index54 = phi i64 [ 0, %vector.ph48 ], [ %index.next59, %vector.body53 ]
+  %170 = shl i64 %index54, 3
+  %scevgep535 = getelementptr i8, ptr %scevgep529, i64 %170
+  %scevgep536 = getelementptr i8, ptr %scevgep535, i64 -96
+  %171 = shl i64 %index54, 3
+  %scevgep533 = getelementptr i8, ptr %scevgep529, i64 %171
+  %scevgep534 = getelementptr i8, ptr %scevgep533, i64 -64
+  %172 = shl i64 %index54, 3
+  %scevgep531 = getelementptr i8, ptr %scevgep529, i64 %172
+  %scevgep532 = getelementptr i8, ptr %scevgep531, i64 -32
+  %173 = shl i64 %index54, 3
+  %scevgep530 = getelementptr i8, ptr %scevgep529, i64 %173
+  %wide.load55 = load <4 x double>, ptr %scevgep536, align 8
+  %wide.load56 = load <4 x double>, ptr %scevgep534, align 8
+  %wide.load57 = load <4 x double>, ptr %scevgep532, align 8
+  %wide.load58 = load <4 x double>, ptr %scevgep530, align 8
+  %174 = fmul <4 x double> %wide.load55, splat (double 0x3F2A01A01A01A01A)
+  %175 = fmul <4 x double> %wide.load56, splat (double 0x3F2A01A01A01A01A)
+  %176 = fmul <4 x double> %wide.load57, splat (double 0x3F2A01A01A01A01A)
+  %177 = fmul <4 x double> %wide.load58, splat (double 0x3F2A01A01A01A01A)
+  %178 = fadd <4 x double> %174, splat (double 0x3F56C16C16C16C17)
+  %179 = fadd <4 x double> %175, splat (double 0x3F56C16C16C16C17)
+  %180 = fadd <4 x double> %176, splat (double 0x3F56C16C16C16C17)
+  %181 = fadd <4 x double> %177, splat (double 0x3F56C16C16C16C17)
+  %182 = fmul <4 x double> %wide.load55, %178
+  %183 = fmul <4 x double> %wide.load56, %179
+  %184 = fmul <4 x double> %wide.load57, %180
+  %185 = fmul <4 x double> %wide.load58, %181
+  %186 = fadd <4 x double> %182, splat (double 0x3F81111111111111)
+  %187 = fadd <4 x double> %183, splat (double 0x3F81111111111111)
+  %188 = fadd <4 x double> %184, splat (double 0x3F81111111111111)
+  %189 = fadd <4 x double> %185, splat (double 0x3F81111111111111)
+  %190 = fmul <4 x double> %wide.load55, %186
+  %191 = fmul <4 x double> %wide.load56, %187
+  %192 = fmul <4 x double> %wide.load57, %188
+  %193 = fmul <4 x double> %wide.load58, %189
+  %194 = fadd <4 x double> %190, splat (double 0x3FA5555555555555)
+  %195 = fadd <4 x double> %191, splat (double 0x3FA5555555555555)
+  %196 = fadd <4 x double> %192, splat (double 0x3FA5555555555555)
+  %197 = fadd <4 x double> %193, splat (double 0x3FA5555555555555)
+  %198 = fmul <4 x double> %wide.load55, %194
+  %199 = fmul <4 x double> %wide.load56, %195
+  %200 = fmul <4 x double> %wide.load57, %196
+  %201 = fmul <4 x double> %wide.load58, %197
+  %202 = fadd <4 x double> %198, splat (double 0x3FC5555555555555)
+  %203 = fadd <4 x double> %199, splat (double 0x3FC5555555555555)
+  %204 = fadd <4 x double> %200, splat (double 0x3FC5555555555555)
+  %205 = fadd <4 x double> %201, splat (double 0x3FC5555555555555)
+  %206 = fmul <4 x double> %wide.load55, %202
+  %207 = fmul <4 x double> %wide.load56, %203
+  %208 = fmul <4 x double> %wide.load57, %204
+  %209 = fmul <4 x double> %wide.load58, %205
+  %210 = fadd <4 x double> %206, splat (double 5.000000e-01)
+  %211 = fadd <4 x double> %207, splat (double 5.000000e-01)
+  %212 = fadd <4 x double> %208, splat (double 5.000000e-01)
+  %213 = fadd <4 x double> %209, splat (double 5.000000e-01)
+  %214 = fmul <4 x double> %wide.load55, %210
+  %215 = fmul <4 x double> %wide.load56, %211
+  %216 = fmul <4 x double> %wide.load57, %212
+  %217 = fmul <4 x double> %wide.load58, %213
+  %218 = fadd <4 x double> %214, splat (double 1.000000e+00)
+  %219 = fadd <4 x double> %215, splat (double 1.000000e+00)
+  %220 = fadd <4 x double> %216, splat (double 1.000000e+00)
+  %221 = fadd <4 x double> %217, splat (double 1.000000e+00)
+  %222 = fmul <4 x double> %wide.load55, %218
+  %223 = fmul <4 x double> %wide.load56, %219
+  %224 = fmul <4 x double> %wide.load57, %220
+  %225 = fmul <4 x double> %wide.load58, %221
+  %226 = fmul <4 x double> %broadcast.splat52, %222
+  %227 = fmul <4 x double> %broadcast.splat52, %223
+  %228 = fmul <4 x double> %broadcast.splat52, %224
+  %229 = fmul <4 x double> %broadcast.splat52, %225
+  %230 = fadd <4 x double> %broadcast.splat52, %226
+  %231 = fadd <4 x double> %broadcast.splat52, %227
+  %232 = fadd <4 x double> %broadcast.splat52, %228
+  %233 = fadd <4 x double> %broadcast.splat52, %229
+  store <4 x double> %230, ptr %scevgep536, align 8
+  store <4 x double> %231, ptr %scevgep534, align 8
+  store <4 x double> %232, ptr %scevgep532, align 8
+  store <4 x double> %233, ptr %scevgep530, align 8
+  %index.next59 = add nuw i64 %index54, 16
+  %234 = icmp eq i64 %n.vec50, %index.next59
+  br i1 %234, label %middle.block60, label %vector.body53, !llvm.loop !9
+
+middle.block60:                                   ; preds = %vector.body53
+  %235 = icmp eq i64 %.61, %n.vec50
+  br i1 %235, label %B3262.preheader, label %vec.epilog.iter.check
+
+vec.epilog.iter.check:                            ; preds = %middle.block60
+  %236 = and i64 %.61, 12
+  %237 = icmp eq i64 %236, 0
+  br i1 %237, label %B3098.preheader, label %vec.epilog.ph, !prof !10
 
 vec.epilog.ph:                                    ; preds = %vector.main.loop.iter.check, %vec.epilog.iter.check
-  %vec.epilog.resume.val = phi i64 [ %n.vec48, %vec.epilog.iter.check ], [ 0, %vector.main.loop.iter.check ]
-  %320 = add i64 %53, %vec.epilog.resume.val
-  %321 = shl i64 %vec.epilog.resume.val, 3
-  %scevgep415 = getelementptr i8, ptr %arg.scratch, i64 %321
+  %vec.epilog.resume.val = phi i64 [ %n.vec50, %vec.epilog.iter.check ], [ 0, %vector.main.loop.iter.check ]
+  %broadcast.splatinsert64 = insertelement <4 x double> poison, double %.2557, i64 0
+  %broadcast.splat65 = shufflevector <4 x double> %broadcast.splatinsert64, <4 x double> poison, <4 x i32> zeroinitializer
   br label %vec.epilog.vector.body
 
 vec.epilog.vector.body:                           ; preds = %vec.epilog.vector.body, %vec.epilog.ph
-  %lsr.iv416 = phi ptr [ %scevgep417, %vec.epilog.vector.body ], [ %scevgep415, %vec.epilog.ph ]
-  %lsr.iv413 = phi i64 [ %lsr.iv.next414, %vec.epilog.vector.body ], [ %320, %vec.epilog.ph ]
-  %sunkaddr652 = getelementptr i8, ptr %lsr.iv416, i64 %30
-  %sunkaddr653 = getelementptr i8, ptr %sunkaddr652, i64 32
-  %wide.load61 = load <4 x double>, ptr %sunkaddr653, align 8
-  store <4 x double> %wide.load61, ptr %lsr.iv416, align 8
-  %lsr.iv.next414 = add i64 %lsr.iv413, 4
-  %scevgep417 = getelementptr i8, ptr %lsr.iv416, i64 32
-  %322 = icmp eq i64 %lsr.iv.next414, 0
-  br i1 %322, label %vec.epilog.middle.block, label %vec.epilog.vector.body, !llvm.loop !19
+  %index66 = phi i64 [ %vec.epilog.resume.val, %vec.epilog.ph ], [ %index.next68, %vec.epilog.vector.body ]
+  %238 = shl i64 %index66, 3
+  %scevgep537 = getelementptr i8, ptr %5, i64 %238
+  %wide.load67 = load <4 x double>, ptr %scevgep537, align 8
+  %239 = fmul <4 x double> %wide.load67, splat (double 0x3F2A01A01A01A01A)
+  %240 = fadd <4 x double> %239, splat (double 0x3F56C16C16C16C17)
+  %241 = fmul <4 x double> %wide.load67, %240
+  %242 = fadd <4 x double> %241, splat (double 0x3F81111111111111)
+  %243 = fmul <4 x double> %wide.load67, %242
+  %244 = fadd <4 x double> %243, splat (double 0x3FA5555555555555)
+  %245 = fmul <4 x double> %wide.load67, %244
+  %246 = fadd <4 x double> %245, splat (double 0x3FC5555555555555)
+  %247 = fmul <4 x double> %wide.load67, %246
+  %248 = fadd <4 x double> %247, splat (double 5.000000e-01)
+  %249 = fmul <4 x double> %wide.load67, %248
+  %250 = fadd <4 x double> %249, splat (double 1.000000e+00)
+  %251 = fmul <4 x double> %wide.load67, %250
+  %252 = fmul <4 x double> %broadcast.splat65, %251
+  %253 = fadd <4 x double> %broadcast.splat65, %252
+  store <4 x double> %253, ptr %scevgep537, align 8
+  %index.next68 = add nuw i64 %index66, 4
+  %254 = icmp eq i64 %unroll_iter255, %index.next68
+  br i1 %254, label %vec.epilog.middle.block, label %vec.epilog.vector.body, !llvm.loop !11
 
 vec.epilog.middle.block:                          ; preds = %vec.epilog.vector.body
-  %323 = icmp eq i64 %.55, %n.vec59
-  br i1 %323, label %B2600.endif, label %B2562.preheader
+  %255 = icmp eq i64 %.61, %n.vec63
+  br i1 %255, label %B3262.preheader, label %B3098.preheader
 
-B2562.preheader:                                  ; preds = %iter.check, %vec.epilog.iter.check, %vec.epilog.middle.block
-  %.2207795797.ph = phi i64 [ 0, %iter.check ], [ %n.vec48, %vec.epilog.iter.check ], [ %n.vec59, %vec.epilog.middle.block ]
-  %324 = sub nsw i64 %.55, %.2207795797.ph
-  %xtraiter206 = and i64 %324, 7
-  %lcmp.mod207.not = icmp eq i64 %xtraiter206, 0
-  br i1 %lcmp.mod207.not, label %B2562.prol.loopexit, label %B2562.prol.preheader
+B3098.preheader:                                  ; preds = %vec.epilog.iter.check, %vec.epilog.middle.block
+  %.2865939941.ph = phi i64 [ %n.vec50, %vec.epilog.iter.check ], [ %n.vec63, %vec.epilog.middle.block ]
+  br label %B3098
 
-B2562.prol.preheader:                             ; preds = %B2562.preheader
-  %325 = shl i64 %.2207795797.ph, 3
-  %scevgep419 = getelementptr i8, ptr %arg.scratch, i64 %325
-  %326 = mul nsw i64 %xtraiter206, -1
-  br label %B2562.prol
+B3098:                                            ; preds = %B3098.preheader, %B3098
+  %.2865939941 = phi i64 [ %.2872, %B3098 ], [ %.2865939941.ph, %B3098.preheader ]
+  %.2872 = add nuw nsw i64 %.2865939941, 1
+  %256 = shl i64 %.2865939941, 3
+  %scevgep538 = getelementptr i8, ptr %5, i64 %256
+  %.2902 = load double, ptr %scevgep538, align 8
+  %.2903 = fmul double %.2902, 0x3F2A01A01A01A01A
+  %.2904 = fadd double %.2903, 0x3F56C16C16C16C17
+  %.2905 = fmul double %.2902, %.2904
+  %.2906 = fadd double %.2905, 0x3F81111111111111
+  %.2907 = fmul double %.2902, %.2906
+  %.2908 = fadd double %.2907, 0x3FA5555555555555
+  %.2909 = fmul double %.2902, %.2908
+  %.2910 = fadd double %.2909, 0x3FC5555555555555
+  %.2911 = fmul double %.2902, %.2910
+  %.2912 = fadd double %.2911, 5.000000e-01
+  %.2913 = fmul double %.2902, %.2912
+  %.2914 = fadd double %.2913, 1.000000e+00
+  %.2915 = fmul double %.2902, %.2914
+  %.2917 = fmul double %.2557, %.2915
+  %.2919 = fadd double %.2557, %.2917
+  store double %.2919, ptr %scevgep538, align 8
+  %exitcond1525.not = icmp eq i64 %.61, %.2872
+  br i1 %exitcond1525.not, label %B3262.preheader, label %B3098, !llvm.loop !12
 
-B2562.prol:                                       ; preds = %B2562.prol.preheader, %B2562.prol
-  %lsr.iv423 = phi i64 [ 0, %B2562.prol.preheader ], [ %lsr.iv.next424, %B2562.prol ]
-  %lsr.iv420 = phi ptr [ %scevgep419, %B2562.prol.preheader ], [ %scevgep421, %B2562.prol ]
-  %sunkaddr654 = getelementptr i8, ptr %lsr.iv420, i64 %30
-  %sunkaddr655 = getelementptr i8, ptr %sunkaddr654, i64 32
-  %.2243.prol = load double, ptr %sunkaddr655, align 8
-  store double %.2243.prol, ptr %lsr.iv420, align 8
-  %scevgep421 = getelementptr i8, ptr %lsr.iv420, i64 8
-  %lsr.iv.next424 = add nsw i64 %lsr.iv423, -1
-  %prol.iter208.cmp.not = icmp eq i64 %326, %lsr.iv.next424
-  br i1 %prol.iter208.cmp.not, label %B2562.prol.loopexit.loopexit, label %B2562.prol, !llvm.loop !20
+B3228:                                            ; preds = %B3228.preheader284, %B3228
+  %.3017946948 = phi i64 [ %.3024.7, %B3228 ], [ %.3017946948.unr, %B3228.preheader284 ]
+  %257 = shl i64 %.3017946948, 3
+  %scevgep573 = getelementptr i8, ptr %scevgep561, i64 %257
+  %scevgep574 = getelementptr i8, ptr %scevgep573, i64 -56
+  %.3055 = load double, ptr %scevgep574, align 8
+  %.3057 = fadd double %.2314, %.3055
+  %.3058 = tail call double @llvm.exp.f64(double %.3057)
+  %258 = shl i64 %.3017946948, 3
+  %scevgep557 = getelementptr i8, ptr %scevgep545, i64 %258
+  %scevgep558 = getelementptr i8, ptr %scevgep557, i64 -56
+  store double %.3058, ptr %scevgep558, align 8
+  %scevgep575 = getelementptr i8, ptr %scevgep561, i64 %258
+  %scevgep576 = getelementptr i8, ptr %scevgep575, i64 -48
+  %.3055.1 = load double, ptr %scevgep576, align 8
+  %.3057.1 = fadd double %.2314, %.3055.1
+  %.3058.1 = tail call double @llvm.exp.f64(double %.3057.1)
+  %259 = shl i64 %.3017946948, 3
+  %scevgep559 = getelementptr i8, ptr %scevgep545, i64 %259
+  %scevgep560 = getelementptr i8, ptr %scevgep559, i64 -48
+  store double %.3058.1, ptr %scevgep560, align 8
+  %scevgep571 = getelementptr i8, ptr %scevgep561, i64 %259
+  %scevgep572 = getelementptr i8, ptr %scevgep571, i64 -40
+  %.3055.2 = load double, ptr %scevgep572, align 8
+  %.3057.2 = fadd double %.2314, %.3055.2
+  %.3058.2 = tail call double @llvm.exp.f64(double %.3057.2)
+  %260 = shl i64 %.3017946948, 3
+  %scevgep555 = getelementptr i8, ptr %scevgep545, i64 %260
+  %scevgep556 = getelementptr i8, ptr %scevgep555, i64 -40
+  store double %.3058.2, ptr %scevgep556, align 8
+  %scevgep569 = getelementptr i8, ptr %scevgep561, i64 %260
+  %scevgep570 = getelementptr i8, ptr %scevgep569, i64 -32
+  %.3055.3 = load double, ptr %scevgep570, align 8
+  %.3057.3 = fadd double %.2314, %.3055.3
+  %.3058.3 = tail call double @llvm.exp.f64(double %.3057.3)
+  %261 = shl i64 %.3017946948, 3
+  %scevgep553 = getelementptr i8, ptr %scevgep545, i64 %261
+  %scevgep554 = getelementptr i8, ptr %scevgep553, i64 -32
+  store double %.3058.3, ptr %scevgep554, align 8
+  %scevgep567 = getelementptr i8, ptr %scevgep561, i64 %261
+  %scevgep568 = getelementptr i8, ptr %scevgep567, i64 -24
+  %.3055.4 = load double, ptr %scevgep568, align 8
+  %.3057.4 = fadd double %.2314, %.3055.4
+  %.3058.4 = tail call double @llvm.exp.f64(double %.3057.4)
+  %262 = shl i64 %.3017946948, 3
+  %scevgep551 = getelementptr i8, ptr %scevgep545, i64 %262
+  %scevgep552 = getelementptr i8, ptr %scevgep551, i64 -24
+  store double %.3058.4, ptr %scevgep552, align 8
+  %scevgep565 = getelementptr i8, ptr %scevgep561, i64 %262
+  %scevgep566 = getelementptr i8, ptr %scevgep565, i64 -16
+  %.3055.5 = load double, ptr %scevgep566, align 8
+  %.3057.5 = fadd double %.2314, %.3055.5
+  %.3058.5 = tail call double @llvm.exp.f64(double %.3057.5)
+  %263 = shl i64 %.3017946948, 3
+  %scevgep549 = getelementptr i8, ptr %scevgep545, i64 %263
+  %scevgep550 = getelementptr i8, ptr %scevgep549, i64 -16
+  store double %.3058.5, ptr %scevgep550, align 8
+  %scevgep563 = getelementptr i8, ptr %scevgep561, i64 %263
+  %scevgep564 = getelementptr i8, ptr %scevgep563, i64 -8
+  %.3055.6 = load double, ptr %scevgep564, align 8
+  %.3057.6 = fadd double %.2314, %.3055.6
+  %.3058.6 = tail call double @llvm.exp.f64(double %.3057.6)
+  %264 = shl i64 %.3017946948, 3
+  %scevgep547 = getelementptr i8, ptr %scevgep545, i64 %264
+  %scevgep548 = getelementptr i8, ptr %scevgep547, i64 -8
+  store double %.3058.6, ptr %scevgep548, align 8
+  %.3024.7 = add nuw nsw i64 %.3017946948, 8
+  %scevgep562 = getelementptr i8, ptr %scevgep561, i64 %264
+  %.3055.7 = load double, ptr %scevgep562, align 8
+  %.3057.7 = fadd double %.2314, %.3055.7
+  %.3058.7 = tail call double @llvm.exp.f64(double %.3057.7)
+  %265 = shl i64 %.3017946948, 3
+  %scevgep546 = getelementptr i8, ptr %scevgep545, i64 %265
+  store double %.3058.7, ptr %scevgep546, align 8
+  %exitcond1526.not.7 = icmp eq i64 %.61, %.3024.7
+  br i1 %exitcond1526.not.7, label %B3262.preheader, label %B3228, !llvm.loop !13
 
-B2562.prol.loopexit.loopexit:                     ; preds = %B2562.prol
-  %327 = sub i64 %.2207795797.ph, %lsr.iv.next424
-  br label %B2562.prol.loopexit
+B3262.preheader:                                  ; preds = %B3098, %B3228, %B3228.prol.loopexit, %middle.block60, %vec.epilog.middle.block, %middle.block
+  %266 = icmp ult i64 %19, 3
+  br i1 %266, label %B3262.epil.preheader, label %B3262.preheader283
 
-B2562.prol.loopexit:                              ; preds = %B2562.prol.loopexit.loopexit, %B2562.preheader
-  %.2207795797.unr = phi i64 [ %.2207795797.ph, %B2562.preheader ], [ %327, %B2562.prol.loopexit.loopexit ]
-  %328 = sub nsw i64 %.2207795797.ph, %.55
-  %329 = icmp ugt i64 %328, -8
-  br i1 %329, label %B2600.endif, label %B2562.preheader237
+B3262.preheader283:                               ; preds = %B3262.preheader
+  br label %B3262
 
-B2562.preheader237:                               ; preds = %B2562.prol.loopexit
-  br label %B2562
+B3262:                                            ; preds = %B3262.preheader283, %B3262
+  %acc_v.2.2957 = phi double [ %.3208.3, %B3262 ], [ 0.000000e+00, %B3262.preheader283 ]
+  %.3166953955 = phi i64 [ %.3173.3, %B3262 ], [ 0, %B3262.preheader283 ]
+  %267 = phi <2 x double> [ %303, %B3262 ], [ zeroinitializer, %B3262.preheader283 ]
+  %268 = shl i64 %.3166953955, 3
+  %scevgep583 = getelementptr i8, ptr %scevgep577, i64 %268
+  %scevgep584 = getelementptr i8, ptr %scevgep583, i64 -24
+  %.3202 = load double, ptr %scevgep584, align 8
+  %sunkaddr691 = mul i64 %.3166953955, 8
+  %sunkaddr692 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr691
+  %.3205 = load double, ptr %sunkaddr692, align 8
+  %.3206 = fmul double %.3202, %.3205
+  %.3208 = fadd double %acc_v.2.2957, %.3206
+  %269 = shl i64 %.3166953955, 3
+  %scevgep611 = getelementptr i8, ptr %lsr.iv604, i64 %269
+  %scevgep612 = getelementptr i8, ptr %scevgep611, i64 -24
+  %.3217 = load double, ptr %scevgep612, align 8
+  %270 = shl i64 %.3166953955, 3
+  %scevgep601 = getelementptr i8, ptr %lsr.iv594, i64 %270
+  %scevgep602 = getelementptr i8, ptr %scevgep601, i64 -24
+  %.3229 = load double, ptr %scevgep602, align 8
+  %271 = insertelement <2 x double> poison, double %.3202, i64 0
+  %272 = shufflevector <2 x double> %271, <2 x double> poison, <2 x i32> zeroinitializer
+  %273 = insertelement <2 x double> poison, double %.3217, i64 0
+  %274 = insertelement <2 x double> %273, double %.3229, i64 1
+  %275 = fmul <2 x double> %272, %274
+  %276 = fadd <2 x double> %267, %275
+  %277 = shl i64 %.3166953955, 3
+  %scevgep581 = getelementptr i8, ptr %scevgep577, i64 %277
+  %scevgep582 = getelementptr i8, ptr %scevgep581, i64 -16
+  %.3202.1 = load double, ptr %scevgep582, align 8
+  %sunkaddr693 = mul i64 %.3166953955, 8
+  %sunkaddr694 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr693
+  %sunkaddr695 = getelementptr i8, ptr %sunkaddr694, i64 8
+  %.3205.1 = load double, ptr %sunkaddr695, align 8
+  %.3206.1 = fmul double %.3202.1, %.3205.1
+  %.3208.1 = fadd double %.3208, %.3206.1
+  %278 = shl i64 %.3166953955, 3
+  %scevgep609 = getelementptr i8, ptr %lsr.iv604, i64 %278
+  %scevgep610 = getelementptr i8, ptr %scevgep609, i64 -16
+  %.3217.1 = load double, ptr %scevgep610, align 8
+  %279 = shl i64 %.3166953955, 3
+  %scevgep599 = getelementptr i8, ptr %lsr.iv594, i64 %279
+  %scevgep600 = getelementptr i8, ptr %scevgep599, i64 -16
+  %.3229.1 = load double, ptr %scevgep600, align 8
+  %280 = insertelement <2 x double> poison, double %.3202.1, i64 0
+  %281 = shufflevector <2 x double> %280, <2 x double> poison, <2 x i32> zeroinitializer
+  %282 = insertelement <2 x double> poison, double %.3217.1, i64 0
+  %283 = insertelement <2 x double> %282, double %.3229.1, i64 1
+  %284 = fmul <2 x double> %281, %283
+  %285 = fadd <2 x double> %276, %284
+  %286 = shl i64 %.3166953955, 3
+  %scevgep579 = getelementptr i8, ptr %scevgep577, i64 %286
+  %scevgep580 = getelementptr i8, ptr %scevgep579, i64 -8
+  %.3202.2 = load double, ptr %scevgep580, align 8
+  %sunkaddr696 = mul i64 %.3166953955, 8
+  %sunkaddr697 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr696
+  %sunkaddr698 = getelementptr i8, ptr %sunkaddr697, i64 16
+  %.3205.2 = load double, ptr %sunkaddr698, align 8
+  %.3206.2 = fmul double %.3202.2, %.3205.2
+  %.3208.2 = fadd double %.3208.1, %.3206.2
+  %287 = shl i64 %.3166953955, 3
+  %scevgep607 = getelementptr i8, ptr %lsr.iv604, i64 %287
+  %scevgep608 = getelementptr i8, ptr %scevgep607, i64 -8
+  %.3217.2 = load double, ptr %scevgep608, align 8
+  %288 = shl i64 %.3166953955, 3
+  %scevgep597 = getelementptr i8, ptr %lsr.iv594, i64 %288
+  %scevgep598 = getelementptr i8, ptr %scevgep597, i64 -8
+  %.3229.2 = load double, ptr %scevgep598, align 8
+  %289 = insertelement <2 x double> poison, double %.3202.2, i64 0
+  %290 = shufflevector <2 x double> %289, <2 x double> poison, <2 x i32> zeroinitializer
+  %291 = insertelement <2 x double> poison, double %.3217.2, i64 0
+  %292 = insertelement <2 x double> %291, double %.3229.2, i64 1
+  %293 = fmul <2 x double> %290, %292
+  %294 = fadd <2 x double> %285, %293
+  %.3173.3 = add nuw i64 %.3166953955, 4
+  %295 = shl i64 %.3166953955, 3
+  %scevgep578 = getelementptr i8, ptr %scevgep577, i64 %295
+  %.3202.3 = load double, ptr %scevgep578, align 8
+  %sunkaddr699 = mul i64 %.3166953955, 8
+  %sunkaddr700 = getelementptr i8, ptr %arg.w_r, i64 %sunkaddr699
+  %sunkaddr701 = getelementptr i8, ptr %sunkaddr700, i64 24
+  %.3205.3 = load double, ptr %sunkaddr701, align 8
+  %.3206.3 = fmul double %.3202.3, %.3205.3
+  %.3208.3 = fadd double %.3208.2, %.3206.3
+  %296 = shl i64 %.3166953955, 3
+  %scevgep606 = getelementptr i8, ptr %lsr.iv604, i64 %296
+  %.3217.3 = load double, ptr %scevgep606, align 8
+  %297 = shl i64 %.3166953955, 3
+  %scevgep596 = getelementptr i8, ptr %lsr.iv594, i64 %297
+  %.3229.3 = load double, ptr %scevgep596, align 8
+  %298 = insertelement <2 x double> poison, double %.3202.3, i64 0
+  %299 = shufflevector <2 x double> %298, <2 x double> poison, <2 x i32> zeroinitializer
+  %300 = insertelement <2 x double> poison, double %.3217.3, i64 0
+  %301 = insertelement <2 x double> %300, double %.3229.3, i64 1
+  %302 = fmul <2 x double> %299, %301
+  %303 = fadd <2 x double> %294, %302
+  %niter269.ncmp.3 = icmp eq i64 %n.vec, %.3173.3
+  br i1 %niter269.ncmp.3, label %B3348.loopexit.unr-lcssa, label %B3262
 
-B2600.endif:                                      ; preds = %B2562, %B2562.prol.loopexit, %middle.block56, %vec.epilog.middle.block, %B2530.endif
-  %330 = icmp slt i64 %.59, 1
-  %.2256 = add nsw i64 %.935836941, %.496
-  %.2258 = getelementptr double, ptr %arg.dist, i64 %.2256
-  %.2259 = load double, ptr %.2258, align 8
-  br i1 %330, label %B2760, label %B2684.outer.preheader
+B3348.loopexit.unr-lcssa:                         ; preds = %B3262
+  %304 = and i64 %.61, 3
+  %305 = icmp eq i64 %304, 0
+  br i1 %305, label %B3348, label %B3262.epil.preheader
 
-B2684.outer.preheader:                            ; preds = %B2600.endif
-  br label %B2684.outer
+B3262.epil.preheader:                             ; preds = %B3348.loopexit.unr-lcssa, %B3262.preheader
+  %acc_v.2.2957.epil.init = phi double [ 0.000000e+00, %B3262.preheader ], [ %.3208.3, %B3348.loopexit.unr-lcssa ]
+  %.3166953955.epil.init = phi i64 [ 0, %B3262.preheader ], [ %.3173.3, %B3348.loopexit.unr-lcssa ]
+  %.epil.init263 = phi <2 x double> [ zeroinitializer, %B3262.preheader ], [ %303, %B3348.loopexit.unr-lcssa ]
+  %306 = shl i64 %.3166953955.epil.init, 3
+  %scevgep615 = getelementptr i8, ptr %lsr.iv613, i64 %306
+  %scevgep619 = getelementptr i8, ptr %lsr.iv617, i64 %306
+  %scevgep621 = getelementptr i8, ptr %arg.w_r, i64 %306
+  %scevgep624 = getelementptr i8, ptr %scevgep623, i64 %306
+  br label %B3262.epil
 
-B2826.endif:                                      ; preds = %B2760
-  %331 = icmp sgt i64 %.61, 0
-  br i1 %331, label %B2858.preheader, label %B3122
+B3262.epil:                                       ; preds = %B3262.epil, %B3262.epil.preheader
+  %acc_v.2.2957.epil = phi double [ %.3208.epil, %B3262.epil ], [ %acc_v.2.2957.epil.init, %B3262.epil.preheader ]
+  %307 = phi <2 x double> [ %317, %B3262.epil ], [ %.epil.init263, %B3262.epil.preheader ]
+  %epil.iter261 = phi i64 [ %epil.iter261.next, %B3262.epil ], [ 0, %B3262.epil.preheader ]
+  %308 = shl nuw nsw i64 %epil.iter261, 3
+  %scevgep625 = getelementptr i8, ptr %scevgep624, i64 %308
+  %.3202.epil = load double, ptr %scevgep625, align 8
+  %309 = shl nuw nsw i64 %epil.iter261, 3
+  %scevgep622 = getelementptr i8, ptr %scevgep621, i64 %309
+  %.3205.epil = load double, ptr %scevgep622, align 8
+  %.3206.epil = fmul double %.3202.epil, %.3205.epil
+  %.3208.epil = fadd double %acc_v.2.2957.epil, %.3206.epil
+  %310 = shl nuw nsw i64 %epil.iter261, 3
+  %scevgep620 = getelementptr i8, ptr %scevgep619, i64 %310
+  %.3217.epil = load double, ptr %scevgep620, align 8
+  %311 = shl nuw nsw i64 %epil.iter261, 3
+  %scevgep616 = getelementptr i8, ptr %scevgep615, i64 %311
+  %.3229.epil = load double, ptr %scevgep616, align 8
+  %312 = insertelement <2 x double> poison, double %.3202.epil, i64 0
+  %313 = shufflevector <2 x double> %312, <2 x double> poison, <2 x i32> zeroinitializer
+  %314 = insertelement <2 x double> poison, double %.3217.epil, i64 0
+  %315 = insertelement <2 x double> %314, double %.3229.epil, i64 1
+  %316 = fmul <2 x double> %313, %315
+  %317 = fadd <2 x double> %307, %316
+  %epil.iter261.next = add i64 %epil.iter261, 1
+  %epil.iter261.cmp.not = icmp eq i64 %xtraiter250, %epil.iter261.next
+  br i1 %epil.iter261.cmp.not, label %B3348, label %B3262.epil, !llvm.loop !14
 
-B2858.preheader:                                  ; preds = %B2826.endif
-  br i1 %or.cond185, label %B2858.preheader186, label %vector.ph
+B3348:                                            ; preds = %B3262.epil, %B3348.loopexit.unr-lcssa, %B3150.endif
+  %acc_v.2.2.lcssa = phi double [ 0.000000e+00, %B3150.endif ], [ %.3208.3, %B3348.loopexit.unr-lcssa ], [ %.3208.epil, %B3262.epil ]
+  %318 = phi <2 x double> [ zeroinitializer, %B3150.endif ], [ %303, %B3348.loopexit.unr-lcssa ], [ %317, %B3262.epil ]
+  %.3250.not = icmp slt i64 %.9919711112, %.576
+  br i1 %.3250.not, label %B3906, label %B3390
 
-vector.ph:                                        ; preds = %B2858.preheader
-  %broadcast.splatinsert = insertelement <4 x double> poison, double %.2259, i64 0
+B3390:                                            ; preds = %B3348
+  %.3258 = icmp eq i64 %.9919711112, %.576
+  br i1 %.3258, label %B3562, label %B3526
+
+B3526:                                            ; preds = %B3390
+  %.3278 = icmp eq i64 %kb.4.11119, %.3276
+  br i1 %.3278, label %B3540, label %B3552
+
+B3540:                                            ; preds = %B3526
+  %.3283 = add nsw i64 %b.3.11118, 1
+  br label %B3562
+
+B3552:                                            ; preds = %B3526
+  %.3298 = add nsw i64 %kb.4.11119, 1
+  br label %B3562
+
+B3562:                                            ; preds = %B3390, %B3552, %B3540
+  %b.5.3 = phi i64 [ %b.3.11118, %B3552 ], [ %.3283, %B3540 ], [ %.590, %B3390 ]
+  %kb.6.3 = phi i64 [ %.3298, %B3552 ], [ %.597, %B3540 ], [ %.597, %B3390 ]
+  %.3305 = shl nsw i64 %kb.6.3, 1
+  %.3307 = getelementptr double, ptr %arg.plain, i64 %.3305
+  %.3314 = or disjoint i64 %.3305, 1
+  %.3316 = getelementptr double, ptr %arg.plain, i64 %.3314
+  %.3328.idx = mul i64 %b.5.3, 112
+  %.3328 = getelementptr i8, ptr %arg.acc, i64 %.3328.idx
+  %.3355 = getelementptr i8, ptr %.3328, i64 16
+  %.3356 = load double, ptr %.3355, align 8
+  %.3360 = getelementptr double, ptr %arg.trend, i64 %.3305
+  %.3371 = getelementptr i8, ptr %.3328, i64 24
+  %.3377 = getelementptr double, ptr %arg.trend, i64 %.3314
+  %.3389 = fcmp ogt double %v.2.11116, %.196
+  %"$phi3912.2.2.3" = select i1 %.3389, double %v.2.11116, double %.196
+  %319 = load <2 x double>, ptr %.3307, align 8
+  %.3317 = load double, ptr %.3316, align 8
+  %320 = load <2 x double>, ptr %.3328, align 8
+  %321 = insertelement <2 x double> poison, double %y.4.2, i64 0
+  %322 = shufflevector <2 x double> %321, <2 x double> poison, <2 x i32> zeroinitializer
+  %323 = insertelement <2 x double> %319, double %.3317, i64 1
+  %324 = fmul <2 x double> %322, %323
+  %325 = fadd <2 x double> %324, %320
+  store <2 x double> %325, ptr %.3328, align 8
+  %.3361 = load double, ptr %.3360, align 8
+  %.3363 = fmul double %"$phi1756.2.2.2", %.3361
+  %.3364 = fadd double %.3356, %.3363
+  store double %.3364, ptr %.3355, align 8
+  %.3378 = load double, ptr %.3377, align 8
+  %326 = load <4 x double>, ptr %.3371, align 8
+  %327 = insertelement <4 x double> poison, double %"$phi1756.2.2.2", i64 0
+  %328 = shufflevector <2 x double> %319, <2 x double> poison, <4 x i32> <i32 poison, i32 0, i32 1, i32 0>
+  %329 = insertelement <4 x double> %328, double %.3378, i64 0
+  %.3455 = getelementptr i8, ptr %.3328, i64 56
+  %330 = insertelement <2 x double> poison, double %"$phi3912.2.2.3", i64 0
+  %331 = insertelement <2 x double> %330, double %nv.2.11117, i64 1
+  %332 = fdiv <2 x double> %331, %22
+  %333 = extractelement <2 x double> %332, i64 0
+  %.3418 = tail call double @llvm.log.f64(double %333)
+  %334 = insertelement <4 x double> %327, double %.3418, i64 1
+  %335 = shufflevector <2 x double> %332, <2 x double> poison, <4 x i32> <i32 0, i32 poison, i32 poison, i32 poison>
+  %336 = shufflevector <4 x double> %334, <4 x double> %335, <4 x i32> <i32 0, i32 1, i32 1, i32 4>
+  %337 = fmul <4 x double> %336, %329
+  %338 = fadd <4 x double> %326, %337
+  store <4 x double> %338, ptr %.3371, align 8
+  %339 = load <4 x double>, ptr %.3455, align 8
+  %340 = shufflevector <2 x double> %332, <2 x double> %318, <4 x i32> <i32 0, i32 1, i32 1, i32 2>
+  %341 = shufflevector <2 x double> %319, <2 x double> poison, <2 x i32> <i32 poison, i32 0>
+  %342 = insertelement <2 x double> %341, double %.3317, i64 0
+  %343 = shufflevector <2 x double> %342, <2 x double> poison, <4 x i32> <i32 0, i32 1, i32 0, i32 1>
+  %344 = fmul <4 x double> %340, %343
+  %345 = fadd <4 x double> %344, %339
+  store <4 x double> %345, ptr %.3455, align 8
+  %.3512 = getelementptr i8, ptr %.3328, i64 88
+  %346 = load <2 x double>, ptr %.3512, align 8
+  %347 = fmul <2 x double> %318, %342
+  %348 = fadd <2 x double> %347, %346
+  store <2 x double> %348, ptr %.3512, align 8
+  %.3542 = getelementptr i8, ptr %.3328, i64 104
+  %.3543 = load double, ptr %.3542, align 8
+  %349 = extractelement <2 x double> %318, i64 1
+  %.3546 = fmul double %349, %.3317
+  %.3551 = fadd double %.3546, %.3543
+  store double %.3551, ptr %.3542, align 8
+  br label %B3906
+
+B3906:                                            ; preds = %B3562, %B3348
+  %b.4.2 = phi i64 [ %b.5.3, %B3562 ], [ %b.3.11118, %B3348 ]
+  %kb.5.2 = phi i64 [ %kb.6.3, %B3562 ], [ %kb.4.11119, %B3348 ]
+  %.3570 = fmul double %.118, %nv.2.11117
+  %.3577 = getelementptr double, ptr %arg.noise, i64 %.2311
+  %.3578 = load double, ptr %.3577, align 8
+  %.3579 = fadd double %.3570, %.3578
+  %.3585 = fmul double %.118, %v.2.11116
+  %.3589 = fadd double %.3585, %acc_v.2.2.lcssa
+  %.3600 = fadd double %.3589, %.3578
+  %.3607 = fcmp ogt double %.3600, %.3605
+  %"$phi4508.2.2.2" = select i1 %.3607, double %.3600, double %.3605
+  %.3631 = fcmp olt double %"$phi4508.2.2.2", %.188
+  %"$phi4528.2.2.2" = select i1 %.3631, double %"$phi4508.2.2.2", double %.188
+  %exitcond1528.not = icmp eq i64 %.554, %.998
+  br i1 %exitcond1528.not, label %B4538, label %B1038
+
+B4534:                                            ; preds = %B2808, %B2796, %B2792.thread
+  %"$phi2848.2.2.1" = phi double [ 0x7FF8000000000000, %B2792.thread ], [ %log_peak.2.2.lcssa1532, %B2808 ], [ 0x7FF8000000000000, %B2796 ]
+  %.3732 = getelementptr i64, ptr %arg.crash_at, i64 %.48211481294
+  store i64 %.9919711112, ptr %.3732, align 8
+  %.3755 = getelementptr double, ptr %arg.crash_peak, i64 %.48211481294
+  store double %"$phi2848.2.2.1", ptr %.3755, align 8
+  br label %B4538
+
+B4538:                                            ; preds = %B3906, %B980.endif, %B4534
+  %scevgep297 = getelementptr i8, ptr %lsr.iv, i64 %26
+  %scevgep377 = getelementptr i8, ptr %lsr.iv376, i64 %26
+  %scevgep332 = getelementptr i8, ptr %lsr.iv331, i64 %26
+  %scevgep358 = getelementptr i8, ptr %lsr.iv357, i64 %26
+  %scevgep368 = getelementptr i8, ptr %lsr.iv367, i64 %26
+  %scevgep595 = getelementptr i8, ptr %lsr.iv594, i64 %79
+  %scevgep605 = getelementptr i8, ptr %lsr.iv604, i64 %79
+  %scevgep614 = getelementptr i8, ptr %lsr.iv613, i64 %79
+  %scevgep618 = getelementptr i8, ptr %lsr.iv617, i64 %79
+  %exitcond1529.not = icmp eq i64 %.489, %.63
+  br i1 %exitcond1529.not, label %common.ret, label %B508.endif
+
+common.ret:                                       ; preds = %B4538, %B0.else.if
+  store ptr null, ptr %retptr, align 8
+  ret i32 0
+
+B508.endif:                                       ; preds = %B508.endif.lr.ph, %B4538
+  %lsr.iv617 = phi ptr [ %arg.rows_re, %B508.endif.lr.ph ], [ %scevgep618, %B4538 ]
+  %lsr.iv613 = phi ptr [ %arg.rows_im, %B508.endif.lr.ph ], [ %scevgep614, %B4538 ]
+  %lsr.iv604 = phi ptr [ %scevgep603, %B508.endif.lr.ph ], [ %scevgep605, %B4538 ]
+  %lsr.iv594 = phi ptr [ %scevgep593, %B508.endif.lr.ph ], [ %scevgep595, %B4538 ]
+  %lsr.iv376 = phi ptr [ %arg.f0, %B508.endif.lr.ph ], [ %scevgep377, %B4538 ]
+  %lsr.iv367 = phi ptr [ %invariant.gep, %B508.endif.lr.ph ], [ %scevgep368, %B4538 ]
+  %lsr.iv357 = phi ptr [ %scevgep356, %B508.endif.lr.ph ], [ %scevgep358, %B4538 ]
+  %lsr.iv331 = phi ptr [ %scevgep330, %B508.endif.lr.ph ], [ %scevgep332, %B4538 ]
+  %lsr.iv = phi ptr [ %scevgep296, %B508.endif.lr.ph ], [ %scevgep297, %B4538 ]
+  %.48211481294 = phi i64 [ 0, %B508.endif.lr.ph ], [ %.489, %B4538 ]
+  %350 = icmp sgt i64 %.55, 0
+  %351 = mul i64 %14, %.48211481294
+  %352 = add i64 %13, %351
+  %.489 = add nuw nsw i64 %.48211481294, 1
+  %.520.idx = mul i64 %.48211481294, 24
+  %.520 = getelementptr i8, ptr %arg.job_f, i64 %.520.idx
+  %.521 = load double, ptr %.520, align 8
+  %.529 = getelementptr i8, ptr %.520, i64 8
+  %.530 = load double, ptr %.529, align 8
+  %.538 = getelementptr i8, ptr %.520, i64 16
+  %.539 = load double, ptr %.538, align 8
+  %.546.idx = shl i64 %.48211481294, 6
+  %.546 = getelementptr i8, ptr %arg.job_i, i64 %.546.idx
+  %.547 = load i64, ptr %.546, align 8
+  %.553 = getelementptr i8, ptr %.546, i64 8
+  %.554 = load i64, ptr %.553, align 8
+  %.560 = getelementptr i8, ptr %.546, i64 16
+  %.561 = load i64, ptr %.560, align 8
+  %.568 = getelementptr i8, ptr %.546, i64 24
+  %.569 = load i64, ptr %.568, align 8
+  %.575 = getelementptr i8, ptr %.546, i64 32
+  %.576 = load i64, ptr %.575, align 8
+  %.582 = getelementptr i8, ptr %.546, i64 40
+  %.583 = load i64, ptr %.582, align 8
+  %.589 = getelementptr i8, ptr %.546, i64 48
+  %.590 = load i64, ptr %.589, align 8
+  %.596 = getelementptr i8, ptr %.546, i64 56
+  %.597 = load i64, ptr %.596, align 8
+  br i1 %350, label %iter.check193, label %B892.endif
+
+iter.check193:                                    ; preds = %B508.endif
+  %353 = icmp ult i64 %.55, 4
+  %354 = mul i64 %18, %.48211481294
+  %355 = add i64 %17, %354
+  %diff.check189 = icmp ult i64 %355, 128
+  %or.cond222 = select i1 %353, i1 true, i1 %diff.check189
+  br i1 %or.cond222, label %B848.preheader, label %vector.main.loop.iter.check195
+
+vector.main.loop.iter.check195:                   ; preds = %iter.check193
+  %356 = icmp ult i64 %.55, 16
+  br i1 %356, label %vec.epilog.ph212, label %vector.body199.preheader
+
+vector.body199.preheader:                         ; preds = %vector.main.loop.iter.check195
+  br label %vector.body199
+
+vector.body199:                                   ; preds = %vector.body199.preheader, %vector.body199
+  %index200 = phi i64 [ %index.next205, %vector.body199 ], [ 0, %vector.body199.preheader ]
+  %357 = shl i64 %index200, 3
+  %scevgep303 = getelementptr i8, ptr %lsr.iv, i64 %357
+  %scevgep304 = getelementptr i8, ptr %scevgep303, i64 -96
+  %358 = shl i64 %index200, 3
+  %scevgep301 = getelementptr i8, ptr %lsr.iv, i64 %358
+  %scevgep302 = getelementptr i8, ptr %scevgep301, i64 -64
+  %359 = shl i64 %index200, 3
+  %scevgep299 = getelementptr i8, ptr %lsr.iv, i64 %359
+  %scevgep300 = getelementptr i8, ptr %scevgep299, i64 -32
+  %360 = shl i64 %index200, 3
+  %scevgep298 = getelementptr i8, ptr %lsr.iv, i64 %360
+  %wide.load201 = load <4 x double>, ptr %scevgep304, align 8
+  %wide.load202 = load <4 x double>, ptr %scevgep302, align 8
+  %wide.load203 = load <4 x double>, ptr %scevgep300, align 8
+  %wide.load204 = load <4 x double>, ptr %scevgep298, align 8
+  %sunkaddr702 = mul i64 %index200, 8
+  %sunkaddr703 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr702
+  store <4 x double> %wide.load201, ptr %sunkaddr703, align 8
+  %sunkaddr704 = mul i64 %index200, 8
+  %sunkaddr705 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr704
+  %sunkaddr706 = getelementptr i8, ptr %sunkaddr705, i64 32
+  store <4 x double> %wide.load202, ptr %sunkaddr706, align 8
+  %sunkaddr707 = mul i64 %index200, 8
+  %sunkaddr708 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr707
+  %sunkaddr709 = getelementptr i8, ptr %sunkaddr708, i64 64
+  store <4 x double> %wide.load203, ptr %sunkaddr709, align 8
+  %sunkaddr710 = mul i64 %index200, 8
+  %sunkaddr711 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr710
+  %sunkaddr712 = getelementptr i8, ptr %sunkaddr711, i64 96
+  store <4 x double> %wide.load204, ptr %sunkaddr712, align 8
+  %index.next205 = add nuw i64 %index200, 16
+  %361 = icmp eq i64 %n.vec198, %index.next205
+  br i1 %361, label %middle.block206, label %vector.body199, !llvm.loop !15
+
+middle.block206:                                  ; preds = %vector.body199
+  %362 = icmp eq i64 %.55, %n.vec198
+  br i1 %362, label %B892.endif, label %vec.epilog.iter.check210
+
+vec.epilog.iter.check210:                         ; preds = %middle.block206
+  %363 = and i64 %.55, 12
+  %364 = icmp eq i64 %363, 0
+  br i1 %364, label %B848.preheader, label %vec.epilog.ph212, !prof !10
+
+vec.epilog.ph212:                                 ; preds = %vector.main.loop.iter.check195, %vec.epilog.iter.check210
+  %vec.epilog.resume.val208 = phi i64 [ %n.vec198, %vec.epilog.iter.check210 ], [ 0, %vector.main.loop.iter.check195 ]
+  br label %vec.epilog.vector.body215
+
+vec.epilog.vector.body215:                        ; preds = %vec.epilog.vector.body215, %vec.epilog.ph212
+  %index216 = phi i64 [ %vec.epilog.resume.val208, %vec.epilog.ph212 ], [ %index.next218, %vec.epilog.vector.body215 ]
+  %365 = shl i64 %index216, 3
+  %scevgep308 = getelementptr i8, ptr %lsr.iv376, i64 %365
+  %wide.load217 = load <4 x double>, ptr %scevgep308, align 8
+  %366 = shl i64 %index216, 3
+  %scevgep305 = getelementptr i8, ptr %arg.scratch, i64 %366
+  store <4 x double> %wide.load217, ptr %scevgep305, align 8
+  %index.next218 = add nuw i64 %index216, 4
+  %367 = icmp eq i64 %n.vec214, %index.next218
+  br i1 %367, label %vec.epilog.middle.block219, label %vec.epilog.vector.body215, !llvm.loop !16
+
+vec.epilog.middle.block219:                       ; preds = %vec.epilog.vector.body215
+  %368 = icmp eq i64 %.55, %n.vec214
+  br i1 %368, label %B892.endif, label %B848.preheader
+
+B848.preheader:                                   ; preds = %iter.check193, %vec.epilog.iter.check210, %vec.epilog.middle.block219
+  %.687848850.ph = phi i64 [ 0, %iter.check193 ], [ %n.vec198, %vec.epilog.iter.check210 ], [ %n.vec214, %vec.epilog.middle.block219 ]
+  %369 = sub nsw i64 %.55, %.687848850.ph
+  %xtraiter = and i64 %369, 7
+  %lcmp.mod.not = icmp eq i64 %xtraiter, 0
+  br i1 %lcmp.mod.not, label %B848.prol.loopexit, label %B848.prol.preheader
+
+B848.prol.preheader:                              ; preds = %B848.preheader
+  br label %B848.prol
+
+B848.prol:                                        ; preds = %B848.prol.preheader, %B848.prol
+  %lsr.iv313 = phi i64 [ %xtraiter, %B848.prol.preheader ], [ %lsr.iv.next, %B848.prol ]
+  %.687848850.prol = phi i64 [ %.694.prol, %B848.prol ], [ %.687848850.ph, %B848.prol.preheader ]
+  %.694.prol = add nuw i64 %.687848850.prol, 1
+  %370 = shl i64 %.687848850.prol, 3
+  %scevgep312 = getelementptr i8, ptr %lsr.iv376, i64 %370
+  %.725.prol = load double, ptr %scevgep312, align 8
+  %371 = shl i64 %.687848850.prol, 3
+  %scevgep309 = getelementptr i8, ptr %arg.scratch, i64 %371
+  store double %.725.prol, ptr %scevgep309, align 8
+  %lsr.iv.next = add nsw i64 %lsr.iv313, -1
+  %prol.iter.cmp.not = icmp eq i64 %lsr.iv.next, 0
+  br i1 %prol.iter.cmp.not, label %B848.prol.loopexit, label %B848.prol, !llvm.loop !17
+
+B848.prol.loopexit:                               ; preds = %B848.prol, %B848.preheader
+  %.687848850.unr = phi i64 [ %.687848850.ph, %B848.preheader ], [ %.694.prol, %B848.prol ]
+  %372 = sub nsw i64 %.687848850.ph, %.55
+  %373 = icmp ugt i64 %372, -8
+  br i1 %373, label %B892.endif, label %B848.preheader288
+
+B848.preheader288:                                ; preds = %B848.prol.loopexit
+  br label %B848
+
+B892.endif:                                       ; preds = %B848, %B848.prol.loopexit, %middle.block206, %vec.epilog.middle.block219, %B508.endif
+  %374 = icmp sgt i64 %.57, -2
+  br i1 %374, label %iter.check155, label %B980.endif
+
+iter.check155:                                    ; preds = %B892.endif
+  %375 = icmp ult i64 %16, 4
+  %diff.check151 = icmp ult i64 %352, 128
+  %or.cond223 = select i1 %375, i1 true, i1 %diff.check151
+  br i1 %or.cond223, label %B930.preheader, label %vector.main.loop.iter.check157
+
+vector.main.loop.iter.check157:                   ; preds = %iter.check155
+  %376 = icmp ult i64 %16, 16
+  br i1 %376, label %vec.epilog.ph174, label %vector.body161.preheader
+
+vector.body161.preheader:                         ; preds = %vector.main.loop.iter.check157
+  br label %vector.body161
+
+vector.body161:                                   ; preds = %vector.body161.preheader, %vector.body161
+  %index162 = phi i64 [ %index.next167, %vector.body161 ], [ 0, %vector.body161.preheader ]
+  %377 = shl i64 %index162, 3
+  %scevgep364 = getelementptr i8, ptr %lsr.iv357, i64 %377
+  %scevgep365 = getelementptr i8, ptr %scevgep364, i64 -96
+  %378 = shl i64 %index162, 3
+  %scevgep362 = getelementptr i8, ptr %lsr.iv357, i64 %378
+  %scevgep363 = getelementptr i8, ptr %scevgep362, i64 -64
+  %379 = shl i64 %index162, 3
+  %scevgep360 = getelementptr i8, ptr %lsr.iv357, i64 %379
+  %scevgep361 = getelementptr i8, ptr %scevgep360, i64 -32
+  %380 = shl i64 %index162, 3
+  %scevgep359 = getelementptr i8, ptr %lsr.iv357, i64 %380
+  %wide.load163 = load <4 x double>, ptr %scevgep365, align 8
+  %wide.load164 = load <4 x double>, ptr %scevgep363, align 8
+  %wide.load165 = load <4 x double>, ptr %scevgep361, align 8
+  %wide.load166 = load <4 x double>, ptr %scevgep359, align 8
+  %381 = shl i64 %index162, 3
+  %scevgep354 = getelementptr i8, ptr %scevgep348, i64 %381
+  %scevgep355 = getelementptr i8, ptr %scevgep354, i64 -96
+  %382 = shl i64 %index162, 3
+  %scevgep352 = getelementptr i8, ptr %scevgep348, i64 %382
+  %scevgep353 = getelementptr i8, ptr %scevgep352, i64 -64
+  %383 = shl i64 %index162, 3
+  %scevgep350 = getelementptr i8, ptr %scevgep348, i64 %383
+  %scevgep351 = getelementptr i8, ptr %scevgep350, i64 -32
+  %384 = shl i64 %index162, 3
+  %scevgep349 = getelementptr i8, ptr %scevgep348, i64 %384
+  store <4 x double> %wide.load163, ptr %scevgep355, align 8
+  store <4 x double> %wide.load164, ptr %scevgep353, align 8
+  store <4 x double> %wide.load165, ptr %scevgep351, align 8
+  store <4 x double> %wide.load166, ptr %scevgep349, align 8
+  %index.next167 = add nuw i64 %index162, 16
+  %385 = icmp eq i64 %n.vec160, %index.next167
+  br i1 %385, label %middle.block168, label %vector.body161, !llvm.loop !18
+
+middle.block168:                                  ; preds = %vector.body161
+  %386 = icmp eq i64 %16, %n.vec160
+  br i1 %386, label %B980.endif, label %vec.epilog.iter.check172
+
+vec.epilog.iter.check172:                         ; preds = %middle.block168
+  %387 = and i64 %16, 12
+  %388 = icmp eq i64 %387, 0
+  br i1 %388, label %B930.preheader, label %vec.epilog.ph174, !prof !10
+
+vec.epilog.ph174:                                 ; preds = %vector.main.loop.iter.check157, %vec.epilog.iter.check172
+  %vec.epilog.resume.val170 = phi i64 [ %n.vec160, %vec.epilog.iter.check172 ], [ 0, %vector.main.loop.iter.check157 ]
+  br label %vec.epilog.vector.body177
+
+vec.epilog.vector.body177:                        ; preds = %vec.epilog.vector.body177, %vec.epilog.ph174
+  %index178 = phi i64 [ %vec.epilog.resume.val170, %vec.epilog.ph174 ], [ %index.next180, %vec.epilog.vector.body177 ]
+  %389 = shl i64 %index178, 3
+  %scevgep369 = getelementptr i8, ptr %lsr.iv367, i64 %389
+  %wide.load179 = load <4 x double>, ptr %scevgep369, align 8
+  %390 = shl i64 %index178, 3
+  %scevgep366 = getelementptr i8, ptr %1, i64 %390
+  store <4 x double> %wide.load179, ptr %scevgep366, align 8
+  %index.next180 = add nuw i64 %index178, 4
+  %391 = icmp eq i64 %n.vec176, %index.next180
+  br i1 %391, label %vec.epilog.middle.block181, label %vec.epilog.vector.body177, !llvm.loop !19
+
+vec.epilog.middle.block181:                       ; preds = %vec.epilog.vector.body177
+  %392 = icmp eq i64 %16, %n.vec176
+  br i1 %392, label %B980.endif, label %B930.preheader
+
+B930.preheader:                                   ; preds = %iter.check155, %vec.epilog.iter.check172, %vec.epilog.middle.block181
+  %.816853857.ph = phi i64 [ %storemerge823, %iter.check155 ], [ %ind.end185, %vec.epilog.iter.check172 ], [ %20, %vec.epilog.middle.block181 ]
+  %.823854856.ph = phi i64 [ 0, %iter.check155 ], [ %n.vec160, %vec.epilog.iter.check172 ], [ %n.vec176, %vec.epilog.middle.block181 ]
+  %393 = add i64 %.816853857.ph, 1
+  %394 = shl i64 %.823854856.ph, 3
+  %395 = add i64 %27, %394
+  br label %B930
+
+B980.endif:                                       ; preds = %B930, %middle.block168, %vec.epilog.middle.block181, %B892.endif
+  %.9851091.not = icmp slt i64 %.554, 1
+  br i1 %.9851091.not, label %B4538, label %B1038.lr.ph
+
+B1038.lr.ph:                                      ; preds = %B980.endif
+  %.1239 = uitofp nneg i64 %.569 to double
+  %.3275 = add i64 %.583, -1
+  %.3276 = add i64 %.3275, %.597
+  br label %B1038
+
+B1052.endif.endif:                                ; preds = %B1038
+  %.1051 = add nuw nsw i64 %sig_end.2.11121, 64
+  %.13.i = tail call i64 @llvm.smin.i64(i64 %.1051, i64 %.554)
+  %.1122 = sub i64 %.13.i, %sig_end.2.11121
+  %.1171862.not = icmp slt i64 %.1122, 1
+  br i1 %.1171862.not, label %B1330, label %B1138.lr.ph
+
+B1138.lr.ph:                                      ; preds = %B1052.endif.endif
+  %.neg = add i64 %sig_end.2.11121, 1
+  %xtraiter237 = and i64 %.1122, 1
+  %lcmp.mod238.not = icmp eq i64 %xtraiter237, 0
+  br i1 %lcmp.mod238.not, label %B1138.prol.loopexit, label %B1138.prol
+
+B1138.prol:                                       ; preds = %B1138.lr.ph
+  %396 = icmp sgt i64 %.569, 1
+  %.1180.prol = add nsw i64 %.1122, -1
+  %.1184.prol = add nuw i64 %sig_end.2.11121, 1
+  %.1233.prol = icmp slt i64 %sig_end.2.11121, %.569
+  %or.cond.prol = and i1 %396, %.1233.prol
+  %.1236.prol = sitofp i64 %sig_end.2.11121 to double
+  br i1 %or.cond.prol, label %B1168.prol, label %B1252.prol
+
+B1168.prol:                                       ; preds = %B1138.prol
+  %.1237.prol = fmul double %.1236.prol, 0x400921FB54442D18
+  %.1243.prol = fdiv double %.1237.prol, %.1239
+  %.1244.prol = tail call double @llvm.cos.f64(double %.1243.prol)
+  %.1245.prol = fsub double 1.000000e+00, %.1244.prol
+  %.1246.prol = fmul double %.1245.prol, 5.000000e-01
+  br label %B1252.prol
+
+B1252.prol:                                       ; preds = %B1168.prol, %B1138.prol
+  %env.2.4.prol = phi double [ %.1246.prol, %B1168.prol ], [ 1.000000e+00, %B1138.prol ]
+  %.1254.prol = fmul double %.530, %env.2.4.prol
+  %.1260.prol = fmul double %.539, %.1236.prol
+  %.1261.prol = tail call double @llvm.sin.f64(double %.1260.prol)
+  %.1262.prol = fmul double %.1261.prol, %.1254.prol
+  %sunkaddr713 = mul i64 %.339, 8
+  %sunkaddr714 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr713
+  store double %.1262.prol, ptr %sunkaddr714, align 8
+  br label %B1138.prol.loopexit
+
+B1138.prol.loopexit:                              ; preds = %B1252.prol, %B1138.lr.ph
+  %.1170860864.unr = phi i64 [ %.1122, %B1138.lr.ph ], [ %.1180.prol, %B1252.prol ]
+  %.1177861863.unr = phi i64 [ %sig_end.2.11121, %B1138.lr.ph ], [ %.1184.prol, %B1252.prol ]
+  %397 = icmp eq i64 %.554, %.neg
+  br i1 %397, label %B1330, label %B1138.preheader
+
+B1138.preheader:                                  ; preds = %B1138.prol.loopexit
+  %398 = add i64 %.1170860864.unr, 2
+  %399 = shl i64 %.1177861863.unr, 3
+  %400 = shl i64 %sig_end.2.11121, 3
+  %401 = sub i64 %399, %400
+  %scevgep382 = getelementptr i8, ptr %scevgep381, i64 %401
+  br label %B1138
+
+B1474.endif:                                      ; preds = %B1330
+  %.1329.le = tail call double @llvm.rint.f64(double %.1446)
+  %.1338 = fcmp ogt double %.1329.le, 1.000000e+00
+  %"$phi1454.2.2.2" = select i1 %.1338, double %.1329.le, double 1.000000e+00
+  %.1360 = fcmp olt double %"$phi1454.2.2.2", %.124
+  %"$phi1474.2.2.2" = select i1 %.1360, double %"$phi1454.2.2.2", double %.124
+  %.5.i = fptosi double %"$phi1474.2.2.2" to i64
+  %.1411 = getelementptr double, ptr %arg.log_table, i64 %.5.i
+  %.1412 = load double, ptr %.1411, align 8
+  %.1416 = fcmp oeq double %.1412, 0.000000e+00
+  br i1 %.1416, label %B1534, label %B1664
+
+B1820.endif:                                      ; preds = %B1796, %B1664
+  %"$phi1820.2.2.2" = phi double [ %.1574, %B1796 ], [ %"$phi1756.2.2.2", %B1664 ]
+  %402 = icmp slt i64 %.312, 1
+  %sunkaddr715 = mul i64 %.263, 8
+  %sunkaddr716 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr715
+  %sunkaddr717 = getelementptr i8, ptr %sunkaddr716, i64 8
+  %.1592 = load double, ptr %sunkaddr717, align 8
+  %sunkaddr718 = mul i64 %.55, 8
+  %sunkaddr719 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr718
+  store double %"$phi1820.2.2.2", ptr %sunkaddr719, align 8
+  %sunkaddr720 = mul i64 %.55, 8
+  %sunkaddr721 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr720
+  %sunkaddr722 = getelementptr i8, ptr %sunkaddr721, i64 8
+  store double %.1592, ptr %sunkaddr722, align 8
+  br i1 %402, label %B2480.endif, label %B1926.endif.preheader
+
+B1926.endif.preheader:                            ; preds = %B1820.endif
+  br label %B1926.endif
+
+B1926.endif:                                      ; preds = %B1926.endif.preheader, %B2306
+  %lsr.iv394 = phi ptr [ %arg.mech, %B1926.endif.preheader ], [ %scevgep395, %B2306 ]
+  %.1685891899 = phi i64 [ %.1695, %B2306 ], [ %storemerge827, %B1926.endif.preheader ]
+  %.1692892898 = phi i64 [ %.1699, %B2306 ], [ 0, %B1926.endif.preheader ]
+  %403 = icmp sgt i64 %..320, 0
+  %.1695 = add nsw i64 %.1685891899, -1
+  %.1699 = add nuw nsw i64 %.1692892898, 8
+  br i1 %403, label %B1998.preheader, label %B2306
+
+B1998.preheader:                                  ; preds = %B1926.endif
+  %404 = icmp ult i64 %..320, 4
+  br i1 %404, label %B1998.epil.preheader, label %B1998.preheader282
+
+B1998.preheader282:                               ; preds = %B1998.preheader
+  br label %B1998
+
+B2480.endif:                                      ; preds = %B2306, %B1820.endif
+  %405 = icmp ult i64 %2, %const_mat628
+  br i1 %405, label %iter.check108, label %B2566.endif
+
+iter.check108:                                    ; preds = %B2480.endif
+  %406 = icmp ult i64 %storemerge828, 4
+  br i1 %406, label %B2522.preheader, label %vector.main.loop.iter.check110
+
+vector.main.loop.iter.check110:                   ; preds = %iter.check108
+  %407 = icmp ult i64 %storemerge828, 16
+  br i1 %407, label %vec.epilog.ph134, label %vector.body114.preheader
+
+vector.body114.preheader:                         ; preds = %vector.main.loop.iter.check110
+  br label %vector.body114
+
+vector.body114:                                   ; preds = %vector.body114.preheader, %vector.body114
+  %lsr.iv415 = phi i64 [ 0, %vector.body114.preheader ], [ %lsr.iv.next416, %vector.body114 ]
+  %408 = shl i64 %lsr.iv415, 3
+  %scevgep431 = getelementptr i8, ptr %scevgep417, i64 %408
+  %scevgep432 = getelementptr i8, ptr %scevgep431, i64 -8
+  %409 = shl i64 %lsr.iv415, 3
+  %scevgep429 = getelementptr i8, ptr %scevgep417, i64 %409
+  %scevgep430 = getelementptr i8, ptr %scevgep429, i64 -40
+  %410 = shl i64 %lsr.iv415, 3
+  %scevgep427 = getelementptr i8, ptr %scevgep417, i64 %410
+  %scevgep428 = getelementptr i8, ptr %scevgep427, i64 -72
+  %411 = shl i64 %lsr.iv415, 3
+  %scevgep425 = getelementptr i8, ptr %scevgep417, i64 %411
+  %scevgep426 = getelementptr i8, ptr %scevgep425, i64 -104
+  %wide.load116 = load <4 x double>, ptr %scevgep432, align 8
+  %wide.load117 = load <4 x double>, ptr %scevgep430, align 8
+  %wide.load118 = load <4 x double>, ptr %scevgep428, align 8
+  %wide.load119 = load <4 x double>, ptr %scevgep426, align 8
+  %412 = shl i64 %lsr.iv415, 3
+  %scevgep424 = getelementptr i8, ptr %scevgep417, i64 %412
+  %413 = shl i64 %lsr.iv415, 3
+  %scevgep422 = getelementptr i8, ptr %scevgep417, i64 %413
+  %scevgep423 = getelementptr i8, ptr %scevgep422, i64 -32
+  %414 = shl i64 %lsr.iv415, 3
+  %scevgep420 = getelementptr i8, ptr %scevgep417, i64 %414
+  %scevgep421 = getelementptr i8, ptr %scevgep420, i64 -64
+  %415 = shl i64 %lsr.iv415, 3
+  %scevgep418 = getelementptr i8, ptr %scevgep417, i64 %415
+  %scevgep419 = getelementptr i8, ptr %scevgep418, i64 -96
+  store <4 x double> %wide.load116, ptr %scevgep424, align 8
+  store <4 x double> %wide.load117, ptr %scevgep423, align 8
+  store <4 x double> %wide.load118, ptr %scevgep421, align 8
+  store <4 x double> %wide.load119, ptr %scevgep419, align 8
+  %lsr.iv.next416 = add i64 %lsr.iv415, -16
+  %416 = icmp eq i64 %44, %lsr.iv.next416
+  br i1 %416, label %middle.block128, label %vector.body114, !llvm.loop !20
+
+middle.block128:                                  ; preds = %vector.body114
+  %417 = icmp eq i64 %storemerge828, %n.vec113
+  br i1 %417, label %B2566.endif, label %vec.epilog.iter.check132
+
+vec.epilog.iter.check132:                         ; preds = %middle.block128
+  %418 = and i64 %storemerge828, 12
+  %419 = icmp eq i64 %418, 0
+  br i1 %419, label %B2522.preheader, label %vec.epilog.ph134, !prof !10
+
+vec.epilog.ph134:                                 ; preds = %vector.main.loop.iter.check110, %vec.epilog.iter.check132
+  %vec.epilog.resume.val130 = phi i64 [ %n.vec113, %vec.epilog.iter.check132 ], [ 0, %vector.main.loop.iter.check110 ]
+  %420 = mul i64 %vec.epilog.resume.val130, -1
+  br label %vec.epilog.vector.body137
+
+vec.epilog.vector.body137:                        ; preds = %vec.epilog.vector.body137, %vec.epilog.ph134
+  %lsr.iv433 = phi i64 [ %lsr.iv.next434, %vec.epilog.vector.body137 ], [ %420, %vec.epilog.ph134 ]
+  %421 = shl i64 %lsr.iv433, 3
+  %scevgep437 = getelementptr i8, ptr %scevgep435, i64 %421
+  %scevgep438 = getelementptr i8, ptr %scevgep437, i64 -8
+  %wide.load139 = load <4 x double>, ptr %scevgep438, align 8
+  %422 = shl i64 %lsr.iv433, 3
+  %scevgep436 = getelementptr i8, ptr %scevgep435, i64 %422
+  store <4 x double> %wide.load139, ptr %scevgep436, align 8
+  %lsr.iv.next434 = add i64 %lsr.iv433, -4
+  %423 = icmp eq i64 %48, %lsr.iv.next434
+  br i1 %423, label %vec.epilog.middle.block143, label %vec.epilog.vector.body137, !llvm.loop !21
+
+vec.epilog.middle.block143:                       ; preds = %vec.epilog.vector.body137
+  %424 = icmp eq i64 %storemerge828, %n.vec136
+  br i1 %424, label %B2566.endif, label %B2522.preheader
+
+B2522.preheader:                                  ; preds = %iter.check108, %vec.epilog.iter.check132, %vec.epilog.middle.block143
+  %.2121904908.ph = phi i64 [ %storemerge828, %iter.check108 ], [ %ind.end, %vec.epilog.iter.check132 ], [ %23, %vec.epilog.middle.block143 ]
+  %.2128905907.ph = phi i64 [ %.2042, %iter.check108 ], [ %ind.end147, %vec.epilog.iter.check132 ], [ %24, %vec.epilog.middle.block143 ]
+  %425 = add nuw nsw i64 %.2121904908.ph, 1
+  %426 = shl i64 %.2128905907.ph, 3
+  %scevgep442 = getelementptr i8, ptr %scevgep441, i64 %426
+  br label %B2522
+
+B2566.endif:                                      ; preds = %B2522, %middle.block128, %vec.epilog.middle.block143, %B2480.endif
+  %427 = icmp slt i64 %.55, 1
+  br i1 %427, label %B2636.endif, label %iter.check76
+
+iter.check76:                                     ; preds = %B2566.endif
+  br i1 %or.cond224, label %B2598.preheader, label %vector.main.loop.iter.check78
+
+vector.main.loop.iter.check78:                    ; preds = %iter.check76
+  %428 = icmp ult i64 %.55, 16
+  br i1 %428, label %vec.epilog.ph95, label %vector.body82.preheader
+
+vector.body82.preheader:                          ; preds = %vector.main.loop.iter.check78
+  br label %vector.body82
+
+vector.body82:                                    ; preds = %vector.body82.preheader, %vector.body82
+  %index83 = phi i64 [ %index.next88, %vector.body82 ], [ 0, %vector.body82.preheader ]
+  %429 = shl i64 %index83, 3
+  %scevgep460 = getelementptr i8, ptr %scevgep454, i64 %429
+  %scevgep461 = getelementptr i8, ptr %scevgep460, i64 -96
+  %430 = shl i64 %index83, 3
+  %scevgep458 = getelementptr i8, ptr %scevgep454, i64 %430
+  %scevgep459 = getelementptr i8, ptr %scevgep458, i64 -64
+  %431 = shl i64 %index83, 3
+  %scevgep456 = getelementptr i8, ptr %scevgep454, i64 %431
+  %scevgep457 = getelementptr i8, ptr %scevgep456, i64 -32
+  %432 = shl i64 %index83, 3
+  %scevgep455 = getelementptr i8, ptr %scevgep454, i64 %432
+  %wide.load84 = load <4 x double>, ptr %scevgep461, align 8
+  %wide.load85 = load <4 x double>, ptr %scevgep459, align 8
+  %wide.load86 = load <4 x double>, ptr %scevgep457, align 8
+  %wide.load87 = load <4 x double>, ptr %scevgep455, align 8
+  %sunkaddr723 = mul i64 %index83, 8
+  %sunkaddr724 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr723
+  store <4 x double> %wide.load84, ptr %sunkaddr724, align 8
+  %sunkaddr725 = mul i64 %index83, 8
+  %sunkaddr726 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr725
+  %sunkaddr727 = getelementptr i8, ptr %sunkaddr726, i64 32
+  store <4 x double> %wide.load85, ptr %sunkaddr727, align 8
+  %sunkaddr728 = mul i64 %index83, 8
+  %sunkaddr729 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr728
+  %sunkaddr730 = getelementptr i8, ptr %sunkaddr729, i64 64
+  store <4 x double> %wide.load86, ptr %sunkaddr730, align 8
+  %sunkaddr731 = mul i64 %index83, 8
+  %sunkaddr732 = getelementptr i8, ptr %arg.scratch, i64 %sunkaddr731
+  %sunkaddr733 = getelementptr i8, ptr %sunkaddr732, i64 96
+  store <4 x double> %wide.load87, ptr %sunkaddr733, align 8
+  %index.next88 = add nuw i64 %index83, 16
+  %433 = icmp eq i64 %n.vec198, %index.next88
+  br i1 %433, label %middle.block89, label %vector.body82, !llvm.loop !22
+
+middle.block89:                                   ; preds = %vector.body82
+  %434 = icmp eq i64 %.55, %n.vec81
+  br i1 %434, label %B2636.endif, label %vec.epilog.iter.check93
+
+vec.epilog.iter.check93:                          ; preds = %middle.block89
+  %435 = and i64 %.55, 12
+  %436 = icmp eq i64 %435, 0
+  br i1 %436, label %B2598.preheader, label %vec.epilog.ph95, !prof !10
+
+vec.epilog.ph95:                                  ; preds = %vector.main.loop.iter.check78, %vec.epilog.iter.check93
+  %vec.epilog.resume.val91 = phi i64 [ %n.vec81, %vec.epilog.iter.check93 ], [ 0, %vector.main.loop.iter.check78 ]
+  %437 = add i64 %54, %vec.epilog.resume.val91
+  %438 = shl i64 %vec.epilog.resume.val91, 3
+  %scevgep464 = getelementptr i8, ptr %arg.scratch, i64 %438
+  br label %vec.epilog.vector.body98
+
+vec.epilog.vector.body98:                         ; preds = %vec.epilog.vector.body98, %vec.epilog.ph95
+  %lsr.iv465 = phi ptr [ %scevgep466, %vec.epilog.vector.body98 ], [ %scevgep464, %vec.epilog.ph95 ]
+  %lsr.iv462 = phi i64 [ %lsr.iv.next463, %vec.epilog.vector.body98 ], [ %437, %vec.epilog.ph95 ]
+  %sunkaddr734 = getelementptr i8, ptr %lsr.iv465, i64 %31
+  %sunkaddr735 = getelementptr i8, ptr %sunkaddr734, i64 32
+  %wide.load100 = load <4 x double>, ptr %sunkaddr735, align 8
+  store <4 x double> %wide.load100, ptr %lsr.iv465, align 8
+  %lsr.iv.next463 = add i64 %lsr.iv462, 4
+  %scevgep466 = getelementptr i8, ptr %lsr.iv465, i64 32
+  %439 = icmp eq i64 %lsr.iv.next463, 0
+  br i1 %439, label %vec.epilog.middle.block102, label %vec.epilog.vector.body98, !llvm.loop !23
+
+vec.epilog.middle.block102:                       ; preds = %vec.epilog.vector.body98
+  %440 = icmp eq i64 %.55, %n.vec97
+  br i1 %440, label %B2636.endif, label %B2598.preheader
+
+B2598.preheader:                                  ; preds = %iter.check76, %vec.epilog.iter.check93, %vec.epilog.middle.block102
+  %.2262912914.ph = phi i64 [ 0, %iter.check76 ], [ %n.vec81, %vec.epilog.iter.check93 ], [ %n.vec97, %vec.epilog.middle.block102 ]
+  %441 = sub nsw i64 %.55, %.2262912914.ph
+  %xtraiter247 = and i64 %441, 7
+  %lcmp.mod248.not = icmp eq i64 %xtraiter247, 0
+  br i1 %lcmp.mod248.not, label %B2598.prol.loopexit, label %B2598.prol.preheader
+
+B2598.prol.preheader:                             ; preds = %B2598.preheader
+  %442 = shl i64 %.2262912914.ph, 3
+  %scevgep468 = getelementptr i8, ptr %arg.scratch, i64 %442
+  %443 = mul nsw i64 %xtraiter247, -1
+  br label %B2598.prol
+
+B2598.prol:                                       ; preds = %B2598.prol.preheader, %B2598.prol
+  %lsr.iv472 = phi i64 [ 0, %B2598.prol.preheader ], [ %lsr.iv.next473, %B2598.prol ]
+  %lsr.iv469 = phi ptr [ %scevgep468, %B2598.prol.preheader ], [ %scevgep470, %B2598.prol ]
+  %sunkaddr736 = getelementptr i8, ptr %lsr.iv469, i64 %31
+  %sunkaddr737 = getelementptr i8, ptr %sunkaddr736, i64 32
+  %.2298.prol = load double, ptr %sunkaddr737, align 8
+  store double %.2298.prol, ptr %lsr.iv469, align 8
+  %scevgep470 = getelementptr i8, ptr %lsr.iv469, i64 8
+  %lsr.iv.next473 = add nsw i64 %lsr.iv472, -1
+  %prol.iter249.cmp.not = icmp eq i64 %443, %lsr.iv.next473
+  br i1 %prol.iter249.cmp.not, label %B2598.prol.loopexit.loopexit, label %B2598.prol, !llvm.loop !24
+
+B2598.prol.loopexit.loopexit:                     ; preds = %B2598.prol
+  %444 = sub i64 %.2262912914.ph, %lsr.iv.next473
+  br label %B2598.prol.loopexit
+
+B2598.prol.loopexit:                              ; preds = %B2598.prol.loopexit.loopexit, %B2598.preheader
+  %.2262912914.unr = phi i64 [ %.2262912914.ph, %B2598.preheader ], [ %444, %B2598.prol.loopexit.loopexit ]
+  %445 = sub nsw i64 %.2262912914.ph, %.55
+  %446 = icmp ugt i64 %445, -8
+  br i1 %446, label %B2636.endif, label %B2598.preheader286
+
+B2598.preheader286:                               ; preds = %B2598.prol.loopexit
+  br label %B2598
+
+B2636.endif:                                      ; preds = %B2598, %B2598.prol.loopexit, %middle.block89, %vec.epilog.middle.block102, %B2566.endif
+  %447 = icmp slt i64 %.59, 1
+  %.2311 = add nsw i64 %.9919711112, %.547
+  %.2313 = getelementptr double, ptr %arg.dist, i64 %.2311
+  %.2314 = load double, ptr %.2313, align 8
+  br i1 %447, label %B2808, label %B2720.outer.preheader
+
+B2720.outer.preheader:                            ; preds = %B2636.endif
+  br label %B2720.outer
+
+B2846.endif:                                      ; preds = %B2822
+  %448 = icmp ult i64 %19, 3
+  %sunkaddr738 = mul i64 %.2545, 8
+  %sunkaddr739 = getelementptr inbounds i8, ptr %invariant.gep965, i64 %sunkaddr738
+  %.2550 = load double, ptr %sunkaddr739, align 8
+  %.2552 = fadd double %.2314, %.2550
+  br i1 %448, label %B2862.epil.preheader, label %B2862.preheader
+
+B2862.preheader:                                  ; preds = %B2846.endif
+  br label %B2862
+
+B3150.endif:                                      ; preds = %B2822
+  %449 = icmp slt i64 %.61, 1
+  br i1 %449, label %B3348, label %B3228.preheader
+
+B3228.preheader:                                  ; preds = %B3088, %B3150.endif
+  br i1 %or.cond225, label %B3228.preheader226, label %vector.ph
+
+vector.ph:                                        ; preds = %B3228.preheader
+  %broadcast.splatinsert = insertelement <4 x double> poison, double %.2314, i64 0
   %broadcast.splat = shufflevector <4 x double> %broadcast.splatinsert, <4 x double> poison, <4 x i32> zeroinitializer
   br label %vector.body
 
 vector.body:                                      ; preds = %vector.body, %vector.ph
   %index = phi i64 [ 0, %vector.ph ], [ %index.next, %vector.body ]
-  %332 = shl i64 %index, 3
-  %scevgep459 = getelementptr i8, ptr %4, i64 %332
-  %wide.load = load <4 x double>, ptr %scevgep459, align 8
-  %333 = fadd <4 x double> %broadcast.splat, %wide.load
-  %334 = tail call <4 x double> @llvm.exp.v4f64(<4 x double> %333)
-  %335 = shl i64 %index, 3
-  %scevgep458 = getelementptr i8, ptr %5, i64 %335
-  store <4 x double> %334, ptr %scevgep458, align 8
+  %450 = shl i64 %index, 3
+  %scevgep540 = getelementptr i8, ptr %4, i64 %450
+  %wide.load = load <4 x double>, ptr %scevgep540, align 8
+  %451 = fadd <4 x double> %broadcast.splat, %wide.load
+  %452 = tail call <4 x double> @llvm.exp.v4f64(<4 x double> %451)
+  %453 = shl i64 %index, 3
+  %scevgep539 = getelementptr i8, ptr %5, i64 %453
+  store <4 x double> %452, ptr %scevgep539, align 8
   %index.next = add nuw i64 %index, 4
-  %336 = icmp eq i64 %n.vec, %index.next
-  br i1 %336, label %middle.block, label %vector.body, !llvm.loop !21
+  %454 = icmp eq i64 %n.vec, %index.next
+  br i1 %454, label %middle.block, label %vector.body, !llvm.loop !25
 
 middle.block:                                     ; preds = %vector.body
-  %337 = icmp eq i64 %.61, %n.vec
-  br i1 %337, label %B2988.preheader, label %B2858.preheader186
+  %455 = icmp eq i64 %.61, %n.vec
+  br i1 %455, label %B3262.preheader, label %B3228.preheader226
 
-B2858.preheader186:                               ; preds = %B2858.preheader, %middle.block
-  %.2622813815.ph = phi i64 [ 0, %B2858.preheader ], [ %n.vec, %middle.block ]
-  %338 = sub nsw i64 %.61, %.2622813815.ph
-  %xtraiter209 = and i64 %338, 7
-  %lcmp.mod210.not = icmp eq i64 %xtraiter209, 0
-  br i1 %lcmp.mod210.not, label %B2858.prol.loopexit, label %B2858.prol.preheader
+B3228.preheader226:                               ; preds = %B3228.preheader, %middle.block
+  %.3017946948.ph = phi i64 [ 0, %B3228.preheader ], [ %n.vec, %middle.block ]
+  %456 = sub i64 %.61, %.3017946948.ph
+  %xtraiter257 = and i64 %456, 7
+  %lcmp.mod258.not = icmp eq i64 %xtraiter257, 0
+  br i1 %lcmp.mod258.not, label %B3228.prol.loopexit, label %B3228.prol.preheader
 
-B2858.prol.preheader:                             ; preds = %B2858.preheader186
-  br label %B2858.prol
+B3228.prol.preheader:                             ; preds = %B3228.preheader226
+  br label %B3228.prol
 
-B2858.prol:                                       ; preds = %B2858.prol.preheader, %B2858.prol
-  %lsr.iv462 = phi i64 [ %xtraiter209, %B2858.prol.preheader ], [ %lsr.iv.next463, %B2858.prol ]
-  %.2622813815.prol = phi i64 [ %.2629.prol, %B2858.prol ], [ %.2622813815.ph, %B2858.prol.preheader ]
-  %.2629.prol = add nuw i64 %.2622813815.prol, 1
-  %339 = shl i64 %.2622813815.prol, 3
-  %scevgep461 = getelementptr i8, ptr %4, i64 %339
-  %.2660.prol = load double, ptr %scevgep461, align 8
-  %.2662.prol = fadd double %.2259, %.2660.prol
-  %.2663.prol = tail call double @llvm.exp.f64(double %.2662.prol)
-  %340 = shl i64 %.2622813815.prol, 3
-  %scevgep460 = getelementptr i8, ptr %5, i64 %340
-  store double %.2663.prol, ptr %scevgep460, align 8
-  %lsr.iv.next463 = add nsw i64 %lsr.iv462, -1
-  %prol.iter211.cmp.not = icmp eq i64 %lsr.iv.next463, 0
-  br i1 %prol.iter211.cmp.not, label %B2858.prol.loopexit, label %B2858.prol, !llvm.loop !22
+B3228.prol:                                       ; preds = %B3228.prol.preheader, %B3228.prol
+  %lsr.iv543 = phi i64 [ %xtraiter257, %B3228.prol.preheader ], [ %lsr.iv.next544, %B3228.prol ]
+  %.3017946948.prol = phi i64 [ %.3024.prol, %B3228.prol ], [ %.3017946948.ph, %B3228.prol.preheader ]
+  %.3024.prol = add i64 %.3017946948.prol, 1
+  %457 = shl i64 %.3017946948.prol, 3
+  %scevgep542 = getelementptr i8, ptr %4, i64 %457
+  %.3055.prol = load double, ptr %scevgep542, align 8
+  %.3057.prol = fadd double %.2314, %.3055.prol
+  %.3058.prol = tail call double @llvm.exp.f64(double %.3057.prol)
+  %458 = shl i64 %.3017946948.prol, 3
+  %scevgep541 = getelementptr i8, ptr %5, i64 %458
+  store double %.3058.prol, ptr %scevgep541, align 8
+  %lsr.iv.next544 = add nsw i64 %lsr.iv543, -1
+  %prol.iter259.cmp.not = icmp eq i64 %lsr.iv.next544, 0
+  br i1 %prol.iter259.cmp.not, label %B3228.prol.loopexit, label %B3228.prol, !llvm.loop !26
 
-B2858.prol.loopexit:                              ; preds = %B2858.prol, %B2858.preheader186
-  %.2622813815.unr = phi i64 [ %.2622813815.ph, %B2858.preheader186 ], [ %.2629.prol, %B2858.prol ]
-  %341 = sub nsw i64 %.2622813815.ph, %.61
-  %342 = icmp ugt i64 %341, -8
-  br i1 %342, label %B2988.preheader, label %B2858.preheader236
+B3228.prol.loopexit:                              ; preds = %B3228.prol, %B3228.preheader226
+  %.3017946948.unr = phi i64 [ %.3017946948.ph, %B3228.preheader226 ], [ %.3024.prol, %B3228.prol ]
+  %459 = sub i64 %.3017946948.ph, %.61
+  %460 = icmp ugt i64 %459, -8
+  br i1 %460, label %B3262.preheader, label %B3228.preheader284
 
-B2858.preheader236:                               ; preds = %B2858.prol.loopexit
-  br label %B2858
+B3228.preheader284:                               ; preds = %B3228.prol.loopexit
+  br label %B3228
 }
 
 ; Function Attrs: mustprogress nocallback nocreateundeforpoison nofree nosync nounwind speculatable willreturn memory(none)
@@ -1637,16 +1950,16 @@ declare double @llvm.log.f64(double) #1
 ; Function Attrs: mustprogress nocallback nocreateundeforpoison nofree nosync nounwind speculatable willreturn memory(none)
 declare double @llvm.exp.f64(double) #1
 
-define ptr @cfunc._ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr readonly captures(none) %.1, ptr readonly captures(none) %.2, ptr readonly captures(none) %.3, ptr readonly captures(none) %.4, ptr readonly captures(none) %.5, ptr readonly captures(none) %.6, ptr readonly captures(none) %.7, ptr readonly captures(none) %.8, ptr readonly captures(none) %.9, ptr readonly captures(none) %.10, ptr readonly captures(none) %.11, ptr readonly captures(none) %.12, ptr readonly captures(none) %.13, ptr captures(none) %.14, ptr captures(none) %.15, ptr captures(none) %.16, ptr writeonly captures(none) %.17, ptr writeonly captures(none) %.18) local_unnamed_addr {
+define ptr @cfunc._ZN5stmid3sim6engine10_step_runsB2v1B66c8tJTIeFIjxB2IKSgI4CrvSCKg1MMbCQQPKkLTj8gMEITyVQXZgxD5MoghisCQA_3dE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr readonly captures(none) %.1, ptr readonly captures(none) %.2, ptr readonly captures(none) %.3, ptr readonly captures(none) %.4, ptr readonly captures(none) %.5, ptr readonly captures(none) %.6, ptr readonly captures(none) %.7, ptr readonly captures(none) %.8, ptr readonly captures(none) %.9, ptr readonly captures(none) %.10, ptr readonly captures(none) %.11, ptr readonly captures(none) %.12, ptr readonly captures(none) %.13, ptr captures(none) %.14, ptr captures(none) %.15, ptr captures(none) %.16, ptr writeonly captures(none) %.17, ptr writeonly captures(none) %.18) local_unnamed_addr {
 entry:
   %.20 = alloca ptr, align 8
   store ptr null, ptr %.20, align 8
-  %.24 = call i32 @_ZN5stmid3sim6engine10_step_runsB2v1B56c8tJTIeFIjxB2IKSgI4CrvQCk0Z4yRYcWsBAg6cJqBrMeIZJFEGM0QQAE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr nonnull %.20, ptr nonnull poison, ptr %.1, ptr %.2, ptr %.3, ptr %.4, ptr %.5, ptr %.6, ptr %.7, ptr %.8, ptr %.9, ptr %.10, ptr %.11, ptr %.12, ptr %.13, ptr %.14, ptr %.15, ptr %.16, ptr %.17, ptr %.18) #4
+  %.24 = call i32 @_ZN5stmid3sim6engine10_step_runsB2v1B66c8tJTIeFIjxB2IKSgI4CrvSCKg1MMbCQQPKkLTj8gMEITyVQXZgxD5MoghisCQA_3dE10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a10float64_2a8int64_2a10float64_2a(ptr nonnull %.20, ptr nonnull poison, ptr %.1, ptr %.2, ptr %.3, ptr %.4, ptr %.5, ptr %.6, ptr %.7, ptr %.8, ptr %.9, ptr %.10, ptr %.11, ptr %.12, ptr %.13, ptr %.14, ptr %.15, ptr %.16, ptr %.17, ptr %.18) #4
   %.34 = load ptr, ptr %.20, align 8
   %.36 = alloca i32, align 4
   store i32 0, ptr %.36, align 4
   %cond = icmp eq i32 %.24, 0
-  br i1 %cond, label %common.ret, label %entry.if, !prof !23
+  br i1 %cond, label %common.ret, label %entry.if, !prof !27
 
 entry.if:                                         ; preds = %entry
   %.32 = icmp sgt i32 %.24, 0
@@ -1721,19 +2034,23 @@ attributes #4 = { noinline }
 !5 = distinct !{!5, !6, !1}
 !6 = !{!"llvm.loop.unroll.runtime.disable"}
 !7 = distinct !{!7, !1}
-!8 = distinct !{!8, !1}
-!9 = distinct !{!9, !4}
-!10 = distinct !{!10, !1, !6}
-!11 = !{!"branch_weights", i32 4, i32 12}
-!12 = distinct !{!12, !1, !6}
-!13 = distinct !{!13, !4}
-!14 = distinct !{!14, !1, !6}
+!8 = distinct !{!8, !4}
+!9 = distinct !{!9, !1, !6}
+!10 = !{!"branch_weights", i32 4, i32 12}
+!11 = distinct !{!11, !1, !6}
+!12 = distinct !{!12, !6, !1}
+!13 = distinct !{!13, !1}
+!14 = distinct !{!14, !4}
 !15 = distinct !{!15, !1, !6}
 !16 = distinct !{!16, !1, !6}
-!17 = distinct !{!17, !1, !6}
+!17 = distinct !{!17, !4}
 !18 = distinct !{!18, !1, !6}
 !19 = distinct !{!19, !1, !6}
-!20 = distinct !{!20, !4}
+!20 = distinct !{!20, !1, !6}
 !21 = distinct !{!21, !1, !6}
-!22 = distinct !{!22, !4}
-!23 = !{!"branch_weights", i32 49, i32 1}
+!22 = distinct !{!22, !1, !6}
+!23 = distinct !{!23, !1, !6}
+!24 = distinct !{!24, !4}
+!25 = distinct !{!25, !1, !6}
+!26 = distinct !{!26, !4}
+!27 = !{!"branch_weights", i32 49, i32 1}

@@ -22,10 +22,35 @@ from numba import types as nt  # noqa: E402
 
 from .engine_layout import ARGS, INT_ARGS, JOB_F, JOB_I, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK  # noqa: E402
 
-__all__ = ["compile_engine"]
+__all__ = ["NEAR_MIN_NODES", "NEAR_SPREAD", "compile_engine", "expm1_near"]
 
 _N_JOB_F, _N_JOB_I = len(JOB_F), len(JOB_I)
 _SLP = "NUMBA_SLP_VECTORIZE"
+
+#: Largest distance (nepers) of a node's log current from the middle node's at
+#: which the engine takes that node's current from the middle one's
+#: (:func:`expm1_near`) instead of from an exponential of its own.
+NEAR_SPREAD = 1.0 / 32.0
+#: Fewest nodes at which that pays: Pyadkin's 9 nodes 82 -> 73 ns per sample;
+#: with Omicron's 5 (and no delay, so each sample's currents feed the next
+#: sample's command) the longer chain to the currents costs more than 4
+#: exponentials: 67 -> 77 ns.
+NEAR_MIN_NODES = 8
+_C3, _C4, _C5, _C6, _C7 = 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0
+
+
+@numba.njit(inline="always", error_model="numpy")
+def expm1_near(t):  # pragma: no cover - compiled into the engine
+    """``exp(t) - 1`` for ``|t| <= NEAR_SPREAD``: its Taylor polynomial of
+    degree 7 in Horner form (no library call, so a loop of them vectorises).
+
+    The first omitted term is below ``(1/32)^8 / 8! = 2.2e-17`` and the
+    rounding is relative to ``|q| <= 1/31``: ``q`` is within 0.125 eps of
+    ``expm1(t)`` in absolute terms, and ``e + e q`` is ``e exp(t)`` within
+    about one unit in the last place (``tests/test_sim_engine.py`` measures
+    both against libm).
+    """
+    return t * (1.0 + t * (0.5 + t * (_C3 + t * (_C4 + t * (_C5 + t * (_C6 + t * _C7))))))
 
 
 def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, trend,
@@ -50,6 +75,9 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     out = delay + kd + 2
     cur = out + n_pad
     sig_buf = cur + n_pad  # the injection, SIG_CHUNK samples ahead
+    near = n_exp >= NEAR_MIN_NODES
+    mid = n_exp // 2  # the node the others' currents are taken relative to
+    em = 0.0
     for j in range(n_jobs):
         s = job_f[j * _N_JOB_F]
         amp = job_f[j * _N_JOB_F + 1]
@@ -159,10 +187,28 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
                 crash_at[j] = i
                 crash_peak[j] = math.nan if bad else log_peak
                 break
-            # the weighted nodes' currents, then their sums in order (the exponentials
-            # in a loop of their own: little is live across the calls)
-            for k in range(n_exp):
-                scratch[cur + k] = math.exp(scratch[out + n + k] + d)
+            # the weighted nodes' currents, then their sums in order. Within one interval
+            # the nodes' log currents lie close together (Pyadkin's default campaign:
+            # at most 0.016 from the middle node), so with many nodes the engine takes
+            # exp(l_k) = e_m (1 + q(l_k - l_m)): one libm exp and a polynomial that
+            # vectorises (see NEAR_MIN_NODES); else, or when they are spread wider, one
+            # exp per node (in a loop of its own: little is live across the calls)
+            spread = NEAR_SPREAD + 1.0
+            if near:
+                lm = scratch[out + n + mid] + d
+                em = math.exp(lm)
+                spread = 0.0
+                for k in range(n_exp):
+                    t = scratch[out + n + k] + d - lm
+                    scratch[cur + k] = t
+                    t = t if t > 0.0 else -t
+                    spread = spread if spread > t else t
+            if spread <= NEAR_SPREAD:
+                for k in range(n_exp):
+                    scratch[cur + k] = em + em * expm1_near(scratch[cur + k])
+            else:
+                for k in range(n_exp):
+                    scratch[cur + k] = math.exp(scratch[out + n + k] + d)
             acc_v = 0.0
             cre = 0.0
             cim = 0.0
