@@ -62,7 +62,7 @@ def _step_runs(prm, dims, mech, w_r, job_f, job_i, f0, rows_re, rows_im, plain, 
     1.15 CPU-s, now 0.85-0.95). The scratch layout below is what
     :func:`.kernel.run_jobs` allocates.
     """
-    n, kd, q1, n_exp, n_jobs, quantise = dims[0], dims[1], dims[2], dims[3], dims[4], dims[5]
+    n, kd, q1, n_exp, n_jobs, quantise = dims[0], dims[1], dims[2], dims[3], dims[4], dims[5]  # DIMS order
     a_pre, inv_lsb, ln_lsb, qmax, ki, c1 = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
     ts, wlim, vsat, crash_limit, log_sp, v_set, lsb = prm[6], prm[7], prm[8], prm[9], prm[10], prm[11], prm[12]
     nf = n + kd + 2

@@ -15,7 +15,7 @@ N_LOCKIN_COLUMNS = 14
 #: (:mod:`.engine` reads them in this order).
 PRM = ("a_pre", "inv_lsb", "ln_lsb", "qmax", "ki", "c1", "ts", "wlim", "vsat", "crash_limit", "log_sp",
        "v_set", "lsb")
-DIMS = ("n", "kd", "q1", "n_exp", "n_jobs", "quantise", "n_basis", "n_windows", "n_samples", "n_table")
+DIMS = ("n", "kd", "q1", "n_exp", "n_jobs", "quantise")
 JOB_F = ("s0", "amp", "c_arg")
 JOB_I = ("start", "length", "is_r", "ramp", "n_settle", "nb", "woff", "boff")
 #: Pointer arguments of the C function, in order (all float64 except the int64 ones).

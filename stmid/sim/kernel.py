@@ -75,7 +75,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from .engine_layout import ARGS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
+from .engine_layout import ARGS, DIMS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
 from .loop import StmLoop, _Stepper
 
 __all__ = ["IR_FILE", "IR_SOURCES", "N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
@@ -196,8 +196,8 @@ def run_jobs(
         "crash_at": np.full(n_jobs, -1, dtype=np.int64),
         "crash_peak": np.zeros(n_jobs),
     }
-    a["dims"] = np.array([p.order, p.kd, q1, n_exp, n_jobs, int(st.quantise), a["plain"].shape[0], a["acc"].shape[0],
-                          a["dist"].size, a["log_table"].size], dtype=np.int64)
+    dims = {"n": p.order, "kd": p.kd, "q1": q1, "n_exp": n_exp, "n_jobs": n_jobs, "quantise": int(st.quantise)}
+    a["dims"] = np.array([dims[name] for name in DIMS], dtype=np.int64)
     for name in ("dist", "noise"):
         if a[name].size != offsets[-1]:
             raise ValueError(f"{name} has {a[name].size} samples, the runs {offsets[-1]}")
