@@ -27,7 +27,6 @@ from __future__ import annotations
 import contextlib
 import errno
 import os
-import secrets
 import shutil
 import signal
 import time
@@ -98,7 +97,7 @@ def _stage_prefix(target: Path) -> str:
 
 def _new_stage(target: Path, *, folder: bool = True) -> Path:
     """Create ``.NAME.<pid>.<random>.part`` beside ``target``."""
-    stage = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{secrets.token_hex(4)}.part"
+    stage = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{os.urandom(4).hex()}.part"
     if folder:
         stage.mkdir(mode=0o777 & ~_umask())
     else:
@@ -240,7 +239,7 @@ def _publish_dir(stage: Path, target: Path) -> None:
     if _exchange(stage, target):
         shutil.rmtree(stage, ignore_errors=True)  # the earlier run's output, now in the staging name
         return
-    old = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{secrets.token_hex(4)}.part"
+    old = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{os.urandom(4).hex()}.part"
     os.rename(target, old)
     try:
         os.rename(stage, target)
