@@ -53,6 +53,10 @@ from stmid.threads import single_blas_thread
 
 ROOT = Path(__file__).resolve().parents[1]
 REPEATS = 3
+#: Goal 3 of the speed issue: fit_plant within this many vector fits at the
+#: chosen order on every case, and within this many CPU seconds at 10 000 points.
+GOAL_VF_UNITS = 5.0
+GOAL_DENSE_CPU_S = 3.0
 COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0, "vf_s": 0.0, "refine_s": 0.0}
 
 
@@ -110,6 +114,7 @@ def _cpu(fun):
 def main() -> None:
     print(f"{'case':38s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'in VF':>6s} {'NLS':>4s} "
           f"{'nfev':>5s} {'in NLS':>6s} {'1 VF s':>7s} {'ratio':>6s} {'1 order':>7s}")
+    ratios, singles, dense = [], [], []
     with single_blas_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         for label, g in _cases():
@@ -127,6 +132,16 @@ def main() -> None:
             print(f"{label:38s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} {counts['vf_s']:6.3f} "
                   f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f} "
                   f"{t_one / t_vf:7.1f}")
+            ratios.append(t_fit / t_vf)
+            singles.append(t_one / t_vf)
+            if len(g) >= 10_000:
+                dense.append(t_fit)
+    met = "met" if max(ratios) <= GOAL_VF_UNITS else "NOT met"
+    print(f"goal: fit_plant <= {GOAL_VF_UNITS:g} vector fits at the chosen order: {met} "
+          f"({min(ratios):.0f}-{max(ratios):.0f}; the chosen order alone from scratch: "
+          f"{min(singles):.0f}-{max(singles):.0f})")
+    met = "met" if max(dense) <= GOAL_DENSE_CPU_S else "NOT met"
+    print(f"goal: fit_plant <= {GOAL_DENSE_CPU_S:g} CPU-s at 10 000 points: {met} ({max(dense):.3f})")
 
 
 if __name__ == "__main__":
