@@ -105,6 +105,18 @@ def test_with_estimated_variances_the_p_values_say_what_they_rest_on():
     assert json.loads(model_json_text(r))["fit"]["variance_source"] == src
 
 
+def test_a_refused_significant_order_says_why():
+    """The note of a significant improvement that the admissibility rules
+    refused (stmid.fit.search) is in its row; a plainly insignificant order
+    is just "no"."""
+    why = "pole damping at its bounds (an undamped spike or two real poles) at 5.739e+09 Hz"
+    steps = (*STEPS, OrderStep(modes=2, n_params=10, chi2=580.0, dof=590, p_value=0.4, accepted=False),
+             OrderStep(modes=3, n_params=13, chi2=300.0, dof=587, p_value=1e-20, accepted=False, note=why))
+    md = format_report_md(small_result(order_steps=steps, variance_source="measured (coherence)"))
+    assert "| 2 | 10 | 580 | 590 | 0.4 | no |" in md
+    assert f"| 3 | 13 | 300 | 587 | 1e-20 | no: {why} |" in md
+
+
 def test_with_measured_variances_chi2_and_p_values():
     r = small_result(order_steps=STEPS, variance_source="measured (coherence)")
     md = format_report_md(r)

@@ -146,7 +146,9 @@ def _order_table(result: FitResult, kind: str) -> list[str]:
             cells = [str(s.modes), str(s.n_params), f"{s.chi2:.6g}", str(s.dof)]
             if with_p:
                 cells.append("-" if s.p_value is None else f"{s.p_value:.3g}")
-            cells.append("yes" if s.accepted else "no")
+            # a significant improvement refused for admissibility says why (an order
+            # with the lowest chi2 marked "no" and nothing else would leave a reader guessing)
+            cells.append("yes" if s.accepted else (f"no: {s.note}" if s.note else "no"))
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     return lines
