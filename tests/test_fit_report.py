@@ -19,6 +19,7 @@ from _fit_result import small_result
 from stmid.cli.fit import write_fit_outputs
 from stmid.covariance import ParameterCovariance
 from stmid.fit import advice_for, fit_plant
+from stmid.fit.advice import summary_warnings
 from stmid.fit.order import OrderStep
 from stmid.fit.report import format_report_md, model_json_text, report_text
 from stmid.io.modelfile import read_model
@@ -115,6 +116,26 @@ def test_a_refused_significant_order_says_why():
     md = format_report_md(small_result(order_steps=steps, variance_source="measured (coherence)"))
     assert "| 2 | 10 | 580 | 590 | 0.4 | no |" in md
     assert f"| 3 | 13 | 300 | 587 | 1e-20 | no: {why} |" in md
+
+
+def test_a_better_order_refused_is_said_beside_a_residual_far_above_the_noise():
+    """Why the search stopped, when the residual says the model is short:
+    the refused order's chi2 against the chosen one's and the rule that
+    refused it (stmid.fit.support), with what to try. Not said at the noise
+    level, nor for a refused order that fits worse."""
+    m = small_result().modes
+    why = "pole damping at its bounds (an undamped spike or two real poles) at 2.051e+04 Hz"
+    steps = (OrderStep(modes=m, n_params=7, chi2=5000.0, dof=593, p_value=None, accepted=True),
+             OrderStep(modes=m + 1, n_params=11, chi2=800.0, dof=589, p_value=1e-40, accepted=False, note=why))
+    above = ("chi2/dof = 8.4: the residual is above the estimated noise (model structure or variances suspect)",)
+    said = dict(summary_warnings(small_result(order_steps=steps, warnings=above)))
+    expected = f"the order search refused {m + 1} modes, which fit better (chi2 800 against 5000 with {m}): {why}"
+    assert expected in said
+    assert "--modes N" in said[expected] and "--band" in said[expected]
+    assert not any("order search refused" in w for w, _ in summary_warnings(small_result(order_steps=steps)))
+    worse = (steps[0], replace(steps[1], chi2=6000.0))
+    assert not any("order search refused" in w
+                   for w, _ in summary_warnings(small_result(order_steps=worse, warnings=above)))
 
 
 def test_with_measured_variances_chi2_and_p_values():

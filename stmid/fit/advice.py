@@ -9,8 +9,11 @@
   the estimated noise says the model does not follow the data.
 * :func:`advice_for`: what to try next after a warning (``--band``,
   ``--modes``, ``--integrators``).
+* :func:`refused_better_order`: an order the search refused although it fitted
+  better, and why (said beside a residual far above the noise).
 * :func:`summary_warnings`: the warnings of a result, each once, with those
-  derived from its covariance, bounds and noise level, each with its advice.
+  derived from its covariance, bounds, noise level and order search, each with
+  its advice.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ __all__ = [
     "noise_warning",
     "advice_for",
     "summary_warnings",
+    "refused_better_order",
     "NOISE_FACTOR",
 ]
 
@@ -62,6 +66,15 @@ _ADVICE: tuple[tuple[tuple[str, ...], str], ...] = (
         (
             "the data cannot tell these parameters apart or do not see them: fit fewer modes "
             "(--modes N) or a band that covers the feature (--band FMIN:FMAX)"
+        ),
+    ),
+    (
+        ("order search refused",),
+        (
+            "the points do not resolve the refused pair: a narrow glitch between points, or a "
+            "resonance at or beyond an edge of the band; look at fit.png at that frequency, then "
+            "leave it out (--band FMIN:FMAX), measure it with a denser or wider sweep, or take that "
+            "order anyway with --modes N and judge the pair yourself"
         ),
     ),
     (
@@ -133,6 +146,25 @@ def noise_warning(rms_db: float, rms_deg: float, noise_rms: float | None) -> str
     )
 
 
+def refused_better_order(result: FitResult) -> str | None:
+    """The order the search refused although it fitted significantly better
+    than the chosen one (a pair the admissibility rules turn down, see
+    :func:`stmid.fit.support.inadmissible`), as a warning naming it and why;
+    None when there is none. Said when the residual is far above the noise:
+    then it answers why the search did not go on."""
+    chosen = [s for s in result.order_steps if s.accepted and s.modes == result.modes]
+    refused = [s for s in result.order_steps if not s.accepted and s.note and math.isfinite(s.chi2)]
+    if not chosen or not refused:
+        return None
+    best = min(refused, key=lambda s: s.chi2)
+    if not best.chi2 < chosen[0].chi2:
+        return None
+    return (
+        f"the order search refused {best.modes} modes, which fit better (chi2 {best.chi2:.4g} against "
+        f"{chosen[0].chi2:.4g} with {result.modes}): {best.note}"
+    )
+
+
 def advice_for(warning: str) -> str | None:
     """What to try next after ``warning`` (None when there is nothing to add)."""
     text = warning.lower()
@@ -159,6 +191,10 @@ def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
     noisy = noise_warning(result.rms_db, result.rms_deg, result.noise_rms)
     if noisy is not None and "above the estimated noise" not in text:
         found.append(noisy)
+    if noisy is not None or "above the estimated noise" in text or "above the stated noise" in text:
+        refused = refused_better_order(result)
+        if refused is not None:
+            found.append(refused)
     out: list[tuple[str, str | None]] = []
     seen: set[str] = set()
     for w in found:
