@@ -71,10 +71,10 @@ _ADVICE: tuple[tuple[tuple[str, ...], str], ...] = (
     (
         ("order search refused",),
         (
-            "the points do not resolve the refused pair: a narrow glitch between points, or a "
-            "resonance at or beyond an edge of the band; look at fit.png at that frequency, then "
-            "leave it out (--band FMIN:FMAX), measure it with a denser or wider sweep, or take that "
-            "order anyway with --modes N and judge the pair yourself"
+            "the points do not resolve the refused pair: it sits between two points or beyond an edge "
+            "of the band, where the data cannot show its damping, and the fit uses it to bend the "
+            "response; if fit.png shows a resonance there, measure it with a denser or wider sweep; "
+            "--modes N takes that order anyway, --band FMIN:FMAX leaves the region out"
         ),
     ),
     (
