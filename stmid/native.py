@@ -44,6 +44,7 @@ The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import hashlib
 import importlib.machinery
@@ -61,8 +62,9 @@ from typing import Any
 
 from .cache import use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores", "native_kernel",
-           "numba_c_runtime", "numba_runtime_files", "process_triple", "undeclared_externals"]
+__all__ = ["ALLOWED_EXTERNALS", "KEEP_PER_KERNEL", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores",
+           "native_kernel", "numba_c_runtime", "numba_runtime_files", "process_triple", "prune_cache",
+           "undeclared_externals"]
 
 #: numba runtime functions the cfunc wrapper declares, defined here in LLVM IR:
 #: numba_gil_ensure/release as in numba/_helperlib.c (PyGILState_STATE is a C
@@ -350,6 +352,45 @@ def _paths(name: str, key: str) -> tuple[Path, Path]:
     return cache_dir() / f"{name}-{key}.o", cache_dir() / f"{name}-{key}.json"
 
 
+#: Objects kept in the cache per kernel: the most recently used ones (a
+#: record's modification time is set when its object is loaded). A few, so
+#: that switching between stmid versions or checkouts does not rebuild; the
+#: objects of older versions are removed instead of piling up (each new
+#: version's sources make new keys).
+KEEP_PER_KERNEL = 4
+
+#: ``name-<key>.json``: a record of the object cache (:func:`kernel_key`).
+_RECORD = re.compile(r"(?P<name>.+)-(?P<key>[0-9a-f]{24})\.json")
+
+
+def _touch(path: Path) -> None:
+    """Mark a record as just used (no error if the cache is read-only)."""
+    with contextlib.suppress(OSError):
+        os.utime(path)
+
+
+def prune_cache(name: str, keep: int = KEEP_PER_KERNEL) -> list[Path]:
+    """Remove all but the ``keep`` most recently used objects of kernel
+    ``name`` from the cache; returns the records removed. An object in use by
+    another process is unaffected (it is loaded into memory); one that
+    disappears before another process reads it is built again there."""
+    records = []
+    with contextlib.suppress(OSError):
+        for path in cache_dir().iterdir():
+            m = _RECORD.fullmatch(path.name)
+            if m is not None and m["name"] == name:
+                with contextlib.suppress(OSError):
+                    records.append((path.stat().st_mtime, path))
+    records.sort(reverse=True)
+    removed = []
+    for _, meta in records[keep:]:
+        with contextlib.suppress(OSError):
+            meta.with_suffix(".o").unlink(missing_ok=True)
+            meta.unlink(missing_ok=True)
+            removed.append(meta)
+    return removed
+
+
 def is_cached(name: str, sources: Sequence[str | os.PathLike[str]]) -> bool:
     """Whether the object of kernel ``name`` for ``sources`` is in the cache
     (its record and object file present; the checksum is checked on load).
@@ -423,6 +464,7 @@ def native_kernel(
         except (OSError, ValueError, KeyError, TypeError, RuntimeError, ImportError):
             fun = None  # missing, unreadable or stale: build it
     if fun is not None:
+        _touch(meta_path)
         _LOADED[name] = fun
         return fun
     llvm = _usable_llvm()
@@ -491,5 +533,8 @@ def _build_object(
         _write_atomic(obj_path, data)  # the object first: a reader needs both
         _write_atomic(meta_path, json.dumps({"symbol": symbol, "sha256": hashlib.sha256(data).hexdigest()}).encode())
     except OSError:
-        pass  # a read-only cache: compile again next time
+        return fun  # a read-only cache: compile again next time
+    m = _RECORD.fullmatch(meta_path.name)
+    if m is not None:
+        prune_cache(m["name"])
     return fun

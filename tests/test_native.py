@@ -112,6 +112,40 @@ def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
     assert calls == [False, False]
 
 
+def test_the_cache_keeps_the_most_recently_used_objects_of_each_kernel(tmp_path, monkeypatch):
+    """A new object prunes its kernel's older ones down to KEEP_PER_KERNEL,
+    by when they were last used; a load marks its record used; other
+    kernels' files and other files are left alone."""
+    cache = tmp_path / "cache" / "native"
+    cache.mkdir(parents=True)
+    old = []
+    for k in range(native.KEEP_PER_KERNEL + 1):  # used at t = 1000, 2000, ...
+        meta = cache / f"tiny-{k:024x}.json"
+        for path in (meta, meta.with_suffix(".o")):
+            path.write_text("old")
+            os.utime(path, (1000.0 * (k + 1), 1000.0 * (k + 1)))
+        old.append(meta)
+    other = cache / f"tiny_other-{0:024x}.json"
+    other.write_text("other kernel")
+    os.utime(other, (1.0, 1.0))
+    stray = cache / "notes.txt"
+    stray.write_text("not a record")
+    calls: list[bool] = []
+    (obj,) = [o for o in _tiny(tmp_path, monkeypatch, calls) if o.read_bytes() != b"old"]
+    assert calls == [False]
+    kept = sorted(p.name for p in cache.glob("tiny-*.json"))
+    # the new one and the KEEP_PER_KERNEL - 1 most recently used of the old ones
+    assert kept == sorted([obj.with_suffix(".json").name] + [m.name for m in old[-(native.KEEP_PER_KERNEL - 1):]])
+    gone = old[: len(old) - (native.KEEP_PER_KERNEL - 1)]
+    assert gone and not any(m.exists() or m.with_suffix(".o").exists() for m in gone)
+    assert other.exists() and stray.exists()
+    record = obj.with_suffix(".json")
+    os.utime(record, (500.0, 500.0))
+    _tiny(tmp_path, monkeypatch, calls)
+    assert calls == [False]  # loaded, not built
+    assert record.stat().st_mtime > 1e9  # marked used now
+
+
 def test_externals_outside_the_allowed_set_are_named():
     ir = (
         "declare double @llvm.exp.f64(double)\n"
