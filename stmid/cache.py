@@ -14,11 +14,13 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import re
 import sys
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-__all__ = ["user_cache_dir", "use_numba_cache", "numba_cache_keyed_by", "keyed_cache_dir"]
+__all__ = ["KEEP_PER_GROUP", "user_cache_dir", "use_numba_cache", "numba_cache_keyed_by", "keyed_cache_dir",
+           "prune_keyed_dirs"]
 
 
 def user_cache_dir() -> Path:
@@ -50,15 +52,55 @@ def use_numba_cache() -> str:
 
 
 
+#: Directories of compiled code kept per group of sources by
+#: :func:`numba_cache_keyed_by`: the most recently used ones (a few, so that
+#: switching between stmid versions or checkouts does not recompile; older
+#: versions' directories are removed instead of piling up).
+KEEP_PER_GROUP = 4
+
+#: ``src-<group>-<digest>``: a directory of :func:`keyed_cache_dir`.
+_KEYED = re.compile(r"src-(?P<group>[0-9a-f]{8})-(?P<digest>[0-9a-f]{16})")
+
+
 def keyed_cache_dir(sources: Iterable[str | os.PathLike], base: str | None = None) -> Path:
-    """``base/src-<digest>`` (``base`` default :func:`use_numba_cache`), the
-    digest being that of the contents of ``sources``: where
+    """``base/src-<group>-<digest>`` (``base`` default :func:`use_numba_cache`),
+    ``group`` a hash of the names of ``sources`` (the same for every version
+    of them) and ``digest`` one of their contents: where
     :func:`numba_cache_keyed_by` keeps their compiled code. Computed without
     importing numba."""
+    paths = [Path(path) for path in sources]
+    group = hashlib.sha1("\0".join(path.name for path in paths).encode()).hexdigest()[:8]
     digest = hashlib.sha1()
-    for path in sources:
-        digest.update(Path(path).read_bytes())
-    return Path(base or use_numba_cache()) / f"src-{digest.hexdigest()[:16]}"
+    for path in paths:
+        digest.update(path.read_bytes())
+    return Path(base or use_numba_cache()) / f"src-{group}-{digest.hexdigest()[:16]}"
+
+
+def prune_keyed_dirs(keyed: str | os.PathLike, keep: int = KEEP_PER_GROUP) -> list[Path]:
+    """Mark ``keyed`` (a :func:`keyed_cache_dir`) as just used and remove all
+    but the ``keep`` most recently used directories of its group beside it;
+    returns those removed. Nothing is raised for a read-only cache."""
+    keyed = Path(keyed)
+    m = _KEYED.fullmatch(keyed.name)
+    if m is None:
+        return []
+    with contextlib.suppress(OSError):
+        keyed.mkdir(parents=True, exist_ok=True)
+        os.utime(keyed)
+    dirs = []
+    with contextlib.suppress(OSError):
+        for path in keyed.parent.iterdir():
+            other = _KEYED.fullmatch(path.name)
+            if other is not None and other["group"] == m["group"] and path.is_dir():
+                with contextlib.suppress(OSError):
+                    dirs.append((path.stat().st_mtime, path))
+    dirs.sort(reverse=True)
+    removed = [path for _, path in dirs[keep:] if path != keyed]
+    import shutil
+
+    for path in removed:
+        shutil.rmtree(path, ignore_errors=True)
+    return removed
 
 
 #: The base directory of each :func:`numba_cache_keyed_by` block in effect, outermost first.
@@ -85,6 +127,7 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     # it is imported from (inside a kernel's build or on its own)
     base = _KEYED_BASES[-1] if _KEYED_BASES else (getattr(numba_config, "CACHE_DIR", "") or fallback)
     keyed = str(keyed_cache_dir(sources, base))
+    prune_keyed_dirs(keyed)
     previous, previous_env = numba_config.CACHE_DIR, os.environ.get("NUMBA_CACHE_DIR")
     # in the environment too: numba re-reads its configuration from there when
     # a compile changes another setting (sim.engine.compile_engine does)
