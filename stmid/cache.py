@@ -6,7 +6,8 @@ by several checkouts; a cold start then compiles once per user and version.
 The location follows the platform's convention, as
 platformdirs' ``user_cache_dir`` does: ``$XDG_CACHE_HOME/stmid`` or
 ``~/.cache/stmid`` on Linux, ``~/Library/Caches/stmid`` on macOS,
-``%LOCALAPPDATA%\\stmid\\Cache`` on Windows.
+``%LOCALAPPDATA%\\stmid\\Cache`` on Windows. Each group of sources keeps its
+compiled code for a few versions (:func:`prune_keyed_dirs`), not for all.
 """
 
 from __future__ import annotations

@@ -39,7 +39,8 @@ without importing numba, when the IR is current for those sources and this
 target, and compiles with numba otherwise.
 
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
-``NUMBA_CACHE_DIR`` means a cold start for both.
+``NUMBA_CACHE_DIR`` means a cold start for both. It keeps the most recently
+used objects of each kernel (:data:`KEEP_PER_KERNEL`, :func:`prune_cache`).
 """
 
 from __future__ import annotations
