@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -41,7 +42,7 @@ timed(stmid.fit, "fit_plant", "fit_plant")
 timed(stmid.plot.bode, "plot_division", "draw")
 timed(stmid.plot.fit, "plot_fit", "draw")
 timed(matplotlib.figure.Figure, "savefig", "save")
-main = stmid.cli.main
+main = getattr(stmid.cli, "console_main", stmid.cli.main)  # as the console script runs it (older checkouts: main)
 with open(sys.argv[2], "w") as log, __import__("contextlib").redirect_stdout(log):
     rc = main(["fit", sys.argv[1], "--out", sys.argv[3]])
 spent["total"] = time.process_time()
@@ -54,11 +55,16 @@ def measure(root: Path, campaign: str) -> dict[str, float]:
     """Run the fit command with ``root``'s stmid; CPU seconds by part."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "PYTHONPATH": str(root), "MPLBACKEND": "Agg"}
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         out = subprocess.run(
             [sys.executable, "-c", _CHILD, campaign, os.path.join(tmp, "stdout.txt"), os.path.join(tmp, "out")],
             check=True, capture_output=True, text=True, env=env, cwd=tmp,  # cwd: no stray stmid on sys.path
         )
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
     res = json.loads(out.stdout.strip().splitlines()[-1])
+    # the whole process as the OS counts it: also the interpreter's exit after
+    # the command returned (module teardown, freeing), which process_time misses
+    res["process"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     if res["rc"] != 0:
         raise SystemExit(f"stmid fit exited {res['rc']} with {root}")
     return res
@@ -67,7 +73,8 @@ def measure(root: Path, campaign: str) -> dict[str, float]:
 def report(label: str, r: dict[str, float]) -> None:
     rest = r["total"] - r["fit_plant"] - r["draw"] - r["save"]
     print(f"{label}:")
-    print(f"  total CPU            {r['total']:6.2f} s")
+    print(f"  whole process        {r['process']:6.2f} s  (the OS's count, the interpreter's exit included)")
+    print(f"  total CPU            {r['total']:6.2f} s  (until the command returned)")
     print(f"  fit_plant            {r['fit_plant']:6.2f} s")
     print(f"  draw 2 figures       {r['draw']:6.2f} s")
     print(f"  save {r['save_calls']} figures       {r['save']:6.2f} s  ({r['save'] / max(r['save_calls'], 1):.3f} s per save)")
@@ -86,16 +93,16 @@ def main() -> None:
     roots = [("this checkout", here)] + ([("compared checkout", args.compare.resolve())] if args.compare else [])
     results = {}
     for label, root in roots:
-        results[label] = min((measure(root, campaign) for _ in range(args.repeat)), key=lambda r: r["total"])
+        results[label] = min((measure(root, campaign) for _ in range(args.repeat)), key=lambda r: r["process"])
         report(f"{label} ({root})", results[label])
     r = results["this checkout"]
     per_save = r["save"] / max(r["save_calls"], 1)
-    print(f"goal: total <= {GOAL_TOTAL_CPU_S} CPU-s: {'met' if r['total'] <= GOAL_TOTAL_CPU_S else 'NOT met'} "
-          f"({r['total']:.2f}; without fit_plant {r['total'] - r['fit_plant']:.2f}); "
+    print(f"goal: whole process <= {GOAL_TOTAL_CPU_S} CPU-s: {'met' if r['process'] <= GOAL_TOTAL_CPU_S else 'NOT met'} "
+          f"({r['process']:.2f}; without fit_plant {r['process'] - r['fit_plant']:.2f}); "
           f"a save <= {GOAL_SAVE_CPU_S} CPU-s: {'met' if per_save <= GOAL_SAVE_CPU_S else 'NOT met'} ({per_save:.3f})")
     if args.compare:
         o = results["compared checkout"]
-        print(f"ratio compared/this: total {o['total'] / r['total']:.2f}x, "
+        print(f"ratio compared/this: whole process {o['process'] / r['process']:.2f}x, "
               f"without fit {(o['total'] - o['fit_plant']) / (r['total'] - r['fit_plant']):.2f}x, "
               f"per save {o['save'] / max(o['save_calls'], 1) / per_save:.2f}x")
 

@@ -36,7 +36,7 @@ timed(stmid.plot.pimap, "plot_pi_map", "draw")
 timed(matplotlib.figure.Figure, "savefig", "save")
 args = json.loads(sys.argv[1])
 with open(sys.argv[2], "w") as log, contextlib.redirect_stdout(log):
-    spent["rc"] = stmid.cli.main(args)
+    spent["rc"] = getattr(stmid.cli, "console_main", stmid.cli.main)(args)  # as the console script runs it
 spent["total"] = time.process_time()
 print(json.dumps(spent))
 """

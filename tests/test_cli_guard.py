@@ -102,3 +102,28 @@ def test_a_signal_during_a_fit_exits_cleanly_and_removes_the_staging_folder(tmp_
     assert err.strip().splitlines() == ["stmid: interrupted"]
     assert list(tmp_path.iterdir()) == []  # no output, no staging folder
     assert not out.exists()
+
+
+def test_the_console_script_freezes_what_the_command_left_and_keeps_its_exit_code(tmp_path):
+    """``stmid`` (the console script) and ``python -m stmid`` run
+    ``console_main``: the command's exit code, then ``gc.freeze`` (so the
+    interpreter's exit does not collect the command's objects again); the
+    in-process ``main`` leaves the collector alone. In a child process: a
+    freeze here would keep the test session's garbage."""
+    from importlib.metadata import entry_points
+
+    (script,) = [ep for ep in entry_points(group="console_scripts") if ep.name == "stmid"]
+    assert script.value == "stmid.cli:console_main"
+    assert "console_main()" in (Path(stmid.cli.__file__).parent.parent / "__main__.py").read_text()
+    code = (
+        "import gc, sys\n"
+        "from stmid.cli import main, console_main\n"
+        f"rc = main(['fit', {str(tmp_path / 'missing')!r}, '--out', {str(tmp_path / 'a')!r}])\n"
+        "before = gc.get_freeze_count()\n"
+        f"rc2 = console_main(['fit', {str(tmp_path / 'missing')!r}, '--out', {str(tmp_path / 'b')!r}])\n"
+        "print(rc, rc2, before, gc.get_freeze_count())\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    rc, rc2, before, after = (int(v) for v in out.stdout.split())
+    assert rc == rc2 == 2  # a missing input: the same exit code either way
+    assert before == 0 and after > 1000

@@ -17,6 +17,7 @@ Exit codes (SPEC §7), each with one line on stderr:
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import math
 import os
@@ -41,7 +42,7 @@ for _name in BLAS_THREAD_VARIABLES:
 from .. import __version__  # noqa: E402
 from ..errors import StmidError  # noqa: E402
 
-__all__ = ["main"]
+__all__ = ["console_main", "main"]
 
 #: Modules of this package that provide a sub-command, in help order.
 COMMANDS = ["convert", "fit", "pimap", "design", "simulate", "lbh", "litho", "scan"]
@@ -133,5 +134,18 @@ def main(argv: Sequence[str] | None = None) -> int:
             signal.signal(signal.SIGINT, previous_int)
 
 
+def console_main(argv: Sequence[str] | None = None) -> int:
+    """The ``stmid`` console script and ``python -m stmid``: :func:`main`, then
+    :func:`gc.freeze` of all the command left behind, so that the
+    interpreter's exit does not traverse those objects again in its last
+    collections: 0.13 CPU-s of the 1.4-1.6 that ``stmid fit data/pyadkin``
+    costs as a whole process (matplotlib's and the fit's objects). A process
+    that goes on after a command (the tests, a notebook) calls :func:`main`,
+    whose garbage stays collectable."""
+    code = main(argv)
+    gc.freeze()
+    return code
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    sys.exit(console_main())
