@@ -4,9 +4,11 @@ Runs the command in a fresh interpreter (so imports are paid as a user pays
 them) and splits its CPU seconds into: the fit itself (``fit_plant``), drawing
 the two figures (``plot_division``, ``plot_fit``), saving them
 (``Figure.savefig``: layout, rendering, PNG) and the rest (imports, reading,
-division, writing model.json / report.md / plant_frf.csv). Goal: the command
-<= 1.5 CPU-s in all, a figure save <= 0.3 CPU-s; the fit is measured apart
-because it is being rewritten separately.
+division, writing model.json / report.md / plant_frf.csv), as the console
+script runs it (``stmid.cli.console_main``). "In all" is the whole process as
+the OS counts it (the child's user + system time), the interpreter's exit
+included. Goal: the command <= 1.5 CPU-s in all, a figure save <= 0.3 CPU-s;
+the fit is measured apart because it is being rewritten separately.
 
 Run: ``python benchmarks/bench_cli_fit.py [--campaign data/pyadkin]
 [--compare OTHER_CHECKOUT]`` from the repository root; ``--compare`` runs the

@@ -99,7 +99,8 @@ def _debug_requested(argv: Sequence[str]) -> tuple[bool, list[str]]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``stmid`` console script; returns the exit code."""
+    """Run one ``stmid`` command line (``argv``, default ``sys.argv[1:]``) and
+    return its exit code; the console script runs it through :func:`console_main`."""
     debug, args_list = _debug_requested(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     args = parser.parse_args(args_list)
