@@ -17,11 +17,11 @@ import hashlib
 import os
 import re
 import sys
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
-__all__ = ["KEEP_PER_GROUP", "user_cache_dir", "use_numba_cache", "numba_cache_keyed_by", "keyed_cache_dir",
-           "prune_keyed_dirs"]
+__all__ = ["KEEP_VERSIONS", "user_cache_dir", "use_numba_cache", "numba_cache_keyed_by", "keyed_cache_dir",
+           "keep_most_recent", "mark_used", "prune_keyed_dirs"]
 
 
 def user_cache_dir() -> Path:
@@ -53,14 +53,45 @@ def use_numba_cache() -> str:
 
 
 
-#: Directories of compiled code kept per group of sources by
-#: :func:`numba_cache_keyed_by`: the most recently used ones (a few, so that
-#: switching between stmid versions or checkouts does not recompile; older
-#: versions' directories are removed instead of piling up).
-KEEP_PER_GROUP = 4
+#: Versions kept in the user cache per kernel (:mod:`stmid.native`'s objects)
+#: and per group of sources (:func:`numba_cache_keyed_by`'s directories): the
+#: most recently used ones. A few, so that switching between stmid versions
+#: or checkouts does not rebuild; older versions are removed instead of piling
+#: up (each version's sources make new keys).
+KEEP_VERSIONS = 4
 
 #: ``src-<group>-<digest>``: a directory of :func:`keyed_cache_dir`.
 _KEYED = re.compile(r"src-(?P<group>[0-9a-f]{8})-(?P<digest>[0-9a-f]{16})")
+
+
+def mark_used(path: str | os.PathLike) -> None:
+    """Set ``path``'s modification time to now: what :func:`keep_most_recent`
+    orders by (nothing is raised for a read-only cache)."""
+    with contextlib.suppress(OSError):
+        os.utime(path)
+
+
+def keep_most_recent(
+    folder: Path, pattern: re.Pattern[str], group: str, remove: Callable[[Path], object], keep: int = KEEP_VERSIONS
+) -> list[Path]:
+    """Of the entries of ``folder`` whose names match ``pattern`` with its
+    ``group`` field equal to ``group``, remove (``remove(path)``) all but the
+    ``keep`` most recently modified; returns those removed. An entry that
+    cannot be read or removed (a read-only cache, gone meanwhile) is skipped."""
+    dated = []
+    with contextlib.suppress(OSError):
+        for path in folder.iterdir():
+            m = pattern.fullmatch(path.name)
+            if m is not None and m["group"] == group:
+                with contextlib.suppress(OSError):
+                    dated.append((path.stat().st_mtime, path))
+    dated.sort(reverse=True)
+    removed = []
+    for _, path in dated[keep:]:
+        with contextlib.suppress(OSError):
+            remove(path)
+            removed.append(path)
+    return removed
 
 
 def keyed_cache_dir(sources: Iterable[str | os.PathLike], base: str | None = None) -> Path:
@@ -77,31 +108,21 @@ def keyed_cache_dir(sources: Iterable[str | os.PathLike], base: str | None = Non
     return Path(base or use_numba_cache()) / f"src-{group}-{digest.hexdigest()[:16]}"
 
 
-def prune_keyed_dirs(keyed: str | os.PathLike, keep: int = KEEP_PER_GROUP) -> list[Path]:
+def prune_keyed_dirs(keyed: str | os.PathLike, keep: int = KEEP_VERSIONS) -> list[Path]:
     """Mark ``keyed`` (a :func:`keyed_cache_dir`) as just used and remove all
-    but the ``keep`` most recently used directories of its group beside it;
-    returns those removed. Nothing is raised for a read-only cache."""
+    but the ``keep`` most recently used directories of its group beside it
+    (:func:`keep_most_recent`); returns those removed."""
+    import shutil
+
     keyed = Path(keyed)
     m = _KEYED.fullmatch(keyed.name)
     if m is None:
         return []
     with contextlib.suppress(OSError):
         keyed.mkdir(parents=True, exist_ok=True)
-        os.utime(keyed)
-    dirs = []
-    with contextlib.suppress(OSError):
-        for path in keyed.parent.iterdir():
-            other = _KEYED.fullmatch(path.name)
-            if other is not None and other["group"] == m["group"] and path.is_dir():
-                with contextlib.suppress(OSError):
-                    dirs.append((path.stat().st_mtime, path))
-    dirs.sort(reverse=True)
-    removed = [path for _, path in dirs[keep:] if path != keyed]
-    import shutil
-
-    for path in removed:
-        shutil.rmtree(path, ignore_errors=True)
-    return removed
+    mark_used(keyed)
+    return keep_most_recent(keyed.parent, _KEYED, m["group"], lambda path: shutil.rmtree(path, ignore_errors=True),
+                            keep)
 
 
 #: The base directory of each :func:`numba_cache_keyed_by` block in effect, outermost first.
@@ -111,8 +132,10 @@ _KEYED_BASES: list[str] = []
 @contextlib.contextmanager
 def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     """While the block runs, cached numba functions decorated in it keep their
-    compiled code under ``use_numba_cache()/src-<digest>``, the digest being
-    that of the contents of ``sources``; yields that directory.
+    compiled code in :func:`keyed_cache_dir` of ``sources`` (under the
+    outermost block's base, default :func:`use_numba_cache`), the most
+    recently used versions of that group kept (:func:`prune_keyed_dirs`);
+    yields that directory.
 
     numba invalidates a cached function when *its own* source file changes,
     not when a compiled function it calls (and inlines) from another file

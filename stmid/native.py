@@ -40,7 +40,7 @@ target, and compiles with numba otherwise.
 
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both. It keeps the most recently
-used objects of each kernel (:data:`KEEP_PER_KERNEL`, :func:`prune_cache`).
+used objects of each kernel (:func:`prune_cache`).
 """
 
 from __future__ import annotations
@@ -61,9 +61,9 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from .cache import use_numba_cache
+from .cache import KEEP_VERSIONS, keep_most_recent, mark_used, use_numba_cache
 
-__all__ = ["ALLOWED_EXTERNALS", "KEEP_PER_KERNEL", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores",
+__all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores",
            "native_kernel", "numba_c_runtime", "numba_runtime_files", "process_triple", "prune_cache",
            "undeclared_externals"]
 
@@ -107,7 +107,7 @@ _DECLARED = re.compile(r"^declare\b[^@]*@\"?([\w.$]+)\"?", re.MULTILINE)
 _EXTERNAL_GLOBAL = re.compile(r"^@\"?([\w.$]+)\"? = external\b", re.MULTILINE)
 
 _LOADED: dict[str, Callable[..., Any]] = {}
-_ENGINES: list[Any] = []  # the MCJIT engines own the loaded code: kept alive for the process
+_ENGINES: list[Any] = []  # what owns loaded code (loaded objects, MCJIT engines, numba cfuncs): kept for the process
 
 
 def _llvm():
@@ -353,49 +353,30 @@ def _paths(name: str, key: str) -> tuple[Path, Path]:
     return cache_dir() / f"{name}-{key}.o", cache_dir() / f"{name}-{key}.json"
 
 
-#: Objects kept in the cache per kernel: the most recently used ones (a
-#: record's modification time is set when its object is loaded). A few, so
-#: that switching between stmid versions or checkouts does not rebuild; the
-#: objects of older versions are removed instead of piling up (each new
-#: version's sources make new keys).
-KEEP_PER_KERNEL = 4
-
 #: ``name-<key>.json``: a record of the object cache (:func:`kernel_key`).
-_RECORD = re.compile(r"(?P<name>.+)-(?P<key>[0-9a-f]{24})\.json")
+_RECORD = re.compile(r"(?P<group>.+)-(?P<key>[0-9a-f]{24})\.json")
 
 
-def _touch(path: Path) -> None:
-    """Mark a record as just used (no error if the cache is read-only)."""
-    with contextlib.suppress(OSError):
-        os.utime(path)
+def _remove_object(record: Path) -> None:
+    record.with_suffix(".o").unlink(missing_ok=True)  # the object first: a reader needs both
+    record.unlink(missing_ok=True)
 
 
-def prune_cache(name: str, keep: int = KEEP_PER_KERNEL) -> list[Path]:
+def prune_cache(name: str, keep: int = KEEP_VERSIONS) -> list[Path]:
     """Remove all but the ``keep`` most recently used objects of kernel
-    ``name`` from the cache; returns the records removed. An object in use by
-    another process is unaffected (it is loaded into memory); one that
-    disappears before another process reads it is built again there."""
-    records = []
-    with contextlib.suppress(OSError):
-        for path in cache_dir().iterdir():
-            m = _RECORD.fullmatch(path.name)
-            if m is not None and m["name"] == name:
-                with contextlib.suppress(OSError):
-                    records.append((path.stat().st_mtime, path))
-    records.sort(reverse=True)
-    removed = []
-    for _, meta in records[keep:]:
-        with contextlib.suppress(OSError):
-            meta.with_suffix(".o").unlink(missing_ok=True)
-            meta.unlink(missing_ok=True)
-            removed.append(meta)
-    return removed
+    ``name`` from the cache (a record is marked used when its object is
+    loaded; :func:`stmid.cache.keep_most_recent`); returns the records
+    removed. An object in use by another process is unaffected (it is loaded
+    into memory); one that disappears before another process reads it is
+    built again there."""
+    return keep_most_recent(cache_dir(), _RECORD, name, _remove_object, keep)
 
 
 def is_cached(name: str, sources: Sequence[str | os.PathLike[str]]) -> bool:
     """Whether the object of kernel ``name`` for ``sources`` is in the cache
     (its record and object file present; the checksum is checked on load).
-    False when llvmlite is not usable (numba's own cache is then in use)."""
+    False when the key cannot be made (off Linux it needs llvmlite's host CPU
+    description)."""
     try:
         key = kernel_key(name, sources)
     except (ImportError, OSError, RuntimeError):
@@ -465,7 +446,7 @@ def native_kernel(
         except (OSError, ValueError, KeyError, TypeError, RuntimeError, ImportError):
             fun = None  # missing, unreadable or stale: build it
     if fun is not None:
-        _touch(meta_path)
+        mark_used(meta_path)
         _LOADED[name] = fun
         return fun
     llvm = _usable_llvm()
@@ -481,6 +462,8 @@ def native_kernel(
         if fun is None:  # numba's own machine code of the same IR
             fun = ctypes.CFUNCTYPE(None, *argtypes)(cfunc.address)
             _ENGINES.append(cfunc)
+    if key is not None:
+        prune_cache(name)  # a new object was built (and kept, where the cache is writable)
     _LOADED[name] = fun
     return fun
 
@@ -534,8 +517,5 @@ def _build_object(
         _write_atomic(obj_path, data)  # the object first: a reader needs both
         _write_atomic(meta_path, json.dumps({"symbol": symbol, "sha256": hashlib.sha256(data).hexdigest()}).encode())
     except OSError:
-        return fun  # a read-only cache: compile again next time
-    m = _RECORD.fullmatch(meta_path.name)
-    if m is not None:
-        prune_cache(m["name"])
+        pass  # a read-only cache: compile again next time
     return fun

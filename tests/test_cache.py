@@ -93,15 +93,15 @@ def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
 
 def test_keyed_directories_keep_the_most_recently_used_of_each_group(tmp_path, monkeypatch):
     """Entering a keyed block marks its directory used and removes its
-    group's older directories beyond KEEP_PER_GROUP (another version of the
+    group's older directories beyond KEEP_VERSIONS (another version of the
     same sources); other groups' directories and other folders stay."""
-    from stmid.cache import KEEP_PER_GROUP, keyed_cache_dir, numba_cache_keyed_by
+    from stmid.cache import KEEP_VERSIONS, keyed_cache_dir, numba_cache_keyed_by
 
     src = tmp_path / "kern.py"
     other_src = tmp_path / "other.py"
     other_src.write_text("other group\n")
     versions = []
-    for k in range(KEEP_PER_GROUP + 2):  # older versions of kern.py, used at t = 1000, 2000, ...
+    for k in range(KEEP_VERSIONS + 2):  # older versions of kern.py, used at t = 1000, 2000, ...
         src.write_text(f"version {k}\n")
         d = keyed_cache_dir([src], str(tmp_path))
         (d / "mod_0123").mkdir(parents=True)
@@ -122,6 +122,6 @@ def test_keyed_directories_keep_the_most_recently_used_of_each_group(tmp_path, m
     with numba_cache_keyed_by([src]) as keyed:
         pass
     kept = sorted(p for p in tmp_path.iterdir() if p.name.startswith("src-") and p != other)
-    assert kept == sorted([Path(keyed), *versions[-(KEEP_PER_GROUP - 1):]])
+    assert kept == sorted([Path(keyed), *versions[-(KEEP_VERSIONS - 1):]])
     assert Path(keyed).stat().st_mtime > 1e9
     assert other.is_dir() and stray.is_dir()

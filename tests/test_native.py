@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 
 from stmid import native, shipped_ir
+from stmid.cache import KEEP_VERSIONS
 
 # A small campaign (Omicron; analog and digital channels, a split point), its
 # u2y and, with --numba, the same through numba's own machine code of the
@@ -113,13 +114,13 @@ def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
 
 
 def test_the_cache_keeps_the_most_recently_used_objects_of_each_kernel(tmp_path, monkeypatch):
-    """A new object prunes its kernel's older ones down to KEEP_PER_KERNEL,
+    """A new object prunes its kernel's older ones down to KEEP_VERSIONS,
     by when they were last used; a load marks its record used; other
     kernels' files and other files are left alone."""
     cache = tmp_path / "cache" / "native"
     cache.mkdir(parents=True)
     old = []
-    for k in range(native.KEEP_PER_KERNEL + 1):  # used at t = 1000, 2000, ...
+    for k in range(KEEP_VERSIONS + 1):  # used at t = 1000, 2000, ...
         meta = cache / f"tiny-{k:024x}.json"
         for path in (meta, meta.with_suffix(".o")):
             path.write_text("old")
@@ -134,9 +135,9 @@ def test_the_cache_keeps_the_most_recently_used_objects_of_each_kernel(tmp_path,
     (obj,) = [o for o in _tiny(tmp_path, monkeypatch, calls) if o.read_bytes() != b"old"]
     assert calls == [False]
     kept = sorted(p.name for p in cache.glob("tiny-*.json"))
-    # the new one and the KEEP_PER_KERNEL - 1 most recently used of the old ones
-    assert kept == sorted([obj.with_suffix(".json").name] + [m.name for m in old[-(native.KEEP_PER_KERNEL - 1):]])
-    gone = old[: len(old) - (native.KEEP_PER_KERNEL - 1)]
+    # the new one and the KEEP_VERSIONS - 1 most recently used of the old ones
+    assert kept == sorted([obj.with_suffix(".json").name] + [m.name for m in old[-(KEEP_VERSIONS - 1):]])
+    gone = old[: len(old) - (KEEP_VERSIONS - 1)]
     assert gone and not any(m.exists() or m.with_suffix(".o").exists() for m in gone)
     assert other.exists() and stray.exists()
     record = obj.with_suffix(".json")
