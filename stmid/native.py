@@ -45,7 +45,6 @@ used objects of each kernel (:func:`prune_cache`).
 
 from __future__ import annotations
 
-import contextlib
 import ctypes
 import hashlib
 import importlib.machinery
