@@ -83,9 +83,13 @@ def _tiny_build():
     return numba.cfunc(sig, error_model="numpy")(twice_plus)
 
 
-def _tiny(tmp_path, monkeypatch, calls):
-    src = tmp_path / "tiny.py"
-    src.write_text("tiny kernel\n")
+def _tiny(tmp_path, monkeypatch, calls, src=None, shipped=None):
+    """The tiny kernel through native_kernel (from ``src``, default a fresh
+    tiny.py; with the IR file ``shipped`` if given), checked against its
+    closed form; the object files in the cache."""
+    if src is None:
+        src = tmp_path / "tiny.py"
+        src.write_text("tiny kernel\n")
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setattr(native, "_LOADED", {})
 
@@ -93,11 +97,12 @@ def _tiny(tmp_path, monkeypatch, calls):
         calls.append(cache)
         return _tiny_build()
 
-    fun = native.native_kernel("tiny", sources=[src], build=build, argtypes=[ctypes.c_void_p, ctypes.c_void_p,
-                                                                           ctypes.c_int64])
-    x = np.array([0.0, 0.5, -1.0])
-    y = np.zeros(3)
-    fun(x.ctypes.data, y.ctypes.data, 3)
+    ir = {} if shipped is None else {"shipped_ir": shipped, "ir_sources": [src]}
+    fun = native.native_kernel("tiny", sources=[src] if shipped is None else [src, shipped], build=build,
+                               argtypes=[ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64], **ir)
+    x = np.array([0.0, 0.5, -1.0, 0.25, -3.0])
+    y = np.zeros(x.size)
+    fun(x.ctypes.data, y.ctypes.data, x.size)
     np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
     return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
 
@@ -216,32 +221,15 @@ def _ship_tiny(tmp_path, src):
     return path
 
 
-def _tiny_shipped(tmp_path, monkeypatch, calls, src, path):
-    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
-    monkeypatch.setattr(native, "_LOADED", {})
-
-    def build(*, cache):
-        calls.append(cache)
-        return _tiny_build()
-
-    fun = native.native_kernel("tiny", sources=[src, path], build=build, shipped_ir=path, ir_sources=[src],
-                               argtypes=[ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64])
-    x = np.array([0.25, -3.0])
-    y = np.zeros(2)
-    fun(x.ctypes.data, y.ctypes.data, 2)
-    np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
-    return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
-
-
 def test_a_current_shipped_ir_is_built_without_numba_and_a_stale_one_is_not_used(tmp_path, monkeypatch):
     src = tmp_path / "tiny.py"
     src.write_text("tiny kernel\n")
     path = _ship_tiny(tmp_path, src)
     calls: list[bool] = []
-    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 1
+    assert len(_tiny(tmp_path, monkeypatch, calls, src, path)) == 1
     assert calls == []  # built from the shipped IR
     src.write_text("tiny kernel, edited\n")  # the IR no longer matches its source: numba compiles
-    assert len(_tiny_shipped(tmp_path, monkeypatch, calls, src, path)) == 2
+    assert len(_tiny(tmp_path, monkeypatch, calls, src, path)) == 2
     assert calls == [False]
 
 
@@ -253,7 +241,7 @@ def test_a_shipped_ir_for_another_target_is_not_used(tmp_path, monkeypatch):
     path.write_text(text.replace(f'target triple = "{native._llvm().get_process_triple()}"',
                                  'target triple = "aarch64-apple-darwin"'), encoding="utf-8")
     calls: list[bool] = []
-    _tiny_shipped(tmp_path, monkeypatch, calls, src, path)
+    _tiny(tmp_path, monkeypatch, calls, src, path)
     assert calls == [False]
 
 
