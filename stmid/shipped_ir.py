@@ -72,16 +72,17 @@ def write(path: str | os.PathLike[str], *, ir: str, symbol: str, sources: Sequen
           made_by: Mapping[str, str]) -> None:
     """Write ``ir`` (its C entry point ``symbol``) as made from ``sources``,
     with the versions ``made_by`` (``{"numba": ..., "llvmlite": ...}``) in the
-    record. Written whole (a temporary file renamed) or not at all."""
+    record. Written whole or not at all (:func:`stmid.io.atomic.atomic_path`)."""
     record = {"symbol": symbol, "sources": source_digests(sources), "made_by": dict(made_by)}
     text = HEADER + json.dumps(record, sort_keys=True) + "\n" + ir
     path = Path(path)
     data = text.encode("utf-8")
     if _compressed(path):
         data = gzip.compress(data, compresslevel=9, mtime=0)  # the same IR gives the same bytes
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)
+    from .io.atomic import atomic_path  # the project's whole-or-nothing write (only scripts and tests write IR)
+
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
 
 
 def record(path: str | os.PathLike[str]) -> dict[str, Any]:
