@@ -34,13 +34,13 @@ def main() -> None:
     import numba
 
     from stmid import shipped_ir
-    from stmid.fit import sf_native, vf_native
+    from stmid.fit.cached_kernel import fit_kernels
     from stmid.sim.engine import compile_engine
     from stmid.sim.kernel import IR_FILE, IR_SOURCES
 
     made_by = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
     kernels = [(IR_FILE, compile_engine, IR_SOURCES)]
-    for kernel in (vf_native.KERNEL, sf_native.KERNEL):
+    for kernel in fit_kernels():
         kernels.append((kernel.shipped_ir, lambda k=kernel: k.build(cache=False), kernel.sources))
     for path, build, sources in kernels:
         cfunc = build()

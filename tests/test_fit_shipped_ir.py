@@ -18,9 +18,9 @@ import sys
 import pytest
 
 from stmid import shipped_ir
-from stmid.fit import sf_native, vf_native
+from stmid.fit.cached_kernel import fit_kernels
 
-KERNELS = {"vectfit": vf_native.KERNEL, "structured_fit": sf_native.KERNEL}
+KERNELS = {kernel.name: kernel for kernel in fit_kernels()}
 
 # A vector fit and a structured refinement of pyadkin data; with --numba the
 # same through numba's own machine code (compiled here, or from numba's
@@ -33,6 +33,7 @@ import numpy as np
 from stmid import native, shipped_ir
 native.cache_dir = lambda: Path(sys.argv[1])  # an empty object cache (numba's own cache is the usual one)
 from stmid.fit import sf_native, vectfit, vf_native
+from stmid.fit.cached_kernel import fit_kernels
 from stmid.fit.structured import refine_structured
 from stmid.frd import FrequencyResponse
 from stmid.reference import pyadkin
@@ -47,7 +48,7 @@ def run():
     return [x.hex() for p in vf.poles_rad_s for x in (p.real, p.imag)] + [vf.rms.hex()] + \
         [x.hex() for x in sf.jacobian.ravel()[:50]] + [sf.chi2.hex(), str(sf.nfev)]
 got = {"shipped": run(), "numba": "numba" in sys.modules,
-       "current": all(shipped_ir.is_current(k.shipped_ir, k.sources) for k in (vf_native.KERNEL, sf_native.KERNEL))}
+       "current": all(shipped_ir.is_current(k.shipped_ir, k.sources) for k in fit_kernels())}
 if "--numba" in sys.argv:
     # the vector fit through numba's own compiled functions (those the C
     # function wraps; numba's cache of them is the rest of the suite's), the
@@ -86,7 +87,7 @@ def test_a_cold_fit_builds_both_kernels_from_the_shipped_ir_without_numba_bit_fo
 
 
 def test_ir_that_calls_numbas_runtime_is_used_only_with_the_numba_that_made_it(tmp_path):
-    kernel = vf_native.KERNEL
+    kernel = KERNELS["vectfit"]
     rec = shipped_ir.record(kernel.shipped_ir)
     text = shipped_ir._text(kernel.shipped_ir)
     ir = text.split("\n", 1)[1]

@@ -140,9 +140,9 @@ def _fit_code_compiled() -> bool:
     """Whether the fit's compiled kernels (the vector fit, the structured
     refinement) are all in the user cache or can be built from the IR shipped
     with the package; else this first fit compiles them."""
-    from ..fit import sf_native, vf_native
+    from ..fit.cached_kernel import fit_kernels
 
-    return all(kernel.compiled_somewhere() for kernel in (vf_native.KERNEL, sf_native.KERNEL))
+    return all(kernel.compiled_somewhere() for kernel in fit_kernels())
 
 
 def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CachedKernel"]
+__all__ = ["CachedKernel", "fit_kernels"]
 
 
 @dataclass(frozen=True)
@@ -88,3 +88,12 @@ class CachedKernel:
 
         return native_kernel(self.name, sources=self.key_files(), build=self.build, argtypes=argtypes,
                              symbols=self.symbols, shipped_ir=self.shipped_ir, ir_sources=self.sources)
+
+
+def fit_kernels() -> tuple[CachedKernel, ...]:
+    """The fit's compiled kernels: the vector fit and the structured
+    refinement (their modules are imported here, on first use: they import
+    this one)."""
+    from . import sf_native, vf_native
+
+    return vf_native.KERNEL, sf_native.KERNEL
