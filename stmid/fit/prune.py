@@ -112,7 +112,9 @@ def removal_candidates(fit: StructuredFit, data: FrequencyResponse) -> list[Reso
         for k, z in enumerate(m.real_zeros_hz):
             if abs(z - p) < DOUBTFUL_REL_SD * abs(p):
                 out.append(replace(m, real_poles_hz=_without(m.real_poles_hz, i), real_zeros_hz=_without(m.real_zeros_hz, k)))
-    return out
+    # each model once (removing either of two equal zeros gives the same model,
+    # and the rules above overlap): every candidate costs a refinement
+    return list(dict.fromkeys(out))
 
 
 def prune(data: FrequencyResponse, fit: StructuredFit, opts: FitOptions) -> StructuredFit:
