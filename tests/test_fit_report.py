@@ -118,7 +118,7 @@ def test_a_refused_significant_order_says_why():
     assert f"| 3 | 13 | 300 | 587 | 1e-20 | no: {why} |" in md
 
 
-def test_a_better_order_refused_is_said_beside_a_residual_far_above_the_noise():
+def test_a_better_order_refused_is_said_beside_a_residual_above_the_noise():
     """Why the search stopped, when the residual says the model is short:
     the refused order's chi2 against the chosen one's and the rule that
     refused it (stmid.fit.support), with what to try. Not said at the noise

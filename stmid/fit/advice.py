@@ -10,7 +10,7 @@
 * :func:`advice_for`: what to try next after a warning (``--band``,
   ``--modes``, ``--integrators``).
 * :func:`refused_better_order`: an order the search refused although it fitted
-  better, and why (said beside a residual far above the noise).
+  better, and why (said beside a residual above the noise).
 * :func:`summary_warnings`: the warnings of a result, each once, with those
   derived from its covariance, bounds, noise level and order search, each with
   its advice.
@@ -40,6 +40,11 @@ __all__ = [
 ]
 
 VarianceKind = Literal["measured", "estimated", "none"]
+
+#: What the warnings that the residual is above the noise say (the pipeline's
+#: chi2/dof one and :func:`noise_warning`'s), as the advice and the order
+#: search's note look for it.
+_ABOVE_NOISE = ("above the estimated noise", "above the stated noise")
 
 #: rms residual / estimated noise above which the residual is a warning.
 NOISE_FACTOR = 3.0
@@ -78,7 +83,7 @@ _ADVICE: tuple[tuple[tuple[str, ...], str], ...] = (
         ),
     ),
     (
-        ("above the estimated noise", "above the stated noise"),
+        _ABOVE_NOISE,
         (
             "the model does not follow the data: look at fit.png for the frequencies where the "
             "residual is large; try more modes (--modes N), a narrower band (--band FMIN:FMAX) or "
@@ -150,8 +155,8 @@ def refused_better_order(result: FitResult) -> str | None:
     """The order the search refused although it fitted significantly better
     than the chosen one (a pair the admissibility rules turn down, see
     :func:`stmid.fit.support.inadmissible`), as a warning naming it and why;
-    None when there is none. Said when the residual is far above the noise:
-    then it answers why the search did not go on."""
+    None when there is none. Said beside a warning that the residual is above
+    the noise: then it answers why the search did not go on."""
     chosen = [s for s in result.order_steps if s.accepted and s.modes == result.modes]
     refused = [s for s in result.order_steps if not s.accepted and s.note and math.isfinite(s.chi2)]
     if not chosen or not refused:
@@ -177,8 +182,9 @@ def advice_for(warning: str) -> str | None:
 def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
     """The result's warnings, each once and in order, followed by those its
     fields imply and the pipeline did not list (not converged, undetermined
-    parameters, parameters on bounds, residual far above the estimated noise); each with
-    :func:`advice_for`."""
+    parameters, parameters on bounds, residual far above the estimated noise,
+    and beside any residual above the noise a better order the search
+    refused); each with :func:`advice_for`."""
     found = list(result.warnings)
     text = " ".join(found).lower()
     if not result.converged and "converge" not in text:
@@ -191,7 +197,7 @@ def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
     noisy = noise_warning(result.rms_db, result.rms_deg, result.noise_rms)
     if noisy is not None and "above the estimated noise" not in text:
         found.append(noisy)
-    if noisy is not None or "above the estimated noise" in text or "above the stated noise" in text:
+    if noisy is not None or any(key in text for key in _ABOVE_NOISE):
         refused = refused_better_order(result)
         if refused is not None:
             found.append(refused)
