@@ -25,6 +25,7 @@ Run: ``python benchmarks/bench_fit.py`` from the repository root.
 
 from __future__ import annotations
 
+import inspect
 import time
 import warnings
 from pathlib import Path
@@ -53,6 +54,8 @@ from stmid.threads import single_blas_thread
 
 ROOT = Path(__file__).resolve().parents[1]
 REPEATS = 3
+#: fit_plant's defaults, for the single-order column's options
+DEFAULTS = {name: par.default for name, par in inspect.signature(fit_plant).parameters.items()}
 #: Goal 3 of the speed issue: fit_plant within this many vector fits at the
 #: chosen order on every case, and within this many CPU seconds at 10 000 points.
 GOAL_VF_UNITS = 5.0
@@ -127,7 +130,8 @@ def main() -> None:
             t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
                                               delay_s=r.model.delay_s))
             search, _ = _search_points(remove_integrators(data, r.model.integrators))
-            opts = FitOptions(default_max_delay_s(float(search.f_hz[-1])), "log", "structured", 400, 1e-3)
+            opts = FitOptions(default_max_delay_s(float(search.f_hz[-1])), DEFAULTS["residual"], DEFAULTS["method"],
+                              DEFAULTS["max_iterations"], DEFAULTS["alpha"])
             t_one, _ = _cpu(lambda: _candidate(search, default_weights(search), r.modes, opts, []))
             print(f"{label:38s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} {counts['vf_s']:6.3f} "
                   f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f} "

@@ -37,7 +37,7 @@ TOL = 1e-10
 MAX_NFEV = 400
 
 
-def _problem(label, g):
+def _problem(g):
     """(residuals by kind, start vector, bounds) around fit_plant's model."""
     r = fit_plant(g)
     data = remove_integrators(r.data, r.model.integrators)
@@ -81,7 +81,7 @@ def main() -> None:
     with single_blas_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         for label, g in _cases():
-            prob = _problem(label, g)
+            prob = _problem(g)
             out = {}
             # alternate the two sides, REPEATS times each; keep the smallest CPU time
             times = {"stmid": [], "scipy": []}
