@@ -46,6 +46,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
+from . import sf_native
 from .bounded_lm import BoundedFit
 from .delay import default_max_delay_s
 from .sf_native import DELAY_UNIT_S  # the compiled residual's unit, defined once there
@@ -355,8 +356,6 @@ class _Residual:
                  weights: ArrayLike | None, fixed_delay_s: float) -> None:
         """Weights ``1/sigma`` of :func:`residual_sigma` (complex ones at the
         points a log fit measures poorly), times the extra ``weights``."""
-        from .sf_native import native_residual
-
         f = g.f_hz
         wt = 1.0 / residual_sigma(g, kind)
         noisy = np.zeros(f.shape, dtype=bool)
@@ -370,7 +369,7 @@ class _Residual:
             wt = wt * extra
         om = TWO_PI * f
         self.wt = wt
-        self._kernel = native_residual().bind(
+        self._kernel = sf_native.native_residual().bind(
             (layout.n_real_poles, layout.n_real_zeros, layout.n_pole_pairs, layout.n_zero_pairs),
             f_ref_hz=layout.f_ref_hz, sign=layout.sign, fit_delay=layout.fit_delay, log_kind=kind == "log",
             om=om, ln_h=np.log(g.h.astype(complex)), h=g.h, wt=wt, noisy=noisy, delay=-1j * om * fixed_delay_s,
