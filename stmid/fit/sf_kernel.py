@@ -36,19 +36,20 @@ one call runs a whole refinement.
 
 from __future__ import annotations
 
-from ..cache import use_numba_cache
+import math
 
-use_numba_cache()  # before the first cached decoration (vf_lapack's)
+import numba
+import numpy as np
+from numba import types as nt
 
-import math  # noqa: E402
+from ..cache import numba_cache_keyed_by
+from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND
+from .sf_native import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_SOLVE
+from .vf_native import NUMBA_SOURCES as _VF_NUMBA_SOURCES
 
-import numba  # noqa: E402
-import numpy as np  # noqa: E402
-from numba import types as nt  # noqa: E402
-
-from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND  # noqa: E402
-from .sf_native import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_SOLVE  # noqa: E402
-from .vf_lapack import geqrt, svd  # noqa: E402
+# vf_lapack's numba cache is the vector fit's group's, whichever kernel imports it first
+with numba_cache_keyed_by(_VF_NUMBA_SOURCES):
+    from .vf_lapack import geqrt, svd
 
 __all__ = ["compile_entry", "residual_jacobian", "solve"]
 
