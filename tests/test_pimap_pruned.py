@@ -200,10 +200,11 @@ def test_ringing_bound_never_drops_a_peak_that_can_set_the_minimum(make):
 
 @pytest.mark.parametrize("measured", [False, True], ids=["model", "frd"])
 def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatch):
-    """map_curves computes P on the grid once for all curves (curves.map_rows);
-    the design code calls stability_curve / ringing_curve / bandwidth_curve
-    one by one. Both, in one chunk or in chunks of 3 corner frequencies, give
-    bitwise the same curves (so the exhaustive checks above hold for both)."""
+    """map_curves and the design compute P on the grid once for all curves
+    (curves.map_rows); stability_curve / ringing_curve / bandwidth_curve, the
+    library's single-curve functions, compute each curve on its own. Both, in
+    one chunk or in chunks of 3 corner frequencies, give bitwise the same
+    curves (so the exhaustive checks above hold for both)."""
     from stmid.pimap import curves, loopgrid
     from stmid.pimap.controller import ControllerShape
 
