@@ -34,18 +34,15 @@ def main() -> None:
     import numba
 
     from stmid import shipped_ir
-    from stmid.fit.cached_kernel import fit_kernels
-    from stmid.sim.engine import compile_engine
-    from stmid.sim.kernel import IR_FILE, IR_SOURCES
+    from stmid.fit.kernels import fit_kernels
+    from stmid.sim.kernel import KERNEL as ENGINE
 
     made_by = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
-    kernels = [(IR_FILE, compile_engine, IR_SOURCES)]
-    for kernel in fit_kernels():
-        kernels.append((kernel.shipped_ir, lambda k=kernel: k.build(cache=False), kernel.sources))
-    for path, build, sources in kernels:
-        cfunc = build()
-        shipped_ir.write(path, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=sources, made_by=made_by)
-        print(f"wrote {path} ({path.stat().st_size} bytes)")
+    for kernel in (ENGINE, *fit_kernels()):
+        cfunc = kernel.build(cache=False)
+        shipped_ir.write(kernel.shipped_ir, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=kernel.sources,
+                         made_by=made_by)
+        print(f"wrote {kernel.shipped_ir} ({kernel.shipped_ir.stat().st_size} bytes)")
 
 
 if __name__ == "__main__":

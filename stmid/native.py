@@ -418,7 +418,9 @@ def native_kernel(
         A file of the kernel's LLVM IR shipped with the package
         (:mod:`stmid.shipped_ir`) and the files it was made from: on a cache
         miss the object is built from it, without ``build``, when it is current
-        for ``ir_sources`` and this target (it should be one of ``sources``).
+        for ``ir_sources`` and this target (``ir_sources`` should be among
+        ``sources``: the object is the machine code of those sources,
+        whichever way it was built).
 
     Returns
     -------

@@ -18,7 +18,7 @@ import sys
 import pytest
 
 from stmid import shipped_ir
-from stmid.fit.cached_kernel import fit_kernels
+from stmid.fit.kernels import fit_kernels
 
 KERNELS = {kernel.name: kernel for kernel in fit_kernels()}
 
@@ -33,7 +33,7 @@ import numpy as np
 from stmid import native, shipped_ir
 native.cache_dir = lambda: Path(sys.argv[1])  # an empty object cache (numba's own cache is the usual one)
 from stmid.fit import sf_native, vectfit, vf_native
-from stmid.fit.cached_kernel import fit_kernels
+from stmid.fit.kernels import fit_kernels
 from stmid.fit.structured import refine_structured
 from stmid.frd import FrequencyResponse
 from stmid.reference import pyadkin

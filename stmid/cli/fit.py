@@ -140,7 +140,7 @@ def _fit_code_compiled() -> bool:
     """Whether the fit's compiled kernels (the vector fit, the structured
     refinement) are all in the user cache or can be built from the IR shipped
     with the package; else this first fit compiles them."""
-    from ..fit.cached_kernel import fit_kernels
+    from ..fit.kernels import fit_kernels
 
     return all(kernel.compiled_somewhere() for kernel in fit_kernels())
 

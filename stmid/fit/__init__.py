@@ -9,8 +9,8 @@ One job per module (docs/architecture.md and docs/fitting.md draw the flow):
   estimation), :mod:`.structured` (nonlinear refinement of the resonant
   model; its residual, Jacobian and bounded Levenberg-Marquardt run compiled,
   :mod:`.sf_kernel` loaded by :mod:`.sf_native`, with the numpy reference of
-  the method in :mod:`.bounded_lm`; :mod:`.cached_kernel` is what the two
-  compiled kernels share), :mod:`.order`
+  the method in :mod:`.bounded_lm`; :mod:`.kernels` lists the two
+  compiled kernels, :class:`stmid.cached_kernel.CachedKernel` describes each), :mod:`.order`
   (order-selection statistics), :mod:`.uncertainty` (covariance from the
   Jacobian);
 * the pipeline's steps: :mod:`.guard` (band, masks, G1/G2 low-frequency

@@ -21,8 +21,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..cached_kernel import CachedKernel
 from .bounded_lm import NOT_FINITE_AT_START, BoundedFit, active_mask
-from .cached_kernel import CachedKernel
 from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "CONSTS", "DELAY_UNIT_S", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
@@ -51,7 +51,7 @@ SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bound
 
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
 IR_FILE = _HERE / "structured_fit.ll.gz"
-KERNEL = CachedKernel("structured_fit", SOURCES, "sf_kernel", symbols=kernel_symbols, shipped_ir=IR_FILE)
+KERNEL = CachedKernel("structured_fit", SOURCES, "stmid.fit.sf_kernel", symbols=kernel_symbols, shipped_ir=IR_FILE)
 
 
 @functools.cache

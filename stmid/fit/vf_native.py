@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from .cached_kernel import CachedKernel
+from ..cached_kernel import CachedKernel
 from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "native_fit", "numba_code"]
@@ -50,7 +50,7 @@ SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_nat
 
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
 IR_FILE = _HERE / "vectfit.ll.gz"
-KERNEL = CachedKernel("vectfit", SOURCES, "vf_entry", symbols=kernel_symbols, shipped_ir=IR_FILE)
+KERNEL = CachedKernel("vectfit", SOURCES, "stmid.fit.vf_entry", symbols=kernel_symbols, shipped_ir=IR_FILE)
 
 
 def native_fit() -> NativeFit:

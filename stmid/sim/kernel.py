@@ -75,10 +75,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..cached_kernel import CachedKernel
 from .engine_layout import ARGS, DIMS, MECH_COLUMN_BLOCK, N_LOCKIN_COLUMNS, SIG_CHUNK
 from .loop import StmLoop, _Stepper
 
-__all__ = ["IR_FILE", "IR_SOURCES", "N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
+__all__ = ["IR_FILE", "IR_SOURCES", "KERNEL", "N_LOCKIN_COLUMNS", "run_jobs"]  # N_LOCKIN_COLUMNS from .engine_layout
 
 _HERE = Path(__file__).parent
 #: The files numba compiles the engine from, and the engine's LLVM IR made
@@ -87,24 +88,18 @@ IR_SOURCES = (_HERE / "engine.py", _HERE / "engine_layout.py")
 IR_FILE = _HERE / "engine.ll"
 
 
-def _build(*, cache: bool):
-    """The engine's ``cfunc``; numba's cache of it (where the object cannot be
-    kept) keyed by both its sources: the engine bakes in engine_layout's
-    constants, and numba would notice an edit of engine.py alone."""
-    from ..cache import numba_cache_keyed_by
-    from .engine import compile_engine
-
-    with numba_cache_keyed_by(IR_SOURCES):
-        return compile_engine(cache=cache)
+#: The engine as a cached kernel. numba's cache of it (where the object cannot
+#: be kept) is keyed by both sources: the engine bakes in engine_layout's
+#: constants, and numba would notice an edit of engine.py alone. Its code
+#: calls no numba runtime function.
+KERNEL = CachedKernel("sweep", IR_SOURCES, "stmid.sim.engine", shipped_ir=IR_FILE, builder="compile_engine",
+                      entry_function="_step_runs", numba_runtime=False)
 
 
 def _kernel():
     """The engine as a C function (:mod:`stmid.native`: cached machine code,
     else built from the shipped IR, else compiled by numba)."""
-    from ..native import native_kernel
-
-    return native_kernel("sweep", sources=(*IR_SOURCES, IR_FILE, Path(__file__)), build=_build,
-                         argtypes=[ctypes.c_void_p] * len(ARGS), shipped_ir=IR_FILE, ir_sources=IR_SOURCES)
+    return KERNEL.load([ctypes.c_void_p] * len(ARGS))
 
 
 _LOG_TABLES: dict[tuple[float, float], NDArray[np.float64]] = {}
