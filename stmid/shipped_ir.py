@@ -111,16 +111,23 @@ def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike
     llvmlite."""
     try:
         text = _text(path)
-        return _current(_record_of(text.partition("\n")[0], path), text, sources, triple)
+        return _current(_record_of(text.partition("\n")[0], path), text, _targets(text), sources, triple)
     except (OSError, ValueError, UnicodeDecodeError, EOFError):
         return False
 
 
-def _current(rec: Mapping[str, Any], text: str, sources: Sequence[str | os.PathLike[str]], triple: str | None) -> bool:
-    """:func:`is_current` of the record ``rec`` and the IR ``text`` of one file."""
+def _targets(text: str) -> dict[str, str]:
+    """The IR's ``target triple`` and ``target datalayout``, by name."""
+    return dict(_TARGET.findall(text))
+
+
+def _current(rec: Mapping[str, Any], text: str, targets: Mapping[str, str], sources: Sequence[str | os.PathLike[str]],
+             triple: str | None) -> bool:
+    """:func:`is_current` of the record ``rec``, the IR ``text`` and its
+    ``targets`` (:func:`_targets`) of one file."""
     if rec.get("sources") != source_digests(sources):
         return False
-    if triple is not None and dict(_TARGET.findall(text)).get("triple") != triple:
+    if triple is not None and targets.get("triple") != triple:
         return False
     if _NUMBA_RUNTIME.search(text):
         made_by = rec.get("made_by")
@@ -144,9 +151,10 @@ def read(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]]
     try:
         text = _text(path)
         rec = _record_of(text.partition("\n")[0], path)
-        if not _current(rec, text, sources, llvm.get_process_triple()):
+        targets = _targets(text)
+        if not _current(rec, text, targets, sources, llvm.get_process_triple()):
             return None
-        if dict(_TARGET.findall(text)).get("datalayout") != target_data:
+        if targets.get("datalayout") != target_data:
             return None
     except (OSError, ValueError, UnicodeDecodeError, EOFError):
         return None
