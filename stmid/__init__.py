@@ -7,8 +7,10 @@ See SPEC.md for the equations each function implements.
 Importing is cheap (STYLE rule 11): only the error classes are loaded here;
 every other public name is resolved on first access by the module
 ``__getattr__`` of PEP 562, which imports the sub-module that defines it. So
-``import stmid`` costs numpy at most, and ``stmid.fit_plant`` pays for scipy
-only when it is used.
+``import stmid`` costs numpy at most. SciPy is imported only by the parts
+that use it (the LBH and lithography filters, the simulator's reference
+path); ``stmid.fit_plant`` runs SciPy's LAPACK without importing SciPy where
+it can (:mod:`stmid.scipy_lapack`).
 """
 
 from __future__ import annotations

@@ -143,17 +143,6 @@ def test_a_warm_process_fits_without_importing_numba_and_agrees_with_numba(monke
     assert warm["cond"] == [c.hex() for c in vf.condition_numbers]
 
 
-def test_lapack_addresses_are_those_numba_resolves():
-    from numba.extending import get_cython_function_address
-
-    from stmid.fit.vf_symbols import LAPACK_ROUTINES, lapack_symbol, lapack_symbols
-
-    got = lapack_symbols()
-    assert set(got) == {lapack_symbol(r) for r in LAPACK_ROUTINES}
-    for routine in LAPACK_ROUTINES:
-        assert got[lapack_symbol(routine)] == get_cython_function_address("scipy.linalg.cython_lapack", routine)
-
-
 _RUNTIME = r"""
 import json, sys
 from stmid.native import numba_c_runtime

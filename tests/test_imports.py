@@ -47,8 +47,9 @@ def test_probe_sees_a_heavy_import():
 
 
 def test_a_fit_loads_neither_scipy_optimize_nor_the_statistics():
-    # the refinement and the delay search are stmid's own (bounded_lm, delay.bounded_minimum);
-    # the order tests take their distributions from scipy.special
+    # the refinement and the delay search are stmid's own (bounded_lm, delay.bounded_minimum),
+    # the order tests' distributions too (fit.survival); that no SciPy module at all is
+    # loaded where SciPy's LAPACK is found bundled is tests/test_scipy_lapack.py's
     code = ("import numpy as np\nimport stmid\nfrom stmid.reference import pyadkin\n"
             "f = np.geomspace(10, 20000, 60)\nstmid.fit_plant(pyadkin().response(f), modes=1)")
     loaded = _loaded_after(code)

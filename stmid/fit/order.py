@@ -18,9 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# scipy.special, not scipy.stats: the same survival functions (scipy.stats.chi2.sf and
-# f.sf call chdtrc and fdtrc) without importing scipy.stats (0.3 CPU-s)
-import scipy.special
+from .survival import chi2_sf, f_sf
 
 __all__ = ["OrderStep", "improvement_p_value", "bic"]
 
@@ -77,11 +75,11 @@ def improvement_p_value(
     if dp <= 0:
         return 0.0
     if known_variance:
-        return float(scipy.special.chdtrc(dp, drop))  # chi-square survival function
+        return chi2_sf(drop, dp)
     if dof_large <= 0 or chi2_large <= 0:
         return 0.0
     f_stat = (drop / dp) / (chi2_large / dof_large)
-    return float(scipy.special.fdtrc(dp, dof_large, f_stat))  # F survival function
+    return f_sf(f_stat, dp, dof_large)
 
 
 def bic(chi2: float, n_params: int, n_obs: int, *, known_variance: bool) -> float:

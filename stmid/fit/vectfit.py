@@ -49,16 +49,17 @@ stateful.
 
 from __future__ import annotations
 
+import ctypes
 import functools
 from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-import scipy.linalg.lapack
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
 from ..model import ResonantModel
+from ..scipy_lapack import routine_addresses
 from ..units import TWO_PI
 
 __all__ = ["VectorFitResult", "vector_fit", "starting_poles"]
@@ -215,18 +216,44 @@ class VectorFitResult:
         return ResonantModel(c, self.delay_s, tuple(rp), tuple(rz), tuple(pp), tuple(pz), name=name)
 
 
+#: LAPACK's ``dggev`` (SciPy's, :mod:`stmid.scipy_lapack`) through ctypes:
+#: ``dggev(jobvl, jobvr, n, a, lda, b, ldb, alphar, alphai, beta, vl, ldvl, vr,
+#: ldvr, work, lwork, info)``, every argument a pointer. Looked up when this
+#: module is imported, so that its library is loaded before a fit limits the
+#: BLAS threads (:mod:`stmid.threads` acts on the libraries loaded then).
+_DGGEV = ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * 17)(routine_addresses(("dggev",))["dggev"])
+_JOB_NONE = ctypes.create_string_buffer(b"N")
+
+
 def _finite_eigvals(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.complex128]:
     """Finite eigenvalues of the real pencil ``a - s b``: LAPACK's ``dggev``
     (QZ), the routine behind ``scipy.linalg.eigvals(a, b)`` and its values bit
-    for bit, called directly (scipy's checks and wrappers cost 4x the
-    decomposition at these sizes, and every seed of the order search asks)."""
+    for bit (same library, same workspace query), called directly (scipy's
+    checks and wrappers cost 4x the decomposition at these sizes, and every
+    seed of the order search asks)."""
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
         raise ValueError("the pencil holds infs or NaNs")
-    ggev = scipy.linalg.lapack.dggev
-    lwork = int(ggev(a, b, compute_vl=0, compute_vr=0, lwork=-1)[-2][0])
-    alpha_re, alpha_im, beta, _, _, _, info = ggev(a, b, compute_vl=0, compute_vr=0, lwork=lwork)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"generalized eigenvalues (LAPACK dggev) failed, info = {info}")
+    n = a.shape[0]
+    a_f, b_f = (np.array(m, dtype=np.float64, order="F") for m in (a, b))  # copies: dggev overwrites them
+    out = np.empty((3, n))  # alphar, alphai, beta
+    unused = np.empty(1)  # vl and vr, not referenced without eigenvectors
+    ints = np.array([n, 1, -1, 0], np.intc)  # n (also lda, ldb), ldvl = ldvr, lwork, info
+    n_p, one_p, lwork_p, info_p = (ints.ctypes.data + k * ints.itemsize for k in range(4))
+    job = ctypes.addressof(_JOB_NONE)
+
+    def run(work: NDArray[np.float64]) -> None:
+        _DGGEV(job, job, n_p, a_f.ctypes.data, n_p, b_f.ctypes.data, n_p, out[0].ctypes.data, out[1].ctypes.data,
+               out[2].ctypes.data, unused.ctypes.data, one_p, unused.ctypes.data, one_p, work.ctypes.data, lwork_p,
+               info_p)
+
+    query = np.empty(1)
+    run(query)  # lwork = -1: the optimal workspace size into work[0]
+    ints[2] = max(int(query[0]), 1)
+    if ints[3] == 0:
+        run(np.empty(ints[2]))
+    if ints[3] != 0:
+        raise np.linalg.LinAlgError(f"generalized eigenvalues (LAPACK dggev) failed, info = {int(ints[3])}")
+    alpha_re, alpha_im, beta = out
     finite = beta != 0
     with np.errstate(over="ignore"):
         w = (alpha_re[finite] + 1j * alpha_im[finite]) / beta[finite]

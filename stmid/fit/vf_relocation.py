@@ -380,10 +380,15 @@ def fit_scaled(om, w, hd, poles, n_extra, relaxed, max_iterations, tol, conditio
     e_h = _power_of_two_exponent(big)
     hn = np.empty(n_s, np.complex128)
     wh = np.empty(n_s, np.complex128)
+    wh_sq = 0.0
     for k in range(n_s):
         hn[k] = complex(math.ldexp(hd[k].real, -e_h), math.ldexp(hd[k].imag, -e_h))
         wh[k] = ws[k] * hn[k]
-    beta = np.linalg.norm(wh) / n_s  # weight of the relaxation row
+        wh_sq += wh[k].real * wh[k].real + wh[k].imag * wh[k].imag
+    # weight of the relaxation row: ||wh|| / n_s, summed here (|wh| <= 1 after the
+    # scaling, so no overflow) rather than by np.linalg.norm, whose BLAS dznrm2 numba
+    # looks up by importing scipy.linalg.cython_blas on its first call
+    beta = math.sqrt(wh_sq) / n_s
     poles, steps, converged = relocate_poles(
         om, ws, wh, beta, poles, n_extra, relaxed, max_iterations, tol, block_freqs, conditions, ranks, triangles
     )

@@ -2,28 +2,18 @@
 
 One job, without numba: the C symbol under which :mod:`stmid.fit.vf_lapack`
 declares each routine of ``scipy.linalg.cython_lapack`` it uses (``dgeqrt``,
-``dgesdd``, ``dgeev``) and the routine's address, read from the module's
-``__pyx_capi__`` capsules (the way Cython exports functions to other compiled
-code). :mod:`stmid.fit.vf_lapack` registers them for numba;
+``dgesdd``, ``dgeev``) and the routine's address in SciPy's LAPACK
+(:mod:`stmid.scipy_lapack`). :mod:`stmid.fit.vf_lapack` registers them for numba;
 :mod:`stmid.fit.vf_native` registers them before it loads the cached machine
 code, in a process that never imports numba.
 """
 
 from __future__ import annotations
 
-import ctypes
-
 __all__ = ["LAPACK_ROUTINES", "kernel_symbols", "lapack_symbol", "lapack_symbols"]
 
 #: The routines of ``scipy.linalg.cython_lapack`` that vector fitting calls.
 LAPACK_ROUTINES = ("dgeqrt", "dgesdd", "dgeev")
-
-_capsule_name = ctypes.pythonapi.PyCapsule_GetName
-_capsule_name.restype = ctypes.c_char_p
-_capsule_name.argtypes = [ctypes.py_object]
-_capsule_pointer = ctypes.pythonapi.PyCapsule_GetPointer
-_capsule_pointer.restype = ctypes.c_void_p
-_capsule_pointer.argtypes = [ctypes.py_object, ctypes.c_char_p]
 
 
 def lapack_symbol(routine: str) -> str:
@@ -32,18 +22,12 @@ def lapack_symbol(routine: str) -> str:
 
 
 def lapack_symbols() -> dict[str, int]:
-    """``{C name: address}`` of :data:`LAPACK_ROUTINES` (SciPy's LAPACK, the
-    library ``scipy.linalg.lapack`` calls)."""
-    from scipy.linalg import cython_lapack
+    """``{C name: address}`` of :data:`LAPACK_ROUTINES`: SciPy's LAPACK, the
+    library ``scipy.linalg.lapack`` calls, found without importing SciPy
+    where it can be (:func:`stmid.scipy_lapack.routine_addresses`)."""
+    from ..scipy_lapack import routine_addresses
 
-    out = {}
-    for routine in LAPACK_ROUTINES:
-        capsule = cython_lapack.__pyx_capi__[routine]
-        address = _capsule_pointer(capsule, _capsule_name(capsule))
-        if not address:
-            raise ImportError(f"scipy.linalg.cython_lapack.{routine} has no address")
-        out[lapack_symbol(routine)] = int(address)
-    return out
+    return {lapack_symbol(r): address for r, address in routine_addresses(LAPACK_ROUTINES).items()}
 
 
 def kernel_symbols() -> dict[str, int]:
