@@ -7,13 +7,26 @@ as a command.
 
 from __future__ import annotations
 
+import compileall
 import resource
 import subprocess
 import sys
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
-__all__ = ["child_cpu_s", "cpu_min_s", "python_cmd", "TIMED_SOURCE"]
+__all__ = ["byte_compiled", "child_cpu_s", "cpu_min_s", "python_cmd", "TIMED_SOURCE"]
+
+
+def byte_compiled(root: str | Path) -> None:
+    """Byte-compile ``root``'s ``stmid`` package into its ``__pycache__`` folders,
+    as ``pip install`` does for an installed copy, so that a measured child
+    loads the modules instead of compiling them. An editable checkout in an
+    environment with ``PYTHONDONTWRITEBYTECODE`` set (as on this project's
+    machine) would otherwise compile every module on every run: 0.06-0.07
+    CPU-s of a ``stmid fit``, which no installed copy pays."""
+    if not compileall.compile_dir(str(Path(root) / "stmid"), quiet=1):
+        raise SystemExit(f"{root}/stmid does not byte-compile")
 
 
 def python_cmd(*args: str) -> list[str]:

@@ -27,7 +27,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from _cpu import TIMED_SOURCE
+from _cpu import TIMED_SOURCE, byte_compiled
 
 GOAL_TOTAL_CPU_S = 1.5
 GOAL_SAVE_CPU_S = 0.3
@@ -95,6 +95,7 @@ def main() -> None:
     roots = [("this checkout", here)] + ([("compared checkout", args.compare.resolve())] if args.compare else [])
     results = {}
     for label, root in roots:
+        byte_compiled(root)
         results[label] = min((measure(root, campaign) for _ in range(args.repeat)), key=lambda r: r["process"])
         report(f"{label} ({root})", results[label])
     r = results["this checkout"]

@@ -21,7 +21,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from _cpu import TIMED_SOURCE
+from _cpu import TIMED_SOURCE, byte_compiled
 
 # Executed in the child: wraps the parts with CPU timers, then runs the CLI.
 _CHILD = r"""
@@ -69,6 +69,7 @@ def main() -> None:
     roots = [("this checkout", here)] + ([("compared checkout", args.compare.resolve())] if args.compare else [])
     totals = {}
     for label, root in roots:
+        byte_compiled(root)
         r = min((measure(root, model, args.extra) for _ in range(args.repeat)), key=lambda x: x["total"])
         totals[label] = r["total"]
         rest = r["total"] - r["pi_map"] - r["draw"] - r["save"]

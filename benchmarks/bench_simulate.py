@@ -32,6 +32,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from _cpu import byte_compiled
+
 GOAL_WARM = 100.0
 GOAL_COLD = 40.0
 _LINE = re.compile(r"simulated ([0-9.]+) s of experiment in ([0-9.]+) s")
@@ -62,6 +64,7 @@ def main() -> None:
                     help="the stmid checkout to run (default: this one), e.g. an older commit for before/after")
     args = ap.parse_args()
     print(f"stmid from {args.root}")
+    byte_compiled(args.root)
     print(f"{'scanner':<9}{'physical s':>11}{'cold CPU s':>11}{'x real':>8}{'warm CPU s':>11}{'x real':>8}"
           f"{'(wall in cmd)':>15}")
     worst_cold = worst_warm = float("inf")

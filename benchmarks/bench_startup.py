@@ -17,7 +17,7 @@ import os
 import tempfile
 from pathlib import Path
 
-from _cpu import child_cpu_s, python_cmd
+from _cpu import byte_compiled, child_cpu_s, python_cmd
 
 #: The caller's environment, taken before stmid.cli sets its BLAS thread defaults
 #: in this process (children must start as a user's shell would start them).
@@ -36,6 +36,7 @@ def main() -> None:
                     help="the stmid checkout to measure (default: this one), e.g. an older commit")
     args = ap.parse_args()
     print(f"stmid from {args.root}")
+    byte_compiled(args.root)
     env = {**_ENV, "PYTHONPATH": args.root}
     cwd = tempfile.gettempdir()  # so that the current directory's stmid is not imported instead
     floor = child_cpu_s(python_cmd("-c", "import numpy"), repeat=args.repeat, env=env, cwd=cwd)
