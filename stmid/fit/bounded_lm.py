@@ -46,17 +46,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["BoundedFit", "active_mask", "least_squares_bounded", "TO_BOUND"]
+from .lm_parameters import INITIAL_DAMPING, ON_BOUND_RTOL, TO_BOUND
 
-#: Largest fraction of the distance to a bound one step may cover.
-TO_BOUND = 0.995
-#: Initial damping, relative to the scaled Jacobian's unit column norms.
-INITIAL_DAMPING = 1e-3
-#: A variable this close to a bound (relative to max(1, |bound|)) is on it.
-ON_BOUND_RTOL = 1e-10
-#: Status of the compiled solver when the residual at the start is not finite
-#: (:func:`least_squares_bounded` raises ValueError, as its caller then does).
-NOT_FINITE_AT_START = -2
+__all__ = ["BoundedFit", "active_mask", "least_squares_bounded", "TO_BOUND"]
 
 MESSAGES = {
     0: "the function evaluation budget is exhausted",

@@ -4,8 +4,8 @@ solver as a C function (numba ``cfunc``).
 Imported only to compile (a cold start, or where the machine code cannot be
 kept): :func:`compile_entry` returns the ``numba.cfunc`` whose machine code
 :mod:`stmid.fit.sf_native` keeps in the user cache directory. The caller's
-buffers (:data:`stmid.fit.sf_native.ARGS`, sizes in
-:data:`stmid.fit.sf_native.DIMS`) are viewed as arrays (``numba.carray``).
+buffers (:data:`stmid.fit.sf_interface.ARGS`, sizes in
+:data:`stmid.fit.sf_interface.DIMS`) are viewed as arrays (``numba.carray``).
 
 What it computes is :class:`stmid.fit.structured._Residual`'s residual
 (module docstring of :mod:`stmid.fit.structured`), in closed form on the
@@ -19,7 +19,7 @@ imaginary axis ``s = i w``. With ``t = w / (2 pi p)`` for a corner ``p``:
   (the principal value of each factor, as ``numpy.log``),
   ``d ln q / d ln f = (2 t^2 - 2 i zeta t) / q`` and ``d ln q / d zeta = 2 i t / q``;
 * gain and delay: ``ln|C| + i pi [C < 0] - i w T`` (T in
-  :data:`stmid.fit.sf_native.DELAY_UNIT_S`).
+  :data:`stmid.fit.sf_interface.DELAY_UNIT_S`).
 
 Each factor's corner is computed once, then its terms are added over the
 points (factors outer, points inner); the last pass forms the weighted log
@@ -43,9 +43,9 @@ import numpy as np
 from numba import types as nt
 
 from ..cache import numba_cache_keyed_by
-from .bounded_lm import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND
-from .sf_native import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_SOLVE
-from .vf_native import NUMBA_SOURCES as _VF_NUMBA_SOURCES
+from .lm_parameters import INITIAL_DAMPING, NOT_FINITE_AT_START, ON_BOUND_RTOL, TO_BOUND
+from .sf_interface import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_SOLVE
+from .vf_interface import NUMBA_SOURCES as _VF_NUMBA_SOURCES
 
 # vf_lapack's numba cache is the vector fit's group's, whichever kernel imports it first
 with numba_cache_keyed_by(_VF_NUMBA_SOURCES):
@@ -106,7 +106,7 @@ def _entry(dims_p, consts_p, x_p, lo_p, hi_p, om_p, ln_h_p, h_p, wt_p, noisy_p, 
 def residual_jacobian(dims, f_ref_hz, sign, x, om, ln_h, h, wt, noisy, delay, r, jac):  # pragma: no cover - compiled
     """Residual ``r`` (2N: real parts, then imaginary parts) and Jacobian
     ``jac`` (2N x P, row-major) at ``x`` into the given arrays; ``dims`` holds
-    the sizes (:data:`stmid.fit.sf_native.DIMS`), ``sign`` that of C."""
+    the sizes (:data:`stmid.fit.sf_interface.DIMS`), ``sign`` that of C."""
     n = dims[_NF]
     n_par = dims[_NPAR]
     negative = sign < 0.0
@@ -245,7 +245,7 @@ def solve(dims, f_ref_hz, sign, tol, max_nfev, x, lo, hi, om, ln_h, h, wt, noisy
     ``x`` (strictly inside ``lo``-``hi``; the solution is written back), the
     solution's residual and Jacobian into ``r`` and ``jac``. Returns
     ``(nfev, status)``: status :data:`SVD_FAILED` if LAPACK failed,
-    :data:`~stmid.fit.bounded_lm.NOT_FINITE_AT_START` if the residual at ``x`` is not finite."""
+    :data:`~stmid.fit.lm_parameters.NOT_FINITE_AT_START` if the residual at ``x`` is not finite."""
     n2, n_par = jac.shape
     xc = x.copy()
     rc = np.empty(n2)

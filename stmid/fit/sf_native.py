@@ -22,30 +22,21 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..cached_kernel import CachedKernel
-from .bounded_lm import NOT_FINITE_AT_START, BoundedFit, active_mask
+from .bounded_lm import BoundedFit, active_mask
+from .lm_parameters import NOT_FINITE_AT_START
+from .sf_interface import ARGS, CONSTS, DELAY_UNIT_S, DIMS, JOB_EVALUATE, JOB_SOLVE
 from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "CONSTS", "DELAY_UNIT_S", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
            "native_residual"]
 
-#: The C function's arguments, in order (all pointers).
-ARGS = ("dims", "consts", "x", "lo", "hi", "om", "ln_h", "h", "wt", "noisy", "delay", "out_r", "out_j")
-#: Slots of ``dims`` (int64): the job, sizes and budget in, the evaluations and status out.
-DIMS = ("job", "n_freqs", "n_params", "n_real_poles", "n_real_zeros", "n_pole_pairs", "n_zero_pairs", "fit_delay",
-        "log_kind", "max_nfev", "nfev", "status")
-#: Slots of ``consts`` (float64).
-CONSTS = ("f_ref_hz", "sign", "tol")
-#: Unit of the delay entry of the parameter vector (s): microseconds (a
-#: constant of the compiled code; :mod:`stmid.fit.structured` uses it too).
-DELAY_UNIT_S = 1e-6
-JOB_EVALUATE, JOB_SOLVE = 0, 1
 _D = {name: i for i, name in enumerate(DIMS)}
 _C = {name: i for i, name in enumerate(CONSTS)}
 _SLOT = {name: i for i, name in enumerate(ARGS)}
 
 _HERE = Path(__file__).parent
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
-SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_native.py", "bounded_lm.py", "vf_lapack.py",
+SOURCES = tuple(_HERE / name for name in ("sf_kernel.py", "sf_interface.py", "lm_parameters.py", "vf_lapack.py",
                                           "vf_symbols.py"))
 
 

@@ -49,7 +49,7 @@ from ..units import TWO_PI
 from . import sf_native
 from .bounded_lm import BoundedFit
 from .delay import default_max_delay_s
-from .sf_native import DELAY_UNIT_S  # the compiled residual's unit, defined once there
+from .sf_interface import DELAY_UNIT_S
 
 __all__ = ["ResidualKind", "ParameterLayout", "StructuredFit", "refine_structured", "residual_sigma"]
 

@@ -8,7 +8,7 @@ numba (:func:`~stmid.fit.vf_relocation.order_paired_poles` and
 :func:`~stmid.fit.vf_relocation.fit_scaled`), viewing the caller's buffers as
 arrays of the same types (``numba.carray``: C-contiguous, writable), so the
 arithmetic is the same. The buffers and the ``dims`` slots are those of
-:data:`stmid.fit.vf_native.ARGS` and :data:`stmid.fit.vf_native.DIMS`.
+:data:`stmid.fit.vf_interface.ARGS` and :data:`stmid.fit.vf_interface.DIMS`.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numba
 import numpy as np
 from numba import types as nt
 
-from .vf_native import ARGS, DIMS, JOB_ORDER, numba_code
+from .vf_interface import ARGS, DIMS, JOB_ORDER, numba_code
 
 __all__ = ["compile_entry"]
 
@@ -39,7 +39,7 @@ def compile_entry(*, cache: bool = False):
     ``cache`` keeps numba's own compiled code on disk (used when
     :mod:`stmid.native` cannot keep the object). The modules it calls are
     imported with their numba cache keyed by their sources
-    (:func:`stmid.fit.vf_native.numba_code`).
+    (:func:`stmid.fit.vf_interface.numba_code`).
     """
     signature = nt.void(*[nt.voidptr] * len(ARGS))
     return numba.cfunc(signature, cache=cache, nogil=True, error_model="numpy")(_entry)

@@ -20,32 +20,22 @@ which raises it.
 from __future__ import annotations
 
 import ctypes
-import functools
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..cached_kernel import CachedKernel
+from .vf_interface import ARGS, DIMS, JOB_FIT, JOB_ORDER, NUMBA_SOURCES, numba_code
 from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "native_fit", "numba_code"]
 
-#: The C function's arguments, in order (all pointers).
-ARGS = ("dims", "tol", "om", "w", "hd", "poles", "conditions", "ranks", "triangles", "out_poles", "out_res",
-        "out_x", "out_f")
-#: Slots of ``dims`` (int64): the job and sizes in, the results' counts and flags out.
-DIMS = ("job", "n_freqs", "n_poles", "n_extra", "relaxed", "max_iterations", "triangle_side",
-        "done", "n_out", "steps", "converged", "finite")
-JOB_ORDER, JOB_FIT = 0, 1
 _D = {name: i for i, name in enumerate(DIMS)}
 
 _HERE = Path(__file__).parent
-#: The numba modules of vector fitting; they call (and inline) each other, so
-#: their numba cache is keyed by all of them (:func:`stmid.cache.numba_cache_keyed_by`).
-NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py"))
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
-SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_native.py", "vf_symbols.py"))
+SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_interface.py", "vf_symbols.py"))
 
 
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
@@ -110,18 +100,3 @@ class NativeFit:
                                             ranks, triangles)
         return (out_poles, out_res, out_x, float(out_f[0]), float(out_f[1]), int(dims[_D["steps"]]),
                 bool(dims[_D["converged"]]), bool(dims[_D["finite"]]))
-
-
-@functools.cache
-def numba_code():
-    """:mod:`stmid.fit.vf_relocation`, numba's own compiled vector fit,
-    imported on first use (it compiles or loads numba code; ``import stmid``
-    stays free of numba), with the numba cache of all compiled
-    vector-fitting modules keyed by all their sources
-    (:func:`stmid.cache.numba_cache_keyed_by`). The native object is made
-    from it; a call the object did not finish runs it."""
-    from ..cache import numba_cache_keyed_by
-
-    with numba_cache_keyed_by(NUMBA_SOURCES):
-        from . import vf_relocation
-    return vf_relocation
