@@ -63,11 +63,34 @@ def test_a_non_finite_option_is_a_usage_error(capsys, argv, option):
     assert code == 2 and err == [f"stmid: error: {option}: expected a finite number"]
 
 
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_whose_exception_turns_into_another_is_still_an_interruption(monkeypatch, capsys, sig, code):
+    # what an extension module's initialisation does with the handler's exception
+    # (matplotlib's Agg renderer: "ImportError: initialization failed"); the signal
+    # is sent to this process while main's handlers are installed
+    def run(args):
+        try:
+            os.kill(os.getpid(), sig)
+            time.sleep(5)  # the handler raises within the sleep
+        except BaseException as exc:
+            raise ImportError("initialization failed") from exc
+        raise AssertionError("the signal did not arrive")
+
+    monkeypatch.setattr(stmid.cli.convert, "run", run)
+    before = signal.getsignal(sig)
+    assert main(["convert", str(SR785), "--out", "x.csv"]) == code
+    assert capsys.readouterr().err.strip().splitlines() == ["stmid: interrupted"]
+    assert signal.getsignal(sig) is before  # main put the previous handler back
+    # and an ImportError of a command that no signal interrupted stays an internal error
+    monkeypatch.setattr(stmid.cli.convert, "run", lambda args: (_ for _ in ()).throw(ImportError("no module x")))
+    assert main(["convert", str(SR785), "--out", "x.csv"]) == 1
+
+
 def _start_fit(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
     out = tmp_path / "fit"
     env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="Agg")
     proc = subprocess.Popen(
-        [sys.executable, "-c", "import sys; from stmid.cli import main; sys.exit(main())",
+        [sys.executable, "-c", "import sys; from stmid.cli import console_main; sys.exit(console_main())",
          # a forced 10-mode ladder: seconds of fitting, so the signal lands inside it
          # however fast the machine (the automatic order ends in about a second)
          "fit", str(CAMPAIGN), "--modes", "10", "--out", str(out)],

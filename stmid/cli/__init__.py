@@ -11,7 +11,12 @@ Exit codes (SPEC §7), each with one line on stderr:
 * any other exception -> ``stmid: internal error: ...; rerun with --debug for
   the traceback`` and 1 (``--debug`` or ``STMID_DEBUG=1`` shows the traceback);
 * SIGINT (Ctrl-C) -> ``stmid: interrupted`` and 130, SIGTERM -> the same and 143; the
-  command's staging folder is removed on the way out (:mod:`stmid.io.atomic`).
+  command's staging folder is removed on the way out (:mod:`stmid.io.atomic`). Also
+  when the signal's exception reached the guard as another one: raised while an
+  extension module was initialising (matplotlib's Agg renderer, say), it comes out
+  as ``ImportError: initialization failed``; and :func:`console_main` then ends
+  the process without the interpreter's teardown, which such a half-initialised
+  module can crash (seen: a fatal error and SIGABRT instead of exit 143).
 """
 
 from __future__ import annotations
@@ -74,8 +79,20 @@ class _Terminated(BaseException):
     """Raised in the main thread by the SIGTERM handler (unwinds like Ctrl-C)."""
 
 
+#: Exit code of the signal that interrupted the running command (130, 143), else None.
+_interrupted: int | None = None
+
+
 def _on_sigterm(signum: int, frame: object) -> None:
+    global _interrupted
+    _interrupted = 143
     raise _Terminated
+
+
+def _on_sigint(signum: int, frame: object) -> None:
+    global _interrupted
+    _interrupted = 130
+    raise KeyboardInterrupt
 
 
 def _non_finite_option(args: argparse.Namespace) -> str | None:
@@ -108,9 +125,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     if bad is not None:
         print(f"stmid: error: {bad}: expected a finite number", file=sys.stderr)
         return 2
+    global _interrupted
+    _interrupted = None
     in_main = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
-    previous_int = signal.signal(signal.SIGINT, signal.default_int_handler) if in_main else None
+    previous_int = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
         return int(args.run(args))
     except StmidError as err:
@@ -123,6 +142,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("stmid: interrupted", file=sys.stderr)
         return 143
     except Exception as exc:  # the top-level guard: one line, exit 1
+        if _interrupted is not None:  # the signal's exception, turned into another on its way up
+            if debug:
+                traceback.print_exc()
+            print("stmid: interrupted", file=sys.stderr)
+            return _interrupted
         if debug:
             traceback.print_exc()
         what = " ".join(str(exc).split())[:200] or "(no message)"
@@ -142,8 +166,17 @@ def console_main(argv: Sequence[str] | None = None) -> int:
     collections: 0.13 CPU-s of the 1.4-1.6 that ``stmid fit data/pyadkin``
     costs as a whole process (matplotlib's and the fit's objects). A process
     that goes on after a command (the tests, a notebook) calls :func:`main`,
-    whose garbage stays collectable."""
+    whose garbage stays collectable.
+
+    An interrupted command (exit 130 or 143) ends the process here, after
+    flushing the standard streams, without the interpreter's teardown: the
+    signal may have cut an extension module's initialisation short, and
+    finalising such a module can crash the process."""
     code = main(argv)
+    if _interrupted is not None and code == _interrupted:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
     gc.freeze()
     return code
 
