@@ -18,7 +18,9 @@ above the noise, so that it is model error the test must weigh) *and* it is
 admissible (:func:`stmid.fit.support.inadmissible`): every pole pair has
 support in the data, no pole damping ends near its bounds (an undamped spike
 or an overdamped pair - two real poles - is not a mode the data show), no
-pole/zero doublet merely fits noise. The search looks one order ahead, and
+pole/zero doublet merely fits noise; a significant candidate that is not
+admissible is tried from the order's other starts (:func:`next_admissible`)
+before the order is refused. The search looks one order ahead, and
 stops once the residual is down at the noise (chi2/dof <= :data:`AT_NOISE`)
 and the next order brought nothing.
 """
@@ -76,11 +78,14 @@ MODEL_ERROR_CHI2_DOF = 2.0
 
 @dataclass(frozen=True)
 class Candidate:
-    """The best model found with ``modes`` pole pairs."""
+    """The best model found with ``modes`` pole pairs; ``alternatives`` are
+    the other starts' complex-residual refinements, lowest BIC first, not yet
+    polished or pruned (:func:`next_admissible` turns to them)."""
 
     modes: int
     seed: Seed
     fit: StructuredFit | None
+    alternatives: tuple[StructuredFit, ...] = ()
 
     @property
     def model(self) -> ResonantModel:
@@ -182,12 +187,29 @@ def _candidate(
     if opts.method != "structured":
         return Candidate(modes, seed, None)
     quick = search_options(opts)
-    first = _best_start(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
-    if first is None:
+    ranked = _ranked_starts(data, ([seed.model] if seed is not None else []) + grown, quick, admissible_only)
+    if not ranked:
         return None
     # the best start's complex-residual refinement is refine()'s first step: polish it
-    fit = prune(data, polish(data, first, quick), quick)
-    return Candidate(modes, seed if seed is not None else previous.seed, fit)
+    fit = prune(data, polish(data, ranked[0], quick), quick)
+    return Candidate(modes, seed if seed is not None else previous.seed, fit, tuple(ranked[1:]))
+
+
+def next_admissible(cand: Candidate, data: FrequencyResponse, opts: FitOptions) -> Candidate | None:
+    """``cand`` from its next start whose polished and pruned model is
+    admissible (:func:`stmid.fit.support.inadmissible`), or None. For a
+    significant improvement that pruning left inadmissible (a damping driven
+    to its bound, say): another start of the same order may not be, and
+    refusing the order on its best start alone ended searches too early
+    (the SR785 export: 1 mode instead of 6 after a rounding-level change of
+    its delay seed)."""
+    quick = search_options(opts)
+    rest = list(cand.alternatives)
+    while rest:
+        fit = prune(data, polish(data, rest.pop(0), quick), quick)
+        if not inadmissible(fit.model, data):
+            return replace(cand, fit=fit, alternatives=tuple(rest))
+    return None
 
 
 def search_options(opts: FitOptions) -> FitOptions:
@@ -196,25 +218,23 @@ def search_options(opts: FitOptions) -> FitOptions:
     return replace(opts, max_nfev=min(opts.max_nfev, SEARCH_NFEV), tol=max(opts.tol, SEARCH_TOL))
 
 
-def _best_start(
+def _ranked_starts(
     data: FrequencyResponse, starts: list[ResonantModel], opts: FitOptions, admissible_only: bool
-) -> StructuredFit | None:
-    """The complex-residual refinement (with the budget of ``opts``, the
-    search's short one) of the start model that scores the lowest BIC, among
-    the admissible ones if ``admissible_only``."""
-    best: tuple[float, StructuredFit] | None = None
+) -> list[StructuredFit]:
+    """The complex-residual refinements (with the budget of ``opts``, the
+    search's short one) of the start models, lowest BIC first; only the
+    admissible ones if ``admissible_only``."""
+    scored: list[tuple[float, int, StructuredFit]] = []
     n_obs = 2 * len(data)
-    for m in starts:
+    for i, m in enumerate(starts):
         try:
             trial = refine_step(data, m, "complex", opts)
         except (np.linalg.LinAlgError, ValueError):  # InputError is a ValueError
             continue
         if admissible_only and inadmissible(trial.model, data):
             continue
-        score = bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance)
-        if best is None or score < best[0]:
-            best = (score, trial)
-    return None if best is None else best[1]
+        scored.append((bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance), i, trial))
+    return [trial for _, _, trial in sorted(scored, key=lambda t: t[:2])]
 
 
 def _fits_well(c: Candidate | None) -> bool:
@@ -250,6 +270,17 @@ def forced_order(
     return last
 
 
+def _improvement(
+    best_score: tuple[float, int, int], chi2: float, n_par: int, dof: int, known: bool, alpha: float
+) -> tuple[float, bool]:
+    """(p-value, significant) of a larger candidate's chi2 against the accepted
+    model's (see the module docstring)."""
+    noise_test = known and chi2 / max(dof, 1) <= MODEL_ERROR_CHI2_DOF
+    p = improvement_p_value(best_score[0], best_score[1], chi2, n_par, dof_large=dof, known_variance=noise_test)
+    rel_drop = (best_score[0] - chi2) / max(best_score[0], 1e-300)
+    return p, p < alpha and (noise_test or rel_drop >= MIN_REL_DROP)
+
+
 def auto_order(
     data: FrequencyResponse, limit: int, opts: FitOptions, progress: Callable[[float], None] | None = None
 ) -> tuple[Candidate, list[OrderStep]]:
@@ -281,11 +312,15 @@ def auto_order(
             best, best_score = cand, (chi2, n_par, dof)
             steps.append(OrderStep(n_modes, n_par, chi2, dof, None, True))
             continue
-        noise_test = known and chi2 / max(dof, 1) <= MODEL_ERROR_CHI2_DOF
-        p = improvement_p_value(best_score[0], best_score[1], chi2, n_par, dof_large=dof, known_variance=noise_test)
-        rel_drop = (best_score[0] - chi2) / max(best_score[0], 1e-300)
-        significant = p < opts.alpha and (noise_test or rel_drop >= MIN_REL_DROP)
+        p, significant = _improvement(best_score, chi2, n_par, dof, known, opts.alpha)
         why = cand.rejection(data) if significant else ""
+        if why:  # significant but inadmissible: the order's other starts, before refusing it
+            other = next_admissible(cand, data, opts)
+            if other is not None:
+                chi2_o, n_par_o, dof_o = other.score(data, weights)
+                p_o, significant_o = _improvement(best_score, chi2_o, n_par_o, dof_o, known, opts.alpha)
+                if significant_o:
+                    cand, (chi2, n_par, dof), p, why = other, (chi2_o, n_par_o, dof_o), p_o, ""
         ok = significant and not why
         steps.append(OrderStep(n_modes, n_par, chi2, dof, p, ok, why))
         if ok:

@@ -1,0 +1,94 @@
+"""An order of the search is refused only when none of its starts gives an
+admissible model (stmid.fit.search.next_admissible).
+
+Truths: which refined, pruned start the test itself declares inadmissible
+(stmid.fit.support.inadmissible replaced by a rule that names it), and the
+BIC of each refined start computed here from its chi2 and parameter count.
+"""
+
+from __future__ import annotations
+
+import pytest
+from _fit_data import log_grid, noisy_response
+
+from stmid.fit import search
+from stmid.fit.delay import default_max_delay_s, default_weights
+from stmid.fit.options import FitOptions
+from stmid.fit.order import bic
+from stmid.reference import pyadkin
+
+
+@pytest.fixture(scope="module")
+def problem():
+    truth = pyadkin()
+    data = noisy_response(truth, f_hz=log_grid(160), seed=4)
+    opts = FitOptions(default_max_delay_s(float(data.f_hz[-1])), "log", "structured", 150, 1e-3)
+    weights = default_weights(data)
+    previous = search._candidate(data, weights, 2, opts, [truth.delay_s])
+    assert previous is not None and len(previous.model.pole_pairs) == 2
+    return data, weights, opts, previous, truth.delay_s
+
+
+def _recording_prune(monkeypatch):
+    pruned = []
+    real = search.prune
+
+    def prune(data, fit, opts):
+        out = real(data, fit, opts)
+        pruned.append(out)
+        return out
+
+    monkeypatch.setattr(search, "prune", prune)
+    return pruned
+
+
+def test_starts_are_ranked_by_their_bic(problem):
+    data, _, opts, previous, _ = problem
+    starts = [previous.model, *search.grown_seeds(previous.model, data, default_weights(data))]
+    ranked = search._ranked_starts(data, starts, search.search_options(opts), admissible_only=False)
+    scores = [bic(t.chi2, t.layout.size, 2 * len(data), known_variance=True) for t in ranked]
+    assert len(ranked) == len(starts) and scores == sorted(scores)
+
+
+def test_next_admissible_takes_the_next_start_whose_pruned_model_passes(problem, monkeypatch):
+    data, weights, opts, previous, delay_s = problem
+    cand = search._candidate(data, weights, 3, opts, [delay_s], previous)
+    assert len(cand.alternatives) >= 2  # the seed and the two grown starts all refine admissibly here
+    pruned = _recording_prune(monkeypatch)
+    real_inadmissible = search.inadmissible
+
+    def inadmissible(model, d):  # the first alternative's pruned model is refused
+        return "refused by the test" if pruned and model is pruned[0].model else real_inadmissible(model, d)
+
+    monkeypatch.setattr(search, "inadmissible", inadmissible)
+    other = search.next_admissible(cand, data, opts)
+    assert len(pruned) == 2 and other.fit is pruned[1]
+    assert other.alternatives == cand.alternatives[2:] and len(other.model.pole_pairs) == 3
+    monkeypatch.setattr(search, "inadmissible", lambda model, d: "refused by the test")
+    assert search.next_admissible(cand, data, opts) is None
+
+
+@pytest.mark.parametrize("fallback", [True, False])
+def test_the_search_keeps_an_order_whose_best_start_prunes_to_an_inadmissible_model(problem, monkeypatch, fallback):
+    # pyadkin has 3 modes; the best start at 3 modes is made to end inadmissible
+    # (as SR785's 2-mode start did after a rounding-level change of its delay seed):
+    # the order is accepted from another start; without next_admissible it is refused
+    data, _, opts, _, _ = problem
+    pruned = _recording_prune(monkeypatch)
+    real_inadmissible = search.inadmissible
+    first_three: list = []
+
+    def inadmissible(model, d):
+        if not first_three:
+            first_three.extend(p.model for p in pruned if len(p.model.pole_pairs) == 3)
+        return "refused by the test" if first_three and model is first_three[0] else real_inadmissible(model, d)
+
+    monkeypatch.setattr(search, "inadmissible", inadmissible)
+    if not fallback:
+        monkeypatch.setattr(search, "next_admissible", lambda cand, d, o: None)
+    _, steps = search.auto_order(data, 5, opts)
+    assert [s.accepted for s in steps[:3]] == [True, True, True] and first_three
+    if fallback:
+        assert steps[3].accepted and steps[3].note == ""
+    else:
+        assert not steps[3].accepted and steps[3].note == "refused by the test"
