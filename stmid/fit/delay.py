@@ -187,6 +187,8 @@ def estimate_delay(
         "poles": None if initial_poles_rad_s is None else np.asarray(initial_poles_rad_s, complex)
     }
 
+    fitted: dict[float, VectorFitResult] = {}
+
     def run(t: float) -> VectorFitResult:
         vf = vector_fit(
             f,
@@ -200,6 +202,7 @@ def estimate_delay(
             tol=1e-4,
         )
         state["poles"] = vf.poles_rad_s
+        fitted[t] = vf
         return vf
 
     grid = np.linspace(0.0, t_max, n_grid)
@@ -210,7 +213,8 @@ def estimate_delay(
     state["poles"] = scan[k].poles_rad_s  # the search starts from the best grid point's poles
     t_opt, cost_opt = bounded_minimum(lambda t: run(t).rms, lo, hi, xatol=1e-3 * t_max)
     t_best = t_opt if cost_opt <= costs[k] else float(grid[k])
-    vf = run(t_best)
+    # the fit whose cost chose the delay (Brent's point is one it evaluated)
+    vf = fitted.get(t_best) or run(t_best)
     return DelayEstimate(
         delay_s=t_best,
         std_s=None,
