@@ -138,6 +138,24 @@ def test_loudspeaker_rms_far_above_its_noise_is_a_warning():
     assert mag.max() == pytest.approx(29.0, rel=0.02)
 
 
+@pytest.mark.parametrize("seed", [0, 1])
+def test_servo_fit_does_not_hang_on_rounding(seed):
+    # the 6-mode servo loop once fell to 1 mode when a rounding-level change of a
+    # delay seed made its best 2-mode start prune to an inadmissible model (see
+    # stmid.fit.search.next_admissible); the data perturbed by 1e-11 relative
+    # (the copied last row kept a copy of the first) must give the same order and residual
+    base = _fit("sr785_servo")
+    g = _read("sr785_servo")
+    rng = np.random.default_rng(seed)
+    h = g.h * (1 + 1e-11 * rng.standard_normal(len(g)))
+    h[-1] = h[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(g.with_(h=h))
+    assert r.modes == base.modes == 6
+    assert r.chi2_per_dof == pytest.approx(base.chi2_per_dof, rel=1e-6, abs=0)
+
+
 def test_sr785_copied_last_row_is_reported():
     # the GPIB dump's last line (108538.7 Hz) carries the first point's values (30 Hz) digit for digit
     from stmid.fit.guard import repeated_points
