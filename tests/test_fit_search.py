@@ -92,3 +92,32 @@ def test_the_search_keeps_an_order_whose_best_start_prunes_to_an_inadmissible_mo
         assert steps[3].accepted and steps[3].note == ""
     else:
         assert not steps[3].accepted and steps[3].note == "refused by the test"
+
+
+def test_an_admissible_start_that_is_not_significant_gives_way_to_the_next(problem, monkeypatch):
+    # order 3: the best start ends inadmissible (as above), the next admissible one is
+    # made insignificant; the search goes on to the one after it
+    data, _, opts, _, _ = problem
+    pruned = _recording_prune(monkeypatch)
+    real_inadmissible, real_improvement = search.inadmissible, search._improvement
+    first_three: list = []
+    tried: list = []
+
+    def inadmissible(model, d):
+        if not first_three:
+            first_three.extend(p.model for p in pruned if len(p.model.pole_pairs) == 3)
+        return "refused by the test" if first_three and model is first_three[0] else real_inadmissible(model, d)
+
+    def improvement(best_score, chi2, n_par, dof, known, alpha):
+        p, significant = real_improvement(best_score, chi2, n_par, dof, known, alpha)
+        if first_three:  # set once order 3's best start was refused: the calls after are its alternatives'
+            tried.append(chi2)
+            if len(tried) == 1:
+                return 1.0, False
+        return p, significant
+
+    monkeypatch.setattr(search, "inadmissible", inadmissible)
+    monkeypatch.setattr(search, "_improvement", improvement)
+    _, steps = search.auto_order(data, 3, opts)
+    assert len(tried) >= 2  # the made-insignificant alternative, then the next
+    assert steps[3].accepted and steps[3].note == "" and steps[3].chi2 == tried[1] != tried[0]

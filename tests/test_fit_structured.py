@@ -57,10 +57,10 @@ def test_compiled_residual_is_the_models_and_its_jacobian_the_finite_differences
 
 
 def test_the_compiled_delay_unit_is_the_layouts():
-    # one definition (sf_native, a source of the compiled kernel), used by the layout and the kernel
-    from stmid.fit import sf_kernel, sf_native
+    # one definition (sf_interface, a source of the compiled kernel), used by the layout and the kernel
+    from stmid.fit import sf_interface, sf_kernel
 
-    assert sf_kernel.DELAY_UNIT_S is sf_native.DELAY_UNIT_S is DELAY_UNIT_S == 1e-6
+    assert sf_kernel.DELAY_UNIT_S is sf_interface.DELAY_UNIT_S is DELAY_UNIT_S == 1e-6
 
 
 def test_pack_unpack_round_trip():

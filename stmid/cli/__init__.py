@@ -22,6 +22,7 @@ Exit codes (SPEC §7), each with one line on stderr:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import importlib
 import math
@@ -126,8 +127,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"stmid: error: {bad}: expected a finite number", file=sys.stderr)
         return 2
     global _interrupted
-    _interrupted = None
     in_main = threading.current_thread() is threading.main_thread()
+    if in_main:  # the handlers below are the main thread's; another thread's command leaves the flag alone
+        _interrupted = None
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     previous_int = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
@@ -174,8 +176,9 @@ def console_main(argv: Sequence[str] | None = None) -> int:
     finalising such a module can crash the process."""
     code = main(argv)
     if _interrupted is not None and code == _interrupted:
-        sys.stdout.flush()
-        sys.stderr.flush()
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(OSError, ValueError, AttributeError):  # a closed pipe, no stream
+                stream.flush()
         os._exit(code)
     gc.freeze()
     return code

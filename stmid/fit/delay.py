@@ -214,7 +214,7 @@ def estimate_delay(
     t_opt, cost_opt = bounded_minimum(lambda t: run(t).rms, lo, hi, xatol=1e-3 * t_max)
     t_best = t_opt if cost_opt <= costs[k] else float(grid[k])
     # the fit whose cost chose the delay (Brent's point is one it evaluated)
-    vf = fitted.get(t_best) or run(t_best)
+    vf = fitted[t_opt] if cost_opt <= costs[k] else scan[k]
     return DelayEstimate(
         delay_s=t_best,
         std_s=None,

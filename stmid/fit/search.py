@@ -46,7 +46,7 @@ from .structured import StructuredFit
 from .support import inadmissible
 from .vectfit import VectorFitResult
 
-__all__ = ["Candidate", "OrderSelection", "auto_order", "forced_order", "max_modes_for", "AT_NOISE"]
+__all__ = ["Candidate", "OrderSelection", "auto_order", "forced_order", "max_modes_for", "next_admissible", "AT_NOISE"]
 
 #: chi2/dof at or below which the residual is at the noise level.
 AT_NOISE = 1.2
@@ -197,7 +197,9 @@ def _candidate(
 
 def next_admissible(cand: Candidate, data: FrequencyResponse, opts: FitOptions) -> Candidate | None:
     """``cand`` from its next start whose polished and pruned model is
-    admissible (:func:`stmid.fit.support.inadmissible`), or None. For a
+    admissible (:func:`stmid.fit.support.inadmissible`), with the starts after
+    that one as its ``alternatives``, or None. ``data`` and ``opts`` must be
+    those ``cand`` was made with (:func:`_candidate`). For a
     significant improvement that pruning left inadmissible (a damping driven
     to its bound, say): another start of the same order may not be, and
     refusing the order on its best start alone ended searches too early
@@ -234,7 +236,7 @@ def _ranked_starts(
         if admissible_only and inadmissible(trial.model, data):
             continue
         scored.append((bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance), i, trial))
-    return [trial for _, _, trial in sorted(scored, key=lambda t: t[:2])]
+    return [trial for _, _, trial in sorted(scored, key=lambda t: t[:2])]  # ties: the starts' order
 
 
 def _fits_well(c: Candidate | None) -> bool:
@@ -314,13 +316,14 @@ def auto_order(
             continue
         p, significant = _improvement(best_score, chi2, n_par, dof, known, opts.alpha)
         why = cand.rejection(data) if significant else ""
-        if why:  # significant but inadmissible: the order's other starts, before refusing it
-            other = next_admissible(cand, data, opts)
-            if other is not None:
-                chi2_o, n_par_o, dof_o = other.score(data, weights)
-                p_o, significant_o = _improvement(best_score, chi2_o, n_par_o, dof_o, known, opts.alpha)
-                if significant_o:
-                    cand, (chi2, n_par, dof), p, why = other, (chi2_o, n_par_o, dof_o), p_o, ""
+        other = cand
+        # significant but inadmissible: the order's other admissible starts, in BIC order,
+        # until one is significant too, before the order is refused
+        while why and (other := next_admissible(other, data, opts)) is not None:
+            score_o = other.score(data, weights)
+            p_o, significant_o = _improvement(best_score, *score_o, known, opts.alpha)
+            if significant_o:
+                cand, (chi2, n_par, dof), p, why = other, score_o, p_o, ""
         ok = significant and not why
         steps.append(OrderStep(n_modes, n_par, chi2, dof, p, ok, why))
         if ok:

@@ -27,8 +27,10 @@ JOB_ORDER, JOB_FIT = 0, 1
 
 _HERE = Path(__file__).parent
 #: The numba modules of vector fitting; they call (and inline) each other, so
-#: their numba cache is keyed by all of them (:func:`stmid.cache.numba_cache_keyed_by`).
-NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py"))
+#: their numba cache is keyed by all of them (:func:`stmid.cache.numba_cache_keyed_by`),
+#: and by vf_symbols.py, whose names for the LAPACK routines vf_lapack's code embeds.
+NUMBA_SOURCES = tuple(_HERE / name for name in ("vf_lapack.py", "vf_kernel.py", "vf_linalg.py", "vf_relocation.py",
+                                                "vf_symbols.py"))
 
 
 @functools.cache

@@ -35,7 +35,7 @@ _D = {name: i for i, name in enumerate(DIMS)}
 
 _HERE = Path(__file__).parent
 #: Files whose compiled code the object is (its cache key, with numba's runtime).
-SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_interface.py", "vf_symbols.py"))
+SOURCES = NUMBA_SOURCES + tuple(_HERE / name for name in ("vf_entry.py", "vf_interface.py"))
 
 
 #: The LLVM IR numba makes of SOURCES (``scripts/make_kernel_ir.py``; :mod:`stmid.shipped_ir`).
