@@ -6,10 +6,10 @@ numba cache directory (``NUMBA_CACHE_DIR``, where the engine's machine code
 is kept too): the first run builds the engine's machine code (cold: from the
 LLVM IR shipped in ``stmid/sim/engine.ll``, or with numba when that IR is not
 current for this checkout or target), the second loads it from the cache
-(warm). The children may write bytecode (``__pycache__``, as
-an installed package has it; ``PYTHONDONTWRITEBYTECODE`` is dropped from
-their environment): without it every run compiles stmid's sources again,
-0.04-0.07 CPU-s that no installed copy pays. Prints the
+(warm). The checkout is byte-compiled first, as an installed package is
+(:func:`_cpu.byte_compiled`): otherwise, with ``PYTHONDONTWRITEBYTECODE``
+set, every run compiles stmid's sources again, 0.04-0.07 CPU-s that no
+installed copy pays. Prints the
 experiment's physical duration (what the command reports), the CPU seconds
 of each whole command (imports, compilation or cache load, simulation,
 writing the four files) and their ratios, x real time. Goals: >= 100x warm,
@@ -43,7 +43,6 @@ def run_command(scanner: str, out_dir: str, cache_dir: str, root: str) -> tuple[
     """(physical s, command CPU s, simulation wall s as the command reports it) with ``root``'s stmid
     and numba's cache in ``cache_dir``."""
     env = {**os.environ, "NUMBA_CACHE_DIR": cache_dir, "PYTHONPATH": root}
-    env.pop("PYTHONDONTWRITEBYTECODE", None)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     done = subprocess.run(
         [sys.executable, "-m", "stmid", "simulate", "--scanner", scanner, "--out", out_dir],

@@ -80,6 +80,10 @@ def test_edges_and_bad_arguments():
     assert chi2_sf(0.0, 3) == 1.0 and chi2_sf(-1.0, 3) == 1.0 and chi2_sf(math.inf, 3) == 0.0
     assert f_sf(0.0, 2, 9) == 1.0 and f_sf(math.inf, 2, 9) == 0.0
     assert math.isnan(chi2_sf(math.nan, 3)) and math.isnan(f_sf(math.nan, 2, 9))
+    # statistics whose scaled forms under- or overflow: SciPy's limits, not a math domain error
+    assert chi2_sf(5e-324, 3) == scipy.special.chdtrc(3, 5e-324) == 1.0
+    assert f_sf(5e-324, 0.5, 3) == scipy.special.fdtrc(0.5, 3, 5e-324) == 1.0
+    assert f_sf(1e308, 10, 5) == scipy.special.fdtrc(10, 5, 1e308) == 0.0
     for bad in (0, -1, math.nan):
         with pytest.raises(ValueError, match="dof"):
             chi2_sf(1.0, bad)

@@ -9,6 +9,7 @@ reproduce bit for bit on the same inputs; a fresh interpreter's
 from __future__ import annotations
 
 import ctypes
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -73,7 +74,15 @@ def test_this_scipy_bundles_its_lapack_and_it_is_found():
     lib = bundled_library()
     assert lib is not None
     assert Path(lib._name).name.startswith(scipy_lapack.LIBRARY_STEM)
-    assert set(routine_addresses(ROUTINES)) == set(ROUTINES)
+    got = routine_addresses(ROUTINES)
+    assert set(got) == set(ROUTINES)
+    # the very library cython_lapack calls: the dynamic loader, asked for the symbols
+    # through the extension's own dependencies (its RPATH), finds the same addresses
+    package = Path(next(iter(importlib.util.find_spec("scipy").submodule_search_locations)))
+    extension = scipy_lapack._cython_lapack_extension(package)
+    linked = ctypes.CDLL(str(extension))
+    for r in ROUTINES:
+        assert ctypes.cast(getattr(linked, f"scipy_{r}_"), ctypes.c_void_p).value == got[r]
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])

@@ -8,8 +8,8 @@ Abramowitz & Stegun, chapters 6 and 26). Both are evaluated the textbook
 way: for ``Q(a, x)`` the power series of ``P = 1 - Q`` below ``x = a + 1``
 and the continued fraction of ``Q`` above it; for ``I_y(a, b)`` its
 continued fraction on the side of
-``I_y(a, b) = 1 - I_{1-y}(b, a)`` where it converges fast, ``1 - y`` passed
-exactly rather than rounded. Continued fractions by the modified Lentz method.
+``I_y(a, b) = 1 - I_{1-y}(b, a)`` where it converges fast, ``1 - y``
+computed directly rather than as ``1 - y`` (no cancellation). Continued fractions by the modified Lentz method.
 
 Why not ``scipy.special.chdtrc`` / ``fdtrc`` (what ``scipy.stats.chi2.sf``
 and ``f.sf`` call, and the truth of the tests): importing ``scipy.special``
@@ -41,7 +41,7 @@ def chi2_sf(x: float, dof: float) -> float:
     """``P(X > x)`` for ``X`` chi-square with ``dof`` degrees of freedom."""
     if not dof > 0:
         raise ValueError(f"chi2_sf: dof must be > 0, got {dof}")
-    edge = _at_edge(x)
+    edge = _at_edge(0.5 * x)  # x/2 may underflow to 0: then P(X > x) = 1
     return _gamma_q(0.5 * dof, 0.5 * x) if edge is None else edge
 
 
@@ -50,10 +50,12 @@ def f_sf(f: float, dof_num: float, dof_den: float) -> float:
     degrees of freedom."""
     if not (dof_num > 0 and dof_den > 0):
         raise ValueError(f"f_sf: degrees of freedom must be > 0, got ({dof_num}, {dof_den})")
-    edge = _at_edge(f)
+    edge = _at_edge(dof_num * f)  # d1 f may underflow to 0 (P = 1) or overflow (P = 0)
     if edge is not None:
         return edge
     scale = dof_den + dof_num * f
+    if math.isinf(scale):
+        return 0.0
     return _beta_i(dof_den / scale, dof_num * f / scale, 0.5 * dof_den, 0.5 * dof_num)
 
 
@@ -105,7 +107,7 @@ def _gamma_q(a: float, x: float) -> float:
 
 def _beta_i(y: float, one_minus_y: float, a: float, b: float) -> float:
     """Regularised incomplete beta ``I_y(a, b)``, ``0 < y < 1``, with
-    ``one_minus_y = 1 - y`` given exactly."""
+    ``one_minus_y = 1 - y`` computed by the caller without cancellation."""
     # log(y) and log(1 - y) from whichever of the two is small (log1p of it):
     # with a or b in the thousands their rounding is multiplied by that much
     log_y, log_1my = ((math.log1p(-one_minus_y), math.log(one_minus_y)) if one_minus_y < 0.5

@@ -225,35 +225,49 @@ _DGGEV = ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * 17)(routine_addresses(("dgg
 _JOB_NONE = ctypes.create_string_buffer(b"N")
 
 
+@functools.cache
+def _dggev_lwork(n: int) -> int:
+    """``dggev``'s optimal workspace for order ``n`` without eigenvectors (its
+    workspace query, ``lwork = -1``; it depends on ``n`` only)."""
+    ints = np.array([n, 1, -1, 0], np.intc)
+    work = np.empty(1)
+    p = ints.ctypes.data
+    i4 = ints.itemsize
+    # the query reads neither matrix nor output: work stands in for them all
+    w = work.ctypes.data
+    _DGGEV(ctypes.addressof(_JOB_NONE), ctypes.addressof(_JOB_NONE), p, w, p, w, p, w, w, w, w, p + i4, w,
+           p + i4, w, p + 2 * i4, p + 3 * i4)
+    if ints[3] != 0:
+        raise np.linalg.LinAlgError(f"generalized eigenvalues (LAPACK dggev) failed, info = {int(ints[3])}")
+    return max(int(work[0]), 1)
+
+
 def _finite_eigvals(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.complex128]:
     """Finite eigenvalues of the real pencil ``a - s b``: LAPACK's ``dggev``
     (QZ), the routine behind ``scipy.linalg.eigvals(a, b)`` and its values bit
-    for bit (same library, same workspace query), called directly (scipy's
-    checks and wrappers cost 4x the decomposition at these sizes, and every
-    seed of the order search asks)."""
+    for bit (same library, same workspace), called directly through ctypes
+    (without SciPy's import; each seed of the order search asks). The
+    matrices and outputs share one buffer, so that a call makes two ctypes
+    pointers, not twenty."""
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
         raise ValueError("the pencil holds infs or NaNs")
     n = a.shape[0]
-    a_f, b_f = (np.array(m, dtype=np.float64, order="F") for m in (a, b))  # copies: dggev overwrites them
-    out = np.empty((3, n))  # alphar, alphai, beta
-    unused = np.empty(1)  # vl and vr, not referenced without eigenvectors
-    ints = np.array([n, 1, -1, 0], np.intc)  # n (also lda, ldb), ldvl = ldvr, lwork, info
-    n_p, one_p, lwork_p, info_p = (ints.ctypes.data + k * ints.itemsize for k in range(4))
+    lwork = _dggev_lwork(n)
+    nn = n * n
+    # a and b column-major (copies: dggev overwrites them), alphar, alphai, beta, vl/vr (unused), work
+    buf = np.empty(2 * nn + 3 * n + 1 + lwork)
+    buf[:nn] = np.asarray(a, dtype=np.float64).ravel(order="F")
+    buf[nn:2 * nn] = np.asarray(b, dtype=np.float64).ravel(order="F")
+    ints = np.array([n, 1, lwork, 0], np.intc)  # n (also lda, ldb), ldvl = ldvr, lwork, info
+    d, i4 = buf.ctypes.data, ints.itemsize
+    p = ints.ctypes.data
+    out = d + 8 * 2 * nn
     job = ctypes.addressof(_JOB_NONE)
-
-    def run(work: NDArray[np.float64]) -> None:
-        _DGGEV(job, job, n_p, a_f.ctypes.data, n_p, b_f.ctypes.data, n_p, out[0].ctypes.data, out[1].ctypes.data,
-               out[2].ctypes.data, unused.ctypes.data, one_p, unused.ctypes.data, one_p, work.ctypes.data, lwork_p,
-               info_p)
-
-    query = np.empty(1)
-    run(query)  # lwork = -1: the optimal workspace size into work[0]
-    ints[2] = max(int(query[0]), 1)
-    if ints[3] == 0:
-        run(np.empty(ints[2]))
+    _DGGEV(job, job, p, d, p, d + 8 * nn, p, out, out + 8 * n, out + 16 * n, out + 24 * n, p + i4,
+           out + 24 * n, p + i4, out + 24 * n + 8, p + 2 * i4, p + 3 * i4)
     if ints[3] != 0:
         raise np.linalg.LinAlgError(f"generalized eigenvalues (LAPACK dggev) failed, info = {int(ints[3])}")
-    alpha_re, alpha_im, beta = out
+    alpha_re, alpha_im, beta = buf[2 * nn:2 * nn + 3 * n].reshape(3, n)
     finite = beta != 0
     with np.errstate(over="ignore"):
         w = (alpha_re[finite] + 1j * alpha_im[finite]) / beta[finite]
