@@ -1,7 +1,6 @@
 """Order-selection p-values (stmid.fit.order) against scipy.stats' distributions.
 
-stmid computes them with scipy.special (to keep scipy.stats out of its
-imports); the truth here is scipy.stats.chi2.sf and scipy.stats.f.sf of the
+stmid computes them with stmid.fit.survival (no SciPy import); the truth here is scipy.stats.chi2.sf and scipy.stats.f.sf of the
 statistics written out from the module docstring.
 """
 

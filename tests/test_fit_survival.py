@@ -84,6 +84,7 @@ def test_edges_and_bad_arguments():
     assert chi2_sf(5e-324, 3) == scipy.special.chdtrc(3, 5e-324) == 1.0
     assert f_sf(5e-324, 0.5, 3) == scipy.special.fdtrc(0.5, 3, 5e-324) == 1.0
     assert f_sf(1e308, 10, 5) == scipy.special.fdtrc(10, 5, 1e308) == 0.0
+    assert f_sf(1e-320, 1, 1e5) == scipy.special.fdtrc(1, 1e5, 1e-320) == 1.0  # 1 - y underflows, d1 f does not
     for bad in (0, -1, math.nan):
         with pytest.raises(ValueError, match="dof"):
             chi2_sf(1.0, bad)

@@ -5,13 +5,14 @@ One job per module (docs/architecture.md and docs/fitting.md draw the flow):
 * numerics: :mod:`.vectfit` (vector fitting; its compiled core is
   :mod:`.vf_relocation` with :mod:`.vf_linalg`, :mod:`.vf_kernel` and
   :mod:`.vf_lapack`, run from a cached native object by :mod:`.vf_native`,
-  :mod:`.vf_entry` and :mod:`.vf_symbols`), :mod:`.delay` (delay
+  :mod:`.vf_entry`, :mod:`.vf_interface` and :mod:`.vf_symbols`), :mod:`.delay` (delay
   estimation), :mod:`.structured` (nonlinear refinement of the resonant
   model; its residual, Jacobian and bounded Levenberg-Marquardt run compiled,
-  :mod:`.sf_kernel` loaded by :mod:`.sf_native`, with the numpy reference of
-  the method in :mod:`.bounded_lm`; :mod:`.kernels` lists the two
+  :mod:`.sf_kernel` loaded by :mod:`.sf_native` through :mod:`.sf_interface`,
+  with the numpy reference of the method in :mod:`.bounded_lm` and the
+  parameters both share in :mod:`.lm_parameters`; :mod:`.kernels` lists the two
   compiled kernels, :class:`stmid.cached_kernel.CachedKernel` describes each), :mod:`.order`
-  (order-selection statistics), :mod:`.uncertainty` (covariance from the
+  (order-selection statistics; their survival functions in :mod:`.survival`), :mod:`.uncertainty` (covariance from the
   Jacobian);
 * the pipeline's steps: :mod:`.guard` (band, masks, G1/G2 low-frequency
   guard), :mod:`.integrators`, :mod:`.seed` (start models from vector fits),

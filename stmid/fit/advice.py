@@ -76,10 +76,11 @@ _ADVICE: tuple[tuple[tuple[str, ...], str], ...] = (
     (
         ("order search refused",),
         (
-            "the points do not resolve the refused pair: it sits between two points or beyond an edge "
-            "of the band, where the data cannot show its damping, and the fit uses it to bend the "
-            "response; if fit.png shows a resonance there, measure it with a denser or wider sweep; "
-            "--modes N takes that order anyway, --band FMIN:FMAX leaves the region out"
+            "the reason says which rule turned the pair down; most often the points do not resolve it "
+            "(it sits between two points or beyond an edge of the band, where the data cannot show its "
+            "damping) and the fit uses it to bend the response; if fit.png shows a resonance there, "
+            "measure it with a denser or wider sweep; --modes N takes that order anyway, "
+            "--band FMIN:FMAX leaves the region out"
         ),
     ),
     (
@@ -195,7 +196,7 @@ def summary_warnings(result: FitResult) -> list[tuple[str, str | None]]:
     if result.at_bound and "bound" not in text:
         found.append("parameters on their bounds: " + ", ".join(result.at_bound))
     noisy = noise_warning(result.rms_db, result.rms_deg, result.noise_rms)
-    if noisy is not None and "above the estimated noise" not in text:
+    if noisy is not None and _ABOVE_NOISE[0] not in text:
         found.append(noisy)
     if noisy is not None or any(key in text for key in _ABOVE_NOISE):
         refused = refused_better_order(result)

@@ -187,8 +187,6 @@ def estimate_delay(
         "poles": None if initial_poles_rad_s is None else np.asarray(initial_poles_rad_s, complex)
     }
 
-    fitted: dict[float, VectorFitResult] = {}
-
     def run(t: float) -> VectorFitResult:
         vf = vector_fit(
             f,
@@ -202,7 +200,6 @@ def estimate_delay(
             tol=1e-4,
         )
         state["poles"] = vf.poles_rad_s
-        fitted[t] = vf
         return vf
 
     grid = np.linspace(0.0, t_max, n_grid)
@@ -211,10 +208,15 @@ def estimate_delay(
     k = int(np.argmin(costs))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     state["poles"] = scan[k].poles_rad_s  # the search starts from the best grid point's poles
-    t_opt, cost_opt = bounded_minimum(lambda t: run(t).rms, lo, hi, xatol=1e-3 * t_max)
-    t_best = t_opt if cost_opt <= costs[k] else float(grid[k])
-    # the fit whose cost chose the delay (Brent's point is one it evaluated)
-    vf = fitted[t_opt] if cost_opt <= costs[k] else scan[k]
+    searched: dict[float, VectorFitResult] = {}
+
+    def searched_rms(t: float) -> float:
+        searched[t] = run(t)
+        return searched[t].rms
+
+    t_opt, cost_opt = bounded_minimum(searched_rms, lo, hi, xatol=1e-3 * t_max)
+    # the delay and the fit whose cost chose it (Brent returns a point it evaluated)
+    t_best, vf = (t_opt, searched[t_opt]) if cost_opt <= costs[k] else (float(grid[k]), scan[k])
     return DelayEstimate(
         delay_s=t_best,
         std_s=None,

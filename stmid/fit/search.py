@@ -153,7 +153,9 @@ def _candidate(
     """Best seed with ``modes`` pole pairs at the given delays, refined and
     pruned for ``method="structured"``; when the ``previous`` candidate has
     one pair less, also that model grown by a pair where its residual peaks
-    (:func:`stmid.fit.seed.grown_seeds`), the better start kept. With no delay
+    (:func:`stmid.fit.seed.grown_seeds`); the starts are ranked by BIC, the
+    best polished and pruned, the others kept as the candidate's
+    ``alternatives`` (:func:`next_admissible`). With no delay
     given, or when the previous candidate does not fit well (its delay may
     absorb the modes it lacks), the delay is also estimated jointly with vector
     fits of one and two extra real poles (too low an order biases the delay,

@@ -237,7 +237,6 @@ def residual_sigma(g: FrequencyResponse, kind: ResidualKind) -> NDArray[np.float
     return sig / mag if kind == "log" else sig
 
 
-
 def refinement_bounds(
     layout: ParameterLayout, f_hz: NDArray[np.float64], initial: ResonantModel, max_delay_s: float | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

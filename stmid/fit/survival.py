@@ -8,8 +8,8 @@ Abramowitz & Stegun, chapters 6 and 26). Both are evaluated the textbook
 way: for ``Q(a, x)`` the power series of ``P = 1 - Q`` below ``x = a + 1``
 and the continued fraction of ``Q`` above it; for ``I_y(a, b)`` its
 continued fraction on the side of
-``I_y(a, b) = 1 - I_{1-y}(b, a)`` where it converges fast, ``1 - y``
-computed directly rather than as ``1 - y`` (no cancellation). Continued fractions by the modified Lentz method.
+``I_y(a, b) = 1 - I_{1-y}(b, a)`` where it converges fast, with
+``1 - y = d1 f / (d2 + d1 f)`` computed directly, not by subtraction. Continued fractions by the modified Lentz method.
 
 Why not ``scipy.special.chdtrc`` / ``fdtrc`` (what ``scipy.stats.chi2.sf``
 and ``f.sf`` call, and the truth of the tests): importing ``scipy.special``
@@ -56,7 +56,10 @@ def f_sf(f: float, dof_num: float, dof_den: float) -> float:
     scale = dof_den + dof_num * f
     if math.isinf(scale):
         return 0.0
-    return _beta_i(dof_den / scale, dof_num * f / scale, 0.5 * dof_den, 0.5 * dof_num)
+    one_minus_y = dof_num * f / scale
+    if one_minus_y == 0.0:  # underflowed: F's distribution function at f is 0
+        return 1.0
+    return _beta_i(dof_den / scale, one_minus_y, 0.5 * dof_den, 0.5 * dof_num)
 
 
 def _at_edge(statistic: float) -> float | None:

@@ -40,8 +40,10 @@ Speed: after the input checks the whole fit is one compiled call
 :mod:`stmid.fit.vf_lapack`), so that a relocation costs its QR, its small SVD
 or triangle and its eigenvalues, not two dozen interpreted array operations.
 Its machine code is kept in the user cache directory, keyed by its sources
-(:mod:`stmid.fit.vf_native`; first use ever: about 20 CPU-s of compilation;
-then about 10 ms to load, without importing numba).
+(:mod:`stmid.fit.vf_native`; first use of a version: built from the LLVM IR
+shipped with the package, 0.1-1 CPU-s, or compiled by numba, about 20 CPU-s,
+where that IR is not current; then about 10 ms to load, without importing
+numba).
 
 The fitter is a function returning a :class:`VectorFitResult`; nothing is
 stateful.
@@ -379,7 +381,7 @@ def _order_poles(poles: NDArray[np.complex128]) -> NDArray[np.complex128]:
 def _code():
     """The compiled vector fit: ``order_paired_poles`` and ``fit_scaled`` of
     :mod:`stmid.fit.vf_relocation` run from the cached machine code
-    (:mod:`stmid.fit.vf_native`, no numba import), compiled on first use."""
+    (:mod:`stmid.fit.vf_native`, no numba import), built on first use."""
     from .vf_native import native_fit
 
     return native_fit()

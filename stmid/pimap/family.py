@@ -132,7 +132,6 @@ def map_curves(
     )
 
 
-
 def required_grid_hz(bandwidth_hz: float, wc_rad_s: NDArray[np.float64], shape: ControllerShape) -> tuple[float, ...]:
     """Frequencies (Hz) a model's grid must hold exactly: the bandwidth
     threshold, the ends of the corner-frequency range and the notches."""
