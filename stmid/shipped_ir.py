@@ -32,6 +32,7 @@ import importlib.metadata
 import json
 import os
 import re
+import zlib
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -40,6 +41,9 @@ __all__ = ["HEADER", "is_current", "read", "record", "source_digests", "write"]
 
 #: What the first line of a shipped IR file starts with (then the JSON record).
 HEADER = "; stmid shipped IR "
+#: What reading a damaged or foreign file can raise (corrupt deflate data is a
+#: zlib.error, not an OSError): such a file is not current, and the caller compiles.
+_UNREADABLE = (OSError, ValueError, UnicodeDecodeError, EOFError, zlib.error)
 _TARGET = re.compile(r'^target (triple|datalayout) = "([^"]*)"', re.MULTILINE)
 #: A declaration of one of numba's runtime functions in the IR.
 _NUMBA_RUNTIME = re.compile(r"^declare [^@\n]*@NRT_", re.MULTILINE)
@@ -79,7 +83,8 @@ def write(path: str | os.PathLike[str], *, ir: str, symbol: str, sources: Sequen
     data = text.encode("utf-8")
     if _compressed(path):
         data = gzip.compress(data, compresslevel=9, mtime=0)  # the same IR gives the same bytes
-    from .io.atomic import atomic_path  # the project's whole-or-nothing write (only scripts and tests write IR)
+    # the project's whole-or-nothing write (only scripts and tests write IR)
+    from .io.atomic import atomic_path
 
     with atomic_path(path) as tmp:
         tmp.write_bytes(data)
@@ -97,9 +102,12 @@ def _record_of(first: str, path: str | os.PathLike[str]) -> dict[str, Any]:
     if not first.startswith(HEADER):
         raise ValueError(f"{path}: line 1: expected a line starting with {HEADER.strip()!r}")
     try:
-        return json.loads(first[len(HEADER):])
+        rec = json.loads(first[len(HEADER):])
     except json.JSONDecodeError as exc:
         raise ValueError(f"{path}: line 1: the record is not JSON ({exc})") from None
+    if not isinstance(rec, dict):
+        raise ValueError(f"{path}: line 1: the record is not a JSON object")
+    return rec
 
 
 def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]],
@@ -112,7 +120,7 @@ def is_current(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike
     try:
         text = _text(path)
         return _current(_record_of(text.partition("\n")[0], path), text, _targets(text), sources, triple)
-    except (OSError, ValueError, UnicodeDecodeError, EOFError):
+    except _UNREADABLE:
         return False
 
 
@@ -156,7 +164,7 @@ def read(path: str | os.PathLike[str], sources: Sequence[str | os.PathLike[str]]
             return None
         if targets.get("datalayout") != target_data:
             return None
-    except (OSError, ValueError, UnicodeDecodeError, EOFError):
+    except _UNREADABLE:
         return None
     symbol = rec.get("symbol")
     return (text, symbol) if isinstance(symbol, str) and symbol else None

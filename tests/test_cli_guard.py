@@ -86,6 +86,20 @@ def test_a_signal_whose_exception_turns_into_another_is_still_an_interruption(mo
     assert main(["convert", str(SR785), "--out", "x.csv"]) == 1
 
 
+def test_a_worker_threads_internal_error_is_not_taken_for_an_earlier_interruption(monkeypatch, capsys):
+    # the flag an interrupted command left (main resets it only where its handlers run)
+    import threading
+
+    monkeypatch.setattr(stmid.cli, "_interrupted", 130)
+    monkeypatch.setattr(stmid.cli.convert, "run", _boom)
+    codes = []
+    worker = threading.Thread(target=lambda: codes.append(main(["convert", str(SR785), "--out", "x.csv"])))
+    worker.start()
+    worker.join()
+    assert codes == [1]
+    assert capsys.readouterr().err.startswith("stmid: internal error: ZeroDivisionError")
+
+
 def _start_fit(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
     out = tmp_path / "fit"
     env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="Agg")
@@ -133,10 +147,11 @@ def test_the_console_script_freezes_what_the_command_left_and_keeps_its_exit_cod
     interpreter's exit does not collect the command's objects again); the
     in-process ``main`` leaves the collector alone. In a child process: a
     freeze here would keep the test session's garbage."""
-    from importlib.metadata import entry_points
+    import tomllib
 
-    (script,) = [ep for ep in entry_points(group="console_scripts") if ep.name == "stmid"]
-    assert script.value == "stmid.cli:console_main"
+    # the declaration in pyproject.toml, not an installed copy's (possibly older) metadata
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]["scripts"]
+    assert scripts["stmid"] == "stmid.cli:console_main"
     assert "console_main()" in (Path(stmid.cli.__file__).parent.parent / "__main__.py").read_text()
     code = (
         "import gc, sys\n"

@@ -106,6 +106,27 @@ def test_ir_that_calls_numbas_runtime_is_used_only_with_the_numba_that_made_it(t
     assert not shipped_ir.is_current(plain, kernel.sources, triple="aarch64-unknown-linux-gnu")
 
 
+def test_a_damaged_shipped_ir_is_not_current_and_is_not_read(tmp_path):
+    # corrupt deflate data raises zlib.error (not an OSError) and a header whose
+    # JSON is not an object has no fields: both mean "compile", never a traceback
+    import zlib
+
+    import llvmlite.binding as llvm
+
+    kernel = KERNELS["vectfit"]
+    data = bytearray(kernel.shipped_ir.read_bytes())
+    data[20] ^= 0xFF  # within the deflate stream, after gzip's 10-byte header
+    bad = tmp_path / "bad.ll.gz"
+    bad.write_bytes(bytes(data))
+    with pytest.raises(zlib.error):
+        shipped_ir._text(bad)  # the damage this test is about
+    plain = tmp_path / "list.ll"
+    plain.write_text(shipped_ir.HEADER + "[]\n" + 'target triple = "x86_64-unknown-linux-gnu"\n')
+    for path in (bad, plain):
+        assert shipped_ir.is_current(path, kernel.sources) is False
+        assert shipped_ir.read(path, kernel.sources, llvm, "e-m:e") is None
+
+
 def _numba_version() -> str:
     import importlib.metadata
 

@@ -144,7 +144,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("stmid: interrupted", file=sys.stderr)
         return 143
     except Exception as exc:  # the top-level guard: one line, exit 1
-        if _interrupted is not None:  # the signal's exception, turned into another on its way up
+        if in_main and _interrupted is not None:  # the signal's exception, turned into another on its way up
             if debug:
                 traceback.print_exc()
             print("stmid: interrupted", file=sys.stderr)

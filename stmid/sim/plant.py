@@ -440,5 +440,8 @@ def _resolvent_response(
 ) -> NDArray[np.complex128]:
     """``c (s I - A)^-1 b`` at each of the points ``s`` (N,): one stacked solve."""
     eye = np.eye(a.shape[0])
-    x = np.linalg.solve(s[:, None, None] * eye - a, b[:, None])  # b broadcast over the stack
+    # b as one (1, n, 1) matrix broadcast over the stack: with as many dimensions as
+    # the stack, numpy 1.x and 2.x both read it as matrices (a (n, 1) b is a stack
+    # of vectors to numpy 1.x, which then fails on its length)
+    x = np.linalg.solve(s[:, None, None] * eye - a, b[None, :, None])
     return np.array([c @ xi for xi in x[:, :, 0]], dtype=complex).reshape(s.shape)
