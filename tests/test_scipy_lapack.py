@@ -100,7 +100,8 @@ def test_bundled_symbols_compute_what_cython_lapack_computes_bit_for_bit(seed):
 
 
 def test_the_compiled_fits_lapack_symbols_compute_what_cython_lapack_computes():
-    from stmid.fit.vf_symbols import LAPACK_ROUTINES, lapack_symbol, lapack_symbols
+    from stmid.fit.externals import lapack_symbols
+    from stmid.fit.vf_symbols import LAPACK_ROUTINES, lapack_symbol
 
     symbols = lapack_symbols()
     assert set(symbols) == {lapack_symbol(r) for r in LAPACK_ROUTINES}

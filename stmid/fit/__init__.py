@@ -5,7 +5,8 @@ One job per module (docs/architecture.md and docs/fitting.md draw the flow):
 * numerics: :mod:`.vectfit` (vector fitting; its compiled core is
   :mod:`.vf_relocation` with :mod:`.vf_linalg`, :mod:`.vf_kernel` and
   :mod:`.vf_lapack`, run from a cached native object by :mod:`.vf_native`,
-  :mod:`.vf_entry`, :mod:`.vf_interface` and :mod:`.vf_symbols`), :mod:`.delay` (delay
+  :mod:`.vf_entry`, :mod:`.vf_interface` and :mod:`.vf_symbols`, the addresses they
+  call from :mod:`.externals`), :mod:`.delay` (delay
   estimation), :mod:`.structured` (nonlinear refinement of the resonant
   model; its residual, Jacobian and bounded Levenberg-Marquardt run compiled,
   :mod:`.sf_kernel` loaded by :mod:`.sf_native` through :mod:`.sf_interface`,

@@ -1,8 +1,9 @@
 """The structured fit's residual, its Jacobian and its bounded least-squares
 solver as a C function (numba ``cfunc``).
 
-Imported only to compile (a cold start, or where the machine code cannot be
-kept): :func:`compile_entry` returns the ``numba.cfunc`` whose machine code
+Imported only to compile (a cold start whose shipped IR is not current,
+``scripts/make_kernel_ir.py``, or where the machine code cannot be kept):
+:func:`compile_entry` returns the ``numba.cfunc`` whose machine code
 :mod:`stmid.fit.sf_native` keeps in the user cache directory. The caller's
 buffers (:data:`stmid.fit.sf_interface.ARGS`, sizes in
 :data:`stmid.fit.sf_interface.DIMS`) are viewed as arrays (``numba.carray``).

@@ -23,9 +23,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..cached_kernel import CachedKernel
 from .bounded_lm import BoundedFit, active_mask
+from .externals import kernel_symbols
 from .lm_parameters import NOT_FINITE_AT_START
 from .sf_interface import ARGS, CONSTS, DIMS, JOB_EVALUATE, JOB_SOLVE
-from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "CONSTS", "DIMS", "JOB_EVALUATE", "JOB_SOLVE", "KERNEL", "SOURCES", "BoundResidual", "NativeResidual",
            "native_residual"]

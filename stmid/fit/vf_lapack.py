@@ -26,7 +26,8 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import types  # noqa: E402
 
-from .vf_symbols import lapack_symbol, lapack_symbols  # noqa: E402
+from .externals import lapack_symbols  # noqa: E402
+from .vf_symbols import lapack_symbol  # noqa: E402
 
 __all__ = ["geqrt", "singular_values", "svd", "eigenvalues"]
 
@@ -41,7 +42,7 @@ for _symbol, _address in lapack_symbols().items():
 
 def _external(name: str, *args):
     """``scipy.linalg.cython_lapack.<name>`` as a numba external function
-    (its address registered above, :mod:`stmid.fit.vf_symbols`)."""
+    (its address registered above, :mod:`stmid.fit.externals`)."""
     return types.ExternalFunction(lapack_symbol(name), types.void(*args))
 
 

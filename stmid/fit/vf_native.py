@@ -6,7 +6,7 @@ the machine code :mod:`stmid.native` keeps in the user cache directory, so
 that a warm ``stmid fit`` neither imports numba (0.15 CPU-s) nor loads numba's
 cache (0.3 s: numba installs its lowering registries first). The entry point
 is the C function of :mod:`stmid.fit.vf_entry` on raw pointers (:data:`ARGS`,
-:data:`DIMS`); its code calls SciPy's LAPACK (:mod:`stmid.fit.vf_symbols`)
+:data:`DIMS`); its code calls SciPy's LAPACK (:mod:`stmid.fit.externals`)
 and numba's C runtime (array allocation and its C helpers,
 :func:`stmid.native.numba_c_runtime`), whose addresses are registered
 before the object is loaded.
@@ -26,8 +26,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..cached_kernel import CachedKernel
+from .externals import kernel_symbols
 from .vf_interface import ARGS, DIMS, JOB_FIT, JOB_ORDER, NUMBA_SOURCES, numba_code
-from .vf_symbols import kernel_symbols
 
 __all__ = ["ARGS", "DIMS", "KERNEL", "SOURCES", "NativeFit", "native_fit", "numba_code"]
 

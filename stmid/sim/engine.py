@@ -44,7 +44,7 @@ def expm1_near(t):  # pragma: no cover - compiled into the engine
     """``exp(t) - 1`` for ``|t| <= NEAR_SPREAD``: its Taylor polynomial of
     degree 7 in Horner form (no library call, so a loop of them vectorises).
 
-    The first omitted term is below ``(1/32)^8 / 8! = 2.2e-17`` and the
+    The first omitted term is below ``(1/32)^8 / 8! = 2.3e-17`` and the
     rounding is relative to ``|q| <= 1/31``: ``q`` is within 0.125 eps of
     ``expm1(t)`` in absolute terms, and ``e + e q`` is ``e exp(t)`` within
     about one unit in the last place (``tests/test_sim_engine.py`` measures
