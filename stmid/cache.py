@@ -53,7 +53,8 @@ def use_numba_cache() -> str:
 
 
 
-#: Versions kept in the user cache per kernel (:mod:`stmid.native`'s objects)
+#: Versions kept in the user cache per kernel and environment (:mod:`stmid.native`'s
+#: objects: per Python, machine and CPU, :func:`stmid.native.environment_tag`)
 #: and per group of sources (:func:`numba_cache_keyed_by`'s directories): the
 #: most recently used ones. A few, so that switching between stmid versions
 #: or checkouts does not rebuild; older versions are removed instead of piling

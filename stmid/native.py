@@ -40,12 +40,13 @@ target, and compiles with numba otherwise.
 
 The cache sits beside numba's (:func:`stmid.cache.use_numba_cache`), so a new
 ``NUMBA_CACHE_DIR`` means a cold start for both. It keeps the most recently
-used objects of each kernel (:func:`prune_cache`).
+used objects of each kernel in each environment (:func:`prune_cache`).
 """
 
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import importlib.machinery
 import importlib.util
@@ -171,9 +172,25 @@ def kernel_key(name: str, sources: Sequence[str | os.PathLike[str]]) -> str:
     h = hashlib.sha256()
     for path in (*sources, __file__):
         h.update(Path(path).read_bytes())
-    for part in (name, sys.platform, platform.machine(), sys.version, _host_cpu()):
+    for part in (name, *_environment()):
         h.update(b"\0" + str(part).encode())
     return h.hexdigest()[:24]
+
+
+@functools.cache
+def _environment() -> tuple[str, ...]:
+    """What besides the sources a kernel's machine code depends on: the
+    platform, the machine, Python and the host CPU (:func:`_host_cpu`)."""
+    return sys.platform, platform.machine(), sys.version, _host_cpu()
+
+
+@functools.cache
+def environment_tag() -> str:
+    """A short hash of :func:`_environment`, in the object files' names: the
+    cache keeps the most recent objects of each kernel *per environment*
+    (:func:`prune_cache`), so that several Pythons or machines sharing one
+    cache directory (tox, a home directory on NFS) do not evict each other's."""
+    return hashlib.sha256("\0".join(_environment()).encode()).hexdigest()[:8]
 
 
 def undeclared_externals(ir: str, also_allowed: Iterable[str] = ()) -> list[str]:
@@ -348,11 +365,18 @@ def cache_dir() -> Path:
     return Path(use_numba_cache()) / "native"
 
 
+def _group(name: str) -> str:
+    """The files of kernel ``name`` built in this environment are ``<group>-<key>.*``."""
+    return f"{name}.{environment_tag()}"
+
+
 def _paths(name: str, key: str) -> tuple[Path, Path]:
-    return cache_dir() / f"{name}-{key}.o", cache_dir() / f"{name}-{key}.json"
+    stem = f"{_group(name)}-{key}"
+    return cache_dir() / f"{stem}.o", cache_dir() / f"{stem}.json"
 
 
-#: ``name-<key>.json``: a record of the object cache (:func:`kernel_key`).
+#: ``<name>.<environment tag>-<key>.json``: a record of the object cache
+#: (:func:`kernel_key`, :func:`environment_tag`).
 _RECORD = re.compile(r"(?P<group>.+)-(?P<key>[0-9a-f]{24})\.json")
 
 
@@ -363,12 +387,13 @@ def _remove_object(record: Path) -> None:
 
 def prune_cache(name: str, keep: int = KEEP_VERSIONS) -> list[Path]:
     """Remove all but the ``keep`` most recently used objects of kernel
-    ``name`` from the cache (a record is marked used when its object is
+    ``name`` built in this environment (:func:`environment_tag`; other
+    Pythons' and machines' objects are theirs to prune) from the cache (a record is marked used when its object is
     loaded; :func:`stmid.cache.keep_most_recent`); returns the records
     removed. An object in use by another process is unaffected (it is loaded
     into memory); one that disappears before another process reads it is
     built again there."""
-    return keep_most_recent(cache_dir(), _RECORD, name, _remove_object, keep)
+    return keep_most_recent(cache_dir(), _RECORD, _group(name), _remove_object, keep)
 
 
 def is_cached(name: str, sources: Sequence[str | os.PathLike[str]]) -> bool:

@@ -73,7 +73,8 @@ def test_compiled_vector_fit_is_found_where_it_is_kept(tmp_path, monkeypatch):
     kernel = replace(vf_native.KERNEL, shipped_ir=None)  # without it: where compiled code is kept
     assert not kernel.compiled_somewhere()
     key = native.kernel_key("vectfit", kernel.key_files())
-    obj, meta = tmp_path / "native" / f"vectfit-{key}.o", tmp_path / "native" / f"vectfit-{key}.json"
+    stem = f"vectfit.{native.environment_tag()}-{key}"  # the object's and record's names
+    obj, meta = tmp_path / "native" / f"{stem}.o", tmp_path / "native" / f"{stem}.json"
     obj.parent.mkdir()
     obj.write_bytes(b"")
     assert not kernel.compiled_somewhere()  # the object without its record is not usable

@@ -83,7 +83,7 @@ def test_a_cold_fit_builds_both_kernels_from_the_shipped_ir_without_numba_bit_fo
     # (another numba version compiles, as before the files existed)
     assert cold["numba"] is not cold["current"]
     for name in KERNELS:
-        assert len(list((tmp_path / "native").glob(f"{name}-*.o"))) == 1
+        assert len(list((tmp_path / "native").glob(f"{name}.*-*.o"))) == 1
 
 
 def test_ir_that_calls_numbas_runtime_is_used_only_with_the_numba_that_made_it(tmp_path):

@@ -60,7 +60,7 @@ def test_cold_run_builds_the_object_from_the_shipped_ir_and_warm_run_loads_it_wi
     cold = _run(tmp_path, "--numba")
     # built from stmid/sim/engine.ll without numba; = numba's machine code of engine.py now, to the last bit
     assert not cold["numba"] and cold["h"] == cold["numbas"]
-    objects = sorted((tmp_path / "native").glob("sweep-*.o"))
+    objects = sorted((tmp_path / "native").glob("sweep.*-*.o"))
     assert len(objects) == 1
     meta = json.loads(objects[0].with_suffix(".json").read_text())
     assert set(meta) == {"symbol", "sha256"}
@@ -104,7 +104,7 @@ def _tiny(tmp_path, monkeypatch, calls, src=None, shipped=None):
     y = np.zeros(x.size)
     fun(x.ctypes.data, y.ctypes.data, x.size)
     np.testing.assert_allclose(y, 2 * x + np.exp(x), rtol=1e-15, atol=0)
-    return sorted((tmp_path / "cache" / "native").glob("tiny-*.o"))
+    return sorted((tmp_path / "cache" / "native").glob("tiny.*-*.o"))
 
 
 def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
@@ -121,30 +121,37 @@ def test_a_damaged_object_is_built_again(tmp_path, monkeypatch):
 def test_the_cache_keeps_the_most_recently_used_objects_of_each_kernel(tmp_path, monkeypatch):
     """A new object prunes its kernel's older ones down to KEEP_VERSIONS,
     by when they were last used; a load marks its record used; other
-    kernels' files and other files are left alone."""
+    kernels' files, the same kernel's files of another environment and other
+    files are left alone."""
     cache = tmp_path / "cache" / "native"
     cache.mkdir(parents=True)
     old = []
+    tag = native.environment_tag()
     for k in range(KEEP_VERSIONS + 1):  # used at t = 1000, 2000, ...
-        meta = cache / f"tiny-{k:024x}.json"
+        meta = cache / f"tiny.{tag}-{k:024x}.json"
         for path in (meta, meta.with_suffix(".o")):
             path.write_text("old")
             os.utime(path, (1000.0 * (k + 1), 1000.0 * (k + 1)))
         old.append(meta)
-    other = cache / f"tiny_other-{0:024x}.json"
+    other = cache / f"tiny_other.{tag}-{0:024x}.json"
     other.write_text("other kernel")
     os.utime(other, (1.0, 1.0))
+    # the same kernel built by another Python or machine sharing the cache: its own to prune
+    elsewhere = [cache / f"tiny.{'0' * 8 if tag != '0' * 8 else '1' * 8}-{k:024x}.json" for k in range(KEEP_VERSIONS + 2)]
+    for path in elsewhere:
+        path.write_text("another environment")
+        os.utime(path, (1.0, 1.0))
     stray = cache / "notes.txt"
     stray.write_text("not a record")
     calls: list[bool] = []
     (obj,) = [o for o in _tiny(tmp_path, monkeypatch, calls) if o.read_bytes() != b"old"]
     assert calls == [False]
-    kept = sorted(p.name for p in cache.glob("tiny-*.json"))
+    kept = sorted(p.name for p in cache.glob(f"tiny.{tag}-*.json"))
     # the new one and the KEEP_VERSIONS - 1 most recently used of the old ones
     assert kept == sorted([obj.with_suffix(".json").name] + [m.name for m in old[-(KEEP_VERSIONS - 1):]])
     gone = old[: len(old) - (KEEP_VERSIONS - 1)]
     assert gone and not any(m.exists() or m.with_suffix(".o").exists() for m in gone)
-    assert other.exists() and stray.exists()
+    assert other.exists() and stray.exists() and all(path.exists() for path in elsewhere)
     record = obj.with_suffix(".json")
     os.utime(record, (500.0, 500.0))
     _tiny(tmp_path, monkeypatch, calls)
