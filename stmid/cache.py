@@ -146,14 +146,14 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
     """
     import numba.core.config as numba_config
 
-    fallback = use_numba_cache()
+    use_numba_cache()  # sets NUMBA_CACHE_DIR and numba's CACHE_DIR where they are empty
     # a block inside another keys by its own sources under the same base, not
     # under the outer block's directory: a group then has one cache wherever
     # it is imported from (inside a kernel's build or on its own)
-    base = _KEYED_BASES[-1] if _KEYED_BASES else (getattr(numba_config, "CACHE_DIR", "") or fallback)
+    base = _KEYED_BASES[-1] if _KEYED_BASES else numba_config.CACHE_DIR
     keyed = str(keyed_cache_dir(sources, base))
     prune_keyed_dirs(keyed)
-    previous, previous_env = numba_config.CACHE_DIR, os.environ.get("NUMBA_CACHE_DIR")
+    previous, previous_env = numba_config.CACHE_DIR, os.environ["NUMBA_CACHE_DIR"]
     # in the environment too: numba re-reads its configuration from there when
     # a compile changes another setting (sim.engine.compile_engine does)
     numba_config.CACHE_DIR = os.environ["NUMBA_CACHE_DIR"] = keyed
@@ -162,8 +162,5 @@ def numba_cache_keyed_by(sources: Iterable[str | os.PathLike]) -> Iterator[str]:
         yield keyed
     finally:
         _KEYED_BASES.pop()
-        if previous_env is None:
-            os.environ.pop("NUMBA_CACHE_DIR", None)
-        else:
-            os.environ["NUMBA_CACHE_DIR"] = previous_env
+        os.environ["NUMBA_CACHE_DIR"] = previous_env
         numba_config.CACHE_DIR = previous

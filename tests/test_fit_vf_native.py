@@ -2,7 +2,7 @@
 
 Truth: numba's own compiled functions (``vf_relocation.order_paired_poles``
 and ``fit_scaled``) on the same arguments, bit for bit; the addresses numba
-itself registers (``get_cython_function_address``, ``c_helpers``); a fresh
+itself registers (``c_helpers``); a fresh
 interpreter's ``sys.modules``.
 """
 

@@ -165,8 +165,9 @@ def console_main(argv: Sequence[str] | None = None) -> int:
     """The ``stmid`` console script and ``python -m stmid``: :func:`main`, then
     :func:`gc.freeze` of all the command left behind, so that the
     interpreter's exit does not traverse those objects again in its last
-    collections: 0.13 CPU-s of the 1.4-1.6 that ``stmid fit data/pyadkin``
-    costs as a whole process (matplotlib's and the fit's objects). A process
+    collections: about 0.11-0.14 CPU-s of ``stmid fit data/pyadkin`` as a
+    whole process (matplotlib's and the fit's objects; measured at 1.4-1.6
+    CPU-s in all, and at 1.0-1.1 once the fit no longer imported SciPy). A process
     that goes on after a command (the tests, a notebook) calls :func:`main`,
     whose garbage stays collectable.
 
