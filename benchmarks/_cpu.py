@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-__all__ = ["byte_compiled", "child_cpu_s", "cpu_min_s", "python_cmd", "TIMED_SOURCE"]
+__all__ = ["byte_compiled", "child_cpu_s", "cpu_min_s", "python_cmd", "run_child", "TIMED_SOURCE"]
 
 
 def byte_compiled(root: str | Path) -> None:
@@ -44,19 +44,22 @@ def cpu_min_s(fun: Callable[[], object], repeat: int = 1) -> float:
     return best
 
 
+def run_child(cmd: Sequence[str], **run_kwargs) -> tuple[subprocess.CompletedProcess, float]:
+    """Run ``cmd`` to its end (``subprocess.run(cmd, check=True, **run_kwargs)``);
+    the completed process and its user + system CPU seconds, the whole process
+    as the OS counts it (the interpreter's exit included)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    done = subprocess.run(cmd, check=True, **run_kwargs)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return done, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
 def child_cpu_s(
     cmd: Sequence[str], *, repeat: int = 1, env: dict[str, str] | None = None, cwd: str | None = None
 ) -> float:
     """Smallest user + system CPU seconds of ``repeat`` runs of ``cmd`` (which must exit 0),
     in the environment ``env`` (default: this process's)."""
-    best = float("inf")
-    run_env = env
-    for _ in range(repeat):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=run_env, cwd=cwd)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        best = min(best, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
-    return best
+    return min(run_child(cmd, stdout=subprocess.DEVNULL, env=env, cwd=cwd)[1] for _ in range(repeat))
 
 
 #: Source of ``timed(owner, name, key)`` for the child programs of the

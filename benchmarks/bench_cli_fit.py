@@ -21,13 +21,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from _cpu import TIMED_SOURCE, byte_compiled
+from _cpu import TIMED_SOURCE, byte_compiled, run_child
 
 GOAL_TOTAL_CPU_S = 1.5
 GOAL_SAVE_CPU_S = 0.3
@@ -57,16 +55,14 @@ def measure(root: Path, campaign: str) -> dict[str, float]:
     """Run the fit command with ``root``'s stmid; CPU seconds by part."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "PYTHONPATH": str(root), "MPLBACKEND": "Agg"}
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        out = subprocess.run(
+        out, process_s = run_child(
             [sys.executable, "-c", _CHILD, campaign, os.path.join(tmp, "stdout.txt"), os.path.join(tmp, "out")],
-            check=True, capture_output=True, text=True, env=env, cwd=tmp,  # cwd: no stray stmid on sys.path
+            capture_output=True, text=True, env=env, cwd=tmp,  # cwd: no stray stmid on sys.path
         )
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
     res = json.loads(out.stdout.strip().splitlines()[-1])
     # the whole process as the OS counts it: also the interpreter's exit after
     # the command returned (module teardown, freeing), which process_time misses
-    res["process"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    res["process"] = process_s
     if res["rc"] != 0:
         raise SystemExit(f"stmid fit exited {res['rc']} with {root}")
     return res
@@ -106,7 +102,7 @@ def main() -> None:
     if args.compare:
         o = results["compared checkout"]
         print(f"ratio compared/this: whole process {o['process'] / r['process']:.2f}x, "
-              f"without fit {(o['total'] - o['fit_plant']) / (r['total'] - r['fit_plant']):.2f}x, "
+              f"without fit {(o['process'] - o['fit_plant']) / (r['process'] - r['fit_plant']):.2f}x, "
               f"per save {o['save'] / max(o['save_calls'], 1) / per_save:.2f}x")
 
 

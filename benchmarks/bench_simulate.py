@@ -26,13 +26,11 @@ from __future__ import annotations
 import argparse
 import os
 import re
-import resource
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from _cpu import byte_compiled
+from _cpu import byte_compiled, run_child
 
 GOAL_WARM = 100.0
 GOAL_COLD = 40.0
@@ -43,16 +41,13 @@ def run_command(scanner: str, out_dir: str, cache_dir: str, root: str) -> tuple[
     """(physical s, command CPU s, simulation wall s as the command reports it) with ``root``'s stmid
     and numba's cache in ``cache_dir``."""
     env = {**os.environ, "NUMBA_CACHE_DIR": cache_dir, "PYTHONPATH": root}
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    done = subprocess.run(
+    done, cpu = run_child(
         [sys.executable, "-m", "stmid", "simulate", "--scanner", scanner, "--out", out_dir],
-        check=True, capture_output=True, text=True, env=env, cwd=os.path.dirname(out_dir),
+        capture_output=True, text=True, env=env, cwd=os.path.dirname(out_dir),
     )
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     m = _LINE.search(done.stdout)
     if m is None:
         raise SystemExit(f"unexpected output of stmid simulate: {done.stdout!r}")
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return float(m.group(1)), cpu, float(m.group(2))
 
 
