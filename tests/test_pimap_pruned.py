@@ -231,3 +231,8 @@ def test_curves_together_equal_curves_alone_in_any_chunking(measured, monkeypatc
             np.testing.assert_array_equal(r.f_peak_hz, r_alone.f_peak_hz)
         np.testing.assert_array_equal(bw, alone[2])
     assert np.isfinite(one[0].ki).sum() >= 6 and np.isfinite(one[2]).sum() >= 1  # curves that exist
+    # without a bandwidth threshold (the design's start): the same curves, no third
+    st, (ring,), bw = curves.map_rows(g, shape, wc, gammas=(GAMMA,))
+    assert bw is None
+    np.testing.assert_array_equal(st.ki, alone[0].ki)
+    np.testing.assert_array_equal(ring.ki, alone[1][0].ki)
