@@ -9,7 +9,7 @@ the same arithmetic, in a process that never imports SciPy.
 Why: importing any of SciPy's subpackages costs a ``stmid fit`` about 0.25
 CPU-s, a fifth of the whole command, most of it SciPy's array-API layer
 star-importing ``numpy.f2py``, ``numpy.testing`` and their dependencies; the
-fit needs four routines of the library underneath (and two survival
+fit needs a few routines of the library underneath (and two survival
 functions, :mod:`stmid.fit.survival`).
 
 Where the library is: SciPy's wheels bundle OpenBLAS (with LAPACK) as
@@ -89,13 +89,15 @@ def bundled_library() -> ctypes.CDLL | None:
 
 def capsule_addresses(routines: tuple[str, ...]) -> dict[str, int]:
     """``{routine: address}`` of the Cython wrappers ``scipy.linalg.cython_lapack``
+    (or, for a BLAS routine such as ``dsyrk``, ``scipy.linalg.cython_blas``)
     exports (``__pyx_capi__``, the way Cython exports functions to other
     compiled code); imports SciPy."""
-    from scipy.linalg import cython_lapack
+    from scipy.linalg import cython_blas, cython_lapack
 
     out = {}
     for routine in routines:
-        capsule = cython_lapack.__pyx_capi__[routine]
+        table = cython_lapack.__pyx_capi__
+        capsule = table[routine] if routine in table else cython_blas.__pyx_capi__[routine]
         address = _capsule_pointer(capsule, _capsule_name(capsule))
         if not address:
             raise ImportError(f"scipy.linalg.cython_lapack.{routine} has no address")

@@ -67,23 +67,69 @@ def test_fill_rows_writes_the_dense_rows_into_a_block_of_a_larger_matrix(n_extra
     np.testing.assert_allclose(re_phi, phi_re, rtol=1e-13)
 
 
+@pytest.mark.parametrize("factor", ["householder", "gram"])
 @pytest.mark.parametrize("block_freqs", [1024, 16])
-def test_r_factor_is_the_triangular_factor_of_the_dense_matrix(block_freqs):
+def test_r_factor_is_the_triangular_factor_of_the_dense_matrix(block_freqs, factor):
     # R^T R = M^T M, and |R| = |R_numpy| row by row (Householder signs may
-    # differ), whether the rows come as one block or are folded 16 at a time.
+    # differ), whether the rows come as one block or are folded 16 at a time;
+    # the Gram factor (R = R_s D) is moreover numpy's Cholesky factor of M^T M
     om, w, wh = _data(n_freqs=90)
     up, real = vf_relocation.split_poles(_POLES)
     dense, re_phi_sum = _dense_rows(om, w, wh, _POLES, 1, True)
-    n_cols = dense.shape[1]
-    work = np.empty(vf_linalg.work_size(om.size, n_cols, block_freqs))
+    work = np.empty(vf_linalg.work_size(om.size, dense.shape[1], block_freqs))
     re_phi = np.zeros(_POLES.size)
-    r = vf_linalg.r_factor(om, w, wh.real.copy(), wh.imag.copy(), up, real, 1, True, re_phi, work, block_freqs)
+    whr, whi = wh.real.copy(), wh.imag.copy()
+    if factor == "gram":
+        r, accepted = vf_linalg.gram_r_factor(om, w, whr, whi, up, real, 1, re_phi, work, block_freqs, 1e300)
+        assert accepted
+    else:
+        r = vf_linalg.r_factor(om, w, whr, whi, up, real, 1, True, re_phi, work, block_freqs)
     np.testing.assert_array_equal(np.tril(r, -1), 0.0)
     gram = dense.T @ dense
     np.testing.assert_allclose(r.T @ r, gram, rtol=0, atol=1e-12 * np.abs(gram).max())
     r_np = np.linalg.qr(dense, mode="r")
-    np.testing.assert_allclose(np.abs(r), np.abs(r_np), rtol=1e-9, atol=1e-12 * np.abs(r_np).max())
+    # the Gram factor's error is eps kappa^2 where the Householder factor's is eps kappa
+    rtol, atol = (1e-9, 1e-12) if factor == "householder" else (1e-9, 1e-11)
+    np.testing.assert_allclose(np.abs(r), np.abs(r_np), rtol=rtol, atol=atol * np.abs(r_np).max())
+    if factor == "gram":
+        np.testing.assert_allclose(r, np.linalg.cholesky(gram).T, rtol=1e-9, atol=1e-11 * np.abs(r).max())
     np.testing.assert_allclose(re_phi, re_phi_sum, rtol=1e-13)
+
+
+def test_gram_factor_is_refused_above_its_condition_bound():
+    # the bound it tests is ||R_s||_F ||R_s^-1||_F of the column-scaled matrix,
+    # computed here from numpy's QR: accepted just above it, refused just below
+    om, w, wh = _data(n_freqs=90)
+    up, real = vf_relocation.split_poles(_POLES)
+    dense, _ = _dense_rows(om, w, wh, _POLES, 1, True)
+    r_s = np.linalg.qr(dense / np.linalg.norm(dense, axis=0), mode="r")
+    bound = np.linalg.norm(r_s) * np.linalg.norm(np.linalg.inv(r_s))
+    work = np.empty(vf_linalg.work_size(om.size, dense.shape[1], 1024))
+    args = (om, w, wh.real.copy(), wh.imag.copy(), up, real, 1, np.zeros(_POLES.size), work, 1024)
+    assert vf_linalg.gram_r_factor(*args, 1.001 * bound)[1]
+    assert not vf_linalg.gram_r_factor(*args, 0.999 * bound)[1]
+    # a zero column (all weights zero) is refused, not divided by
+    zero = (om, np.zeros_like(w), np.zeros_like(om), np.zeros_like(om)) + args[4:]
+    assert not vf_linalg.gram_r_factor(*zero, 1e300)[1]
+
+
+def test_gram_factor_relocation_moves_poles_as_the_householder_factor_does():
+    # one relocation step with the Gram factor and one with the QR factor on
+    # the same data: poles equal to about eps kappa^2 (the column-scaled
+    # matrix's kappa is 12 here: 3e-14; measured 1.5e-14)
+    om, w, wh = _data(n_freqs=200)
+    n, n_extra = _POLES.size, 1
+    work = np.empty(vf_linalg.work_size(om.size, 2 * n + n_extra + 1, 1024))
+    beta = np.linalg.norm(wh) / om.size
+    out = {}
+    for try_gram in (True, False):
+        out[try_gram] = vf_relocation._relocate(
+            om, w, wh.real.copy(), wh.imag.copy(), beta, _POLES.copy(), n_extra, True, work, 1024, try_gram
+        )
+    gram, qr = out[True], out[False]
+    assert gram[1] and qr[1] and gram[5] and not qr[5]
+    np.testing.assert_allclose(gram[0], qr[0], rtol=1e-12, atol=0)
+    assert not np.array_equal(gram[0], qr[0])  # really the two factorisations
 
 
 def test_lapack_bridge_gives_what_scipys_wrappers_give():
@@ -105,6 +151,21 @@ def test_lapack_bridge_gives_what_scipys_wrappers_give():
     np.testing.assert_allclose(wr + 1j * wi, wr2 + 1j * wi2, rtol=1e-14)
     # a row-major 2-D array is refused, not misread
     assert vf_lapack.geqrt(np.ascontiguousarray(a), 4, np.empty(36), np.empty(36)) == -100
+    # Gram matrix (upper triangle; with accumulate added to what is there), Cholesky, inverse
+    c = np.zeros((9, 9)).T
+    assert vf_lapack.gram_upper(np.asfortranarray(a[:25]), c, False) == 0
+    assert vf_lapack.gram_upper(np.asfortranarray(a[25:]), c, True) == 0
+    np.testing.assert_allclose(np.triu(c), np.triu(a.T @ a), rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(np.tril(c, -1), 0.0)
+    assert vf_lapack.cholesky_upper(c) == 0
+    np.testing.assert_allclose(np.triu(c), np.linalg.cholesky(a.T @ a).T, rtol=1e-11, atol=1e-13)
+    inv = np.asfortranarray(np.triu(c))
+    assert vf_lapack.invert_upper(inv) == 0
+    np.testing.assert_allclose(np.triu(inv) @ np.triu(c), np.eye(9), rtol=0, atol=1e-12)
+    # not positive definite / singular: LAPACK's info > 0
+    assert vf_lapack.cholesky_upper(np.asfortranarray(-np.eye(3))) > 0
+    assert vf_lapack.invert_upper(np.asfortranarray(np.diag([1.0, 0.0, 2.0]))) > 0
+    assert vf_lapack.gram_upper(np.ascontiguousarray(a), np.zeros((9, 9)).T, False) == -100
 
 
 def _nearly_triangular(k, seed):

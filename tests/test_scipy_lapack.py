@@ -20,7 +20,7 @@ import pytest
 from stmid import scipy_lapack
 from stmid.scipy_lapack import bundled_library, capsule_addresses, routine_addresses
 
-ROUTINES = ("dgeqrt", "dgesdd", "dgeev", "dggev")
+ROUTINES = ("dgeqrt", "dgesdd", "dgeev", "dpotrf", "dtrtri", "dsyrk", "dggev")
 _VOID = ctypes.c_void_p
 
 
@@ -39,7 +39,8 @@ def _call(address: int, *args) -> None:
 
 
 def _run_all(addresses: dict[str, int], seed: int) -> list[np.ndarray]:
-    """dgeqrt, dgesdd, dgeev and dggev (when given) of one random problem through ``addresses``."""
+    """dgeqrt, dgesdd, dgeev, then dsyrk, dpotrf, dtrtri and dggev (each when given), of one
+    random problem through ``addresses``."""
     rng = np.random.default_rng(seed)
     m, n, nb = 57, 11, 4
     tall = np.asfortranarray(rng.normal(size=(m, n)))
@@ -57,6 +58,19 @@ def _run_all(addresses: dict[str, int], seed: int) -> list[np.ndarray]:
     a, wr, wi, work = sq.copy(order="F"), np.zeros(n), np.zeros(n), np.zeros(8 * n)
     _call(addresses["dgeev"], b"N", b"N", n, a, n, wr, wi, np.zeros(1), 1, np.zeros(1), 1, work, work.size, info)
     out += [wr, wi, info.copy()]
+    if "dsyrk" in addresses:  # BLAS: C = tall^T tall (upper triangle), no info
+        c = np.zeros((n, n), order="F")
+        _call(addresses["dsyrk"], b"U", b"T", n, m, np.ones(1), tall.copy(order="F"), m, np.zeros(1), c, n)
+        out += [c]
+    spd = np.asfortranarray(tall.T @ tall)
+    if "dpotrf" in addresses:
+        a = spd.copy(order="F")
+        _call(addresses["dpotrf"], b"U", n, a, n, info)
+        out += [a, info.copy()]
+    if "dtrtri" in addresses:
+        a = np.asfortranarray(np.triu(sq) + n * np.eye(n))
+        _call(addresses["dtrtri"], b"U", b"N", n, a, n, info)
+        out += [a, info.copy()]
     if "dggev" not in addresses:
         return out
     a, b, ab = sq.copy(order="F"), sq_b.copy(order="F"), np.zeros((3, n))
@@ -96,7 +110,12 @@ def test_bundled_symbols_compute_what_cython_lapack_computes_bit_for_bit(seed):
     rng = np.random.default_rng(seed)
     tall = rng.normal(size=(57, 11))
     np.testing.assert_allclose(got[3], np.linalg.svd(tall, compute_uv=False), rtol=1e-12, atol=0)
-    assert all(int(x[0]) == 0 for x in (got[2], got[6], got[9], got[11]))
+    gram, chol, inverse = got[10], got[11], got[13]
+    np.testing.assert_allclose(np.triu(gram), np.triu(tall.T @ tall), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(np.triu(chol), np.linalg.cholesky(tall.T @ tall).T, rtol=1e-10, atol=1e-12)
+    tri = np.triu(rng.normal(size=(11, 11))) + 11 * np.eye(11)  # _run_all's next draw
+    np.testing.assert_allclose(np.triu(inverse) @ tri, np.eye(11), rtol=0, atol=1e-13)
+    assert all(int(x[0]) == 0 for x in (got[2], got[6], got[9], got[12], got[14], got[16]))
 
 
 def test_the_compiled_fits_lapack_symbols_compute_what_cython_lapack_computes():
@@ -116,7 +135,8 @@ def test_without_a_bundled_library_the_addresses_are_cython_lapacks(monkeypatch)
     monkeypatch.setattr(scipy_lapack, "bundled_library", lambda: None)
     got = routine_addresses(ROUTINES)
     for r in ROUTINES:
-        assert got[r] == get_cython_function_address("scipy.linalg.cython_lapack", r)
+        module = "scipy.linalg.cython_blas" if r == "dsyrk" else "scipy.linalg.cython_lapack"
+        assert got[r] == get_cython_function_address(module, r)
 
 
 def test_a_library_missing_a_symbol_falls_back_for_all(monkeypatch):

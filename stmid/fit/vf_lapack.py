@@ -1,12 +1,13 @@
-"""LAPACK for compiled code: the three routines vector fitting calls (numba).
+"""LAPACK for compiled code: the routines vector fitting calls (numba).
 
 One job: make LAPACK's ``dgeqrt`` (blocked Householder QR), ``dgesdd``
-(SVD) and ``dgeev`` (eigenvalues of a real matrix) callable from
-``numba.njit`` functions, so that a whole pole relocation of
+(SVD), ``dgeev`` (eigenvalues of a real matrix), ``dpotrf`` (Cholesky) and
+``dtrtri`` (triangular inverse), and BLAS's ``dsyrk`` (Gram matrix), callable
+from ``numba.njit`` functions, so that a whole pole relocation of
 :mod:`stmid.fit.vectfit` runs without returning to the interpreter between
 its small steps. The routines are the ones SciPy exports for compiled code
-(``scipy.linalg.cython_lapack``), i.e. the same library and the same
-arithmetic as ``scipy.linalg.lapack``; they are called through named external
+(``scipy.linalg.cython_lapack``, ``scipy.linalg.cython_blas``), i.e. the same
+library and the same arithmetic as ``scipy.linalg.lapack``; they are called through named external
 symbols (registered with ``llvmlite.binding.add_symbol``), which -- unlike
 ctypes pointers -- keep the callers cacheable on disk.
 
@@ -29,7 +30,7 @@ from numba import types  # noqa: E402
 from .externals import lapack_symbols  # noqa: E402
 from .vf_symbols import lapack_symbol  # noqa: E402
 
-__all__ = ["geqrt", "singular_values", "svd", "eigenvalues"]
+__all__ = ["cholesky_upper", "eigenvalues", "geqrt", "gram_upper", "invert_upper", "singular_values", "svd"]
 
 _INT = types.CPointer(types.intc)
 _DBL = types.CPointer(types.float64)
@@ -52,9 +53,17 @@ _dgeqrt = _external("dgeqrt", _INT, _INT, _INT, _DBL, _INT, _DBL, _INT, _DBL, _I
 _dgesdd = _external("dgesdd", _CHR, _INT, _INT, _DBL, _INT, _DBL, _DBL, _INT, _DBL, _INT, _DBL, _INT, _INT, _INT)
 # dgeev(jobvl, jobvr, n, a, lda, wr, wi, vl, ldvl, vr, ldvr, work, lwork, info)
 _dgeev = _external("dgeev", _CHR, _CHR, _INT, _DBL, _INT, _DBL, _DBL, _DBL, _INT, _DBL, _INT, _DBL, _INT, _INT)
+# dpotrf(uplo, n, a, lda, info)
+_dpotrf = _external("dpotrf", _CHR, _INT, _DBL, _INT, _INT)
+# dtrtri(uplo, diag, n, a, lda, info)
+_dtrtri = _external("dtrtri", _CHR, _CHR, _INT, _DBL, _INT, _INT)
+# dsyrk(uplo, trans, n, k, alpha, a, lda, beta, c, ldc) (BLAS)
+_dsyrk = _external("dsyrk", _CHR, _CHR, _INT, _INT, _DBL, _DBL, _INT, _DBL, _DBL, _INT)
 
 _N = ord("N")
 _S = ord("S")
+_T = ord("T")
+_U = ord("U")
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -167,4 +176,60 @@ def eigenvalues(h, wr, wi):  # pragma: no cover - compiled
         dummy.ctypes, ints[2:].ctypes, dummy.ctypes, ints[2:].ctypes, work.ctypes, ints[3:].ctypes,
         ints[4:].ctypes,
     )
+    return ints[4]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def gram_upper(a, c, accumulate):  # pragma: no cover - compiled
+    """The upper triangle of ``c`` (n x n, column-major) becomes ``a^T a``,
+    plus its old value with ``accumulate``, for the column-major ``a`` (k x
+    n; BLAS ``dsyrk``, ``uplo = 'U'``, ``trans = 'T'``); the strictly lower
+    triangle is not touched. Returns 0, or -100 for a bad layout or shape."""
+    k, n = a.shape
+    lda = _lead(a)
+    ldc = _lead(c)
+    if lda < 0 or ldc < 0 or c.shape[0] != n or c.shape[1] != n:
+        return -100
+    jobs = np.empty(2, np.uint8)
+    jobs[0], jobs[1] = _U, _T
+    ints = _ints(n, k, lda, ldc)
+    scalars = np.empty(2)
+    scalars[0], scalars[1] = 1.0, 1.0 if accumulate else 0.0
+    _dsyrk(
+        jobs[0:].ctypes, jobs[1:].ctypes, ints[0:].ctypes, ints[1:].ctypes, scalars[0:].ctypes, a.ctypes,
+        ints[2:].ctypes, scalars[1:].ctypes, c.ctypes, ints[3:].ctypes,
+    )
+    return 0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def cholesky_upper(c):  # pragma: no cover - compiled
+    """In-place Cholesky factor ``R`` (``R^T R = C``) in the upper triangle
+    of the column-major symmetric ``c``, read from its upper triangle (LAPACK
+    ``dpotrf``, ``uplo = 'U'``; the strictly lower triangle is not touched).
+    Returns ``info``: ``> 0`` when ``C`` is not positive definite."""
+    n = c.shape[0]
+    ldc = _lead(c)
+    if ldc < 0 or c.shape[1] != n:
+        return -100
+    uplo = np.full(1, _U, np.uint8)
+    ints = _ints(n, ldc, 0, 0)
+    _dpotrf(uplo.ctypes, ints[0:].ctypes, c.ctypes, ints[1:].ctypes, ints[4:].ctypes)
+    return ints[4]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def invert_upper(t):  # pragma: no cover - compiled
+    """In-place inverse of the upper triangle of the column-major square
+    ``t`` (LAPACK ``dtrtri``, ``uplo = 'U'``, non-unit diagonal; the strictly
+    lower triangle is not touched). Returns ``info``: ``> 0`` for a zero
+    diagonal entry."""
+    n = t.shape[0]
+    ldt = _lead(t)
+    if ldt < 0 or t.shape[1] != n:
+        return -100
+    jobs = np.empty(2, np.uint8)
+    jobs[0], jobs[1] = _U, _N
+    ints = _ints(n, ldt, 0, 0)
+    _dtrtri(jobs[0:].ctypes, jobs[1:].ctypes, ints[0:].ctypes, t.ctypes, ints[1:].ctypes, ints[4:].ctypes)
     return ints[4]

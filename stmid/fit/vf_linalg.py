@@ -1,6 +1,6 @@
 """Orthogonal-factorisation kernels of vector fitting (:mod:`stmid.fit.vectfit`; numba).
 
-Two jobs, both on tall real least-squares systems built from a frequency
+Three jobs, all on tall real least-squares systems built from a frequency
 response (SPEC §4, vector fitting):
 
 * :func:`r_factor` -- the triangular factor ``R`` of ``M = Q R`` for the
@@ -11,6 +11,15 @@ response (SPEC §4, vector fitting):
   Comput. 34(1), 2012), so the working set stays in cache and the full matrix
   is never stored. Each fold is a Householder QR (LAPACK ``dgeqrt``); no Gram
   matrix ``M^T M`` is formed, so the condition number is not squared.
+* :func:`gram_r_factor` -- the same ``R`` for a well-conditioned relocation
+  matrix at half the flops: the Cholesky factor of its column-scaled Gram
+  matrix (BLAS ``dsyrk``, LAPACK ``dpotrf``), accepted only when a bound of
+  the scaled matrix's condition number ``kappa`` is at most
+  :data:`GRAM_KAPPA_MAX`. The Gram matrix squares ``kappa``, so its ``R``
+  carries relative errors of order ``eps kappa^2`` (Golub & Van Loan §5.3.7)
+  where the Householder ``R`` has ``eps kappa``; below the threshold that is
+  at most about 1e-7 -- a decade under vector fitting's default pole
+  tolerance -- and elsewhere :func:`r_factor` is used.
 * :func:`lstsq_truncated` -- the rank-revealing solve of the small system
   that is left (a few tens of unknowns): column scaling, singular values,
   those below ``RANK_RTOL * s_max`` dropped (minimum-norm solution in the
@@ -37,9 +46,25 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .vf_kernel import fill_rows  # noqa: E402
-from .vf_lapack import geqrt, singular_values, svd  # noqa: E402
+from .vf_lapack import (  # noqa: E402
+    cholesky_upper,
+    geqrt,
+    gram_upper,
+    invert_upper,
+    singular_values,
+    svd,
+)
 
-__all__ = ["BLOCK_FREQS", "RANK_RTOL", "condition_bound", "lstsq_truncated", "r_factor", "work_size"]
+__all__ = [
+    "BLOCK_FREQS",
+    "GRAM_KAPPA_MAX",
+    "RANK_RTOL",
+    "condition_bound",
+    "gram_r_factor",
+    "lstsq_truncated",
+    "r_factor",
+    "work_size",
+]
 
 #: Relative singular-value threshold of the numerical rank. Rounding in a
 #: Householder QR of a column-scaled matrix leaves null directions near
@@ -55,6 +80,17 @@ BLOCK_FREQS = 1024
 
 #: Inner block size of ``dgeqrt`` (fastest measured for 20-45 columns).
 _DGEQRT_NB = 8
+
+#: Largest ``||R_s||_F ||R_s^-1||_F`` -- an upper bound of the condition
+#: number ``kappa`` of the column-scaled relocation matrix, 2 to 8 times it on
+#: the example fits -- at which :func:`gram_r_factor` accepts its factor:
+#: ``eps kappa^2 <= 9e-8``, a decade under vector fitting's default pole
+#: tolerance (1e-6). Measured: one relocation step from each of the 568
+#: starts of the ten fits of ``benchmarks/bench_fit.py`` with the Householder
+#: and with the Gram factor gave relocated poles that agreed to 4.3e-8
+#: relative at worst below a bound of 2e4, to 3.3e-7 between 2e4 and 3e4
+#: and to 4.8e-6 between 3e4 and 5e4.
+GRAM_KAPPA_MAX = 2e4
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -124,6 +160,71 @@ def _column_major_copy(a):  # pragma: no cover - compiled
         for i in range(a.shape[0]):
             out[i, j] = a[i, j]
     return out
+
+
+@numba.njit(
+    "Tuple((float64[::1, :], boolean))(float64[::1], float64[::1], float64[::1], float64[::1], complex128[::1],"
+    " float64[::1], int64, float64[::1], float64[::1], int64, float64)",
+    cache=True,
+    nogil=True,
+    error_model="numpy",
+)
+def gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, kappa_max):  # pragma: no cover - compiled
+    """``(R, accepted)``: the triangular factor of the relocation matrix of
+    :func:`r_factor` (``sigma`` true, same arguments otherwise) from its
+    Gram matrix, ``R = R_s D`` with ``D`` the column norms and ``R_s`` the
+    Cholesky factor of ``D^-1 M^T M D^-1``.
+
+    The Gram matrix is summed ``block_freqs`` frequencies at a time (BLAS
+    ``dsyrk`` on each block of rows as :func:`~stmid.fit.vf_kernel.fill_rows`
+    writes it; ``re_phi`` accumulates as there). Accepted when every column is
+    non-zero, the Cholesky factorisation succeeds and ``||R_s||_F
+    ||R_s^-1||_F <= kappa_max`` (:func:`condition_bound`'s bound, with the
+    inverse from LAPACK ``dtrtri``); otherwise ``accepted`` is False and
+    ``R`` is not the factor (the caller falls back to :func:`r_factor`,
+    resetting ``re_phi``).
+    """
+    n_freqs = om.size
+    n = 2 * up.size + real.size
+    n_cols = 2 * n + n_extra + 1
+    block = max(block_freqs, n_cols)
+    if 2 * min(n_freqs, block) < n_cols or work.size < work_size(n_freqs, n_cols, block_freqs):
+        raise ValueError("gram_r_factor: too few rows or too small a workspace")
+    scratch = np.empty(2 * min(n_freqs, block))
+    g = np.zeros((n_cols, n_cols)).T  # column-major; the strictly lower triangle stays 0
+    k0 = 0
+    while k0 < n_freqs:
+        k1 = min(n_freqs, k0 + block)
+        rows = 2 * (k1 - k0)
+        fill_rows(om, w, whr, whi, up, real, n_extra, True, k0, k1, work, rows, 0, re_phi, scratch)
+        if gram_upper(work[: rows * n_cols].reshape((n_cols, rows)).T, g, k0 > 0) != 0:
+            raise ValueError("BLAS dsyrk rejected its arguments")
+        k0 = k1
+    d = np.empty(n_cols)
+    for j in range(n_cols):
+        d[j] = np.sqrt(g[j, j])
+        if not (d[j] > 0 and np.isfinite(d[j])):
+            return g, False
+    for j in range(n_cols):
+        for i in range(j + 1):
+            g[i, j] /= d[i] * d[j]
+    if cholesky_upper(g) != 0:
+        return g, False
+    inv = _column_major_copy(g)
+    if invert_upper(inv) != 0:
+        return g, False
+    norm_r = 0.0
+    norm_inv = 0.0
+    for j in range(n_cols):
+        for i in range(j + 1):
+            norm_r += g[i, j] * g[i, j]
+            norm_inv += inv[i, j] * inv[i, j]
+    if not np.sqrt(norm_r) * np.sqrt(norm_inv) <= kappa_max:
+        return g, False
+    for j in range(n_cols):
+        for i in range(j + 1):
+            g[i, j] *= d[j]
+    return g, True
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

@@ -3,8 +3,9 @@
 One job: the iteration of :func:`stmid.fit.vectfit.vector_fit` on scaled
 data -- relocation steps until the poles settle, then the residues for the
 final poles -- in compiled code from start to end, so that a step costs its
-arithmetic (one tall QR, one small SVD, one small eigenproblem) and not the
-interpreter's dispatch of two dozen small array operations.
+arithmetic (one tall Gram matrix or QR, one small least-squares solve, one
+small eigenproblem) and not the interpreter's dispatch of two dozen small
+array operations.
 
 Poles are ordered as :mod:`stmid.fit.vectfit` keeps them: complex pairs as
 ``a, conj(a)`` (``Im a > 0``) first, then the real poles; frequencies are the
@@ -26,7 +27,15 @@ import numpy as np  # noqa: E402
 
 from .vf_kernel import model_values  # noqa: E402
 from .vf_lapack import eigenvalues  # noqa: E402
-from .vf_linalg import BLOCK_FREQS, RANK_RTOL, lstsq_truncated, r_factor, work_size  # noqa: E402
+from .vf_linalg import (  # noqa: E402
+    BLOCK_FREQS,
+    GRAM_KAPPA_MAX,
+    RANK_RTOL,
+    gram_r_factor,
+    lstsq_truncated,
+    r_factor,
+    work_size,
+)
 
 __all__ = ["fit_scaled", "order_paired_poles", "relocate_poles", "fit_residues", "residual_rms", "split_poles"]
 
@@ -191,26 +200,35 @@ def _pole_change(old, new):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs):  # pragma: no cover - compiled
-    """One relocation step: ``(new poles, ok, condition, rank, triangle)``
-    (:func:`_scaling_function`); the old poles and ``ok = False`` when the
-    step is degenerate (rank 0, non-finite scaling function or eigenvalues)."""
+def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs, try_gram):  # pragma: no cover - compiled
+    """One relocation step: ``(new poles, ok, condition, rank, triangle,
+    gram)`` (:func:`_scaling_function`); the old poles and ``ok = False``
+    when the step is degenerate (rank 0, non-finite scaling function or
+    eigenvalues). With ``try_gram`` the triangular factor comes from
+    :func:`~stmid.fit.vf_linalg.gram_r_factor` when that accepts it
+    (``gram`` true), else from the Householder :func:`r_factor`."""
     n = poles.size
     nf = n + n_extra
     up, real = split_poles(poles)
     re_phi = np.zeros(n)
-    r = r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs)
+    gram = False
+    if try_gram:
+        r, gram = gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, GRAM_KAPPA_MAX)
+        if not gram:
+            re_phi[:] = 0.0
+    if not gram:
+        r = r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs)
     ct, dt, cond, rank, tri = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
     if rank == 0 or not np.isfinite(dt):
-        return poles, False, cond, rank, tri
+        return poles, False, cond, rank, tri, gram
     for c in ct:
         if not np.isfinite(c):
-            return poles, False, cond, rank, tri
+            return poles, False, cond, rank, tri, gram
     wr = np.empty(n)
     wi = np.empty(n)
     if not _sigma_zeros(poles, ct, dt, wr, wi):
-        return poles, False, cond, rank, tri
-    return _stable_ordered(wr, wi, 0.0), True, cond, rank, tri
+        return poles, False, cond, rank, tri, gram
+    return _stable_ordered(wr, wi, 0.0), True, cond, rank, tri, gram
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -224,15 +242,20 @@ def relocate_poles(
     ``conditions`` and ``ranks`` (length >= ``max_iterations``); where the
     condition number was left for later (NaN), the small system's triangle
     ``T`` (k x k) goes into ``triangles[step, :k, :k]`` (its ``s_max /
-    s_min`` is the condition number). Returns ``(poles, steps done,
-    converged)``."""
+    s_min`` is the condition number). The steps take their triangular factor
+    from the Gram matrix (:func:`~stmid.fit.vf_linalg.gram_r_factor`) until
+    one refuses it, and from Householder QR from then on. Returns ``(poles,
+    steps done, converged)``."""
     n = poles.size
     work = np.empty(work_size(om.size, 2 * n + n_extra + 1, block_freqs))
     whr, whi = wh.real.copy(), wh.imag.copy()
     converged = False
     steps = 0
+    try_gram = True  # until a step's Gram factor is refused: the condition changes slowly between steps
     for it in range(max_iterations):
-        new, ok, cond, rank, tri = _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs)
+        new, ok, cond, rank, tri, try_gram = _relocate(
+            om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs, try_gram
+        )
         conditions[it] = cond
         ranks[it] = rank
         k = tri.shape[0]

@@ -1,8 +1,9 @@
-"""Names of the LAPACK routines that compiled vector fitting calls.
+"""Names of the LAPACK and BLAS routines that compiled vector fitting calls.
 
 One job, without numba: the C symbol under which :mod:`stmid.fit.vf_lapack`
-declares each routine of ``scipy.linalg.cython_lapack`` it uses (``dgeqrt``,
-``dgesdd``, ``dgeev``). The names are compiled into the kernels, so this file
+declares each routine of ``scipy.linalg.cython_lapack`` (``dgeqrt``,
+``dgesdd``, ``dgeev``, ``dpotrf``, ``dtrtri``) and ``scipy.linalg.cython_blas``
+(``dsyrk``) it uses. The names are compiled into the kernels, so this file
 is part of their cache keys; their addresses are looked up at run time by
 :mod:`stmid.fit.externals`, which is not.
 """
@@ -11,8 +12,8 @@ from __future__ import annotations
 
 __all__ = ["LAPACK_ROUTINES", "lapack_symbol"]
 
-#: The routines of ``scipy.linalg.cython_lapack`` that vector fitting calls.
-LAPACK_ROUTINES = ("dgeqrt", "dgesdd", "dgeev")
+#: The routines of SciPy's LAPACK (``dsyrk``: its BLAS) that vector fitting calls.
+LAPACK_ROUTINES = ("dgeqrt", "dgesdd", "dgeev", "dpotrf", "dtrtri", "dsyrk")
 
 
 def lapack_symbol(routine: str) -> str:
