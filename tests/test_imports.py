@@ -13,11 +13,13 @@ import importlib
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 import stmid
 import stmid.io
+import stmid.lbh
 
 HEAVY = ("cvxpy", "numba", "matplotlib", "scipy.stats", "scipy.optimize", "scipy.ndimage", "control", "pandas")
 
@@ -54,6 +56,29 @@ def test_a_fit_loads_neither_scipy_optimize_nor_the_statistics():
             "f = np.geomspace(10, 20000, 60)\nstmid.fit_plant(pyadkin().response(f), modes=1)")
     loaded = _loaded_after(code)
     assert "scipy.optimize" not in loaded and "scipy.stats" not in loaded
+
+
+def test_the_iz_spectroscopy_command_does_not_load_the_dither_filters_scipy_signal(tmp_path):
+    # stmid.lbh's names are lazy: `stmid lbh --iz` on a real Nanonis file needs no filter
+    iz = Path(__file__).parent / "data" / "real" / "nanonis" / "z.dat"
+    code = f"from stmid.cli import main\nassert main(['lbh', '--iz', {str(iz)!r}, '--out', {str(tmp_path)!r}]) == 0"
+    probe = code + "\nimport sys\nprint('scipy.signal' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
+    assert out.stdout.strip().splitlines()[-1] == "False"
+    assert (tmp_path / "iz_fits.csv").is_file()
+    # the probe sees it where the filters are used
+    probe = "import stmid.lbh\nstmid.lbh.BandPass\nimport sys\nprint('scipy.signal' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
+    assert out.stdout.strip() == "True"
+
+
+@pytest.mark.parametrize("name", stmid.lbh.__all__)
+def test_lbh_lazy_name_is_the_defining_modules_object(name):
+    assert set(stmid.lbh.__all__) == set(stmid.lbh._LAZY)
+    value = getattr(stmid.lbh, name)
+    home = importlib.import_module(stmid.lbh._LAZY[name], "stmid.lbh")
+    assert getattr(home, name) is value
+    assert name in dir(stmid.lbh)
 
 
 @pytest.mark.parametrize("name", [n for n in stmid.__all__ if not n.startswith("__")])
