@@ -143,13 +143,15 @@ def read_recording(
 
 
 def format_columns(columns: Mapping[str, NDArray[np.float64]], *, comments: tuple[str, ...] = ()) -> str:
-    """CSV text with ``#`` comments, one header row and ``repr`` floats."""
+    """CSV text with ``#`` comments, one header row and ``repr`` floats
+    (shortest round-trip text); the columns must have one length."""
     names = list(columns)
-    arrays = [np.asarray(columns[n], float) for n in names]
-    n = arrays[0].size
+    texts = [list(map(repr, np.asarray(columns[n], float).ravel().tolist())) for n in names]
+    if len({len(t) for t in texts}) > 1:
+        raise ValueError(f"columns of unequal length: {dict(zip(names, map(len, texts)))}")
     out = [f"# {c}" for c in comments]
     out.append(",".join(names))
-    out.extend(",".join(repr(float(a[i])) for a in arrays) for i in range(n))
+    out.extend(map(",".join, zip(*texts)))
     return "\n".join(out) + "\n"
 
 

@@ -1,0 +1,45 @@
+"""stmid's column CSV (stmid.io.recording.format_columns / write_columns).
+
+Truths: Python's ``repr`` of each value as a float (the shortest text that
+reads back to the same double), and the values themselves after reading the
+text back with ``float``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stmid.io.recording import format_columns, read_recording, write_columns
+
+
+def test_format_columns_writes_each_value_as_its_shortest_round_trip_text():
+    rng = np.random.default_rng(5)
+    a = rng.standard_normal(200) * 10.0 ** rng.integers(-300, 300, 200)
+    b = np.concatenate([[np.nan, np.inf, -np.inf, -0.0, 0.1, 5e-324], rng.random(194)])
+    text = format_columns({"a": a, "b": b}, comments=("made by a test", "second line"))
+    lines = text.splitlines()
+    assert lines[:3] == ["# made by a test", "# second line", "a,b"]
+    assert len(lines) == 203 and text.endswith("\n")
+    for i, line in enumerate(lines[3:]):
+        assert line == f"{float(a[i])!r},{float(b[i])!r}"
+    back = np.array([[float(x) for x in line.split(",")] for line in lines[3:]])
+    np.testing.assert_array_equal(back, np.column_stack([a, b]))  # nan == nan here
+    assert np.signbit(back[3, 1])
+
+
+def test_columns_of_unequal_length_are_refused():
+    with pytest.raises(ValueError, match="unequal length"):
+        format_columns({"t_s": np.arange(3.0), "y": np.arange(4.0)})
+
+
+def test_a_written_recording_reads_back_to_the_same_doubles(tmp_path):
+    t = np.arange(500) / 1000.0
+    y = np.sin(2 * np.pi * 7.3 * t) / 3.0
+    w = np.cos(2 * np.pi * 1.1 * t) * 1e-9
+    path = tmp_path / "rec.csv"
+    write_columns(path, {"t_s": t, "y": y, "w": w})
+    rec = read_recording(path)
+    np.testing.assert_array_equal(rec.t_s, t)
+    np.testing.assert_array_equal(rec.y, y)
+    np.testing.assert_array_equal(rec.w, w)
