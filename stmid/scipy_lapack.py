@@ -96,11 +96,11 @@ def capsule_addresses(routines: tuple[str, ...]) -> dict[str, int]:
 
     out = {}
     for routine in routines:
-        table = cython_lapack.__pyx_capi__
-        capsule = table[routine] if routine in table else cython_blas.__pyx_capi__[routine]
+        module = cython_lapack if routine in cython_lapack.__pyx_capi__ else cython_blas
+        capsule = module.__pyx_capi__[routine]
         address = _capsule_pointer(capsule, _capsule_name(capsule))
         if not address:
-            raise ImportError(f"scipy.linalg.cython_lapack.{routine} has no address")
+            raise ImportError(f"{module.__name__}.{routine} has no address")
         out[routine] = int(address)
     return out
 

@@ -132,6 +132,43 @@ def test_gram_factor_relocation_moves_poles_as_the_householder_factor_does():
     assert not np.array_equal(gram[0], qr[0])  # really the two factorisations
 
 
+def test_a_refused_gram_factor_falls_back_to_householder_for_the_rest_of_the_fit():
+    # close starting pairs: the first step's scaled matrix has a condition bound
+    # of 2.8e4 (> GRAM_KAPPA_MAX), the relocated poles' bound is 71. A refused step
+    # is the Householder step bit for bit (re_phi summed once); relocate_poles then
+    # stays on Householder: its 3 steps are 3 Householder steps bit for bit, and
+    # not what Gram factors from step 2 on would give
+    poles = vf_relocation.order_paired_poles(
+        np.array([-0.001 + 0.3j, -0.001 - 0.3j, -0.001 + 0.3003j, -0.001 - 0.3003j, -0.1, -0.1001], complex)
+    )
+    om, w, wh = _data(n_freqs=3000)  # 3 blocks of 1024 frequencies
+    n, n_extra = poles.size, 1
+    work = np.empty(vf_linalg.work_size(om.size, 2 * n + n_extra + 1, 1024))
+    beta = np.linalg.norm(wh) / om.size
+    whr, whi = wh.real.copy(), wh.imag.copy()
+
+    def step(p, try_gram):
+        return vf_relocation._relocate(om, w, whr, whi, beta, p.copy(), n_extra, True, work, 1024, try_gram)
+
+    refused, householder = step(poles, True), step(poles, False)
+    assert not refused[5]
+    np.testing.assert_array_equal(refused[0], householder[0])
+    assert refused[3] == householder[3]
+    chain = [householder[0]]
+    for _ in range(2):
+        chain.append(step(chain[-1], False)[0])
+    second = step(chain[0], True)
+    assert second[5]  # the second step alone would take the Gram factor
+    assert not np.array_equal(second[0], chain[1])
+    steps = 3
+    got, done, _ = vf_relocation.relocate_poles(
+        om, w, wh, beta, poles.copy(), n_extra, True, steps, 0.0, 1024,
+        np.empty(steps), np.empty(steps, np.int64), np.empty((steps, n + 1, n + 1)),
+    )
+    assert done == steps
+    np.testing.assert_array_equal(got, chain[-1])
+
+
 def test_lapack_bridge_gives_what_scipys_wrappers_give():
     rng = np.random.default_rng(0)
     a = rng.standard_normal((40, 9))

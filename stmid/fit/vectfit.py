@@ -24,9 +24,13 @@ conjugate pole pairs use the real basis ``1/(s-a) + 1/(s-a*)``,
 ``j/(s-a) - j/(s-a*)`` so that every unknown is real. Frequencies are scaled
 by ``omega_ref = 2 pi f_max`` internally, and ``w``, ``h`` by powers of two.
 
-Numerics: the weighted real system is never squared into
-normal equations. Its triangular factor comes from a blocked Householder QR
-(:mod:`stmid.fit.vf_linalg`, rows built by :mod:`stmid.fit.vf_kernel`); the
+Numerics: the triangular factor of the weighted real system comes from a
+blocked Householder QR (:mod:`stmid.fit.vf_linalg`, rows built by
+:mod:`stmid.fit.vf_kernel`), except in a relocation step whose column-scaled
+matrix is provably well conditioned (``kappa <= 2e4``): there the Cholesky
+factor of its Gram matrix, whose error ``eps kappa^2 <= 9e-8`` stays a decade
+under the pole tolerance, costs half as much. The final residue fit always
+takes the QR. The
 small system left for ``c~, d~`` is solved by a truncated SVD, so over-order
 and noise-free data (where that system is rank-deficient: rank = true order +
 1) give the minimum-norm scaling function instead of an exception; when
@@ -37,8 +41,8 @@ the previous ones.
 
 Speed: after the input checks the whole fit is one compiled call
 (:func:`stmid.fit.vf_relocation.fit_scaled`, numba, LAPACK through
-:mod:`stmid.fit.vf_lapack`), so that a relocation costs its QR, its small SVD
-or triangle and its eigenvalues, not two dozen interpreted array operations.
+:mod:`stmid.fit.vf_lapack`), so that a relocation costs its Gram matrix or QR, its small
+SVD or triangle and its eigenvalues, not two dozen interpreted array operations.
 Its machine code is kept in the user cache directory, keyed by its sources
 (:mod:`stmid.fit.vf_native`; first use of a version: built from the LLVM IR
 shipped with the package, 0.1-1 CPU-s, or compiled by numba, about 20 CPU-s,

@@ -2,8 +2,9 @@
 
 One job: write the weighted real rows of the vector-fitting least-squares
 systems (:mod:`stmid.fit.vectfit`) for a block of frequencies straight into
-the column-major block that :func:`stmid.fit.vf_linalg.r_factor` factors. The basis is the real-coefficient
-one of Gustavsen & Semlyen (IEEE TPWRD 14(3), 1999): for a pole pair
+the column-major block that :func:`stmid.fit.vf_linalg.r_factor` factors (or
+:func:`~stmid.fit.vf_linalg.gram_r_factor` sums into a Gram matrix). The basis
+is the real-coefficient one of Gustavsen & Semlyen (IEEE TPWRD 14(3), 1999): for a pole pair
 ``a, conj(a)`` the columns ``1/(s-a) + 1/(s-conj a)`` and
 ``j/(s-a) - j/(s-conj a)``, for a real pole ``1/(s-a)``, at ``s = j omega``.
 """

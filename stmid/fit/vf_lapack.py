@@ -42,8 +42,9 @@ for _symbol, _address in lapack_symbols().items():
 
 
 def _external(name: str, *args):
-    """``scipy.linalg.cython_lapack.<name>`` as a numba external function
-    (its address registered above, :mod:`stmid.fit.externals`)."""
+    """SciPy's LAPACK (or BLAS) routine ``name``, as ``scipy.linalg.cython_lapack``
+    (``cython_blas``) calls it, as a numba external function (its address
+    registered above, :mod:`stmid.fit.externals`)."""
     return types.ExternalFunction(lapack_symbol(name), types.void(*args))
 
 

@@ -32,8 +32,9 @@ response (SPEC §4, vector fitting):
   proven by ``||T||_F ||T^-1||_F`` (an upper bound of ``s_max / s_min``)
   without any singular value.
 
-Both are compiled (:mod:`stmid.fit.vf_lapack` gives them LAPACK) so that a
-relocation step does not go back to the interpreter between its parts.
+All are compiled (:mod:`stmid.fit.vf_lapack` gives them LAPACK and BLAS) so
+that a relocation step does not go back to the interpreter between its parts;
+:func:`relocation_factor` chooses a step's factor.
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ __all__ = [
     "gram_r_factor",
     "lstsq_truncated",
     "r_factor",
+    "relocation_factor",
     "work_size",
 ]
 
@@ -162,71 +164,6 @@ def _column_major_copy(a):  # pragma: no cover - compiled
     return out
 
 
-@numba.njit(
-    "Tuple((float64[::1, :], boolean))(float64[::1], float64[::1], float64[::1], float64[::1], complex128[::1],"
-    " float64[::1], int64, float64[::1], float64[::1], int64, float64)",
-    cache=True,
-    nogil=True,
-    error_model="numpy",
-)
-def gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, kappa_max):  # pragma: no cover - compiled
-    """``(R, accepted)``: the triangular factor of the relocation matrix of
-    :func:`r_factor` (``sigma`` true, same arguments otherwise) from its
-    Gram matrix, ``R = R_s D`` with ``D`` the column norms and ``R_s`` the
-    Cholesky factor of ``D^-1 M^T M D^-1``.
-
-    The Gram matrix is summed ``block_freqs`` frequencies at a time (BLAS
-    ``dsyrk`` on each block of rows as :func:`~stmid.fit.vf_kernel.fill_rows`
-    writes it; ``re_phi`` accumulates as there). Accepted when every column is
-    non-zero, the Cholesky factorisation succeeds and ``||R_s||_F
-    ||R_s^-1||_F <= kappa_max`` (:func:`condition_bound`'s bound, with the
-    inverse from LAPACK ``dtrtri``); otherwise ``accepted`` is False and
-    ``R`` is not the factor (the caller falls back to :func:`r_factor`,
-    resetting ``re_phi``).
-    """
-    n_freqs = om.size
-    n = 2 * up.size + real.size
-    n_cols = 2 * n + n_extra + 1
-    block = max(block_freqs, n_cols)
-    if 2 * min(n_freqs, block) < n_cols or work.size < work_size(n_freqs, n_cols, block_freqs):
-        raise ValueError("gram_r_factor: too few rows or too small a workspace")
-    scratch = np.empty(2 * min(n_freqs, block))
-    g = np.zeros((n_cols, n_cols)).T  # column-major; the strictly lower triangle stays 0
-    k0 = 0
-    while k0 < n_freqs:
-        k1 = min(n_freqs, k0 + block)
-        rows = 2 * (k1 - k0)
-        fill_rows(om, w, whr, whi, up, real, n_extra, True, k0, k1, work, rows, 0, re_phi, scratch)
-        if gram_upper(work[: rows * n_cols].reshape((n_cols, rows)).T, g, k0 > 0) != 0:
-            raise ValueError("BLAS dsyrk rejected its arguments")
-        k0 = k1
-    d = np.empty(n_cols)
-    for j in range(n_cols):
-        d[j] = np.sqrt(g[j, j])
-        if not (d[j] > 0 and np.isfinite(d[j])):
-            return g, False
-    for j in range(n_cols):
-        for i in range(j + 1):
-            g[i, j] /= d[i] * d[j]
-    if cholesky_upper(g) != 0:
-        return g, False
-    inv = _column_major_copy(g)
-    if invert_upper(inv) != 0:
-        return g, False
-    norm_r = 0.0
-    norm_inv = 0.0
-    for j in range(n_cols):
-        for i in range(j + 1):
-            norm_r += g[i, j] * g[i, j]
-            norm_inv += inv[i, j] * inv[i, j]
-    if not np.sqrt(norm_r) * np.sqrt(norm_inv) <= kappa_max:
-        return g, False
-    for j in range(n_cols):
-        for i in range(j + 1):
-            g[i, j] *= d[j]
-    return g, True
-
-
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _givens_triangularize(q, b):  # pragma: no cover - compiled
     """Givens rotations (Golub & Van Loan §5.2.5) that zero the entries of
@@ -265,27 +202,94 @@ def _back_substitute(t, b):  # pragma: no cover - compiled
 def condition_bound(t):  # pragma: no cover - compiled
     """``||T||_F ||T^-1||_F`` for the upper triangle ``T`` of the square
     ``t``: an upper bound of ``s_max / s_min`` (``inf`` when a diagonal entry
-    is zero or not finite). ``T^-1`` costs ``k^3 / 3`` flops, an SVD about
-    ``20 k^3``."""
+    is zero or not finite). ``T^-1`` (LAPACK ``dtrtri`` on a copy) costs
+    ``k^3 / 3`` flops, an SVD about ``20 k^3``."""
     k = t.shape[0]
+    inv = np.zeros((k, k)).T  # column-major copy of the triangle
     norm_t = 0.0
-    for j in range(k):
-        for i in range(j + 1):
-            norm_t += t[i, j] * t[i, j]
-    inv = np.zeros((k, k)).T
-    norm_inv = 0.0
     for j in range(k):
         if not (t[j, j] != 0.0 and np.isfinite(t[j, j])):
             return np.inf
-        inv[j, j] = 1.0 / t[j, j]
-        for i in range(j - 1, -1, -1):
-            acc = 0.0
-            for m in range(i + 1, j + 1):
-                acc += t[i, m] * inv[m, j]
-            inv[i, j] = -acc / t[i, i]
+        for i in range(j + 1):
+            inv[i, j] = t[i, j]
+            norm_t += t[i, j] * t[i, j]
+    if invert_upper(inv) != 0:
+        return np.inf
+    norm_inv = 0.0
+    for j in range(k):
         for i in range(j + 1):
             norm_inv += inv[i, j] * inv[i, j]
     return np.sqrt(norm_t) * np.sqrt(norm_inv)
+
+
+@numba.njit(
+    "Tuple((float64[::1, :], boolean))(float64[::1], float64[::1], float64[::1], float64[::1], complex128[::1],"
+    " float64[::1], int64, float64[::1], float64[::1], int64, float64)",
+    cache=True,
+    nogil=True,
+    error_model="numpy",
+)
+def gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, kappa_max):  # pragma: no cover - compiled
+    """``(R, accepted)``: the triangular factor of the relocation matrix of
+    :func:`r_factor` (``sigma`` true, same arguments otherwise) from its
+    Gram matrix, ``R = R_s D`` with ``D`` the column norms and ``R_s`` the
+    Cholesky factor of ``D^-1 M^T M D^-1``.
+
+    The Gram matrix is summed ``block_freqs`` frequencies at a time (BLAS
+    ``dsyrk`` on each block of rows as :func:`~stmid.fit.vf_kernel.fill_rows`
+    writes it; ``re_phi`` accumulates as there). Accepted when every column
+    norm is non-zero and finite, the Cholesky factorisation succeeds and
+    :func:`condition_bound` ``(R_s) <= kappa_max``; otherwise ``accepted`` is
+    False, ``R`` is not the factor and ``re_phi`` holds this call's sums
+    (:func:`relocation_factor` falls back to :func:`r_factor`).
+    """
+    n_freqs = om.size
+    n = 2 * up.size + real.size
+    n_cols = 2 * n + n_extra + 1
+    block = max(block_freqs, n_cols)
+    if 2 * min(n_freqs, block) < n_cols or work.size < work_size(n_freqs, n_cols, block_freqs):
+        raise ValueError("gram_r_factor: too few rows or too small a workspace")
+    scratch = np.empty(2 * min(n_freqs, block))
+    g = np.zeros((n_cols, n_cols)).T  # column-major; the strictly lower triangle stays 0
+    k0 = 0
+    while k0 < n_freqs:
+        k1 = min(n_freqs, k0 + block)
+        rows = 2 * (k1 - k0)
+        fill_rows(om, w, whr, whi, up, real, n_extra, True, k0, k1, work, rows, 0, re_phi, scratch)
+        if gram_upper(work[: rows * n_cols].reshape((n_cols, rows)).T, g, k0 > 0) != 0:
+            raise ValueError("BLAS dsyrk rejected its arguments")
+        k0 = k1
+    d = np.empty(n_cols)
+    for j in range(n_cols):
+        d[j] = np.sqrt(g[j, j])
+        if not (d[j] > 0 and np.isfinite(d[j])):
+            return g, False
+    for j in range(n_cols):
+        for i in range(j + 1):
+            g[i, j] /= d[i] * d[j]
+    if cholesky_upper(g) != 0:
+        return g, False
+    if not condition_bound(g) <= kappa_max:
+        return g, False
+    for j in range(n_cols):
+        for i in range(j + 1):
+            g[i, j] *= d[j]
+    return g, True
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def relocation_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, try_gram):  # pragma: no cover - compiled
+    """``(R, gram)``: the triangular factor of the relocation matrix
+    (:func:`r_factor` with ``sigma``), from :func:`gram_r_factor` when
+    ``try_gram`` and it accepts (``gram`` true, at most
+    :data:`GRAM_KAPPA_MAX`), else from Householder QR. ``re_phi`` (zeros on
+    entry) holds ``sum_k Re phi(s_k)`` either way."""
+    if try_gram:
+        r, gram = gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, GRAM_KAPPA_MAX)
+        if gram:
+            return r, True
+        re_phi[:] = 0.0
+    return r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs), False
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

@@ -29,11 +29,10 @@ from .vf_kernel import model_values  # noqa: E402
 from .vf_lapack import eigenvalues  # noqa: E402
 from .vf_linalg import (  # noqa: E402
     BLOCK_FREQS,
-    GRAM_KAPPA_MAX,
     RANK_RTOL,
-    gram_r_factor,
     lstsq_truncated,
     r_factor,
+    relocation_factor,
     work_size,
 )
 
@@ -204,20 +203,14 @@ def _relocate(om, w, whr, whi, beta, poles, n_extra, relaxed, work, block_freqs,
     """One relocation step: ``(new poles, ok, condition, rank, triangle,
     gram)`` (:func:`_scaling_function`); the old poles and ``ok = False``
     when the step is degenerate (rank 0, non-finite scaling function or
-    eigenvalues). With ``try_gram`` the triangular factor comes from
-    :func:`~stmid.fit.vf_linalg.gram_r_factor` when that accepts it
-    (``gram`` true), else from the Householder :func:`r_factor`."""
+    eigenvalues). The triangular factor is
+    :func:`~stmid.fit.vf_linalg.relocation_factor`'s: from the Gram matrix
+    when ``try_gram`` and it is accepted (``gram`` true), else Householder."""
     n = poles.size
     nf = n + n_extra
     up, real = split_poles(poles)
     re_phi = np.zeros(n)
-    gram = False
-    if try_gram:
-        r, gram = gram_r_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, GRAM_KAPPA_MAX)
-        if not gram:
-            re_phi[:] = 0.0
-    if not gram:
-        r = r_factor(om, w, whr, whi, up, real, n_extra, True, re_phi, work, block_freqs)
+    r, gram = relocation_factor(om, w, whr, whi, up, real, n_extra, re_phi, work, block_freqs, try_gram)
     ct, dt, cond, rank, tri = _scaling_function(r, nf, n, om.size, re_phi, beta, relaxed)
     if rank == 0 or not np.isfinite(dt):
         return poles, False, cond, rank, tri, gram
