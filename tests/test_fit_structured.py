@@ -56,11 +56,23 @@ def test_compiled_residual_is_the_models_and_its_jacobian_the_finite_differences
         np.testing.assert_allclose(jac[:, k], fd, rtol=1e-5, atol=1e-7 * np.max(np.abs(jac)) + 1e-12)
 
 
-def test_the_compiled_delay_unit_is_the_layouts():
-    # one definition (sf_interface, a source of the compiled kernel), used by the layout and the kernel
-    from stmid.fit import sf_interface, sf_kernel
-
-    assert sf_kernel.DELAY_UNIT_S is sf_interface.DELAY_UNIT_S is DELAY_UNIT_S == 1e-6
+def test_the_delay_parameter_is_in_microseconds_in_the_layout_and_the_compiled_residual():
+    # the layout packs a 37 us delay as 37.0, and one unit more of that parameter turns
+    # the compiled log residual's phase by -omega * 1 us (closed form: arg e^{-j omega T})
+    m = replace(pyadkin(), delay_s=37e-6)
+    f = np.geomspace(10, 20000, 40)
+    h = m.response(f).h
+    g = FrequencyResponse(f, h, (1e-3 * np.abs(h)) ** 2)
+    lay = ParameterLayout.of(m, f_ref_hz=20000.0)
+    x = lay.pack(m)
+    assert x[1] == pytest.approx(37.0, rel=1e-12)
+    res = _Residual(g, lay, "log", None, 0.0)
+    x_later = x.copy()
+    x_later[1] += 1.0
+    turn = res.evaluate(x_later)[0][f.size :] - res.evaluate(x)[0][f.size :]
+    sig_ln = np.sqrt(g.variance / 2) / np.abs(h)
+    np.testing.assert_allclose(turn * sig_ln, -2 * np.pi * f * 1e-6, rtol=1e-9, atol=1e-12)
+    assert DELAY_UNIT_S == 1e-6
 
 
 def test_pack_unpack_round_trip():
