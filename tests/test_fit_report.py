@@ -41,7 +41,7 @@ def test_outputs_written_and_model_json_round_trips(result, tmp_path):
     f = np.geomspace(10, 20000, 50)
     np.testing.assert_allclose(m.response(f).h, result.model.response(f).h, rtol=1e-12)
     assert d["dc_gain_db"] == pytest.approx(20 * np.log10(abs(d["dc_gain"])), rel=1e-12)
-    assert d["fit"]["n_points"] == 600 and d["fit"]["chi2_per_dof"] == pytest.approx(result.chi2_per_dof)
+    assert d["fit"]["n_points"] == 600 and d["fit"]["chi2_per_dof"] == pytest.approx(result.chi2_per_dof, rel=1e-12)
     assert len(d["uncertainty"]["pole_pairs"]) == len(d["pole_pairs"])
     assert (tmp_path / "out" / "fit.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     md = (tmp_path / "out" / "report.md").read_text()

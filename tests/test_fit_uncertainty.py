@@ -161,7 +161,7 @@ def test_fit_covariance_and_bounds_follow_the_sorted_model():
     assert pc.names == tuple(parameter_names(sf.layout))
     # sorted order: the 1 kHz pair (layout 4, 5) first
     np.testing.assert_allclose(pc.sd, 1.0 / w[[0, 1, 4, 5, 2, 3]], rtol=1e-12)
-    assert sf.model.pole_pairs[1].damping == pytest.approx(0.2)
+    assert sf.model.pole_pairs[1].damping == pytest.approx(0.2, rel=1e-12)
     # the layout's pair 0 (3 kHz) is the model's pair 1
     assert bound_parameters(sf) == ("pole_pair_1_damping",)
     u = model_uncertainty(sf, pc)
@@ -209,7 +209,7 @@ def test_fit_covariance_undetermined_pair_gives_inf_in_model_units():
         pc = fit_covariance(replace(sf, jacobian=jac))
     assert pc.undetermined == ("pole_pair_1_hz",)
     u = model_uncertainty(sf, pc)
-    assert u["pole_pairs"][1]["hz"] == np.inf and u["pole_pairs"][0]["hz"] == pytest.approx(200.0)
+    assert u["pole_pairs"][1]["hz"] == np.inf and u["pole_pairs"][0]["hz"] == pytest.approx(200.0, rel=1e-12)
 
 
 SMALL = ResonantModel(-300.0, 50e-6, (800.0,), (), ((2000.0, 0.02),), ((2600.0, 0.03),), name="small")

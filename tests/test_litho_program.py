@@ -36,7 +36,7 @@ def test_write_program_for_n_dimers():
     d = np.diff(p.factor)
     assert np.sum(d < -0.5) == 1
     assert np.max(d) <= 5.0 / FS * (1 + 1e-9)
-    assert p.factor[0] == pytest.approx(0.1) and p.factor[-1] == pytest.approx(0.1)
+    assert p.factor[0] == pytest.approx(0.1, rel=1e-12) and p.factor[-1] == pytest.approx(0.1, rel=1e-12)
 
 
 def test_write_program_for_time():

@@ -174,7 +174,7 @@ def test_fig_3_9_shrinkage():
     # With all curves scaling as 1/C the linear-ki area scales by 10^(-6/20) exactly.
     assert a59 == pytest.approx(a53 * 10 ** (-6 / 20), rel=1e-9)
     k = 20  # wc = 1e4 rad/s
-    assert wc[k] == pytest.approx(1e4)
+    assert wc[k] == pytest.approx(1e4, rel=1e-12)
     ki = 0.9 * pm.upper(0)[k]
     assert pm.admissible(ki, wc[k], index=0)
     assert not pm.admissible(ki, wc[k], index=1)

@@ -32,7 +32,7 @@ def test_model_family_json_and_plot(tmp_path, model_file, capsys):
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     d = json.loads(js.read_text())
     assert d["stmid_pimap"] == 1 and d["bandwidth_hz"] == 200.0 and d["ringing_db"] == 5.0
-    assert [m["dc_gain_db"] for m in d["maps"]] == pytest.approx([48.0, 54.0, 60.0])
+    assert [m["dc_gain_db"] for m in d["maps"]] == pytest.approx([48.0, 54.0, 60.0], rel=1e-12)
     np.testing.assert_allclose(d["wc_rad_s"], np.geomspace(1e3, 1e5, 5), rtol=1e-12)
     # Values against brute force at C = 48 dB, wc = 1e4 rad/s.
     m48 = pyadkin().with_dc_gain_db(48.0)

@@ -52,7 +52,7 @@ def test_plant_set_resonances_plus_minus_10_percent():
     check by brute force on each variant."""
     wc = wc_grid(3e3, 3e5, 5)
     variants = resonance_variants(pyadkin().with_dc_gain_db(53.1), spread=0.1, n=3)
-    assert [v.pole_pairs[0].hz for v in variants] == pytest.approx([8250 * 0.9, 8250, 8250 * 1.1])
+    assert [v.pole_pairs[0].hz for v in variants] == pytest.approx([8250 * 0.9, 8250, 8250 * 1.1], rel=1e-12)
     pm = pi_map(variants, wc_rad_s=wc)
     singles = [pi_map(v, wc_rad_s=wc).maps[0] for v in variants]
     np.testing.assert_allclose(pm.upper(), np.min([s.upper for s in singles], axis=0), rtol=1e-12)
