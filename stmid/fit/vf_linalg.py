@@ -87,11 +87,12 @@ _DGEQRT_NB = 8
 #: number ``kappa`` of the column-scaled relocation matrix, 2 to 8 times it on
 #: the example fits -- at which :func:`gram_r_factor` accepts its factor:
 #: ``eps kappa^2 <= 9e-8``, a decade under vector fitting's default pole
-#: tolerance (1e-6). Measured: one relocation step from each of the 568
-#: starts of the ten fits of ``benchmarks/bench_fit.py`` with the Householder
-#: and with the Gram factor gave relocated poles that agreed to 4.3e-8
-#: relative at worst below a bound of 2e4, to 3.3e-7 between 2e4 and 3e4
-#: and to 4.8e-6 between 3e4 and 5e4.
+#: tolerance (1e-6). Measured (``scripts/check_gram_threshold.py``): one
+#: relocation step from the starting poles of each of the 1702 vector fits of
+#: the ten fits of ``benchmarks/bench_fit.py``, with the Householder and with
+#: the Gram factor, gave poles that agreed to 8.5e-8 relative at worst for
+#: bounds up to 2e4 (77 % of the steps), to 6.3e-7 between 2e4 and 3e4 and
+#: to 2.3e-6 between 3e4 and 5e4.
 GRAM_KAPPA_MAX = 2e4
 
 
