@@ -224,35 +224,47 @@ def test_negative_dc_gain_absorbed():
         assert a.ki_ringing[i] == pytest.approx(brute.ring(wc[i], 10 ** 0.25), rel=RTOL)
 
 
-def test_sampled_matches_discrete_pi_brute_force():
-    """Sampled analysis: ringing ki vs brute force with python-control's discrete
-    PI (backward Euler) evaluated on the unit circle, times the hold."""
+def sampled_loop_brute(model, wc, fs):
+    """``(s, kz, g)`` on a dense grid to just below Nyquist: python-control's
+    discrete PI ``ts z/(z-1) + 1/wc`` (backward Euler) on the unit circle times
+    the zero-order hold, and the plant -- the sampled loop per ki is ``ki kz g``."""
     control = pytest.importorskip("control")
-    fs = 50_000.0
     ts = 1 / fs
-    model = pyadkin().with_dc_gain_db(53.1)
-    wc_list = np.array([3e3, 3e4])
-    m = pi_map(model, wc_rad_s=wc_list, controller=ControllerShape.make(analysis="sampled", fs_hz=fs)).maps[0]
     f = np.geomspace(1.0, 0.4999 * fs, N_TRUTH)
     s = 1j * TWO_PI * f
     hold = (1 - np.exp(-s * ts)) / (s * ts)
-    g = model.evaluate_s(s)
+    kd = control.tf([ts, 0], [1, -1], ts) + control.tf([1 / wc], [1], ts)
+    return s, kd(np.exp(s * ts)) * hold, model.evaluate_s(s)
+
+
+def sampled_ki_stability_brute(model, wc, fs):
+    """The sampled loop's gain margin: its -180 deg crossings located by sign
+    changes of Im L on the grid with Re L < 0 (chord interpolation), the smallest
+    ``-1 / Re L`` there."""
+    _, kz, g = sampled_loop_brute(model, wc, fs)
+    lu = kz * g
+    j = np.nonzero((np.sign(lu.imag[:-1]) != np.sign(lu.imag[1:])) & (lu.real[:-1] < 0))[0]
+    t = lu.imag[j] / (lu.imag[j] - lu.imag[j + 1])
+    x = lu.real[j] + t * (lu.real[j + 1] - lu.real[j])
+    return float(np.min(-1 / x))
+
+
+def test_sampled_matches_discrete_pi_brute_force():
+    """Sampled analysis: ringing and stability ki vs brute force with python-control's
+    discrete PI (backward Euler) evaluated on the unit circle, times the hold."""
+    fs = 50_000.0
+    model = pyadkin().with_dc_gain_db(53.1)
+    wc_list = np.array([3e3, 3e4])
+    m = pi_map(model, wc_rad_s=wc_list, controller=ControllerShape.make(analysis="sampled", fs_hz=fs)).maps[0]
     for i, wc in enumerate(wc_list):
-        kd = control.tf([ts, 0], [1, -1], ts) + control.tf([1 / wc], [1], ts)
-        kz = kd(np.exp(s * ts)) * hold
+        _, kz, g = sampled_loop_brute(model, wc, fs)
 
         def rings(ki):
             gi = model.dc_gain * ki * kz / (1 + ki * kz * g)
             return np.max(np.abs(gi)) > 10 ** 0.25
 
         assert m.ki_ringing[i] == pytest.approx(first_true(rings), rel=2e-3)
-        # Stability: the -180 deg crossings of the same loop, located by sign
-        # changes of Im L on the grid with Re L < 0 (chord interpolation).
-        lu = kz * g
-        j = np.nonzero((np.sign(lu.imag[:-1]) != np.sign(lu.imag[1:])) & (lu.real[:-1] < 0))[0]
-        t = lu.imag[j] / (lu.imag[j] - lu.imag[j + 1])
-        x = lu.real[j] + t * (lu.real[j + 1] - lu.real[j])
-        assert m.ki_stability[i] == pytest.approx(np.min(-1 / x), rel=1e-4)
+        assert m.ki_stability[i] == pytest.approx(sampled_ki_stability_brute(model, wc, fs), rel=1e-4)
     # Nearly continuous at a very high fs.
     fast = pi_map(model, wc_rad_s=wc_list, controller=ControllerShape.make(analysis="sampled", fs_hz=5e7)).maps[0]
     cont = pi_map(model, wc_rad_s=wc_list).maps[0]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
 import pytest
@@ -12,7 +11,7 @@ from stmid.cli import main
 from stmid.io import write_frf
 from stmid.io.modelfile import write_model
 from stmid.reference import lyding, pyadkin
-from test_pimap import Brute, truth_grid
+from test_pimap import Brute, sampled_ki_stability_brute, truth_grid
 
 
 @pytest.fixture()
@@ -79,7 +78,10 @@ def test_sampled_option(tmp_path, model_file):
     assert rc == 0
     d = json.loads(js.read_text())
     assert d["controller"]["analysis"] == "sampled" and d["controller"]["fs_hz"] == 50000.0
-    assert all(math.isfinite(v) for v in d["maps"][0]["ki_stability"])
+    # the sampled loop's gain margin by brute force (python-control's discrete PI x hold);
+    # the plain continuous PI differs from it by up to 15 % on these three wc
+    want = [sampled_ki_stability_brute(pyadkin(), wc, 50_000.0) for wc in (1e3, 1e4, 1e5)]
+    np.testing.assert_allclose(d["maps"][0]["ki_stability"], want, rtol=1e-4)
 
 
 @pytest.mark.parametrize(
