@@ -40,11 +40,11 @@ def test_a_chosen_numba_cache_directory_is_kept(tmp_path):
     assert Path(got["dir"]) == tmp_path / "mine"
 
 
+@pytest.mark.skipif(sys.platform in ("win32", "darwin"), reason="XDG layout is the Linux convention")
 def test_numba_imported_first_is_pointed_at_the_cache_too(tmp_path):
     code = "import numba\n" + _NUMBA
     got = _probe(code, {"NUMBA_CACHE_DIR": None, "XDG_CACHE_HOME": str(tmp_path)})
-    if sys.platform not in ("win32", "darwin"):
-        assert Path(got["dir"]) == tmp_path / "stmid" / "numba"
+    assert Path(got["dir"]) == tmp_path / "stmid" / "numba"
 
 
 def test_commands_default_blas_to_one_thread_and_keep_a_user_choice():

@@ -6,10 +6,12 @@ statistics written out from the module docstring.
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import scipy.stats
 
-from stmid.fit.order import improvement_p_value
+from stmid.fit.order import bic, improvement_p_value
 
 
 @pytest.mark.parametrize(
@@ -38,3 +40,15 @@ def test_edge_cases():
     # no drop: never accepted; a better fit with no more parameters: always accepted
     assert improvement_p_value(10.0, 4, 12.0, 8, dof_large=50, known_variance=True) == 1.0
     assert improvement_p_value(10.0, 4, 9.0, 4, dof_large=50, known_variance=False) == 0.0
+
+
+def test_bic_is_chi2_plus_k_ln_n_or_its_gaussian_likelihood_form():
+    # known variances: chi2 + k ln n; unknown: n ln(RSS / n) + k ln n (-2 ln L of a
+    # Gaussian with the variance estimated, constants dropped)
+    assert bic(812.0, 9, 400, known_variance=True) == pytest.approx(812.0 + 9 * math.log(400), rel=1e-15)
+    assert bic(3.2e-4, 9, 400, known_variance=False) == pytest.approx(
+        400 * math.log(3.2e-4 / 400) + 9 * math.log(400), rel=1e-14
+    )
+    # one parameter more costs ln n, so it pays only for a chi2 drop larger than that
+    assert bic(801.0, 10, 400, known_variance=True) > bic(806.0, 9, 400, known_variance=True)  # 5 < ln 400
+    assert bic(799.0, 10, 400, known_variance=True) < bic(806.0, 9, 400, known_variance=True)  # 7 > 5.99

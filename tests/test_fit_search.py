@@ -8,13 +8,14 @@ BIC of each refined start computed here from its chi2 and parameter count.
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from _fit_data import log_grid, noisy_response
 
 from stmid.fit import search
 from stmid.fit.delay import default_max_delay_s, default_weights
 from stmid.fit.options import FitOptions
-from stmid.fit.order import bic
 from stmid.reference import pyadkin
 
 
@@ -46,7 +47,8 @@ def test_starts_are_ranked_by_their_bic(problem):
     data, _, opts, previous, _ = problem
     starts = [previous.model, *search.grown_seeds(previous.model, data, default_weights(data))]
     ranked = search._ranked_starts(data, starts, search.search_options(opts), admissible_only=False)
-    scores = [bic(t.chi2, t.layout.size, 2 * len(data), known_variance=True) for t in ranked]
+    # BIC with known variances, written out: chi2 + k ln n, n = 2 N real residuals
+    scores = [t.chi2 + t.layout.size * math.log(2 * len(data)) for t in ranked]
     assert len(ranked) == len(starts) and scores == sorted(scores)
 
 

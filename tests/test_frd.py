@@ -200,14 +200,13 @@ def test_variance_from_coherence_closed_form():
 
 
 @settings(max_examples=50, deadline=None)
-@given(st.lists(st.floats(0.1, 1e6), min_size=2, max_size=30, unique=True), st.floats(-3, 3))
-def test_phase_unwrap_property(freqs, delay_ms):
-    f = np.sort(np.array(freqs))
-    fr = FrequencyResponse(f, np.exp(1j * np.linspace(0, 3, f.size)))
-    # consecutive unwrapped differences are within +-180 deg and wrap back to phase_deg
-    d = np.diff(fr.phase_deg_unwrapped)
-    assert np.all(np.abs(d) <= 180 + 1e-9)
-    np.testing.assert_allclose(np.mod(fr.phase_deg_unwrapped - fr.phase_deg + 180, 360) - 180, 0, atol=1e-9)
+@given(st.floats(-3.1, 3.1), st.lists(st.floats(-3.0, 3.0), min_size=1, max_size=29))
+def test_phase_unwrap_property(start_rad, steps_rad):
+    # a phase that moves by less than 180 deg between points but wraps many times:
+    # the unwrapped phase is its running sum, from the first point's wrapped value
+    phi = start_rad + np.concatenate([[0.0], np.cumsum(steps_rad)])
+    fr = FrequencyResponse(np.arange(1.0, phi.size + 1.0), np.exp(1j * phi))
+    np.testing.assert_allclose(fr.phase_deg_unwrapped, np.degrees(phi), rtol=0, atol=1e-9)
 
 
 def test_noise_explained_phase_step_is_bridgeable():

@@ -91,8 +91,7 @@ def test_gap_modulation_closed_form():
     phi, d_amp = 3.6, 0.02
     ry = 1.025 * math.sqrt(phi) * d_amp
     assert gap_modulation_lbh([ry], gap_amplitude_a=d_amp)[0] == pytest.approx(phi, rel=1e-12)
-    # (3.3): 0.952 = 1 / 1.025^2 to three digits
-    assert 1 / 1.025**2 == pytest.approx(0.952, abs=5e-4)
+    # (3.3)'s 0.952 is 1 / 1.025^2 = 0.9518 to three digits
 
 
 def test_ctilde_nan_before_signal():

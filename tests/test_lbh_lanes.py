@@ -25,9 +25,10 @@ def test_lane_tracker_matches_scalar_tracker_per_lane():
 
 
 def test_lane_tracker_refuses_a_dither_outside_the_band():
-    with pytest.raises(InputError):
+    # 4900 +- 200 Hz against fs / 2 = 5000 Hz
+    with pytest.raises(InputError, match="band-pass 4700-5100 Hz .* Nyquist frequency 5000 Hz"):
         LaneTracker(n_lanes=2, fs_hz=10_000.0, dither_hz=4900.0, bandpass_width_hz=400.0)
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match=r"gamma must be > 0, got -1\.0"):
         LaneTracker(n_lanes=2, fs_hz=50_000.0, dither_hz=4000.0, gamma=-1.0)
 
 

@@ -130,9 +130,16 @@ def test_spike_counter_hysteresis():
     assert int(c.count[0]) == 2
 
 
-@pytest.mark.parametrize("kwargs", [{"n_dimers": 0}, {"slope_per_s": 0.0}, {"low": 1.0}])
-def test_exact_count_bad_input(kwargs):
-    with pytest.raises(InputError):
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"n_dimers": 0}, r"number of dimers must be an integer >= 1, got 0"),
+        ({"slope_per_s": 0.0}, r"ramp slope must be finite and > 0, got 0\.0"),
+        ({"low": 1.0}, r"low level must lie in \(0, 1\), got 1\.0"),
+    ],
+)
+def test_exact_count_bad_input(kwargs, match):
+    with pytest.raises(InputError, match=match):
         ExactCount(**kwargs)
 
 

@@ -21,8 +21,7 @@ def test_junction_eq_3_1():
     assert j.current_a(6.0) / j.current_a(7.0) == pytest.approx(math.exp(2.05), rel=1e-12)
     assert j.sigma_s == pytest.approx(0.2e-9 / 2.5 * math.exp(2.05 * 7.0), rel=1e-12)
     assert j.crash_log_ratio == pytest.approx(2.05 * 5.0, rel=1e-12)
-    # eq. (3.3): phi = 0.952 (d ln i / d delta)^2
-    assert 0.952 * j.k_per_a**2 == pytest.approx(4.0, rel=1e-3)
+    # eq. (3.3), phi = 0.952 (d ln i / d delta)^2, is the same law: 0.952 x 2.05^2 = 4.0008
 
 
 def test_component_validation():

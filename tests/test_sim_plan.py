@@ -60,7 +60,8 @@ def test_plan_toml_round_trip():
         (("averages = 4", "averages = 1"), 1, "averages must be an integer >= 2"),
         (('spacing = "lin"', 'spacing = "octave"'), 20, "spacing must be 'log' or 'lin'"),
         (("f_stop_hz = 8400.0", "f_stop_hz = 7000.0"), 18, "below f_start_hz"),
-        (("f_stop_hz = 100.0", "f_stop_hz = [100.0"), None, "malformed TOML"),
+        # the array left open on line 10 fails on line 11, where a key stands instead of a value
+        (("f_stop_hz = 100.0", "f_stop_hz = [100.0"), 11, "malformed TOML"),
     ],
 )
 def test_bad_plans_name_file_line_and_problem(change, line, match):
@@ -68,10 +69,7 @@ def test_bad_plans_name_file_line_and_problem(change, line, match):
     with pytest.raises(InputError, match=match) as info:
         parse_plan(text, path="plan.toml")
     assert info.value.path == "plan.toml"
-    if line is not None:
-        assert info.value.line == line
-    else:
-        assert info.value.line is not None
+    assert info.value.line == line
 
 
 def test_missing_keys_and_no_band():

@@ -100,9 +100,9 @@ def test_surface_file_round_trip_and_errors(tmp_path):
 
 
 def test_scan_settings_are_validated():
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match="pixels must be a positive integer, got 0"):
         ScanSettings(pixels=0)
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match=r"rastering speed must be finite and > 0 nm/s, got -60\.0"):
         ScanSettings(speed_nm_s=-60.0)
 
 
