@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from stmid.cli import main
@@ -34,21 +35,46 @@ def test_simulate_writes_campaign(tmp_path, capsys):
 
 
 def test_model_json_scanner(tmp_path, capsys):
+    # a model file as the scanner: its model is the campaign's truth, and with the same
+    # seed the campaign is byte for byte the one of the named scanner with that model
+    from stmid.io.modelfile import read_model
     from stmid.reference import lyding
 
     m = tmp_path / "m.json"
     m.write_text(json.dumps(lyding().to_dict()))
     plan = tmp_path / "plan.toml"
     plan.write_text(SMALL_PLAN)
-    assert main(["simulate", "--scanner", str(m), "--plan", str(plan), "--out", str(tmp_path / "o")]) == 0
+    args = ["--plan", str(plan), "--seed", "4", "--out"]
+    assert main(["simulate", "--scanner", str(m), *args, str(tmp_path / "o")]) == 0
+    assert main(["simulate", "--scanner", "lyding", *args, str(tmp_path / "named")]) == 0
+    assert read_model(tmp_path / "o" / "truth_model.json") == lyding()
+    for name in ("r2y.csv", "r2w.csv", "u2y.csv", "u2w.csv"):
+        assert (tmp_path / "o" / name).read_bytes() == (tmp_path / "named" / name).read_bytes(), name
 
 
 def test_print_plan(capsys):
-    assert main(["simulate", "--scanner", "pyadkin", "--print-plan"]) == 0
-    text = capsys.readouterr().out
+    # the default plan as its docstring (stmid.sim.sweep.default_plan) states it, for
+    # Pyadkin (fs = 50 kHz): 8 averages; log bands half a decade wide from 10 Hz to
+    # 10 kHz, then to 0.4 fs, at 12 / 20 / 40 points per decade below 100 Hz / 1 kHz /
+    # above; a 9-point linear band hz (1 +- 4 zeta) across every pair with |zeta| < 0.05
+    from stmid.reference import pyadkin
     from stmid.sim.plan import parse_plan
 
-    assert len(parse_plan(text).bands) >= 4
+    assert main(["simulate", "--scanner", "pyadkin", "--print-plan"]) == 0
+    plan = parse_plan(capsys.readouterr().out)
+    assert plan.averages == 8
+    broad = [b for b in plan.bands if b.spacing == "log"]
+    assert broad[0].f_start_hz == 10.0
+    edges = [10**1.5, 100.0, 10**2.5, 1000.0, 10**3.5, 1e4, 0.4 * 50e3]
+    np.testing.assert_allclose([b.f_stop_hz for b in broad], edges, rtol=1e-12)
+    assert [b.points for b in broad] == [6, 6, 10, 10, 20, 20, round(40 * np.log10(2))]
+    m = pyadkin()
+    want = sorted((p.hz * (1 - 4 * p.damping), p.hz * (1 + 4 * p.damping))
+                  for p in m.pole_pairs + m.zero_pairs if abs(p.damping) < 0.05)
+    narrow = sorted((b.f_start_hz, b.f_stop_hz) for b in plan.bands if b.spacing == "lin")
+    assert len(want) == 5
+    np.testing.assert_allclose(narrow, want, rtol=1e-12)
+    assert all(b.points == 9 for b in plan.bands if b.spacing == "lin")
 
 
 def test_crash_exits_3_with_one_line(tmp_path, capsys):

@@ -77,12 +77,14 @@ def test_digital_recording_gives_g_d(tmp_path):
     assert np.all(np.abs(g1 - gd) < 5 * sd + 1e-3 * np.abs(gd)), (np.abs(g1 - gd) / sd)
 
 
-def test_simulated_time_is_the_plan_duration(pyadkin_campaign):
-    """[experiment] simulated_time_s = sum over points of settling + windows."""
-    _, res = pyadkin_campaign
-    expect = sum(j.n_settle for j in res.jobs if j.block0 == 0) + sum(j.blocks * j.n_block for j in res.jobs)
-    assert res.simulated_time_s == pytest.approx(expect / 50e3, rel=1e-12)
-    assert 30.0 < res.simulated_time_s < 300.0
+def test_simulated_time_is_the_plan_duration(tmp_path):
+    """[experiment] simulated_time_s = settling + windows of every point, by hand: 1 kHz
+    at 50 kHz is 50 samples a period; 5 settling periods = 250 samples, 4 averages of 10
+    periods = 2000; r and u sweeps: 2 x 2250 samples = 0.09 s."""
+    plan = SweepPlan((Band(f_start_hz=1000.0, f_stop_hz=1000.0, points=1, amplitude_r=0.05, amplitude_u=2e-5,
+                           periods=10, settle_periods=5.0, settle_min_s=0.0),), averages=4)
+    res = simulate_campaign(tmp_path / "c", scanner="pyadkin", plan=plan, seed=1)
+    assert res.simulated_time_s == pytest.approx(0.09, rel=1e-12)
 
 
 def test_crash_writes_nothing(tmp_path):
