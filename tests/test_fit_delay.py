@@ -37,13 +37,14 @@ def test_phase_slope_uncertainty_with_variances():
     m = ResonantModel(5.0, 42e-6)
     f = np.linspace(1000, 20000, 200)
     est, sd = [], []
-    for k in range(30):
+    n = 200  # the sample sd of n estimates scatters by 1/sqrt(2 (n - 1)) = 5 %: rel 0.2 is 4 sd
+    for k in range(n):
         g = noisy_response(m, f_hz=f, seed=k, rel_hi=0.01, rel_lo=0.01)
         d = delay_from_phase_slope(g, f_min_hz=1000)
         est.append(d.delay_s)
         sd.append(d.std_s)
-    assert np.std(est, ddof=1) == pytest.approx(np.mean(sd), rel=0.35)
-    assert abs(np.mean(est) - 42e-6) < 3 * np.mean(sd) / np.sqrt(30)
+    assert np.std(est, ddof=1) == pytest.approx(np.mean(sd), rel=0.2)
+    assert abs(np.mean(est) - 42e-6) < 3 * np.mean(sd) / np.sqrt(n)
 
 
 @pytest.mark.parametrize("factory,n", [(pyadkin, 7), (omicron, 4)])

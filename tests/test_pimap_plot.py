@@ -73,5 +73,16 @@ def test_unknown_stability_rows_are_shown_hatched():
         warnings.simplefilter("ignore")
         pm = pi_map(pyadkin().response(np.geomspace(1.0, 2000.0, 400)), wc_rad_s=wc_grid(1e3, 1e5, 5), bandwidth_hz=50.0)
     ax = plot_pi_map(pm).axes[0]
-    labels = [c.get_label() for c in ax.collections]
-    assert any("unknown" in lab for lab in labels)
+    # truth: the rows whose loop (1/s + 1/wc) G keeps its phase above -180 deg up to the
+    # data's 2 kHz edge have no crossing in the data (the PI's zero at wc takes the
+    # integrator's lag away from the low-wc rows)
+    s = 2j * np.pi * np.geomspace(1.0, 2000.0, 4000)
+    g = pyadkin().evaluate_s(s)
+    unknown = np.array([np.unwrap(np.angle((1 / s + 1 / wc) * g)).min() > -np.pi for wc in pm.wc_rad_s])
+    assert unknown.any() and not unknown.all()
+    np.testing.assert_array_equal(np.isnan(pm.maps[0].ki_stability), unknown)
+    band = next(c for c in ax.collections if "unknown" in c.get_label())
+    y = np.concatenate([path.vertices[:, 1] for path in band.get_paths()])
+    rows = pm.wc_rad_s[unknown]
+    assert np.all(np.diff(np.flatnonzero(unknown)) == 1)  # one run of rows: one band
+    np.testing.assert_allclose([y.min(), y.max()], [rows.min(), rows.max()], rtol=1e-12)

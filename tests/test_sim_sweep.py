@@ -91,7 +91,11 @@ def test_sine_fit_basis_recovers_a_sine_on_a_ramp():
 def test_reported_variance_matches_the_errors():
     """With pre-amplifier noise (200 fA/sqrt(Hz)) the errors against the linear
     truth are consistent with the reported variance of the mean: the rms of
-    |h - truth| / sqrt(variance) over 4 FRFs x 24 points lies in [0.6, 1.6]."""
+    |h - truth| / sqrt(variance) over 4 FRFs x 24 points is sqrt(10/8) = 1.118
+    in expectation (the variance is estimated from 6 averages, so each
+    |error|^2 / variance is F(2, 10), of mean 10/8); over seeds 0-11 it was
+    1.118 +- 0.094, and [0.79, 1.45] is +-3.5 sd -- a variance off by a factor
+    of 2 either way falls outside (1.53 and 0.77 at this seed)."""
     loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=200e-15, drift_a_per_s=0.0)
     plan = SweepPlan(
         (Band(f_start_hz=300.0, f_stop_hz=3000.0, points=24, amplitude_r=0.05, amplitude_u=3e-5, periods=10,
@@ -106,11 +110,12 @@ def test_reported_variance_matches_the_errors():
         # the written coherence gives the variance back by Bendat-Piersol's rule
         np.testing.assert_allclose(fr.variance, variance_from_coherence(fr.h, fr.coherence, 6), rtol=1e-9, atol=0)
     rms = float(np.sqrt(np.mean(np.concatenate(z))))
-    assert 0.6 < rms < 1.6
+    assert 0.79 < rms < 1.45
     # G1 = u2y/u2w and G2 = r2y/r2w: the pre-amplifier noise is in the recorded
     # (analog) y, so the division's stated variance matches G's actual error
     # under both noise models (an analog y without that noise made G1 and G2
-    # 20x more accurate than stated)
+    # 20x more accurate than stated); over seeds 0-11 these rms were 1.07 +- 0.15,
+    # so [0.6, 1.6] is about +-3.5 sd
     g = loop.plant_model.response(res.frfs["u2y"].f_hz).h
     for noise in ("independent", "output"):
         est = Campaign(**res.frfs, hold=Hold(loop.fs_hz, enabled=False), noise_model=noise).plant()
@@ -123,7 +128,8 @@ def test_drift_ramp_does_not_leak_into_low_frequencies():
     """0.05 A/s drift (25x the default): w ramps to hold the gap, and a plain
     lock-in over 4 periods at 10-40 Hz would pick the ramp up (rms error 2.3
     sigma); the trend-removing fit keeps the errors at the stated variance
-    (rms of |h - truth| / sqrt(variance) over 4 FRFs x 12 points in [0.6, 1.6])."""
+    (rms of |h - truth| / sqrt(variance) over 4 FRFs x 12 points in [0.6, 1.6]:
+    over seeds 0-11 it was 1.08 +- 0.15, so that is about +-3.5 sd)."""
     loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=200e-15, drift_a_per_s=0.05)
     plan = SweepPlan((Band(f_start_hz=10.0, f_stop_hz=40.0, points=12, amplitude_r=0.05, amplitude_u=2e-4,
                            periods=4, settle_min_s=0.05),), averages=6)
