@@ -75,12 +75,30 @@ def test_drift_is_tracked_by_the_command():
     assert slope == pytest.approx(-0.5 / loop.mech_gain_a_per_v, rel=1e-3)
 
 
+def _step_error(loop, n=40000):
+    """|y - ln set-point| of the noise-free nonlinear loop after a 0.05 A smooth step of the command."""
+    u = _smooth_step(n, 1000, 20, 0.05 / loop.mech_gain_a_per_v)
+    return np.abs(simulate(loop, u=u).y - loop.log_setpoint)
+
+
 def test_default_ki_is_stable_with_margin():
-    for make in (lyding, pyadkin, omicron):
-        loop = StmLoop.from_model(make())
-        assert np.abs(loop.closed_loop_poles()).max() < 1
-        assert np.abs(loop.with_pi(ki=2 * loop.pi.ki, wc_rad_s=loop.pi.wc_rad_s).closed_loop_poles()).max() < 1
-        assert np.sign(loop.pi.ki) == np.sign(make().dc_gain)
+    # the linearised closed-loop poles against the nonlinear loop itself: a small command
+    # step dies out (below 1 % of its peak over the last fifth of the run) at the default
+    # ki and at twice it, for every scanner; Lyding at 4x is unstable, and its step does
+    # not. Lyding's slowest mode at 2x (|z| = 0.99994) needs 40 000 samples
+    for make, n in ((lyding, 40000), (pyadkin, 12000), (omicron, 12000)):
+        base = StmLoop.from_model(make(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
+        assert np.sign(base.pi.ki) == np.sign(make().dc_gain)
+        for factor in (1.0, 2.0):
+            loop = base.with_pi(ki=factor * base.pi.ki, wc_rad_s=base.pi.wc_rad_s)
+            assert np.abs(loop.closed_loop_poles()).max() < 1
+            e = _step_error(loop, n)
+            assert e[-n // 5 :].max() < 1e-2 * e.max(), (make.__name__, factor)
+    base = StmLoop.from_model(lyding(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
+    loop = base.with_pi(ki=4 * base.pi.ki, wc_rad_s=base.pi.wc_rad_s)
+    assert np.abs(loop.closed_loop_poles()).max() > 1
+    e = _step_error(loop)
+    assert e[-8000:].max() > 0.5 * e.max()
 
 
 def _smooth_step(n, start, ramp, height):
