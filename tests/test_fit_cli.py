@@ -4,6 +4,7 @@ fit.png, report.md and the printed table; options --modes, --band, --method."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +32,10 @@ def test_fit_campaign_writes_model_and_prints_table(name, tmp_path, capsys):
         assert (out / fname).exists(), fname
     d = json.loads((out / "model.json").read_text())
     m, truth = ResonantModel.from_dict(d), scanner(name)
-    assert d["fit"]["chi2_per_dof"] == pytest.approx(1.0, abs=0.5)
+    # the variances come from 8 averages: each point's |error|^2 / variance is about
+    # F(2, 14), of mean 14/12 and variance 1.906, so chi2/dof scatters by sqrt(1.906 / N)
+    n = d["fit"]["n_points"]
+    assert abs(d["fit"]["chi2_per_dof"] - 14 / 12) < 4 * math.sqrt(1.906 / n)
     assert abs(m.dc_gain_db - truth.dc_gain_db) < 0.2 and np.sign(m.dc_gain) == np.sign(truth.dc_gain)
     for p, q in zip(m.pole_pairs, truth.pole_pairs, strict=True):
         assert p.hz == pytest.approx(q.hz, rel=0.005)
@@ -49,8 +53,16 @@ def test_fit_plant_file_with_modes_band_and_method(tmp_path, capsys):
     assert d["fit"]["f_min_hz"] >= 20 and d["fit"]["f_max_hz"] <= 15000
     assert main(args) == 0
     d = json.loads((out / "model.json").read_text())
-    assert d["method"] == "structured" and d["uncertainty"]["pole_pairs"][0]["hz"] > 0
-    assert d["zero_pairs"][0]["damping"] < -0.8  # the right-half-plane pair of eq. 3.15
+    assert d["method"] == "structured"
+    # the truth, eq. 3.15 (stmid.reference.omicron), within 4 of the stated standard deviations
+    truth, u = omicron(), d["uncertainty"]
+    for key, fitted, sd, want in (
+        ("pole", d["pole_pairs"][0], u["pole_pairs"][0], truth.pole_pairs[0]),
+        ("zero", d["zero_pairs"][0], u["zero_pairs"][0], truth.zero_pairs[0]),  # right half-plane
+    ):
+        assert abs(fitted["hz"] - want.hz) < 4 * sd["hz"], key
+        assert abs(fitted["damping"] - want.damping) < 4 * sd["damping"], key
+    assert abs(d["dc_gain"] - truth.dc_gain) < 4 * u["dc_gain"]
     assert "\npole pair " in capsys.readouterr().out
 
 
