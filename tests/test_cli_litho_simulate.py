@@ -47,15 +47,28 @@ def test_simulate_then_analyze(tmp_path, capsys):
 
 def test_simulate_selftune_on(tmp_path):
     # the HDL law (stmid.sim.hdl.HDL_TUNING): the factor never drops below 1 (the LBH only falls from
-    # the W-H value) and rises over the lowered LBH; seed 1, 40 dimers: median 1.15, count 40 of 40
+    # the W-H value). C~ = RY/RW follows |G|, which goes as sqrt(phi), averaged along the line (the
+    # estimator's time constant spans several sites), so the factor settles at sqrt(phi_H) / mean
+    # sqrt(phi) over the samples, phi = phi_H - drop over a depassivated site (truth.json's times and
+    # sites, x_nm) and phi_H over an intact one. Seed 1: 1.155 against 1.134 (a quarter-power law
+    # would settle near 1.065, no tuning at 1)
     sim = tmp_path / "sim"
     assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "40", "--seed", "1", "--selftune", "on",
                  "--out", str(sim)]) == 0
     truth = json.loads((sim / "truth.json").read_text())
     assert truth["selftune"] == "on" and truth["gain_factor_limits"] == [1.0, 4.0]
     assert truth["count"] >= 38
-    g = pd.read_csv(sim / "recording.csv", comment="#")["gain_factor"].to_numpy()
-    assert g.min() >= 1.0 and np.median(g[1000:]) > 1.0
+    rec = pd.read_csv(sim / "recording.csv", comment="#")
+    g = rec["gain_factor"].to_numpy()
+    assert g.min() >= 1.0
+    written_at = np.full(truth["n_sites"] + 1, np.inf)
+    written_at[truth["sites"]] = truth["times_s"]
+    site = np.minimum(np.floor(rec["x_nm"].to_numpy() / truth["lattice_nm"]).astype(int), truth["n_sites"])
+    phi = np.where(rec["t_s"].to_numpy() >= written_at[site], truth["phi_h_ev"] - truth["phi_drop_ev"],
+                   truth["phi_h_ev"])
+    settled = slice(1000, None)
+    law = np.sqrt(truth["phi_h_ev"]) / np.mean(np.sqrt(phi[settled]))
+    assert np.median(g[settled]) == pytest.approx(law, rel=0.04)
 
 
 def test_simulate_pi_tuned_elsewhere(tmp_path, capsys):

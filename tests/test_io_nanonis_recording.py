@@ -7,6 +7,7 @@ dithered loop the same loop read from stmid's CSV recording.
 
 from __future__ import annotations
 
+import json
 import math
 import sys
 from pathlib import Path
@@ -68,10 +69,22 @@ def test_lbh_on_a_nanonis_recording_matches_the_csv(tmp_path, capsys):
 
 
 def test_litho_analyze_reads_a_nanonis_recording(tmp_path, capsys):
+    # the same loop written as stmid's CSV recording is the truth: the same summary
     t, y, w, *_ = dithered_loop(1.5, snr_db=30.0, seconds=0.2, seed=3)
     dat = _nanonis_recording(tmp_path, t, y, w)
-    assert main(["litho", "analyze", str(dat), "--out", str(tmp_path / "o")]) == 0
+    csv = tmp_path / "rec.csv"
+    write_columns(csv, {"t_s": t, "y": y + math.log(1e-10), "w": w})
+    assert main(["litho", "analyze", str(dat), "--out", str(tmp_path / "n")]) == 0
     assert "t_s from 'Time (s)'" in capsys.readouterr().out
+    assert main(["litho", "analyze", str(csv), "--out", str(tmp_path / "c")]) == 0
+    a = json.loads((tmp_path / "n" / "summary.json").read_text())
+    b = json.loads((tmp_path / "c" / "summary.json").read_text())
+    assert a.keys() == b.keys()
+    numbers = [k for k, v in b.items() if isinstance(v, float)]
+    assert len(numbers) >= 3
+    for k in numbers:
+        assert a[k] == pytest.approx(b[k], rel=1e-9, abs=1e-15), k
+    assert a["count"] == b["count"]
 
 
 def test_mapping_errors_name_the_option(tmp_path, capsys):

@@ -66,13 +66,9 @@ def tune_file(tmp_path_factory):
     return write_tune_file(tmp_path_factory.mktemp("tune") / "tune.txt")
 
 
-def test_tune_file_is_wide(tune_file):
-    head = tune_file.read_text().splitlines()[0]
-    assert len(head.split("\t")) == 3 * N_TUNES and len(head) > 800
-
-
 def test_tune_channel_by_trace_name(tune_file):
     raw = [ln.split("\t") for ln in tune_file.read_text().splitlines()]
+    assert len(raw[0]) == 3 * N_TUNES  # as wide as a real export: the traces far right are read too
     for k in (1, 11, 17):
         fr = read_frf(tune_file, channel=f"Tune{k:02d}", phase_sign=-1)
         j = 3 * (k - 1)
