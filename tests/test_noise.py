@@ -53,6 +53,9 @@ def test_campaign_variances_have_median_ratio_near_one(name):
         est = local_noise(fr.with_(variance=None, coherence=None))
         ok = _trusted(fr, name, fr.f_hz)
         ratio = est.variance[ok] / fr.variance[ok]
+        # an accuracy bound, not a statistical one: the medians over 240-600 points scatter by
+        # about 0.025, but the estimator reads structured responses 0.93-1.18 times the truth
+        # (the 12 FRFs at the time of writing), so +-25 % is what it is held to
         assert 0.8 <= np.median(ratio) <= 1.25, (p, np.median(ratio))
         assert est.dof.min() >= 12
 
@@ -84,8 +87,10 @@ def test_synthetic_grids_with_known_noise(grid):
     g, var = _noisy(MODELS["lyding"], f, 1e-3, seed=4)
     est = local_noise(g)
     ratio = est.variance / var
-    assert 0.8 <= np.median(ratio) <= 1.25
-    # the band edges (first and last 20 points) too
+    # over seeds 0-15 the median was 1.026 +- 0.025 on either grid: [0.92, 1.13] is 4 sd
+    assert 0.92 <= np.median(ratio) <= 1.13
+    # the band edges (first and last 20 points) too; a median of 20 ratios scatters by about
+    # 0.3 (same seeds), so this catches only a gross error there
     for edge in (slice(0, 20), slice(-20, None)):
         assert 0.6 <= np.median(ratio[edge]) <= 1.6
 

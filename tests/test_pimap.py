@@ -344,8 +344,24 @@ def test_sparse_frd_warns_with_frequency():
     for pair in (model.pole_pairs[0], model.pole_pairs[2]):
         assert any(lo < pair.hz < hi for lo, hi in _warned_intervals_hz(feature[0]))
     assert all(w.filename == __file__ for w in rec)  # stacklevel points at the caller
-    # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it at 13.46 kHz.
-    assert m.f_crossing_hz[0] == pytest.approx(13460, rel=1e-3)
+    # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it elsewhere. By
+    # hand: the loop (1/s + 1/wc) G sign(C) on the 60 points, its unwrapped phase and ln|L|
+    # linear in log f between the two points around each -180 deg (mod 360) crossing; the
+    # smallest 1/|L| there is ki_stab, at 13.46 kHz
+    f, wc = frd.f_hz, 1e4
+    s = 2j * np.pi * f
+    loop = np.sign(model.dc_gain) * (1 / s + 1 / wc) * frd.h
+    phase, ln_mag = np.unwrap(np.angle(loop)), np.log(np.abs(loop))
+    turns = np.floor((phase + np.pi) / (2 * np.pi))
+    crossings = []
+    for k in np.flatnonzero(np.diff(turns)):
+        t = (2 * np.pi * max(turns[k], turns[k + 1]) - np.pi - phase[k]) / (phase[k + 1] - phase[k])
+        f_x = np.exp(np.log(f[k]) + t * (np.log(f[k + 1]) - np.log(f[k])))
+        crossings.append((np.exp(-(ln_mag[k] + t * (ln_mag[k + 1] - ln_mag[k]))), f_x))
+    ki_stab, f_x = min(crossings)
+    assert m.ki_stability[0] == pytest.approx(ki_stab, rel=1e-9)
+    assert m.f_crossing_hz[0] == pytest.approx(f_x, rel=1e-9)
+    assert f_x == pytest.approx(13460, rel=1e-3)
 
 
 def _warned_intervals_hz(message):
