@@ -50,8 +50,9 @@ def test_simulate_selftune_on(tmp_path):
     # the W-H value). C~ = RY/RW follows |G|, which goes as sqrt(phi), averaged along the line (the
     # estimator's time constant spans several sites), so the factor settles at sqrt(phi_H) / mean
     # sqrt(phi) over the samples, phi = phi_H - drop over a depassivated site (truth.json's times and
-    # sites, x_nm) and phi_H over an intact one. Seed 1: 1.155 against 1.134 (a quarter-power law
-    # would settle near 1.065, no tuning at 1)
+    # sites, x_nm) and phi_H over an intact one. Seed 1: 1.155 against 1.134. The 4 % is an
+    # empirical margin (twice that offset, no statistic behind it); it rejects a quarter-power
+    # law (1.065) and no tuning (1), not the mean of sqrt(phi_H / phi) (1.142)
     sim = tmp_path / "sim"
     assert main(["litho", "simulate", "--scanner", "pyadkin", "--dimers", "40", "--seed", "1", "--selftune", "on",
                  "--out", str(sim)]) == 0

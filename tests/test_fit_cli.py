@@ -32,10 +32,15 @@ def test_fit_campaign_writes_model_and_prints_table(name, tmp_path, capsys):
         assert (out / fname).exists(), fname
     d = json.loads((out / "model.json").read_text())
     m, truth = ResonantModel.from_dict(d), scanner(name)
-    # the variances come from 8 averages: each point's |error|^2 / variance is about
-    # F(2, 14), of mean 14/12 and variance 1.906, so chi2/dof scatters by sqrt(1.906 / N)
-    n = d["fit"]["n_points"]
-    assert abs(d["fit"]["chi2_per_dof"] - 14 / 12) < 4 * math.sqrt(1.906 / n)
+    # the test campaigns' variances are exact (scripts/make_test_campaigns.py), so chi2/dof is 1
+    # with sd sqrt(2 / 2N) for N complex points: Pyadkin within 4 sd. Omicron's r sweep has a low
+    # SNR at 1-5 kHz, where the first-order variance of the ratio r2y/r2w understates the ratio's
+    # error (mean |G2 - G|^2 / variance 1.9 there, against the truth): chi2/dof 1.17, held to 1.25
+    n, chi2_dof = d["fit"]["n_points"], d["fit"]["chi2_per_dof"]
+    if name == "pyadkin":
+        assert abs(chi2_dof - 1) < 4 * math.sqrt(1 / n)
+    else:
+        assert 1 - 4 * math.sqrt(1 / n) < chi2_dof < 1.25
     assert abs(m.dc_gain_db - truth.dc_gain_db) < 0.2 and np.sign(m.dc_gain) == np.sign(truth.dc_gain)
     for p, q in zip(m.pole_pairs, truth.pole_pairs, strict=True):
         assert p.hz == pytest.approx(q.hz, rel=0.005)

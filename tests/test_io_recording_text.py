@@ -28,9 +28,11 @@ def test_format_columns_writes_each_value_as_its_shortest_round_trip_text():
     assert np.signbit(back[3, 1])
 
 
-def test_columns_of_unequal_length_are_refused():
+def test_columns_of_unequal_length_or_not_1d_are_refused():
     with pytest.raises(ValueError, match="unequal length"):
         format_columns({"t_s": np.arange(3.0), "y": np.arange(4.0)})
+    with pytest.raises(ValueError, match="1-D"):
+        format_columns({"a": np.zeros((2, 2)), "b": np.ones((2, 2))})
 
 
 def test_a_written_recording_reads_back_to_the_same_doubles(tmp_path):

@@ -87,7 +87,8 @@ def test_synthetic_grids_with_known_noise(grid):
     g, var = _noisy(MODELS["lyding"], f, 1e-3, seed=4)
     est = local_noise(g)
     ratio = est.variance / var
-    # over seeds 0-15 the median was 1.026 +- 0.025 on either grid: [0.92, 1.13] is 4 sd
+    # an empirical regression bound: over seeds 0-15 the median was 1.026 +- 0.025 on either
+    # grid (the estimator's own small bias included), and [0.92, 1.13] is 4 sd of that
     assert 0.92 <= np.median(ratio) <= 1.13
     # the band edges (first and last 20 points) too; a median of 20 ratios scatters by about
     # 0.3 (same seeds), so this catches only a gross error there

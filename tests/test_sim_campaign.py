@@ -78,13 +78,20 @@ def test_digital_recording_gives_g_d(tmp_path):
 
 
 def test_simulated_time_is_the_plan_duration(tmp_path):
-    """[experiment] simulated_time_s = settling + windows of every point, by hand: 1 kHz
-    at 50 kHz is 50 samples a period; 5 settling periods = 250 samples, 4 averages of 10
-    periods = 2000; r and u sweeps: 2 x 2250 samples = 0.09 s."""
-    plan = SweepPlan((Band(f_start_hz=1000.0, f_stop_hz=1000.0, points=1, amplitude_r=0.05, amplitude_u=2e-5,
-                           periods=10, settle_periods=5.0, settle_min_s=0.0),), averages=4)
-    res = simulate_campaign(tmp_path / "c", scanner="pyadkin", plan=plan, seed=1)
-    assert res.simulated_time_s == pytest.approx(0.09, rel=1e-12)
+    """[experiment] simulated_time_s = settling + windows of every point, settling once per
+    point even where a point's windows run as several jobs. By hand, per sweep (r and u):
+    1 kHz, 10 periods, 5 settling periods: 0.005 + 4 x 0.01 s; 20 Hz, 3 periods, 2 settling
+    periods (0.1 s > settle_min_s): 0.1 + 4 x 0.15 s; both sweeps: 2 x 0.745 = 1.49 s (counting
+    the settling again in each job of the split 20 Hz point would give more)."""
+    bands = (
+        Band(f_start_hz=1000.0, f_stop_hz=1000.0, points=1, amplitude_r=0.05, amplitude_u=2e-5, periods=10,
+             settle_periods=5.0, settle_min_s=0.0),
+        Band(f_start_hz=20.0, f_stop_hz=20.0, points=1, amplitude_r=0.05, amplitude_u=2e-4, periods=3,
+             settle_periods=2.0, settle_min_s=0.05),
+    )
+    res = simulate_campaign(tmp_path / "c", scanner="pyadkin", plan=SweepPlan(bands, averages=4), seed=1)
+    assert any(j.block0 > 0 for j in res.jobs)  # the 20 Hz point is split: the case the rule is about
+    assert res.simulated_time_s == pytest.approx(1.49, rel=1e-12)
 
 
 def test_crash_writes_nothing(tmp_path):

@@ -93,24 +93,27 @@ def test_reported_variance_matches_the_errors():
     truth are consistent with the reported variance of the mean: the rms of
     |h - truth| / sqrt(variance) over 4 FRFs x 24 points is sqrt(10/8) = 1.118
     in expectation (the variance is estimated from 6 averages, so each
-    |error|^2 / variance is F(2, 10), of mean 10/8); over seeds 0-11 it was
-    1.118 +- 0.094, and [0.79, 1.45] is +-3.5 sd -- a variance off by a factor
-    of 2 either way falls outside (1.53 and 0.77 at this seed)."""
+    |error|^2 / variance is F(2, 10), of mean 10/8). One sweep's rms scatters
+    by 0.094 (seeds 0-11), so 8 sweeps are pooled: sd about 0.033, and
+    [1.0, 1.235] is +-3.5 sd -- a variance off by a factor of 2 either way
+    (rms 0.79 or 1.58 expected) falls 6 sd or more outside."""
     loop = StmLoop.from_model(pyadkin(), preamp_noise_a_per_rthz=200e-15, drift_a_per_s=0.0)
     plan = SweepPlan(
         (Band(f_start_hz=300.0, f_stop_hz=3000.0, points=24, amplitude_r=0.05, amplitude_u=3e-5, periods=10,
               settle_min_s=0.03),),
         averages=6,
     )
-    res = run_sweep(loop, plan, seed=3)
     z = []
-    for name, fr in res.frfs.items():
-        truth = loop.linear_frfs(fr.f_hz, record="analog")[name]
-        z.append(np.abs(fr.h - truth) ** 2 / fr.variance)
-        # the written coherence gives the variance back by Bendat-Piersol's rule
-        np.testing.assert_allclose(fr.variance, variance_from_coherence(fr.h, fr.coherence, 6), rtol=1e-9, atol=0)
+    for seed in range(3, 11):
+        res = run_sweep(loop, plan, seed=seed)
+        for name, fr in res.frfs.items():
+            truth = loop.linear_frfs(fr.f_hz, record="analog")[name]
+            z.append(np.abs(fr.h - truth) ** 2 / fr.variance)
+            # the written coherence gives the variance back by Bendat-Piersol's rule
+            np.testing.assert_allclose(fr.variance, variance_from_coherence(fr.h, fr.coherence, 6), rtol=1e-9, atol=0)
     rms = float(np.sqrt(np.mean(np.concatenate(z))))
-    assert 0.79 < rms < 1.45
+    assert 1.0 < rms < 1.235
+    res = run_sweep(loop, plan, seed=3)
     # G1 = u2y/u2w and G2 = r2y/r2w: the pre-amplifier noise is in the recorded
     # (analog) y, so the division's stated variance matches G's actual error
     # under both noise models (an analog y without that noise made G1 and G2

@@ -144,9 +144,12 @@ def read_recording(
 
 def format_columns(columns: Mapping[str, NDArray[np.float64]], *, comments: tuple[str, ...] = ()) -> str:
     """CSV text with ``#`` comments, one header row and ``repr`` floats
-    (shortest round-trip text); the columns must have one length."""
+    (shortest round-trip text); the columns must be 1-D and of one length."""
     names = list(columns)
-    texts = [list(map(repr, np.asarray(columns[n], float).ravel().tolist())) for n in names]
+    arrays = [np.asarray(columns[n], float) for n in names]
+    if any(a.ndim != 1 for a in arrays):
+        raise ValueError(f"columns must be 1-D: shapes {dict(zip(names, (a.shape for a in arrays)))}")
+    texts = [list(map(repr, a.tolist())) for a in arrays]
     if len({len(t) for t in texts}) > 1:
         raise ValueError(f"columns of unequal length: {dict(zip(names, map(len, texts)))}")
     out = [f"# {c}" for c in comments]
