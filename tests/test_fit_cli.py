@@ -33,9 +33,10 @@ def test_fit_campaign_writes_model_and_prints_table(name, tmp_path, capsys):
     d = json.loads((out / "model.json").read_text())
     m, truth = ResonantModel.from_dict(d), scanner(name)
     # the test campaigns' variances are exact (scripts/make_test_campaigns.py), so chi2/dof is 1
-    # with sd sqrt(2 / 2N) for N complex points: Pyadkin within 4 sd. Omicron's r sweep has a low
-    # SNR at 1-5 kHz, where the first-order variance of the ratio r2y/r2w understates the ratio's
-    # error (mean |G2 - G|^2 / variance 1.9 there, against the truth): chi2/dof 1.17, held to 1.25
+    # with sd sqrt(2 / 2N) for N complex points: Pyadkin within 4 sd. Omicron's r2y has a dip at
+    # 4.2-4.8 kHz with an SNR near 0 dB, where the first-order variance of r2y/r2w (interpolated
+    # onto the u grid) understates the error: at 4.24 kHz |G - G_true|^2 / variance is 46, the
+    # other 410 points average 1.07. So chi2/dof is 1.17 there, held to 1.25
     n, chi2_dof = d["fit"]["n_points"], d["fit"]["chi2_per_dof"]
     if name == "pyadkin":
         assert abs(chi2_dof - 1) < 4 * math.sqrt(1 / n)
