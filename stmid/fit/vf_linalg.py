@@ -16,7 +16,7 @@ response (SPEC §4, vector fitting):
   matrix (BLAS ``dsyrk``, LAPACK ``dpotrf``), accepted only when a bound of
   the scaled matrix's condition number ``kappa`` is at most
   :data:`GRAM_KAPPA_MAX`. The Gram matrix squares ``kappa``, so its ``R``
-  carries relative errors of order ``eps kappa^2`` (Golub & Van Loan §5.3.7)
+  carries relative errors of order ``eps kappa^2`` (Golub & Van Loan §5.3, normal equations versus QR)
   where the Householder ``R`` has ``eps kappa``; below the threshold that is
   at most about 1e-7 -- a decade under vector fitting's default pole
   tolerance -- and elsewhere :func:`r_factor` is used.
