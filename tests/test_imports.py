@@ -24,9 +24,10 @@ import stmid.lbh
 HEAVY = ("cvxpy", "numba", "matplotlib", "scipy.stats", "scipy.optimize", "scipy.ndimage", "control", "pandas")
 
 
-def _loaded_after(code: str) -> list[str]:
-    """Heavy modules present in ``sys.modules`` after running ``code`` in a fresh interpreter."""
-    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))"
+def _loaded_after(code: str, modules: tuple[str, ...] = HEAVY) -> list[str]:
+    """Those of ``modules`` (default the heavy ones) present in ``sys.modules`` after
+    running ``code`` in a fresh interpreter."""
+    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {modules!r} if m in sys.modules]))"
     out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -62,14 +63,12 @@ def test_the_iz_spectroscopy_command_does_not_load_the_dither_filters_scipy_sign
     # stmid.lbh's names are lazy: `stmid lbh --iz` on a real Nanonis file needs no filter
     iz = Path(__file__).parent / "data" / "real" / "nanonis" / "z.dat"
     code = f"from stmid.cli import main\nassert main(['lbh', '--iz', {str(iz)!r}, '--out', {str(tmp_path)!r}]) == 0"
-    probe = code + "\nimport sys\nprint('scipy.signal' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
-    assert out.stdout.strip().splitlines()[-1] == "False"
+    assert _loaded_after(code, ("scipy.signal",)) == []
     assert (tmp_path / "iz_fits.csv").is_file()
-    # the probe sees it where the filters are used
-    probe = "import stmid.lbh\nstmid.lbh.BandPass\nimport sys\nprint('scipy.signal' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
-    assert out.stdout.strip() == "True"
+    # nor do the package's constants (they live in stmid.physics); the probe sees it where
+    # the filters are used
+    assert _loaded_after("import stmid.lbh\nstmid.lbh.K_TUNNEL, stmid.lbh.A_H_DEFAULT", ("scipy.signal",)) == []
+    assert _loaded_after("import stmid.lbh\nstmid.lbh.BandPass", ("scipy.signal",)) == ["scipy.signal"]
 
 
 @pytest.mark.parametrize("name", stmid.lbh.__all__)

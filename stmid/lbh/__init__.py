@@ -14,8 +14,8 @@ from .._lazy import lazy_attributes
 
 #: Public name -> the sub-module (relative to this package) that defines it.
 _LAZY: dict[str, str] = {
-    "A_H_DEFAULT": ".estimate",
-    "K_TUNNEL": ".estimate",
+    "A_H_DEFAULT": "..physics",  # defined there: the constants alone load no scipy.signal
+    "K_TUNNEL": "..physics",
     "AmplitudeTracker": ".estimate",
     "DitherEstimate": ".estimate",
     "ctilde": ".estimate",
@@ -30,9 +30,8 @@ _LAZY: dict[str, str] = {
 }
 
 if TYPE_CHECKING:  # pragma: no cover - for type checkers and IDEs only
+    from ..physics import A_H_DEFAULT, K_TUNNEL
     from .estimate import (
-        A_H_DEFAULT,
-        K_TUNNEL,
         AmplitudeTracker,
         DitherEstimate,
         ctilde,
