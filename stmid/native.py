@@ -62,6 +62,7 @@ from pathlib import Path
 from typing import Any
 
 from .cache import KEEP_VERSIONS, keep_most_recent, mark_used, use_numba_cache
+from .extension_files import extension_path
 
 __all__ = ["ALLOWED_EXTERNALS", "cpu_fingerprint", "is_cached", "kernel_key", "libm_cores",
            "native_kernel", "numba_c_runtime", "numba_runtime_files", "process_triple", "prune_cache",
@@ -207,23 +208,10 @@ def undeclared_externals(ir: str, also_allowed: Iterable[str] = ()) -> list[str]
 _NUMBA_C_MODULES = (("numba._helperlib", "numba_"), ("numba.core.runtime._nrt_python", "NRT_"))
 
 
-def _numba_extension_path(module: str) -> Path:
-    """File of numba's C extension ``module``, found without importing numba."""
-    spec = importlib.util.find_spec("numba")
-    if spec is None or not spec.submodule_search_locations:
-        raise ImportError("numba is not installed")
-    *packages, leaf = module.split(".")[1:]
-    folder = Path(next(iter(spec.submodule_search_locations)), *packages)
-    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
-        if (folder / (leaf + suffix)).is_file():
-            return folder / (leaf + suffix)
-    raise ImportError(f"no C extension {module} in {folder}")
-
-
 def numba_runtime_files() -> list[Path]:
     """The C extension files of numba's runtime (part of the key of an object
     that calls into them: a new numba builds a new object)."""
-    return [_numba_extension_path(module) for module, _ in _NUMBA_C_MODULES]
+    return [extension_path(module) for module, _ in _NUMBA_C_MODULES]
 
 
 _NUMBA_C_RUNTIME: dict[str, int] = {}
@@ -245,7 +233,7 @@ def numba_c_runtime() -> dict[str, int]:
         for module, prefix in _NUMBA_C_MODULES:
             loaded = sys.modules.get(module)
             if loaded is None:
-                path = _numba_extension_path(module)
+                path = extension_path(module)
                 spec = importlib.util.spec_from_file_location(module, path)
                 if spec is None:
                     raise ImportError(f"cannot load {path}")

@@ -32,9 +32,9 @@ from __future__ import annotations
 
 import ctypes
 import functools
-import importlib.machinery
-import importlib.util
 from pathlib import Path
+
+from .extension_files import extension_path
 
 __all__ = ["bundled_library", "capsule_addresses", "routine_addresses"]
 
@@ -57,26 +57,15 @@ def _library_candidates(package: Path) -> list[Path]:
     return sorted(p for folder in folders if folder.is_dir() for p in folder.glob(f"{LIBRARY_STEM}*"))
 
 
-def _cython_lapack_extension(package: Path) -> Path | None:
-    """The compiled ``scipy/linalg/cython_lapack`` extension module's file."""
-    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
-        path = package / "linalg" / f"cython_lapack{suffix}"
-        if path.is_file():
-            return path
-    return None
-
-
 @functools.cache
 def bundled_library() -> ctypes.CDLL | None:
     """SciPy's bundled OpenBLAS, loaded (see the module docstring), or None
     when this SciPy has none that its ``cython_lapack`` names."""
-    spec = importlib.util.find_spec("scipy")
-    if spec is None or not spec.submodule_search_locations:
+    try:
+        extension = extension_path("scipy.linalg.cython_lapack")
+    except ImportError:
         return None
-    package = Path(next(iter(spec.submodule_search_locations)))
-    extension = _cython_lapack_extension(package)
-    if extension is None:
-        return None
+    package = extension.parents[1]  # scipy/linalg/cython_lapack*.so
     linked = extension.read_bytes()
     named = [p for p in _library_candidates(package) if p.name.encode() in linked]
     if len(named) != 1:

@@ -9,6 +9,7 @@ reproduce bit for bit on the same inputs; a fresh interpreter's
 from __future__ import annotations
 
 import ctypes
+import importlib.machinery
 import importlib.util
 import subprocess
 import sys
@@ -18,6 +19,7 @@ import numpy as np
 import pytest
 
 from stmid import scipy_lapack
+from stmid.extension_files import extension_path
 from stmid.scipy_lapack import bundled_library, capsule_addresses, routine_addresses
 
 ROUTINES = ("dgeqrt", "dgesdd", "dgeev", "dpotrf", "dtrtri", "dsyrk", "dggev")
@@ -92,8 +94,10 @@ def test_this_scipy_bundles_its_lapack_and_it_is_found():
     assert set(got) == set(ROUTINES)
     # the very library cython_lapack calls: the dynamic loader, asked for the symbols
     # through the extension's own dependencies (its RPATH), finds the same addresses
-    package = Path(next(iter(importlib.util.find_spec("scipy").submodule_search_locations)))
-    extension = scipy_lapack._cython_lapack_extension(package)
+    from scipy.linalg import cython_lapack
+
+    extension = Path(cython_lapack.__file__)  # the imported module's own file
+    assert extension_path("scipy.linalg.cython_lapack") == extension
     linked = ctypes.CDLL(str(extension))
     for r in ROUTINES:
         assert ctypes.cast(getattr(linked, f"scipy_{r}_"), ctypes.c_void_p).value == got[r]
@@ -158,13 +162,13 @@ def test_a_library_cython_lapack_does_not_name_is_refused(tmp_path, monkeypatch)
     (pkg / "linalg").mkdir(parents=True)
     (tmp_path / "scipy.libs").mkdir()
     (tmp_path / "scipy.libs" / "libscipy_openblas-aaaa.so").write_bytes(b"\x7fELF not a library")
-    ext = pkg / "linalg" / f"cython_lapack{scipy_lapack.importlib.machinery.EXTENSION_SUFFIXES[0]}"
+    ext = pkg / "linalg" / f"cython_lapack{importlib.machinery.EXTENSION_SUFFIXES[0]}"
     ext.write_bytes(b"... libscipy_openblas-bbbb.so ...")
 
     class _Spec:
         submodule_search_locations = [str(pkg)]
 
-    monkeypatch.setattr(scipy_lapack.importlib.util, "find_spec", lambda name: _Spec())
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name: _Spec())
     scipy_lapack.bundled_library.cache_clear()
     try:
         assert scipy_lapack.bundled_library() is None
