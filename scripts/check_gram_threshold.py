@@ -61,10 +61,14 @@ def _record_calls():
     return calls
 
 
-def _one_step(f, h, kw, *, gram):
-    """New poles of one relocation from the call's starting poles (scaled
-    frequencies, as vector_fit's kernel), and the Gram factor's bound."""
-    from stmid.fit import vectfit, vf_linalg, vf_relocation
+def _both_steps(vf_relocation, f, h, kw):
+    """One relocation from the call's starting poles (scaled frequencies, as
+    vector_fit's kernel prepares them) with the Householder factor and with the
+    Gram factor whatever its bound: ``(householder poles, gram poles, bound)``,
+    a side None where its step is degenerate or the Gram matrix is not positive
+    definite (bound inf then). ``vf_relocation`` is the numba module
+    (:func:`stmid.fit.vf_interface.numba_code`)."""
+    from stmid.fit import vectfit, vf_linalg
 
     n_extra = {"none": 0, "constant": 1, "linear": 2}[kw.get("asymptote", "constant")]
     poles0 = kw.get("initial_poles_rad_s")
@@ -82,31 +86,35 @@ def _one_step(f, h, kw, *, gram):
     n = poles.size
     up, real = vf_relocation.split_poles(poles)
     work = np.empty(vf_linalg.work_size(om.size, 2 * n + n_extra + 1, vf_linalg.BLOCK_FREQS))
-    re_phi = np.zeros(n)
-    args = (om, w, wh.real.copy(), wh.imag.copy(), up, real, n_extra, re_phi, work, vf_linalg.BLOCK_FREQS)
-    r, accepted = vf_linalg.gram_r_factor(*args, np.inf)  # refused only if not positive definite
-    bound = vf_linalg.condition_bound(r / np.linalg.norm(r, axis=0)) if accepted else np.inf
-    if gram and not accepted:
-        return None, bound
-    if not gram:
-        re_phi[:] = 0.0
-        r = vf_linalg.r_factor(*args[:7], True, re_phi, work, vf_linalg.BLOCK_FREQS)
+    rows = (om, w, wh.real.copy(), wh.imag.copy(), up, real, n_extra)
     relaxed = bool(kw.get("relaxed", True))
-    ct, dt, _, rank, _ = vf_relocation._scaling_function(r, n + n_extra, n, om.size, re_phi, beta, relaxed)
-    wr, wi = np.empty(n), np.empty(n)
-    if rank == 0 or not vf_relocation._sigma_zeros(poles, ct, dt, wr, wi):
-        return None, bound
-    return vf_relocation._stable_ordered(wr, wi, 0.0), bound
+
+    def new_poles(r, re_phi):
+        ct, dt, _, rank, _ = vf_relocation._scaling_function(r, n + n_extra, n, om.size, re_phi, beta, relaxed)
+        wr, wi = np.empty(n), np.empty(n)
+        if rank == 0 or not vf_relocation._sigma_zeros(poles, ct, dt, wr, wi):
+            return None
+        return vf_relocation._stable_ordered(wr, wi, 0.0)
+
+    re_phi = np.zeros(n)
+    r_gram, accepted = vf_linalg.gram_r_factor(*rows, re_phi, work, vf_linalg.BLOCK_FREQS, np.inf)
+    bound = vf_linalg.condition_bound(r_gram / np.linalg.norm(r_gram, axis=0)) if accepted else np.inf
+    gram = new_poles(r_gram, re_phi) if accepted else None
+    re_phi = np.zeros(n)
+    householder = new_poles(vf_linalg.r_factor(*rows, True, re_phi, work, vf_linalg.BLOCK_FREQS), re_phi)
+    return householder, gram, bound
 
 
 def main() -> None:
+    from stmid.fit.vf_interface import numba_code
     from stmid.fit.vf_linalg import GRAM_KAPPA_MAX
+
+    vf_relocation = numba_code()  # imported with numba's cache keyed by all the kernel's sources
 
     calls = _record_calls()
     rows = []
     for f, h, kw in calls:
-        householder, bound = _one_step(f, h, kw, gram=False)
-        gram, _ = _one_step(f, h, kw, gram=True)
+        householder, gram, bound = _both_steps(vf_relocation, f, h, kw)
         if householder is None or gram is None or gram.size != householder.size:
             rows.append((bound, np.inf))
             continue
