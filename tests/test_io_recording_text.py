@@ -1,4 +1,5 @@
-"""stmid's column CSV (stmid.io.recording.format_columns / write_columns).
+"""stmid's column CSV (stmid.io.column_csv.format_columns / write_columns, re-exported by
+stmid.io.recording; plant_frf.csv and stmid FRF CSV are written with it).
 
 Truths: Python's ``repr`` of each value as a float (the shortest text that
 reads back to the same double), and the values themselves after reading the
@@ -45,3 +46,19 @@ def test_a_written_recording_reads_back_to_the_same_doubles(tmp_path):
     np.testing.assert_array_equal(rec.t_s, t)
     np.testing.assert_array_equal(rec.y, y)
     np.testing.assert_array_equal(rec.w, w)
+
+
+def test_plant_table_traces_must_have_distinct_names():
+    from stmid.frd import FrequencyResponse
+    from stmid.io.plantfile import format_traces
+
+    f = np.geomspace(10.0, 1e3, 5)
+    g = FrequencyResponse(f, np.exp(1j * f / 1e3), name="G")
+    text = format_traces([g], ["one trace"])
+    assert text.splitlines()[:4] == [
+        "# stmid plant_frf 1", "# one trace",
+        "# phase unwrapped, deg; *_std first-order standard deviations, only where known", "f_hz,G_mag_db,G_phase_deg"]
+    np.testing.assert_allclose([float(r.split(",")[2]) for r in text.splitlines()[4:]], np.degrees(f / 1e3),
+                               rtol=1e-12, atol=0)
+    with pytest.raises(ValueError, match="two traces named 'G'"):
+        format_traces([g, g], [])

@@ -31,9 +31,10 @@ import numpy as np
 
 from ..errors import FormatError
 from ..frd import FrequencyResponse
-from .table import check_finite, check_frequencies, check_range, complex_from_parts
+from .column_csv import format_columns
 from .limits import MAX_JSON_BYTES, check_points, clip, load_json
 from .schema import Number, Table, validate
+from .table import check_finite, check_frequencies, check_range, complex_from_parts
 from .text import split_lines
 
 __all__ = ["MAGIC", "VERSION", "is_frfcsv", "format_frfcsv", "parse_frfcsv"]
@@ -81,22 +82,11 @@ def _meta_line(meta: Any) -> str:
 
 def format_frfcsv(fr: FrequencyResponse) -> str:
     """Text of ``fr`` in stmid FRF CSV (see module docstring)."""
-    cols = [fr.f_hz, fr.h.real, fr.h.imag]
-    names = ["f_hz", "re", "im"]
-    for attr in _OPTIONAL:
-        v = getattr(fr, attr)
-        if v is not None:
-            cols.append(v)
-            names.append(attr)
-    out = [
-        f"{MAGIC} {VERSION}",
-        "# name: " + json.dumps(fr.name, ensure_ascii=False),
-        "# meta: " + _meta_line(fr.meta),
-        ",".join(names),
-    ]
-    table = np.column_stack(cols).tolist()
-    out.extend(",".join(repr(x) for x in row) for row in table)
-    return "\n".join(out) + "\n"
+    columns = {"f_hz": fr.f_hz, "re": fr.h.real, "im": fr.h.imag}
+    columns.update((attr, getattr(fr, attr)) for attr in _OPTIONAL if getattr(fr, attr) is not None)
+    comments = (f"{MAGIC.removeprefix('# ')} {VERSION}", "name: " + json.dumps(fr.name, ensure_ascii=False),
+                "meta: " + _meta_line(fr.meta))
+    return format_columns(columns, comments=comments)
 
 
 def parse_frfcsv(text: str, *, path: str | os.PathLike[str]) -> FrequencyResponse:

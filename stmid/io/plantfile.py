@@ -13,7 +13,6 @@ G2, K1, K2), its variance included, to float rounding.
 
 from __future__ import annotations
 
-import io
 import os
 
 import numpy as np
@@ -21,30 +20,23 @@ import numpy as np
 from ..frd import FrequencyResponse
 from ..loop import ControllerEstimate, PlantEstimate
 from .atomic import atomic_write_text
+from .column_csv import format_columns
 
 __all__ = ["format_traces", "format_plant_table", "write_plant_table"]
 
 
 def format_traces(traces: list[FrequencyResponse], comments: list[str]) -> str:
-    """CSV text of several traces on one grid: magnitude, unwrapped phase and std each."""
-    f = traces[0].f_hz
-    buf = io.StringIO()
-    buf.write("# stmid plant_frf 1\n")
-    for c in comments:
-        buf.write(f"# {c}\n")
-    buf.write("# phase unwrapped, deg; *_std first-order standard deviations, only where known\n")
-    head = ["f_hz"]
-    cols: list[np.ndarray] = [f]
+    """CSV text of several traces on one grid: magnitude, unwrapped phase and std
+    each (:func:`~stmid.io.columns.format_columns`); the traces' names must differ."""
+    columns: dict[str, np.ndarray] = {"f_hz": traces[0].f_hz}
     for t in traces:
-        head += [f"{t.name}_mag_db", f"{t.name}_phase_deg"]
-        cols += [t.mag_db, t.phase_deg_unwrapped]
+        if f"{t.name}_mag_db" in columns:
+            raise ValueError(f"two traces named {t.name!r}")
+        columns[f"{t.name}_mag_db"], columns[f"{t.name}_phase_deg"] = t.mag_db, t.phase_deg_unwrapped
         if t.mag_db_std is not None and t.phase_deg_std is not None:
-            head += [f"{t.name}_mag_db_std", f"{t.name}_phase_deg_std"]
-            cols += [t.mag_db_std, t.phase_deg_std]
-    buf.write(",".join(head) + "\n")
-    for k in range(len(f)):
-        buf.write(",".join(repr(float(c[k])) for c in cols) + "\n")
-    return buf.getvalue()
+            columns[f"{t.name}_mag_db_std"], columns[f"{t.name}_phase_deg_std"] = t.mag_db_std, t.phase_deg_std
+    notes = ("stmid plant_frf 1", *comments, "phase unwrapped, deg; *_std first-order standard deviations, only where known")
+    return format_columns(columns, comments=notes)
 
 
 def format_plant_table(est: PlantEstimate, ctl: ControllerEstimate) -> str:

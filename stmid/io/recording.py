@@ -15,7 +15,6 @@ is kept in :attr:`Recording.mapping`.
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError
-from .atomic import atomic_write_text
+from .column_csv import format_columns, write_columns
 from .files import read_csv_columns, read_text_file
 from .nanonis import is_nanonis, parse_nanonis
 from .nanonis_recording import nanonis_series
@@ -140,29 +139,3 @@ def read_recording(
         setpoint_factor=factor,
         mapping=mapping,
     )
-
-
-def format_columns(columns: Mapping[str, NDArray[np.float64]], *, comments: tuple[str, ...] = ()) -> str:
-    """CSV text with ``#`` comments, one header row and ``repr`` floats
-    (shortest round-trip text); the columns must be 1-D and of one length."""
-    names = list(columns)
-    arrays = [np.asarray(columns[n], float) for n in names]
-    if any(a.ndim != 1 for a in arrays):
-        raise ValueError(f"columns must be 1-D: shapes {dict(zip(names, (a.shape for a in arrays)))}")
-    texts = [list(map(repr, a.tolist())) for a in arrays]
-    if len({len(t) for t in texts}) > 1:
-        raise ValueError(f"columns of unequal length: {dict(zip(names, map(len, texts)))}")
-    out = [f"# {c}" for c in comments]
-    out.append(",".join(names))
-    out.extend(map(",".join, zip(*texts)))
-    return "\n".join(out) + "\n"
-
-
-def write_columns(
-    path: str | os.PathLike[str],
-    columns: Mapping[str, NDArray[np.float64]],
-    *,
-    comments: tuple[str, ...] = (),
-) -> None:
-    """Write :func:`format_columns` atomically (recordings, lbh.csv, ...)."""
-    atomic_write_text(path, format_columns(columns, comments=comments))
