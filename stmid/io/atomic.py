@@ -95,9 +95,15 @@ def _stage_prefix(target: Path) -> str:
     return f".{target.name}."
 
 
+def _stage_name(target: Path) -> Path:
+    """A fresh ``.NAME.<pid>.<random>.part`` beside ``target`` (the form
+    :func:`_is_stale` reads back)."""
+    return target.parent / f"{_stage_prefix(target)}{os.getpid()}.{os.urandom(4).hex()}.part"
+
+
 def _new_stage(target: Path, *, folder: bool = True) -> Path:
-    """Create ``.NAME.<pid>.<random>.part`` beside ``target``."""
-    stage = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{os.urandom(4).hex()}.part"
+    """Create :func:`_stage_name` beside ``target``."""
+    stage = _stage_name(target)
     if folder:
         stage.mkdir(mode=0o777 & ~_umask())
     else:
@@ -239,7 +245,7 @@ def _publish_dir(stage: Path, target: Path) -> None:
     if _exchange(stage, target):
         shutil.rmtree(stage, ignore_errors=True)  # the earlier run's output, now in the staging name
         return
-    old = target.parent / f"{_stage_prefix(target)}{os.getpid()}.{os.urandom(4).hex()}.part"
+    old = _stage_name(target)
     os.rename(target, old)
     try:
         os.rename(stage, target)
