@@ -9,6 +9,7 @@ BIC of each refined start computed here from its chi2 and parameter count.
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import pytest
 from _fit_data import log_grid, noisy_response
@@ -50,6 +51,21 @@ def test_starts_are_ranked_by_their_bic(problem):
     # BIC with known variances, written out: chi2 + k ln n, n = 2 N real residuals
     scores = [t.chi2 + t.layout.size * math.log(2 * len(data)) for t in ranked]
     assert len(ranked) == len(starts) and scores == sorted(scores)
+
+
+def test_the_ranking_is_bic_not_chi2_and_ties_keep_the_starts_order(problem, monkeypatch):
+    # on the real starts above the chi2 order and the BIC order agree; stub refinements
+    # where they differ: with n = 2 N = 320 residuals, A (chi2 100, 15 parameters) has BIC
+    # 100 + 15 ln 320 = 186.5 and B (chi2 104, 11) 167.4, so B first; C and D tie with B
+    # (chi2 104, 11) and keep their order behind it; E (chi2 90, 20) is last at 205.4
+    data, _, opts, _, _ = problem
+    assert 2 * len(data) == 320
+    trials = {name: SimpleNamespace(chi2=c, layout=SimpleNamespace(size=k), known_variance=True, name=name)
+              for name, c, k in (("A", 100.0, 15), ("B", 104.0, 11), ("C", 104.0, 11), ("D", 104.0, 11),
+                                 ("E", 90.0, 20))}
+    monkeypatch.setattr(search, "refine_step", lambda data, m, residual, opts: trials[m])
+    ranked = search._ranked_starts(data, ["A", "E", "B", "C", "D"], opts, admissible_only=False)
+    assert [t.name for t in ranked] == ["B", "C", "D", "A", "E"]
 
 
 def test_next_admissible_takes_the_next_start_whose_pruned_model_passes(problem, monkeypatch):

@@ -228,17 +228,17 @@ def _ranked_starts(
     """The complex-residual refinements (with the budget of ``opts``, the
     search's short one) of the start models, lowest BIC first; only the
     admissible ones if ``admissible_only``."""
-    scored: list[tuple[float, int, StructuredFit]] = []
+    scored: list[tuple[float, StructuredFit]] = []
     n_obs = 2 * len(data)
-    for i, m in enumerate(starts):
+    for m in starts:
         try:
             trial = refine_step(data, m, "complex", opts)
         except (np.linalg.LinAlgError, ValueError):  # InputError is a ValueError
             continue
         if admissible_only and inadmissible(trial.model, data):
             continue
-        scored.append((bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance), i, trial))
-    return [trial for _, _, trial in sorted(scored, key=lambda t: t[:2])]  # ties: the starts' order
+        scored.append((bic(trial.chi2, trial.layout.size, n_obs, known_variance=trial.known_variance), trial))
+    return [trial for _, trial in sorted(scored, key=lambda t: t[0])]  # a stable sort: ties keep the starts' order
 
 
 def _fits_well(c: Candidate | None) -> bool:
