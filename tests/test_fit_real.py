@@ -152,7 +152,10 @@ def test_servo_fit_does_not_hang_on_rounding(seed):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         r = fit_plant(g.with_(h=h))
-    assert r.modes == base.modes == 6
+    # the order is the search's own answer (6 today), so it is held to the data's noise
+    # instead: the regression's 1 mode left chi2/dof 63 against the noise estimated from
+    # the data; the order found must bring it below 2
+    assert r.modes == base.modes > 1 and base.chi2_per_dof < 2
     assert r.chi2_per_dof == pytest.approx(base.chi2_per_dof, rel=1e-6, abs=0)
 
 

@@ -85,7 +85,11 @@ def test_default_ki_is_stable_with_margin():
     # the linearised closed-loop poles against the nonlinear loop itself: a small command
     # step dies out (below 1 % of its peak over the last fifth of the run) at the default
     # ki and at twice it, for every scanner; Lyding at 4x is unstable, and its step does
-    # not. Lyding's slowest mode at 2x (|z| = 0.99994) needs 40 000 samples
+    # not. Lyding's slowest mode at 2x (|z| = 0.99994, e-fold 16 000 samples) carries a
+    # small share of the step (0.3 % of the peak at sample 20 000): the last fifth of a
+    # 12 000-sample run is at 0.55 % of the peak, of 40 000 at 0.13 %, a margin under the
+    # 1 %. So this checks the decay of the bulk of the step; a slow mode of so small a
+    # share is seen through the poles' modulus above, not through the step
     for make, n in ((lyding, 40000), (pyadkin, 12000), (omicron, 12000)):
         base = StmLoop.from_model(make(), preamp_noise_a_per_rthz=0.0, drift_a_per_s=0.0, adc=Adc(bits=None))
         assert np.sign(base.pi.ki) == np.sign(make().dc_gain)
