@@ -37,7 +37,7 @@ import stmid.fit.delay as delay_mod
 import stmid.fit.prune as prune_mod
 import stmid.fit.seed as seed_mod
 from stmid.fit import FitWarning, fit_plant
-from stmid.fit.delay import default_max_delay_s, default_weights
+from stmid.fit.delay import default_weights
 from stmid.fit.integrators import remove_integrators
 from stmid.fit.options import FitOptions
 from stmid.fit.pipeline import _search_points
@@ -130,8 +130,8 @@ def main() -> None:
             t_vf, _ = _cpu(lambda: vector_fit(data.f_hz, data.h, n_poles=n_poles, weights=seed_weights(data),
                                               delay_s=r.model.delay_s))
             search, _ = _search_points(remove_integrators(data, r.model.integrators))
-            opts = FitOptions(default_max_delay_s(float(search.f_hz[-1])), DEFAULTS["residual"], DEFAULTS["method"],
-                              DEFAULTS["max_iterations"], DEFAULTS["alpha"])
+            opts = FitOptions.for_band(search.f_hz[-1], DEFAULTS["max_delay_s"], DEFAULTS["residual"],
+                                       DEFAULTS["method"], DEFAULTS["max_iterations"], DEFAULTS["alpha"])
             t_one, _ = _cpu(lambda: _candidate(search, default_weights(search), r.modes, opts, []))
             print(f"{label:38s} {len(g):6d} {r.modes:5d} {t_fit:11.3f} {counts['vector_fit']:8d} {counts['vf_s']:6.3f} "
                   f"{counts['refine']:4d} {counts['nfev']:5d} {counts['refine_s']:6.3f} {t_vf:7.4f} {t_fit / t_vf:6.1f} "

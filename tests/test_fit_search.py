@@ -139,3 +139,10 @@ def test_an_admissible_start_that_is_not_significant_gives_way_to_the_next(probl
     _, steps = search.auto_order(data, 3, opts)
     assert len(tried) >= 2  # the made-insignificant alternative, then the next
     assert steps[3].accepted and steps[3].note == "" and steps[3].chi2 == tried[1] != tried[0]
+
+
+def test_options_for_a_band_default_the_delay_bound_to_ten_periods_of_its_top():
+    opts = FitOptions.for_band(20_000.0, None, "log", "structured", 400, 1e-3)
+    assert opts.max_delay_s == pytest.approx(10 / 20_000.0, rel=1e-15)
+    assert (opts.residual, opts.method, opts.max_nfev, opts.alpha) == ("log", "structured", 400, 1e-3)
+    assert FitOptions.for_band(20_000.0, 3e-5, "complex", "vectfit", 50, 0.01).max_delay_s == 3e-5

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
+from .delay import default_max_delay_s
 from .structured import ResidualKind
 
 __all__ = ["FitMethod", "FitOptions"]
@@ -38,3 +39,13 @@ class FitOptions:
     max_nfev: int
     alpha: float
     tol: float = 1e-10
+
+    @classmethod
+    def for_band(
+        cls, f_top_hz: float, max_delay_s: float | None, residual: ResidualKind, method: FitMethod,
+        max_iterations: int, alpha: float,
+    ) -> FitOptions:
+        """The options of a fit whose data end at ``f_top_hz``: ``max_delay_s``
+        None is :func:`~stmid.fit.delay.default_max_delay_s` of it."""
+        t_max = default_max_delay_s(float(f_top_hz)) if max_delay_s is None else float(max_delay_s)
+        return cls(t_max, residual, method, int(max_iterations), float(alpha))

@@ -42,7 +42,7 @@ from ..noise import NoiseEstimate, clip_relative_variance, local_noise
 from ..threads import single_blas_thread
 from ..units import TWO_PI
 from .advice import advice_for
-from .delay import default_max_delay_s, default_weights
+from .delay import default_weights
 from .guard import g1_g2_guard, repeated_indices, repeated_points, select_band
 from .integrators import detect_integrators, remove_integrators
 from .options import FitMethod, FitOptions
@@ -174,10 +174,7 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
                max_iterations, integrators, progress) -> FitResult:
     _check_options(method, residual, modes, max_modes, max_iterations, integrators)
     data, keep, found = _prepare(g, band=band, g1=g1, g2=g2, exclude=exclude, guard=guard)
-    opts = FitOptions(
-        default_max_delay_s(float(data.f_hz[-1])) if max_delay_s is None else float(max_delay_s),
-        residual, method, int(max_iterations), float(alpha),
-    )
+    opts = FitOptions.for_band(data.f_hz[-1], max_delay_s, residual, method, max_iterations, alpha)
     if modes != "auto" and 4 * int(modes) + 4 >= 2 * len(data):
         raise InputError(f"{len(data)} points are too few for {modes} modes (about {4 * int(modes) + 4} parameters)")
     if modes != "auto" and int(modes) > MAX_FORCED_MODES:
@@ -340,8 +337,7 @@ def select_order(
     they are estimated from the data first."""
     if max_modes < 0:
         raise InputError(f"max_modes must be >= 0, got {max_modes}")
-    t_max = default_max_delay_s(float(g.f_hz[-1])) if max_delay_s is None else float(max_delay_s)
-    opts = FitOptions(t_max, residual, method, int(max_iterations), float(alpha))
+    opts = FitOptions.for_band(g.f_hz[-1], max_delay_s, residual, method, max_iterations, alpha)
     data, noise = _with_noise(g)
     with single_blas_thread():
         chosen, steps = auto_order(data, min(max_modes, max_modes_for(len(data))), opts)
