@@ -68,7 +68,19 @@ def test_the_iz_spectroscopy_command_does_not_load_the_dither_filters_scipy_sign
     # nor do the package's constants (they live in stmid.physics); the probe sees it where
     # the filters are used
     assert _loaded_after("import stmid.lbh\nstmid.lbh.K_TUNNEL, stmid.lbh.A_H_DEFAULT", ("scipy.signal",)) == []
-    assert _loaded_after("import stmid.lbh\nstmid.lbh.BandPass", ("scipy.signal",)) == ["scipy.signal"]
+    # the band-pass is designed and stepped without it (stmid.lbh.sections); filtering an array loads it
+    step = "import stmid.lbh\nbp = stmid.lbh.BandPass(50000.0, 1000.0)\nbp.step(0.3)"
+    assert _loaded_after(step, ("scipy.signal",)) == []
+    assert _loaded_after(step + "\nbp.process([0.1, 0.2])", ("scipy.signal",)) == ["scipy.signal"]
+
+
+def test_the_self_tuned_scan_does_not_load_scipy_signal(tmp_path):
+    # the simulator's trackers step the band-pass by hand: its coefficients, primed
+    # state and centre gain are closed forms (stmid.lbh.sections), 0.85 CPU-s of import saved
+    code = ("from stmid.cli import main\nassert main(['scan', '--scanner', 'pyadkin', '--surface', 'litho-lines', "
+            f"'--selftune', 'on', '--pixels', '4', '--lines', '2', '--size-nm', '2', '--out', {str(tmp_path / 'o')!r}]) == 0")
+    assert _loaded_after(code, ("scipy.signal", "scipy.stats")) == []
+    assert (tmp_path / "o" / "series.csv").is_file()
 
 
 @pytest.mark.parametrize("name", stmid.lbh.__all__)

@@ -1,9 +1,10 @@
 """LBH estimation from a dither (seed chapter 4): filters and estimates.
 
 The names below are imported from their sub-modules on first use (PEP 562,
-:mod:`stmid._lazy`): the filters need ``scipy.signal`` (0.6 CPU-s to import),
-which the I(z) spectroscopy path (:mod:`stmid.lbh.iz`, ``stmid lbh --iz``)
-does not.
+:mod:`stmid._lazy`): the I(z) spectroscopy path (:mod:`stmid.lbh.iz`,
+``stmid lbh --iz``) loads no filter. The filters load ``scipy.signal`` (0.85
+CPU-s to import) only to filter whole arrays or design the lock-in
+(:mod:`stmid.lbh.sections`).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from .._lazy import lazy_attributes
 
 #: Public name -> the sub-module (relative to this package) that defines it.
 _LAZY: dict[str, str] = {
-    "A_H_DEFAULT": "..physics",  # defined there: the constants alone load no scipy.signal
+    "A_H_DEFAULT": "..physics",  # defined there: the constants alone load no filter
     "K_TUNNEL": "..physics",
     "AmplitudeTracker": ".estimate",
     "DitherEstimate": ".estimate",

@@ -21,10 +21,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal
 
 from ..errors import InputError
 from ..units import TWO_PI
+from .sections import butterworth_bandpass, gain_at, steady_state
 
 __all__ = ["BandPass", "LyapunovFilter", "LockIn", "check_dither", "gain_at"]
 
@@ -48,18 +48,14 @@ def check_dither(fs_hz: float, dither_hz: float, *, half_width_hz: float = 0.0) 
         )
 
 
-def gain_at(b: NDArray[np.float64], a: NDArray[np.float64], f_hz: float, fs_hz: float) -> float:
-    """``|H(e^{j 2 pi f / fs})|`` of a digital filter."""
-    _, h = signal.freqz(b, a, worN=[f_hz], fs=fs_hz)
-    return float(abs(h[0]))
-
-
 class _IIR:
     """Direct-form II transposed IIR section with state, shared by the filters.
 
     With ``prime=True`` the first sample sets the state to the steady state of
-    a constant input equal to it (:func:`scipy.signal.lfilter_zi`), so a DC
-    offset present from the start causes no transient.
+    a constant input equal to it (:func:`~stmid.lbh.sections.steady_state`), so a DC
+    offset present from the start causes no transient. Sample by sample it
+    needs no :mod:`scipy.signal`; :meth:`process` filters with
+    :func:`scipy.signal.lfilter`.
     """
 
     def __init__(self, b: NDArray[np.float64], a: NDArray[np.float64], *, prime: bool = False) -> None:
@@ -72,7 +68,7 @@ class _IIR:
     def _start(self, x0: float) -> None:
         if self._fresh:
             if self.prime:
-                self.z = signal.lfilter_zi(self.b, self.a) * x0
+                self.z = steady_state(self.b, self.a) * x0
             self._fresh = False
 
     def step(self, x: float) -> float:
@@ -88,8 +84,11 @@ class _IIR:
     def process(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
         if x.size == 0:
             return x.copy()
+        # scipy.signal costs 0.85 CPU-s to import: only where whole arrays are filtered
+        from scipy.signal import lfilter
+
         self._start(float(x[0]))
-        y, self.z = signal.lfilter(self.b, self.a, x, zi=self.z)
+        y, self.z = lfilter(self.b, self.a, x, zi=self.z)
         return y
 
     def reset(self) -> None:
@@ -104,7 +103,8 @@ class BandPass:
     The filter starts as if its input had always been equal to the first
     sample (no transient from a DC offset). The digital -3 dB edges are ``f_lo`` and ``f_hi = f_lo + width_hz`` with
     geometric centre ``center_hz`` (``f_lo f_hi = center_hz^2``); the design is
-    scipy's bilinear Butterworth, so the edges are exact in the digital domain.
+    the bilinear Butterworth of :func:`~stmid.lbh.sections.butterworth_bandpass`
+    (scipy's), so the edges are exact in the digital domain.
 
     Parameters
     ----------
@@ -128,7 +128,7 @@ class BandPass:
         w = self.width_hz
         f_lo = (-w + math.sqrt(w * w + 4 * self.center_hz**2)) / 2
         self.edges_hz = (f_lo, f_lo + w)
-        b, a = signal.butter(1, self.edges_hz, btype="bandpass", fs=self.fs_hz)
+        b, a = butterworth_bandpass(self.fs_hz, *self.edges_hz)
         self._iir = _IIR(b, a, prime=True)
 
     @property
@@ -273,6 +273,8 @@ class LockIn:
         ac = self.dither_hz / 10.0 if self.ac_hz is None else self.ac_hz
         if not (0 < ac < self.dither_hz):
             raise InputError(f"AC-coupling corner must lie in (0, {self.dither_hz:g}) Hz, got {ac!r}")
+        from scipy import signal  # the lock-in's designs only (see stmid.lbh.sections)
+
         self._hp = _IIR(*signal.butter(1, ac, btype="highpass", fs=self.fs_hz), prime=True)
         self._scale = 2.0 / gain_at(self._hp.b, self._hp.a, self.dither_hz, self.fs_hz)
         b, a = signal.butter(self.order, self.bandwidth_hz, btype="lowpass", fs=self.fs_hz)

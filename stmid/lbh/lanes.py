@@ -16,9 +16,9 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal
 
 from .filters import BandPass, LyapunovFilter
+from .sections import steady_state
 
 __all__ = ["LaneTracker"]
 
@@ -50,7 +50,7 @@ class LaneTracker:
         bpf = BandPass(fs_hz, dither_hz, bandpass_width_hz)  # validates the band
         LyapunovFilter(fs_hz, dither_hz, gamma)  # validates gamma
         self.b, self.a = bpf.ba
-        self._zi = signal.lfilter_zi(self.b, self.a)
+        self._zi = steady_state(self.b, self.a)
         self._scale = 1.0 / bpf.gain_at_center
         self.mu = gamma / fs_hz
         self.dphi = 2.0 * math.pi * dither_hz / fs_hz

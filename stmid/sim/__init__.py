@@ -18,7 +18,7 @@ from .._lazy import lazy_attributes
 
 #: Public name -> defining module, imported on first use (PEP 562): importing one
 #: sub-module (say the sweep engine) does not load the others (hdl -> selftune ->
-#: lbh -> scipy.signal) nor their dependencies.
+#: lbh) nor their dependencies.
 _LAZY: dict[str, str] = {
     "simulate_campaign": ".campaign",
     "DigitalPI": ".controller",

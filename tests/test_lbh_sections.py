@@ -1,0 +1,80 @@
+"""The band-pass's closed forms (stmid.lbh.sections) against scipy.signal, and
+against what each quantity means: the primed state filters a constant into a
+constant, and the gain at DC and at the edges is known."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from stmid.lbh.sections import butterworth_bandpass, gain_at, steady_state
+
+#: (fs, f_lo, f_hi) in Hz: the seed's 300 Hz band at 1 kHz, the scan's 400 Hz
+#: at 4 kHz, a band hugging 0 Hz, one hugging Nyquist, a wide one
+BANDS = [
+    (50_000.0, 860.0, 1160.0),
+    (50_000.0, 3812.0, 4212.0),
+    (1_000.0, 0.05, 3.0),
+    (1_000.0, 440.0, 499.9),
+    (2.0e6, 1_000.0, 900_000.0),
+]
+
+
+@pytest.mark.parametrize(("fs", "lo", "hi"), BANDS)
+def test_bandpass_is_scipys_butterworth(fs, lo, hi):
+    b, a = butterworth_bandpass(fs, lo, hi)
+    b_ref, a_ref = signal.butter(1, (lo, hi), btype="bandpass", fs=fs)
+    np.testing.assert_allclose(a, a_ref, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(b, b_ref, rtol=1e-11, atol=0)
+    # the edges are exact in the digital domain: -3 dB, and 0 at DC and Nyquist
+    assert gain_at(b, a, lo, fs) == pytest.approx(1 / math.sqrt(2), rel=1e-9)
+    assert gain_at(b, a, hi, fs) == pytest.approx(1 / math.sqrt(2), rel=1e-9)
+    assert abs(b.sum()) <= 1e-15 * np.abs(b).sum()
+
+
+FILTERS = [
+    butterworth_bandpass(50_000.0, 860.0, 1160.0),
+    signal.butter(1, 400.0, btype="highpass", fs=50_000.0),
+    signal.butter(4, 100.0, btype="lowpass", fs=50_000.0),
+    signal.butter(3, 0.3),
+    (np.array([0.5, 0.25]), np.array([2.0, -0.6, 0.1])),  # b shorter than a, a[0] != 1
+    (np.array([1.0, -0.2, 0.3, 0.1]), np.array([1.0, 0.4])),  # a shorter than b (FIR tail)
+]
+
+
+
+
+def _tols(b, a):
+    """(rtol, atol): rounding bounds of anything computed from H(1) = sum(b) / sum(a).
+    The denominator's sum cancels by ``kappa = sum|a| / |sum a|`` (6e8 for the
+    4th-order low-pass at fs / 500, whose poles crowd z = 1; 1-40 for the others),
+    the numerator's is 0 for a band-pass or high-pass, hence the absolute part."""
+    eps = np.finfo(float).eps
+    kappa = np.abs(a).sum() / abs(np.sum(a))
+    return 8 * eps * kappa, 8 * eps * kappa * np.abs(b).sum() / abs(a[0])
+
+
+@pytest.mark.parametrize("ba", FILTERS, ids=["bandpass", "highpass1", "lowpass4", "lowpass3", "short b", "short a"])
+def test_steady_state_is_lfilter_zi_and_holds_a_constant(ba):
+    b, a = ba
+    zi = steady_state(b, a)
+    rtol, atol = _tols(b, a)
+    np.testing.assert_allclose(zi, signal.lfilter_zi(b, a), rtol=rtol, atol=atol)
+    # what it means: started there, a constant input x0 comes out as H(1) x0 from the first sample
+    x0 = -0.37
+    y, _ = signal.lfilter(b, a, np.full(50, x0), zi=zi * x0)
+    np.testing.assert_allclose(y, np.sum(b) / np.sum(a) * x0, rtol=rtol, atol=atol)
+
+
+@pytest.mark.parametrize("ba", FILTERS[:4], ids=["bandpass", "highpass1", "lowpass4", "lowpass3"])
+def test_gain_at_is_freqz(ba):
+    b, a = ba
+    fs = 50_000.0
+    f = np.array([0.0, 3.0, 400.0, 1000.0, 12_345.0, 24_999.0])
+    _, h = signal.freqz(b, a, worN=f, fs=fs)
+    rtol, atol = _tols(b, a)
+    np.testing.assert_allclose([gain_at(b, a, x, fs) for x in f], np.abs(h), rtol=rtol, atol=atol)
+    assert gain_at(b, a, 0.0, fs) == pytest.approx(abs(np.sum(b) / np.sum(a)), rel=rtol, abs=atol)
