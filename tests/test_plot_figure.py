@@ -209,3 +209,18 @@ def test_log_frequency_labels_are_plain_si_text():
     ax.set_xlim(1e9, 5e9)
     assert _labels(ax, "major") == ["1G"]
     assert _labels(ax, "minor") == ["2G", "5G"]
+
+
+def test_scan_images_fit_their_canvas():
+    # the four images of `stmid scan` (fixed margins, colour bar on the right) with
+    # the value ranges of the 64 x 64 litho-lines scan: negative topography, 3-digit C~
+    from types import SimpleNamespace
+
+    from stmid.plot.scan import IMAGE_LABELS, plot_scan_image
+
+    ramp = np.linspace(0.0, 1.0, 64 * 64).reshape(64, 64)
+    images = {"topography_a": -0.2 + ramp, "current_error": 0.12 + 0.28 * ramp, "ctilde": 180.0 + 260.0 * ramp,
+              "lbh_ev": 2.0 + 12.3 * ramp, "phi_true_ev": 4.0 + 5.0 * ramp}
+    result = SimpleNamespace(images=images, width_nm=20.0, selftune=True)
+    for key in IMAGE_LABELS:
+        assert _outside_canvas(plot_scan_image(result, key)) == [], key

@@ -4,13 +4,19 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from .figure import Margins, fixed_margins, new_figure
+
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
     from ..sim.scan import ScanResult
 
-__all__ = ["IMAGE_LABELS", "plot_scan_image"]
+__all__ = ["IMAGE_LABELS", "IMAGE_MARGINS", "plot_scan_image"]
+
+#: Around the image and its colour bar (which takes its room from the image's
+#: right side): the right margin holds the bar's tick labels and label.
+IMAGE_MARGINS = Margins(left_in=0.7, right_in=0.25, bottom_in=0.55, top_in=0.35)
 
 #: Colour-bar label (with units) of each image of :class:`~stmid.sim.scan.ScanResult`.
 IMAGE_LABELS = {
@@ -23,11 +29,13 @@ IMAGE_LABELS = {
 
 
 def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, title: str = "") -> Figure:
-    """Draw image ``key`` of ``result``: x in nm, line index down, colour bar with units."""
-    from matplotlib.figure import Figure
+    """Draw image ``key`` of ``result``: x in nm, line index down, colour bar with units.
 
+    A new figure is laid out with fixed margins (:mod:`stmid.plot.figure`): a
+    command saves four of these, and a layout engine doubled each save's cost.
+    """
     if ax is None:
-        fig = Figure(figsize=(5.2, 4.2), layout="constrained")
+        fig = fixed_margins(new_figure(5.2, 4.2), IMAGE_MARGINS)
         ax = fig.add_subplot()
     else:
         fig = ax.figure
