@@ -50,3 +50,33 @@ def test_read_program_names_file(tmp_path):
     good = tmp_path / "ok.csv"
     good.write_text("t_s,setpoint_factor\n" + "".join(f"{float(a)!r},{1.0 - 0.01 * k!r}\n" for k, a in enumerate(t)))
     np.testing.assert_allclose(read_program(good).factor, 1.0 - 0.01 * np.arange(10), rtol=0, atol=1e-15)
+
+
+def test_csv_columns_numpy_path_and_checking_loop_read_the_same_bits(tmp_path):
+    # the fast path (numpy's C reader) must give float()'s values bit for bit;
+    # cells numpy refuses but float() takes (digit separators) go through the
+    # checking loop, and give float()'s value too
+    rng = np.random.default_rng(5)
+    vals = rng.normal(size=(400, 2)) * 10.0 ** rng.integers(-300, 300, size=(400, 2))
+    cells = [[repr(float(a)), f" {float(b)!r}\t"] for a, b in vals]
+    p = tmp_path / "r.csv"
+    p.write_text("t_s,y\n" + "".join(f"{a},{b},extra\n" for a, b in cells))
+    csv = read_csv_columns(p, required=("t_s", "y"), what="recording")
+    truth = np.array([[float(a), float(b)] for a, b in cells])
+    assert csv["t_s"].tobytes() == truth[:, 0].tobytes() and csv["y"].tobytes() == truth[:, 1].tobytes()
+    q = tmp_path / "sep.csv"
+    q.write_text("t_s,y\n0,1_000\n1,2.5\n")
+    np.testing.assert_array_equal(read_csv_columns(q, required=("t_s", "y"), what="recording")["y"], [1000.0, 2.5])
+
+
+def test_csv_columns_report_the_first_bad_line_whatever_its_fault(tmp_path):
+    # a NaN on line 3 comes before a non-numeric cell on line 5 and a short row on line 6
+    p = tmp_path / "bad.csv"
+    p.write_text("t_s,y\n0,1\n1,nan\n2,3\n3,abc\n4\n")
+    with pytest.raises(FormatError, match="NaN or infinite") as exc:
+        read_csv_columns(p, required=("t_s", "y"), what="recording")
+    assert exc.value.line == 3
+    p.write_text("t_s,y\n0,1\n1,2\n2,3\n3,abc\n4,inf\n")
+    with pytest.raises(FormatError, match="non-numeric cell 'abc'") as exc:
+        read_csv_columns(p, required=("t_s", "y"), what="recording")
+    assert exc.value.line == 5

@@ -178,3 +178,12 @@ def test_a_bad_coherence_step_in_the_meta_header_is_refused(tmp_path, step):
     lines[2] = '# meta: {"coherence_step": 0.001, "note": [1, "x"]}'
     p.write_text("\n".join(lines) + "\n")
     assert read_frf(p).meta["coherence_step"] == 0.001
+
+
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
+def test_the_line_length_check_finds_a_long_line_after_any_line_end(newline):
+    text = newline.join(["a,b", "1,2", "x" * (limits.MAX_LINE_CHARS + 1), "3,4"]) + newline
+    with pytest.raises(FormatError, match="line is 1000001 characters long") as exc:
+        limits.check_line_lengths(text, "f.csv")
+    assert exc.value.line == 3
+    limits.check_line_lengths(newline.join(["x" * limits.MAX_LINE_CHARS] * 2), "f.csv")  # at the limit: fine

@@ -62,3 +62,29 @@ def test_plant_table_traces_must_have_distinct_names():
                                rtol=1e-12, atol=0)
     with pytest.raises(ValueError, match="two traces named 'G'"):
         format_traces([g, g], [])
+
+
+def test_the_nanonis_peek_says_what_the_full_test_says(tmp_path):
+    # read_recording reads a CSV once: it skips the Latin-1 read when the first
+    # line has no tab. Truth: is_nanonis on the whole text, for the real Nanonis
+    # files, a CSV, and the look-alikes (CRLF, a tab on line 2, [DATA] in a CSV)
+    from pathlib import Path
+
+    from stmid.io.nanonis import is_nanonis
+    from stmid.io.recording import _may_be_nanonis
+
+    real = sorted((Path(__file__).parent / "data" / "real" / "nanonis").glob("*.dat"))
+    crlf = tmp_path / "crlf.dat"
+    crlf.write_bytes(real[0].read_bytes().replace(b"\n", b"\r\n"))
+    cases = {crlf: True, **{p: True for p in real}}
+    for name, text in (("plain.csv", "t_s,y,w\n0,1,2\n"), ("tab2.csv", "t_s,y,w\nEx\tperiment\n[DATA]\n"),
+                       ("data.csv", "# [DATA]\nt_s,y,w\n[DATA]\n0,1,2\n")):
+        (tmp_path / name).write_text(text)
+        cases[tmp_path / name] = False
+    for path, expected in cases.items():
+        full = is_nanonis(path.read_bytes().decode("latin-1"))
+        assert full is expected, path.name
+        assert _may_be_nanonis(path) or not full, path.name  # the peek never hides a Nanonis file
+        if path.suffix == ".csv":
+            assert not _may_be_nanonis(path), path.name  # and saves the second read of a CSV
+    assert _may_be_nanonis(tmp_path / "missing.csv")  # the full read reports a missing file

@@ -7,6 +7,8 @@ columns with the line of the first bad cell.
 
 from __future__ import annotations
 
+import math
+import operator
 import os
 import re
 import tomllib
@@ -115,13 +117,45 @@ def read_csv_columns(
             expected=f"columns {wanted}",
         )
     idx = {c: header.index(c) for c in required + optional if c in header}
+    body = [j for j, raw in enumerate(map(str.strip, lines[k + 1:]), k + 1) if raw and raw[0] != "#"]
+    data = _parse_fast(lines, body, len(header), list(idx.values()))
+    if data is None:  # something to report: the checking loop finds it and names its line
+        data = _parse_checked(lines, body, header, idx, p)
+    if not np.isfinite(data).all():
+        j = int(np.flatnonzero(~np.isfinite(data).all(axis=1))[0])
+        raise FormatError("NaN or infinite value", path=p, line=body[j] + 1, expected="finite numbers")
+    if len(body) < 2:
+        raise FormatError(f"{what} needs at least two rows of numbers", path=p, line=k + 1)
+    return CsvColumns({c: data[:, n] for n, c in enumerate(idx)}, [j + 1 for j in body], k + 1)
+
+
+def _parse_fast(lines: list[str], body: list[int], n_header: int, cols: list[int]) -> NDArray[np.float64] | None:
+    """The cells ``cols`` of rows ``body`` parsed by numpy's C reader
+    (:func:`numpy.loadtxt`, 10-20x the Python loop on a long recording), or
+    None when a row is short or a cell is not a number as numpy reads it.
+
+    numpy parses a number as Python's ``float`` does (``PyOS_string_to_double``);
+    what it refuses and ``float`` takes (digit separators ``1_000``) goes to
+    :func:`_parse_checked`, as do real errors, so the result and every message
+    are the checking loop's.
+    """
+    if not body:
+        return np.empty((0, len(cols)))
+    rows = [lines[j] for j in body]
+    if min(map(operator.methodcaller("count", ","), rows)) < n_header - 1:
+        return None
+    try:
+        return np.loadtxt(rows, delimiter=",", usecols=cols, comments=None, dtype=float, ndmin=2, encoding=None)
+    except ValueError:
+        return None
+
+
+def _parse_checked(lines: list[str], body: list[int], header: list[str], idx: dict[str, int], p: Path) -> NDArray[np.float64]:
+    """Rows ``body`` cell by cell with ``float``: raises at the first short
+    row, non-numeric or non-finite cell, naming its line."""
     rows: list[list[float]] = []
-    line_no: list[int] = []
-    for j in range(k + 1, len(lines)):
-        raw = lines[j].strip()
-        if not raw or raw.startswith("#"):
-            continue
-        cells = raw.split(",")
+    for j in body:
+        cells = lines[j].strip().split(",")
         if len(cells) < len(header):
             raise FormatError(f"row has {len(cells)} cells, header has {len(header)}", path=p, line=j + 1)
         vals = []
@@ -133,11 +167,7 @@ def read_csv_columns(
                     f"non-numeric cell {clip(cells[i].strip(), 80)!r} in column {name}", path=p, line=j + 1,
                     expected="a number",
                 ) from None
-        if not all(np.isfinite(vals)):
+        if not all(map(math.isfinite, vals)):
             raise FormatError("NaN or infinite value", path=p, line=j + 1, expected="finite numbers")
         rows.append(vals)
-        line_no.append(j + 1)
-    if len(rows) < 2:
-        raise FormatError(f"{what} needs at least two rows of numbers", path=p, line=k + 1)
-    data = np.array(rows)
-    return CsvColumns({c: data[:, n] for n, c in enumerate(idx)}, line_no, k + 1)
+    return np.array(rows, dtype=float).reshape(len(rows), len(idx))

@@ -15,6 +15,7 @@ is kept in :attr:`Recording.mapping`.
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,6 +62,20 @@ class Recording:
         return len(self) / self.fs_hz
 
 
+def _may_be_nanonis(p: Path) -> bool:
+    """False when the file's first line has no tab, so that
+    :func:`~stmid.io.nanonis.is_nanonis` (which needs one in the first 200
+    characters) would say no: a CSV recording is then read once, not once in
+    Latin-1 to ask and again as UTF-8 (0.1 CPU-s per 500 000 rows). True when
+    the file cannot be opened, for the full read to report it."""
+    try:
+        with open(p, "rb") as fh:
+            head = fh.read(200)
+    except OSError:
+        return True
+    return b"\t" in re.split(rb"\r\n|\r|\n", head)[0]
+
+
 def read_recording(
     path: str | os.PathLike[str],
     *,
@@ -91,7 +106,7 @@ def read_recording(
     """
     p = Path(path)
     mapping = ""
-    text = read_text_file(p, what="recording", error=FormatError, encoding="latin-1")
+    text = read_text_file(p, what="recording", error=FormatError, encoding="latin-1") if _may_be_nanonis(p) else ""
     if is_nanonis(text):
         series = nanonis_series(parse_nanonis(text, path=p), current_column=current_column,
                                 z_column=z_column, z_m_per_v=z_m_per_v)
