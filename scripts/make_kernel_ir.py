@@ -7,6 +7,7 @@ the digests of the sources it was made from (:mod:`stmid.shipped_ir`):
 * ``stmid/sim/engine.ll``, the sweep engine (:func:`stmid.sim.engine.compile_engine`):
   a cold ``stmid simulate`` builds its machine code without numba in about
   0.1 CPU-s instead of 1.4;
+* ``stmid/lbh/tracker.ll``, the amplitude tracker's loop (:mod:`stmid.lbh.tracker_kernel`);
 * ``stmid/fit/vectfit.ll.gz`` and ``stmid/fit/structured_fit.ll.gz``, the
   vector fit and the structured refinement (:mod:`stmid.fit.vf_native`,
   :mod:`stmid.fit.sf_native`): the first fit builds them in about a second
@@ -35,10 +36,11 @@ def main() -> None:
 
     from stmid import shipped_ir
     from stmid.fit.kernels import fit_kernels
+    from stmid.lbh.tracker_kernel import KERNEL as TRACKER
     from stmid.sim.kernel import KERNEL as ENGINE
 
     made_by = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
-    for kernel in (ENGINE, *fit_kernels()):
+    for kernel in (ENGINE, TRACKER, *fit_kernels()):
         cfunc = kernel.build(cache=False)
         shipped_ir.write(kernel.shipped_ir, ir=cfunc.inspect_llvm(), symbol=cfunc.native_name, sources=kernel.sources,
                          made_by=made_by)

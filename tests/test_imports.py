@@ -68,10 +68,12 @@ def test_the_iz_spectroscopy_command_does_not_load_the_dither_filters_scipy_sign
     # nor do the package's constants (they live in stmid.physics); the probe sees it where
     # the filters are used
     assert _loaded_after("import stmid.lbh\nstmid.lbh.K_TUNNEL, stmid.lbh.A_H_DEFAULT", ("scipy.signal",)) == []
-    # the band-pass is designed and stepped without it (stmid.lbh.sections); filtering an array loads it
-    step = "import stmid.lbh\nbp = stmid.lbh.BandPass(50000.0, 1000.0)\nbp.step(0.3)"
-    assert _loaded_after(step, ("scipy.signal",)) == []
-    assert _loaded_after(step + "\nbp.process([0.1, 0.2])", ("scipy.signal",)) == ["scipy.signal"]
+    # the band-pass and the Lyapunov filter are designed and run without it (stmid.lbh.sections,
+    # stmid.lbh.tracker_kernel); the lock-in's Butterworth design loads it
+    code = ("import stmid.lbh\nbp = stmid.lbh.BandPass(50000.0, 1000.0)\nbp.step(0.3)\nbp.process([0.1, 0.2])\n"
+            "stmid.lbh.LyapunovFilter(50000.0, 1000.0).process([0.1, 0.2])")
+    assert _loaded_after(code, ("scipy.signal",)) == []
+    assert _loaded_after(code + "\nstmid.lbh.LockIn(50000.0, 1000.0)", ("scipy.signal",)) == ["scipy.signal"]
 
 
 def test_the_self_tuned_scan_does_not_load_scipy_signal(tmp_path):

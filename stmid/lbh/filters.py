@@ -146,8 +146,22 @@ class BandPass:
         return self._iir.step(float(x))
 
     def process(self, x: ArrayLike) -> NDArray[np.float64]:
-        """Filter an array, continuing from the current state."""
-        return self._iir.process(np.asarray(x, dtype=float))
+        """Filter a 1-D array, continuing from the current state (compiled:
+        :func:`~stmid.lbh.tracker_kernel.track`, the numbers of
+        ``scipy.signal.lfilter``)."""
+        from .tracker_kernel import track
+
+        x = np.asarray(x, dtype=float)
+        if x.ndim != 1:
+            raise InputError(f"the band-pass filters one signal at a time (1-D), got shape {x.shape}")
+        iir = self._iir
+        if x.size == 0:
+            return x.copy()
+        iir._start(float(x[0]))
+        state = np.array([iir.z[0], iir.z[1], 0.0, 0.0])
+        v, _ = track(x, state, ba=(iir.b, iir.a), lyapunov=None)
+        iir.z[:] = state[:2]
+        return v
 
     def reset(self) -> None:
         """Zero the state."""
@@ -218,8 +232,19 @@ class LyapunovFilter:
         return float(self._loop(np.array([float(x)]))[0])
 
     def process(self, x: ArrayLike) -> NDArray[np.float64]:
-        """An array of samples; returns X-hat after each, continuing the state."""
-        return self._loop(np.asarray(x, dtype=float).ravel())
+        """An array of samples; returns X-hat after each, continuing the state.
+
+        Compiled (:func:`~stmid.lbh.tracker_kernel.track`): the operations of
+        :meth:`_loop` (which :meth:`step` runs) in its order, so the same numbers.
+        """
+        from .tracker_kernel import track
+
+        x = np.asarray(x, dtype=float).ravel()
+        state = np.array([0.0, 0.0, self.theta[0], self.theta[1]])
+        _, amp = track(x, state, ba=None, lyapunov=(self.gamma / self.fs_hz, TWO_PI * self.dither_hz / self.fs_hz, self.n))
+        self.theta[0], self.theta[1] = state[2], state[3]
+        self.n += x.size
+        return amp
 
     @property
     def phase_rad(self) -> float:
