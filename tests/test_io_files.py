@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from stmid import CampaignError, FormatError, InputError
+from stmid.io import files
 from stmid.io.files import parse_toml, read_csv_columns, read_text_file
 from stmid.io.program import read_program
 
@@ -52,7 +53,7 @@ def test_read_program_names_file(tmp_path):
     np.testing.assert_allclose(read_program(good).factor, 1.0 - 0.01 * np.arange(10), rtol=0, atol=1e-15)
 
 
-def test_csv_columns_numpy_path_and_checking_loop_read_the_same_bits(tmp_path):
+def test_csv_columns_numpy_path_and_checking_loop_read_the_same_bits(tmp_path, monkeypatch):
     # the fast path (numpy's C reader) must give float()'s values bit for bit;
     # cells numpy refuses but float() takes (digit separators) go through the
     # checking loop, and give float()'s value too
@@ -61,7 +62,13 @@ def test_csv_columns_numpy_path_and_checking_loop_read_the_same_bits(tmp_path):
     cells = [[repr(float(a)), f" {float(b)!r}\t"] for a, b in vals]
     p = tmp_path / "r.csv"
     p.write_text("t_s,y\n" + "".join(f"{a},{b},extra\n" for a, b in cells))
+
+    def no_loop(*args):
+        raise AssertionError("the checking loop ran: the fast path refused a clean file")
+
+    monkeypatch.setattr(files, "_parse_checked", no_loop)
     csv = read_csv_columns(p, required=("t_s", "y"), what="recording")
+    monkeypatch.undo()
     truth = np.array([[float(a), float(b)] for a, b in cells])
     assert csv["t_s"].tobytes() == truth[:, 0].tobytes() and csv["y"].tobytes() == truth[:, 1].tobytes()
     q = tmp_path / "sep.csv"
@@ -80,3 +87,13 @@ def test_csv_columns_report_the_first_bad_line_whatever_its_fault(tmp_path):
     with pytest.raises(FormatError, match="non-numeric cell 'abc'") as exc:
         read_csv_columns(p, required=("t_s", "y"), what="recording")
     assert exc.value.line == 5
+
+
+@pytest.mark.parametrize("sep", ["\x1f", "\x1f\x1f"])
+def test_a_unit_separator_beside_a_number_is_refused_as_float_refuses_it(tmp_path, sep):
+    # numpy's reader takes "1\x1f" as 1 (white space to it); float() does not, nor does stmid
+    p = tmp_path / "us.csv"
+    p.write_text(f"t_s,y,w\n0,1{sep},2\n0.001,1,2\n0.002,1,2\n")
+    with pytest.raises(FormatError, match="non-numeric cell") as exc:
+        read_csv_columns(p, required=("t_s", "y", "w"), what="recording")
+    assert exc.value.line == 2

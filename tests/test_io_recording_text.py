@@ -8,6 +8,10 @@ text back with ``float``.
 
 from __future__ import annotations
 
+import os
+import threading
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -64,14 +68,11 @@ def test_plant_table_traces_must_have_distinct_names():
         format_traces([g, g], [])
 
 
-def test_the_nanonis_peek_says_what_the_full_test_says(tmp_path):
-    # read_recording reads a CSV once: it skips the Latin-1 read when the first
-    # line has no tab. Truth: is_nanonis on the whole text, for the real Nanonis
-    # files, a CSV, and the look-alikes (CRLF, a tab on line 2, [DATA] in a CSV)
-    from pathlib import Path
-
-    from stmid.io.nanonis import is_nanonis
-    from stmid.io.recording import _may_be_nanonis
+def test_the_nanonis_first_line_rule_says_what_the_full_test_says(tmp_path):
+    # read_recording decodes a CSV once, as UTF-8, when the first line has no tab.
+    # Truth: is_nanonis on the whole text, for the real Nanonis files, a CSV, and
+    # the look-alikes (CRLF, a tab on line 2, [DATA] in a CSV)
+    from stmid.io.nanonis import is_nanonis, nanonis_first_line
 
     real = sorted((Path(__file__).parent / "data" / "real" / "nanonis").glob("*.dat"))
     crlf = tmp_path / "crlf.dat"
@@ -82,9 +83,29 @@ def test_the_nanonis_peek_says_what_the_full_test_says(tmp_path):
         (tmp_path / name).write_text(text)
         cases[tmp_path / name] = False
     for path, expected in cases.items():
-        full = is_nanonis(path.read_bytes().decode("latin-1"))
-        assert full is expected, path.name
-        assert _may_be_nanonis(path) or not full, path.name  # the peek never hides a Nanonis file
-        if path.suffix == ".csv":
-            assert not _may_be_nanonis(path), path.name  # and saves the second read of a CSV
-    assert _may_be_nanonis(tmp_path / "missing.csv")  # the full read reports a missing file
+        text = path.read_bytes().decode("latin-1")
+        assert is_nanonis(text) is expected, path.name
+        assert nanonis_first_line(text[:200]) is expected, path.name
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="named pipes")
+@pytest.mark.parametrize("kind", ["csv", "nanonis"])
+def test_a_recording_through_a_pipe_is_read(tmp_path, kind):
+    # `stmid lbh <(zcat rec.gz)`: a pipe gives its bytes once, so the reader reads once
+    # (the same values as from the file; at db317a6 both kinds waited for a second writer)
+    src = Path(__file__).parent / "data" / "real" / "nanonis" / "a.dat"
+    if kind == "csv":
+        src = tmp_path / "rec.csv"
+        t = np.arange(200) / 1000.0
+        write_columns(src, {"t_s": t, "y": np.sin(t), "w": np.cos(t)})
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    kw = {} if kind == "csv" else {"z_m_per_v": 1e-9}
+    threading.Thread(target=lambda: fifo.write_bytes(src.read_bytes()), daemon=True).start()
+    out: list = []
+    reader = threading.Thread(target=lambda: out.append(read_recording(fifo, **kw)), daemon=True)
+    reader.start()
+    reader.join(timeout=30)  # a second open of the pipe would wait for a writer that is gone
+    assert not reader.is_alive() and len(out) == 1, "the reader waited on the pipe"
+    got, want = out[0], read_recording(src, **kw)
+    assert got.y.tobytes() == want.y.tobytes() and got.t_s.tobytes() == want.t_s.tobytes() and len(got) > 100

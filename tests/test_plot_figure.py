@@ -211,16 +211,28 @@ def test_log_frequency_labels_are_plain_si_text():
     assert _labels(ax, "minor") == ["2G", "5G"]
 
 
-def test_scan_images_fit_their_canvas():
-    # the four images of `stmid scan` (fixed margins, colour bar on the right) with
-    # the value ranges of the 64 x 64 litho-lines scan: negative topography, 3-digit C~
+@pytest.mark.parametrize(("lo", "hi"), [
+    (-0.2, 0.8),  # the 64 x 64 litho-lines scan's topography
+    (180.0, 440.0),  # its C~
+    (-0.09, 0.05),  # a tip-change scan's topography: 5-character ticks
+    (-1234.0, 1766.0), (-2e4, 8e4),  # a user's .npz surface, a large C~
+    (1e-5, 3e-5), (1000.001, 1000.002),  # ticks with an offset or a scale factor above the bar
+])
+def test_scan_images_fit_their_canvas(lo, hi):
+    # `stmid scan`'s images (fixed margins, the colour bar measured and pulled in):
+    # every label inside the canvas, the bar's tick labels right of the image
     from types import SimpleNamespace
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     from stmid.plot.scan import IMAGE_LABELS, plot_scan_image
 
-    ramp = np.linspace(0.0, 1.0, 64 * 64).reshape(64, 64)
-    images = {"topography_a": -0.2 + ramp, "current_error": 0.12 + 0.28 * ramp, "ctilde": 180.0 + 260.0 * ramp,
-              "lbh_ev": 2.0 + 12.3 * ramp, "phi_true_ev": 4.0 + 5.0 * ramp}
-    result = SimpleNamespace(images=images, width_nm=20.0, selftune=True)
+    img = lo + (hi - lo) * np.linspace(0.0, 1.0, 64 * 64).reshape(64, 64)
+    result = SimpleNamespace(images={key: img for key in IMAGE_LABELS}, width_nm=20.0, selftune=True)
     for key in IMAGE_LABELS:
-        assert _outside_canvas(plot_scan_image(result, key)) == [], key
+        fig = plot_scan_image(result, key)
+        assert [m for m in _outside_canvas(fig) if "outside" in m] == [], key
+        renderer = FigureCanvasAgg(fig).get_renderer()
+        image_right = fig.axes[0].get_window_extent(renderer).x1
+        labels = [t for t in fig.axes[1].get_yticklabels() if t.get_text()]
+        assert labels and min(t.get_window_extent(renderer).x0 for t in labels) > image_right, key

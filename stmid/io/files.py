@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 from ..errors import FormatError, InputError
 from .limits import check_file_size, check_line_lengths, clip
 
-__all__ = ["read_text_file", "parse_toml", "CsvColumns", "read_csv_columns"]
+__all__ = ["read_text_file", "read_file_bytes", "decode_text", "parse_toml", "CsvColumns", "read_csv_columns"]
 
 
 def read_text_file(
@@ -29,21 +29,33 @@ def read_text_file(
 ) -> str:
     """The text of ``path``; ``error`` names the file when it is missing or unreadable."""
     p = Path(path)
+    return decode_text(read_file_bytes(p, what=what, error=error), p, what=what, error=error, encoding=encoding)
+
+
+def read_file_bytes(path: str | os.PathLike[str], *, what: str, error: type[InputError] = InputError) -> bytes:
+    """The bytes of ``path`` (read once: a pipe gives its data once), within the size limit."""
+    p = Path(path)
     check_file_size(p, error)
     try:
-        raw = p.read_bytes()
+        return p.read_bytes()
     except FileNotFoundError:
         raise error(f"no such file ({what})", path=p) from None
     except OSError as exc:
         raise error(f"cannot read {what}: {exc.strerror or exc}", path=p) from None
+
+
+def decode_text(
+    raw: bytes, path: Path, *, what: str, error: type[InputError] = InputError, encoding: str = "utf-8"
+) -> str:
+    """``raw`` decoded, with ``\n`` line ends and no line beyond the limit; errors name ``path`` and the line."""
     try:
         text = raw.decode(encoding)
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].decode(encoding, errors="replace").count("\n") + 1
         raise error(f"cannot read {what}: byte {exc.start} is not {encoding.upper()} ({exc.reason})",
-                    path=p, line=line, expected=f"a {encoding.upper()} text file") from None
+                    path=path, line=line, expected=f"a {encoding.upper()} text file") from None
     text = text.replace("\r\n", "\n").replace("\r", "\n")  # universal newlines, as read_text did
-    check_line_lengths(text, p, error)
+    check_line_lengths(text, path, error)
     return text
 
 
@@ -91,16 +103,20 @@ def read_csv_columns(
     required: tuple[str, ...],
     optional: tuple[str, ...] = (),
     what: str,
+    text: str | None = None,
 ) -> CsvColumns:
     """Read comma-separated numeric columns below one header row.
 
     ``#`` and blank lines are skipped anywhere; other columns are ignored.
     Every value must be a finite number. Errors are :class:`FormatError`
     naming the file and line: missing file, no header, missing columns, short
-    rows, non-numeric or non-finite cells, fewer than two rows.
+    rows, non-numeric or non-finite cells, fewer than two rows. ``text``: the
+    file's text if already read (:func:`decode_text`, UTF-8), else it is read.
     """
     p = Path(path)
-    lines = read_text_file(p, what=what, error=FormatError, encoding="utf-8-sig").splitlines()
+    if text is None:
+        text = read_text_file(p, what=what, error=FormatError, encoding="utf-8-sig")
+    lines = text.splitlines()
     k = 0
     while k < len(lines) and (not lines[k].strip() or lines[k].lstrip().startswith("#")):
         k += 1
@@ -118,7 +134,8 @@ def read_csv_columns(
         )
     idx = {c: header.index(c) for c in required + optional if c in header}
     body = [j for j, raw in enumerate(map(str.strip, lines[k + 1:]), k + 1) if raw and raw[0] != "#"]
-    data = _parse_fast(lines, body, len(header), list(idx.values()))
+    # numpy reads the unit separator \x1f as white space, float() does not (\x1c-\x1e end lines)
+    data = None if "\x1f" in text else _parse_fast(lines, body, len(header), list(idx.values()))
     if data is None:  # something to report: the checking loop finds it and names its line
         data = _parse_checked(lines, body, header, idx, p)
     if not np.isfinite(data).all():
@@ -134,10 +151,13 @@ def _parse_fast(lines: list[str], body: list[int], n_header: int, cols: list[int
     (:func:`numpy.loadtxt`, 10-20x the Python loop on a long recording), or
     None when a row is short or a cell is not a number as numpy reads it.
 
-    numpy parses a number as Python's ``float`` does (``PyOS_string_to_double``);
-    what it refuses and ``float`` takes (digit separators ``1_000``) goes to
-    :func:`_parse_checked`, as do real errors, so the result and every message
-    are the checking loop's.
+    numpy parses a number to the same double as Python's ``float`` (both call
+    ``PyOS_string_to_double``). What it refuses and ``float`` takes (digit
+    separators ``1_000``, non-ASCII digits) goes to :func:`_parse_checked`, as
+    do real errors, so the result and every message are the checking loop's.
+    The one cell numpy takes and ``float`` refuses, a number next to the unit
+    separator ``\x1f`` (white space to numpy), never comes here: the caller
+    sends a text holding one to the checking loop.
     """
     if not body:
         return np.empty((0, len(cols)))

@@ -158,9 +158,14 @@ def is_nanonis(text: str) -> bool:
 
     The first line must be ``key<TAB>...`` and a line must be exactly ``[DATA]``.
     """
-    head = text[:200]
-    first = split_lines(head)[0] if head else ""
-    return "\t" in first and re.search(r"(?m)^\[DATA\]\s*$", text) is not None
+    return nanonis_first_line(text[:200]) and re.search(r"(?m)^\[DATA\]\s*$", text) is not None
+
+
+def nanonis_first_line(head: str) -> bool:
+    """Whether the first line of ``head`` (a file's first 200 characters) could
+    open a Nanonis ``.dat``: it holds a tab (``key<TAB>value``). When it does
+    not, :func:`is_nanonis` is False whatever follows."""
+    return "\t" in (split_lines(head)[0] if head else "")
 
 
 def parse_header_value(text: str) -> HeaderValue:

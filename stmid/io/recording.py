@@ -15,7 +15,6 @@ is kept in :attr:`Recording.mapping`.
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,8 +23,8 @@ from numpy.typing import NDArray
 
 from ..errors import FormatError
 from .column_csv import format_columns, write_columns
-from .files import read_csv_columns, read_text_file
-from .nanonis import is_nanonis, parse_nanonis
+from .files import decode_text, read_csv_columns, read_file_bytes
+from .nanonis import is_nanonis, nanonis_first_line, parse_nanonis
 from .nanonis_recording import nanonis_series
 
 __all__ = ["Recording", "read_recording", "format_columns", "write_columns", "UNIFORM_RTOL"]
@@ -62,20 +61,6 @@ class Recording:
         return len(self) / self.fs_hz
 
 
-def _may_be_nanonis(p: Path) -> bool:
-    """False when the file's first line has no tab, so that
-    :func:`~stmid.io.nanonis.is_nanonis` (which needs one in the first 200
-    characters) would say no: a CSV recording is then read once, not once in
-    Latin-1 to ask and again as UTF-8 (0.1 CPU-s per 500 000 rows). True when
-    the file cannot be opened, for the full read to report it."""
-    try:
-        with open(p, "rb") as fh:
-            head = fh.read(200)
-    except OSError:
-        return True
-    return b"\t" in re.split(rb"\r\n|\r|\n", head)[0]
-
-
 def read_recording(
     path: str | os.PathLike[str],
     *,
@@ -106,7 +91,12 @@ def read_recording(
     """
     p = Path(path)
     mapping = ""
-    text = read_text_file(p, what="recording", error=FormatError, encoding="latin-1") if _may_be_nanonis(p) else ""
+    # the bytes once (a pipe gives them once); decoded as Latin-1 only when the first line
+    # could open a Nanonis header, else straight as the CSV's UTF-8
+    raw = read_file_bytes(p, what="recording", error=FormatError)
+    text = ""
+    if nanonis_first_line(raw[:200].decode("latin-1")):
+        text = decode_text(raw, p, what="recording", error=FormatError, encoding="latin-1")
     if is_nanonis(text):
         series = nanonis_series(parse_nanonis(text, path=p), current_column=current_column,
                                 z_column=z_column, z_m_per_v=z_m_per_v)
@@ -114,7 +104,8 @@ def read_recording(
         line_no = [int(k) for k in series.lines]
         mapping = series.mapping
     else:
-        csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording")
+        csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording",
+                               text=decode_text(raw, p, what="recording", error=FormatError, encoding="utf-8-sig"))
         cols, line_no = csv.columns, csv.lines
     t = cols["t_s"]
     dt = np.diff(t)

@@ -2,9 +2,10 @@
 
 The names below are imported from their sub-modules on first use (PEP 562,
 :mod:`stmid._lazy`): the I(z) spectroscopy path (:mod:`stmid.lbh.iz`,
-``stmid lbh --iz``) loads no filter. The filters load ``scipy.signal`` (0.85
-CPU-s to import) only to filter whole arrays or design the lock-in
-(:mod:`stmid.lbh.sections`).
+``stmid lbh --iz``) loads no filter. Of the filters only the lock-in loads
+``scipy.signal`` (0.85 CPU-s to import), for its design and its filtering;
+the band-pass and the Lyapunov filter need none (:mod:`stmid.lbh.sections`,
+:mod:`stmid.lbh.tracker_kernel`).
 """
 
 from __future__ import annotations

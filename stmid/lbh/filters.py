@@ -53,8 +53,10 @@ class _IIR:
 
     With ``prime=True`` the first sample sets the state to the steady state of
     a constant input equal to it (:func:`~stmid.lbh.sections.steady_state`), so a DC
-    offset present from the start causes no transient. Sample by sample it
-    needs no :mod:`scipy.signal`; :meth:`process` filters with
+    offset present from the start causes no transient. :meth:`process` runs a
+    second-order section (the band-pass) through the compiled loop of
+    :func:`~stmid.lbh.tracker_kernel.track` (``lfilter``'s numbers, without
+    importing :mod:`scipy.signal`) and other orders (the lock-in's) through
     :func:`scipy.signal.lfilter`.
     """
 
@@ -84,10 +86,17 @@ class _IIR:
     def process(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
         if x.size == 0:
             return x.copy()
-        # scipy.signal costs 0.85 CPU-s to import: only where whole arrays are filtered
+        self._start(float(x[0]))
+        if x.ndim == 1 and self.b.size == self.a.size == 3:
+            from .tracker_kernel import track
+
+            state = np.array([self.z[0], self.z[1], 0.0, 0.0])
+            y, _ = track(x, state, ba=(self.b, self.a), lyapunov=None)
+            self.z = state[:2].copy()
+            return y
+        # scipy.signal costs 0.85 CPU-s to import: the lock-in's filters only
         from scipy.signal import lfilter
 
-        self._start(float(x[0]))
         y, self.z = lfilter(self.b, self.a, x, zi=self.z)
         return y
 
@@ -149,19 +158,10 @@ class BandPass:
         """Filter a 1-D array, continuing from the current state (compiled:
         :func:`~stmid.lbh.tracker_kernel.track`, the numbers of
         ``scipy.signal.lfilter``)."""
-        from .tracker_kernel import track
-
         x = np.asarray(x, dtype=float)
         if x.ndim != 1:
             raise InputError(f"the band-pass filters one signal at a time (1-D), got shape {x.shape}")
-        iir = self._iir
-        if x.size == 0:
-            return x.copy()
-        iir._start(float(x[0]))
-        state = np.array([iir.z[0], iir.z[1], 0.0, 0.0])
-        v, _ = track(x, state, ba=(iir.b, iir.a), lyapunov=None)
-        iir.z[:] = state[:2]
-        return v
+        return self._iir.process(x)
 
     def reset(self) -> None:
         """Zero the state."""

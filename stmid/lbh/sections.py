@@ -8,9 +8,9 @@ of ``stmid litho simulate`` and a quarter of ``stmid scan``. The simulator's
 trackers (:mod:`stmid.lbh.lanes`) step the band-pass by hand and need only its
 coefficients, its primed state and its centre gain, which are a few lines of
 algebra. The tests check each against :func:`scipy.signal.butter`,
-:func:`scipy.signal.lfilter_zi` and :func:`scipy.signal.freqz`. Whole-array
-filtering and the lock-in's higher-order low-pass still use :mod:`scipy.signal`
-(:mod:`stmid.lbh.filters` imports it where it is needed).
+:func:`scipy.signal.lfilter_zi` and :func:`scipy.signal.freqz`. Only the
+lock-in's designs (a high-pass and a higher-order low-pass) and filtering
+still use :mod:`scipy.signal` (:mod:`stmid.lbh.filters` imports it there).
 """
 
 from __future__ import annotations
@@ -19,6 +19,8 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
 
 __all__ = ["butterworth_bandpass", "steady_state", "gain_at"]
 
@@ -32,11 +34,24 @@ def butterworth_bandpass(fs_hz: float, f_lo_hz: float, f_hi_hz: float) -> tuple[
     ``w0^2 = w_lo w_hi``); the bilinear transform ``s = K (1 - z^-1) / (1 + z^-1)``,
     ``K = 2 fs``, maps them back onto ``f_lo_hz`` and ``f_hi_hz`` exactly. This
     is ``scipy.signal.butter(1, (f_lo, f_hi), btype="bandpass", fs=fs)``.
+    The width is formed as ``tan x - tan y = sin(x - y) / (cos x cos y)`` with
+    ``x - y = pi (f_hi - f_lo) / fs``, which keeps its digits for a narrow
+    band (the difference of the two tangents would not).
+
+    Raises
+    ------
+    InputError
+        Unless ``0 < f_lo_hz < f_hi_hz < fs_hz / 2``.
     """
+    if not (math.isfinite(fs_hz) and fs_hz > 0 and 0 < f_lo_hz < f_hi_hz < fs_hz / 2):
+        raise InputError(f"band-pass edges {f_lo_hz!r}-{f_hi_hz!r} Hz at fs = {fs_hz!r} Hz",
+                         expected="0 < f_lo < f_hi < fs / 2")
     k = 2.0 * fs_hz
-    w_lo = k * math.tan(math.pi * f_lo_hz / fs_hz)
-    w_hi = k * math.tan(math.pi * f_hi_hz / fs_hz)
-    bk, w0_sq, k_sq = (w_hi - w_lo) * k, w_lo * w_hi, k * k
+    x_lo, x_hi = math.pi * f_lo_hz / fs_hz, math.pi * f_hi_hz / fs_hz
+    w_lo, w_hi = k * math.tan(x_lo), k * math.tan(x_hi)
+    # x_hi - x_lo from the edges' difference (exact in floating point for a band narrower than f_lo)
+    bk = k * k * math.sin(math.pi * (f_hi_hz - f_lo_hz) / fs_hz) / (math.cos(x_hi) * math.cos(x_lo))
+    w0_sq, k_sq = w_lo * w_hi, k * k
     a0 = k_sq + bk + w0_sq
     b = np.array([bk, 0.0, -bk]) / a0
     a = np.array([a0, 2.0 * (w0_sq - k_sq), k_sq - bk + w0_sq]) / a0

@@ -3,8 +3,8 @@ over a whole array (:meth:`~stmid.lbh.filters.BandPass.process`,
 :meth:`~stmid.lbh.filters.LyapunovFilter.process`, and so ``stmid lbh``).
 
 The Lyapunov update (4.8) is a recursion, one sample after the other, that
-numpy cannot vectorise; in Python it cost 1.1 CPU-s per 500 000 samples of
-each of ``y`` and ``w``. The band-pass in front of it was
+numpy cannot vectorise; in Python it cost 0.3-0.4 CPU-s per 500 000 samples
+of each of ``y`` and ``w`` (``benchmarks/bench_lbh.py``). The band-pass in front of it was
 ``scipy.signal.lfilter``, whose import costs 0.85 CPU-s. Compiled, both run
 at a few nanoseconds per sample, and ``stmid lbh`` on a recording imports
 neither. The code is the Python loop's (and lfilter's) operations in their

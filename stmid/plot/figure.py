@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["Margins", "new_figure", "fixed_margins", "log_frequency_axis"]
+__all__ = ["Margins", "new_figure", "fixed_margins", "pull_in_right_edge", "log_frequency_axis"]
 
 #: A log-frequency axis spanning less than this ratio labels its minor ticks too.
 MINOR_LABEL_SPAN = 10.0
@@ -82,6 +82,24 @@ def fixed_margins(fig: Figure, margins: Margins = Margins()) -> Figure:
         hspace=_space(margins.hgap_in, nrows, avail_h),
         wspace=_space(margins.wgap_in, ncols, avail_w),
     )
+    return fig
+
+
+def pull_in_right_edge(fig: Figure, ax: Axes, pad_in: float = 0.05) -> Figure:
+    """Narrow the subplot grid of ``fig`` (laid out by :func:`fixed_margins`)
+    until ``ax`` with its labels ends ``pad_in`` inside the right edge; returns ``fig``.
+
+    For the axes whose label widths the margins cannot know beforehand, a
+    colour bar's ticks (``-0.08``, ``-20000``) and offset text: only ``ax`` is
+    measured (its tight box, a few milliseconds), not the figure drawn.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    width_px = fig.bbox.width
+    box = ax.get_tightbbox(FigureCanvasAgg(fig).get_renderer())
+    over_px = box.x1 - (width_px - pad_in * fig.dpi)
+    if over_px > 0:
+        fig.subplots_adjust(right=fig.subplotpars.right - over_px / width_px)
     return fig
 
 

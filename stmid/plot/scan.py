@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from .figure import Margins, fixed_margins, new_figure
+from .figure import Margins, fixed_margins, new_figure, pull_in_right_edge
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -15,7 +15,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["IMAGE_LABELS", "IMAGE_MARGINS", "plot_scan_image"]
 
 #: Around the image and its colour bar (which takes its room from the image's
-#: right side): the right margin holds the bar's tick labels and label.
+#: right side): the right margin holds the bar's tick labels and label when
+#: they are 4 characters wide (wider ones narrow the image, :func:`plot_scan_image`).
 IMAGE_MARGINS = Margins(left_in=0.7, right_in=0.25, bottom_in=0.55, top_in=0.35)
 
 #: Colour-bar label (with units) of each image of :class:`~stmid.sim.scan.ScanResult`.
@@ -33,10 +34,14 @@ def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, tit
 
     A new figure is laid out with fixed margins (:mod:`stmid.plot.figure`): a
     command saves four of these, and a layout engine doubled each save's cost.
+    The colour bar's labels, whose width depends on the values, are then
+    measured and the image narrowed until they fit.
     """
-    if ax is None:
-        fig = fixed_margins(new_figure(5.2, 4.2), IMAGE_MARGINS)
+    own = ax is None
+    if own:
+        fig = new_figure(5.2, 4.2)
         ax = fig.add_subplot()
+        fixed_margins(fig, IMAGE_MARGINS)
     else:
         fig = ax.figure
     img = result.images[key]
@@ -46,6 +51,8 @@ def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, tit
     ax.set_xlabel("x (nm)")
     ax.set_ylabel("line index")
     ax.set_title(title or f"{IMAGE_LABELS[key].split(' (')[0]}, self-tuning {'on' if result.selftune else 'off'}")
-    fig.colorbar(im, ax=ax, label=IMAGE_LABELS[key])
+    bar = fig.colorbar(im, ax=ax, label=IMAGE_LABELS[key])
+    if own:
+        pull_in_right_edge(fig, bar.ax)
     return fig
 
