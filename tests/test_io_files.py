@@ -97,3 +97,13 @@ def test_a_unit_separator_beside_a_number_is_refused_as_float_refuses_it(tmp_pat
     with pytest.raises(FormatError, match="non-numeric cell") as exc:
         read_csv_columns(p, required=("t_s", "y", "w"), what="recording")
     assert exc.value.line == 2
+
+
+@pytest.mark.parametrize("end", ["\n", "\r\n", "\r"])
+def test_a_bad_byte_is_reported_on_its_line_whatever_the_line_ends(tmp_path, end):
+    from stmid.io.files import decode_text
+
+    raw = end.join(["t_s,y", "0,1", "1,2", "2,\xff3"]).encode("latin-1")
+    with pytest.raises(FormatError, match="byte .* is not UTF-8") as exc:
+        decode_text(raw, tmp_path / "x.csv", what="recording", error=FormatError)
+    assert exc.value.line == 4

@@ -108,3 +108,13 @@ def test_lockin_and_lyapunov_agree_in_noise():
 def test_bad_settings(make, match):
     with pytest.raises(InputError, match=match):
         make()
+
+
+def test_a_band_whose_geometric_top_edge_passes_nyquist_is_refused():
+    # centre 400 Hz, 199 Hz wide at fs = 1 kHz: the arithmetic edges 300.5-499.5 Hz fit,
+    # the geometric ones (f_lo f_hi = 400^2, the filter's) are 312.69-511.69 Hz and do not
+    with pytest.raises(InputError, match=r"band-pass 312\.69-511\.69 Hz around the dither does not fit between 0 "
+                                         r"and the Nyquist frequency 500 Hz"):
+        BandPass(1000.0, 400.0, 199.0)
+    lo, hi = BandPass(1000.0, 400.0, 150.0).edges_hz  # 331.6-481.6 Hz: accepted
+    assert hi < 500.0 and lo * hi == pytest.approx(400.0**2, rel=1e-12)

@@ -36,11 +36,11 @@ def test_bandpass_is_scipys_butterworth(fs, lo, hi):
 
 
 @pytest.mark.parametrize(("lo", "hi"), [(1000.0, 1000.0001), (3812.123, 3812.1231), (0.07, 0.07000001), (24_000.0, 24_000.01)])
-def test_a_narrow_band_keeps_its_width(lo, hi):
-    # bands 3e-8 to 4e-7 of their edge wide: the width from sin(x_hi - x_lo) / (cos cos)
-    # against the same design in 50-digit arithmetic (decimal; the pre-warped edges'
-    # tangents from Taylor series). The difference of the two tangents in floats is
-    # off by 2.6e-10 relative on the first band
+def test_a_narrow_band_keeps_the_numerators_digits(lo, hi):
+    # bands 3e-8 to 4e-7 of their edge wide: the numerator b0 = B K / a0, with the width
+    # from sin(x_hi - x_lo) / (cos cos), against the same design in 50-digit arithmetic
+    # (decimal; the pre-warped edges' tangents from Taylor series). The difference of
+    # the two tangents in floats is off by 1e-10 to 2e-9 relative on these bands
     import decimal
 
     fs = 50_000.0
@@ -64,7 +64,7 @@ def test_a_narrow_band_keeps_its_width(lo, hi):
     w_lo, w_hi = k2 * tan(pi * d(lo) / d(fs)), k2 * tan(pi * d(hi) / d(fs))
     bk = (w_hi - w_lo) * k2
     b0 = bk / (k2 * k2 + bk + w_lo * w_hi)
-    assert b[0] == pytest.approx(float(b0), rel=1e-12)
+    assert abs(b[0] / float(b0) - 1.0) < 1e-12  # b0 is 6e-13 to 6e-7: no absolute slack
 
 
 @pytest.mark.parametrize(("fs", "lo", "hi"), [(1000.0, 100.0, 600.0), (1000.0, 0.0, 10.0), (1000.0, 20.0, 10.0),

@@ -216,11 +216,13 @@ def test_log_frequency_labels_are_plain_si_text():
     (180.0, 440.0),  # its C~
     (-0.09, 0.05),  # a tip-change scan's topography: 5-character ticks
     (-1234.0, 1766.0), (-2e4, 8e4),  # a user's .npz surface, a large C~
-    (1e-5, 3e-5), (1000.001, 1000.002),  # ticks with an offset or a scale factor above the bar
+    (-0.001, -0.001), (-123456.789, -123456.789),  # constant images: 9- and 11-character ticks
+    (1e-5, 3e-5), (1000.001, 1000.002),  # ticks with a scale factor or an offset above the bar
 ])
 def test_scan_images_fit_their_canvas(lo, hi):
     # `stmid scan`'s images (fixed margins, the colour bar measured and pulled in):
-    # every label inside the canvas, the bar's tick labels right of the image
+    # every label inside the canvas, nothing overlapping (title, image, bar, offset
+    # text; rendered extents), and the bar's labels end the stated 0.05 in inside
     from types import SimpleNamespace
 
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -231,8 +233,20 @@ def test_scan_images_fit_their_canvas(lo, hi):
     result = SimpleNamespace(images={key: img for key in IMAGE_LABELS}, width_nm=20.0, selftune=True)
     for key in IMAGE_LABELS:
         fig = plot_scan_image(result, key)
-        assert [m for m in _outside_canvas(fig) if "outside" in m] == [], key
-        renderer = FigureCanvasAgg(fig).get_renderer()
-        image_right = fig.axes[0].get_window_extent(renderer).x1
-        labels = [t for t in fig.axes[1].get_yticklabels() if t.get_text()]
-        assert labels and min(t.get_window_extent(renderer).x0 for t in labels) > image_right, key
+        assert _outside_canvas(fig) == [], key
+        gap_px = fig.bbox.width - fig.axes[1].get_tightbbox(FigureCanvasAgg(fig).get_renderer()).x1
+        assert gap_px >= 0.05 * fig.dpi - 0.5, key
+
+
+def test_pulling_in_keeps_the_canvas_and_a_figure_that_fits():
+    from matplotlib.figure import Figure
+
+    from stmid.plot.figure import pull_in_right_edge
+
+    fig = Figure(figsize=(4.0, 3.0))
+    canvas = fig.canvas
+    ax = fig.add_subplot()
+    ax.set_ylabel("y")
+    right = fig.subplotpars.right
+    assert pull_in_right_edge(fig, ax) is fig and fig.canvas is canvas
+    assert fig.subplotpars.right == right  # nothing stuck out: nothing moved

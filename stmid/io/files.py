@@ -19,7 +19,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError, InputError
-from .limits import check_file_size, check_line_lengths, clip
+from . import limits
+from .limits import check_file_size, check_line_lengths, clip, too_large
 
 __all__ = ["read_text_file", "read_file_bytes", "decode_text", "parse_toml", "CsvColumns", "read_csv_columns"]
 
@@ -33,29 +34,38 @@ def read_text_file(
 
 
 def read_file_bytes(path: str | os.PathLike[str], *, what: str, error: type[InputError] = InputError) -> bytes:
-    """The bytes of ``path`` (read once: a pipe gives its data once), within the size limit."""
+    """The bytes of ``path``, read once (a pipe gives its data once) and at most
+    :data:`~stmid.io.limits.MAX_FILE_BYTES` of them (a pipe has no size to check first)."""
     p = Path(path)
     check_file_size(p, error)
     try:
-        return p.read_bytes()
+        with open(p, "rb") as fh:
+            raw = fh.read(limits.MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise error(f"no such file ({what})", path=p) from None
     except OSError as exc:
         raise error(f"cannot read {what}: {exc.strerror or exc}", path=p) from None
+    if len(raw) > limits.MAX_FILE_BYTES:
+        raise too_large(p, None, error)
+    return raw
 
 
 def decode_text(
-    raw: bytes, path: Path, *, what: str, error: type[InputError] = InputError, encoding: str = "utf-8"
+    raw: bytes, path: Path, *, what: str, error: type[InputError] = InputError, encoding: str = "utf-8",
+    check_lines: bool = True,
 ) -> str:
-    """``raw`` decoded, with ``\n`` line ends and no line beyond the limit; errors name ``path`` and the line."""
+    """``raw`` decoded, with ``\n`` line ends and (``check_lines``) no line beyond
+    the limit; errors name ``path`` and the line."""
     try:
         text = raw.decode(encoding)
     except UnicodeDecodeError as exc:
-        line = raw[: exc.start].decode(encoding, errors="replace").count("\n") + 1
+        before = raw[: exc.start].decode(encoding, errors="replace")
+        line = len(re.split(r"\r\n|\r|\n", before))  # the bad byte is on the line after the last line end
         raise error(f"cannot read {what}: byte {exc.start} is not {encoding.upper()} ({exc.reason})",
                     path=path, line=line, expected=f"a {encoding.upper()} text file") from None
     text = text.replace("\r\n", "\n").replace("\r", "\n")  # universal newlines, as read_text did
-    check_line_lengths(text, path, error)
+    if check_lines:
+        check_line_lengths(text, path, error)
     return text
 
 
@@ -111,7 +121,8 @@ def read_csv_columns(
     Every value must be a finite number. Errors are :class:`FormatError`
     naming the file and line: missing file, no header, missing columns, short
     rows, non-numeric or non-finite cells, fewer than two rows. ``text``: the
-    file's text if already read (:func:`decode_text`, UTF-8), else it is read.
+    file's text if already read (:func:`decode_text` with ``"utf-8-sig"``, so
+    that a byte-order mark is not part of the header), else it is read.
     """
     p = Path(path)
     if text is None:

@@ -28,6 +28,7 @@ __all__ = [
     "MAX_QUOTE_CHARS",
     "clip",
     "check_file_size",
+    "too_large",
     "check_line_lengths",
     "check_points",
     "load_json",
@@ -61,11 +62,15 @@ def check_file_size(path: Path, error: type[InputError] = InputError) -> None:
     except OSError:
         return  # the read that follows reports a missing or unreadable file
     if size > MAX_FILE_BYTES:
-        raise error(
-            f"file is {size / 1e6:.0f} MB, more than the {MAX_FILE_BYTES / 1e6:.0f} MB stmid reads",
-            path=path,
-            expected=_SHRINK,
-        )
+        raise too_large(path, size, error)
+
+
+def too_large(path: Path, size: int | None, error: type[InputError] = InputError) -> InputError:
+    """The error for a file of ``size`` bytes beyond :data:`MAX_FILE_BYTES`
+    (``None``: of unknown size, a pipe whose read stopped there)."""
+    limit = f"the {MAX_FILE_BYTES / 1e6:.0f} MB stmid reads"
+    what = f"input is longer than {limit}" if size is None else f"file is {size / 1e6:.0f} MB, more than {limit}"
+    return error(what, path=path, expected=_SHRINK)
 
 
 _SHRINK = (

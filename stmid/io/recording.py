@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 from ..errors import FormatError
 from .column_csv import format_columns, write_columns
 from .files import decode_text, read_csv_columns, read_file_bytes
+from .limits import check_line_lengths
 from .nanonis import is_nanonis, nanonis_first_line, parse_nanonis
 from .nanonis_recording import nanonis_series
 
@@ -91,21 +92,26 @@ def read_recording(
     """
     p = Path(path)
     mapping = ""
-    # the bytes once (a pipe gives them once); decoded as Latin-1 only when the first line
-    # could open a Nanonis header, else straight as the CSV's UTF-8
+    # the bytes once (a pipe gives them once); decoded as Latin-1 when they may hold a
+    # Nanonis header, else (or when they do not) as the CSV's UTF-8; the line lengths are
+    # checked on the text that is parsed
     raw = read_file_bytes(p, what="recording", error=FormatError)
     text = ""
     if nanonis_first_line(raw[:200].decode("latin-1")):
-        text = decode_text(raw, p, what="recording", error=FormatError, encoding="latin-1")
+        text = decode_text(raw, p, what="recording", error=FormatError, encoding="latin-1", check_lines=False)
     if is_nanonis(text):
+        del raw
+        check_line_lengths(text, p, FormatError)
         series = nanonis_series(parse_nanonis(text, path=p), current_column=current_column,
                                 z_column=z_column, z_m_per_v=z_m_per_v)
         cols = {"t_s": series.t_s, "y": series.y, "w": series.w}
         line_no = [int(k) for k in series.lines]
         mapping = series.mapping
     else:
-        csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording",
-                               text=decode_text(raw, p, what="recording", error=FormatError, encoding="utf-8-sig"))
+        text = decode_text(raw, p, what="recording", error=FormatError, encoding="utf-8-sig")
+        del raw
+        csv = read_csv_columns(p, required=REQUIRED, optional=OPTIONAL, what="recording", text=text)
+        del text
         cols, line_no = csv.columns, csv.lines
     t = cols["t_s"]
     dt = np.diff(t)

@@ -29,8 +29,11 @@ from .sections import butterworth_bandpass, gain_at, steady_state
 __all__ = ["BandPass", "LyapunovFilter", "LockIn", "check_dither", "gain_at"]
 
 
-def check_dither(fs_hz: float, dither_hz: float, *, half_width_hz: float = 0.0) -> None:
-    """Refuse a dither frequency (and band) that the sampling rate cannot carry."""
+def check_dither(
+    fs_hz: float, dither_hz: float, *, half_width_hz: float = 0.0, edges_hz: tuple[float, float] | None = None
+) -> None:
+    """Refuse a dither frequency (and band: ``dither +- half_width_hz``, or the
+    edges ``edges_hz``) that the sampling rate cannot carry."""
     if not (math.isfinite(fs_hz) and fs_hz > 0):
         raise InputError(f"fs must be finite and > 0 Hz, got {fs_hz!r}")
     nyq = fs_hz / 2.0
@@ -40,9 +43,10 @@ def check_dither(fs_hz: float, dither_hz: float, *, half_width_hz: float = 0.0) 
         raise InputError(
             f"dither frequency {dither_hz:g} Hz is at or above the Nyquist frequency {nyq:g} Hz"
         )
-    if half_width_hz and not (dither_hz - half_width_hz > 0 and dither_hz + half_width_hz < nyq):
+    lo, hi = edges_hz if edges_hz is not None else (dither_hz - half_width_hz, dither_hz + half_width_hz)
+    if (half_width_hz or edges_hz is not None) and not (lo > 0 and hi < nyq):
         raise InputError(
-            f"band-pass {dither_hz - half_width_hz:g}-{dither_hz + half_width_hz:g} Hz around the "
+            f"band-pass {lo:g}-{hi:g} Hz around the "
             f"dither does not fit between 0 and the Nyquist frequency {nyq:g} Hz",
             expected="a narrower band or a dither further from 0 Hz and Nyquist",
         )
@@ -54,9 +58,9 @@ class _IIR:
     With ``prime=True`` the first sample sets the state to the steady state of
     a constant input equal to it (:func:`~stmid.lbh.sections.steady_state`), so a DC
     offset present from the start causes no transient. :meth:`process` runs a
-    second-order section (the band-pass) through the compiled loop of
-    :func:`~stmid.lbh.tracker_kernel.track` (``lfilter``'s numbers, without
-    importing :mod:`scipy.signal`) and other orders (the lock-in's) through
+    second-order section (the band-pass; a second-order lock-in low-pass) through
+    the compiled loop of :func:`~stmid.lbh.tracker_kernel.track` (``lfilter``'s
+    numbers, without importing :mod:`scipy.signal`) and other orders through
     :func:`scipy.signal.lfilter`.
     """
 
@@ -87,7 +91,7 @@ class _IIR:
         if x.size == 0:
             return x.copy()
         self._start(float(x[0]))
-        if x.ndim == 1 and self.b.size == self.a.size == 3:
+        if self.b.size == self.a.size == 3:
             from .tracker_kernel import track
 
             state = np.array([self.z[0], self.z[1], 0.0, 0.0])
@@ -137,6 +141,8 @@ class BandPass:
         w = self.width_hz
         f_lo = (-w + math.sqrt(w * w + 4 * self.center_hz**2)) / 2
         self.edges_hz = (f_lo, f_lo + w)
+        # the geometric edges reach w^2 / (8 centre) above the arithmetic ones check_dither saw
+        check_dither(self.fs_hz, self.center_hz, edges_hz=self.edges_hz)
         b, a = butterworth_bandpass(self.fs_hz, *self.edges_hz)
         self._iir = _IIR(b, a, prime=True)
 

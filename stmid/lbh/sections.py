@@ -35,8 +35,9 @@ def butterworth_bandpass(fs_hz: float, f_lo_hz: float, f_hi_hz: float) -> tuple[
     ``K = 2 fs``, maps them back onto ``f_lo_hz`` and ``f_hi_hz`` exactly. This
     is ``scipy.signal.butter(1, (f_lo, f_hi), btype="bandpass", fs=fs)``.
     The width is formed as ``tan x - tan y = sin(x - y) / (cos x cos y)`` with
-    ``x - y = pi (f_hi - f_lo) / fs``, which keeps its digits for a narrow
-    band (the difference of the two tangents would not).
+    ``x - y = pi (f_hi - f_lo) / fs``, which keeps the numerator's digits for
+    a narrow band (the difference of the two tangents would not; the poles,
+    in ``a2`` near 1, round as they would anyway).
 
     Raises
     ------

@@ -91,15 +91,27 @@ def pull_in_right_edge(fig: Figure, ax: Axes, pad_in: float = 0.05) -> Figure:
 
     For the axes whose label widths the margins cannot know beforehand, a
     colour bar's ticks (``-0.08``, ``-20000``) and offset text: only ``ax`` is
-    measured (its tight box, a few milliseconds), not the figure drawn.
+    measured (its tight box, a few milliseconds), not the figure drawn. The
+    box moves by less than the grid's edge (a colour bar is a fraction of the
+    grid), so the move is scaled by what the last one did: two or three
+    measurements reach the target to half a pixel. ``fig.canvas`` is kept.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+    canvas = fig.canvas
+    renderer = FigureCanvasAgg(fig).get_renderer()  # attaches itself to fig: put back below
+    fig.set_canvas(canvas)
     width_px = fig.bbox.width
-    box = ax.get_tightbbox(FigureCanvasAgg(fig).get_renderer())
-    over_px = box.x1 - (width_px - pad_in * fig.dpi)
-    if over_px > 0:
-        fig.subplots_adjust(right=fig.subplotpars.right - over_px / width_px)
+    target_px = width_px - pad_in * fig.dpi
+    gain = 1.0  # pixels the box moves per pixel the grid's right edge moves
+    for _ in range(4):
+        over_px = ax.get_tightbbox(renderer).x1 - target_px
+        if over_px <= 0.5:
+            break
+        right = fig.subplotpars.right
+        fig.subplots_adjust(right=right - over_px / gain / width_px)
+        moved_px = over_px - (ax.get_tightbbox(renderer).x1 - target_px)
+        gain = max(moved_px * gain / over_px, 0.1) if moved_px > 0 else gain
     return fig
 
 

@@ -50,8 +50,12 @@ def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, tit
                    extent=(0.0, result.width_nm, lines - 0.5, -0.5), cmap="viridis" if key != "topography_a" else "afmhot")
     ax.set_xlabel("x (nm)")
     ax.set_ylabel("line index")
-    ax.set_title(title or f"{IMAGE_LABELS[key].split(' (')[0]}, self-tuning {'on' if result.selftune else 'off'}")
+    ax.set_title(title or f"{IMAGE_LABELS[key].split(' (')[0]}, self-tuning {'on' if result.selftune else 'off'}",
+                 fontsize="medium")  # over an image narrowed for wide colour-bar labels too
     bar = fig.colorbar(im, ax=ax, label=IMAGE_LABELS[key])
+    # an offset or scale factor ("+1e3", "1e-5") starts at the bar instead of ending
+    # there, off the image's title
+    bar.ax.yaxis.get_offset_text().set_horizontalalignment("left")
     if own:
         pull_in_right_edge(fig, bar.ax)
     return fig
