@@ -103,15 +103,17 @@ def pull_in_right_edge(fig: Figure, ax: Axes, pad_in: float = 0.05) -> Figure:
     fig.set_canvas(canvas)
     width_px = fig.bbox.width
     target_px = width_px - pad_in * fig.dpi
+    over_px = ax.get_tightbbox(renderer).x1 - target_px
     gain = 1.0  # pixels the box moves per pixel the grid's right edge moves
     for _ in range(4):
-        over_px = ax.get_tightbbox(renderer).x1 - target_px
         if over_px <= 0.5:
             break
-        right = fig.subplotpars.right
-        fig.subplots_adjust(right=right - over_px / gain / width_px)
-        moved_px = over_px - (ax.get_tightbbox(renderer).x1 - target_px)
-        gain = max(moved_px * gain / over_px, 0.1) if moved_px > 0 else gain
+        step_px = over_px / gain
+        fig.subplots_adjust(right=fig.subplotpars.right - step_px / width_px)
+        now_px = ax.get_tightbbox(renderer).x1 - target_px
+        if now_px < over_px:
+            gain = max((over_px - now_px) / step_px, 0.1)
+        over_px = now_px
     return fig
 
 
