@@ -91,6 +91,18 @@ def test_the_nanonis_first_line_rule_says_what_the_full_test_says(tmp_path):
             assert not nanonis_first_line(text[:200]), path.name
 
 
+def _feed(fifo, data):
+    """Write ``data`` into the named pipe ``fifo`` from a thread (a reader that
+    stops early closes its end: the writer's BrokenPipeError is expected)."""
+    def write():
+        try:
+            fifo.write_bytes(data)
+        except BrokenPipeError:
+            pass
+
+    threading.Thread(target=write, daemon=True).start()
+
+
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="named pipes")
 @pytest.mark.parametrize("kind", ["csv", "nanonis"])
 def test_a_recording_through_a_pipe_is_read(tmp_path, kind):
@@ -104,7 +116,7 @@ def test_a_recording_through_a_pipe_is_read(tmp_path, kind):
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
     kw = {} if kind == "csv" else {"z_m_per_v": 1e-9}
-    threading.Thread(target=lambda: fifo.write_bytes(src.read_bytes()), daemon=True).start()
+    _feed(fifo, src.read_bytes())
     out: list = []
     reader = threading.Thread(target=lambda: out.append(read_recording(fifo, **kw)), daemon=True)
     reader.start()
@@ -117,6 +129,7 @@ def test_a_recording_through_a_pipe_is_read(tmp_path, kind):
         assert getattr(got, name).tobytes() == getattr(want, name).tobytes(), name
 
 
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="named pipes")
 def test_a_pipe_longer_than_the_limit_is_refused(tmp_path, monkeypatch):
     # a pipe has no size to check before reading: the reader stops at the limit
     from stmid import FormatError
@@ -129,6 +142,22 @@ def test_a_pipe_longer_than_the_limit_is_refused(tmp_path, monkeypatch):
     assert src.stat().st_size > 1000
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
-    threading.Thread(target=lambda: fifo.write_bytes(src.read_bytes()), daemon=True).start()
+    _feed(fifo, src.read_bytes())
     with pytest.raises(FormatError, match=r"pipe: input is longer than the 0 MB stmid reads"):
         read_recording(fifo)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="named pipes")
+def test_an_frf_through_a_pipe_longer_than_the_limit_is_refused(tmp_path, monkeypatch):
+    # the analyzer readers read a pipe up to the limit too (stmid.io.text.read_text)
+    from stmid import InputError
+    from stmid.io import limits
+    from stmid.io.read import read_frf
+
+    src = Path(__file__).parent / "data" / "real" / "bode100_lc_filter_gain.csv"
+    monkeypatch.setattr(limits, "MAX_FILE_BYTES", 1000)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    _feed(fifo, src.read_bytes())
+    with pytest.raises(InputError, match=r"pipe: input is longer than the 0 MB stmid reads"):
+        read_frf(fifo)

@@ -19,8 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError, InputError
-from . import limits
-from .limits import check_file_size, check_line_lengths, clip, too_large
+from .limits import check_file_size, check_line_lengths, clip, read_limited
 
 __all__ = ["read_text_file", "read_file_bytes", "decode_text", "parse_toml", "CsvColumns", "read_csv_columns"]
 
@@ -39,15 +38,11 @@ def read_file_bytes(path: str | os.PathLike[str], *, what: str, error: type[Inpu
     p = Path(path)
     check_file_size(p, error)
     try:
-        with open(p, "rb") as fh:
-            raw = fh.read(limits.MAX_FILE_BYTES + 1)
+        return read_limited(p, error)
     except FileNotFoundError:
         raise error(f"no such file ({what})", path=p) from None
     except OSError as exc:
         raise error(f"cannot read {what}: {exc.strerror or exc}", path=p) from None
-    if len(raw) > limits.MAX_FILE_BYTES:
-        raise too_large(p, None, error)
-    return raw
 
 
 def decode_text(

@@ -28,6 +28,7 @@ __all__ = [
     "MAX_QUOTE_CHARS",
     "clip",
     "check_file_size",
+    "read_limited",
     "too_large",
     "check_line_lengths",
     "check_points",
@@ -63,6 +64,17 @@ def check_file_size(path: Path, error: type[InputError] = InputError) -> None:
         return  # the read that follows reports a missing or unreadable file
     if size > MAX_FILE_BYTES:
         raise too_large(path, size, error)
+
+
+def read_limited(path: Path, error: type[InputError] = InputError) -> bytes:
+    """The bytes of ``path``, read once and at most :data:`MAX_FILE_BYTES` of
+    them (a pipe has no size for :func:`check_file_size` to look at); more is
+    ``error``. ``OSError`` (missing, unreadable) is the caller's to word."""
+    with open(path, "rb") as fh:
+        raw = fh.read(MAX_FILE_BYTES + 1)
+    if len(raw) > MAX_FILE_BYTES:
+        raise too_large(path, None, error)
+    return raw
 
 
 def too_large(path: Path, size: int | None, error: type[InputError] = InputError) -> InputError:

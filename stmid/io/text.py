@@ -40,7 +40,13 @@ import numpy as np
 
 from ..errors import FormatError, InputError
 from .columns import classify, is_unit_cell
-from .limits import check_file_size, check_line_lengths, check_points, clip
+from .limits import (
+    check_file_size,
+    check_line_lengths,
+    check_points,
+    clip,
+    read_limited,
+)
 from .table import Table
 
 __all__ = ["read_text", "split_lines", "parse_number", "parse_table", "COMMENT_CHARS"]
@@ -92,7 +98,7 @@ def read_text(path: str | os.PathLike[str]) -> str:
     p = Path(path)
     check_file_size(p)
     try:
-        raw = p.read_bytes()
+        raw = read_limited(p)
     except FileNotFoundError:
         raise InputError("file not found", path=p, expected="an existing file") from None
     except OSError as err:
