@@ -16,6 +16,10 @@ For each case, in one process and on the same data:
   ``search._candidate``), in the same unit: the floor of an order search
   that knew the order beforehand and tried no other.
 
+Last, the worst fit_plant CPU seconds against the absolute bounds proposed
+in the closing notes in place of the vector-fit goal (``PROPOSED_CPU_S``;
+they are not the issue's goal).
+
 Cases: the three example campaigns of ``data/`` (division, then the fit), a
 dense 10 000-point Pyadkin response with noise, and the six real exports of
 ``tests/data/real`` (copies of ``../shared/data/real``).
@@ -60,6 +64,10 @@ DEFAULTS = {name: par.default for name, par in inspect.signature(fit_plant).para
 #: chosen order on every case, and within this many CPU seconds at 10 000 points.
 GOAL_VF_UNITS = 5.0
 GOAL_DENSE_CPU_S = 3.0
+#: Not the issue's: the absolute bounds the closing notes propose in place of
+#: GOAL_VF_UNITS (no order search that refines its candidates costs 5 vector
+#: fits; see the "1 order" column), in CPU seconds: (points up to, bound).
+PROPOSED_CPU_S = ((1000, 0.5), (10_000, 1.0))
 COUNTS = {"vector_fit": 0, "refine": 0, "nfev": 0, "vf_s": 0.0, "refine_s": 0.0}
 
 
@@ -117,7 +125,7 @@ def _cpu(fun):
 def main() -> None:
     print(f"{'case':38s} {'pts':>6s} {'modes':>5s} {'fit_plant s':>11s} {'VF calls':>8s} {'in VF':>6s} {'NLS':>4s} "
           f"{'nfev':>5s} {'in NLS':>6s} {'1 VF s':>7s} {'ratio':>6s} {'1 order':>7s}")
-    ratios, singles, dense = [], [], []
+    ratios, singles, dense, cpu_by_points = [], [], [], []
     with single_blas_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)
         for label, g in _cases():
@@ -138,6 +146,7 @@ def main() -> None:
                   f"{t_one / t_vf:7.1f}")
             ratios.append(t_fit / t_vf)
             singles.append(t_one / t_vf)
+            cpu_by_points.append((len(g), t_fit))
             if len(g) >= 10_000:
                 dense.append(t_fit)
     met = "met" if max(ratios) <= GOAL_VF_UNITS else "NOT met"
@@ -146,6 +155,12 @@ def main() -> None:
           f"{min(singles):.0f}-{max(singles):.0f})")
     met = "met" if max(dense) <= GOAL_DENSE_CPU_S else "NOT met"
     print(f"goal: fit_plant <= {GOAL_DENSE_CPU_S:g} CPU-s at 10 000 points: {met} ({max(dense):.3f})")
+    parts, lower = [], 0
+    for points, bound in PROPOSED_CPU_S:
+        worst = max((t for n, t in cpu_by_points if lower < n <= points), default=float("nan"))
+        parts.append(f"<= {bound:g} CPU-s up to {points} points: {'met' if worst <= bound else 'NOT met'} ({worst:.3f})")
+        lower = points
+    print("proposed in place of the vector-fit goal (not the issue's):", "; ".join(parts))
 
 
 if __name__ == "__main__":
