@@ -22,10 +22,10 @@ from ..errors import FormatError, StmidError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
 from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
+from .limits import check_points
 from .nanonis import is_nanonis, parse_nanonis
 from .nanonis_frf import nanonis_response
 from .phase import apply_phase_convention, check_phase_convention
-from .limits import check_points
 from .table import table_to_response
 from .text import parse_table, read_text
 from .touchstone import parse_touchstone, touchstone_ports

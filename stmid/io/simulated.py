@@ -28,9 +28,9 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from .atomic import atomic_output_dir
-from .jsontext import json_text
 from .campaign import MANIFEST, campaign_toml
 from .dialects import DIALECT_SUFFIX, DIALECTS, ExportDialect, format_analyzer_text
+from .jsontext import json_text
 
 __all__ = ["write_simulated_campaign", "file_dialects", "FRF_KEYS"]
 

@@ -3,7 +3,8 @@
 Each estimator is a small stateful filter with two entry points that give the
 same numbers: :meth:`step` for one sample (as a real-time controller would call
 it) and :meth:`process` for a whole array, which continues from the current
-state. ``process(x)`` equals ``[step(v) for v in x]`` to rounding (tested).
+state. ``process(x)`` equals ``[step(v) for v in x]`` bit for bit (tested; the
+lock-in's higher-order low-pass, through ``scipy.signal.lfilter``, to rounding).
 
 * :class:`BandPass` — 2nd-order Butterworth band-pass centred at the dither
   frequency, 300 Hz wide by default (Fig. 4.1).
