@@ -187,3 +187,22 @@ def test_the_line_length_check_finds_a_long_line_after_any_line_end(newline):
         limits.check_line_lengths(text, "f.csv")
     assert exc.value.line == 3
     limits.check_line_lengths(newline.join(["x" * limits.MAX_LINE_CHARS] * 2), "f.csv")  # at the limit: fine
+
+
+@pytest.mark.parametrize("end", ["\n", "\r\n", "\r"])
+def test_errors_name_their_line_whatever_the_line_ends(tmp_path, end):
+    # one rule (limits.line_of) for every reader's line numbers: a NUL on line 3 of an
+    # analyzer export, a truncated UTF-16 character on line 3; before it, CR-only
+    # files were always reported at line 1
+    rows = ["freq,mag,phase", "1,2,3", "2,\x003,4", "3,4,5"]
+    p = tmp_path / "nul.csv"
+    p.write_bytes(end.join(rows).encode("latin-1"))
+    with pytest.raises(FormatError, match="binary data") as exc:
+        read_frf(p)
+    assert exc.value.line == 3
+    q = tmp_path / "u16.csv"
+    q.write_bytes(codecs.BOM_UTF16_LE + end.join(["freq,mag,phase", "1,2,3", "2,3,"]).encode("utf-16-le") + b"\x34")
+    with pytest.raises(FormatError, match="cannot be decoded") as exc:
+        read_frf(q)
+    assert exc.value.line == 3
+    assert limits.line_of("") == 1 and limits.line_of("a" + end + "b" + end) == 3

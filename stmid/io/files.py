@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError, InputError
-from .limits import check_file_size, check_line_lengths, clip, read_limited
+from .limits import check_file_size, check_line_lengths, clip, line_of, read_limited
 
 __all__ = ["read_text_file", "read_file_bytes", "decode_text", "parse_toml", "CsvColumns", "read_csv_columns"]
 
@@ -54,8 +54,7 @@ def decode_text(
     try:
         text = raw.decode(encoding)
     except UnicodeDecodeError as exc:
-        before = raw[: exc.start].decode(encoding, errors="replace")
-        line = len(re.split(r"\r\n|\r|\n", before))  # the bad byte is on the line after the last line end
+        line = line_of(raw[: exc.start].decode(encoding, errors="replace"))
         raise error(f"cannot read {what}: byte {exc.start} is not {encoding.upper()} ({exc.reason})",
                     path=path, line=line, expected=f"a {encoding.upper()} text file") from None
     text = text.replace("\r\n", "\n").replace("\r", "\n")  # universal newlines, as read_text did

@@ -31,6 +31,8 @@ __all__ = [
     "read_limited",
     "too_large",
     "check_line_lengths",
+    "LINE_END",
+    "line_of",
     "check_points",
     "load_json",
 ]
@@ -102,6 +104,16 @@ def check_points(n: int, path: str | os.PathLike[str], line: int | None = None) 
         )
 
 
+#: A line end as the readers count lines: CRLF, CR or LF.
+LINE_END = re.compile(r"\r\n|\r|\n")
+
+
+def line_of(before: str) -> int:
+    """1-based number of the line the character after ``before`` stands on
+    (an error's line, from the text that precedes it), whatever the line ends."""
+    return len(LINE_END.split(before))
+
+
 def check_line_lengths(text: str, path: str | os.PathLike[str], error: type[InputError] = FormatError) -> None:
     """Refuse a line longer than :data:`MAX_LINE_CHARS` (error names its line).
 
@@ -114,7 +126,7 @@ def check_line_lengths(text: str, path: str | os.PathLike[str], error: type[Inpu
         return
     if "\r" not in text and max(map(len, text.split("\n"))) <= MAX_LINE_CHARS:
         return
-    breaks = list(re.finditer(r"\r\n|\r|\n", text))
+    breaks = list(LINE_END.finditer(text))
     starts = np.array([0, *(m.end() for m in breaks)])
     lengths = np.array([*(m.start() for m in breaks), len(text)]) - starts  # a "\r\n" ends its line once
     long = np.flatnonzero(lengths > MAX_LINE_CHARS)

@@ -41,10 +41,12 @@ import numpy as np
 from ..errors import FormatError, InputError
 from .columns import classify, is_unit_cell
 from .limits import (
+    LINE_END,
     check_file_size,
     check_line_lengths,
     check_points,
     clip,
+    line_of,
     read_limited,
 )
 from .table import Table
@@ -111,7 +113,7 @@ def read_text(path: str | os.PathLike[str]) -> str:
         except UnicodeDecodeError:
             text = raw.decode("latin-1")
     if "\x00" in text:
-        line = text[: text.index("\x00")].count("\n") + 1
+        line = line_of(text[: text.index("\x00")])
         raise FormatError("binary data in file", path=p, line=line, expected="a text export")
     check_line_lengths(text, p)
     return text
@@ -122,7 +124,7 @@ def decode_or_raise(raw: bytes, encoding: str, path: Path, error: type[InputErro
     try:
         return raw.decode(encoding)
     except UnicodeDecodeError as exc:
-        line = raw[: exc.start].decode(encoding, errors="replace").count("\n") + 1
+        line = line_of(raw[: exc.start].decode(encoding, errors="replace"))
         what = "the file ends in the middle of a character" if exc.reason.startswith("truncated") else exc.reason
         raise error(
             f"file is marked {encoding.upper()} (byte order mark) but cannot be decoded at byte {exc.start}: {what}",
@@ -132,7 +134,7 @@ def decode_or_raise(raw: bytes, encoding: str, path: Path, error: type[InputErro
 
 def split_lines(text: str) -> list[str]:
     """Split on CRLF, CR or LF; a final line end does not make an extra line."""
-    lines = re.split(r"\r\n|\r|\n", text)
+    lines = LINE_END.split(text)
     if lines and lines[-1] == "":
         lines.pop()
     return lines
