@@ -209,16 +209,25 @@ class LyapunovFilter:
         check_dither(self.fs_hz, self.dither_hz)
         if not (math.isfinite(self.gamma) and self.gamma > 0):
             raise InputError(f"Lyapunov gain gamma must be > 0, got {self.gamma!r}")
-        if self.gamma / self.fs_hz >= 1.0:
+        if self.mu >= 1.0:
             raise InputError(
-                f"gamma / fs = {self.gamma / self.fs_hz:g} makes the Euler update unstable",
+                f"gamma / fs = {self.mu:g} makes the Euler update unstable",
                 expected="gamma well below fs",
             )
         self.theta = np.array(self.theta, dtype=float)
 
+    @property
+    def mu(self) -> float:
+        """The update's gain per sample, ``gamma / fs``."""
+        return self.gamma / self.fs_hz
+
+    @property
+    def dphi(self) -> float:
+        """``Omega`` in radians per sample, ``2 pi dither / fs``."""
+        return TWO_PI * self.dither_hz / self.fs_hz
+
     def _loop(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
-        mu = self.gamma / self.fs_hz
-        dphi = TWO_PI * self.dither_hz / self.fs_hz  # rad per sample
+        mu, dphi = self.mu, self.dphi
         t1, t2 = float(self.theta[0]), float(self.theta[1])
         n0 = self.n
         out = np.empty(x.size)
@@ -248,7 +257,7 @@ class LyapunovFilter:
 
         x = np.asarray(x, dtype=float).ravel()
         state = np.array([0.0, 0.0, self.theta[0], self.theta[1]])
-        _, amp = track(x, state, ba=None, lyapunov=(self.gamma / self.fs_hz, TWO_PI * self.dither_hz / self.fs_hz, self.n))
+        _, amp = track(x, state, ba=None, lyapunov=(self.mu, self.dphi, self.n))
         self.theta[0], self.theta[1] = state[2], state[3]
         self.n += x.size
         return amp

@@ -48,12 +48,11 @@ class LaneTracker:
         bandpass_width_hz: float = 300.0,
     ) -> None:
         bpf = BandPass(fs_hz, dither_hz, bandpass_width_hz)  # validates the band
-        LyapunovFilter(fs_hz, dither_hz, gamma)  # validates gamma
+        lyap = LyapunovFilter(fs_hz, dither_hz, gamma)  # validates gamma
         self.b, self.a = bpf.ba
         self._zi = steady_state(self.b, self.a)
         self._scale = 1.0 / bpf.gain_at_center
-        self.mu = gamma / fs_hz
-        self.dphi = 2.0 * math.pi * dither_hz / fs_hz
+        self.mu, self.dphi = lyap.mu, lyap.dphi
         self.n_lanes = int(n_lanes)
         self.z = np.zeros((2, self.n_lanes))
         self.theta = np.zeros((2, self.n_lanes))
