@@ -133,6 +133,9 @@ def test_cli_iz_on_real_file(tmp_path, capsys):
     # --z-range in pm
     assert main(["lbh", "--iz", str(Z_DAT), "--z-range=-100:100", "--out", str(tmp_path / "r")]) == 0
     assert "57 points, z -97.44..99.55 pm" in capsys.readouterr().out
+    # the same without "=" (argparse alone would take -100:100 for an option)
+    assert main(["lbh", "--iz", str(Z_DAT), "--z-range", "-100:100", "--out", str(tmp_path / "r2")]) == 0
+    assert "57 points, z -97.44..99.55 pm" in capsys.readouterr().out
 
 
 def test_cli_iz_refuses_a_bias_spectroscopy(tmp_path, capsys):

@@ -47,6 +47,32 @@ def test_model_family_json_and_plot(tmp_path, model_file, capsys):
     assert "robust (all maps)" in capsys.readouterr().out
 
 
+def test_negative_dc_gain_range_without_equals(tmp_path, model_file):
+    """``--dc-gain-range -6:6`` (argparse alone takes ``-6:6`` for an option)
+    gives the maps of the gains -6, 0, 6 dB, as ``--dc-gain-range=-6:6`` does."""
+    common = ["--wc-min", "1e3", "--wc-max", "1e5", "--n-wc", "3", "--n-dc-gains", "3"]
+    js_sep, js_eq = tmp_path / "sep.json", tmp_path / "eq.json"
+    assert main(["pimap", str(model_file), "--json", str(js_sep), "--dc-gain-range", "-6:6", *common]) == 0
+    assert main(["pimap", str(model_file), "--json", str(js_eq), "--dc-gain-range=-6:6", *common]) == 0
+    d = json.loads(js_sep.read_text())
+    assert [m["dc_gain_db"] for m in d["maps"]] == pytest.approx([-6.0, 0.0, 6.0], rel=0, abs=1e-12)
+    assert d == json.loads(js_eq.read_text())
+
+
+def test_negative_range_join_leaves_other_arguments():
+    from stmid.cli import _join_negative_ranges, build_parser
+
+    parser = build_parser()
+    argv = ["pimap", "m.json", "--dc-gain-db", "-6", "-3", "--dc-gain-range", "-1e1:-2.5", "--", "--band", "-1:2"]
+    assert _join_negative_ranges(parser, argv) == [
+        "pimap", "m.json", "--dc-gain-db", "-6", "-3", "--dc-gain-range=-1e1:-2.5", "--", "--band", "-1:2"]
+    # every range option of every command (and litho's actions) is known
+    fit = ["fit", "--plant", "g.csv", "--band", "-1:2"]
+    assert _join_negative_ranges(parser, fit)[-1] == "--band=-1:2"
+    iz = ["lbh", "--iz", "z.dat", "--z-range", "-100:100", "--z-range-pm", "-5:5"]
+    assert _join_negative_ranges(parser, iz)[3:] == ["--z-range=-100:100", "--z-range-pm=-5:5"]
+
+
 def test_resonance_spread_plant_set(tmp_path, model_file):
     js = tmp_path / "p.json"
     rc = main(["pimap", str(model_file), "--json", str(js), "--n-wc", "3", "--wc-min", "1e3", "--wc-max", "1e5",
@@ -93,6 +119,9 @@ def test_sampled_option(tmp_path, model_file):
         (["--sampled", "--fs", "300"], "Nyquist"),
         (["--dc-gain-range", "60:48"], "inverted"),
         (["--dc-gain-range", "abc"], "not a range"),
+        # a negative start reaches the range parser, not argparse's "expected one argument"
+        (["--dc-gain-range", "-6:x"], "'-6:x' is not a range"),
+        (["--dc-gain-range", "6:-6"], "inverted"),
     ],
 )
 def test_bad_arguments_exit_2_and_write_nothing(tmp_path, model_file, capsys, argv, needle):

@@ -27,6 +27,7 @@ import gc
 import importlib
 import math
 import os
+import re
 import signal
 import sys
 import threading
@@ -116,12 +117,44 @@ def _debug_requested(argv: Sequence[str]) -> tuple[bool, list[str]]:
     return flag or os.environ.get("STMID_DEBUG", "") not in ("", "0"), args
 
 
+#: A range value ``A:B`` whose first number is negative (``-6:6``, ``-1.5e2:40``;
+#: also a malformed one such as ``-6:x``, which the option's parser then names).
+_NEGATIVE_RANGE = re.compile(r"-[0-9.][^:]*:.*")
+
+
+def _range_options(parser: argparse.ArgumentParser) -> set[str]:
+    """Option strings, in ``parser`` and its sub-commands, whose value is a
+    range ``A:B`` (their metavar has a colon)."""
+    out: set[str] = set()
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                out |= _range_options(sub)
+        elif action.option_strings and ":" in str(action.metavar or ""):
+            out.update(action.option_strings)
+    return out
+
+
+def _join_negative_ranges(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--dc-gain-range -6:6`` as ``--dc-gain-range=-6:6``: argparse takes a
+    value that starts with ``-`` and is not a plain number for an option and
+    stops with "expected one argument"."""
+    options = _range_options(parser)
+    out: list[str] = []
+    for k, arg in enumerate(argv):
+        if out and out[-1] in options and _NEGATIVE_RANGE.fullmatch(arg) and "--" not in argv[:k]:
+            out[-1] = f"{out[-1]}={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one ``stmid`` command line (``argv``, default ``sys.argv[1:]``) and
     return its exit code; the console script runs it through :func:`console_main`."""
     debug, args_list = _debug_requested(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(args_list)
+    args = parser.parse_args(_join_negative_ranges(parser, args_list))
     bad = _non_finite_option(args)
     if bad is not None:
         print(f"stmid: error: {bad}: expected a finite number", file=sys.stderr)

@@ -34,8 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--iz", metavar="FILE.dat", help="Nanonis Z spectroscopy: fit ln|I| against z instead "
                    "(--current-column names its current columns)")
     p.add_argument("--z-range-pm", "--z-range", dest="z_range_pm", type=_z_range, metavar="ZMIN:ZMAX",
-                   help="with --iz: fit only ZMIN <= z <= ZMAX, in pm of the file's z axis "
-                   "(write --z-range=-100:100 when ZMIN is negative)")
+                   help="with --iz: fit only ZMIN <= z <= ZMAX, in pm of the file's z axis (e.g. -100:100)")
     add_recording_options(p)
     p.add_argument("--fs", type=float, help="sampling frequency in Hz (checked against t_s)")
     p.add_argument("--dither-hz", type=float, help="dither frequency Ω in Hz (required with a recording)")

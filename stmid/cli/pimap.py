@@ -55,8 +55,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tuning-db", type=float, default=5.0,
                    help="ringing threshold of the conventional tuning model, dB (default 5, SPEC 5)")
     p.add_argument("--back-off", type=float, default=0.5, help="conventional tuning back-off factor (default 0.5)")
-    p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to map, dB")
-    p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range for the robust region, dB")
+    p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to map, 20 log10|C| in dB (the model's own: its dc_gain_db)")
+    p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range for the robust region, 20 log10|C| in dB, e.g. 50:62")
     p.add_argument("--n-dc-gains", type=int, default=5, help="gains in --dc-gain-range, ends included (default 5)")
     p.add_argument("--resonance-spread", type=float, metavar="S",
                    help="also map the model with every resonance scaled by 1-S..1+S (plant set, e.g. 0.1)")
