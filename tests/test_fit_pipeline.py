@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,6 +105,24 @@ def test_vectfit_method_has_no_uncertainty_but_a_good_model():
     r = fit_plant(noisy_response(truth, seed=6), method="vectfit")
     assert r.uncertainty is None and r.method == "vectfit"
     assert r.model.pole_pairs[0].hz == pytest.approx(782.6, rel=0.005)
+
+
+def test_vectfit_method_figures_are_those_of_the_returned_model():
+    """chi2/dof of ``method="vectfit"`` from the model returned (the vector fit
+    grouped into resonant factors), with its own parameter count; it once
+    reported the raw vector fit's chi2 (1.19 per dof on data/pyadkin, where the
+    returned model has 1.53)."""
+    from stmid.io.campaign import load_campaign
+
+    g = load_campaign(Path(__file__).parents[1] / "data" / "pyadkin").plant().g
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(g, method="vectfit")
+    m, d = r.model, r.data
+    chi2 = np.sum(2.0 * np.abs(m.response(d.f_hz).h - d.h) ** 2 / d.variance)  # var of each real part: var/2
+    n_par = 2 + len(m.real_poles_hz) + len(m.real_zeros_hz) + 2 * (len(m.pole_pairs) + len(m.zero_pairs))
+    assert r.fit["chi2_per_dof"] == pytest.approx(chi2 / (2 * len(d) - n_par), rel=1e-9)
+    assert r.fit["chi2_per_dof"] > 1.3  # the grouped model, not the vector fit's 1.19
 
 
 def test_to_dict_is_the_spec_7_contract():

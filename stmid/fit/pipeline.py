@@ -49,7 +49,8 @@ from .options import FitMethod, FitOptions
 from .prune import refine
 from .result import FitResult, FitWarning, fit_figures
 from .search import Candidate, OrderSelection, auto_order, forced_order, max_modes_for
-from .structured import ResidualKind
+from .seed import seed_chi2
+from .structured import ParameterLayout, ResidualKind
 from .support import unsupported_pairs
 from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
@@ -388,9 +389,12 @@ def _result(
     else:
         unc, cov, at_bound = None, None, ()
         vf = chosen.seed.vector_fit
-        chi2, _, dof = chosen.score(data, default_weights(data))
-        chi2 = chi2 if known else None
-        dof = n_obs - (2 * vf.n_poles + 2)
+        # the figures of the model that is returned, the vector fit grouped into
+        # resonant factors (SPEC §4), not of the vector fit's own rational function
+        # (the order search's score): e.g. 1.53 per dof against 1.19 on data/pyadkin
+        seed_model = chosen.seed.model
+        chi2 = seed_chi2(seed_model, data, default_weights(data)) if known else None
+        dof = n_obs - ParameterLayout.of(seed_model, f_ref_hz=float(data.f_hz[0])).size
         converged, iterations = vf.converged, vf.iterations
         if not vf.converged:
             found.append(f"vector fitting did not converge in {vf.iterations} iterations")
