@@ -57,7 +57,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .errors import InputError, StmidError
+from .errors import InputError, StmidError, StmidWarning
 from .frd import FrequencyResponse
 from .model import ResonantModel
 from .pimap.controller import ControllerShape
@@ -76,7 +76,7 @@ class DesignError(StmidError, ArithmeticError):
     """The convex design could not start or a convex step failed."""
 
 
-class DesignWarning(UserWarning):
+class DesignWarning(StmidWarning):
     """The final design is not admissible for every plant (see its checks)."""
 
 

@@ -23,6 +23,7 @@ __all__ = [
     "DivisionError",
     "OutputError",
     "TipCrash",
+    "StmidWarning",
     "FitWarning",
 ]
 
@@ -112,7 +113,12 @@ class FitError(InputError, ArithmeticError):
     system, non-finite residuals); the message says what to try instead."""
 
 
-class FitWarning(UserWarning):
+class StmidWarning(UserWarning):
+    """Base of stmid's warnings: a result to look at twice (the CLI prints each
+    as one ``stmid: warning: ...`` line on stderr)."""
+
+
+class FitWarning(StmidWarning):
     """A fit result is suspect: not converged, parameters on bounds, residual
     far above the noise, data masked by the guard."""
 

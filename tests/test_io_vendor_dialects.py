@@ -106,6 +106,22 @@ def test_rising_phase_warns_and_the_sign_fixes_it(tune_file):
         read_frf(tune_file, channel="Tune03", phase_sign=-1)
 
 
+def test_rising_phase_advice_is_the_other_sign(tune_file, tmp_path, capsys):
+    """Read with --phase-sign -1, a falling peak rises: the advice is +1, not
+    the -1 the user gave; and the CLI prints it as one "stmid: warning:" line."""
+    fr = read_frf(tune_file, channel="Tune03", phase_sign=-1)
+    falling = tmp_path / "falling.csv"  # a plain CSV (stmid's own FRF files are not checked)
+    np.savetxt(falling, np.column_stack([fr.f_hz, fr.h.real, fr.h.imag]), delimiter=",", header="f,re,im",
+               comments="")
+    advice = r"phase_sign=\+1, the default \(CLI: without --phase-sign -1\)"
+    with pytest.warns(PhaseConventionWarning, match=advice):
+        read_frf(falling, columns="freq_hz,re,im", phase_sign=-1)
+    rc = main(["convert", str(falling), "--columns", "freq_hz,re,im", "--phase-sign", "-1",
+               "--out", str(tmp_path / "o.csv")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 0 and len(err) == 1 and err[0].startswith(f"stmid: warning: {falling}: the phase rises by ")
+
+
 def test_tune_fits_a_cantilever_pair(tune_file):
     """Through ``stmid.fit.fit_plant`` (0.15-0.5 CPU s)."""
     from stmid.fit import fit_plant

@@ -146,11 +146,12 @@ def test_malformed_model_json(tmp_path, capsys):
 def test_sparse_frf_warns_on_stderr(tmp_path, capsys):
     frf = tmp_path / "sparse.csv"
     write_frf(lyding().response(np.geomspace(5.0, 40_000.0, 3000), name="G"), frf)
-    with pytest.warns(UserWarning) as rec:
-        rc = main(["pimap", "--frf", str(frf), "--json", str(tmp_path / "p.json"), "--n-wc", "3",
-                   "--wc-min", "1e3", "--wc-max", "1e5"])
+    rc = main(["pimap", "--frf", str(frf), "--json", str(tmp_path / "p.json"), "--n-wc", "3",
+               "--wc-min", "1e3", "--wc-max", "1e5"])
     assert rc == 0
-    msgs = [str(w.message) for w in rec]
+    err = capsys.readouterr().err.splitlines()
+    assert err and all(t.startswith("stmid: warning: ") for t in err)  # one line each, no Python source lines
+    msgs = [t.removeprefix("stmid: warning: ") for t in err]
     assert any("too sparse to resolve the -180 deg crossing near 1877 Hz" in t for t in msgs)
     # Lyding's 1880 Hz pair (damping 0.001, half-power band +-1.9 Hz) falls between points 6 Hz apart
     import re

@@ -8,6 +8,8 @@ Exit codes (SPEC §7), each with one line on stderr:
 
 * an :class:`~stmid.errors.StmidError` -> its code (2 bad input, 3 tip crash);
 * a NaN or infinite number given to an option -> 2;
+* stmid's own warnings (:class:`~stmid.errors.StmidWarning`) do not change the
+  code: each is one ``stmid: warning: ...`` line on stderr;
 * any other exception -> ``stmid: internal error: ...; rerun with --debug for
   the traceback`` and 1 (``--debug`` or ``STMID_DEBUG=1`` shows the traceback);
 * SIGINT (Ctrl-C) -> ``stmid: interrupted`` and 130, SIGTERM -> the same and 143; the
@@ -32,6 +34,7 @@ import signal
 import sys
 import threading
 import traceback
+import warnings
 from collections.abc import Sequence
 
 #: BLAS thread pools, set to one thread for the commands unless the user chose.
@@ -47,7 +50,7 @@ for _name in BLAS_THREAD_VARIABLES:
     os.environ.setdefault(_name, "1")
 
 from .. import __version__  # noqa: E402
-from ..errors import StmidError  # noqa: E402
+from ..errors import StmidError, StmidWarning  # noqa: E402
 
 __all__ = ["console_main", "main"]
 
@@ -149,6 +152,26 @@ def _join_negative_ranges(parser: argparse.ArgumentParser, argv: list[str]) -> l
     return out
 
 
+@contextlib.contextmanager
+def _warnings_as_lines():
+    """stmid's own warnings (:class:`~stmid.errors.StmidWarning`) as one line
+    ``stmid: warning: <message>`` on stderr, each message once, whatever the
+    process's warning filters say (``-W error`` included: a warning is not a
+    failure of the command); any other warning as Python shows it."""
+    with warnings.catch_warnings():
+        shown = warnings.showwarning
+        warnings.simplefilter("default", StmidWarning)
+
+        def show(message, category, filename, lineno, file=None, line=None):  # noqa: ANN001
+            if issubclass(category, StmidWarning):
+                print(f"stmid: warning: {' '.join(str(message).split())}", file=sys.stderr)
+            else:
+                shown(message, category, filename, lineno, file, line)
+
+        warnings.showwarning = show
+        yield
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one ``stmid`` command line (``argv``, default ``sys.argv[1:]``) and
     return its exit code; the console script runs it through :func:`console_main`."""
@@ -166,7 +189,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     previous_int = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
-        return int(args.run(args))
+        with _warnings_as_lines():
+            return int(args.run(args))
     except StmidError as err:
         print(f"stmid: error: {err}", file=sys.stderr)
         return err.exit_code

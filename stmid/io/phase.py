@@ -24,7 +24,7 @@ import warnings
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, StmidWarning
 from ..frd import FrequencyResponse
 
 __all__ = ["PhaseConventionWarning", "apply_phase_convention", "check_phase_convention", "rising_peak"]
@@ -35,7 +35,7 @@ LIGHT_DAMPING_BANDWIDTH = 0.2
 RISE_DEG = 45.0
 
 
-class PhaseConventionWarning(UserWarning):
+class PhaseConventionWarning(StmidWarning):
     """The phase of a read response rises through a lightly damped peak."""
 
 
@@ -92,10 +92,15 @@ def check_phase_convention(fr: FrequencyResponse) -> None:
         return
     f_hz, width, rise = found
     src = fr.meta.get("source", fr.name)
+    # the advice is the other sign than the one the response was read with
+    if fr.meta.get("phase_sign", 1) == -1:
+        advice = "read with phase_sign=+1, the default (CLI: without --phase-sign -1)"
+    else:
+        advice = "read with phase_sign=-1 (CLI: --phase-sign -1)"
     warnings.warn(
         f"{src}: the phase rises by {rise:.0f} deg through the peak at {f_hz:.6g} Hz "
         f"(half-power bandwidth {100 * width:.2g} % of it); a resonance's phase falls, so this is "
-        "a sign convention, not a plant: read with phase_sign=-1 (CLI: --phase-sign -1)",
+        f"a sign convention, not a plant: {advice}",
         PhaseConventionWarning,
         stacklevel=3,
     )

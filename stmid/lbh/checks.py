@@ -21,7 +21,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InputError
+from ..errors import InputError, StmidWarning
 
 __all__ = [
     "DitherWarning",
@@ -42,7 +42,7 @@ ROUNDING_FLOOR = 1e-12
 LINE_RATIO_MIN = 10.0
 
 
-class DitherWarning(UserWarning):
+class DitherWarning(StmidWarning):
     """The dither does not stand out of the noise: C~ is unreliable."""
 
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import InputError
+from ..errors import InputError, StmidWarning
 from ..frd import FrequencyResponse
 from ..model import ResonantModel
 from ..running import running_median
@@ -45,7 +45,7 @@ __all__ = [
     "DEFAULT_POINTS_PER_BANDWIDTH",
 ]
 
-class PIMapWarning(UserWarning):
+class PIMapWarning(StmidWarning):
     """A PI-map input or result is suspect (see the message)."""
 
 
