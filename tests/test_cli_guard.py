@@ -165,3 +165,41 @@ def test_the_console_script_freezes_what_the_command_left_and_keeps_its_exit_cod
     rc, rc2, before, after = (int(v) for v in out.stdout.split())
     assert rc == rc2 == 2  # a missing input: the same exit code either way
     assert before == 0 and after > 1000
+
+
+def test_a_reader_that_went_away_is_exit_141_without_a_message(tmp_path):
+    """``stmid convert ... | head -0``: standard output's reader is gone
+    before the summary line; the command ends with 141 (128 + SIGPIPE) and no
+    message - not "internal error: BrokenPipeError" - and the file it wrote
+    before is whole."""
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # writes to write_end now fail with EPIPE (Python ignores SIGPIPE)
+    out = tmp_path / "g.csv"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "stmid", "convert", str(SR785), "--columns", "freq_hz,mag_db,phase_deg",
+             "--out", str(out)],
+            stdout=write_end, stderr=subprocess.PIPE, text=True, env=env, timeout=120,
+        )
+    finally:
+        os.close(write_end)
+    assert proc.returncode == 141 and proc.stderr == ""
+    from stmid.io import read_frf
+
+    assert len(read_frf(out)) == 101  # the SR785 export's 101 points, whole
+
+
+@pytest.mark.parametrize("argv", [
+    ["simulate", "--scanner", "pyadkin", "--seed", "-1"],
+    ["scan", "--seed", "-3"],
+    ["litho", "simulate", "--scanner", "pyadkin", "--seed", "-1"],
+])
+def test_a_negative_seed_is_a_usage_error(tmp_path, capsys, argv):
+    """numpy's generators refuse negative seeds: exit 2 with one line (was an internal error, exit 1)."""
+    with pytest.raises(SystemExit) as stop:
+        main([*argv, "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert stop.value.code == 2 and len(err) == 1
+    assert err[0].endswith("argument --seed: " + argv[-1] + " is negative (expected an integer >= 0)")
+    assert list(tmp_path.iterdir()) == []

@@ -12,6 +12,8 @@ Exit codes (SPEC §7), each with one line on stderr:
   code: each is one ``stmid: warning: ...`` line on stderr;
 * any other exception -> ``stmid: internal error: ...; rerun with --debug for
   the traceback`` and 1 (``--debug`` or ``STMID_DEBUG=1`` shows the traceback);
+* standard output closed by its reader (``stmid ... | head -1``) -> 141 (as
+  SIGPIPE's), no message;
 * SIGINT (Ctrl-C) -> ``stmid: interrupted`` and 130, SIGTERM -> the same and 143; the
   command's staging folder is removed on the way out (:mod:`stmid.io.atomic`). Also
   when the signal's exception reached the guard as another one: raised while an
@@ -152,6 +154,23 @@ def _join_negative_ranges(parser: argparse.ArgumentParser, argv: list[str]) -> l
     return out
 
 
+#: Exit code when the reader of standard output went away (``stmid ... | head``):
+#: 128 + SIGPIPE, as a process the signal ends; no message, as for such a process.
+EXIT_BROKEN_PIPE = 141
+
+
+def _reader_went_away() -> int:
+    """Standard output to ``/dev/null`` (the interpreter's last flush would
+    fail again and print "Exception ignored") and :data:`EXIT_BROKEN_PIPE`.
+    The command's files are written whole or not at all as after any
+    other error (:mod:`stmid.io.atomic`)."""
+    with contextlib.suppress(OSError, ValueError, AttributeError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    return EXIT_BROKEN_PIPE
+
+
 @contextlib.contextmanager
 def _warnings_as_lines():
     """stmid's own warnings (:class:`~stmid.errors.StmidWarning`) as one line
@@ -200,6 +219,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except _Terminated:
         print("stmid: interrupted", file=sys.stderr)
         return 143
+    except BrokenPipeError:
+        return _reader_went_away()
     except Exception as exc:  # the top-level guard: one line, exit 1
         if in_main and _interrupted is not None:  # the signal's exception, turned into another on its way up
             if debug:
@@ -233,6 +254,12 @@ def console_main(argv: Sequence[str] | None = None) -> int:
     signal may have cut an extension module's initialisation short, and
     finalising such a module can crash the process."""
     code = main(argv)
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        code = _reader_went_away()
+    except (OSError, ValueError, AttributeError):  # pragma: no cover - a closed or missing stream
+        pass
     if _interrupted is not None and code == _interrupted:
         for stream in (sys.stdout, sys.stderr):
             with contextlib.suppress(OSError, ValueError, AttributeError):  # a closed pipe, no stream

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..physics import DEFAULT_FS_HZ, LATTICE_NM
+from . import arguments
 from .progress import progress_printer
 from .recording_options import add_recording_options, read_recording_args
 
@@ -75,7 +76,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "setpoint at 10 %%, ramp up, count spikes in real time, step down after the N-th")
     m.add_argument("--slope-per-s", type=float, default=100.0,
                    help="--exact-count: ramp-up slope of the setpoint factor (default 100 1/s)")
-    m.add_argument("--seed", type=int, default=0, help="seed of noise and depassivation (default 0)")
+    m.add_argument("--seed", type=arguments.seed, default=0, help="seed of noise and depassivation (default 0)")
     m.add_argument("--speed-nm-s", type=float, default=75.0, help="tip speed (default 75 nm/s)")
     m.add_argument("--threshold-na", type=float, default=0.8, help="median depassivation threshold (default 0.8 nA)")
     m.add_argument("--phi-drop-ev", type=float, default=1.2, help="mean LBH drop W-H -> W-Si (default 1.2 eV)")

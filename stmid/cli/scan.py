@@ -13,6 +13,8 @@ import argparse
 import time
 from pathlib import Path
 
+from . import arguments
+
 __all__ = ["register", "run"]
 
 
@@ -34,7 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--selftune", required=True, choices=("on", "off"), help="self-tuning PI (4.16) on or off")
     p.add_argument("--ki", type=float, help="PI integral gain in 1/s, signed (default: ~200 Hz bandwidth)")
     p.add_argument("--wc-rad-s", type=float, default=1e4, help="PI corner in rad/s (default 1e4)")
-    p.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    p.add_argument("--seed", type=arguments.seed, default=0, help="noise seed (default 0)")
     p.add_argument("--pixels", type=int, default=64, help="pixels per line (default 64)")
     p.add_argument("--lines", type=int, default=64, help="scan lines (default 64)")
     p.add_argument("--size-nm", type=float, default=20.0, help="side of a built-in surface in nm (default 20)")

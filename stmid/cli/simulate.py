@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 
 from ..io.dialects import DIALECTS
+from . import arguments
 from .progress import progress_printer
 
 __all__ = ["register", "run"]
@@ -28,7 +29,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scanner", required=True, metavar="NAME|MODEL.json",
                    help="lyding, pyadkin, omicron, or a model.json file")
     p.add_argument("--plan", metavar="PLAN.toml", help="swept-sine plan (default: designed from the model)")
-    p.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    p.add_argument("--seed", type=arguments.seed, default=0, help="noise seed (default 0)")
     p.add_argument("--out", metavar="DIR", help="campaign directory to write")
     p.add_argument("--dialect", choices=DIALECTS, default="setup-block",
                    help="analyzer export style of the four files (default setup-block)")
