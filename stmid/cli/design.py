@@ -70,8 +70,8 @@ def run(args: argparse.Namespace) -> int:
     out["inputs"] = [str(p) for p in args.plants]
     text = json_text(out, indent=1)  # valid JSON: a non-finite number is null with a reason
     if args.out:
-        from ..pimap import pi_map, wc_grid
         from ..io.figure import save_figure
+        from ..pimap import pi_map, wc_grid
         from ..plot.pimap import plot_pi_map
 
         lo_wc = min(1e2, d.wc_rad_s / 10) if math.isfinite(d.wc_rad_s) else 1e2

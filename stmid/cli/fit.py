@@ -147,9 +147,9 @@ def _fit_code_compiled() -> bool:
 
 def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
     from ..io.campaign import load_campaign
+    from ..io.figure import save_figure
     from ..io.plantfile import write_plant_table
     from ..plot.bode import plot_division
-    from ..io.figure import save_figure
     from ..quality import agreement, controller_check
 
     camp = load_campaign(path)
@@ -175,10 +175,10 @@ def _plant_stage(
     path: Path, stage: Path, columns: list[str] | None, channel: str | None, phase: tuple[int, float]
 ) -> tuple[list[str], FrequencyResponse]:
     from ..io.atomic import atomic_write_text
+    from ..io.figure import save_figure
     from ..io.plantfile import format_traces
     from ..io.read import read_frf
     from ..plot.bode import bode_axes, plot_bode
-    from ..io.figure import save_figure
     from ..plot.figure import fixed_margins, new_figure
 
     g = read_frf(path, columns=columns, channel=channel, phase_sign=phase[0],

@@ -80,10 +80,10 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
 
     from ..io.atomic import atomic_output_dir
+    from ..io.figure import save_figure
     from ..io.recording import write_columns
     from ..lbh.checks import DitherWarning
     from ..lbh.estimate import estimate_dither
-    from ..io.figure import save_figure
     from ..plot.lbh import plot_dither_estimate
 
     if args.model is not None and args.piezo_a_per_v is None:

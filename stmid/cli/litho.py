@@ -88,10 +88,10 @@ def run_analyze(args: argparse.Namespace) -> int:
     import numpy as np
 
     from ..io.atomic import atomic_output_dir
+    from ..io.figure import save_figure
     from ..io.jsontext import json_text
     from ..io.recording import write_columns
     from ..litho.events import analyze_events
-    from ..io.figure import save_figure
     from ..plot.litho import plot_events
 
     rec = read_recording_args(args.recording, args)
@@ -165,11 +165,11 @@ def run_simulate(args: argparse.Namespace) -> int:
     import numpy as np
 
     from ..io.atomic import atomic_output_dir
+    from ..io.figure import save_figure
     from ..io.jsontext import json_text
     from ..io.modelfile import read_scanner
     from ..io.program import read_program
     from ..io.recording import write_columns
-    from ..io.figure import save_figure
     from ..plot.hdl import plot_hdl_run
     from ..sim.hdl import HdlSettings, hdl_loop, write_line
 

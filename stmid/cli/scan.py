@@ -63,9 +63,9 @@ def run(args: argparse.Namespace) -> int:
 
     from ..errors import InputError
     from ..io.atomic import atomic_output_dir
+    from ..io.figure import save_figure
     from ..io.modelfile import read_scanner
     from ..io.scan import write_scan_gwy, write_scan_images, write_scan_series
-    from ..io.figure import save_figure
     from ..plot.scan import plot_scan_image
     from ..sim.junction import Junction
     from ..sim.loop import StmLoop
