@@ -95,3 +95,8 @@ def test_parse_hint():
         parse_hint(["freq_hz", "mag_db", "phase"])
     with pytest.raises(InputError, match="names 're' twice"):
         parse_hint(["freq_hz", "re", "re"])
+    # the items of a sequence may hold several names (``--columns freq_hz,mag_db phase_deg``)
+    assert parse_hint(["freq_hz,mag_db", " phase_deg"]) == ["freq_hz", "mag_db", "phase_deg"]
+    assert parse_hint(["freq_hz mag_db phase_deg"]) == ["freq_hz", "mag_db", "phase_deg"]
+    with pytest.raises(InputError, match="unknown column name 'phase'"):
+        parse_hint(["freq_hz,mag_db", "phase"])

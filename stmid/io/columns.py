@@ -469,14 +469,17 @@ def parse_hint(columns: Sequence[str] | str) -> list[str]:
     ----------
     columns
         One :data:`HINT_NAMES` entry per file column, as a sequence or a
-        comma/whitespace separated string.
+        comma/whitespace separated string; a sequence's items may hold
+        several names too (``["freq_hz,mag_db", "phase_deg"]``, as a
+        command line gives them).
 
     Raises
     ------
     InputError
         For an unknown name or a duplicated meaning.
     """
-    names = re.split(r"[,\s]+", columns.strip()) if isinstance(columns, str) else list(columns)
+    items = [columns] if isinstance(columns, str) else list(columns)
+    names = [part for item in items for part in (re.split(r"[,\s]+", item.strip()) if isinstance(item, str) else [item])]
     out: list[str] = []
     for name in names:
         if not isinstance(name, str) or name.strip().lower() not in HINT_NAMES:
