@@ -174,3 +174,7 @@ def test_cli_design(tmp_path, capsys):
     rc = main(["design", str(bad), "--json", str(tmp_path / "x.json")])
     assert rc == 2 and f"{bad}:3:" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+    # --fs without --sampled was ignored (a continuous design)
+    rc = main(["design", str(model), "--json", str(tmp_path / "x.json"), "--fs", "20000"])
+    assert rc == 2 and "--fs applies to the sampled-data analysis" in capsys.readouterr().err
+    assert not (tmp_path / "x.json").exists()

@@ -122,6 +122,9 @@ def test_sampled_option(tmp_path, model_file):
         # a negative start reaches the range parser, not argparse's "expected one argument"
         (["--dc-gain-range", "-6:x"], "'-6:x' is not a range"),
         (["--dc-gain-range", "6:-6"], "inverted"),
+        # sampled-data settings without --sampled were ignored (a continuous map)
+        (["--fs", "20000"], "--fs applies to the sampled-data analysis"),
+        (["--discretisation", "tustin"], "--discretisation applies to the sampled-data analysis"),
     ],
 )
 def test_bad_arguments_exit_2_and_write_nothing(tmp_path, model_file, capsys, argv, needle):

@@ -38,7 +38,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="tightening of both bounds inside the design, dB (default 0.05; raise it for noisy data)")
     p.add_argument("--bandwidth-hz", type=float, default=200.0, help="bandwidth to report against, Hz (default 200)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
-    p.add_argument("--fs", type=float, default=DEFAULT_FS_HZ,
+    p.add_argument("--fs", type=float,
                    help=f"sampling frequency for --sampled, Hz (default {DEFAULT_FS_HZ:g})")
     add_plant_options(p)
     p.set_defaults(run=run)

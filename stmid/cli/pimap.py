@@ -62,10 +62,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="also map the model with every resonance scaled by 1-S..1+S (plant set, e.g. 0.1)")
     p.add_argument("--n-variants", type=int, default=3, help="plants in --resonance-spread, ends included (default 3)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
-    p.add_argument("--fs", type=float, default=DEFAULT_FS_HZ,
+    p.add_argument("--fs", type=float,
                    help=f"sampling frequency for --sampled, Hz (default {DEFAULT_FS_HZ:g})")
-    p.add_argument("--discretisation", choices=["backward_euler", "tustin"], default="backward_euler",
-                   help="integrator of the digital PI (default backward_euler)")
+    p.add_argument("--discretisation", choices=["backward_euler", "tustin"],
+                   help="integrator of the digital PI, with --sampled (default backward_euler)")
     p.add_argument("--extra-delay-samples", type=int, default=0, help="extra whole-sample delay (--sampled)")
     add_plant_options(p)
     p.set_defaults(run=run)
@@ -98,10 +98,14 @@ def controller_shape(args: argparse.Namespace):
     their defaults)."""
     from ..pimap import ControllerShape
 
+    discretisation = getattr(args, "discretisation", None)
+    if not args.sampled and (args.fs is not None or discretisation is not None):
+        given = "--fs" if args.fs is not None else "--discretisation"
+        raise InputError(f"{given} applies to the sampled-data analysis", expected="--sampled too, or no " + given)
     return ControllerShape.make(
         analysis="sampled" if args.sampled else "continuous",
-        fs_hz=args.fs if args.sampled else None,
-        discretisation=getattr(args, "discretisation", "backward_euler"),
+        fs_hz=(DEFAULT_FS_HZ if args.fs is None else args.fs) if args.sampled else None,
+        discretisation=discretisation or "backward_euler",
         extra_delay_samples=getattr(args, "extra_delay_samples", 0),
         notch_hz=tuple(getattr(args, "notch", ()) or ()),
         notch_damping=getattr(args, "notch_damping", 0.1),
