@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from stmid.cli import main
-from stmid.errors import FormatError
+from stmid.errors import FormatError, InputError
 from stmid.io.recording import read_recording, write_columns
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -40,6 +40,9 @@ def test_real_sweep_file_as_recording():
     assert "w = Z / (1.26e-09 m/V x HV gain 15)" in rec.mapping
     alt = read_recording(A_DAT, z_m_per_v=2.0)
     assert alt.w[0] == pytest.approx(-76.0061e-9 / 2.0, rel=1e-15) and "(given)" in alt.mapping
+    for bad in (0.0, -1e-9, float("inf")):  # as the header's calibration, a given one must be > 0
+        with pytest.raises(InputError, match=r"a.dat: z_m_per_v = .* m/V \(expected --z-m-per-v > 0"):
+            read_recording(A_DAT, z_m_per_v=bad)
     with pytest.raises(FormatError, match=r"a.dat:126: the current column 'Amplitude Setpoint \(m\)' is in m"):
         read_recording(A_DAT, current_column="Amplitude Setpoint")
 

@@ -59,18 +59,24 @@ def test_negative_dc_gain_range_without_equals(tmp_path, model_file):
     assert d == json.loads(js_eq.read_text())
 
 
-def test_negative_range_join_leaves_other_arguments():
-    from stmid.cli import _join_negative_ranges, build_parser
+def test_negative_value_join_leaves_other_arguments():
+    from stmid.cli import _join_negative_values, build_parser
 
     parser = build_parser()
     argv = ["pimap", "m.json", "--dc-gain-db", "-6", "-3", "--dc-gain-range", "-1e1:-2.5", "--", "--band", "-1:2"]
-    assert _join_negative_ranges(parser, argv) == [
+    # --dc-gain-db takes several values: argparse reads -6 and -3 itself
+    assert _join_negative_values(parser, argv) == [
         "pimap", "m.json", "--dc-gain-db", "-6", "-3", "--dc-gain-range=-1e1:-2.5", "--", "--band", "-1:2"]
-    # every range option of every command (and litho's actions) is known
+    # every single-value option of every command (and litho's actions) is known
     fit = ["fit", "--plant", "g.csv", "--band", "-1:2"]
-    assert _join_negative_ranges(parser, fit)[-1] == "--band=-1:2"
+    assert _join_negative_values(parser, fit)[-1] == "--band=-1:2"
     iz = ["lbh", "--iz", "z.dat", "--z-range", "-100:100", "--z-range-pm", "-5:5"]
-    assert _join_negative_ranges(parser, iz)[3:] == ["--z-range=-100:100", "--z-range-pm=-5:5"]
+    assert _join_negative_values(parser, iz)[3:] == ["--z-range=-100:100", "--z-range-pm=-5:5"]
+    # negative numbers argparse would take for an option: exponents, a leading point
+    rec = ["litho", "analyze", "r.dat", "--z-m-per-v", "-1e-9", "--speed-nm-s", "-.5", "--out", "-x"]
+    assert _join_negative_values(parser, rec)[3:] == ["--z-m-per-v=-1e-9", "--speed-nm-s=-.5", "--out", "-x"]
+    args = parser.parse_args(_join_negative_values(parser, rec[:5] + ["--out", "o"]))
+    assert args.z_m_per_v == -1e-9
 
 
 def test_resonance_spread_plant_set(tmp_path, model_file):

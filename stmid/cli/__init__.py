@@ -122,32 +122,33 @@ def _debug_requested(argv: Sequence[str]) -> tuple[bool, list[str]]:
     return flag or os.environ.get("STMID_DEBUG", "") not in ("", "0"), args
 
 
-#: A range value ``A:B`` whose first number is negative (``-6:6``, ``-1.5e2:40``;
-#: also a malformed one such as ``-6:x``, which the option's parser then names).
-_NEGATIVE_RANGE = re.compile(r"-[0-9.][^:]*:.*")
+#: A value that starts with a minus and is not an option: a negative number
+#: argparse does not take for one (``-1e-9``, ``-.5e3``; it knows ``-6`` and ``-0.5``
+#: only) or a range ``A:B`` with a negative start (``-6:6``; also a malformed one
+#: such as ``-6:x``, which the option's parser then names).
+_NEGATIVE_VALUE = re.compile(r"-(?:[0-9.][^:]*:.*|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)")
 
 
-def _range_options(parser: argparse.ArgumentParser) -> set[str]:
-    """Option strings, in ``parser`` and its sub-commands, whose value is a
-    range ``A:B`` (their metavar has a colon)."""
+def _single_value_options(parser: argparse.ArgumentParser) -> set[str]:
+    """Option strings, in ``parser`` and its sub-commands, that take exactly one value."""
     out: set[str] = set()
     for action in parser._actions:
         if isinstance(action, argparse._SubParsersAction):
             for sub in action.choices.values():
-                out |= _range_options(sub)
-        elif action.option_strings and ":" in str(action.metavar or ""):
+                out |= _single_value_options(sub)
+        elif action.option_strings and action.nargs is None:
             out.update(action.option_strings)
     return out
 
 
-def _join_negative_ranges(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
-    """``--dc-gain-range -6:6`` as ``--dc-gain-range=-6:6``: argparse takes a
-    value that starts with ``-`` and is not a plain number for an option and
-    stops with "expected one argument"."""
-    options = _range_options(parser)
+def _join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--z-m-per-v -1e-9`` as ``--z-m-per-v=-1e-9``, ``--dc-gain-range -6:6`` as
+    ``--dc-gain-range=-6:6``: argparse takes such a value for an option and
+    stops with "expected one argument" (before ``--`` only)."""
+    options = _single_value_options(parser)
     out: list[str] = []
     for k, arg in enumerate(argv):
-        if out and out[-1] in options and _NEGATIVE_RANGE.fullmatch(arg) and "--" not in argv[:k]:
+        if out and out[-1] in options and _NEGATIVE_VALUE.fullmatch(arg) and "--" not in argv[:k]:
             out[-1] = f"{out[-1]}={arg}"
         else:
             out.append(arg)
@@ -196,7 +197,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     return its exit code; the console script runs it through :func:`console_main`."""
     debug, args_list = _debug_requested(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(_join_negative_ranges(parser, args_list))
+    args = parser.parse_args(_join_negative_values(parser, args_list))
     bad = _non_finite_option(args)
     if bad is not None:
         print(f"stmid: error: {bad}: expected a finite number", file=sys.stderr)

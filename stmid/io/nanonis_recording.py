@@ -14,12 +14,13 @@ Forward columns without sweep tags are used; ``[bwd]``/``[filt]`` copies are not
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import FormatError
+from ..errors import FormatError, InputError
 from .nanonis import NanonisChannel, NanonisData
 
 __all__ = ["NanonisSeries", "nanonis_series"]
@@ -90,6 +91,9 @@ def nanonis_series(
         z_m_per_v = calib * gain
         how = f"w = Z / ({calib:g} m/V x HV gain {gain:g})"
     else:
+        if not (math.isfinite(z_m_per_v) and z_m_per_v > 0):  # as the header's calibration must be
+            raise InputError(f"z_m_per_v = {z_m_per_v!r} m/V", path=data.path,
+                             expected="--z-m-per-v > 0: metres of Z per volt of command")
         how = f"w = Z / {z_m_per_v:g} m/V (given)"
     t = data.column(tc) * _TIME_SCALE[tc.unit]
     i = data.column(ic)
