@@ -138,6 +138,14 @@ class ResonantModel:
 
     # ---------------------------------------------------------------- evaluate
     @property
+    def rhp_poles_hz(self) -> tuple[float, ...]:
+        """``|f|`` in Hz of the right-half-plane poles: negative real poles and
+        pole pairs of negative damping (integrators aside: at the origin)."""
+        return tuple(abs(p) for p in self.real_poles_hz if p < 0) + tuple(
+            p.hz for p in self.pole_pairs if p.damping < 0
+        )
+
+    @property
     def dc_gain_db(self) -> float:
         """``20 log10 |C|``."""
         return 20.0 * math.log10(abs(self.dc_gain))

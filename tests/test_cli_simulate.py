@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from stmid.cli import main
+from stmid.reference import pyadkin
 
 SMALL_PLAN = """\
 averages = 2
@@ -95,14 +96,19 @@ def test_crash_exits_3_with_one_line(tmp_path, capsys):
         (["--scanner", "pyadkin", "--plan", "{plan}"], "plan.toml:2: malformed TOML"),
         (["--scanner", "pyadkin", "--plan", "{nyq}"], "at or above Nyquist"),
         (["--scanner", "{broken}"], "malformed model JSON"),
+        # an unstable pole pair ran into a tip crash blamed on the injection (exit 3)
+        (["--scanner", "{unstable}"], "has right-half-plane pole(s) at 8000 Hz; a scanner plant is open-loop stable"),
     ],
 )
 def test_bad_input_exits_2(tmp_path, capsys, args, text):
     (tmp_path / "plan.toml").write_text("averages = 2\n[[band]\nf_start_hz = 1\n")
     (tmp_path / "nyq.toml").write_text(SMALL_PLAN.replace("2000.0", "25000.0"))
     (tmp_path / "broken.json").write_text('{"stmid_model": 1,\n  oops}\n')
+    d = pyadkin().to_dict()
+    d["pole_pairs"] = [{"hz": 8000.0, "damping": -0.01}] + d["pole_pairs"][1:]
+    (tmp_path / "unstable.json").write_text(json.dumps(d))
     subs = {"bad": str(tmp_path / "bad"), "plan": str(tmp_path / "plan.toml"), "nyq": str(tmp_path / "nyq.toml"),
-            "broken": str(tmp_path / "broken.json")}
+            "broken": str(tmp_path / "broken.json"), "unstable": str(tmp_path / "unstable.json")}
     args = [a.format(**subs) for a in args]
     assert main(["simulate", *args, "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err

@@ -7,6 +7,7 @@ import pytest
 
 from stmid import InputError, Pair, ResonantModel
 from stmid.reference import lyding, omicron, pyadkin, scanner
+from stmid.units import TWO_PI
 
 F_HZ = np.array([1.0, 37.0, 468.0, 1000.0, 1880.0, 4100.0, 9110.0, 15000.0])
 
@@ -120,3 +121,16 @@ def test_scanner_lookup():
     assert scanner("Pyadkin") == pyadkin()
     with pytest.raises(InputError, match="lyding"):
         scanner("binnig")
+
+
+def test_rhp_poles_hz_against_the_characteristic_roots():
+    """The right-half-plane poles are the roots of the denominator with a
+    positive real part (numpy's polynomial roots as the truth)."""
+    m = ResonantModel(2.0, real_poles_hz=(-300.0, 50.0), pole_pairs=((8000.0, -0.01), (1200.0, 0.05)),
+                      zero_pairs=((900.0, -0.3),))
+    den = np.polymul(np.polymul([1 / (TWO_PI * -300.0), 1], [1 / (TWO_PI * 50.0), 1]),
+                     np.polymul([1 / (TWO_PI * 8000.0) ** 2, 2 * -0.01 / (TWO_PI * 8000.0), 1],
+                                [1 / (TWO_PI * 1200.0) ** 2, 2 * 0.05 / (TWO_PI * 1200.0), 1]))
+    rhp = sorted({round(abs(r) / TWO_PI, 6) for r in np.roots(den) if r.real > 0})
+    assert sorted(m.rhp_poles_hz) == pytest.approx(rhp, rel=1e-9)  # 300 Hz and |s| of the 8 kHz pair
+    assert pyadkin().rhp_poles_hz == () and omicron().rhp_poles_hz == ()  # a RHP zero pair is no pole

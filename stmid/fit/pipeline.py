@@ -349,7 +349,7 @@ def select_order(
 def model_is_stable(model: ResonantModel) -> bool:
     """All poles in the open left half-plane (integrators aside: they sit at
     the origin by construction)."""
-    return all(p > 0 for p in model.real_poles_hz) and all(p.damping > 0 for p in model.pole_pairs)
+    return not model.rhp_poles_hz and all(p.damping != 0 for p in model.pole_pairs)
 
 
 def _result(

@@ -287,12 +287,11 @@ class PlantGrid:
 
 
 def _check_stable(model: ResonantModel) -> None:
-    rhp = [p for p in model.real_poles_hz if p < 0]
-    rhp += [p.hz for p in model.pole_pairs if p.damping < 0]
+    rhp = model.rhp_poles_hz
     if rhp:
         raise InputError(
             f"model {model.name or ''} has right-half-plane pole(s) at "
-            f"{', '.join(f'{abs(f):g} Hz' for f in rhp)}: the PI loop is unstable for "
+            f"{', '.join(f'{f:g} Hz' for f in rhp)}: the PI loop is unstable for "
             "every small ki and the gain-margin map of SPEC §5 does not apply",
             expected="an open-loop stable plant",
         )

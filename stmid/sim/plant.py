@@ -136,12 +136,19 @@ def cascade_state_space(model: ResonantModel) -> StateSpace:
     Raises
     ------
     InputError
-        If the model has more zeros than poles (improper).
+        If the model has more zeros than poles (improper), integrators or
+        right-half-plane poles.
     """
     if model.integrators:
         raise InputError(
             f"model {model.name!r} has {model.integrators} integrator(s); the scanner simulator needs a "
             "plant with a finite DC gain (fit the plant without --integrators)"
+        )
+    if model.rhp_poles_hz:
+        raise InputError(
+            f"model {model.name or ''!r} has right-half-plane pole(s) at "
+            f"{', '.join(f'{f:g} Hz' for f in model.rhp_poles_hz)}; a scanner plant is open-loop stable",
+            expected="real poles > 0 Hz and pole pairs with damping > 0",
         )
     zeros = sorted(_factors(model, "zeros"), key=lambda t: t[0])
     poles = sorted(_factors(model, "poles"), key=lambda t: t[0])
