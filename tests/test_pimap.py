@@ -13,6 +13,7 @@ Truths used here, none of which calls the closed forms of stmid.pimap.curves:
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -327,6 +328,13 @@ def test_bad_input():
     unstable = ResonantModel(100.0, 0.0, (-500.0,))
     with pytest.raises(InputError, match="unstable for every small ki"):
         pi_map(unstable)
+    unstable_pair = ResonantModel(100.0, pole_pairs=((8000.0, -0.01),))
+    with pytest.raises(InputError, match="right-half-plane pole\\(s\\) at 8000 Hz"):
+        pi_map(unstable_pair)
+    # an integrator in G: its -90 deg were left out of the phase and ki_stability
+    # came out 1e4 times too high (pyadkin, integrators=1: unstable from ki = 0.015)
+    with pytest.raises(InputError, match="1 integrator\\(s\\): the PI maps of SPEC §5 are for a plant with a finite"):
+        pi_map(replace(model, integrators=1))
 
 
 def test_sparse_frd_warns_with_frequency():

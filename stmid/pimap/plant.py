@@ -287,6 +287,15 @@ class PlantGrid:
 
 
 def _check_stable(model: ResonantModel) -> None:
+    if model.integrators:
+        # the phase would start at -90 deg per integrator and K G have a double
+        # integrator: no gain-margin map of the kind SPEC §5 draws
+        raise InputError(
+            f"model {model.name or ''} has {model.integrators} integrator(s): the PI maps of SPEC §5 "
+            "are for a plant with a finite DC gain C (an STM scanner's); fit the plant without "
+            "--integrators, or map the measured FRF",
+            expected="a model with integrators = 0",
+        )
     rhp = model.rhp_poles_hz
     if rhp:
         raise InputError(
