@@ -206,6 +206,13 @@ class RobustDesign:
             "plants": [ch.to_dict() for ch in self.checks],
         }
 
+    def _sign_line(self) -> str:
+        """Which sign of C the design absorbed (SPEC §1: every report says so)."""
+        if self.sign_absorbed and all(sg < 0 for sg in self.sign_absorbed):
+            return (f"sign: C < 0, absorbed (the design acts on -G): the physical PI has ki = {-self.ki:.5g} 1/s, "
+                    f"kp = {-self.kp:.5g}")
+        return "sign: C > 0, none absorbed"
+
     def report(self) -> str:
         """Human-readable table, one row per plant."""
         head = (
@@ -214,6 +221,7 @@ class RobustDesign:
             f"{'converged' if self.converged else 'NOT converged'}, {self.rounds} verification round(s)\n"
             f"requirements: ||G_img|| <= {self.ringing_db:g} dB, ||S|| <= {self.max_sensitivity_db:g} dB; "
             f"bandwidth reported against {self.bandwidth_hz:g} Hz\n"
+            f"{self._sign_line()}\n"
         )
         rows = [
             f"{'plant':<22} {'C dB':>7} {'bw Hz':>8} {'peak dB':>8} {'GM dB':>7} {'PM deg':>7} "
@@ -448,6 +456,8 @@ def robust_pi_design(
     ------
     DesignError
         No stabilising start or a solver failure.
+    InputError
+        Bad thresholds, no plant, or plants whose DC gains have opposite signs.
 
     Warns
     -----
@@ -483,6 +493,13 @@ def robust_pi_design(
         for gdb in gains:
             full.append(g_full.with_dc_gain_db(gdb))
             coarse.append(g_coarse.with_dc_gain_db(gdb))
+    if len({g.sign for g in full}) > 1:
+        by_sign = {sg: sorted({g.name for g in full if g.sign == sg}) for sg in (1, -1)}
+        raise InputError(
+            f"the plants' DC gains have opposite signs (C > 0: {', '.join(by_sign[1])}; C < 0: "
+            f"{', '.join(by_sign[-1])}): one PI cannot serve both, it is negative feedback for one sign only",
+            expected="plants whose C has one sign",
+        )
     gamma = float(mag_from_db(ringing_db - margin_db))
     s_max = float(mag_from_db(max_sensitivity_db - margin_db))
     s_max_db = max_sensitivity_db

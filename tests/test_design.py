@@ -178,3 +178,33 @@ def test_cli_design(tmp_path, capsys):
     rc = main(["design", str(model), "--json", str(tmp_path / "x.json"), "--fs", "20000"])
     assert rc == 2 and "--fs applies to the sampled-data analysis" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+
+
+def test_cli_design_sign_and_plant_names(tmp_path, capsys):
+    """SPEC §1: the report says which sign was absorbed, and the physical PI
+    of a C < 0 plant has the opposite sign; plants of both signs are refused
+    (one PI is positive feedback for one of them); plants whose models share a
+    name ("G", as `stmid fit` writes) are labelled by their files."""
+    from dataclasses import replace
+
+    from stmid.reference import omicron
+
+    neg, pos_a, pos_b = tmp_path / "omicron.json", tmp_path / "a.json", tmp_path / "b.json"
+    write_model(omicron(), neg)
+    write_model(replace(pyadkin(), name="G"), pos_a)
+    write_model(replace(lyding(), name="G"), pos_b)
+    js = tmp_path / "d.json"
+    assert main(["design", str(neg), "--json", str(js)]) == 0
+    out = capsys.readouterr().out
+    d = json.loads(js.read_text())
+    ki, kp = d["controller"]["ki"], d["controller"]["kp"]
+    assert d["controller"]["sign_absorbed"] == [-1] and ki > 0
+    assert f"sign: C < 0, absorbed (the design acts on -G): the physical PI has ki = {-ki:.5g} 1/s, kp = {-kp:.5g}" in out
+    assert main(["design", str(pos_a), str(pos_b), "--json", str(js)]) == 0
+    out = capsys.readouterr().out
+    assert "sign: C > 0, none absorbed" in out
+    assert [p["plant"] for p in json.loads(js.read_text())["plants"]] == [str(pos_a), str(pos_b)]
+    assert main(["design", str(pos_a), str(neg), "--json", str(tmp_path / "x.json")]) == 2
+    err = capsys.readouterr().err
+    assert "opposite signs (C > 0: G; C < 0: omicron)" in err and err.count("\n") == 1
+    assert not (tmp_path / "x.json").exists()

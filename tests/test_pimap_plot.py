@@ -86,3 +86,45 @@ def test_unknown_stability_rows_are_shown_hatched():
     rows = pm.wc_rad_s[unknown]
     assert np.all(np.diff(np.flatnonzero(unknown)) == 1)  # one run of rows: one band
     np.testing.assert_allclose([y.min(), y.max()], [rows.min(), rows.max()], rtol=1e-12)
+
+
+def test_many_maps_compact_legend_distinct_colours_and_fit_the_canvas():
+    """Twelve maps (4 resonance variants x 3 gains, as ``--resonance-spread``
+    draws them): the legend names the 4 curve kinds once and each map once,
+    no colour repeats, and nothing leaves the canvas (the 48-entry legend ran
+    off the bottom, and the 8 colours came round again)."""
+    from dataclasses import replace
+
+    from matplotlib.colors import to_rgba
+    from test_plot_figure import _outside_canvas
+
+    from stmid.pimap import PIMap
+
+    base = pi_map(pyadkin(), wc_rad_s=wc_grid(1e3, 1e6, 9), dc_gain_db=[48.0, 54.0, 60.0])
+    maps = [replace(c, plant=f"G x{k}") for k in (0.9, 0.967, 1.03, 1.1) for c in base.maps]
+    many = PIMap(**{**{f: getattr(base, f) for f in base.__dataclass_fields__}, "maps": tuple(maps)})
+    fig = plot_pi_map(many)
+    ax = fig.axes[0]
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert texts[:4] == ["stability $k_{i,stab}$", "ringing 5 dB", "bandwidth 200 Hz", "conventional (0.5 x ring 5 dB)"]
+    assert texts[4:16] == [f"G x{k}, {g:.1f} dB" for k in (0.9, 0.967, 1.03, 1.1) for g in (48.0, 54.0, 60.0)]
+    assert texts[16:] == ["robust admissible region"]
+    stab = [ln for ln in ax.get_lines() if ln.get_label().startswith("stability")]
+    assert len(stab) == 12 and len({to_rgba(ln.get_color()) for ln in stab}) == 12
+    assert _outside_canvas(fig) == []
+    # the title pairs each plant with its own gains
+    assert ax.get_title().startswith("G x0.9: C = 48.0, 54.0, 60.0 dB; G x0.967: C = 48.0, 54.0, 60.0 dB;")
+
+
+def test_title_pairs_each_plant_with_its_gain():
+    """Two plants: "pyadkin: C = 56.9 dB; lyding: C = 46.6 dB" in map order (the
+    plant names were sorted and the gains not, so lyding was given 56.9 dB)."""
+    from stmid.pimap import PIMap
+    from stmid.reference import lyding
+
+    a = pi_map(pyadkin(), wc_rad_s=wc_grid(1e3, 1e5, 5))
+    b = pi_map(lyding(), wc_rad_s=wc_grid(1e3, 1e5, 5))
+    both = PIMap(**{**{f: getattr(a, f) for f in a.__dataclass_fields__}, "maps": a.maps + b.maps})
+    title = plot_pi_map(both).axes[0].get_title().splitlines()[0]
+    assert title == f"{a.maps[0].plant}: C = {a.maps[0].dc_gain_db:.1f} dB; {b.maps[0].plant}: C = {b.maps[0].dc_gain_db:.1f} dB"
+    assert a.maps[0].plant != b.maps[0].plant and a.maps[0].dc_gain_db > b.maps[0].dc_gain_db

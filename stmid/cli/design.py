@@ -44,6 +44,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
+def _named(plant, name: str):
+    """``plant`` (a model or a measured response) named ``name``."""
+    from dataclasses import replace
+
+    from ..model import ResonantModel
+
+    return replace(plant, name=name) if isinstance(plant, ResonantModel) else plant.with_(name=name)
+
+
 def run(args: argparse.Namespace) -> int:
     from ..design import robust_pi_design
     from ..io.atomic import atomic_outputs
@@ -61,6 +70,10 @@ def run(args: argparse.Namespace) -> int:
         load_plant(p, frf=Path(p).suffix.lower() != ".json", columns=args.columns, channel=args.channel)
         for p in args.plants
     ]
+    if len({p.name for p in plants}) < len(plants):
+        # the table, the JSON and the plot label plants by name: the files' "G" and
+        # "plant_frf" repeat, so every plant is named by its file as given
+        plants = [_named(p, path) for p, path in zip(plants, args.plants)]
     common = dict(controller=controller_shape(args), frd_dc_gain=args.frf_dc_gain)
     d = robust_pi_design(
         plants, dc_gain_db=gains, ringing_db=args.ringing_db, max_sensitivity_db=args.max_sensitivity_db,

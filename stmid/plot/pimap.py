@@ -100,10 +100,12 @@ def plot_pi_map(
     wc = m.wc_rad_s
     several = len(indices) > 1
     named = len({m.maps[i].plant for i in indices}) > 1
+    colors = _map_colors(len(indices))
+    extras: list = []  # region, unknown band and mark: the compact legend lists them after the maps
     for n, i in enumerate(indices):
         c = m.maps[i]
-        col = _COLORS[n % len(_COLORS)] if several else "tab:blue"
-        tag = (f" ({c.plant}, {c.dc_gain_db:.1f} dB)" if named else f" ({c.dc_gain_db:.1f} dB)") if several else ""
+        col = colors[n] if several else "tab:blue"
+        tag = f" ({_map_name(c, named)})" if several else ""
         ax.plot(c.ki_stability, wc, "-", color=col, lw=1.8, label="stability $k_{i,stab}$" + tag)
         ax.plot(c.ki_ringing, wc, "--", color=col, lw=1.5, label=f"ringing {m.ringing_db:g} dB" + tag)
         ax.plot(c.ki_bandwidth, wc, ":", color=col, lw=1.8, label=f"bandwidth {m.bandwidth_hz:g} Hz" + tag)
@@ -116,10 +118,10 @@ def plot_pi_map(
         up = np.minimum(m.upper(sel), hi_lim)
         lo = np.maximum(np.where(np.isfinite(m.lower(sel)), m.lower(sel), np.nan), lo_lim)
         ok = np.isfinite(lo) & (lo < up)
-        ax.fill_betweenx(
+        extras.append(ax.fill_betweenx(
             wc, lo, up, where=ok, color="gold", alpha=0.35, lw=0,
             label="robust admissible region" if several else "admissible region",
-        )
+        ))
     unknown = np.zeros(wc.shape, bool)
     for i in indices:
         if m.maps[i].stability_unknown is not None:
@@ -127,10 +129,11 @@ def plot_pi_map(
     if unknown.any():
         # wc rows where a measured FRD ends before the crossing that would
         # set ki_stability: the limit is unknown, nothing there is admissible
-        ax.fill_betweenx(wc, lo_lim, hi_lim, where=unknown, color="0.6", alpha=0.25, hatch="//", lw=0,
-                         label=r"$k_{i,stab}$ unknown (beyond the measured band)")
+        extras.append(ax.fill_betweenx(wc, lo_lim, hi_lim, where=unknown, color="0.6", alpha=0.25, hatch="//", lw=0,
+                                       label=r"$k_{i,stab}$ unknown (beyond the measured band)"))
     if mark is not None:
-        ax.plot([mark[0]], [mark[1]], "k*", ms=12, label=f"{mark_label}: ki = {mark[0]:.4g} 1/s, wc = {mark[1]:.4g} rad/s")
+        extras += ax.plot([mark[0]], [mark[1]], "k*", ms=12,
+                          label=f"{mark_label}: ki = {mark[0]:.4g} 1/s, wc = {mark[1]:.4g} rad/s")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(lo_lim, hi_lim)
@@ -140,18 +143,65 @@ def plot_pi_map(
     ax.set_ylabel(r"PI corner frequency $\omega_c$ (rad/s)")
     ax.grid(True, which="both", alpha=0.3)
     # Outside the axes: inside, the legend would hide part of the region.
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    if len(indices) > COMPACT_LEGEND_MAPS:
+        _compact_legend(ax, m, indices, colors, named, extras)
+    else:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     if title is None:
-        gains = ", ".join(f"{m.maps[i].dc_gain_db:.1f}" for i in indices)
-        plants = sorted({m.maps[i].plant for i in indices})
         sign = " (sign of C absorbed)" if any(m.maps[i].sign_absorbed < 0 for i in indices) else ""
         title = (
-            f"{', '.join(plants)}: C = {gains} dB{sign}\n"
+            f"{_gains_by_plant(m, indices)}{sign}\n"
             f"bandwidth {m.bandwidth_hz:g} Hz, ringing {m.ringing_db:g} dB, conventional "
             f"{m.back_off:g} x ki_ring({m.tuning_db:g} dB); {m.controller.describe()}"
         )
     ax.set_title(title, fontsize=9)
     return _place(fig, ax, legend_outside=True) if own else fig
+
+
+#: More maps than this in one plot: the legend names each curve kind once (in
+#: black) and each map once (its colour), not every curve of every map (4 a
+#: map: twelve maps ran off the bottom of the figure).
+COMPACT_LEGEND_MAPS = 3
+
+
+def _map_colors(n: int) -> list:
+    """``n`` distinct colours: the qualitative set, or a sequential colour map
+    when there are more maps than it has colours (no colour twice)."""
+    if n <= len(_COLORS):
+        return _COLORS[:n]
+    from matplotlib import colormaps
+
+    return [colormaps["viridis"](x) for x in np.linspace(0.0, 0.92, n)]
+
+
+def _map_name(c, named: bool) -> str:
+    """A map's legend tag: plant (when several) and DC gain."""
+    return f"{c.plant}, {c.dc_gain_db:.1f} dB" if named else f"{c.dc_gain_db:.1f} dB"
+
+
+def _gains_by_plant(m: PIMap, indices: Sequence[int]) -> str:
+    """``"pyadkin: C = 48.0, 54.0 dB; lyding: C = 46.6 dB"``, plants in map
+    order, wrapped onto lines of at most about 110 characters."""
+    import textwrap
+
+    groups: dict[str, list[str]] = {}
+    for i in indices:
+        groups.setdefault(m.maps[i].plant, []).append(f"{m.maps[i].dc_gain_db:.1f}")
+    text = "; ".join(f"{plant}: C = {', '.join(gains)} dB" for plant, gains in groups.items())
+    return "\n".join(textwrap.wrap(text, 110, break_long_words=False, break_on_hyphens=False))
+
+
+def _compact_legend(ax: Axes, m: PIMap, indices: Sequence[int], colors: list, named: bool, extras: list) -> None:
+    """The legend of :data:`COMPACT_LEGEND_MAPS`+ maps: the four curve kinds
+    in black, then one colour swatch a map, then the region and the mark."""
+    from matplotlib.lines import Line2D
+
+    kinds = [("-", 1.8, "stability $k_{i,stab}$"), ("--", 1.5, f"ringing {m.ringing_db:g} dB"),
+             (":", 1.8, f"bandwidth {m.bandwidth_hz:g} Hz"),
+             ("-.", 1.2, f"conventional ({m.back_off:g} x ring {m.tuning_db:g} dB)")]
+    handles = [Line2D([], [], color="black", ls=ls, lw=lw, label=text) for ls, lw, text in kinds]
+    handles += [Line2D([], [], color=col, lw=4.0, label=_map_name(m.maps[i], named)) for col, i in zip(colors, indices)]
+    ax.legend(handles=handles + extras, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
 def plot_ki_crit(
