@@ -15,12 +15,24 @@ from numpy.typing import NDArray
 from .frd import FrequencyResponse
 from .loop import ControllerEstimate, PlantEstimate
 
-__all__ = ["Agreement", "ControllerCheck", "agreement", "controller_check", "Z_SCORE_LIMIT", "SNR_MIN_DB"]
+__all__ = ["Agreement", "ControllerCheck", "agreement", "controller_check", "Z_SCORE_LIMIT", "SNR_MIN_DB",
+           "CONTROLLER_WARN_DB", "CONTROLLER_WARN_DEG", "OFFSET_SHARE", "OFFSET_MIN_DB"]
 
 #: G1 and G2 "disagree beyond their variance" where |G1 - G2| / sqrt(v1 + v2) exceeds this.
 Z_SCORE_LIMIT = 3.0
 #: The dB/deg statistics use only points where both G1 and G2 have at least this SNR.
 SNR_MIN_DB = 20.0
+#: A median |K - K_declared| above either of these says the declared PI is not
+#: the controller that ran (the example campaigns: 0.006 dB / 0.04 deg; a 2x ki
+#: is 6 dB at low frequency, a sign error 180 deg).
+CONTROLLER_WARN_DB = 1.0
+CONTROLLER_WARN_DEG = 10.0
+#: G1/G2 differ by a constant factor ("systematic offset") when at least this
+#: share of the compared points has ``20 log10|G1/G2|`` of one sign, their
+#: median is at least :data:`OFFSET_MIN_DB` and (with variances) that share
+#: of them also disagrees beyond :data:`Z_SCORE_LIMIT` sigma.
+OFFSET_SHARE = 0.8
+OFFSET_MIN_DB = 0.5
 
 
 @dataclass(frozen=True)
@@ -47,6 +59,24 @@ class Agreement:
     p95_deg: float
     n_beyond: int | None
     beyond_hz: tuple[float, float] | None
+    offset_db: float = 0.0
+    offset_share: float = 0.0
+
+    @property
+    def warning(self) -> str:
+        """A constant gain offset between G1 and G2 over most of the band
+        (see :data:`OFFSET_SHARE`), else ''. Noise and tip wander do not
+        move every point the same way; a calibration does (an attenuator or
+        probe setting, a dB reference, a channel gain in one sweep)."""
+        significant = self.n_beyond is None or self.n_beyond >= OFFSET_SHARE * self.n_used
+        if not (abs(self.offset_db) >= OFFSET_MIN_DB and self.offset_share >= OFFSET_SHARE and significant):
+            return ""
+        return (
+            f"G1 and G2 differ by a constant {self.offset_db:+.2f} dB (median of 20 log10|G1/G2|; "
+            f"{100 * self.offset_share:.0f} % of {self.n_used} points on that side): a gain calibration "
+            "differs between the u- and the r-sweep (attenuator, probe, dB reference or channel gain), "
+            "not noise or tip wander; the combined G lies between the two"
+        )
 
     def describe(self) -> str:
         text = (
@@ -80,6 +110,25 @@ class ControllerCheck:
     max_deg: float
     declared: str = ""
 
+    @property
+    def warning(self) -> str:
+        """Why the declared PI does not look like the controller that ran
+        (:data:`CONTROLLER_WARN_DB`, :data:`CONTROLLER_WARN_DEG`), else ''.
+        The division does not use the declaration; a PI map or design
+        compared with it does."""
+        if self.median_deg > 150.0:
+            return (
+                f"K1, K2 have the opposite sign of the declared PI (median phase deviation "
+                f"{self.median_deg:.0f} deg): the sign of [controller] ki in campaign.toml does not match "
+                "the controller that ran (SPEC §1)"
+            )
+        if self.median_db > CONTROLLER_WARN_DB or self.median_deg > CONTROLLER_WARN_DEG:
+            return (
+                f"K1, K2 differ from the declared PI by a median {self.median_db:.2f} dB / {self.median_deg:.1f} deg: "
+                "[controller] in campaign.toml (ki, wc, integrator, hold) does not describe the controller that ran"
+            )
+        return ""
+
     def describe(self) -> str:
         pi = f" ({self.declared})" if self.declared else ""
         return (
@@ -103,6 +152,8 @@ def agreement(est: PlantEstimate) -> Agreement:
         if not use.any():
             use[:] = True
     adb, adeg = np.abs(est.delta_db[use]), np.abs(est.delta_deg[use])
+    offset_db = float(np.median(est.delta_db[use]))
+    share = float(np.mean(np.sign(est.delta_db[use]) == np.sign(offset_db))) if offset_db else 0.0
     n_beyond = beyond = None
     if est.z_score is not None:
         sel = use & (est.z_score > Z_SCORE_LIMIT)
@@ -119,6 +170,8 @@ def agreement(est: PlantEstimate) -> Agreement:
         p95_deg=float(np.percentile(adeg, 95)),
         n_beyond=n_beyond,
         beyond_hz=beyond,
+        offset_db=offset_db,
+        offset_share=share,
     )
 
 

@@ -180,3 +180,53 @@ def test_coherence_printed_as_one_keeps_a_variance(tmp_path):
                                    rtol=1e-12)
     g = camp.plant().g
     assert np.isfinite(g.variance[10]) and g.variance[10] > 0
+
+
+def _copy_campaign(src: Path, dst: Path, *, r2y_db: float = 0.0, ki: float | None = None) -> Path:
+    """``src`` copied to ``dst`` with ``r2y_db`` added to r2y's magnitude
+    column and, if given, the declared ki replaced."""
+    import shutil
+
+    shutil.copytree(src, dst)
+    if r2y_db:
+        out = []
+        for line in (dst / "r2y.csv").read_text().splitlines():
+            cells = line.split(",")
+            try:
+                float(cells[0])
+                cells[1] = repr(float(cells[1]) + r2y_db)
+            except (ValueError, IndexError):
+                pass
+            out.append(",".join(cells))
+        (dst / "r2y.csv").write_text("\n".join(out) + "\n")
+    if ki is not None:
+        toml = dst / "campaign.toml"
+        toml.write_text(toml.read_text().replace("ki = 1.5\n", f"ki = {ki!r}\n"))
+    return dst
+
+
+def test_no_data_warning_on_the_test_campaigns(loaded):
+    """No false alarm: Lyding's low-frequency wander is no gain offset."""
+    _, _, est, ctl = loaded
+    assert agreement(est).warning == "" and controller_check(ctl).warning == ""
+
+
+def test_a_gain_offset_between_g1_and_g2_is_named(tmp_path):
+    """r2y 6 dB too high makes G2 = r2y/r2w twice G1: 20 log10|G1/G2| = -6 dB
+    at every point (truth: the added constant), which is a calibration, not noise."""
+    est = load_campaign(_copy_campaign(DATA / "pyadkin", tmp_path / "c", r2y_db=6.0)).plant()
+    a = agreement(est)
+    assert a.offset_db == pytest.approx(-6.0, abs=0.02) and a.offset_share == 1.0
+    assert a.warning.startswith("G1 and G2 differ by a constant -6.00 dB")
+    # a quarter of the offset on the same data: below OFFSET_MIN_DB, no warning
+    small = agreement(load_campaign(_copy_campaign(DATA / "pyadkin", tmp_path / "d", r2y_db=0.3)).plant())
+    assert small.offset_db == pytest.approx(-0.3, abs=0.02) and small.warning == ""
+
+
+@pytest.mark.parametrize("ki, needle", [
+    (-1.5, "K1, K2 have the opposite sign of the declared PI (median phase deviation 180 deg)"),
+    (3.0, "K1, K2 differ from the declared PI by a median 6.02 dB / "),  # 20 log10(2): K = ki (1/s + 1/wc) doubles
+])
+def test_a_wrong_declared_controller_is_named(tmp_path, ki, needle):
+    ctl = load_campaign(_copy_campaign(DATA / "pyadkin", tmp_path / "c", ki=ki)).controller()
+    assert controller_check(ctl).warning.startswith(needle)

@@ -21,8 +21,13 @@ def _read_plant_csv(path):
 def test_fit_campaign_writes_table_and_plot(tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["fit", str(DATA / "pyadkin"), "--out", str(out)]) == 0
-    printed = capsys.readouterr().out
+    cap = capsys.readouterr()
+    printed = cap.out
     assert "G1 vs G2" in printed and "K1, K2 vs declared PI" in printed
+    # report.md lists the same summary of the data (it had no K1/K2 line)
+    data = [ln[2:] for ln in (out / "report.md").read_text().split("## Data\n\n")[1].split("\n\n")[0].splitlines()]
+    assert data == printed.splitlines()[: len(data)] and any(ln.startswith("K1, K2 vs declared PI") for ln in data)
+    assert "stmid: warning: G1 and G2 differ" not in cap.err and "K1, K2 have" not in cap.err
     assert (out / "bode.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     head, rows = _read_plant_csv(out / "plant_frf.csv")
     assert head[:5] == ["f_hz", "G1_mag_db", "G1_phase_deg", "G1_mag_db_std", "G1_phase_deg_std"]
@@ -91,3 +96,17 @@ def test_bad_campaign_leaves_existing_output_untouched(tmp_path, capsys):
     assert sorted(p.name for p in out.iterdir()) == before
     assert (out / "plant_frf.csv").read_text() == "previous result\n"
     assert not list(tmp_path.glob(".out.*"))
+
+
+def test_a_wrongly_declared_controller_warns_in_stderr_and_report(tmp_path, capsys):
+    """A sign error in [controller] ki (K1, K2 180 deg from the declared PI):
+    one warning line on stderr and the same warning in report.md."""
+    from test_campaign import _copy_campaign
+
+    camp = _copy_campaign(DATA / "pyadkin", tmp_path / "c", ki=-1.5)
+    out = tmp_path / "out"
+    assert main(["fit", str(camp), "--out", str(out)]) == 0
+    err = [ln for ln in capsys.readouterr().err.splitlines() if "K1, K2" in ln]
+    assert len(err) == 1 and err[0].startswith("stmid: warning: K1, K2 have the opposite sign of the declared PI")
+    warned = (out / "report.md").read_text().split("## Warnings\n\n")[1]
+    assert warned.startswith("* " + err[0].removeprefix("stmid: warning: "))

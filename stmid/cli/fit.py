@@ -12,6 +12,7 @@ import argparse
 import os
 import sys
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -110,8 +111,9 @@ def run(args: argparse.Namespace) -> int:
 
     out = Path(args.out)
     with atomic_output_dir(args.out) as stage:  # the string: Path("") would be "."
+        data_warnings: list[str] = []
         if args.campaign is not None:
-            lines, plant = _campaign_stage(Path(args.campaign), stage)
+            lines, plant, data_warnings = _campaign_stage(Path(args.campaign), stage)
             g, g1, g2 = plant.g, plant.g1, plant.g2
         else:
             lines, g = _plant_stage(Path(args.plant), stage, args.columns, args.channel,
@@ -127,8 +129,8 @@ def run(args: argparse.Namespace) -> int:
             warnings.simplefilter("ignore", FitWarning)
             result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
                                integrators=args.integrators, progress=progress)
-        write_fit_outputs(result, stage, source=str(source))
-    for msg in result.warnings:
+        write_fit_outputs(result, stage, source=str(source), inputs=lines, input_warnings=data_warnings)
+    for msg in data_warnings + list(result.warnings):
         print(f"stmid: warning: {msg}", file=sys.stderr)
     print("\n".join(lines))
     print(report_text(result))
@@ -145,7 +147,10 @@ def _fit_code_compiled() -> bool:
     return all(kernel.compiled_somewhere() for kernel in fit_kernels())
 
 
-def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
+def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate, list[str]]:
+    """Read and divide the campaign, write plant_frf.csv and bode.png into
+    ``stage``; returns the summary lines, the plant estimate and the
+    warnings on the data (a G1/G2 gain offset, K1/K2 against the declared PI)."""
     from ..io.campaign import load_campaign
     from ..io.figure import save_figure
     from ..io.plantfile import write_plant_table
@@ -164,11 +169,13 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate]:
         f"hold {'on' if camp.hold.enabled else 'off'} (+{camp.hold.extra_delay_samples} samples)",
         f"grid: {est.alignment.describe()}",
         f"variances from {camp.variance_basis}; G = {est.rule}",
-        agreement(est).describe(),
     ]
+    agree = agreement(est)
+    lines.append(agree.describe())
     chk = controller_check(ctl)
     lines.append(chk.describe() if chk is not None else "no [controller] declared: K1, K2 not checked")
-    return lines, est
+    found = [w for w in (agree.warning, chk.warning if chk is not None else "") if w]
+    return lines, est, found
 
 
 def _plant_stage(
@@ -193,11 +200,19 @@ def _plant_stage(
 
 
 def write_fit_outputs(
-    result: FitResult, out_dir: str | os.PathLike[str], *, source: str = "", title: str = ""
+    result: FitResult,
+    out_dir: str | os.PathLike[str],
+    *,
+    source: str = "",
+    title: str = "",
+    inputs: Sequence[str] = (),
+    input_warnings: Sequence[str] = (),
 ) -> list[Path]:
     """Write ``model.json``, ``fit.png`` and ``report.md`` of ``result`` into
     ``out_dir`` (``stmid fit`` passes its atomic output directory's stage;
-    each file is also written atomically on its own). Returns the three paths."""
+    each file is also written atomically on its own). Returns the three paths.
+    ``inputs``, ``input_warnings``: the data's summary lines and warnings for
+    report.md (:func:`stmid.fit.report.format_report_md`)."""
     from ..fit.report import format_report_md, model_json_text
     from ..io.atomic import atomic_path, atomic_write_text
     from ..io.figure import save_figure
@@ -211,5 +226,5 @@ def write_fit_outputs(
     with atomic_path(paths[1]) as tmp:
         save_figure(fig, tmp, dpi=110, format="png")
     atomic_write_text(paths[0], json_text)
-    atomic_write_text(paths[2], format_report_md(result, source=source))
+    atomic_write_text(paths[2], format_report_md(result, source=source, inputs=inputs, input_warnings=input_warnings))
     return paths

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 
 from ..numfmt import format_value
 from ..units import DB_PER_NEPER
@@ -51,11 +52,21 @@ def report_text(result: FitResult) -> str:
     return "\n".join(lines)
 
 
-def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.png") -> str:
+def format_report_md(
+    result: FitResult,
+    *,
+    source: str = "",
+    figure: str = "fit.png",
+    inputs: Sequence[str] = (),
+    input_warnings: Sequence[str] = (),
+) -> str:
     """Markdown report: source, fit band and figures, where the variances came
     from, the parameter table in the layout of the seed's Tables 3.1/3.2
     (value ± standard deviation, parameters on a bound flagged), the order
     search, notes, each warning once with what to try next, and the figure.
+    ``inputs`` are lines on the data before the fit (``stmid fit`` on a
+    campaign: the division's grid, variances, G1/G2 agreement and the K1/K2
+    check), listed under "Data"; ``input_warnings`` lead the warnings.
 
     The order-search column is ``chi2`` with measured variances, ``chi2
     (estimated noise)`` with variances estimated from the data (its p-values
@@ -81,6 +92,10 @@ def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.
     lines += [
         f"* DC gain sign: {'negative' if result.model.dc_gain < 0 else 'positive'} (kept in model.json)",
         "",
+    ]
+    if inputs:
+        lines += ["## Data", ""] + [f"* {x}" for x in inputs] + [""]
+    lines += [
         "## Parameters",
         "",
         "```",
@@ -100,7 +115,7 @@ def format_report_md(result: FitResult, *, source: str = "", figure: str = "fit.
     if result.notes:
         lines += ["## Notes", ""] + [f"* {n}" for n in result.notes] + [""]
     lines += ["## Warnings", ""]
-    found = summary_warnings(result)
+    found = [(w, "") for w in input_warnings] + summary_warnings(result)
     for w, advice in found:
         lines.append(f"* {w}")
         if advice:
