@@ -78,6 +78,38 @@ def test_print_plan(capsys):
     assert all(b.points == 9 for b in plan.bands if b.spacing == "lin")
 
 
+def test_default_plan_merges_narrow_bands_that_collide():
+    """Pyadkin with every pair 5 % lower: the 8.65 kHz pole band and the 9.21 kHz
+    zero band overlap and their 9-point grids land on one coherent frequency,
+    which shifting the broad bands cannot cure ("could not build a default plan").
+    The fallback merges overlapping narrow bands: each merged band is the union
+    of its pairs' hz (1 +- 4 zeta), with their 18 points; the plan builds."""
+    from dataclasses import replace
+
+    from stmid.model import Pair
+    from stmid.sim.loop import StmLoop
+    from stmid.sim.sweep import build_jobs, default_plan
+
+    m = pyadkin()
+    m = replace(m, pole_pairs=tuple(Pair(p.hz * 0.95, p.damping) for p in m.pole_pairs),
+                zero_pairs=tuple(Pair(p.hz * 0.95, p.damping) for p in m.zero_pairs))
+    plan = default_plan(StmLoop.from_model(m))
+    jobs = build_jobs(plan, 50_000.0)
+    f = sorted({j.f_hz for j in jobs})
+    assert len(f) == sum(b.points for b in plan.bands)  # every point its own frequency
+    spans = sorted((p.hz * (1 - 4 * p.damping), p.hz * (1 + 4 * p.damping)) for p in m.pole_pairs + m.zero_pairs
+                   if abs(p.damping) < 0.05)
+    union = [list(spans[0])]
+    for lo, hi in spans[1:]:
+        if lo <= union[-1][1]:
+            union[-1][1] = max(union[-1][1], hi)
+        else:
+            union.append([lo, hi])
+    narrow = sorted((b.f_start_hz, b.f_stop_hz, b.points) for b in plan.bands if b.spacing == "lin")
+    np.testing.assert_allclose([n[:2] for n in narrow], union, rtol=1e-12)
+    assert [n[2] for n in narrow] == [18, 18, 9]  # 8.25/8.65, 9.11/9.69 kHz pairs merged; 12.2 kHz alone
+
+
 def test_crash_exits_3_with_one_line(tmp_path, capsys):
     plan = tmp_path / "crash.toml"
     plan.write_text(SMALL_PLAN.replace("amplitude_u = 2e-5", "amplitude_u = 0.2"))

@@ -623,12 +623,42 @@ def default_plan(
         a_r = min(1.0, _round_down_125(gap_excursion_np / x_r))
         a_u = _round_down_125(gap_excursion_np / x_u)
         bands.append(Band(amplitude_r=a_r, amplitude_u=a_u, **spec))
-    for _ in range(20):
-        plan = SweepPlan(tuple(bands), averages, name=f"default for {model.name or 'model'}")
-        try:
-            build_jobs(plan, fs)
-            return plan
-        except InputError:
-            # a narrow band's point coincides with a broad one: shift the broad grids by one point
-            bands = [Band(**{**b.__dict__, "points": b.points + 1}) if b.label.startswith("broad") else b for b in bands]
-    raise InputError("could not build a default plan without coinciding points")
+    name = f"default for {model.name or 'model'}"
+    last: InputError | None = None
+    # a narrow band's point can land on a broad one's (shift the broad grids by
+    # one point) or on another narrow band's where two pairs' bands overlap
+    # (a pole and a zero 6 % apart: merge those narrow bands, then shift again)
+    for candidate in (bands, _merge_overlapping_narrow(bands)):
+        for _ in range(20):
+            plan = SweepPlan(tuple(candidate), averages, name=name)
+            try:
+                build_jobs(plan, fs)
+                return plan
+            except InputError as exc:
+                last = exc
+                candidate = [Band(**{**b.__dict__, "points": b.points + 1}) if b.label.startswith("broad") else b
+                             for b in candidate]
+    raise InputError(
+        f"could not build a default plan without coinciding points ({last.message if last else ''})",
+        expected="a plan file (--plan; stmid simulate --print-plan prints the default to start from)",
+    )
+
+
+def _merge_overlapping_narrow(bands: list[Band]) -> list[Band]:
+    """``bands`` with every run of overlapping narrow (``lin``) bands merged
+    into one over their union: as many points as they had together, the
+    smaller amplitudes, the longer windows and settling; broad bands unchanged."""
+    broad = [b for b in bands if b.spacing != "lin"]
+    merged: list[Band] = []
+    for b in sorted((b for b in bands if b.spacing == "lin"), key=lambda b: b.f_start_hz):
+        a = merged[-1] if merged else None
+        if a is None or b.f_start_hz > a.f_stop_hz:
+            merged.append(b)
+            continue
+        merged[-1] = Band(
+            f_start_hz=a.f_start_hz, f_stop_hz=max(a.f_stop_hz, b.f_stop_hz), points=a.points + b.points,
+            amplitude_r=min(a.amplitude_r, b.amplitude_r), amplitude_u=min(a.amplitude_u, b.amplitude_u),
+            spacing="lin", periods=max(a.periods, b.periods), settle_periods=max(a.settle_periods, b.settle_periods),
+            settle_min_s=max(a.settle_min_s, b.settle_min_s), label=f"{a.label}+{b.label}",
+        )
+    return broad + merged
