@@ -62,7 +62,13 @@ from .frd import FrequencyResponse
 from .model import ResonantModel
 from .pimap.controller import ControllerShape
 from .pimap.curves import map_rows
-from .pimap.family import DEFAULT_WC_RAD_S, map_curves, required_grid_hz, wc_grid
+from .pimap.family import (
+    DEFAULT_WC_RAD_S,
+    check_sampled_curves,
+    map_curves,
+    required_grid_hz,
+    wc_grid,
+)
 from .pimap.plant import PlantGrid, plant_grid
 from .pimap.result import PIMap
 from .units import TWO_PI, mag_from_db
@@ -540,6 +546,11 @@ def robust_pi_design(
         if rnd == max_rounds:
             break
         coarse = [_refined(coarse[i], full[i], shape, x, wc_d) if i in bad else coarse[i] for i in range(len(coarse))]
+    if shape.analysis == "sampled":  # the sampled loop's images (stmid.pimap.aliasing), once per model
+        for g in {id(g.model): g for g in full if g.model is not None}.values():
+            curves = map_curves(g, shape, np.array([wc_d]), bandwidth_hz=bandwidth_hz, ringing_db=ringing_db,
+                                tuning_db=ringing_db, back_off=1.0, stacklevel=3)
+            check_sampled_curves(g.model, shape, [curves], bandwidth_hz, stacklevel=2)
     result = RobustDesign(
         ki=float(x[0]), kp=float(x[1]), wc_rad_s=float(x[0] / x[1]), controller=shape,
         checks=tuple(checks), iterations=iterations, converged=converged, history_ki=tuple(history),

@@ -12,7 +12,8 @@ Sampled-data analysis at ``fs`` (SPEC §1): the digital PI
 times the hold ``z(s) = (1 - e^{-s Ts}) / (s Ts)`` and ``extra_delay_samples``
 whole samples ``e^{-s n Ts}``. This is SPEC §2's loop ``K z G`` evaluated at
 ``s = jw`` below the Nyquist frequency; aliased images of ``G`` are not
-added (the plant rolls off well below ``fs/2`` in the STM loops of the seed).
+added (the plant rolls off well below ``fs/2`` in the STM loops of the seed;
+:mod:`stmid.pimap.aliasing` warns for a model where it does not).
 
 Optional fixed notch filters multiply ``P``:
 ``N(s) = prod (s^2 + 2 zeta_z w_n s + w_n^2) / (s^2 + 2 zeta_p w_n s + w_n^2)``

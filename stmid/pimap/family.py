@@ -132,6 +132,25 @@ def map_curves(
     )
 
 
+def check_sampled_curves(
+    model: ResonantModel, shape: ControllerShape, maps: Sequence[PICurves], bandwidth_hz: float, *, stacklevel: int
+) -> None:
+    """:func:`stmid.pimap.aliasing.warn_aliasing` at the frequencies that set
+    the sampled ``maps`` of ``model``: their -180 deg crossings and ringing
+    peaks, the bandwidth; where a map found no crossing below Nyquist (an
+    infinite ki_stability) also the band up to half the Nyquist frequency,
+    where the images may put one."""
+    from .aliasing import warn_aliasing
+
+    fs = float(shape.fs_hz)
+    parts = [np.array([bandwidth_hz])]
+    for c in maps:
+        parts += [x for x in (c.f_crossing_hz, c.f_peak_hz) if x is not None]
+        if c.f_crossing_hz is None or not np.isfinite(c.f_crossing_hz).all():
+            parts.append(np.geomspace(min(bandwidth_hz, 0.25 * fs) / 10.0, 0.25 * fs, 40))
+    warn_aliasing(model, fs, np.concatenate(parts), stacklevel=stacklevel + 1)
+
+
 def required_grid_hz(bandwidth_hz: float, wc_rad_s: NDArray[np.float64], shape: ControllerShape) -> tuple[float, ...]:
     """Frequencies (Hz) a model's grid must hold exactly: the bandwidth
     threshold, the ends of the corner-frequency range and the notches."""
@@ -217,6 +236,7 @@ def pi_map(
         if math.isfinite(shape.nyquist_hz) and grid.model is not None and f_hz is None:
             grid = grid.below(shape.nyquist_hz)
         gains = [grid.dc_gain_db] if dc_gain_db is None else [float(g) for g in dc_gain_db]
+        first = len(maps)
         for gdb in gains:
             g = grid if gdb == grid.dc_gain_db else grid.with_dc_gain_db(gdb)
             maps.append(
@@ -225,6 +245,8 @@ def pi_map(
                     tuning_db=tuning_db, back_off=back_off, stacklevel=3,
                 )
             )
+        if shape.analysis == "sampled" and isinstance(p, ResonantModel):
+            check_sampled_curves(p, shape, maps[first:], bandwidth_hz, stacklevel=3)
     return PIMap(wc, float(bandwidth_hz), float(ringing_db), float(tuning_db), float(back_off), shape, tuple(maps))
 
 
