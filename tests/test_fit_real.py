@@ -184,3 +184,11 @@ def test_the_order_after_a_refused_one_is_not_the_refused_model_again(fname, cha
     assert refused, "the premise: an order is refused on this file"
     finite = [(round(s.chi2, 6), s.n_params) for s in r.order_steps if np.isfinite(s.chi2)]
     assert len(set(finite)) == len(finite), r.order_steps
+    if fname.startswith("keysight"):
+        # its real zero ends 6e-10 inside the bound -f_min/100 (1 GHz / 100): on
+        # the bound, and said so (it was reported as an ordinary "-10 +- 72 MHz")
+        from stmid.fit.structured import REAL_MIN_DIVISOR
+
+        assert r.model.real_zeros_hz == pytest.approx((-r.data.f_hz[0] / REAL_MIN_DIVISOR,), rel=1e-8)
+        assert r.at_bound == ("real_zero_0",)
+        assert "parameters on their bounds: real_zero_0" in r.warnings

@@ -300,3 +300,21 @@ def test_with_fewer_residuals_than_parameters_both_solvers_take_the_same_steps()
     np.testing.assert_allclose(got.r @ got.r, want.r @ want.r, rtol=1e-9)
     np.testing.assert_allclose(got.x, want.x, rtol=1e-8, atol=1e-9)
     assert got.r @ got.r < 1e-3 * (res.evaluate(x0)[0] @ res.evaluate(x0)[0])
+
+
+def test_a_parameter_pressed_against_its_bound_is_reported_on_it():
+    """A right-half-plane real zero at -f_min/1000 lies beyond the bound
+    |z| >= f_min/100 (REAL_MIN_DIVISOR): the optimum is on that bound, and the
+    fit says so even where the last step stopped a fraction short of it (the
+    Keysight export: 6e-10 inside, reported as an ordinary "-10 +- 72 MHz")."""
+    from stmid.fit.structured import REAL_MIN_DIVISOR
+    from stmid.model import ResonantModel
+
+    f = np.geomspace(1e3, 1e6, 200)
+    truth = ResonantModel(1.0, real_poles_hz=(2e5,), real_zeros_hz=(-1.0,))
+    g = truth.response(f)
+    g = FrequencyResponse(f, g.h, (1e-3 * np.abs(g.h)) ** 2)
+    start = replace(truth, real_zeros_hz=(-f[0] / 20.0,))
+    r = refine_structured(g, start, residual="log", max_nfev=200)
+    assert r.model.real_zeros_hz[0] == pytest.approx(-f[0] / REAL_MIN_DIVISOR, rel=1e-5)
+    assert "real_zero_0" in r.at_bound

@@ -47,7 +47,7 @@ from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI
 from . import sf_native
-from .bounded_lm import BoundedFit
+from .bounded_lm import BoundedFit, active_mask
 from .delay import default_max_delay_s
 from .sf_interface import DELAY_UNIT_S
 
@@ -66,6 +66,10 @@ PAIR_MIN_DIVISOR = 10.0
 #: REAL_MAX_FACTOR * f_max]`` (a real zero's ``|z|``, through ``nu = f_ref/z``).
 REAL_MIN_DIVISOR = 100.0
 REAL_MAX_FACTOR = 10.0
+#: A parameter within this of a bound (relative to max(1, |bound|), in the
+#: parameter vector's units) is reported on it (the solver's ``ON_BOUND_RTOL``
+#: is what it holds there, a much tighter test).
+BOUND_REPORT_RTOL = 1e-6
 #: Bounds of the damping ratios.
 POLE_DAMPING_BOUNDS = (1e-6, 0.999)
 ZERO_DAMPING_BOUNDS = (-0.999, 0.999)
@@ -318,9 +322,13 @@ def refine_structured(
     sol = res.solve(x0, lo, hi, max_nfev=max_nfev, tol=tol)
     r, jac = sol.r, sol.jac
     names = parameter_names(layout)
-    # A delay on its lower bound (zero) is physical, not a symptom.
+    # A delay on its lower bound (zero) is physical, not a symptom. Reported on
+    # a bound: the solver's own mask, or within BOUND_REPORT_RTOL of it (a last
+    # step toward a bound stops a fraction short of it: a real zero 6e-10 inside
+    # -f_min/100 was reported as an ordinary value, "-10 +- 72 MHz").
+    on_bound = np.where(sol.active_mask != 0, sol.active_mask, active_mask(sol.x, lo, hi, BOUND_REPORT_RTOL))
     at_bound = tuple(
-        n for n, a in zip(names, sol.active_mask) if a != 0 and not (n == "delay_s" and (a < 0 or not fit_delay))
+        n for n, a in zip(names, on_bound) if a != 0 and not (n == "delay_s" and (a < 0 or not fit_delay))
     )
     model = layout.unpack(sol.x, name=initial.name)
     if not fit_delay:
