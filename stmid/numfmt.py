@@ -18,7 +18,11 @@ decimals, or with a shared power of ten when plain decimals would need more
 than eight places (``± sd``) or the value is below 1e-6 (alone):
 ``"(1.0000 ± 0.0030)e-6"``. The rounding is done on integers
 (:class:`decimal.Decimal`), so no binary-float artefacts appear, and a value
-that rounds to zero prints ``0`` — never ``-0.0``.
+that rounds to zero prints ``0`` — never ``-0.0``. Except for prefixed units
+(frequencies, times, where 0 means something of its own): there a nonzero
+value smaller than half the sd's last digit (an undetermined parameter:
+``164 Hz`` with an sd of ``474 kHz``) keeps two significant digits of its own,
+``"160 Hz ± 470 kHz"``, not ``"0.00 ± 0.47 MHz"``, which reads as a root at 0 Hz.
 """
 
 from __future__ import annotations
@@ -97,6 +101,8 @@ def format_pm(value: float, sd: float, unit: str = "") -> str:
     '3.92742 GHz ± 0.52 MHz'
     >>> format_pm(46.5679, 0.02, "dB")
     '46.568 ± 0.020 dB'
+    >>> format_pm(164.18, 4.74e5, "Hz")
+    '160 Hz ± 470 kHz'
     """
     s = float(sd)
     if not (math.isfinite(s) and s > 0):
@@ -111,6 +117,8 @@ def format_pm(value: float, sd: float, unit: str = "") -> str:
         k += 1
         m = round(Decimal(s).scaleb(-k))
     n = round(Decimal(v).scaleb(-k))  # the value in units of the sd's last digit
+    if n == 0 and v != 0 and unit in PREFIXED_UNITS:  # a frequency or time below the sd's last digit
+        return f"{format_value(v, unit, digits=2)} ± {format_value(float(Decimal(m).scaleb(k)), unit, digits=2)}"
     sd_dec = Decimal(m).scaleb(k)
     val_dec = Decimal(n).scaleb(k)
     if unit in PREFIXED_UNITS:

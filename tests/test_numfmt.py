@@ -20,7 +20,14 @@ from stmid.numfmt import format_pm, format_value
         (1234000.0, 5.2e5, "Hz", "1.23 ± 0.52 MHz"),  # same prefix: one unit
         (15000.0, 52000.0, "Hz", "15 ± 52 kHz"),
         (30000.0, 7e5, "Hz", "30 kHz ± 0.70 MHz"),
-        (0.3, 650.0, "Hz", "0.00 ± 0.65 kHz"),  # the real pole at 0 ± 650 Hz
+        # a frequency below the sd's last digit keeps two digits of its own: the
+        # real pole at 0.3 Hz, undetermined (it printed as "0.00 ± 0.65 kHz",
+        # a pole at 0 Hz); the Bode 100 doublet at 5.04 kHz with an sd of 17 GHz
+        (0.3, 650.0, "Hz", "300 mHz ± 650 Hz"),
+        (5040.81, 1.7e10, "Hz", "5 kHz ± 17 GHz"),
+        (164.183, 474e3, "Hz", "160 Hz ± 470 kHz"),
+        (0.0, 650.0, "Hz", "0.00 ± 0.65 kHz"),  # zero itself: as before
+        (0.3, 50.0, "dB", "0 ± 50 dB"),  # unprefixed units round to the sd's digit (GUM)
         (-1520.0, 3.0, "Hz", "-1.5200 kHz ± 3.0 Hz"),
         (80e-6, 3e-7, "s", "80.00 ± 0.30 µs"),
         (70.0066e-6, 7.5e-9, "s", "70.0066 µs ± 7.5 ns"),
