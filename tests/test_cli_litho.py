@@ -70,3 +70,18 @@ def test_analyze_errors(tmp_path, capsys):
     assert main(["litho", "analyze", str(rec2), "--speed-nm-s", "-1", "--out", str(tmp_path / "o")]) == 2
     assert "speed" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["write", "--slope-per-s", "5", "--write-s", "0.01", "--start-s", "1"], "--start-s do(es) not apply to a write"),
+    (["write", "--slope-per-s", "5", "--write-s", "0.01", "--hold-s", "1"], "--hold-s do(es) not apply to a write"),
+    (["pause", "--slope-per-s", "5", "--hold-s", "0.1", "--dimers", "4"], "--dimers do(es) not apply to a pause"),
+    (["pause", "--slope-per-s", "501", "--hold-s", "0.1"], "ramp slope 501/s rises 0.01002 per sample"),
+])
+def test_program_refuses_what_it_would_ignore_or_step_up(tmp_path, capsys, argv, needle):
+    """Options of the other kind of program were silently ignored; a slope over
+    0.01 per sample wrote a program litho simulate then refused."""
+    out = tmp_path / "p.csv"
+    assert main(["litho", "program", *argv, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1 and not out.exists()

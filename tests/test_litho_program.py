@@ -63,3 +63,27 @@ def test_check_program_refuses_step_up():
     f = np.where(t < 50 / FS, 0.1, 1.0)
     with pytest.raises(InputError, match=r"steps the setpoint up by 0.9 at t = 0.001 s"):
         check_program(t, f)
+
+
+def test_the_steepest_ramp_a_program_may_have_passes_its_own_check():
+    """MAX_STEP_UP per sample, 500/s at 50 kHz: the write program it makes
+    rises by 0.01 per sample up to rounding (0.01000000000000001), which
+    check_program (run by litho simulate on a program file) refused; one
+    more per second is a step up, refused where the program is made."""
+    from stmid.litho.program import MAX_STEP_UP
+
+    p = write_program(fs_hz=FS, slope_per_s=MAX_STEP_UP * FS, write_s=0.01)
+    up = np.diff(p.factor)
+    assert up.max() == pytest.approx(MAX_STEP_UP, rel=1e-12) and up.max() > MAX_STEP_UP  # the rounding
+    assert check_program(p.t_s, p.factor).factor is not None
+    for make in (lambda s: write_program(fs_hz=FS, slope_per_s=s, write_s=0.01),
+                 lambda s: pause_program(fs_hz=FS, start_s=0.1, hold_s=0.1, slope_per_s=s)):
+        with pytest.raises(InputError, match=r"ramp slope 501/s rises 0.01002 per sample at fs = 50000 Hz: a step up"):
+            make(MAX_STEP_UP * FS + 1.0)
+
+
+def test_exact_count_refuses_a_step_up_ramp():
+    from stmid.litho.online import ExactCount, ExactCountState
+
+    with pytest.raises(InputError, match=r"ramp slope 1e\+09/s .* a step up"):
+        ExactCountState(ExactCount(n_dimers=5, slope_per_s=1e9), n_lanes=1, fs_hz=FS)

@@ -46,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"sampling frequency (default {DEFAULT_FS_HZ:g} Hz)")
     g.add_argument("--low", type=float, default=0.1, help="low factor (default 0.1)")
     g.add_argument("--slope-per-s", type=float, required=True, help="ramp-up slope of the factor per second")
-    g.add_argument("--start-s", type=float, default=0.1, help="pause: time of the step down (default 0.1 s)")
+    g.add_argument("--start-s", type=float, help="pause: time of the step down (default 0.1 s)")
     g.add_argument("--hold-s", type=float, help="pause: time at the low level")
     g.add_argument("--write-s", type=float, help="write: writing time")
     g.add_argument("--dimers", type=int, help="write: number of dimers to write (needs --speed-nm-s)")
@@ -145,11 +145,18 @@ def run_program(args: argparse.Namespace) -> int:
     from ..io.recording import write_columns
     from ..litho.program import pause_program, write_program
 
+    # the options of the other kind were ignored: refuse them
+    other = {"pause": ("write_s", "dimers", "speed_nm_s"), "write": ("start_s", "hold_s")}[args.kind]
+    given = [name for name in other if getattr(args, name) is not None]
+    if given:
+        flags = ", ".join("--" + name.replace("_", "-") for name in given)
+        raise InputError(f"{flags} do(es) not apply to a {args.kind} program",
+                         expected="pause: --start-s, --hold-s; write: --write-s or --dimers with --speed-nm-s")
     if args.kind == "pause":
         if args.hold_s is None:
             raise InputError("a pause program needs --hold-s")
-        prog = pause_program(fs_hz=args.fs, start_s=args.start_s, hold_s=args.hold_s,
-                             slope_per_s=args.slope_per_s, low=args.low)
+        prog = pause_program(fs_hz=args.fs, start_s=0.1 if args.start_s is None else args.start_s,
+                             hold_s=args.hold_s, slope_per_s=args.slope_per_s, low=args.low)
     else:
         prog = write_program(fs_hz=args.fs, slope_per_s=args.slope_per_s, write_s=args.write_s,
                              n_dimers=args.dimers, speed_nm_s=args.speed_nm_s, lattice_nm=args.lattice_nm,

@@ -133,7 +133,9 @@ class ExactCountState:
     """
 
     def __init__(self, proc: ExactCount, *, n_lanes: int, fs_hz: float) -> None:
-        _positive("fs_hz", fs_hz)
+        from .program import check_ramp
+
+        check_ramp(proc.slope_per_s, fs_hz)  # faster than MAX_STEP_UP per sample is a step up
         self.proc = proc
         self.ts = 1.0 / float(fs_hz)
         self.counter = SpikeCounter(n_lanes=n_lanes, on_nepers=proc.on_nepers, off_nepers=proc.off_nepers,

@@ -24,11 +24,14 @@ from ..physics import LATTICE_NM
 from ..validate import nonnegative as _nonneg
 from ..validate import positive as _positive
 
-__all__ = ["SetpointProgram", "pause_program", "write_program", "check_program", "MAX_STEP_UP"]
+__all__ = ["SetpointProgram", "pause_program", "write_program", "check_program", "check_ramp", "MAX_STEP_UP"]
 
 #: Largest increase of the factor allowed between two samples of a program
 #: not made here (anything larger is a step up).
 MAX_STEP_UP = 0.01
+#: Relative slack of the step-up test: a ramp of exactly MAX_STEP_UP per sample
+#: (500/s at 50 kHz) differs from it by rounding between samples (0.01000000000000001).
+_STEP_UP_SLACK = 1e-9
 #: Largest relative deviation of a program's time step from its first (uniform sampling).
 UNIFORM_RTOL = 1e-6
 #: Slack (in samples) when counting the samples of a duration: ``total_s * fs_hz`` a hair
@@ -48,6 +51,19 @@ class SetpointProgram:
     def fs_hz(self) -> float:
         """Sampling frequency of the program."""
         return 1.0 / float(self.t_s[1] - self.t_s[0])
+
+
+def check_ramp(slope_per_s: float, fs_hz: float) -> None:
+    """Refuse a ramp-up slope (factor per second) that rises more than
+    :data:`MAX_STEP_UP` per sample at ``fs_hz``: a step up, which the
+    programs' check (:func:`check_program`) and the seed's procedure forbid."""
+    _positive("ramp slope", slope_per_s)
+    _positive("fs_hz", fs_hz)
+    if slope_per_s / fs_hz > MAX_STEP_UP * (1.0 + _STEP_UP_SLACK):
+        raise InputError(
+            f"ramp slope {slope_per_s:g}/s rises {slope_per_s / fs_hz:.4g} per sample at fs = {fs_hz:g} Hz: a step up",
+            expected=f"at most {MAX_STEP_UP:g} per sample, a slope of at most {MAX_STEP_UP * fs_hz:g}/s",
+        )
 
 
 def _ramp_s(low: float, slope_per_s: float) -> float:
@@ -99,7 +115,7 @@ def pause_program(
     _positive("fs_hz", fs_hz)
     _nonneg("start_s", start_s)
     _positive("hold_s", hold_s)
-    _positive("ramp slope", slope_per_s)
+    check_ramp(slope_per_s, fs_hz)
     _nonneg("after_s", after_s)
     low = _check_low(low)
     t1 = start_s + hold_s
@@ -129,8 +145,7 @@ def write_program(
     The writing time is ``write_s`` or ``n_dimers * lattice_nm / speed_nm_s``
     (exactly one of the two).
     """
-    _positive("fs_hz", fs_hz)
-    _positive("ramp slope", slope_per_s)
+    check_ramp(slope_per_s, fs_hz)
     _nonneg("before_s", before_s)
     _nonneg("after_s", after_s)
     low = _check_low(low)
@@ -166,8 +181,9 @@ def check_program(t_s: ArrayLike, factor: ArrayLike, *, max_step_up: float = MAX
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError("program factor must be finite and > 0 everywhere")
     up = np.diff(f)
-    if np.any(up > max_step_up):
-        k = int(np.argmax(up > max_step_up)) + 1
+    steps = up > max_step_up * (1.0 + _STEP_UP_SLACK)
+    if np.any(steps):
+        k = int(np.argmax(steps)) + 1
         raise InputError(
             f"program steps the setpoint up by {up[k - 1]:.3g} at t = {t[k]:.6g} s",
             expected=f"increases of at most {max_step_up:g} per sample (ramp up, never step up)",
