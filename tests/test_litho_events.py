@@ -109,3 +109,21 @@ def test_too_short():
     t = np.arange(100) / FS
     with pytest.raises(InputError, match="too short"):
         analyze_events(t, np.zeros(100), fs_hz=FS)
+
+
+def test_events_figure_states_what_its_histogram_shows():
+    """The histogram is of y - baseline; its title gave y's own mean and SD
+    (-2.0 here, not about 0), and the axis said ln A whatever y was."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from stmid.plot.litho import plot_events
+
+    t, y, *_ = hdl_line()
+    res = analyze_events(t, y, fs_hz=FS, speed_nm_s=SPEED)
+    fig = plot_events(t, y, res, y_label="y = ln(R i)")
+    top, hist = fig.axes[0], fig.axes[1]
+    err = y - res.baseline_y
+    assert hist.get_title() == f"error: m = {err.mean():.3f}, SD = {err.std():.3f}"
+    assert abs(err.mean()) < 0.1 and res.y_mean == pytest.approx(np.mean(y), abs=1e-9) and res.y_mean < -1.5
+    assert top.get_ylabel() == "y = ln(R i) (ln units)"

@@ -20,7 +20,9 @@ def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str 
     """Log current with the detected spikes and saturations (top), the error
     histogram without its zero bin (Fig. 5.3, bottom left) and the spike
     spacing against the lattice constant (bottom right). ``y`` is what
-    ``res`` analysed; ``y_label`` names it in the legend."""
+    ``res`` analysed; ``y_label`` names it in the legend and on the axis (a
+    CSV recording's y is ln of the pre-amplifier output, a Nanonis one's ln|I|
+    in A: the axis says ln units, not which)."""
     from matplotlib.figure import Figure
 
     t = np.asarray(t_s, float)
@@ -38,7 +40,7 @@ def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str 
         if s.undershoot_t_s is not None:
             ax.plot([s.undershoot_t_s], [np.interp(s.undershoot_t_s, t, y)], "^", color="C1", ms=5)
     ax.set_xlabel("Time (s)")
-    ax.set_ylabel("ln current (ln A)")
+    ax.set_ylabel(f"{y_label} (ln units)")
     ax.legend(loc="upper right", fontsize=8)
     ax.grid(True, alpha=0.3)
 
@@ -49,9 +51,10 @@ def plot_events(t_s: ArrayLike, y: ArrayLike, res: EventAnalysis, *, title: str 
     centres = 0.5 * (edges[:-1] + edges[1:])
     keep = np.arange(10) != zero
     ax_h.bar(centres[keep], counts[keep], width=np.diff(edges)[keep] * 0.9, color="C0")
-    ax_h.set_xlabel("ln current error (ln units)")
+    ax_h.set_xlabel("error above the baseline (ln units)")
     ax_h.set_ylabel("samples (zero bin omitted)")
-    ax_h.set_title(f"m = {res.y_mean:.3f}, SD = {res.y_sd:.3f}", fontsize=9)
+    # the statistics of what the histogram shows (y's own m and SD are in summary.json)
+    ax_h.set_title(f"error: m = {float(np.mean(err)):.3f}, SD = {float(np.std(err)):.3f}", fontsize=9)
 
     ax_s = fig.add_subplot(gs[1, 1])
     nm = res.spacing_nm
