@@ -175,6 +175,17 @@ def test_division_figure_fits_its_canvas():
     camp = load_campaign(Path(__file__).resolve().parents[1] / "data" / "pyadkin")
     fig = plot_division(camp.plant(), camp.controller(), title="Joint input-output division: data/pyadkin")
     assert _outside_canvas(fig) == []
+    # a deep campaign folder: the title keeps the path's end (it ran off both sides)
+    from stmid.plot.figure import short_path
+
+    deep = "/tmp/walk/" + "a_very_long_directory_name_for_testing_titles/" * 3 + "campaign_2024_12_18_tip_after_crash"
+    title = f"Joint input-output division: {short_path(deep)}"
+    assert title.endswith("…/campaign_2024_12_18_tip_after_crash") and len(short_path(deep)) <= 70
+    assert _outside_canvas(plot_division(camp.plant(), camp.controller(), title=title)) == []
+    worst = f"Joint input-output division: {short_path('x' * 500)}"  # no separator: the last 69 characters
+    assert short_path("x" * 500) == "…" + "x" * 69
+    assert _outside_canvas(plot_division(camp.plant(), camp.controller(), title=worst)) == []
+    assert short_path("data/pyadkin") == "data/pyadkin"
 
 
 def test_the_canvas_check_sees_clipped_labels():
@@ -250,3 +261,23 @@ def test_pulling_in_keeps_the_canvas_and_a_figure_that_fits():
     right = fig.subplotpars.right
     assert pull_in_right_edge(fig, ax) is fig and fig.canvas is canvas
     assert fig.subplotpars.right == right  # nothing stuck out: nothing moved
+
+
+def test_dither_figure_fits_its_canvas_with_small_amplitudes():
+    """RW of 1e-4 V (a 0.1 mV dither): its 7-character ticks (0.00010) ran past
+    the left margin, clipping the axis label; with the offset notation they
+    are short and nothing leaves the canvas."""
+    from stmid.lbh.estimate import estimate_dither
+    from stmid.plot.lbh import plot_dither_estimate
+
+    fs, f_d = 50_000.0, 1000.0
+    t = np.arange(int(0.5 * fs)) / fs
+    w = 1e-4 * np.sin(2 * np.pi * f_d * t)
+    y = -2.0 + 700.0 * w
+    fig = plot_dither_estimate(estimate_dither(t, y, w, fs_hz=fs, dither_hz=f_d), title="rec.csv: dither 1000 Hz")
+    assert _outside_canvas(fig) == []
+    rw = fig.axes[1]  # (drawn by _outside_canvas)
+    labels = [t.get_text().replace("$\\mathdefault{", "").replace("}$", "") for t in rw.get_yticklabels()]
+    labels = [x for x in labels if x]
+    assert rw.get_ylabel() == "RW (V)" and labels and max(len(x) for x in labels) <= 5  # "-0.2", "1.0"
+    assert "10^{" in rw.yaxis.get_offset_text().get_text()

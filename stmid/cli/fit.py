@@ -155,13 +155,14 @@ def _campaign_stage(path: Path, stage: Path) -> tuple[list[str], PlantEstimate, 
     from ..io.figure import save_figure
     from ..io.plantfile import write_plant_table
     from ..plot.bode import plot_division
+    from ..plot.figure import short_path
     from ..quality import agreement, controller_check
 
     camp = load_campaign(path)
     est = camp.plant()
     ctl = camp.controller()
     write_plant_table(est, ctl, stage / "plant_frf.csv")
-    fig = plot_division(est, ctl, title=f"Joint input-output division: {path}")
+    fig = plot_division(est, ctl, title=f"Joint input-output division: {short_path(path)}")
     save_figure(fig, stage / "bode.png", dpi=110)
     g = est.g
     lines = [

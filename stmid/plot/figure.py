@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["Margins", "new_figure", "fixed_margins", "pull_in_right_edge", "log_frequency_axis"]
+__all__ = ["Margins", "new_figure", "fixed_margins", "pull_in_right_edge", "log_frequency_axis", "short_path"]
 
 #: A log-frequency axis spanning less than this ratio labels its minor ticks too.
 MINOR_LABEL_SPAN = 10.0
@@ -49,6 +49,21 @@ class Margins:
     hgap_in: float = 0.15
     wgap_in: float = 0.95
     title_in: float = 0.35
+
+
+def short_path(path: object, max_chars: int = 70) -> str:
+    """``path`` for a title: whole when it has at most ``max_chars``
+    characters, else its end (the campaign's own folder and parents, from a
+    separator where one falls in reach) after an ellipsis; a title is laid out
+    on one line and a long path ran off both sides of the figure."""
+    text = str(path)
+    if len(text) <= max_chars:
+        return text
+    tail = text[-(max_chars - 1):]
+    cut = tail.find("/")
+    if 0 <= cut < len(tail) - 1:
+        tail = tail[cut:]
+    return "…" + tail
 
 
 def new_figure(width_in: float, height_in: float) -> Figure:
