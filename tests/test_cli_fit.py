@@ -110,3 +110,18 @@ def test_a_wrongly_declared_controller_warns_in_stderr_and_report(tmp_path, caps
     assert len(err) == 1 and err[0].startswith("stmid: warning: K1, K2 have the opposite sign of the declared PI")
     warned = (out / "report.md").read_text().split("## Warnings\n\n")[1]
     assert warned.startswith("* " + err[0].removeprefix("stmid: warning: "))
+
+
+@pytest.mark.parametrize("rows, needle", [(1, "the fit band holds a single frequency"),
+                                          (2, "no model could be fitted to the 2 points")])
+def test_too_little_data_names_the_file(tmp_path, capsys, rows, needle):
+    """SPEC §7: the one line names the file (the fit's own refusals did not)."""
+    src = tmp_path / "short.dat"
+    f = 30.0 * 1.1 ** np.arange(rows)
+    g = pyadkin().response(f)
+    src.write_text("".join(f"{a:.9e} {b:.9e} {c:.9e}\n" for a, b, c in zip(f, g.mag_db, g.phase_deg)))
+    assert main(["fit", "--plant", str(src), "--columns", "freq_hz", "mag_db", "phase_deg",
+                 "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"stmid: error: {src}: {needle}")
+    assert not (tmp_path / "o").exists()

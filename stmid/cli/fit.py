@@ -91,8 +91,8 @@ def _band(text: str) -> tuple[float, float]:
         lo, hi = (float(v) for v in text.split(":"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected FMIN:FMAX in Hz, got {text!r}") from None
-    if not (0 <= lo < hi):
-        raise argparse.ArgumentTypeError(f"expected 0 <= FMIN < FMAX, got {text!r}")
+    if not (0 <= lo < hi < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected 0 <= FMIN < FMAX < inf, got {text!r}")
     return lo, hi
 
 
@@ -127,8 +127,15 @@ def run(args: argparse.Namespace) -> int:
         with warnings.catch_warnings():
             # FitWarnings are reported below, in report.md and in model.json
             warnings.simplefilter("ignore", FitWarning)
-            result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
-                               integrators=args.integrators, progress=progress)
+            try:
+                result = fit_plant(g, modes=args.modes, band=args.band, method=args.method, g1=g1, g2=g2,
+                                   integrators=args.integrators, progress=progress)
+            except InputError as exc:
+                if exc.path is not None:
+                    raise
+                # the fit's refusals (a band of one frequency, too few points) name the data's source
+                raise type(exc)(exc.message, path=source,
+                                expected=exc.expected or "more points in the band (a wider --band, or fewer --modes)") from None
         write_fit_outputs(result, stage, source=str(source), inputs=lines, input_warnings=data_warnings)
     for msg in data_warnings + list(result.warnings):
         print(f"stmid: warning: {msg}", file=sys.stderr)
