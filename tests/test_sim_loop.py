@@ -168,3 +168,21 @@ def test_crash_is_reported_with_time_and_gap():
     assert err.gap_a < err.floor_a == 2.0
     assert 1000 / 50e3 < err.t_s < 1100 / 50e3
     assert "\n" not in str(err)
+
+
+def test_a_ki_of_the_wrong_sign_is_refused():
+    """SPEC §1: K's sign matches G(0)'s. Pyadkin (C > 0) with ki = -1 ran as
+    positive feedback (the tip retracted by 100 A, exit 0); Omicron's C < 0
+    needs ki < 0. Both directions, from_model and with_pi."""
+    from stmid.errors import InputError
+    from stmid.reference import omicron, pyadkin
+    from stmid.sim.loop import StmLoop
+
+    with pytest.raises(InputError, match=r"ki = -1 1/s has the opposite sign of the plant's DC gain C = 699\.8"):
+        StmLoop.from_model(pyadkin(), ki=-1.0)
+    with pytest.raises(InputError, match=r"expected ki < 0 \(the sign of C"):
+        StmLoop.from_model(omicron(), ki=1.0)
+    loop = StmLoop.from_model(omicron())
+    assert loop.pi.ki < 0  # the default follows C's sign
+    with pytest.raises(InputError, match="opposite sign"):
+        loop.with_pi(ki=-loop.pi.ki, wc_rad_s=1e4)

@@ -175,6 +175,7 @@ class StmLoop:
         path = sample_path(mech.ss, delay_s=mech.delay_s, ts_s=ts)
         if ki is None:
             ki = default_ki(model, wc_rad_s=wc_rad_s, fs_hz=fs_hz)
+        _check_pi_sign(model, ki)
         pi = DigitalPI(ki, wc_rad_s, fs_hz)
         loop = cls(
             model=model,
@@ -198,6 +199,7 @@ class StmLoop:
         """The same loop with other PI gains."""
         from dataclasses import replace
 
+        _check_pi_sign(self.model, ki)
         new = replace(self, pi=DigitalPI(ki, wc_rad_s, self.fs_hz), _engine={})
         new._engine.update(_engine_matrices(new))
         return new
@@ -666,3 +668,17 @@ def simulate(
     if squeeze:
         y, w, g = y[:, 0], w[:, 0], g[:, 0]
     return Recording(t, y, w, g)
+
+
+def _check_pi_sign(model: ResonantModel, ki: float) -> None:
+    """Refuse a ``ki`` whose sign is not that of the plant's DC gain ``C``:
+    ``K G`` is then positive feedback at low frequency and the tip runs
+    away (SPEC §1: the controller's sign matches the plant's; Omicron's C and
+    ki are both negative)."""
+    if isinstance(ki, (int, float)) and math.isfinite(ki) and ki * model.dc_gain < 0:
+        raise InputError(
+            f"ki = {ki:g} 1/s has the opposite sign of the plant's DC gain C = {model.dc_gain:g}: the loop is "
+            "positive feedback and the tip runs away",
+            expected=f"ki {'> 0' if model.dc_gain > 0 else '< 0'} (the sign of C, SPEC §1)",
+        )
+
