@@ -226,3 +226,22 @@ def test_tuner_holds_ctilde_and_factor_while_y_is_at_the_rail():
     assert c_h[k0 - 1] == pytest.approx(200.0, rel=0.01) and g_h[k0 - 1] == pytest.approx(1.25, rel=0.01)
     assert np.all(c_h[clip] == c_h[k0 - 1]) and np.all(g_h[clip] == g_h[k0 - 1])
     assert np.min(c_f[clip]) < 0.5 * 200.0
+
+
+def test_dither_amplitude_is_capped_at_the_junctions_linear_range():
+    """r0 grows as 10^(SNR/20) (the SNR is a power ratio); above
+    MAX_DITHER_NEPERS it is refused: 100 dB on Pyadkin asked for hundreds of Np and
+    crashed the tip with a message blaming the loop (here 10^4.5 times the 10 dB one)."""
+    from stmid.errors import InputError
+    from stmid.reference import pyadkin
+    from stmid.sim.loop import StmLoop
+    from stmid.sim.selftune import MAX_DITHER_NEPERS, Dither, dither_amplitude
+
+    loop = StmLoop.from_model(pyadkin())
+    r10 = dither_amplitude(loop, Dither(hz=4000.0, snr_db=10.0), width_hz=300.0)
+    r30 = dither_amplitude(loop, Dither(hz=4000.0, snr_db=30.0), width_hz=300.0)
+    assert r30 / r10 == pytest.approx(10.0, rel=1e-12) and r30 < MAX_DITHER_NEPERS
+    with pytest.raises(InputError, match=rf"an SNR of 100 dB in y needs a dither of {r10 * 10**4.5:.3g} Np"):
+        dither_amplitude(loop, Dither(hz=4000.0, snr_db=100.0), width_hz=300.0)
+    with pytest.raises(InputError, match=r"a dither of 2 Np on the log set-point"):
+        dither_amplitude(loop, Dither(hz=4000.0, amplitude_nepers=2.0), width_hz=300.0)

@@ -152,6 +152,11 @@ def rail_log_v(loop: StmLoop) -> float:
     return float(math.log(code) + math.log(lsb))
 
 
+#: Largest dither on the log set-point (nepers): the default swept-sine plan's
+#: cap on r amplitudes; beyond it the junction's exponential is far from linear.
+MAX_DITHER_NEPERS = 1.0
+
+
 def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float:
     """``r0`` (nepers) giving ``dither.snr_db`` in ``y`` (or ``dither.amplitude_nepers``).
 
@@ -162,7 +167,7 @@ def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float
     ``pi/2`` times its -3 dB width), from the linearised loop.
     """
     if dither.amplitude_nepers is not None:
-        return float(dither.amplitude_nepers)
+        return _checked_dither(float(dither.amplitude_nepers), "")
     f = np.array([dither.hz])
     g = loop.plant_discrete_response(f)[0]
     k = loop.pi.response(f)[0]
@@ -175,7 +180,19 @@ def dither_amplitude(loop: StmLoop, dither: Dither, *, width_hz: float) -> float
     noise_power = 2.0 * (math.pi / 2.0) * width_hz / loop.fs_hz * sigma**2
     if noise_power == 0.0:
         raise InputError("the loop has no noise: give the dither amplitude instead of an SNR")
-    return float(math.sqrt(2.0 * 10.0 ** (dither.snr_db / 10.0) * noise_power) / abs(t))
+    r0 = float(math.sqrt(2.0 * 10.0 ** (dither.snr_db / 10.0) * noise_power) / abs(t))
+    return _checked_dither(r0, f"an SNR of {dither.snr_db:g} dB in y needs ")
+
+
+def _checked_dither(r0: float, why: str) -> float:
+    """``r0``, refused above :data:`MAX_DITHER_NEPERS` (a 100 dB SNR asked for
+    530 Np and crashed the tip, with a message blaming the loop)."""
+    if not r0 <= MAX_DITHER_NEPERS:
+        raise InputError(
+            f"{why}a dither of {r0:.3g} Np on the log set-point, beyond the junction's linear range",
+            expected=f"at most {MAX_DITHER_NEPERS:g} Np (a smaller --snr-db or dither amplitude)",
+        )
+    return r0
 
 
 class LaneTuner:
