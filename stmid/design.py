@@ -447,7 +447,8 @@ def robust_pi_design(
         (evenly spread indices plus every local extremum of ``|G|`` and its
         neighbours); verification rounds add the points where bounds fail.
     margin_db
-        Tightening of both bounds inside the convex problem (dB, >= 0).
+        Tightening of both bounds inside the convex problem (dB, > 0: at 0 the
+        design lies on the bound it is verified against).
     max_iter, tol
         Convex iterations per round and the relative change of ``ki`` that ends them.
     max_rounds
@@ -475,8 +476,11 @@ def robust_pi_design(
     for name, v in (("ringing_db", ringing_db), ("max_sensitivity_db", max_sensitivity_db), ("bandwidth_hz", bandwidth_hz)):
         if not (math.isfinite(v) and v > 0):
             raise InputError(f"{name} must be > 0, got {v!r}")
-    if not (0 <= margin_db < min(ringing_db, max_sensitivity_db)):
-        raise InputError(f"margin_db must be in [0, {min(ringing_db, max_sensitivity_db):g}), got {margin_db!r}")
+    if not (0 < margin_db < min(ringing_db, max_sensitivity_db)):
+        # 0 puts the design on the bound it is verified against, where rounding
+        # decides (ki 1e-6 above ki_ring: "NOT admissible" after 4 rounds)
+        raise InputError(f"margin_db must be in (0, {min(ringing_db, max_sensitivity_db):g}), got {margin_db!r}",
+                         expected="a small tightening such as the default 0.05 dB")
     shape = ControllerShape.resolve(controller)
     wc = wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else np.asarray(wc_rad_s, dtype=float)
     items = [plants] if isinstance(plants, ResonantModel | FrequencyResponse) else list(plants)

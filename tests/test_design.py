@@ -153,6 +153,9 @@ def test_design_bad_input():
         robust_pi_design(pyadkin(), max_sensitivity_db=-1.0)
     with pytest.raises(InputError, match="no plant"):
         robust_pi_design([])
+    # margin 0 lands the design on the bound it is verified against (rounding then decides)
+    with pytest.raises(InputError, match=r"margin_db must be in \(0, 5\), got 0\.0"):
+        robust_pi_design(pyadkin(), margin_db=0.0)
 
 
 def test_cli_design(tmp_path, capsys):

@@ -35,7 +35,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ringing-db", type=float, default=5.0, help="bound on ||G_img|| above DC, dB (default 5)")
     p.add_argument("--max-sensitivity-db", type=float, default=6.0, help="bound on ||S||, dB (default 6)")
     p.add_argument("--margin-db", type=float, default=0.05,
-                   help="tightening of both bounds inside the design, dB (default 0.05; raise it for noisy data)")
+                   help="tightening of both bounds inside the design, dB, > 0 (default 0.05; raise it for noisy data)")
     p.add_argument("--bandwidth-hz", type=float, default=200.0, help="bandwidth to report against, Hz (default 200)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
     p.add_argument("--fs", type=float,
