@@ -181,6 +181,9 @@ def test_cli_design(tmp_path, capsys):
     rc = main(["design", str(model), "--json", str(tmp_path / "x.json"), "--fs", "20000"])
     assert rc == 2 and "--fs applies to the sampled-data analysis" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+    rc = main(["design", str(model), "--json", str(tmp_path / "x.json"), "--frf-dc-gain", "100"])
+    assert rc == 2 and "--frf-dc-gain applies to measured FRF files" in capsys.readouterr().err
+    assert not (tmp_path / "x.json").exists()
 
 
 def test_cli_design_sign_and_plant_names(tmp_path, capsys):

@@ -131,6 +131,8 @@ def test_sampled_option(tmp_path, model_file):
         # sampled-data settings without --sampled were ignored (a continuous map)
         (["--fs", "20000"], "--fs applies to the sampled-data analysis"),
         (["--discretisation", "tustin"], "--discretisation applies to the sampled-data analysis"),
+        (["--n-variants", "4"], "--n-variants applies to --resonance-spread"),
+        (["--resonance-spread", "0"], "need 0 < spread < 1"),
     ],
 )
 def test_bad_arguments_exit_2_and_write_nothing(tmp_path, model_file, capsys, argv, needle):

@@ -81,5 +81,10 @@ def test_family_bad_input():
         dc_gain_grid(60.0, 48.0)
     with pytest.raises(InputError, match="spread"):
         resonance_variants(pyadkin(), spread=1.5)
+    # no spread, or one variant: copies of the model (three identical maps)
+    with pytest.raises(InputError, match=r"need 0 < spread < 1 and n >= 2, got 0\.0, 3"):
+        resonance_variants(pyadkin(), spread=0.0)
+    with pytest.raises(InputError, match=r"got 0\.1, 1"):
+        resonance_variants(pyadkin(), spread=0.1, n=1)
     with pytest.raises(InputError, match="no plant"):
         pi_map([])

@@ -74,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
         # the table, the JSON and the plot label plants by name: the files' "G" and
         # "plant_frf" repeat, so every plant is named by its file as given
         plants = [_named(p, path) for p, path in zip(plants, args.plants)]
+    if args.frf_dc_gain is not None and all(Path(p).suffix.lower() == ".json" for p in args.plants):
+        raise InputError("--frf-dc-gain applies to measured FRF files; every plant given is a model")
     common = dict(controller=controller_shape(args), frd_dc_gain=args.frf_dc_gain)
     d = robust_pi_design(
         plants, dc_gain_db=gains, ringing_db=args.ringing_db, max_sensitivity_db=args.max_sensitivity_db,

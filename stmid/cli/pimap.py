@@ -60,7 +60,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n-dc-gains", type=int, default=5, help="gains in --dc-gain-range, ends included (default 5)")
     p.add_argument("--resonance-spread", type=float, metavar="S",
                    help="also map the model with every resonance scaled by 1-S..1+S (plant set, e.g. 0.1)")
-    p.add_argument("--n-variants", type=int, default=3, help="plants in --resonance-spread, ends included (default 3)")
+    p.add_argument("--n-variants", type=int, help="plants in --resonance-spread, ends included (default 3)")
     p.add_argument("--sampled", action="store_true", help="sampled-data analysis (digital PI and hold)")
     p.add_argument("--fs", type=float,
                    help=f"sampling frequency for --sampled, Hz (default {DEFAULT_FS_HZ:g})")
@@ -145,12 +145,14 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--columns/--channel/--frf-dc-gain apply to --frf")
     fmt = _fmt(args.out) if args.out else None
     plant = load_plant(args.frf or args.model, frf=args.frf is not None, columns=args.columns, channel=args.channel)
+    if args.n_variants is not None and args.resonance_spread is None:
+        raise InputError("--n-variants applies to --resonance-spread")
     if args.resonance_spread is not None:
         from ..pimap import resonance_variants
 
         if args.frf is not None:
             raise InputError("--resonance-spread needs a model (MODEL.json), not measured data")
-        plant = resonance_variants(plant, spread=args.resonance_spread, n=args.n_variants)
+        plant = resonance_variants(plant, spread=args.resonance_spread, n=3 if args.n_variants is None else args.n_variants)
     m = pi_map(
         plant,
         wc_rad_s=wc_grid(args.wc_min, args.wc_max, args.n_wc),

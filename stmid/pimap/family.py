@@ -313,10 +313,10 @@ def resonance_variants(
     """Copies of ``model`` with every complex pair's frequency scaled together
     by factors ``linspace(1 - spread, 1 + spread, n)`` (SPEC §3: resonances move
     up to +-10 %); a one-parameter family, not every combination."""
-    if not (0 <= spread < 1) or n < 1:
-        raise InputError(f"need 0 <= spread < 1 and n >= 1, got {spread!r}, {n!r}")
+    if not (0 < spread < 1) or n < 2:  # spread 0 or one variant: copies of the model
+        raise InputError(f"need 0 < spread < 1 and n >= 2, got {spread!r}, {n!r}")
     out = []
-    for k in np.linspace(1 - spread, 1 + spread, n) if n > 1 else [1.0]:
+    for k in np.linspace(1 - spread, 1 + spread, n):
         out.append(
             replace(
                 model,
