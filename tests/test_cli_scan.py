@@ -51,6 +51,10 @@ def test_scan_writes_images_and_series(tmp_path, capsys):
         (["--scanner", "nosuch"], "unknown scanner"),
         (["--speed-nm-s", "0"], "speed"),
         (["--dither-hz", "30000"], "Nyquist"),
+        (["--tip-time-s", "1"], "--tip-time-s applies to --surface tip-change"),  # was ignored
+        (["--surface", "tip-change", "--tip-time-s", "-1"], "the tip change must come at t >= 0 s"),
+        (["--ki", "-1"], "has the opposite sign of the plant's DC gain"),  # ran away, exit 0
+        (["--snr-db", "100"], "beyond the junction's linear range"),  # ~500 Np, a crash blamed on the loop
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, capsys, extra, match):

@@ -138,6 +138,15 @@ def test_cli_iz_on_real_file(tmp_path, capsys):
     assert "57 points, z -97.44..99.55 pm" in capsys.readouterr().out
 
 
+@pytest.mark.parametrize("extra, needle", [(["--dither-hz", "1000"], "--dither-hz applies to a recording"),
+                                           (["--model", "m.json", "--every", "3"], "--model, --every apply to a recording")])
+def test_cli_iz_refuses_the_recordings_options(tmp_path, capsys, extra, needle):
+    """They were ignored with --iz."""
+    assert main(["lbh", "--iz", str(Z_DAT), *extra, "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1 and not (tmp_path / "o").exists()
+
+
 def test_cli_iz_refuses_a_bias_spectroscopy(tmp_path, capsys):
     bad = Z_DAT.with_name("i_v.dat")
     assert main(["lbh", "--iz", str(bad), "--out", str(tmp_path / "o")]) == 2

@@ -83,6 +83,10 @@ def run(args: argparse.Namespace) -> int:
     )
     loop = StmLoop.from_model(model, ki=args.ki, wc_rad_s=args.wc_rad_s,
                               junction=Junction(phi_ev=args.phi_ev), phi_nominal_ev=args.phi_ev)
+    if args.tip_time_s is not None and args.surface != "tip-change":
+        raise InputError("--tip-time-s applies to --surface tip-change")
+    if args.tip_time_s is not None and not args.tip_time_s >= 0:
+        raise InputError(f"--tip-time-s {args.tip_time_s:g}: the tip change must come at t >= 0 s")
     if args.surface in BUILTIN_SURFACES:
         tip_t = args.tip_time_s
         if args.surface == "tip-change" and tip_t is None:
