@@ -161,3 +161,13 @@ def test_an_frf_through_a_pipe_longer_than_the_limit_is_refused(tmp_path, monkey
     _feed(fifo, src.read_bytes())
     with pytest.raises(InputError, match=r"pipe: input is longer than the 0 MB stmid reads"):
         read_frf(fifo)
+
+
+def test_a_time_going_back_is_named_with_its_line_and_plain_numbers(tmp_path):
+    """It printed numpy's repr, "t_s = np.float64(0.09996)"."""
+    from stmid.errors import FormatError
+
+    rec = tmp_path / "rec.csv"
+    rec.write_text("t_s,y,w\n0.0,1,0\n0.5,1,0\n0.25,1,0\n")
+    with pytest.raises(FormatError, match=r"rec.csv:4: time must increase: t_s = 0\.25 after 0\.5$"):
+        read_recording(rec)

@@ -147,6 +147,13 @@ def test_cli_iz_refuses_the_recordings_options(tmp_path, capsys, extra, needle):
     assert needle in err and err.count("\n") == 1 and not (tmp_path / "o").exists()
 
 
+def test_cli_iz_range_without_points_names_the_file_and_pm(tmp_path, capsys):
+    """The range was quoted in m (1e-09..2e-09 m for 1000:2000 pm) and the file was not named."""
+    assert main(["lbh", "--iz", str(Z_DAT), "--z-range=1000:2000", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"stmid: error: {Z_DAT}: ") and "in z 1000..2000 pm" in err and err.count("\n") == 0
+
+
 def test_cli_iz_refuses_a_bias_spectroscopy(tmp_path, capsys):
     bad = Z_DAT.with_name("i_v.dat")
     assert main(["lbh", "--iz", str(bad), "--out", str(tmp_path / "o")]) == 2

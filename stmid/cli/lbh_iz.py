@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError
+
 __all__ = ["run_iz"]
 
 
@@ -23,7 +25,12 @@ def run_iz(args: argparse.Namespace) -> int:
     data = read_nanonis(src)
     curves = iz_curves(data, current=args.current_column)
     z_range = None if args.z_range_pm is None else (args.z_range_pm[0] * 1e-12, args.z_range_pm[1] * 1e-12)
-    summary = summarize_iz(curves, z_range_m=z_range)
+    try:
+        summary = summarize_iz(curves, z_range_m=z_range)
+    except InputError as exc:  # a curve without points above the noise: name the file
+        if exc.path is not None:
+            raise
+        raise InputError(exc.message, path=src, expected=exc.expected) from None
     fits = summary.fits
     cols = {
         "sweep": np.array([-1.0 if f.curve.averaged else float(f.curve.sweep or 0) for f in fits]),

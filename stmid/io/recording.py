@@ -118,7 +118,7 @@ def read_recording(
     if np.any(dt <= 0):
         j = int(np.argmax(dt <= 0)) + 1
         raise FormatError(
-            f"time must increase: t_s = {t[j]!r} after {t[j - 1]!r}", path=p, line=line_no[j]
+            f"time must increase: t_s = {float(t[j])!r} after {float(t[j - 1])!r}", path=p, line=line_no[j]
         )
     med = float(np.median(dt))
     off = np.abs(dt - med) > UNIFORM_RTOL * med

@@ -180,7 +180,7 @@ def fit_iz(curve: IzCurve, *, z_range_m: tuple[float, float] | None = None) -> I
         used &= (z >= z_range_m[0]) & (z <= z_range_m[1])
     n = int(used.sum())
     if n < 3:
-        where = "" if z_range_m is None else f" in z {z_range_m[0]:.4g}..{z_range_m[1]:.4g} m"
+        where = "" if z_range_m is None else f" in z {z_range_m[0] * 1e12:.4g}..{z_range_m[1] * 1e12:.4g} pm"
         raise InputError(
             f"{curve.label}: only {n} point(s) above the noise floor ({FLOOR_SIGMAS:g} x {sigma:.3g} A "
             f"around the offset {off:.3g} A){where}",
