@@ -352,6 +352,12 @@ def test_sparse_frd_warns_with_frequency():
     for pair in (model.pole_pairs[0], model.pole_pairs[2]):
         assert any(lo < pair.hz < hi for lo, hi in _warned_intervals_hz(feature[0]))
     assert all(w.filename == __file__ for w in rec)  # stacklevel points at the caller
+    # one crossing per wc row, a hair apart: each printed frequency once, in order (a
+    # sampled map of a measured G1 listed "1.244e+04 Hz, 1.244e+04 Hz, 1.245e+04 Hz, ...")
+    from stmid.pimap.stability import warn_unresolved
+
+    with pytest.warns(SparseGridWarning, match=r"crossing near 1\.244e\+04 Hz, 1\.245e\+04 Hz \(phase step"):
+        warn_unresolved("G1", np.array([12451.0, 12440.1, 12440.3, 12449.9]), stacklevel=1)
     # The true crossing (model) is at 13.21 kHz; the sparse data interpolate it elsewhere. By
     # hand: the loop (1/s + 1/wc) G sign(C) on the 60 points, its unwrapped phase and ln|L|
     # linear in log f between the two points around each -180 deg (mod 360) crossing; the

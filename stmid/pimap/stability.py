@@ -221,9 +221,11 @@ def warn_unresolved(name: str, unresolved_hz: NDArray[np.float64], *, stacklevel
     """Issue one :class:`SparseGridWarning` listing unresolved crossings."""
     if unresolved_hz.size == 0:
         return
+    # one crossing per wc row, a hair apart: each frequency once, as printed
+    shown = list(dict.fromkeys(f"{f:.4g} Hz" for f in np.sort(unresolved_hz)))
     warnings.warn(
         f"{name}: data too sparse to resolve the -180 deg crossing near "
-        f"{some([f'{f:.4g} Hz' for f in unresolved_hz], 5)} "
+        f"{some(shown, 5)} "
         f"(phase step > {MAX_PHASE_STEP_DEG:g} deg between neighbouring points); "
         "ki_stability there is interpolated",
         SparseGridWarning,
