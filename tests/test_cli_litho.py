@@ -85,3 +85,17 @@ def test_program_refuses_what_it_would_ignore_or_step_up(tmp_path, capsys, argv,
     assert main(["litho", "program", *argv, "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert needle in err and err.count("\n") == 1 and not out.exists()
+
+
+def test_analyze_two_spikes_prints_one_spacing(tmp_path, capsys):
+    """One spacing has no SD: the summary line was an internal error (formatting None)."""
+    t = np.arange(int(0.06 * FS)) / FS
+    y = np.full(t.size, -2.0) + np.random.default_rng(0).normal(0, 0.02, t.size)
+    for te in (0.02, 0.02 + LATTICE_NM / SPEED):
+        k = t >= te
+        y[k] += 1.0 * np.exp(-(t[k] - te) / 3e-4)
+    rec = tmp_path / "two.csv"
+    write_columns(rec, {"t_s": t, "y": y, "w": np.zeros_like(y)})
+    assert main(["litho", "analyze", str(rec), "--speed-nm-s", str(SPEED), "--out", str(tmp_path / "o")]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"2 spikes in 0.06 s, spacing {LATTICE_NM:.4g} nm, 0 saturations")

@@ -92,7 +92,9 @@ def test_simulate_pi_tuned_elsewhere(tmp_path, capsys):
 
 def test_simulate_with_pause_program(tmp_path, capsys):
     # then analyze: y - ln(setpoint_factor) keeps the program's step and ramp out of the spike
-    # detector; measured: 35 detected against 34 true depassivations (seed 3)
+    # detector, and the loop's answer to the step down (y - ln factor jumps by ln 10 and decays)
+    # is not a spike: 34 detected, each within 0.4 ms of one of the 34 true depassivations (seed 3;
+    # the step's answer was counted as a 35th)
     prog = tmp_path / "p.csv"
     assert main(["litho", "program", "pause", "--start-s", "0.04", "--hold-s", "0.03", "--slope-per-s", "300",
                  "--out", str(prog)]) == 0
@@ -106,7 +108,10 @@ def test_simulate_with_pause_program(tmp_path, capsys):
     assert main(["litho", "analyze", str(sim / "recording.csv"), "--speed-nm-s", "75", "--out", str(out)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     truth = json.loads((sim / "truth.json").read_text())
-    assert summary["relative_to_setpoint"] is True and abs(summary["count"] - truth["count"]) <= 1
+    assert summary["relative_to_setpoint"] is True and summary["count"] == truth["count"] == 34
+    rows = [ln for ln in (out / "events.csv").read_text().splitlines() if not ln.startswith("#")][1:]
+    det = np.array([float(r.split(",")[0]) for r in rows])
+    assert np.max(np.abs(det - np.array(truth["times_s"]))) < 0.4e-3  # paired in time order
     assert "against the recorded setpoint program" in capsys.readouterr().out
 
 

@@ -127,3 +127,33 @@ def test_events_figure_states_what_its_histogram_shows():
     assert hist.get_title() == f"error: m = {err.mean():.3f}, SD = {err.std():.3f}"
     assert abs(err.mean()) < 0.1 and res.y_mean == pytest.approx(np.mean(y), abs=1e-9) and res.y_mean < -1.5
     assert top.get_ylabel() == "y = ln(R i) (ln units)"
+
+
+def test_the_loops_answer_to_a_setpoint_step_is_not_a_spike():
+    """Read against the program, a step down of the setpoint is a jump of
+    y - ln factor that decays as the loop settles (the seed-3 pause run counted
+    it as a 35th spike); a spike already on its way up when the step comes (the
+    exact-count procedure steps down on the spike it counts) stays a spike."""
+    from stmid.litho.events import setpoint_step_mask
+
+    t = np.arange(int(0.12 * FS)) / FS
+    rng = np.random.default_rng(4)
+    y = -2.0 + rng.normal(0, 0.02, t.size)
+    spikes = [0.015, 0.03, 0.09]
+    for te in spikes:
+        k = t >= te
+        y[k] += 1.0 * np.exp(-(t[k] - te) / 3e-4)
+    factor = np.where(t < 0.05, 1.0, 0.1)  # a quiet step down at 50 ms...
+    factor[t >= 0.1] = 0.05  # ...and one at 100 ms, a spike rising since 99.9 ms
+    k = t >= 0.0999
+    y[k] += 1.0 * np.exp(-(t[k] - 0.0999) / 3e-4)
+    for t0 in (0.05, 0.1):  # the loop's answer: a decaying jump
+        k = t >= t0
+        y[k] += 0.8 * np.exp(-(t[k] - t0) / 1.5e-3)
+    mask = setpoint_step_mask(factor, fs_hz=FS)
+    assert mask.sum() == 2 * int(round(5e-3 * FS)) and mask[int(0.05 * FS)] and not mask[int(0.05 * FS) - 1]
+    plain = analyze_events(t, y, fs_hz=FS)
+    masked = analyze_events(t, y, fs_hz=FS, exclude=mask)
+    found = np.array([s.t_s for s in masked.spikes])
+    assert plain.count == masked.count + 1  # the quiet step's answer, gone
+    np.testing.assert_allclose(found, spikes[:2] + [0.09, 0.0999], rtol=0, atol=2e-4)

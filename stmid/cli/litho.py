@@ -91,7 +91,7 @@ def run_analyze(args: argparse.Namespace) -> int:
     from ..io.figure import save_figure
     from ..io.jsontext import json_text
     from ..io.recording import write_columns
-    from ..litho.events import analyze_events
+    from ..litho.events import analyze_events, setpoint_step_mask
     from ..plot.litho import plot_events
 
     rec = read_recording_args(args.recording, args)
@@ -108,6 +108,7 @@ def run_analyze(args: argparse.Namespace) -> int:
             lattice_nm=args.lattice_nm,
             saturation_y=args.saturation_y,
             threshold_sigma=args.threshold_sigma,
+            exclude=setpoint_step_mask(rec.setpoint_factor, fs_hz=rec.fs_hz) if relative else None,
         )
     except InputError as exc:
         raise InputError(exc.message, path=args.recording, expected=exc.expected) from None
@@ -129,7 +130,8 @@ def run_analyze(args: argparse.Namespace) -> int:
         fig = plot_events(rec.t_s, y, res, title=Path(args.recording).name, y_label=label)
         save_figure(fig, stage / "events.png", dpi=110)
     sp = summary["spacing_nm_mean"]
-    spacing = f"spacing {sp:.4g} ± {summary['spacing_nm_std']:.2g} nm" if sp is not None else (
+    sd = summary["spacing_nm_std"]
+    spacing = f"spacing {sp:.4g}{'' if sd is None else f' ± {sd:.2g}'} nm" if sp is not None else (
         f"spacing {summary['spacing_s_mean'] * 1e3:.4g} ms" if summary["spacing_s_mean"] else "no spacing")
     print(
         f"{res.count} spikes in {res.duration_s:.3g} s, {spacing}, {summary['saturations']} saturations "

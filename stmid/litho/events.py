@@ -24,6 +24,12 @@ Detection, step by step:
    saturation level (given, or the recording's maximum when that value is
    repeated as a flat top); the deepest residual within ``undershoot_s`` after
    an episode is its downward spike, if below ``-threshold_sigma * sigma``.
+5. Peaks inside ``exclude`` (samples where the loop is still answering a step
+   of the setpoint program, :func:`setpoint_step_mask`) are not spikes: read
+   against the program, a step down is a jump up of ``y - ln factor`` that
+   decays as the loop settles. Unless a spike was on its way up (above half
+   the threshold) when the step came: the exact-count procedure steps down on
+   the spike it has just counted, before its peak.
 """
 
 from __future__ import annotations
@@ -45,6 +51,7 @@ __all__ = [
     "EventAnalysis",
     "baseline",
     "analyze_events",
+    "setpoint_step_mask",
 ]
 
 #: Samples more than this many sigma above the baseline are left out of the
@@ -137,6 +144,24 @@ class EventAnalysis:
         }
 
 
+#: A change of the setpoint factor between two samples larger than this is a
+#: step of the program: its ramps move it by at most MAX_STEP_UP (0.01) a sample.
+STEP_FACTOR = 0.02
+
+
+def setpoint_step_mask(factor: ArrayLike, *, fs_hz: float, settle_s: float = 5e-3) -> NDArray[np.bool_]:
+    """True for the ``settle_s`` after each step of a setpoint program (a
+    change of the factor over :data:`STEP_FACTOR` between two samples; a ramp
+    is no step): the loop is still answering it (default: the longest spike,
+    ``max_width_s``)."""
+    f = np.asarray(factor, float)
+    out = np.zeros(f.size, dtype=bool)
+    n = max(1, int(round(settle_s * fs_hz)))
+    for k in np.flatnonzero(np.abs(np.diff(f)) > STEP_FACTOR) + 1:
+        out[k : k + n] = True
+    return out
+
+
 def baseline(
     y: ArrayLike, *, fs_hz: float, baseline_s: float, keep: NDArray[np.bool_] | None = None
 ) -> NDArray[np.float64]:
@@ -185,12 +210,14 @@ def analyze_events(
     baseline_s: float = 0.025,
     min_flat_samples: int = 3,
     undershoot_s: float = 5e-3,
+    exclude: NDArray[np.bool_] | None = None,
 ) -> EventAnalysis:
     """Detect depassivation spikes and saturation episodes in ``y`` = ln current.
 
     Parameters are in seconds, ln-current units and nm; see the module
     docstring for the steps. ``speed_nm_s`` (> 0) turns time spacings into
-    distances along the tip path, compared with ``lattice_nm``.
+    distances along the tip path, compared with ``lattice_nm``. ``exclude``
+    (a boolean per sample) masks samples from spike detection (step 5).
     """
     t = np.asarray(t_s, float)
     y = np.asarray(y, float)
@@ -250,7 +277,19 @@ def analyze_events(
     widths_s = signal.peak_widths(res, peaks, rel_height=0.5, prominence_data=(props["prominences"], props["left_bases"], props["right_bases"]))[0] / fs_hz
     spikes = []
     max_w = int(round(max_width_s * fs_hz))
+    masked = np.zeros(y.size, dtype=bool)
+    if exclude is not None:
+        if np.shape(exclude) != y.shape:
+            raise InputError("exclude must hold one flag per sample of y")
+        for a, b in _runs(np.asarray(exclude, dtype=bool)):
+            # a spike already rising when the step came (the exact-count procedure steps
+            # down on the spike it counts, before its peak) is a spike: only a step that
+            # comes while the residual is below half the threshold is masked
+            if a == 0 or res[a - 1] < 0.5 * thr:
+                masked[a:b] = True
     for p, left, w_s, prom in zip(peaks, props["left_edges"], widths_s, props["prominences"]):
+        if masked[p]:
+            continue  # the loop answering a setpoint step (step 5)
         after = res[p : min(y.size, p + max_w + 1)]
         if not np.any(after < res[p] - prom / 2):
             continue  # no recovery: a step, not a spike
