@@ -249,6 +249,22 @@ def test_scan_images_fit_their_canvas(lo, hi):
         assert gap_px >= 0.05 * fig.dpi - 0.5, key
 
 
+def test_scan_image_of_few_lines_has_whole_line_ticks():
+    """Four lines gave ticks at -0.5, 0, 0.5, ... ("line index" 0.5)."""
+    from types import SimpleNamespace
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from stmid.plot.scan import IMAGE_LABELS, plot_scan_image
+
+    img = np.arange(4 * 16, dtype=float).reshape(4, 16)
+    result = SimpleNamespace(images={key: img for key in IMAGE_LABELS}, width_nm=20.0, selftune=False)
+    fig = plot_scan_image(result, "topography_a")
+    FigureCanvasAgg(fig).draw()
+    ticks = [t for t in fig.axes[0].get_yticks() if -0.5 <= t <= 3.5]
+    assert ticks and all(float(t).is_integer() for t in ticks)
+
+
 def test_pulling_in_keeps_the_canvas_and_a_figure_that_fits():
     from matplotlib.figure import Figure
 

@@ -50,6 +50,9 @@ def plot_scan_image(result: ScanResult, key: str, *, ax: Axes | None = None, tit
                    extent=(0.0, result.width_nm, lines - 0.5, -0.5), cmap="viridis" if key != "topography_a" else "afmhot")
     ax.set_xlabel("x (nm)")
     ax.set_ylabel("line index")
+    from matplotlib.ticker import MaxNLocator
+
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # lines are whole (4 lines gave 0.5 steps)
     ax.set_title(title or f"{IMAGE_LABELS[key].split(' (')[0]}, self-tuning {'on' if result.selftune else 'off'}",
                  fontsize="medium")  # over an image narrowed for wide colour-bar labels too
     bar = fig.colorbar(im, ax=ax, label=IMAGE_LABELS[key])
