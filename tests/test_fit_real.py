@@ -159,6 +159,29 @@ def test_servo_fit_does_not_hang_on_rounding(seed):
     assert r.chi2_per_dof == pytest.approx(base.chi2_per_dof, rel=1e-6, abs=0)
 
 
+def test_servo_pairs_on_the_first_point_are_named():
+    """The 6-mode servo fit keeps a pole/zero pair at 30.2/30.5 Hz whose
+    half-power bands hold only the file's first point (30 Hz, 26 deg off the
+    next one): supported by the edge rule, and now named in a warning. The
+    truth: the pairs' bands f(1 +- zeta) and the file's grid."""
+    from stmid.fit.support import MIN_POINTS_IN_BAND, edge_pairs
+
+    r = _fit("sr785_servo")
+    f = r.data.f_hz
+    named = edge_pairs(r.model, r.data)
+    by_hand = []
+    for kind, pairs in (("pole", r.model.pole_pairs), ("zero", r.model.zero_pairs)):
+        for p in pairs:
+            lo, hi = p.hz * (1 - abs(p.damping)), p.hz * (1 + abs(p.damping))
+            if (lo < f[0] or hi > f[-1]) and np.count_nonzero((f >= lo) & (f <= hi)) < MIN_POINTS_IN_BAND:
+                by_hand.append(f"{kind} pair at {p.hz:.4g} Hz")
+    assert named == by_hand and len(named) == 2 and all(n.endswith(("30.23 Hz", "30.5 Hz")) for n in named)
+    assert any(w.startswith(", ".join(named) + ": at an edge of the band") for w in r.warnings)
+    # the other real exports have none
+    for name in ("lc_filter", "converter", "loudspeaker"):
+        assert edge_pairs(_fit(name).model, _fit(name).data) == []
+
+
 def test_sr785_copied_last_row_is_reported():
     # the GPIB dump's last line (108538.7 Hz) carries the first point's values (30 Hz) digit for digit
     from stmid.fit.guard import repeated_points

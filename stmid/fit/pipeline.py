@@ -51,7 +51,7 @@ from .result import FitResult, FitWarning, fit_figures
 from .search import Candidate, OrderSelection, auto_order, forced_order, max_modes_for
 from .seed import seed_chi2
 from .structured import ParameterLayout, ResidualKind
-from .support import unsupported_pairs
+from .support import edge_pairs, unsupported_pairs
 from .uncertainty import bound_parameters, fit_covariance, model_uncertainty
 
 __all__ = ["fit_plant", "select_order", "OrderSelection", "FitMethod", "model_is_stable"]
@@ -406,6 +406,13 @@ def _result(
         where = [f"{model.pole_pairs[k].hz:.4g} Hz (pole)" for k in poles]
         where += [f"{model.zero_pairs[k].hz:.4g} Hz (zero)" for k in zeros]
         found.append("pair(s) without support in the data (between grid points): " + ", ".join(where))
+    edge = edge_pairs(model, data)
+    if edge:
+        found.append(
+            f"{', '.join(edge)}: at an edge of the band, fewer than two points in the half-power band; frequency "
+            "and damping rest on the edge points (a first or last point off the others moves them; --band can "
+            "leave the edge out)"
+        )
     if not model_is_stable(model):  # pragma: no cover - bounds keep poles stable
         found.append("the fitted model has unstable poles")
     found = list(dict.fromkeys(found))

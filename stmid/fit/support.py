@@ -14,7 +14,12 @@ undamped spike between the points of a converter loop's export created false
   like delay and gain, and the order test alone judges it).
 
 A pair entirely below the band is never supported: the band sees only its
-``f^-2`` asymptote, which integrators or real poles give as well.
+``f^-2`` asymptote, which integrators or real poles give as well. A pair
+whose half-power band reaches past an edge of the data counts as supported
+(refusing it would leave the edge's feature to the other factors), but with
+fewer than two points inside it the data hold little of its frequency and
+damping: :func:`edge_pairs` names those for a warning (the SR785 servo's
+30 Hz pair rests on the file's first point alone).
 """
 
 from __future__ import annotations
@@ -26,7 +31,8 @@ from ..model import Pair, ResonantModel
 from ..noise import clip_relative_variance
 from .structured import POLE_DAMPING_BOUNDS
 
-__all__ = ["pair_is_supported", "unsupported_pairs", "inadmissible", "cancelled_pairs", "doublet_effect", "MIN_LOG_STEP"]
+__all__ = ["pair_is_supported", "unsupported_pairs", "edge_pairs", "inadmissible", "cancelled_pairs", "doublet_effect",
+           "MIN_LOG_STEP"]
 
 #: Points within the half-power band that support a pair by themselves.
 MIN_POINTS_IN_BAND = 2
@@ -79,6 +85,24 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
         capped = clip_relative_variance(g.h, g.variance, hi=NOISE_CAP)[pts]
         noise = float(np.sqrt(np.sum(capped / np.abs(g.h[pts]) ** 2)))
     return bool(step >= max(MIN_LOG_STEP, STEP_NOISE_FACTOR * noise))
+
+
+def _on_edge(pair: Pair, f: np.ndarray) -> bool:
+    """Half-power band across the first or last point, fewer than
+    :data:`MIN_POINTS_IN_BAND` points inside it."""
+    zeta = min(abs(pair.damping), 1.0)
+    lo, hi = pair.hz * (1.0 - zeta), pair.hz * (1.0 + zeta)
+    across = lo < f[0] <= hi or lo <= f[-1] < hi
+    return across and int(np.count_nonzero((f >= lo) & (f <= hi))) < MIN_POINTS_IN_BAND
+
+
+def edge_pairs(model: ResonantModel, g: FrequencyResponse) -> list[str]:
+    """``"pole pair at 30.23 Hz"``... for the pairs whose half-power band crosses
+    an edge of ``g`` with fewer than :data:`MIN_POINTS_IN_BAND` points inside
+    (see module docstring)."""
+    f = g.f_hz
+    return [f"{kind} pair at {p.hz:.4g} Hz" for kind, pairs in (("pole", model.pole_pairs), ("zero", model.zero_pairs))
+            for p in pairs if _on_edge(p, f)]
 
 
 def unsupported_pairs(model: ResonantModel, g: FrequencyResponse) -> tuple[list[int], list[int]]:
