@@ -8,6 +8,7 @@ known variance; the detector on closed-form slopes.
 from __future__ import annotations
 
 import json
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -15,7 +16,7 @@ import pytest
 from _fit_data import assert_recovers, noisy_response
 
 from stmid.errors import InputError
-from stmid.fit import fit_plant
+from stmid.fit import FitWarning, fit_plant
 from stmid.fit.integrators import detect_integrators, remove_integrators
 from stmid.frd import FrequencyResponse
 from stmid.model import ResonantModel
@@ -73,3 +74,16 @@ def test_model_with_integrators_round_trips_through_json_and_zpk():
     assert ResonantModel.from_dict(old).integrators == 0
     with pytest.raises(InputError, match="integrators"):
         ResonantModel.from_dict({**d, "integrators": 1.5})
+
+
+def test_a_forced_count_the_data_contradict_is_named():
+    """Pyadkin (type 0: flat and 0 deg at low frequency) with integrators=2
+    forced: the fit cancels them with zeros on their bounds; it now says that
+    the low-frequency end shows 0. A count the data show gives no such warning."""
+    g = noisy_response(pyadkin(), seed=5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(g, integrators=2, modes=3)
+        ok = fit_plant(noisy_response(replace(pyadkin(), integrators=1), seed=3), integrators=1, modes=3)
+    assert any(w.startswith("integrators = 2 was asked, but the low-frequency end shows 0 (slope ") for w in r.warnings)
+    assert not any("was asked" in w for w in ok.warnings)

@@ -190,6 +190,17 @@ def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, 
     notes = []
     if evidence is not None and evidence.count:
         notes.append(evidence.describe())
+    if evidence is None:
+        # a forced count the low-frequency end contradicts: the fit cancels the
+        # extra integrators with zeros on their bound (Pyadkin with 4: three real
+        # zeros at f_min/100, C of the wrong sign)
+        seen = detect_integrators(data)
+        if seen.count != n_int:
+            found.append(
+                f"integrators = {n_int} was asked, but the low-frequency end shows {seen.count} "
+                f"(slope {seen.slope_db_per_decade:.1f} dB/decade, phase {seen.phase_deg:.0f} deg): the fit may "
+                "cancel the difference with zeros or poles on their bounds"
+            )
     search, stride = _search_points(work)
     if progress is not None:
         progress(0.0)  # the input is valid: the search starts (and may compile the vector fit first)
