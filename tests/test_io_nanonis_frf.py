@@ -69,6 +69,17 @@ def test_amplitude_phase_and_old_lix_names(tmp_path):
     g = read_frf(p)
     np.testing.assert_allclose(g.h, G_CURRENT, rtol=1e-9, atol=0)
     assert g.meta["trace"] == "" and "Excitation" in g.meta["divided_by"]
+    # the unnamed demodulator of plain Amplitude/Phase columns, by the name the listings give it,
+    # next to a named one (it could be chosen only with channel="")
+    p2 = write_nanonis(tmp_path / "two.dat", head, {
+        "Frequency (Hz)": F_HZ, "Amplitude (m)": np.abs(h), "Phase (deg)": np.degrees(np.angle(h)),
+        "LI 1 omega X (m)": 2 * h.real, "LI 1 omega Y (m)": 2 * h.imag,
+        "Excitation (V)": F_HZ * 0 + 57.8528e-6,
+    })
+    with pytest.raises(FormatError, match=r"2 demodulators qualify: \(unnamed\), 'LI 1 omega'"):
+        read_frf(p2)
+    np.testing.assert_allclose(read_frf(p2, channel="(unnamed)").h, G_CURRENT, rtol=1e-9, atol=0)
+    np.testing.assert_allclose(read_frf(p2, channel="LI 1 omega").h, 2 * G_CURRENT, rtol=1e-9, atol=0)
     head = real_header(replace={"Experiment": "LockIn Freq Sweep"})  # Lock-in>Amplitude 150E-6
     h = G_Z * 150e-6
     p = write_nanonis(tmp_path / "old.dat", head, {

@@ -91,7 +91,10 @@ def _choose(demods: list[Demodulator], channel: str | None, where: dict[str, Any
     listing = ", ".join(d.label for d in (complete or demods)) or "none"
     if channel is not None:
         key = channel.strip().lower()
-        hits = [d for d in complete if d.name.lower() == key] or [d for d in complete if key in d.name.lower()]
+        if key == "(unnamed)":  # as the listings name the demodulator of plain "Amplitude"/"Phase" columns
+            key = ""
+        exact = [d for d in complete if d.name.lower() == key]
+        hits = exact or ([d for d in complete if key in d.name.lower()] if key else [])
         if len(hits) != 1:
             what = "no demodulator matches" if not hits else "several demodulators match"
             raise FormatError(f"{what} channel={channel!r}; demodulators: {listing}",
