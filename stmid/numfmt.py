@@ -22,7 +22,7 @@ that rounds to zero prints ``0`` — never ``-0.0``. Except for prefixed units
 (frequencies, times, where 0 means something of its own): there a nonzero
 value smaller than half the sd's last digit (an undetermined parameter:
 ``164 Hz`` with an sd of ``474 kHz``) keeps two significant digits of its own,
-``"160 Hz ± 470 kHz"``, not ``"0.00 ± 0.47 MHz"``, which reads as a root at 0 Hz.
+``"160 Hz ± 0.47 MHz"``, not ``"0.00 ± 0.47 MHz"``, which reads as a root at 0 Hz.
 """
 
 from __future__ import annotations
@@ -102,7 +102,7 @@ def format_pm(value: float, sd: float, unit: str = "") -> str:
     >>> format_pm(46.5679, 0.02, "dB")
     '46.568 ± 0.020 dB'
     >>> format_pm(164.18, 4.74e5, "Hz")
-    '160 Hz ± 470 kHz'
+    '160 Hz ± 0.47 MHz'
     """
     s = float(sd)
     if not (math.isfinite(s) and s > 0):
@@ -117,14 +117,14 @@ def format_pm(value: float, sd: float, unit: str = "") -> str:
         k += 1
         m = round(Decimal(s).scaleb(-k))
     n = round(Decimal(v).scaleb(-k))  # the value in units of the sd's last digit
-    if n == 0 and v != 0 and unit in PREFIXED_UNITS:  # a frequency or time below the sd's last digit
-        return f"{format_value(v, unit, digits=2)} ± {format_value(float(Decimal(m).scaleb(k)), unit, digits=2)}"
     sd_dec = Decimal(m).scaleb(k)
     val_dec = Decimal(n).scaleb(k)
     if unit in PREFIXED_UNITS:
         p_sd = _clamp_prefix(3 * math.floor((sd_dec.adjusted() + 1) / 3))
         p_val = _eng_exponent(val_dec) if n != 0 else p_sd
         sd_text = _decimal_text(sd_dec.scaleb(-p_sd), max(0, p_sd - k))
+        if n == 0 and v != 0:  # a frequency or time below the sd's last digit (module docstring)
+            return f"{format_value(v, unit, digits=2)} ± {_join(sd_text, _PREFIX[p_sd] + unit)}"
         val_text = _decimal_text(val_dec.scaleb(-p_val), max(0, p_val - k))
         if p_val == p_sd:
             return f"{val_text} ± {_join(sd_text, _PREFIX[p_sd] + unit)}"

@@ -203,3 +203,29 @@ def test_a_negative_seed_is_a_usage_error(tmp_path, capsys, argv):
     assert stop.value.code == 2 and len(err) == 1
     assert err[0].endswith("argument --seed: " + argv[-1] + " is negative (expected an integer >= 0)")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_command_in_another_thread_leaves_the_warning_state_alone(tmp_path, monkeypatch):
+    """The warning printer swaps process-wide state (filters, showwarning):
+    two overlapping commands in threads, entering and leaving it out of order,
+    left it swapped. Off the main thread a command does not install it; in
+    the main thread it does (its effect: test_io_vendor_dialects)."""
+    import contextlib
+    import threading
+
+    import stmid.cli as cli
+
+    entered = []
+
+    @contextlib.contextmanager
+    def spy():
+        entered.append(threading.current_thread() is threading.main_thread())
+        yield
+
+    monkeypatch.setattr(cli, "_warnings_as_lines", spy)
+    codes = []
+    t = threading.Thread(target=lambda: codes.append(main(["fit", str(tmp_path / "none"), "--out", str(tmp_path / "o")])))
+    t.start()
+    t.join()
+    assert main(["fit", str(tmp_path / "none"), "--out", str(tmp_path / "o")]) == 2
+    assert codes == [2] and entered == [True]  # the main thread's command only

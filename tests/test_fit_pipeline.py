@@ -214,3 +214,21 @@ def test_forced_order_beyond_the_limit_is_refused_at_once():
     g = noisy_response(omicron(), seed=5)
     with pytest.raises(InputError, match=f"more than {MAX_FORCED_MODES} pole pairs"):
         fit_plant(g, modes=MAX_FORCED_MODES + 1)
+
+
+def test_vectfit_figures_with_integrators():
+    """With an integrator the vector fit runs on h s (integrator divided out);
+    its chi2 was taken against h itself: 1.2e13 per dof on 1 % noise."""
+    from dataclasses import replace
+
+    truth = replace(pyadkin(), integrators=1)
+    g = noisy_response(truth, seed=3)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(g, method="vectfit", integrators=1)
+    m, d = r.model, r.data
+    chi2 = np.sum(2.0 * np.abs(m.response(d.f_hz).h - d.h) ** 2 / d.variance)
+    n_par = 2 + len(m.real_poles_hz) + len(m.real_zeros_hz) + 2 * (len(m.pole_pairs) + len(m.zero_pairs))
+    assert m.integrators == 1
+    assert r.fit["chi2_per_dof"] == pytest.approx(chi2 / (2 * len(d) - n_par), rel=1e-9)
+    assert r.fit["chi2_per_dof"] < 3.0

@@ -139,7 +139,9 @@ def test_cli_iz_on_real_file(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("extra, needle", [(["--dither-hz", "1000"], "--dither-hz applies to a recording"),
-                                           (["--model", "m.json", "--every", "3"], "--model, --every apply to a recording")])
+                                           (["--model", "m.json", "--every", "3"], "--model, --every apply to a recording"),
+                                           (["--z-m-per-v", "1e-9", "--z-column", "Foo"],
+                                            "--z-column, --z-m-per-v apply to a recording")])
 def test_cli_iz_refuses_the_recordings_options(tmp_path, capsys, extra, needle):
     """They were ignored with --iz."""
     assert main(["lbh", "--iz", str(Z_DAT), *extra, "--out", str(tmp_path / "o")]) == 2

@@ -157,3 +157,18 @@ def test_the_loops_answer_to_a_setpoint_step_is_not_a_spike():
     found = np.array([s.t_s for s in masked.spikes])
     assert plain.count == masked.count + 1  # the quiet step's answer, gone
     np.testing.assert_allclose(found, spikes[:2] + [0.09, 0.0999], rtol=0, atol=2e-4)
+
+
+def test_a_ramp_recorded_at_a_low_rate_is_no_step():
+    """A write program's 300/s ramp recorded at 10 kHz rises 0.03 a sample,
+    more than the step threshold: only falls are steps (programs never step
+    up), so the writing after the ramp is not masked."""
+    from stmid.litho.events import setpoint_step_mask
+    from stmid.litho.program import write_program
+
+    prog = write_program(fs_hz=50_000.0, slope_per_s=300.0, write_s=0.02)
+    f = prog.factor[::5]  # at 10 kHz
+    assert np.max(np.diff(f)) > 0.02
+    mask = setpoint_step_mask(f, fs_hz=10_000.0)
+    down = int(np.flatnonzero(np.diff(f) < -0.02)[0]) + 1  # the step down after writing
+    np.testing.assert_array_equal(np.flatnonzero(mask), np.arange(down, min(f.size, down + 50)))

@@ -23,9 +23,11 @@ from stmid.numfmt import format_pm, format_value
         # a frequency below the sd's last digit keeps two digits of its own: the
         # real pole at 0.3 Hz, undetermined (it printed as "0.00 ± 0.65 kHz",
         # a pole at 0 Hz); the Bode 100 doublet at 5.04 kHz with an sd of 17 GHz
-        (0.3, 650.0, "Hz", "300 mHz ± 650 Hz"),
+        (0.3, 650.0, "Hz", "300 mHz ± 0.65 kHz"),
         (5040.81, 1.7e10, "Hz", "5 kHz ± 17 GHz"),
-        (164.183, 474e3, "Hz", "160 Hz ± 470 kHz"),
+        (164.183, 474e3, "Hz", "160 Hz ± 0.47 MHz"),
+        (300.0, 1e6, "Hz", "300 Hz ± 1.0 MHz"),  # the sd keeps its two digits, as in the other branch
+        (1e-9, 1e-3, "s", "1 ns ± 1.0 ms"),
         (0.0, 650.0, "Hz", "0.00 ± 0.65 kHz"),  # zero itself: as before
         (0.3, 50.0, "dB", "0 ± 50 dB"),  # unprefixed units round to the sd's digit (GUM)
         (-1520.0, 3.0, "Hz", "-1.5200 kHz ± 3.0 Hz"),

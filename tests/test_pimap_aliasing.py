@@ -50,3 +50,26 @@ def test_sampled_map_warns_where_the_images_set_the_curves():
     f = np.concatenate([m.maps[0].f_crossing_hz, m.maps[0].f_peak_hz])
     f = f[np.isfinite(f)]
     assert f.size and alias_ratio(pyadkin(), 50_000.0, f).max() < ALIAS_WARN
+
+
+def test_a_biproper_plants_feedthrough_is_counted():
+    """As many zeros as poles: G(inf) = D != 0 jumps at the sampling instants,
+    and the image sum converges to the jumps' midpoints; with D j sin(x) e^{-jx}
+    added it is scipy's ZOH discretisation again (to the sum's 1/k tail, 1e-2).
+    Without that term the ratio at 1 kHz was 0.03 against the true 0.13, under
+    ALIAS_WARN."""
+    from stmid.pimap.aliasing import feedthrough
+
+    fs = 10_000.0
+    m = ResonantModel(2.0, real_poles_hz=(500.0,), real_zeros_hz=(2000.0,))
+    assert feedthrough(m) == pytest.approx(2.0 * 500.0 / 2000.0, rel=1e-15)
+    assert feedthrough(pyadkin()) == 0.0
+    wp, wz = TWO_PI * 500.0, TWO_PI * 2000.0
+    bd, ad, _ = signal.cont2discrete(([2.0 * wp / wz, 2.0 * wp], [1.0, wp]), 1.0 / fs, method="zoh")
+    f = np.array([50.0, 1000.0, 3000.0, 4900.0])
+    _, gd = signal.freqz(bd.ravel(), ad, worN=f, fs=fs)
+    x = np.pi * f / fs
+    held = m.evaluate_s(1j * TWO_PI * f) * np.sinc(x / np.pi) * np.exp(-1j * x)
+    truth = np.abs(gd - held) / np.abs(held)
+    np.testing.assert_allclose(alias_ratio(m, fs, f), truth, rtol=1e-2, atol=1e-5)
+    assert truth[1] > ALIAS_WARN

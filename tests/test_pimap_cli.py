@@ -77,6 +77,11 @@ def test_negative_value_join_leaves_other_arguments():
     assert _join_negative_values(parser, rec)[3:] == ["--z-m-per-v=-1e-9", "--speed-nm-s=-.5", "--out", "-x"]
     args = parser.parse_args(_join_negative_values(parser, rec[:5] + ["--out", "o"]))
     assert args.z_m_per_v == -1e-9
+    # several values: exponent forms written out in plain decimals, the same doubles
+    many = ["pimap", "m.json", "--json", "j", "--dc-gain-db", "-1e1", "-2.5E-3", "4e1", "-6"]
+    joined = _join_negative_values(parser, many)
+    assert joined[-4:] == ["-10", "-0.0025", "4e1", "-6"]
+    assert parser.parse_args(joined).dc_gain_db == [-1e1, -2.5e-3, 4e1, -6.0]
 
 
 def test_resonance_spread_plant_set(tmp_path, model_file):
@@ -132,6 +137,7 @@ def test_sampled_option(tmp_path, model_file):
         (["--fs", "20000"], "--fs applies to the sampled-data analysis"),
         (["--discretisation", "tustin"], "--discretisation applies to the sampled-data analysis"),
         (["--n-variants", "4"], "--n-variants applies to --resonance-spread"),
+        (["--n-dc-gains", "9"], "--n-dc-gains applies to --dc-gain-range"),
         (["--resonance-spread", "0"], "need 0 < spread < 1"),
     ],
 )

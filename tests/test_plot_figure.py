@@ -186,6 +186,8 @@ def test_division_figure_fits_its_canvas():
     assert short_path("x" * 500) == "…" + "x" * 69
     assert _outside_canvas(plot_division(camp.plant(), camp.controller(), title=worst)) == []
     assert short_path("data/pyadkin") == "data/pyadkin"
+    win = "C:\\Users\\lab\\measurements\\2026\\" + "a_long_campaign_folder_name\\" * 2 + "tip_after_crash"
+    assert short_path(win).startswith("…\\") and short_path(win).endswith("\\tip_after_crash")
 
 
 def test_the_canvas_check_sees_clipped_labels():

@@ -133,7 +133,7 @@ def test_spike_counter_hysteresis():
 @pytest.mark.parametrize(
     "kwargs, match",
     [
-        ({"n_dimers": 0}, r"the number of dimers to write \(--exact-count\) must be an integer >= 1, got 0"),
+        ({"n_dimers": 0}, r"the number of dimers to write must be an integer >= 1, got 0 \(expected the exact count N \(CLI: --exact-count N\)\)"),
         ({"slope_per_s": 0.0}, r"ramp slope must be finite and > 0, got 0\.0"),
         ({"low": 1.0}, r"low level must lie in \(0, 1\), got 1\.0"),
     ],

@@ -9,7 +9,8 @@ Exit codes (SPEC §7), each with one line on stderr:
 * an :class:`~stmid.errors.StmidError` -> its code (2 bad input, 3 tip crash);
 * a NaN or infinite number given to an option -> 2;
 * stmid's own warnings (:class:`~stmid.errors.StmidWarning`) do not change the
-  code: each is one ``stmid: warning: ...`` line on stderr;
+  code: each is one ``stmid: warning: ...`` line on stderr (a command run in
+  the main thread; elsewhere they follow the process's warning settings);
 * any other exception -> ``stmid: internal error: ...; rerun with --debug for
   the traceback`` and 1 (``--debug`` or ``STMID_DEBUG=1`` shows the traceback);
 * standard output closed by its reader (``stmid ... | head -1``) -> 141 (as
@@ -141,15 +142,29 @@ def _single_value_options(parser: argparse.ArgumentParser) -> set[str]:
     return out
 
 
+#: A negative number in exponent form (``-1e1``, ``-2.5E-3``), which argparse
+#: takes for an option (it knows ``-6`` and ``-0.5`` only).
+_NEGATIVE_EXPONENT = re.compile(r"-(?:[0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+")
+
+
 def _join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
     """``--z-m-per-v -1e-9`` as ``--z-m-per-v=-1e-9``, ``--dc-gain-range -6:6`` as
     ``--dc-gain-range=-6:6``: argparse takes such a value for an option and
-    stops with "expected one argument" (before ``--`` only)."""
+    stops with "expected one argument". Any other negative number in
+    exponent form (a value of ``--dc-gain-db X [X ...]``, say) is written out
+    in plain decimals, ``-1e1`` as ``-10``, the same double. Before ``--``
+    only; an option given by an abbreviation of its name is not recognised."""
+    from decimal import Decimal
+
     options = _single_value_options(parser)
     out: list[str] = []
     for k, arg in enumerate(argv):
-        if out and out[-1] in options and _NEGATIVE_VALUE.fullmatch(arg) and "--" not in argv[:k]:
+        if "--" in argv[:k]:
+            out.append(arg)
+        elif out and out[-1] in options and _NEGATIVE_VALUE.fullmatch(arg):
             out[-1] = f"{out[-1]}={arg}"
+        elif _NEGATIVE_EXPONENT.fullmatch(arg):
+            out.append(format(Decimal(arg), "f"))
         else:
             out.append(arg)
     return out
@@ -177,7 +192,9 @@ def _warnings_as_lines():
     """stmid's own warnings (:class:`~stmid.errors.StmidWarning`) as one line
     ``stmid: warning: <message>`` on stderr, each message once, whatever the
     process's warning filters say (``-W error`` included: a warning is not a
-    failure of the command); any other warning as Python shows it."""
+    failure of the command); any other warning as Python shows it. The state
+    it swaps (filters, ``showwarning``) is the process's: :func:`main` uses it
+    in the main thread only, as it does its signal handlers."""
     with warnings.catch_warnings():
         shown = warnings.showwarning
         warnings.simplefilter("default", StmidWarning)
@@ -209,7 +226,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     previous_int = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
-        with _warnings_as_lines():
+        # the printer swaps process-wide warning state: the main thread's command only
+        with _warnings_as_lines() if in_main else contextlib.nullcontext():
             return int(args.run(args))
     except StmidError as err:
         print(f"stmid: error: {err}", file=sys.stderr)

@@ -28,7 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", metavar="PNG", help="optional plot: robust map with the design marked")
     p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to include, 20 log10|C| in dB (the model's own: its dc_gain_db)")
     p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range, 20 log10|C| in dB, e.g. 50:62 (ends and middle included)")
-    p.add_argument("--n-dc-gains", type=int, default=3, help="gains in --dc-gain-range (default 3)")
+    p.add_argument("--n-dc-gains", type=int, help="gains in --dc-gain-range (default 3)")
     p.add_argument("--notch", type=float, nargs="+", default=[], metavar="HZ", help="fixed notch filters at HZ")
     p.add_argument("--notch-damping", type=float, default=0.1, help="notch pole damping (default 0.1)")
     p.add_argument("--notch-depth-db", type=float, default=20.0, help="notch depth, dB (default 20)")
@@ -60,9 +60,11 @@ def run(args: argparse.Namespace) -> int:
     from ..pimap import dc_gain_grid
 
     gains = list(args.dc_gain_db or [])
+    if args.n_dc_gains is not None and not args.dc_gain_range:
+        raise InputError("--n-dc-gains applies to --dc-gain-range")
     if args.dc_gain_range:
         lo, hi = parse_range(args.dc_gain_range, what="--dc-gain-range")
-        gains += [float(g) for g in dc_gain_grid(lo, hi, n=args.n_dc_gains)]
+        gains += [float(g) for g in dc_gain_grid(lo, hi, n=3 if args.n_dc_gains is None else args.n_dc_gains)]
     gains = sorted(set(gains)) or None
     if args.out and Path(args.out).suffix.lower() not in (".png", ".pdf", ".svg"):
         raise InputError(f"plot file {args.out!r} must end in .png, .pdf or .svg")

@@ -134,8 +134,7 @@ def run(args: argparse.Namespace) -> int:
                 if exc.path is not None:
                     raise
                 # the fit's refusals (a band of one frequency, too few points) name the data's source
-                raise type(exc)(exc.message, path=source,
-                                expected=exc.expected or "more points in the band (a wider --band, or fewer --modes)") from None
+                raise type(exc)(exc.message, path=source, expected=exc.expected) from None
         write_fit_outputs(result, stage, source=str(source), inputs=lines, input_warnings=data_warnings)
     for msg in data_warnings + list(result.warnings):
         print(f"stmid: warning: {msg}", file=sys.stderr)

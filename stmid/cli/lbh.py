@@ -73,8 +73,8 @@ def run(args: argparse.Namespace) -> int:
         from .lbh_iz import run_iz
 
         # the recording's options did nothing here
-        given = [f"--{n.replace('_', '-')}" for n in ("dither_hz", "model", "piezo_a_per_v", "lockin_bw_hz", "every", "fs")
-                 if getattr(args, n) is not None]
+        given = [f"--{n.replace('_', '-')}" for n in ("dither_hz", "model", "piezo_a_per_v", "lockin_bw_hz", "every", "fs",
+                                                       "z_column", "z_m_per_v") if getattr(args, n) is not None]
         if given:
             raise InputError(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} to a recording, not to --iz")
         return run_iz(args)

@@ -57,7 +57,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--back-off", type=float, default=0.5, help="conventional tuning back-off factor (default 0.5)")
     p.add_argument("--dc-gain-db", type=float, nargs="+", metavar="X", help="DC gains to map, 20 log10|C| in dB (the model's own: its dc_gain_db)")
     p.add_argument("--dc-gain-range", metavar="A:B", help="DC-gain range for the robust region, 20 log10|C| in dB, e.g. 50:62")
-    p.add_argument("--n-dc-gains", type=int, default=5, help="gains in --dc-gain-range, ends included (default 5)")
+    p.add_argument("--n-dc-gains", type=int, help="gains in --dc-gain-range, ends included (default 5)")
     p.add_argument("--resonance-spread", type=float, metavar="S",
                    help="also map the model with every resonance scaled by 1-S..1+S (plant set, e.g. 0.1)")
     p.add_argument("--n-variants", type=int, help="plants in --resonance-spread, ends included (default 3)")
@@ -86,9 +86,11 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
     from ..pimap import dc_gain_grid
 
     gains: list[float] = list(args.dc_gain_db or [])
+    if args.n_dc_gains is not None and not args.dc_gain_range:
+        raise InputError("--n-dc-gains applies to --dc-gain-range")
     if args.dc_gain_range:
         lo, hi = parse_range(args.dc_gain_range, what="--dc-gain-range")
-        gains += [float(g) for g in dc_gain_grid(lo, hi, n=args.n_dc_gains)]
+        gains += [float(g) for g in dc_gain_grid(lo, hi, n=5 if args.n_dc_gains is None else args.n_dc_gains)]
     return sorted(set(gains)) if gains else None
 
 

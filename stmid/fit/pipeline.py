@@ -403,7 +403,7 @@ def _result(
         # the figures of the model that is returned, the vector fit grouped into
         # resonant factors (SPEC §4), not of the vector fit's own rational function
         # (the order search's score): e.g. 1.53 per dof against 1.19 on data/pyadkin
-        seed_model = chosen.seed.model
+        seed_model = replace(chosen.seed.model, integrators=n_int)  # fitted with the integrators divided out
         chi2 = seed_chi2(seed_model, data, default_weights(data)) if known else None
         dof = n_obs - ParameterLayout.of(seed_model, f_ref_hz=float(data.f_hz[0])).size
         converged, iterations = vf.converged, vf.iterations

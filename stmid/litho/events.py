@@ -144,20 +144,21 @@ class EventAnalysis:
         }
 
 
-#: A change of the setpoint factor between two samples larger than this is a
-#: step of the program: its ramps move it by at most MAX_STEP_UP (0.01) a sample.
+#: A fall of the setpoint factor between two samples larger than this is a
+#: step down of the program. Programs never step up (their ramps rise by at
+#: most MAX_STEP_UP a sample at the program's rate; recorded at a lower rate, a
+#: ramp rises by more per sample, and is still no step).
 STEP_FACTOR = 0.02
 
 
 def setpoint_step_mask(factor: ArrayLike, *, fs_hz: float, settle_s: float = 5e-3) -> NDArray[np.bool_]:
-    """True for the ``settle_s`` after each step of a setpoint program (a
-    change of the factor over :data:`STEP_FACTOR` between two samples; a ramp
-    is no step): the loop is still answering it (default: the longest spike,
-    ``max_width_s``)."""
+    """True for the ``settle_s`` after each step down of a setpoint program (a
+    fall of the factor by more than :data:`STEP_FACTOR` between two samples):
+    the loop is still answering it (default: the longest spike, ``max_width_s``)."""
     f = np.asarray(factor, float)
     out = np.zeros(f.size, dtype=bool)
     n = max(1, int(round(settle_s * fs_hz)))
-    for k in np.flatnonzero(np.abs(np.diff(f)) > STEP_FACTOR) + 1:
+    for k in np.flatnonzero(np.diff(f) < -STEP_FACTOR) + 1:
         out[k : k + n] = True
     return out
 

@@ -109,7 +109,8 @@ class ExactCount:
     def __post_init__(self) -> None:
         n = self.n_dimers
         if isinstance(n, bool) or int(n) != n or n < 1:
-            raise InputError(f"the number of dimers to write (--exact-count) must be an integer >= 1, got {n!r}")
+            raise InputError(f"the number of dimers to write must be an integer >= 1, got {n!r}",
+                             expected="the exact count N (CLI: --exact-count N)")
         if not (math.isfinite(self.low) and 0 < self.low < 1):
             raise InputError(f"low level must lie in (0, 1), got {self.low!r}", expected="e.g. 0.1 (10 %)")
         _positive("ramp slope", self.slope_per_s)

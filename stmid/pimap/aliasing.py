@@ -9,9 +9,15 @@ response)::
 
     G_d(e^{jwTs}) = sum_k G(j(w + k ws)) z(j(w + k ws)),   z(s) = (1 - e^{-s Ts}) / (s Ts)
 
-so the approximation is good where the images ``k != 0`` are small against
-the ``k = 0`` term: where the plant has rolled off by ``fs/2``, as in the
-seed's loops at 50 kHz. :func:`alias_ratio` measures it;
+for a strictly proper ``G``. With a direct feed-through ``D = G(inf)`` (as
+many zeros as poles) and a delay of a whole number ``m`` of samples, the
+held-and-sampled feed-through jumps at the sampling instants and the sum of
+images converges to the midpoint of each jump: the exact response is the sum
+plus ``D z^-m j sin(x) e^{-jx}``, ``x = pi f Ts`` (for ``G = D`` the sum is
+``D e^{-jx} cos x``). So the approximation is good where the images ``k != 0``
+(and that term) are small against the ``k = 0`` term: where the plant has
+rolled off by ``fs/2``, as in the seed's loops at 50 kHz. :func:`alias_ratio`
+measures it;
 :func:`warn_aliasing` warns where it fails at the frequencies that set the
 curves (the -180 deg crossings, the ringing peaks, the bandwidth).
 """
@@ -27,14 +33,19 @@ from ..model import ResonantModel
 from ..units import TWO_PI
 from .plant import PIMapWarning
 
-__all__ = ["AliasingWarning", "alias_ratio", "warn_aliasing", "ALIAS_WARN", "N_IMAGES"]
+__all__ = ["AliasingWarning", "alias_ratio", "feedthrough", "warn_aliasing", "ALIAS_WARN", "N_IMAGES"]
 
 #: Images ``|sum_{k != 0}| / |k = 0 term|`` above this at a frequency that sets
 #: a curve: the maps there are not those of the sampled loop.
 ALIAS_WARN = 0.1
-#: Images summed on each side (``|k| <= N_IMAGES``): a proper plant and the
-#: hold fall at least as ``1/k``, their product as ``1/k^2``.
+#: Images summed on each side (``|k| <= N_IMAGES``): a strictly proper plant
+#: and the hold fall at least as ``1/k``, their product as ``1/k^2``; a
+#: biproper plant's terms fall as ``1/k`` only, but those of ``k`` and ``-k``
+#: nearly cancel (the sum converges; to 1e-2 of the ratio in the test).
 N_IMAGES = 50
+#: A delay within this many samples of a whole number puts the feed-through's
+#: jumps on the sampling instants (the correction of the module docstring).
+WHOLE_SAMPLE_TOL = 1e-9
 
 
 class AliasingWarning(PIMapWarning):
@@ -48,6 +59,26 @@ def _held(model: ResonantModel, f_hz: NDArray[np.float64], ts_s: float) -> NDArr
     return model.evaluate_s(s) * np.sinc(x / np.pi) * np.exp(-1j * x)
 
 
+def feedthrough(model: ResonantModel) -> float:
+    """``D = lim G(s) e^{sT}`` for ``s -> inf``: 0 unless the model has as many
+    zeros as poles (then ``C prod p / prod z`` over the real factors, times
+    ``prod f_p^2 / prod f_z^2`` over the pairs)."""
+    n_zeros = len(model.real_zeros_hz) + 2 * len(model.zero_pairs)
+    n_poles = len(model.real_poles_hz) + 2 * len(model.pole_pairs) + model.integrators
+    if n_zeros < n_poles:
+        return 0.0
+    d = model.dc_gain
+    for p in model.real_poles_hz:
+        d *= p
+    for z in model.real_zeros_hz:
+        d /= z
+    for pp in model.pole_pairs:
+        d *= pp.hz**2
+    for zp in model.zero_pairs:
+        d /= zp.hz**2
+    return float(d)
+
+
 def alias_ratio(model: ResonantModel, fs_hz: float, f_hz: ArrayLike) -> NDArray[np.float64]:
     """``|sum_{0 < |k| <= N_IMAGES} G z (f + k fs)| / |G z (f)|`` at ``f_hz``
     (``0 < f < fs/2``): 0 for a plant without images, 1 where an image is as
@@ -57,6 +88,11 @@ def alias_ratio(model: ResonantModel, fs_hz: float, f_hz: ArrayLike) -> NDArray[
     ts = 1.0 / float(fs_hz)
     k = np.concatenate([np.arange(-N_IMAGES, 0), np.arange(1, N_IMAGES + 1)]).astype(float)
     images = _held(model, f[:, None] + k[None, :] * fs_hz, ts).sum(axis=1)
+    d = feedthrough(model)
+    m = model.delay_s / ts
+    if d != 0.0 and abs(m - round(m)) <= WHOLE_SAMPLE_TOL:  # the jumps on the samples (module docstring)
+        x = np.pi * f * ts
+        images = images + d * np.exp(-2j * np.pi * f * round(m) * ts) * 1j * np.sin(x) * np.exp(-1j * x)
     return np.abs(images) / np.abs(_held(model, f, ts))
 
 

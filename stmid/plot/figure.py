@@ -60,9 +60,9 @@ def short_path(path: object, max_chars: int = 70) -> str:
     if len(text) <= max_chars:
         return text
     tail = text[-(max_chars - 1):]
-    cut = tail.find("/")
-    if 0 <= cut < len(tail) - 1:
-        tail = tail[cut:]
+    cuts = [c for c in (tail.find("/"), tail.find("\\")) if c >= 0]  # POSIX or Windows separators
+    if cuts and min(cuts) < len(tail) - 1:
+        tail = tail[min(cuts):]
     return "…" + tail
 
 

@@ -675,7 +675,7 @@ def _check_pi_sign(model: ResonantModel, ki: float) -> None:
     ``K G`` is then positive feedback at low frequency and the tip runs
     away (SPEC §1: the controller's sign matches the plant's; Omicron's C and
     ki are both negative)."""
-    if isinstance(ki, (int, float)) and math.isfinite(ki) and ki * model.dc_gain < 0:
+    if math.isfinite(float(ki)) and float(ki) * model.dc_gain < 0:  # numpy numbers too
         raise InputError(
             f"ki = {ki:g} 1/s has the opposite sign of the plant's DC gain C = {model.dc_gain:g}: the loop is "
             "positive feedback and the tip runs away",
