@@ -178,6 +178,9 @@ class Alignment:
         Reference-grid frequencies dropped inside the common range because
         another FRF has a gap or phase step there that interpolation cannot
         bridge (see :meth:`FrequencyResponse.bridgeable`).
+    subset
+        The ``interpolated`` FRFs measured at every common frequency (their
+        values taken as they are).
     """
 
     reference: Reference
@@ -186,17 +189,24 @@ class Alignment:
     n_points: int
     outside_hz: tuple[float, ...] = ()
     unbridged_hz: tuple[float, ...] = ()
+    subset: tuple[str, ...] = ()
 
     def describe(self) -> str:
         """One line for reports."""
         if self.identical_grids:
             return f"all four FRFs on one grid ({self.n_points} points); no interpolation"
-        text = (
-            f"{', '.join(self.interpolated)} interpolated onto the {self.reference}-sweep grid "
-            f"(log-magnitude and unwrapped phase): {self.n_points} common points"
-        )
+        moved = [p for p in self.interpolated if p not in self.subset]
+        parts = []
+        if moved:
+            parts.append(f"{', '.join(moved)} interpolated onto the {self.reference}-sweep grid "
+                         "(log-magnitude and unwrapped phase)")
+        if self.subset:
+            parts.append(f"{', '.join(self.subset)} measured at every common point of the {self.reference}-sweep grid "
+                         "(nothing interpolated)")
+        text = "; ".join(parts) + f": {self.n_points} common points"
         if self.outside_hz:
-            text += f", {len(self.outside_hz)} outside the common range dropped"
+            text += (f", {len(self.outside_hz)} outside the common range dropped "
+                     f"({min(self.outside_hz):g}-{max(self.outside_hz):g} Hz)")
         if self.unbridged_hz:
             text += (
                 f", {len(self.unbridged_hz)} dropped where a gap or phase step could not be bridged "
@@ -396,6 +406,9 @@ class Campaign:
         out = {}
         for p in PATHS:
             out[p] = frs[p].interpolate(f_common) if p in moved else frs[p].select(keep)
+        # an FRF whose own grid holds every common frequency (a truncated export of the
+        # same sweep): its "interpolation" returns its own values
+        subset = tuple(p for p in moved if np.isin(f_common, frs[p].f_hz).all())
         return out, Alignment(
             reference,
             False,
@@ -403,6 +416,7 @@ class Campaign:
             int(keep.sum()),
             tuple(f_ref[~inside]),
             tuple(f_ref[inside & ~keep]),
+            subset,
         )
 
     # -------------------------------------------------------------- division

@@ -230,3 +230,22 @@ def test_a_gain_offset_between_g1_and_g2_is_named(tmp_path):
 def test_a_wrong_declared_controller_is_named(tmp_path, ki, needle):
     ctl = load_campaign(_copy_campaign(DATA / "pyadkin", tmp_path / "c", ki=ki)).controller()
     assert controller_check(ctl).warning.startswith(needle)
+
+
+def test_a_truncated_export_is_not_called_interpolated(tmp_path):
+    """r2y cut 40 points short (an export that stopped early): its points are
+    the u-sweep grid's, so nothing is interpolated; the 40 top frequencies
+    the other FRFs have are dropped, and the line says which."""
+    import shutil
+
+    dst = tmp_path / "c"
+    shutil.copytree(DATA / "pyadkin", dst)
+    lines = (dst / "r2y.csv").read_text().splitlines()
+    (dst / "r2y.csv").write_text("\n".join(lines[:-40]) + "\n")
+    full = load_campaign(DATA / "pyadkin").plant().g.f_hz
+    est = load_campaign(dst).plant()
+    text = est.alignment.describe()
+    assert est.alignment.subset == ("r2y",) and len(est.g) == full.size - 40
+    assert text == (f"r2y measured at every common point of the u-sweep grid (nothing interpolated): "
+                    f"{full.size - 40} common points, 40 outside the common range dropped "
+                    f"({full[-40]:g}-{full[-1]:g} Hz)")
