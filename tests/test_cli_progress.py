@@ -38,3 +38,24 @@ def test_simulate_hdl_reports_each_percent():
     simulate_hdl(hdl_loop(pyadkin()), duration_s=0.002, settings=HdlSettings(tuning=SelfTuning(enabled=False)),
                  seed=1, progress=seen.append)
     np.testing.assert_allclose(seen, [*(np.arange(100) / 100), 1.0], rtol=0, atol=1e-15)
+
+
+def test_a_line_an_error_stopped_is_ended_before_the_message(monkeypatch, capsys):
+    """A command that fails mid-way left its bar open, and "stmid: error: ..."
+    was drawn onto it; the CLI now ends the line first (and a crashed campaign
+    no longer draws its bar to 100 %: stmid.sim.sweep)."""
+    import stmid.cli.convert
+    from stmid.cli import main
+    from stmid.errors import InputError
+
+    out = _Tty()
+
+    def failing(args):
+        show = progress_printer("simulating", stream=out)
+        show(0.4)
+        raise InputError("stopped")
+
+    monkeypatch.setattr(stmid.cli.convert, "run", failing)
+    assert main(["convert", "x.csv", "--out", "y.csv"]) == 2
+    assert out.getvalue() == "\rsimulating [##########               ]  40%\n"
+    assert capsys.readouterr().err == "stmid: error: stopped\n"

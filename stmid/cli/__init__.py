@@ -54,6 +54,7 @@ for _name in BLAS_THREAD_VARIABLES:
 
 from .. import __version__  # noqa: E402
 from ..errors import StmidError, StmidWarning  # noqa: E402
+from .progress import end_open_line  # noqa: E402
 
 __all__ = ["console_main", "main"]
 
@@ -226,9 +227,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     previous_int = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
-        # the printer swaps process-wide warning state: the main thread's command only
-        with _warnings_as_lines() if in_main else contextlib.nullcontext():
-            return int(args.run(args))
+        try:
+            # the printer swaps process-wide warning state: the main thread's command only
+            with _warnings_as_lines() if in_main else contextlib.nullcontext():
+                return int(args.run(args))
+        finally:
+            end_open_line()  # a progress bar the error stopped: the message below on a line of its own
     except StmidError as err:
         print(f"stmid: error: {err}", file=sys.stderr)
         return err.exit_code

@@ -26,5 +26,21 @@ def progress_printer(label: str = "simulating", stream: TextIO | None = None) ->
             last[0] = pct
             bar = "#" * (pct // 4)
             print(f"\r{label} [{bar:<25}] {pct:3d}%", end="" if pct < 100 else "\n", file=out, flush=True)
+            _OPEN[0] = out if pct < 100 else None
 
     return show
+
+
+#: The stream whose progress line is drawn but not ended (below 100 %), or None.
+_OPEN: list[TextIO | None] = [None]
+
+
+def end_open_line() -> None:
+    """End a progress line left below 100 % (a command stopped by an error or
+    an interruption), so that the message that follows starts a line of its own."""
+    out, _OPEN[0] = _OPEN[0], None
+    if out is not None:
+        try:
+            print(file=out, flush=True)
+        except (OSError, ValueError):  # pragma: no cover - a closed stream
+            pass

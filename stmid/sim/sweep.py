@@ -482,7 +482,7 @@ def run_sweep(
             lk = out["lockins"][runs["woff"][b]:runs["woff"][b + 1]]
             results[job.index] = _ratios(loop, job, lk, record)
         done_work += size
-        if progress is not None:
+        if progress is not None and crash is None:  # a crashed campaign is not drawn as finished
             progress(min(1.0, done_work / total_work))
     if crash is not None:
         raise _crash_error(loop, plan, *crash)
