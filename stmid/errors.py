@@ -151,3 +151,13 @@ class TipCrash(StmidError):
             f"tip crash at t = {self.t_s:.6g} s ({where}): gap {self.gap_a:.3g} Å below the "
             f"{self.floor_a:.3g} Å floor; {why}"
         )
+
+    def __reduce__(self):
+        """Pickle by its fields (the keyword-only constructor defeats the default,
+        and a process pool's worker that raised one broke the pool)."""
+        return (_tip_crash, (self.t_s, self.gap_a, self.floor_a, self.where, self.why))
+
+
+def _tip_crash(t_s: float, gap_a: float, floor_a: float, where: str, why: str) -> TipCrash:
+    """:class:`TipCrash` from its fields (for pickle)."""
+    return TipCrash(t_s=t_s, gap_a=gap_a, floor_a=floor_a, where=where, why=why)

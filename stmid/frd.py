@@ -165,6 +165,12 @@ class FrequencyResponse:
             object.__setattr__(self, attr, _readonly(np.minimum(v, hi) if hi < np.inf else v))
         object.__setattr__(self, "meta", MappingProxyType(dict(self.meta)))
 
+    def __reduce__(self):
+        """Pickle (and ``copy.deepcopy``) through the constructor: ``meta`` is a
+        read-only view, which pickle cannot store (multiprocessing, joblib and
+        caches need this)."""
+        return (FrequencyResponse, (self.f_hz, self.h, self.variance, self.coherence, self.name, dict(self.meta)))
+
     # ------------------------------------------------------------------ derived
     def __len__(self) -> int:
         return int(self.f_hz.size)

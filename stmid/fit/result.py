@@ -7,6 +7,7 @@ model.json text). :class:`~stmid.errors.FitWarning` is re-exported here.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -134,6 +135,12 @@ class FitResult:
         if self.uncertainty is not None:
             object.__setattr__(self, "uncertainty", _frozen(self.uncertainty))
 
+    def __reduce__(self):
+        """Pickle (and ``copy.deepcopy``) through the constructor: the
+        read-only views of ``fit`` and ``uncertainty`` cannot be pickled."""
+        fields = {f.name: _thawed(getattr(self, f.name)) for f in dataclasses.fields(self)}
+        return (_rebuilt, (type(self), fields))
+
     @property
     def chi2_per_dof(self) -> float | None:
         """Weighted residual per degree of freedom, or None without variances."""
@@ -201,6 +208,20 @@ def _all_finite(d: Any) -> bool:
     if isinstance(d, list | tuple):
         return all(_all_finite(v) for v in d)
     return d is None or np.isfinite(float(d))
+
+
+def _thawed(d: Any) -> Any:
+    """:func:`_frozen` undone for pickling: read-only mappings as dicts."""
+    if isinstance(d, MappingProxyType):
+        return {k: _thawed(v) for k, v in d.items()}
+    if isinstance(d, tuple):
+        return tuple(_thawed(v) for v in d)
+    return d
+
+
+def _rebuilt(cls: type, fields: dict[str, Any]) -> Any:
+    """``cls(**fields)`` (for pickle)."""
+    return cls(**fields)
 
 
 def _frozen(d: Any) -> Any:
