@@ -129,3 +129,28 @@ def test_repeated_points_name_both_frequencies():
     # the copy is left out, and the noise-free rest gives back the truth
     assert not result.keep[-1] and result.keep[:-1].all()
     np.testing.assert_allclose(result.model.response(fr.f_hz).h, fr.h, rtol=1e-6)
+
+
+def test_runs_of_equal_values_are_no_copied_rows():
+    """A flat response (or one printed with few digits) repeats its
+    neighbours: every repeat was dropped as a "copied row", leaving one point
+    ("the fit band holds a single frequency"). Only an isolated repeat of a
+    point that is not its neighbour is a copy; repeats of more than 5 % of the
+    points are the print's resolution."""
+    from stmid.fit import FitWarning, fit_plant
+    from stmid.fit.guard import MAX_REPEATED_SHARE, repeated_indices
+    from stmid.frd import FrequencyResponse
+
+    f = np.geomspace(1.0, 100.0, 10)
+    flat = FrequencyResponse(f, np.full(10, 2.0 + 0j))
+    assert repeated_indices(flat) == []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(flat)
+    assert r.fit["n_points"] == 10 and r.model.dc_gain == pytest.approx(2.0, rel=1e-9)
+    # a step: two runs; plus one isolated copy of the first value at the end
+    h = np.r_[np.full(5, 1.0), np.full(4, 3.0), 1.0].astype(complex)
+    assert repeated_indices(FrequencyResponse(f, h)) == [(9, 0)]
+    # coarse print: 45 of 50 points repeat a non-neighbour: resolution, not copies
+    g = np.tile([1.0, 2.0, 3.0, 4.0, 5.0], 10).astype(complex)
+    assert 45 / 50 > MAX_REPEATED_SHARE and repeated_indices(FrequencyResponse(np.geomspace(1.0, 100.0, 50), g)) == []

@@ -187,23 +187,32 @@ def select_band(
     return g.select(keep), keep
 
 
+#: More repeated points than this share of the response (and more than one)
+#: are the print's resolution, not copied rows.
+MAX_REPEATED_SHARE = 0.05
+
+
 def repeated_indices(fr: FrequencyResponse) -> list[tuple[int, int]]:
     """``(k, j)`` for every point ``k`` whose complex value repeats, bit for
     bit, that of an earlier point ``j``.
 
-    A measured response never repeats every digit of both parts at another
-    frequency; a repeat is a copied row (the SR785 GPIB dump in
+    A measured response rarely repeats every digit of both parts at another
+    frequency; an isolated repeat is a copied row (the SR785 GPIB dump in
     ``shared/data/real`` ends with the first point's values at 108.5 kHz). A
-    fit chases such a point with a resonance at the band edge.
+    fit chases such a point with a resonance at the band edge. Not copies:
+    a repeat of a neighbour (a flat response, or one printed with few digits,
+    holds runs of equal values) and repeats of more than
+    :data:`MAX_REPEATED_SHARE` of the points (the print's resolution).
     """
     h = np.asarray(fr.h)
     _, first, inverse, counts = np.unique(h, return_index=True, return_inverse=True, return_counts=True)
     out = []
     for k in np.flatnonzero(counts[inverse] > 1):
         j = int(first[inverse[k]])
-        if j != k and h[k] != 0:
+        in_run = (k > 0 and h[k - 1] == h[k]) or (k + 1 < h.size and h[k + 1] == h[k])
+        if j < k and h[k] != 0 and not in_run:
             out.append((int(k), j))
-    return out
+    return [] if len(out) > max(1, MAX_REPEATED_SHARE * h.size) else out
 
 
 def repeated_points(fr: FrequencyResponse, *, dropped: bool = False) -> list[str]:
