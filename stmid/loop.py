@@ -448,6 +448,11 @@ class Campaign:
             rule += " (G1, G2 variances for noise entering at the output y)"
         if g1.variance is not None and self.variances_relative:
             rule += "; variances relative (averages not declared)"
+        if g.variance is not None:
+            # for the fit: what the variances' scale rests on (stmid.fit.pipeline)
+            kind = "estimated" if estimated else "relative" if self.variances_relative else "measured"
+            source = "; ".join(estimated) if estimated else self.variance_basis
+            g = g.with_(meta={**g.meta, "variance_kind": kind, "variance_source": source})
         ratio = g1.h / g2.h
         z_score = None
         if g1.variance is not None and g2.variance is not None:

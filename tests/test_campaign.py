@@ -249,3 +249,42 @@ def test_a_truncated_export_is_not_called_interpolated(tmp_path):
     assert text == (f"r2y measured at every common point of the u-sweep grid (nothing interpolated): "
                     f"{full.size - 40} common points, 40 outside the common range dropped "
                     f"({full[-40]:g}-{full[-1]:g} Hz)")
+
+
+def _without_coherence(dst: Path) -> None:
+    """Drop the Coherence column of the four FRFs of the campaign copy ``dst``."""
+    for name in ("r2y", "r2w", "u2y", "u2w"):
+        path = dst / f"{name}.csv"
+        out = []
+        for line in path.read_text().splitlines():
+            cells = line.split(",")
+            out.append(",".join(cells[:3]) if len(cells) == 4 else line)
+        path.write_text("\n".join(out) + "\n")
+
+
+@pytest.mark.parametrize("case", ["no coherence", "averages not declared"])
+def test_the_fit_says_when_the_campaigns_variances_are_not_measured(tmp_path, case):
+    """Variances the campaign estimated from the data were reported "given with
+    the data", with chi2 and the ± values said to rest on them; coherence
+    without declared averages (taken as 1 of the 20 the data were made with)
+    gave variances 20x too large, chi2/dof 0.05 and "below the noise". Both
+    are now estimates: their scale from the data, chi2/dof near 1 (the
+    campaign's noise is exactly of the stated size, so 1 is the truth)."""
+    import warnings
+
+    from stmid.fit import FitWarning, fit_plant
+    from stmid.fit.advice import variance_kind
+
+    dst = _copy_campaign(DATA / "pyadkin", tmp_path / "c")
+    if case == "no coherence":
+        _without_coherence(dst)
+        want = "estimated from the data by the campaign's division"
+    else:
+        toml = dst / "campaign.toml"
+        toml.write_text(toml.read_text().replace("averages = 20\n", ""))
+        want = "relative (from the coherence, averages not declared), scaled by "
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(load_campaign(dst).plant().g)
+    assert r.variance_source.startswith(want) and variance_kind(r) == "estimated"
+    assert 0.7 <= r.chi2_per_dof <= 1.5

@@ -85,6 +85,13 @@ class _Noise:
     source: str
     estimate: NoiseEstimate | None
     rel_rms: float | None
+    #: the covariance takes the variances' scale from the residual (variances
+    #: estimated here from the data give the weights' shape only)
+    scaled: bool = False
+    #: the variances are estimates (here, by the campaign's division, or a
+    #: relative coherence scaled to the data's noise): the report says chi2 and
+    #: the +- values rest on an estimate
+    estimated: bool = False
 
 
 def fit_plant(
@@ -316,6 +323,28 @@ def _prepare(g, *, band, g1, g2, exclude, guard) -> tuple[FrequencyResponse, np.
 def _with_noise(data: FrequencyResponse) -> tuple[FrequencyResponse, _Noise]:
     """The data with the variances the fit weights by, and where they came from."""
     if data.variance is not None:
+        # a campaign's G says where its variances came from (stmid.loop.Campaign.plant)
+        kind = data.meta.get("variance_kind", "measured")
+        if kind == "estimated":
+            # weights with their absolute size, as measured ones (the Monte Carlo of
+            # tests/test_fit_campaigns.py holds the stated sigmas to the spread)
+            return data, _Noise(f"estimated from the data by the campaign's division: {data.meta['variance_source']}",
+                                None, None, estimated=True)
+        if kind == "relative":
+            # the coherence's shape, the scale of the data's own noise estimate (the
+            # chi-square tests of the order search need one: at 8 averages taken as 1
+            # the variances were 8x too large, chi2/dof 0.15)
+            try:
+                est = local_noise(data.with_(variance=None))
+            except InputError:
+                return data, _Noise("relative (from the coherence, averages not declared): their shape weights the "
+                                    "fit, their scale is estimated from the residual", None, None, scaled=True,
+                                    estimated=True)
+            scale = float(np.median(est.variance / np.maximum(data.variance, 1e-300)))
+            return data.with_(variance=data.variance * scale), _Noise(
+                f"relative (from the coherence, averages not declared), scaled by {scale:.3g} to the data's own noise, "
+                f"{est.describe()}", None, None, estimated=True)  # rms against the median noise:
+            # not for a band whose noise the coherence says varies (chi2/dof is the check)
         return data, _Noise("given with the data (measured, or from the coherence)", None, None)
     try:
         est = local_noise(data)
@@ -331,7 +360,7 @@ def _with_noise(data: FrequencyResponse) -> tuple[FrequencyResponse, _Noise]:
     source = f"{est.describe()}: median {20 / np.log(10) * rel:.3g} dB / {np.degrees(rel):.3g} deg rms"
     if n_floor:
         source += f"; {n_floor} point(s) raised to {ESTIMATE_FLOOR:g}x that (their smoothness is systematic, not accuracy)"
-    return data.with_(variance=var), _Noise(source, est, rel)
+    return data.with_(variance=var), _Noise(source, est, rel, scaled=True, estimated=True)
 
 
 def select_order(
@@ -388,7 +417,7 @@ def _result(
             warnings.simplefilter("always", FitWarning)
             # estimated variances give the weights' shape; their scale comes
             # from the residual (chi2/dof), as for unknown variances
-            cov = fit_covariance(replace(sf, known_variance=False) if noise.estimate is not None else sf)
+            cov = fit_covariance(replace(sf, known_variance=False) if noise.scaled else sf)
         found.extend(str(w.message) for w in undetermined)
         unc = model_uncertainty(sf, cov)
         at_bound = bound_parameters(sf)
@@ -458,7 +487,7 @@ def _residual_warnings(figs: dict, noise: _Noise) -> list[str]:
     c = figs["chi2_per_dof"]
     if c is None:
         return []
-    what = "estimated" if noise.estimate is not None else "stated"
+    what = "estimated" if noise.estimated else "stated"
     lo, hi = CHI2_DOF_RANGE
     if c > RMS_NOISE_WARN**2:
         return [
