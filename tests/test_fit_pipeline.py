@@ -232,3 +232,19 @@ def test_vectfit_figures_with_integrators():
     assert m.integrators == 1
     assert r.fit["chi2_per_dof"] == pytest.approx(chi2 / (2 * len(d) - n_par), rel=1e-9)
     assert r.fit["chi2_per_dof"] < 3.0
+
+
+def test_a_model_without_delay():
+    """max_delay_s = 0 asks for no delay: it failed for every plant ("no model
+    could be fitted": the joint delay scan refuses an empty range). Omicron has
+    no delay, so its exact response is fitted exactly, with T = 0."""
+    f = np.geomspace(10.0, 2e4, 400)
+    truth = omicron()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)  # noise-free: chi2 "below the estimated noise"
+        r = fit_plant(truth.response(f), max_delay_s=0.0)
+    assert r.model.delay_s == 0.0 and r.modes == len(truth.pole_pairs)
+    np.testing.assert_allclose(r.model.response(f).h, truth.response(f).h, rtol=1e-9, atol=0)
+    for bad in (-1.0, float("nan"), "0"):
+        with pytest.raises(InputError, match=r"max_delay_s must be a number >= 0 s"):
+            fit_plant(truth.response(f), max_delay_s=bad)

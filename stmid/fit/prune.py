@@ -60,7 +60,7 @@ def refine_step(data: FrequencyResponse, model: ResonantModel, residual: str, op
     """:func:`~stmid.fit.structured.refine_structured` with the delay bound,
     budget and tolerance of ``opts``."""
     return refine_structured(data, model, residual=residual, max_delay_s=opts.max_delay_s, max_nfev=opts.max_nfev,
-                             tol=opts.tol)
+                             tol=opts.tol, fit_delay=opts.max_delay_s > 0)
 
 
 def _without(items: tuple, k: int) -> tuple:

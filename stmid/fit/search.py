@@ -162,7 +162,9 @@ def _candidate(
     too high flattens its minimum)."""
     fitted: list[VectorFitResult] = []
     delays = list(delays_s)
-    if not delays or not _fits_well(previous):
+    if opts.max_delay_s == 0:  # a model without delay (the refinement keeps it at 0)
+        delays = [0.0]
+    elif not delays or not _fits_well(previous):
         orders = vf_orders(modes, len(data))
         if not orders:
             return None
