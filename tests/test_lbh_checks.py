@@ -91,3 +91,23 @@ def test_json_text_writes_null_with_a_reason_and_is_strict_json():
     assert back == {"count": 0, "spacing_nm_mean": None, "spacing_nm_mean_null_reason": "not a finite number (nan)",
                     "nested": [{"x": None, "x_null_reason": "not a finite number (inf)"}, None], "ok": 1.5}
     assert math.isnan(doc["spacing_nm_mean"])  # the input is not modified
+
+
+def test_the_time_base_must_be_the_sampling_frequency():
+    """The estimators run at fs_hz: a 50 kHz recording given fs_hz = 10 kHz
+    returned C~ = 846 for a true 700, without a word. Now refused, naming the
+    step; the right fs gives back 700; unequal lengths and empty input are
+    refused too (they were numpy's broadcast and argmax errors)."""
+    from stmid.lbh.estimate import estimate_dither
+
+    fs = 50_000.0
+    t = np.arange(25_000) / fs
+    w = 1e-4 * np.sin(2 * np.pi * 1000.0 * t)
+    y = 700.0 * w
+    with pytest.raises(InputError, match=r"t_s steps by 2e-05 s, but fs_hz = 10000 Hz means 0\.0001 s"):
+        estimate_dither(t, y, w, fs_hz=10_000.0, dither_hz=1000.0)
+    assert estimate_dither(t, y, w, fs_hz=fs, dither_hz=1000.0).ctilde[-1] == pytest.approx(700.0, rel=1e-6)
+    with pytest.raises(InputError, match=r"y has shape \(10,\), expected \(25000,\)"):
+        estimate_dither(t, y[:10], w, fs_hz=fs, dither_hz=1000.0)
+    with pytest.raises(InputError, match="at least two samples"):
+        estimate_dither([], [], [], fs_hz=fs, dither_hz=1000.0)

@@ -29,6 +29,7 @@ __all__ = [
     "ROUNDING_FLOOR",
     "LINE_RATIO_MIN",
     "check_samples",
+    "check_timebase",
     "check_amplitudes",
     "dither_line_ratio",
     "check_dither_line",
@@ -44,6 +45,34 @@ LINE_RATIO_MIN = 10.0
 
 class DitherWarning(StmidWarning):
     """The dither does not stand out of the noise: C~ is unreliable."""
+
+
+#: Largest relative difference between the recording's median time step and
+#: 1 / fs_hz (timestamps printed with few digits scatter; a wrong fs_hz is off
+#: by whole factors).
+TIMEBASE_RTOL = 1e-3
+
+
+def check_timebase(t_s: ArrayLike, fs_hz: float, **signals: ArrayLike) -> None:
+    """Refuse signals that are not 1-D arrays of ``t_s``'s length (at least two
+    samples), and a ``t_s`` whose median step is not ``1 / fs_hz``: the
+    estimators run at ``fs_hz``, so a wrong one gave a wrong C~ without a word
+    (846 for 700 at fs_hz = 10 kHz on a 50 kHz recording)."""
+    t = np.asarray(t_s, float)
+    if t.ndim != 1 or t.size < 2:
+        raise InputError(f"t_s must be a 1-D array of at least two samples, got shape {t.shape}")
+    for name, x in signals.items():
+        shape = np.shape(x)
+        if shape != t.shape:
+            raise InputError(f"{name} has shape {shape}, expected {t.shape} (one value per sample of t_s)")
+    if not (np.isfinite(fs_hz) and fs_hz > 0):
+        raise InputError(f"fs_hz must be finite and > 0, got {fs_hz!r}")
+    step = float(np.median(np.diff(t)))
+    if not abs(step * fs_hz - 1.0) <= TIMEBASE_RTOL:
+        raise InputError(
+            f"t_s steps by {step:.6g} s, but fs_hz = {fs_hz:g} Hz means {1.0 / fs_hz:.6g} s",
+            expected=f"fs_hz = 1 / (time step) = {1.0 / step:.6g} Hz" if step > 0 else "an increasing t_s",
+        )
 
 
 def check_samples(t_s: ArrayLike, **signals: ArrayLike) -> None:

@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import InputError
 from ..model import ResonantModel
 from ..physics import A_H_DEFAULT, K_TUNNEL
-from .checks import check_amplitudes, check_dither_line, check_samples
+from .checks import check_amplitudes, check_dither_line, check_samples, check_timebase
 from .filters import BandPass, LockIn, LyapunovFilter
 
 __all__ = [
@@ -189,6 +189,7 @@ def estimate_dither(
     """
     if (model is None) != (piezo_a_per_v is None):
         raise InputError("the LBH needs both a model and the piezo sensitivity (or neither)")
+    check_timebase(t_s, fs_hz, y=y, w=w)
     check_samples(t_s, y=y, w=w)
     kw = dict(
         fs_hz=fs_hz,
