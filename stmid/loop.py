@@ -326,6 +326,20 @@ class Campaign:
     def __post_init__(self) -> None:
         if self.noise_model not in NOISE_MODELS:
             raise InputError(f"unknown noise model {self.noise_model!r}", expected=" or ".join(NOISE_MODELS))
+        for p in PATHS:
+            fr = getattr(self, p)
+            if not isinstance(fr, FrequencyResponse):
+                raise InputError(f"{p} must be a FrequencyResponse, got {type(fr).__name__}")
+            zero = np.flatnonzero(fr.h == 0)
+            if zero.size:
+                # a running loop's closed-loop response is never exactly 0: an export
+                # without a measurement there (the division would give 0 and infinity)
+                k = int(zero[0])
+                raise InputError(
+                    f"{p} is exactly 0 at {fr.f_hz[k]:g} Hz ({zero.size} of {len(fr)} points)",
+                    path=fr.meta.get("source") or self.source,
+                    expected="a measured, nonzero response at every frequency (leave such rows out of the export)",
+                )
 
     @property
     def fs_hz(self) -> float:

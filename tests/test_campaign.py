@@ -288,3 +288,32 @@ def test_the_fit_says_when_the_campaigns_variances_are_not_measured(tmp_path, ca
         r = fit_plant(load_campaign(dst).plant().g)
     assert r.variance_source.startswith(want) and variance_kind(r) == "estimated"
     assert 0.7 <= r.chi2_per_dof <= 1.5
+
+
+@pytest.mark.parametrize("rows", ["all", "one"])
+def test_a_zero_response_is_refused_naming_the_file(tmp_path, rows):
+    """r2y of 0 (a re/im export without a measurement there): the division gave
+    0 and infinity, a flood of numpy and matplotlib warnings and an internal
+    error (LinAlgError in a figure). Now one line naming the file and frequency."""
+    import shutil
+
+    from stmid.errors import InputError
+
+    dst = tmp_path / "c"
+    shutil.copytree(Path(__file__).resolve().parents[1] / "data" / "omicron", dst)
+    path = dst / "r2y.txt"
+    out, n = [], 0
+    for line in path.read_text().splitlines():
+        cells = line.split("\t")
+        try:
+            float(cells[0])
+        except (ValueError, IndexError):
+            out.append(line)
+            continue
+        if rows == "all" or n == 3:
+            cells[1] = cells[2] = "0"
+        n += 1
+        out.append("\t".join(cells))
+    path.write_text("\n".join(out) + "\n")
+    with pytest.raises(InputError, match=r"r2y\.txt: r2y is exactly 0 at [0-9.e+]+ Hz \((84|1) of 84 points\)"):
+        load_campaign(dst)
