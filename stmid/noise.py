@@ -112,13 +112,27 @@ def _residual_ss(a: NDArray[np.complex128], y: NDArray[np.complex128]) -> tuple[
     return y - np.einsum("nmq,nq->nm", a, x), x
 
 
+#: Windows estimated at a time: the stacks of a window's models are
+#: (windows, points, parameters) complex arrays, about 6 GB for a million points
+#: at once; in chunks the peak stays near 100 MB. Each window's numbers are the
+#: same either way (every operation acts on one window's rows).
+WINDOW_CHUNK = 20_000
+
+
 def _window_estimates(f_hz: NDArray[np.float64], h: NDArray[np.complex128], m: int):
     """Per window (one per point): the residual variance of the chosen local
     model, its real dof, and whether the rational model was chosen."""
     idx = _windows(f_hz.size, m)
-    fw, yw = f_hz[idx], h[idx]
+    parts = [_chunk_estimates(f_hz[idx[a:a + WINDOW_CHUNK]], h[idx[a:a + WINDOW_CHUNK]], f_hz[a:a + WINDOW_CHUNK], m)
+             for a in range(0, idx.shape[0], WINDOW_CHUNK)]
+    return tuple(np.concatenate(col) for col in zip(*parts))
+
+
+def _chunk_estimates(fw: NDArray[np.float64], yw: NDArray[np.complex128], f_centre: NDArray[np.float64], m: int):
+    """:func:`_window_estimates` for the windows ``fw``, ``yw`` (rows) centred
+    on ``f_centre``."""
     span = fw[:, -1] - fw[:, 0]
-    u = (fw - f_hz[:, None]) / span[:, None]
+    u = (fw - f_centre[:, None]) / span[:, None]
     # per-window scale so that both models see O(1) numbers
     scale = np.sqrt(np.mean(np.abs(yw) ** 2, axis=1))
     scale[scale == 0] = 1.0

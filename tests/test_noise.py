@@ -143,3 +143,19 @@ def test_division_without_coherence_is_near_the_ideal_combination(name):
     err_mean = np.median(np.abs(0.5 * (_on(est.g1, f).h + _on(est.g2, f).h)[sel] / g_true[sel] - 1))
     assert err_est <= 1.3 * err_ideal, (err_est, err_ideal)
     assert err_est < err_mean  # better than the unweighted mean it replaces
+
+
+def test_windows_in_chunks_give_the_same_bits(monkeypatch):
+    """A million points at once took about 6 GB (the models' stacks); in
+    chunks the estimate is the same to the last bit (each window's rows alone)."""
+    import stmid.noise as noise_mod
+    from stmid.reference import pyadkin
+
+    f = np.geomspace(10.0, 20_000.0, 3001)
+    rng = np.random.default_rng(3)
+    h = pyadkin().response(f).h * (1 + 0.01 * (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)))
+    g = FrequencyResponse(f, h)
+    whole = noise_mod.local_noise(g)
+    monkeypatch.setattr(noise_mod, "WINDOW_CHUNK", 257)
+    chunked = noise_mod.local_noise(g)
+    np.testing.assert_array_equal(chunked.variance, whole.variance)
