@@ -134,3 +134,18 @@ def test_rhp_poles_hz_against_the_characteristic_roots():
     rhp = sorted({round(abs(r) / TWO_PI, 6) for r in np.roots(den) if r.real > 0})
     assert sorted(m.rhp_poles_hz) == pytest.approx(rhp, rel=1e-9)  # 300 Hz and |s| of the 8 kHz pair
     assert pyadkin().rhp_poles_hz == () and omicron().rhp_poles_hz == ()  # a RHP zero pair is no pole
+
+
+def test_write_model_writes_only_what_read_model_reads(tmp_path):
+    """A file stmid writes reads back: a delay over 1 s was written and then
+    refused by read_model; it is refused when writing now, and nothing is
+    written. A four-integrator loop's C (in (rad/s)^4) is no longer out of range."""
+    from stmid.io.modelfile import read_model, write_model
+
+    path = tmp_path / "m.json"
+    with pytest.raises(InputError, match=r"cannot write this model as model.json: delay_s must be .* 0 <= x <= 1 s"):
+        write_model(ResonantModel(1.0, 2.0), path)
+    assert not path.exists()
+    m = ResonantModel(1e23, integrators=4, pole_pairs=((5e4, 0.1),))
+    write_model(m, path)
+    assert read_model(path) == m

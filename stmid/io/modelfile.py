@@ -29,8 +29,10 @@ def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
 
 
 #: Physical ranges of a model (Hz, linear gain, damping ratio, pairs per list).
+#: With k integrators C is the gain of s^k G, in (rad/s)^k: the SR785 servo's
+#: type-2 loop has 2.6e8, four integrators at a 100 kHz crossover ~1e23.
 F_MIN_HZ, F_MAX_HZ = 1e-6, 1e12
-DC_GAIN_MIN, DC_GAIN_MAX = 1e-12, 1e12
+DC_GAIN_MIN, DC_GAIN_MAX = 1e-30, 1e30
 DAMPING_MIN, DAMPING_MAX = -1.0, 10.0
 MAX_PAIRS = 50
 #: Largest accepted difference between dc_gain_db and 20 log10 |dc_gain| (dB).
@@ -127,8 +129,21 @@ def write_model(
     uncertainty: Mapping[str, Any] | None = None,
 ) -> None:
     """Write ``model`` as ``model.json`` (SPEC §7), atomically; non-finite
-    numbers in ``fit``/``uncertainty`` are written as null."""
-    text = json.dumps(json_finite(model.to_dict(fit=fit, uncertainty=uncertainty)), indent=2, allow_nan=False)
+    numbers in ``fit``/``uncertainty`` are written as null.
+
+    Raises
+    ------
+    InputError
+        A model outside what :func:`read_model` accepts (:data:`SCHEMA`: a delay
+        over 1 s, a gain beyond 1e+-12, a corner below 1e-6 Hz...), naming the
+        value; nothing is written (a file stmid writes reads back)."""
+    d = json_finite(model.to_dict(fit=fit, uncertainty=uncertainty))
+    try:
+        validate(d, SCHEMA, path=None)
+    except InputError as exc:
+        raise InputError(f"cannot write this model as model.json: {exc.message}", path=path,
+                         expected=exc.expected) from None
+    text = json.dumps(d, indent=2, allow_nan=False)
     atomic_write_text(path, text + "\n")
 
 
