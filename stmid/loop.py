@@ -181,6 +181,8 @@ class Alignment:
     subset
         The ``interpolated`` FRFs measured at every common frequency (their
         values taken as they are).
+    common_hz
+        First and last common frequency (Hz).
     """
 
     reference: Reference
@@ -190,6 +192,7 @@ class Alignment:
     outside_hz: tuple[float, ...] = ()
     unbridged_hz: tuple[float, ...] = ()
     subset: tuple[str, ...] = ()
+    common_hz: tuple[float, float] | None = None
 
     def describe(self) -> str:
         """One line for reports."""
@@ -205,8 +208,11 @@ class Alignment:
                          "(nothing interpolated)")
         text = "; ".join(parts) + f": {self.n_points} common points"
         if self.outside_hz:
-            text += (f", {len(self.outside_hz)} outside the common range dropped "
-                     f"({min(self.outside_hz):g}-{max(self.outside_hz):g} Hz)")
+            lo, hi = self.common_hz if self.common_hz is not None else (np.inf, -np.inf)
+            ends = [(f"{min(part):g}-{max(part):g} Hz" if len(part) > 1 else f"{part[0]:g} Hz")
+                    for part in ([f for f in self.outside_hz if f < lo], [f for f in self.outside_hz if f > hi]) if part]
+            where = " and ".join(ends) or f"{min(self.outside_hz):g}-{max(self.outside_hz):g} Hz"
+            text += f", {len(self.outside_hz)} outside the common range dropped ({where})"
         if self.unbridged_hz:
             text += (
                 f", {len(self.unbridged_hz)} dropped where a gap or phase step could not be bridged "
@@ -431,6 +437,7 @@ class Campaign:
             tuple(f_ref[~inside]),
             tuple(f_ref[inside & ~keep]),
             subset,
+            (float(f_common[0]), float(f_common[-1])),
         )
 
     # -------------------------------------------------------------- division

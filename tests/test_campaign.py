@@ -317,3 +317,42 @@ def test_a_zero_response_is_refused_naming_the_file(tmp_path, rows):
     path.write_text("\n".join(out) + "\n")
     with pytest.raises(InputError, match=r"r2y\.txt: r2y is exactly 0 at [0-9.e+]+ Hz \((84|1) of 84 points\)"):
         load_campaign(dst)
+
+
+def test_manifest_plan_and_model_with_a_byte_order_mark(tmp_path):
+    """Windows editors start UTF-8 files with a BOM: campaign.toml failed with
+    "invalid TOML: Invalid statement" at line 1; the FRF readers accepted it."""
+    import shutil
+
+    from stmid.io.modelfile import read_model, write_model
+    from stmid.sim.plan import read_plan
+
+    dst = tmp_path / "c"
+    shutil.copytree(DATA / "pyadkin", dst)
+    toml = dst / "campaign.toml"
+    toml.write_bytes(b"\xef\xbb\xbf" + toml.read_bytes())
+    np.testing.assert_array_equal(load_campaign(dst).plant().g.h, load_campaign(DATA / "pyadkin").plant().g.h)
+    plan = Path(__file__).resolve().parents[1] / "data" / "pyadkin" / "plan.toml"
+    (tmp_path / "plan.toml").write_bytes(b"\xef\xbb\xbf" + plan.read_bytes())
+    assert read_plan(tmp_path / "plan.toml") == read_plan(plan)
+    write_model(scanner("pyadkin"), tmp_path / "m.json")
+    (tmp_path / "bom.json").write_bytes(b"\xef\xbb\xbf" + (tmp_path / "m.json").read_bytes())
+    assert read_model(tmp_path / "bom.json") == scanner("pyadkin")
+
+
+def test_the_dropped_ends_are_named_apart(tmp_path):
+    """The r-sweep cropped at both ends: "9 outside the common range dropped
+    (10-20000 Hz)" read as if the whole band went; each end is named now."""
+    import shutil
+
+    dst = tmp_path / "c"
+    shutil.copytree(DATA / "pyadkin", dst)
+    full = load_campaign(DATA / "pyadkin").plant().g.f_hz
+    for name in ("r2y", "r2w"):
+        path = dst / f"{name}.csv"
+        lines = path.read_text().splitlines()
+        head = next(k for k, ln in enumerate(lines) if ln.startswith("Frequency"))
+        path.write_text("\n".join(lines[: head + 1] + lines[head + 1 + 3 : -5]) + "\n")
+    text = load_campaign(dst).plant().alignment.describe()
+    assert text.endswith(f", 8 outside the common range dropped ({full[0]:g}-{full[2]:g} Hz and "
+                         f"{full[-5]:g}-{full[-1]:g} Hz)")

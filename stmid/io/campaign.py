@@ -91,7 +91,7 @@ SCHEMA = Table(
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
-    text = read_text_file(path, what="campaign manifest", error=CampaignError)
+    text = read_text_file(path, what="campaign manifest", error=CampaignError, encoding="utf-8-sig")  # a Windows editor's BOM
     return parse_toml(text, path=path, error=CampaignError)
 
 

@@ -24,7 +24,7 @@ __all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "r
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
     """Parse a JSON file; errors name the file and the 1-based line."""
     p = Path(path)
-    text = read_text_file(p, what=what)
+    text = read_text_file(p, what=what, encoding="utf-8-sig")  # a BOM, as Windows editors write it
     return load_json(text, what=what, path=p)
 
 

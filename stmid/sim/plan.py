@@ -265,7 +265,7 @@ def parse_plan(text: str, *, path: str | os.PathLike[str] | None = None) -> Swee
 
 def read_plan(path: str | os.PathLike[str]) -> SweepPlan:
     """Read and parse a swept-sine plan TOML file (:func:`parse_plan`; errors name ``path``)."""
-    return parse_plan(read_text_file(path, what="plan file"), path=path)
+    return parse_plan(read_text_file(path, what="plan file", encoding="utf-8-sig"), path=path)
 
 
 def plan_to_toml(plan: SweepPlan) -> str:
