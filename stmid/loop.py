@@ -395,6 +395,8 @@ class Campaign:
     def aligned(self, *, reference: Reference = "u") -> tuple[dict[str, FrequencyResponse], Alignment]:
         """The four FRFs on the grid of the ``reference`` sweep (``u2w``'s or
         ``r2w``'s grid), cropped to where every FRF can be interpolated."""
+        if reference not in ("u", "r"):  # any other string was taken for "r"
+            raise InputError(f"reference must be 'u' or 'r' (the sweep whose grid is the common one), got {reference!r}")
         frs = {p: self.frf(p) for p in PATHS}
         ref_name = "u2w" if reference == "u" else "r2w"
         f_ref = frs[ref_name].f_hz

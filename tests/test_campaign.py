@@ -356,3 +356,13 @@ def test_the_dropped_ends_are_named_apart(tmp_path):
     text = load_campaign(dst).plant().alignment.describe()
     assert text.endswith(f", 8 outside the common range dropped ({full[0]:g}-{full[2]:g} Hz and "
                          f"{full[-5]:g}-{full[-1]:g} Hz)")
+
+
+def test_an_unknown_reference_sweep_is_refused():
+    """reference='x' was taken for the r-sweep, and reported as "the x-sweep grid"."""
+    from stmid.errors import InputError
+
+    camp = load_campaign(DATA / "omicron")
+    for call in (camp.plant, camp.controller, camp.aligned):
+        with pytest.raises(InputError, match=r"reference must be 'u' or 'r' .*, got 'x'"):
+            call(reference="x")
