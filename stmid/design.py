@@ -65,7 +65,9 @@ from .pimap.curves import map_rows
 from .pimap.family import (
     DEFAULT_WC_RAD_S,
     check_sampled_curves,
+    gain_list,
     map_curves,
+    plant_list,
     required_grid_hz,
     wc_grid,
 )
@@ -483,9 +485,7 @@ def robust_pi_design(
                          expected="a small tightening such as the default 0.05 dB")
     shape = ControllerShape.resolve(controller)
     wc = wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else np.asarray(wc_rad_s, dtype=float)
-    items = [plants] if isinstance(plants, ResonantModel | FrequencyResponse) else list(plants)
-    if not items:
-        raise InputError("no plant given")
+    items = plant_list(plants)
     extra = required_grid_hz(bandwidth_hz, wc, shape)
     full: list[PlantGrid] = []
     coarse: list[PlantGrid] = []
@@ -499,7 +499,7 @@ def robust_pi_design(
         )
         if math.isfinite(shape.nyquist_hz):
             g_full, g_coarse = g_full.below(shape.nyquist_hz), g_coarse.below(shape.nyquist_hz)
-        gains = [g_full.dc_gain_db] if dc_gain_db is None else [float(x) for x in dc_gain_db]
+        gains = [g_full.dc_gain_db] if dc_gain_db is None else gain_list(dc_gain_db)
         for gdb in gains:
             full.append(g_full.with_dc_gain_db(gdb))
             coarse.append(g_coarse.with_dc_gain_db(gdb))

@@ -65,24 +65,41 @@ class Pair:
         return np.array([-z * wn + 1j * wd, -z * wn - 1j * wd])
 
 
+def _number(v: Any, what: str) -> float:
+    """``float(v)`` for a real number (not a string or bool), else InputError."""
+    if isinstance(v, (str, bytes, bool)) or not isinstance(v, (int, float, np.integer, np.floating)):
+        raise InputError(f"{what} must be a number, got {v!r}")
+    return float(v)
+
+
+def _sequence(items: Any, what: str) -> list[Any]:
+    """``items`` as a list; a scalar or a string is refused (``real_poles_hz=1000.``
+    was numpy's or Python's TypeError)."""
+    if isinstance(items, (str, bytes, Mapping)) or not isinstance(items, Iterable):
+        raise InputError(f"{what} must be a sequence, got {items!r}", expected="e.g. (1100.0,) or []")
+    return list(items)
+
+
 def _pairs(items: Iterable[Any]) -> tuple[Pair, ...]:
     out = []
-    for it in items:
+    for it in _sequence(items, "pole_pairs / zero_pairs"):
         if isinstance(it, Pair):
             out.append(it)
         elif isinstance(it, Mapping):
             try:
-                out.append(Pair(float(it["hz"]), float(it["damping"])))
+                out.append(Pair(_number(it["hz"], "pair hz"), _number(it["damping"], "pair damping")))
             except KeyError as exc:
                 raise InputError(f"pair {dict(it)!r} lacks key {exc}", expected="keys 'hz' and 'damping'") from None
         else:
-            hz, damping = it
-            out.append(Pair(float(hz), float(damping)))
+            parts = _sequence(it, "a pair")
+            if len(parts) != 2:
+                raise InputError(f"a pair is (hz, damping), got {it!r}")
+            out.append(Pair(_number(parts[0], "pair hz"), _number(parts[1], "pair damping")))
     return tuple(sorted(out, key=lambda p: p.hz))
 
 
 def _reals(items: Iterable[float], what: str) -> tuple[float, ...]:
-    vals = tuple(float(v) for v in items)
+    vals = tuple(_number(v, what) for v in _sequence(items, what + "s"))
     for v in vals:
         if not math.isfinite(v) or v == 0:
             raise InputError(f"{what} must be finite and non-zero Hz, got {v!r}")
@@ -121,6 +138,8 @@ class ResonantModel:
     integrators: int = 0
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "dc_gain", _number(self.dc_gain, "dc_gain"))
+        object.__setattr__(self, "delay_s", _number(self.delay_s, "delay_s"))
         if not math.isfinite(self.dc_gain) or self.dc_gain == 0:
             raise InputError(f"dc_gain must be finite and non-zero, got {self.dc_gain!r}")
         if not math.isfinite(self.delay_s) or self.delay_s < 0:
@@ -361,6 +380,9 @@ class ResonantModel:
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> ResonantModel:
         """Inverse of :meth:`to_dict`; validates the contract's required keys."""
+        if not isinstance(d, Mapping):
+            raise InputError(f"a model is a mapping (model.json's object), got {type(d).__name__}",
+                             expected='{"stmid_model": 1, "form": "resonant", ...}')
         if d.get("stmid_model") != MODEL_SCHEMA_VERSION:
             raise InputError(
                 f"not an stmid model (stmid_model = {d.get('stmid_model')!r})",

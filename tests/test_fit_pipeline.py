@@ -248,3 +248,16 @@ def test_a_model_without_delay():
     for bad in (-1.0, float("nan"), "0"):
         with pytest.raises(InputError, match=r"max_delay_s must be a number >= 0 s"):
             fit_plant(truth.response(f), max_delay_s=bad)
+
+
+@pytest.mark.parametrize("call, needle", [
+    (lambda g: fit_plant([1.0, 2.0, 3.0]), "g must be a FrequencyResponse, got list"),
+    (lambda g: fit_plant(g, band=(20.0,)), r"band must be \(f_min_hz, f_max_hz\), got \(20\.0,\)"),
+    (lambda g: fit_plant(g, band=(None, 5000.0)), r"band must be \(f_min_hz, f_max_hz\)"),
+    (lambda g: fit_plant(g, alpha=2.0), r"alpha must be a level in \(0, 1\), got 2\.0"),
+])
+def test_bad_arguments_are_input_errors(call, needle):
+    """They were AttributeError, IndexError, TypeError, or (alpha) accepted."""
+    g = omicron().response(np.geomspace(10.0, 2e4, 100))
+    with pytest.raises(InputError, match=needle):
+        call(g)

@@ -149,3 +149,23 @@ def test_write_model_writes_only_what_read_model_reads(tmp_path):
     m = ResonantModel(1e23, integrators=4, pole_pairs=((5e4, 0.1),))
     write_model(m, path)
     assert read_model(path) == m
+
+
+@pytest.mark.parametrize("make, needle", [
+    (lambda: ResonantModel("213"), "dc_gain must be a number, got '213'"),
+    (lambda: ResonantModel(1.0, real_poles_hz=1000.0), "real poles must be a sequence, got 1000.0"),
+    (lambda: ResonantModel(1.0, pole_pairs=[(1.0, 0.1, 3.0)]), r"a pair is \(hz, damping\), got \(1\.0, 0\.1, 3\.0\)"),
+    (lambda: ResonantModel(1.0, zero_pairs=[{"hz": "9 kHz", "damping": 0.1}]), "pair hz must be a number"),
+    (lambda: ResonantModel.from_dict([1, 2]), "a model is a mapping .*, got list"),
+    (lambda: ResonantModel.from_dict(None), "a model is a mapping .*, got NoneType"),
+])
+def test_wrong_types_are_input_errors(make, needle):
+    """They were Python's TypeError, ValueError (unpacking) or AttributeError."""
+    with pytest.raises(InputError, match=needle):
+        make()
+
+
+def test_numpy_numbers_are_numbers():
+    m = ResonantModel(np.float32(2.0), np.float64(1e-5), real_poles_hz=np.array([500.0]),
+                      pole_pairs=[(np.float64(3000.0), np.float32(0.05))])
+    assert m.dc_gain == 2.0 and m.real_poles_hz == (500.0,) and m.pole_pairs[0].hz == 3000.0

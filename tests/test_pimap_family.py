@@ -88,3 +88,19 @@ def test_family_bad_input():
         resonance_variants(pyadkin(), spread=0.1, n=1)
     with pytest.raises(InputError, match="no plant"):
         pi_map([])
+
+
+def test_gains_and_plants_as_users_write_them():
+    """One DC gain as a number (it was "not iterable"); an empty list (a map of
+    no curves), a dict, None or frd_dc_gain for a model are refused by name."""
+    wc = wc_grid(1e3, 1e5, 3)
+    one = pi_map(pyadkin(), wc_rad_s=wc, dc_gain_db=53.1)
+    assert [c.dc_gain_db for c in one.maps] == [pytest.approx(53.1, abs=1e-12)]
+    assert one.maps[0].ki_stability.tolist() == pi_map(pyadkin(), wc_rad_s=wc, dc_gain_db=[53.1]).maps[0].ki_stability.tolist()
+    for kwargs, needle in (({"dc_gain_db": []}, "dc_gain_db is empty"),
+                           ({"frd_dc_gain": 5.0}, "frd_dc_gain applies to measured responses")):
+        with pytest.raises(InputError, match=needle):
+            pi_map(pyadkin(), wc_rad_s=wc, **kwargs)
+    for plant, needle in ((pyadkin().to_dict(), "got a dict"), (None, "got NoneType"), ([pyadkin(), 3], "got int")):
+        with pytest.raises(InputError, match=needle):
+            pi_map(plant, wc_rad_s=wc)

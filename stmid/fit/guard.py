@@ -168,7 +168,10 @@ def select_band(
     """
     keep = np.ones(len(g), dtype=bool)
     if band is not None:
-        lo, hi = float(band[0]), float(band[1])
+        try:
+            lo, hi = (float(v) for v in band)
+        except (TypeError, ValueError):
+            raise InputError(f"band must be (f_min_hz, f_max_hz), got {band!r}", expected="two numbers in Hz") from None
         if not (np.isfinite(lo) and np.isfinite(hi)) or lo >= hi or lo < 0:
             raise InputError(f"band {lo:g}:{hi:g} Hz is empty", expected="0 <= FMIN < FMAX")
         keep &= (g.f_hz >= lo) & (g.f_hz <= hi)

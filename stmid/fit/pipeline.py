@@ -180,6 +180,12 @@ def fit_plant(
 
 def _fit_plant(g, *, modes, band, method, g1, g2, exclude, residual, max_modes, alpha, max_delay_s, guard,
                max_iterations, integrators, progress) -> FitResult:
+    for label, fr in (("g", g), ("g1", g1), ("g2", g2)):
+        if fr is not None and not isinstance(fr, FrequencyResponse):
+            raise InputError(f"{label} must be a FrequencyResponse, got {type(fr).__name__}",
+                             expected="stmid.FrequencyResponse(f_hz, h), or read_frf(path)")
+    if not 0 < alpha < 1:
+        raise InputError(f"alpha must be a level in (0, 1), got {alpha!r}")
     _check_options(method, residual, modes, max_modes, max_iterations, integrators)
     data, keep, found = _prepare(g, band=band, g1=g1, g2=g2, exclude=exclude, guard=guard)
     opts = FitOptions.for_band(data.f_hz[-1], max_delay_s, residual, method, max_iterations, alpha)

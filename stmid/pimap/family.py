@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -132,6 +132,20 @@ def map_curves(
     )
 
 
+def gain_list(dc_gain_db: float | Sequence[float]) -> list[float]:
+    """DC gains in dB as a list: one number or a non-empty sequence of them
+    (a number was "not iterable"; an empty list gave a map of no curves)."""
+    if isinstance(dc_gain_db, (int, float, np.integer, np.floating)) and not isinstance(dc_gain_db, bool):
+        return [float(dc_gain_db)]
+    try:
+        gains = [float(g) for g in dc_gain_db]
+    except (TypeError, ValueError):
+        raise InputError(f"dc_gain_db must be a number or a sequence of numbers (dB), got {dc_gain_db!r}") from None
+    if not gains:
+        raise InputError("dc_gain_db is empty: give at least one DC gain (dB), or None for the plant's own")
+    return gains
+
+
 def check_sampled_curves(
     model: ResonantModel, shape: ControllerShape, maps: Sequence[PICurves], bandwidth_hz: float, *, stacklevel: int
 ) -> None:
@@ -149,6 +163,26 @@ def check_sampled_curves(
         if c.f_crossing_hz is None or not np.isfinite(c.f_crossing_hz).all():
             parts.append(np.geomspace(min(bandwidth_hz, 0.25 * fs) / 10.0, 0.25 * fs, 40))
     warn_aliasing(model, fs, np.concatenate(parts), stacklevel=stacklevel + 1)
+
+
+def plant_list(plant) -> list:
+    """One plant or a sequence of them (models or measured responses)."""
+    if isinstance(plant, ResonantModel | FrequencyResponse):
+        return [plant]
+    if isinstance(plant, Mapping):
+        raise InputError("a plant is a ResonantModel or a FrequencyResponse, got a dict",
+                         expected="ResonantModel.from_dict(d) for a model's dict")
+    try:
+        plants = list(plant)
+    except TypeError:
+        raise InputError(f"a plant is a ResonantModel or a FrequencyResponse, got {type(plant).__name__}") from None
+    if not plants:
+        raise InputError("no plant given")
+    bad = [type(p).__name__ for p in plants if not isinstance(p, ResonantModel | FrequencyResponse)]
+    if bad:
+        raise InputError(f"a plant is a ResonantModel or a FrequencyResponse, got {bad[0]}",
+                         expected="read_model(path) or read_frf(path)")
+    return plants
 
 
 def required_grid_hz(bandwidth_hz: float, wc_rad_s: NDArray[np.float64], shape: ControllerShape) -> tuple[float, ...]:
@@ -223,9 +257,10 @@ def pi_map(
     wc = np.asarray(wc_grid(*DEFAULT_WC_RAD_S) if wc_rad_s is None else wc_rad_s, dtype=float)
     wc = np.atleast_1d(wc)
     _check_wc(wc)
-    plants = [plant] if isinstance(plant, ResonantModel | FrequencyResponse) else list(plant)
-    if not plants:
-        raise InputError("no plant given")
+    plants = plant_list(plant)
+    if frd_dc_gain is not None and not any(isinstance(p, FrequencyResponse) for p in plants):
+        raise InputError("frd_dc_gain applies to measured responses; every plant given is a model",
+                         expected="ResonantModel.with_dc_gain_db to rescale a model")
     extra = required_grid_hz(bandwidth_hz, wc, shape)
     maps = []
     for p in plants:
@@ -235,7 +270,7 @@ def pi_map(
         )
         if math.isfinite(shape.nyquist_hz) and grid.model is not None and f_hz is None:
             grid = grid.below(shape.nyquist_hz)
-        gains = [grid.dc_gain_db] if dc_gain_db is None else [float(g) for g in dc_gain_db]
+        gains = [grid.dc_gain_db] if dc_gain_db is None else gain_list(dc_gain_db)
         first = len(maps)
         for gdb in gains:
             g = grid if gdb == grid.dc_gain_db else grid.with_dc_gain_db(gdb)
