@@ -74,10 +74,12 @@ def variance_from_coherence(
         ``1.0000`` says ``1 - g2 < 5e-5``, not that the point is noise-free: a
         zero variance would give it all the weight in a fit. ``None``: exact.
     """
-    if n_averages < 1:
-        raise InputError(f"n_averages must be >= 1, got {n_averages}")
+    if isinstance(n_averages, bool) or not isinstance(n_averages, (int, np.integer)) or n_averages < 1:
+        raise InputError(f"n_averages must be an integer >= 1, got {n_averages!r}")
     g2 = np.asarray(coherence, dtype=float)
-    if np.any(g2 <= 0) or np.any(g2 > 1 + 1e-12):
+    if g2.shape != np.shape(h):
+        raise InputError(f"coherence has shape {g2.shape}, expected {np.shape(h)} (one per point of h)")
+    if not np.all((g2 > 0) & (g2 <= 1 + 1e-12)):  # NaN too: it gave a NaN variance
         raise InputError("coherence must lie in (0, 1] to give a variance")
     one_minus = 1.0 - np.minimum(g2, 1.0)
     if coherence_step is not None:
@@ -252,8 +254,11 @@ class FrequencyResponse:
         self, f_min_hz: float | None = None, f_max_hz: float | None = None
     ) -> FrequencyResponse:
         """Points with ``f_min_hz <= f <= f_max_hz`` (either bound optional)."""
-        lo = -np.inf if f_min_hz is None else f_min_hz
-        hi = np.inf if f_max_hz is None else f_max_hz
+        try:
+            lo = -np.inf if f_min_hz is None else float(f_min_hz)
+            hi = np.inf if f_max_hz is None else float(f_max_hz)
+        except (TypeError, ValueError):
+            raise InputError(f"crop needs numbers in Hz, got {f_min_hz!r}, {f_max_hz!r}") from None
         if lo > hi:
             raise InputError(f"crop band is empty: {f_min_hz:g} Hz > {f_max_hz:g} Hz")
         keep = (self.f_hz >= lo) & (self.f_hz <= hi)
@@ -318,7 +323,9 @@ class FrequencyResponse:
         raise :class:`GridError` naming the first such frequency; use
         :meth:`interpolation_mask` to find them beforehand.
         """
-        f_new = np.asarray(f_hz, dtype=float)
+        f_new = np.atleast_1d(np.asarray(f_hz, dtype=float))  # one frequency as a grid of one
+        if f_new.ndim != 1:
+            raise InputError(f"interpolate needs a 1-D grid of frequencies, got shape {f_new.shape}")
         ok = self.interpolation_mask(
             f_new, max_gap_factor=max_gap_factor, max_phase_step_deg=max_phase_step_deg
         )
@@ -385,7 +392,15 @@ class FrequencyResponse:
                 )
             var = np.zeros(len(other)) if other.variance is None else other.variance
             return other.h, var, other.name
-        arr = np.broadcast_to(np.asarray(other, dtype=complex), self.h.shape)
+        try:
+            if other is None or isinstance(other, (str, bytes)):  # None became NaN: "response not finite"
+                raise TypeError
+            arr = np.broadcast_to(np.asarray(other, dtype=complex), self.h.shape)
+        except (TypeError, ValueError):
+            raise InputError(
+                f"cannot combine {self.name or 'a response'} ({len(self)} points) with {type(other).__name__} "
+                f"of shape {np.shape(other)}", expected="a number, an array of one value per point, or a response "
+                "on the same grid") from None
         return arr, np.zeros(self.h.shape), ""
 
     def _combine(self, h: NDArray[np.complex128], var: NDArray[np.float64] | None, name: str):

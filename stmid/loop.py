@@ -71,10 +71,11 @@ class Hold:
     extra_delay_samples: int = 0
 
     def __post_init__(self) -> None:
-        if not (np.isfinite(self.fs_hz) and self.fs_hz > 0):
+        if isinstance(self.fs_hz, (str, bool)) or not (np.isfinite(self.fs_hz) and self.fs_hz > 0):
             raise InputError(f"fs_hz must be finite and > 0, got {self.fs_hz!r}")
-        if self.extra_delay_samples < 0:
-            raise InputError(f"extra_delay_samples must be >= 0, got {self.extra_delay_samples}")
+        k = self.extra_delay_samples
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 0:  # 1.5 was accepted
+            raise InputError(f"extra_delay_samples must be a whole number of samples >= 0, got {k!r}")
 
     def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
         """``z(j 2 pi f)``; exactly 1 when disabled."""
@@ -332,6 +333,9 @@ class Campaign:
     def __post_init__(self) -> None:
         if self.noise_model not in NOISE_MODELS:
             raise InputError(f"unknown noise model {self.noise_model!r}", expected=" or ".join(NOISE_MODELS))
+        n = self.n_averages
+        if n is not None and (isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1):
+            raise InputError(f"n_averages must be an integer >= 1 or None, got {n!r}")  # 0 was taken as 1
         for p in PATHS:
             fr = getattr(self, p)
             if not isinstance(fr, FrequencyResponse):

@@ -366,3 +366,20 @@ def test_an_unknown_reference_sweep_is_refused():
     for call in (camp.plant, camp.controller, camp.aligned):
         with pytest.raises(InputError, match=r"reference must be 'u' or 'r' .*, got 'x'"):
             call(reference="x")
+
+
+def test_hold_and_campaign_arguments_are_checked():
+    """A fractional sample delay and n_averages = 0 (taken as 1) were accepted."""
+    from stmid.errors import InputError
+    from stmid.loop import Campaign, Hold
+
+    with pytest.raises(InputError, match="extra_delay_samples must be a whole number of samples >= 0, got 1.5"):
+        Hold(5e4, True, 1.5)
+    with pytest.raises(InputError, match="fs_hz must be finite and > 0, got '5e4'"):
+        Hold("5e4")
+    camp = load_campaign(DATA / "pyadkin")
+    frs = {p: getattr(camp, p) for p in ("r2y", "r2w", "u2y", "u2w")}
+    with pytest.raises(InputError, match="n_averages must be an integer >= 1 or None, got 0"):
+        Campaign(**frs, hold=camp.hold, n_averages=0)
+    with pytest.raises(InputError, match="r2y must be a FrequencyResponse, got list"):
+        Campaign(**{**frs, "r2y": [1.0]}, hold=camp.hold)

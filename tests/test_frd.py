@@ -227,3 +227,24 @@ def test_variance_from_coherence_at_print_resolution():
     assert variance_from_coherence([2.0], [1.0], 10)[0] == 0.0  # exact coherence: no floor
     with pytest.raises(InputError, match="coherence_step"):
         variance_from_coherence([1.0], [0.5], 10, coherence_step=0.0)
+
+
+def test_bad_operands_and_arguments_are_input_errors():
+    """Python's and numpy's own errors before (broadcast, item assignment on a
+    scalar, NaN variances from a NaN coherence), or a misleading message
+    ("response not finite" for g * None)."""
+    from stmid.errors import InputError
+    from stmid.frd import variance_from_coherence
+
+    g = FrequencyResponse(np.geomspace(10.0, 100.0, 5), np.full(5, 1 + 1j), name="g")
+    for other in (np.ones(3), None, "2"):
+        with pytest.raises(InputError, match=r"cannot combine g \(5 points\) with"):
+            g * other
+    one = g.interpolate(15.0)  # one frequency: a grid of one
+    assert len(one) == 1 and one.h[0] == pytest.approx(1 + 1j, rel=1e-12)
+    with pytest.raises(InputError, match=r"coherence has shape \(2,\), expected \(3,\)"):
+        variance_from_coherence([1, 2, 3], [0.5, 0.5], 8)
+    with pytest.raises(InputError, match=r"coherence must lie in \(0, 1\]"):
+        variance_from_coherence([1, 1], [np.nan, 0.5], 8)
+    with pytest.raises(InputError, match="n_averages must be an integer >= 1, got nan"):
+        variance_from_coherence([1, 1], [0.5, 0.5], float("nan"))
