@@ -186,3 +186,17 @@ def test_a_ki_of_the_wrong_sign_is_refused():
     assert loop.pi.ki < 0  # the default follows C's sign
     with pytest.raises(InputError, match="opposite sign"):
         loop.with_pi(ki=-loop.pi.ki, wc_rad_s=1e4)
+
+
+@pytest.mark.parametrize("kwargs, needle", [
+    ({"n_steps": 0}, "n_steps must be an integer >= 1, got 0"),
+    ({"n_steps": -5}, "n_steps must be an integer >= 1, got -5"),
+    ({"r": np.zeros(10), "u": np.zeros(7)}, r"r and u have shapes \(10,\) and \(7,\)"),
+    ({"u": np.full(10, np.nan)}, r"u must be finite: sample 0 is not \(10 such samples\)"),
+])
+def test_simulate_refuses_what_it_cannot_run(kwargs, needle):
+    """IndexError, ValueError, or (NaN) a tip crash at gap -inf, exit 3, before."""
+    from stmid.errors import InputError
+
+    with pytest.raises(InputError, match=needle):
+        simulate(StmLoop.from_model(pyadkin()), **kwargs)

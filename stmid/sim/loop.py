@@ -619,12 +619,24 @@ def simulate(
         stops at the end of that block and nothing is returned.
     """
     arrays = [np.asarray(x, dtype=float) for x in (r, u) if x is not None]
+    for name, x in (("r", r), ("u", u)):
+        bad = np.flatnonzero(~np.isfinite(np.asarray(x, dtype=float))) if x is not None else ()
+        if len(bad):  # a NaN ran into a "tip crash, gap -inf" (exit 3)
+            raise InputError(f"{name} must be finite: sample {int(bad[0])} is not ({len(bad)} such samples)")
     if arrays:
-        shape = np.broadcast_shapes(*[a.shape for a in arrays])
+        try:
+            shape = np.broadcast_shapes(*[a.shape for a in arrays])
+        except ValueError:
+            raise InputError(f"r and u have shapes {arrays[0].shape} and {arrays[1].shape}",
+                             expected="one shape, (steps,) or (steps, lanes)") from None
     elif n_steps is not None:
+        if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+            raise InputError(f"n_steps must be an integer >= 1, got {n_steps!r}")
         shape = (int(n_steps),)
     else:
         raise InputError("give r, u or n_steps")
+    if len(shape) not in (1, 2) or shape[0] < 1:
+        raise InputError(f"r/u must be of shape (steps,) or (steps, lanes) with steps >= 1, got {shape}")
     squeeze = len(shape) == 1
     n, lanes = shape[0], (1 if squeeze else shape[1])
     rr = np.zeros((n, lanes)) if r is None else np.broadcast_to(np.asarray(r, float).reshape(n, -1), (n, lanes))
