@@ -212,3 +212,17 @@ def test_missing_file_and_binary(tmp_path):
 def test_errors_are_value_errors(tmp_path):
     with pytest.raises(ValueError):
         read_frf(_file(tmp_path, ""))
+
+
+def test_a_path_that_is_not_a_path_is_named():
+    """read_frf(5), load_campaign(3)...: Path's TypeError before."""
+    from stmid.io.campaign import load_campaign
+    from stmid.io.modelfile import read_model
+    from stmid.io.nanonis import read_nanonis
+    from stmid.io.read import read_frf
+    from stmid.io.recording import read_recording
+
+    for reader, what in ((read_frf, "frequency-response"), (load_campaign, "campaign"), (read_recording, "recording"),
+                         (read_model, "JSON"), (read_nanonis, "Nanonis")):
+        with pytest.raises(InputError, match=f"a {what} path must be a string or a path, got int 5"):
+            reader(5)

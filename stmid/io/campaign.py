@@ -41,7 +41,7 @@ import numpy as np
 
 from ..errors import CampaignError, StmidError
 from ..loop import INTEGRATORS, NOISE_MODELS, PATHS, Campaign, Hold, PIController
-from .files import parse_toml, read_text_file
+from .files import as_path, parse_toml, read_text_file
 from .limits import clip
 from .schema import Flag, Integer, Number, Table, Text, TextList, validate
 
@@ -107,7 +107,7 @@ def load_campaign(path: str | os.PathLike[str]) -> Campaign:
     """
     from .read import read_frf
 
-    p = Path(path)
+    p = as_path(path, "campaign")
     manifest = p / MANIFEST if p.is_dir() else p
     if not p.exists():
         raise CampaignError("campaign directory does not exist", path=p)

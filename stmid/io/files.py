@@ -24,6 +24,14 @@ from .limits import check_file_size, check_line_lengths, clip, line_of, read_lim
 __all__ = ["read_text_file", "read_file_bytes", "decode_text", "parse_toml", "CsvColumns", "read_csv_columns"]
 
 
+def as_path(path: object, what: str = "file") -> Path:
+    """``path`` as a :class:`~pathlib.Path`; a non-path (a number, None, a
+    list) is an InputError naming what was expected (it was Path's TypeError)."""
+    if isinstance(path, (str, os.PathLike)):
+        return Path(path)
+    raise InputError(f"a {what} path must be a string or a path, got {type(path).__name__} {path!r:.60}")
+
+
 def read_text_file(
     path: str | os.PathLike[str], *, what: str, error: type[InputError] = InputError, encoding: str = "utf-8"
 ) -> str:

@@ -13,7 +13,7 @@ from ..covariance import ParameterCovariance
 from ..errors import InputError
 from ..model import MODEL_SCHEMA_VERSION, ResonantModel
 from .atomic import atomic_write_text
-from .files import read_text_file
+from .files import as_path, read_text_file
 from .jsontext import json_finite
 from .limits import clip, load_json
 from .schema import Integer, Items, Number, Table, Text, validate
@@ -23,7 +23,7 @@ __all__ = ["read_model", "read_model_covariance", "write_model", "read_json", "r
 
 def read_json(path: str | os.PathLike[str], *, what: str = "JSON") -> Any:
     """Parse a JSON file; errors name the file and the 1-based line."""
-    p = Path(path)
+    p = as_path(path, "JSON")
     text = read_text_file(p, what=what, encoding="utf-8-sig")  # a BOM, as Windows editors write it
     return load_json(text, what=what, path=p)
 

@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError
+from .files import as_path
 from .text import parse_number, read_text, split_lines
 
 __all__ = [
@@ -241,7 +242,7 @@ def parse_nanonis(text: str, *, path: str | os.PathLike[str]) -> NanonisData:
         no rows below ``[DATA]``, duplicate column names, a row with the wrong
         number of cells or a non-numeric cell (each naming its 1-based line).
     """
-    p = Path(path)
+    p = as_path(path, "Nanonis")
     lines = split_lines(text)
     mark = next((i for i, x in enumerate(lines) if x.strip() == DATA_MARK), None)
     if mark is None:
@@ -305,5 +306,5 @@ def parse_nanonis(text: str, *, path: str | os.PathLike[str]) -> NanonisData:
 
 def read_nanonis(path: str | os.PathLike[str]) -> NanonisData:
     """Read a Nanonis ``.dat`` file (see the module docstring and docs/formats.md)."""
-    p = Path(path)
+    p = as_path(path, "Nanonis")
     return parse_nanonis(read_text(p), path=p)

@@ -21,6 +21,7 @@ from pathlib import Path
 from ..errors import FormatError, StmidError
 from ..frd import FrequencyResponse
 from .atomic import atomic_write_text
+from .files import as_path
 from .frfcsv import format_frfcsv, is_frfcsv, parse_frfcsv
 from .limits import check_points
 from .nanonis import is_nanonis, parse_nanonis
@@ -81,7 +82,7 @@ def read_frf(
     InputError
         Missing file or an invalid ``columns=`` hint.
     """
-    fr = _read(Path(path), columns, channel)
+    fr = _read(as_path(path, "frequency-response"), columns, channel)
     fr = apply_phase_convention(fr, phase_sign=phase_sign, phase_offset_deg=phase_offset_deg)
     if fr.meta.get("format") != "stmid-frf":  # stmid's own files hold what stmid used
         check_phase_convention(fr)

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FormatError
 from .column_csv import format_columns, write_columns
-from .files import decode_text, read_csv_columns, read_file_bytes
+from .files import as_path, decode_text, read_csv_columns, read_file_bytes
 from .limits import check_line_lengths
 from .nanonis import is_nanonis, nanonis_first_line, parse_nanonis
 from .nanonis_recording import nanonis_series
@@ -90,7 +89,7 @@ def read_recording(
         Missing file or columns, non-numeric or non-finite cells, fewer than two
         samples, non-increasing or non-uniform time (naming the line).
     """
-    p = Path(path)
+    p = as_path(path, "recording")
     mapping = ""
     # the bytes once (a pipe gives them once); decoded as Latin-1 when they may hold a
     # Nanonis header, else (or when they do not) as the CSV's UTF-8; the line lengths are
