@@ -139,6 +139,10 @@ class PIController:
     fs_hz: float | None = None
 
     def __post_init__(self) -> None:
+        for name in ("ki", "wc_rad_s"):
+            v = getattr(self, name)
+            if isinstance(v, (str, bytes, bool)) or not isinstance(v, (int, float, np.integer, np.floating)):
+                raise InputError(f"controller {name} must be a number, got {v!r}")
         if not np.isfinite(self.ki) or self.ki == 0:
             raise InputError(f"controller ki must be finite and non-zero, got {self.ki!r}")
         if not (np.isfinite(self.wc_rad_s) and self.wc_rad_s > 0):

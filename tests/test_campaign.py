@@ -383,3 +383,11 @@ def test_hold_and_campaign_arguments_are_checked():
         Campaign(**frs, hold=camp.hold, n_averages=0)
     with pytest.raises(InputError, match="r2y must be a FrequencyResponse, got list"):
         Campaign(**{**frs, "r2y": [1.0]}, hold=camp.hold)
+
+
+def test_a_controller_of_strings_is_refused():
+    from stmid.errors import InputError
+    from stmid.loop import PIController
+
+    with pytest.raises(InputError, match="controller ki must be a number, got '1'"):
+        PIController("1", 1e4)

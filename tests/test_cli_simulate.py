@@ -117,6 +117,8 @@ def test_crash_exits_3_with_one_line(tmp_path, capsys):
     assert main(["simulate", "--scanner", "pyadkin", "--plan", str(plan), "--out", str(out)]) == 3
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("stmid: error: tip crash at t = ")
+    # the plan's band has no label: it is named by its number (it read "band , ...")
+    assert ", band #1, " in err and err.rstrip().endswith("lower amplitude_u of band #1")
     assert not out.exists()
 
 

@@ -111,3 +111,11 @@ def test_the_time_base_must_be_the_sampling_frequency():
         estimate_dither(t, y[:10], w, fs_hz=fs, dither_hz=1000.0)
     with pytest.raises(InputError, match="at least two samples"):
         estimate_dither([], [], [], fs_hz=fs, dither_hz=1000.0)
+
+
+def test_a_negative_ctilde_is_no_barrier_height():
+    """C~ is a magnitude; squared, a negative one gave a positive LBH."""
+    from stmid.lbh.estimate import lbh_from_ctilde
+
+    with pytest.raises(InputError, match=r"C~ is a magnitude .*, got -700"):
+        lbh_from_ctilde([700.0, -700.0], piezo_a_per_v=1.0, g0_abs=1.0)

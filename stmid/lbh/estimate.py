@@ -130,6 +130,8 @@ def lbh_from_ctilde(
         if not (math.isfinite(v) and v > 0):
             raise InputError(f"{name} must be finite and > 0, got {v!r}")
     c = np.asarray(ctilde_, float)
+    if np.any(c < 0):  # a magnitude: a negative one gave a positive barrier height
+        raise InputError(f"C~ is a magnitude (|G(j Omega)|, 1/V), got {float(c[c < 0].flat[0]):g}")
     return (c / (K_TUNNEL * a_h * piezo_a_per_v * g0_abs)) ** 2
 
 

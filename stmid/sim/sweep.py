@@ -493,15 +493,16 @@ def run_sweep(
 
 def _crash_error(loop: StmLoop, plan: SweepPlan, t_s: float, job: Job, peak: float) -> TipCrash:
     band = plan.bands[job.band]
+    label = band.label or f"#{job.band + 1}"  # an unlabelled band read "band , ..."
     unit = "Np" if job.injection == "r" else "V"
     gap = float(loop.gap_a(peak)) if math.isfinite(peak) else float("-inf")
     return TipCrash(
         t_s=t_s,
         gap_a=gap,
         floor_a=loop.junction.crash_gap_a,
-        where=f"{job.injection} sweep, {job.f_hz:.6g} Hz, band {band.label}, "
+        where=f"{job.injection} sweep, {job.f_hz:.6g} Hz, band {label}, "
         f"{job.amplitude:g} {unit} injection, {t_s - job.t_start_s:.4g} s into the point",
-        why=f"the injection is too large for this band: lower amplitude_{job.injection} of band {band.label}",
+        why=f"the injection is too large for this band: lower amplitude_{job.injection} of band {label}",
     )
 
 
