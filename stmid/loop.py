@@ -20,7 +20,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import GridError, InputError
+from .errors import DivisionError, GridError, InputError
 from .frd import FrequencyResponse, variance_from_coherence
 from .units import TWO_PI, db_from_mag, deg_from_rad, hz_to_rad_s
 
@@ -349,7 +349,7 @@ class Campaign:
                 # a running loop's closed-loop response is never exactly 0: an export
                 # without a measurement there (the division would give 0 and infinity)
                 k = int(zero[0])
-                raise InputError(
+                raise DivisionError(
                     f"{p} is exactly 0 at {fr.f_hz[k]:g} Hz ({zero.size} of {len(fr)} points)",
                     path=fr.meta.get("source") or self.source,
                     expected="a measured, nonzero response at every frequency (leave such rows out of the export)",

@@ -297,7 +297,7 @@ def test_a_zero_response_is_refused_naming_the_file(tmp_path, rows):
     error (LinAlgError in a figure). Now one line naming the file and frequency."""
     import shutil
 
-    from stmid.errors import InputError
+    from stmid.errors import DivisionError
 
     dst = tmp_path / "c"
     shutil.copytree(Path(__file__).resolve().parents[1] / "data" / "omicron", dst)
@@ -315,7 +315,7 @@ def test_a_zero_response_is_refused_naming_the_file(tmp_path, rows):
         n += 1
         out.append("\t".join(cells))
     path.write_text("\n".join(out) + "\n")
-    with pytest.raises(InputError, match=r"r2y\.txt: r2y is exactly 0 at [0-9.e+]+ Hz \((84|1) of 84 points\)"):
+    with pytest.raises(DivisionError, match=r"r2y\.txt: r2y is exactly 0 at [0-9.e+]+ Hz \((84|1) of 84 points\)"):
         load_campaign(dst)
 
 

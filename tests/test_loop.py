@@ -108,9 +108,8 @@ def test_zero_divisor_refused_with_frequency():
     f = np.array([10.0, 20.0, 30.0])
     one = FrequencyResponse(f, np.ones(3))
     zero = FrequencyResponse(f, [1.0, 0.0, 1.0])
-    c = Campaign(r2w=one, r2y=one, u2w=zero, u2y=one, hold=Hold(FS))
-    with pytest.raises(DivisionError, match="20 Hz"):
-        c.plant()
+    with pytest.raises(DivisionError, match=r"u2w is exactly 0 at 20 Hz \(1 of 3 points\)"):  # when built
+        Campaign(r2w=one, r2y=one, u2w=zero, u2y=one, hold=Hold(FS))
 
 
 def _output_noise_campaign(noise_model, sigma=1e-3, seed=3):

@@ -94,7 +94,8 @@ def test_a_zero_divisor_is_a_division_error_naming_the_frequency(tmp_path):
     cells = lines[k].split(",")
     lines[k] = ",".join([cells[0], "-100000", *cells[2:]])  # 10**(-5000) underflows to 0
     (d / "u2w.csv").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    with pytest.raises(DivisionError, match=r"cannot divide u2y by u2w: divisor is 0j at 10 Hz"):
+    # refused when the campaign is read, naming the file (the division said "divisor is 0j at 10 Hz")
+    with pytest.raises(DivisionError, match=r"u2w\.csv: u2w is exactly 0 at 10 Hz \(1 of \d+ points\)"):
         load_campaign(d).plant()
 
 
@@ -119,7 +120,7 @@ def _set_pair(which, i, key, value):
 
 
 @pytest.mark.parametrize("change, match", [
-    (_set("dc_gain", True), r"dc_gain must be a finite number, 1e-12 <= \|x\| <= 1e\+12, got a boolean"),
+    (_set("dc_gain", True), r"dc_gain must be a finite number, 1e-30 <= \|x\| <= 1e\+30, got a boolean"),
     (_set("dc_gain", 1e300), r"dc_gain must be .* got 1e\+300"),
     (_set("dc_gain", 1e-300), r"dc_gain must be .* got 1e-300"),
     (_set("dc_gain", 5e-324), r"dc_gain must be .* got 5e-324"),
