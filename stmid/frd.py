@@ -471,7 +471,12 @@ class FrequencyResponse:
     def from_control(
         cls, sys: control.FrequencyResponseData, *, name: str | None = None
     ) -> FrequencyResponse:
-        """From a SISO ``control.FrequencyResponseData`` (omega in rad/s)."""
+        """From a SISO ``control.FrequencyResponseData`` (omega in rad/s); a
+        transfer function or state space has no frequencies of its own:
+        evaluate it first (``control.frd(sys, omega)``)."""
+        if not (hasattr(sys, "omega") and (hasattr(sys, "frdata") or hasattr(sys, "fresp"))):
+            raise InputError(f"from_control needs a control.FrequencyResponseData, got {type(sys).__name__}",
+                             expected="control.frd(sys, omega_rad_s) for a transfer function or state space")
         fresp = np.asarray(sys.frdata if hasattr(sys, "frdata") else sys.fresp)
         if fresp.ndim == 3:
             if fresp.shape[:2] != (1, 1):

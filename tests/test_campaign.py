@@ -134,6 +134,8 @@ GOOD = 'fs_hz = 50000.0\n[files]\nr2y = "r2y.csv"\nr2w = "r2w.csv"\nu2y = "u2y.c
         (GOOD + "[experiment]\naverages = 0\n", "averages must be an integer"),
         (GOOD + "fsz = 3\n", "unknown key"),
         (GOOD.replace('"u2w.csv"', '"nope.csv"'), "file not found"),
+        # passed the schema, and the reader's error then named r2w.csv
+        (GOOD + "[format]\nphase_sign = 0\n", r"campaign.toml: \[format\] phase_sign must be -1 or 1, got 0"),
     ],
 )
 def test_bad_manifest(tmp_path, text, match):
@@ -391,3 +393,18 @@ def test_a_controller_of_strings_is_refused():
 
     with pytest.raises(InputError, match="controller ki must be a number, got '1'"):
         PIController("1", 1e4)
+
+
+def test_format_columns_as_a_comma_separated_string(tmp_path):
+    """formats.md allows a column hint as a list or a comma-separated string;
+    campaign.toml refused the string ("must be a list of strings")."""
+    import shutil
+
+    dst = tmp_path / "c"
+    shutil.copytree(DATA / "pyadkin", dst)
+    base = (dst / "campaign.toml").read_text()
+    as_list = base + '[format]\ncolumns = ["freq_hz", "mag_db", "phase_deg", "coherence"]\n'
+    (dst / "campaign.toml").write_text(as_list)
+    h_list = load_campaign(dst).plant().g.h
+    (dst / "campaign.toml").write_text(base + '[format]\ncolumns = "freq_hz, mag_db, phase_deg, coherence"\n')
+    np.testing.assert_array_equal(load_campaign(dst).plant().g.h, h_list)

@@ -248,3 +248,16 @@ def test_bad_operands_and_arguments_are_input_errors():
         variance_from_coherence([1, 1], [np.nan, 0.5], 8)
     with pytest.raises(InputError, match="n_averages must be an integer >= 1, got nan"):
         variance_from_coherence([1, 1], [0.5, 0.5], float("nan"))
+
+
+def test_from_control_of_a_transfer_function_says_what_to_do():
+    """A transfer function has no frequencies: AttributeError 'fresp' before."""
+    import control
+
+    from stmid.errors import InputError
+
+    with pytest.raises(InputError, match=r"needs a control.FrequencyResponseData, got TransferFunction .*control.frd"):
+        FrequencyResponse.from_control(control.tf([1.0], [1.0, 1.0]))
+    w = np.array([1.0, 10.0])
+    fr = FrequencyResponse.from_control(control.frd(control.tf([1.0], [1.0, 1.0]), w))
+    np.testing.assert_allclose(fr.h, 1.0 / (1.0 + 1j * w), rtol=1e-12, atol=0)

@@ -119,3 +119,10 @@ def test_a_negative_ctilde_is_no_barrier_height():
 
     with pytest.raises(InputError, match=r"C~ is a magnitude .*, got -700"):
         lbh_from_ctilde([700.0, -700.0], piezo_a_per_v=1.0, g0_abs=1.0)
+
+
+def test_ctilde_of_unequal_lengths_is_refused():
+    from stmid.lbh.estimate import ctilde
+
+    with pytest.raises(InputError, match=r"RY and RW have shapes \(2,\) and \(1,\)"):
+        ctilde([1.0, 2.0], [1.0])

@@ -200,3 +200,10 @@ def test_simulate_refuses_what_it_cannot_run(kwargs, needle):
 
     with pytest.raises(InputError, match=needle):
         simulate(StmLoop.from_model(pyadkin()), **kwargs)
+
+
+def test_a_model_dict_is_no_model():
+    from stmid.errors import InputError
+
+    with pytest.raises(InputError, match="the simulator needs a ResonantModel, got dict"):
+        StmLoop.from_model(pyadkin().to_dict())

@@ -69,9 +69,9 @@ SCHEMA = Table(
         ),
         "format": Table(
             {
-                "columns": TextList(max_items=64),
+                "columns": TextList(max_items=64, string=True),  # as formats.md allows
                 "channel": Text(max_len=1000),
-                "phase_sign": Integer(-1, 1),
+                "phase_sign": Integer(-1, 1, values=(-1, 1)),  # 0 passed, and the reader's error named r2w.csv
                 "phase_offset_deg": Number(-360.0, 360.0, unit="deg"),
             }
         ),

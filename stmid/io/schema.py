@@ -49,8 +49,12 @@ class Integer:
     lo: int
     hi: int
     required: bool = False
+    #: the integers allowed within [lo, hi], if not all of them (a sign: -1 or 1)
+    values: tuple[int, ...] = ()
 
     def expected(self) -> str:
+        if self.values:
+            return " or ".join(str(v) for v in self.values)
         return f"an integer from {self.lo} to {self.hi}"
 
 
@@ -83,9 +87,11 @@ class TextList:
 
     max_items: int = 1000
     required: bool = False
+    #: a string is accepted too (a comma-separated list, split by its user)
+    string: bool = False
 
     def expected(self) -> str:
-        return "a list of strings"
+        return "a list of strings" + (" or a comma-separated string" if self.string else "")
 
 
 @dataclass(frozen=True)
@@ -155,7 +161,7 @@ class _Checker:
         elif isinstance(spec, Integer):
             if isinstance(value, bool) or not isinstance(value, int):
                 raise self.fail(where, spec, value)
-            if not spec.lo <= value <= spec.hi:
+            if not spec.lo <= value <= spec.hi or (spec.values and value not in spec.values):
                 raise self.fail(where, spec, value, f"got {_show(value)}")
         elif isinstance(spec, Flag):
             if not isinstance(value, bool):
@@ -166,6 +172,8 @@ class _Checker:
             if (spec.nonempty and not value) or len(value) > spec.max_len:
                 raise self.fail(where, spec, value, "got an empty string" if not value else "got a too long string")
         elif isinstance(spec, TextList):
+            if spec.string and isinstance(value, str):
+                return
             if not isinstance(value, list) or len(value) > spec.max_items or not all(isinstance(v, str) for v in value):
                 raise self.fail(where, spec, value)
         elif isinstance(spec, Items):

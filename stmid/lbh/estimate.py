@@ -100,6 +100,8 @@ class AmplitudeTracker:
 def ctilde(ry: ArrayLike, rw: ArrayLike) -> NDArray[np.float64]:
     """``C~ = RY / RW`` (4.14); NaN where RW is zero (no estimate yet)."""
     ry, rw = np.asarray(ry, float), np.asarray(rw, float)
+    if ry.shape != rw.shape:  # they broadcast: C~ of the wrong samples
+        raise InputError(f"RY and RW have shapes {ry.shape} and {rw.shape}", expected="one value of each per sample")
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(rw > 0, ry / np.where(rw > 0, rw, 1.0), np.nan)
 

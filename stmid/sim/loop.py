@@ -156,6 +156,9 @@ class StmLoop:
         drift_a_per_s, topography_a, topography_hz
             Disturbances ``d0 = drift t`` and ``h = a sin(2 pi f t)`` (eq. 3.4).
         """
+        if not isinstance(model, ResonantModel):  # a model's dict gave an AttributeError
+            raise InputError(f"the simulator needs a ResonantModel, got {type(model).__name__}",
+                             expected="ResonantModel.from_dict(d) or read_model(path)")
         fs_hz = float(fs_hz)
         if not (math.isfinite(fs_hz) and fs_hz > 0):
             raise InputError(f"fs_hz must be finite and > 0, got {fs_hz!r}")
