@@ -175,7 +175,7 @@ def test_campaign_format_phase_sign(tmp_path):
     for k, h in truth.items():
         np.testing.assert_allclose(getattr(camp, k).h, h, rtol=1e-12, atol=0)
     (tmp_path / "campaign.toml").write_text(campaign_toml(fs_hz=5e4, files=files, format={"phase_sign": 2}))
-    with pytest.raises(CampaignError, match="phase_sign must be an integer from -1 to 1"):
+    with pytest.raises(CampaignError, match=r"phase_sign must be -1 or 1, got 2"):
         load_campaign(tmp_path)
 
 
