@@ -26,9 +26,17 @@ def test_campaign_fit_matches_generating_model(name):
     with warnings.catch_warnings(record=True) as rec:
         warnings.simplefilter("always")
         r = fit_plant(est.g, g1=est.g1, g2=est.g2)
-    # the only acceptable warning is the guard reporting masked low-frequency wander
+    # the only acceptable warnings: the guard reporting masked low-frequency wander, and on
+    # Omicron its 4.24 kHz point, where the division's first-order variance understates the
+    # error (|G - G_true|^2 / variance = 46 at r2y's 0 dB SNR dip, see test_fit_cli): named as
+    # an isolated point far off the model
     for w in rec:
-        assert issubclass(w.category, FitWarning) and "G1 and G2 disagree" in str(w.message), str(w.message)
+        text = str(w.message)
+        known = "G1 and G2 disagree" in text or (
+            name == "omicron" and text.startswith("isolated point(s) far off the model while their neighbours are "
+                                                  "not: 4242.05 Hz (")
+        )
+        assert issubclass(w.category, FitWarning) and known, text
     truth = scanner(name)
     assert r.converged
     assert_recovers(r.model, r.uncertainty, truth)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -154,3 +155,40 @@ def test_runs_of_equal_values_are_no_copied_rows():
     # coarse print: 45 of 50 points repeat a non-neighbour: resolution, not copies
     g = np.tile([1.0, 2.0, 3.0, 4.0, 5.0], 10).astype(complex)
     assert 45 / 50 > MAX_REPEATED_SHARE and repeated_indices(FrequencyResponse(np.geomspace(1.0, 100.0, 50), g)) == []
+
+
+def test_an_isolated_glitch_is_named_and_model_error_is_not():
+    """One point 5 % off (10 sigma) on a Pyadkin response with 0.5 % noise: the
+    fit names it (a single bad point can change the chosen order); the example
+    campaigns and a model error that moves neighbours alike (the loudspeaker's
+    semi-inductance, chi2/dof 1e3) name nothing."""
+    from stmid.fit import FitWarning, fit_plant
+    from stmid.fit.guard import isolated_outliers
+    from stmid.frd import FrequencyResponse
+    from stmid.io.campaign import load_campaign
+    from stmid.io.read import read_frf
+    from stmid.reference import pyadkin
+
+    f = np.geomspace(10.0, 2e4, 400)
+    rng = np.random.default_rng(1)
+    h = pyadkin().response(f).h
+    noisy = h + 0.005 * np.abs(h) * (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)) / np.sqrt(2)
+    noisy[200] *= 1.05
+    g = FrequencyResponse(f, noisy, (0.005 * np.abs(h)) ** 2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FitWarning)
+        r = fit_plant(g)
+        real = fit_plant(read_frf(Path(__file__).parent / "data" / "real" / "speakerbench_L16RNX_0g_impedance.zma",
+                                  columns=["freq_hz", "mag_lin", "phase_deg"]))
+    far = isolated_outliers(r.model.response(r.data.f_hz).h, r.data)
+    assert [round(x[0], 3) for x in far] == [round(f[200], 3)] and far[0][1] > 8.0
+    assert any(w.startswith(f"isolated point(s) far off the model while their neighbours are not: {f[200]:.6g} Hz")
+               for w in r.warnings)
+    assert r.modes == 3  # here the glitch did not change the order
+    for name in ("pyadkin", "lyding", "omicron"):
+        est = load_campaign(Path(__file__).parents[1] / "data" / name).plant()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", FitWarning)
+            rc = fit_plant(est.g, g1=est.g1, g2=est.g2)
+        assert isolated_outliers(rc.model.response(rc.data.f_hz).h, rc.data) == [], name
+    assert real.chi2_per_dof > 100 and isolated_outliers(real.model.response(real.data.f_hz).h, real.data) == []

@@ -226,3 +226,30 @@ def repeated_points(fr: FrequencyResponse, *, dropped: bool = False) -> list[str
         f"the response at {fr.f_hz[k]:g} Hz repeats the one at {fr.f_hz[j]:g} Hz exactly (a copied row?); {what}"
         for k, j in repeated_indices(fr)
     ]
+
+
+#: An isolated outlier: its complex residual over sigma above OUTLIER_Z and
+#: OUTLIER_FACTOR times the median of its OUTLIER_HALF_WINDOW neighbours on
+#: each side (a model error moves neighbours alike; a glitch does not).
+OUTLIER_Z = 6.0
+OUTLIER_FACTOR = 4.0
+OUTLIER_HALF_WINDOW = 5
+
+
+def isolated_outliers(model_h: ArrayLike, data: FrequencyResponse) -> list[tuple[float, float, float]]:
+    """``(f_hz, z, neighbours' median z)`` of the points far off the fitted
+    model while their neighbours are not (see the constants); ``z`` is
+    ``|model - h| / sqrt(variance / 2) / sqrt(2)``, the complex residual in
+    units of one component's sigma. Empty without variances. A single such
+    point can change the order the search chooses; the fit names it."""
+    if data.variance is None:
+        return []
+    z = np.abs(np.asarray(model_h) - data.h) / np.sqrt(np.maximum(data.variance, 1e-300))
+    out = []
+    for k in np.flatnonzero(z > OUTLIER_Z):
+        lo, hi = max(0, k - OUTLIER_HALF_WINDOW), min(z.size, k + OUTLIER_HALF_WINDOW + 1)
+        around = float(np.median(np.r_[z[lo:k], z[k + 1:hi]])) if hi - lo > 1 else 0.0
+        if z[k] > OUTLIER_FACTOR * around:
+            out.append((float(data.f_hz[k]), float(z[k]), around))
+    return out
+

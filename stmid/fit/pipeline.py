@@ -43,7 +43,13 @@ from ..threads import single_blas_thread
 from ..units import TWO_PI
 from .advice import advice_for
 from .delay import default_weights
-from .guard import g1_g2_guard, repeated_indices, repeated_points, select_band
+from .guard import (
+    g1_g2_guard,
+    isolated_outliers,
+    repeated_indices,
+    repeated_points,
+    select_band,
+)
 from .integrators import detect_integrators, remove_integrators
 from .options import FitMethod, FitOptions
 from .prune import refine
@@ -452,6 +458,15 @@ def _result(
         where = [f"{model.pole_pairs[k].hz:.4g} Hz (pole)" for k in poles]
         where += [f"{model.zero_pairs[k].hz:.4g} Hz (zero)" for k in zeros]
         found.append("pair(s) without support in the data (between grid points): " + ", ".join(where))
+    far = isolated_outliers(model.response(data.f_hz).h, data)
+    if far:
+        shown = ", ".join(f"{f:.6g} Hz ({z:.3g} sigma; neighbours {nb:.2g})" for f, z, nb in far[:3])
+        more = f" and {len(far) - 3} more" if len(far) > 3 else ""
+        found.append(
+            f"isolated point(s) far off the model while their neighbours are not: {shown}{more}: a glitch in the "
+            "data or a feature narrower than the grid; one such point can change the chosen order (--band, or "
+            "fit_plant(exclude=...), leaves it out)"
+        )
     edge = edge_pairs(model, data)
     if edge:
         found.append(
