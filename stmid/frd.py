@@ -33,6 +33,7 @@ from .units import (
     unwrap_deg,
     wrap_deg,
 )
+from .validate import is_integer
 
 if TYPE_CHECKING:  # pragma: no cover
     import control
@@ -74,7 +75,7 @@ def variance_from_coherence(
         ``1.0000`` says ``1 - g2 < 5e-5``, not that the point is noise-free: a
         zero variance would give it all the weight in a fit. ``None``: exact.
     """
-    if isinstance(n_averages, bool) or not isinstance(n_averages, (int, np.integer)) or n_averages < 1:
+    if not is_integer(n_averages) or n_averages < 1:
         raise InputError(f"n_averages must be an integer >= 1, got {n_averages!r}")
     g2 = np.asarray(coherence, dtype=float)
     if g2.shape != np.shape(h):

@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from .errors import DivisionError, GridError, InputError
 from .frd import FrequencyResponse, variance_from_coherence
 from .units import TWO_PI, db_from_mag, deg_from_rad, hz_to_rad_s
+from .validate import is_integer, is_real
 
 __all__ = [
     "PATHS",
@@ -71,10 +72,10 @@ class Hold:
     extra_delay_samples: int = 0
 
     def __post_init__(self) -> None:
-        if isinstance(self.fs_hz, (str, bool)) or not (np.isfinite(self.fs_hz) and self.fs_hz > 0):
+        if not is_real(self.fs_hz) or not (np.isfinite(self.fs_hz) and self.fs_hz > 0):
             raise InputError(f"fs_hz must be finite and > 0, got {self.fs_hz!r}")
         k = self.extra_delay_samples
-        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 0:  # 1.5 was accepted
+        if not is_integer(k) or k < 0:  # 1.5 was accepted
             raise InputError(f"extra_delay_samples must be a whole number of samples >= 0, got {k!r}")
 
     def response(self, f_hz: ArrayLike) -> NDArray[np.complex128]:
@@ -141,7 +142,7 @@ class PIController:
     def __post_init__(self) -> None:
         for name in ("ki", "wc_rad_s"):
             v = getattr(self, name)
-            if isinstance(v, (str, bytes, bool)) or not isinstance(v, (int, float, np.integer, np.floating)):
+            if not is_real(v):
                 raise InputError(f"controller {name} must be a number, got {v!r}")
         if not np.isfinite(self.ki) or self.ki == 0:
             raise InputError(f"controller ki must be finite and non-zero, got {self.ki!r}")
@@ -338,7 +339,7 @@ class Campaign:
         if self.noise_model not in NOISE_MODELS:
             raise InputError(f"unknown noise model {self.noise_model!r}", expected=" or ".join(NOISE_MODELS))
         n = self.n_averages
-        if n is not None and (isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1):
+        if n is not None and (not is_integer(n) or n < 1):
             raise InputError(f"n_averages must be an integer >= 1 or None, got {n!r}")  # 0 was taken as 1
         for p in PATHS:
             fr = getattr(self, p)

@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from .errors import InputError
 from .numfmt import format_pm, format_value
 from .units import TWO_PI
+from .validate import is_integer, is_real
 
 if TYPE_CHECKING:  # pragma: no cover
     import control
@@ -67,7 +68,7 @@ class Pair:
 
 def _number(v: Any, what: str) -> float:
     """``float(v)`` for a real number (not a string or bool), else InputError."""
-    if isinstance(v, (str, bytes, bool)) or not isinstance(v, (int, float, np.integer, np.floating)):
+    if not is_real(v):
         raise InputError(f"{what} must be a number, got {v!r}")
     return float(v)
 
@@ -151,7 +152,7 @@ class ResonantModel:
         object.__setattr__(self, "pole_pairs", _pairs(self.pole_pairs))
         object.__setattr__(self, "zero_pairs", _pairs(self.zero_pairs))
         k = self.integrators
-        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k <= MAX_INTEGRATORS:
+        if not is_integer(k) or not 0 <= k <= MAX_INTEGRATORS:
             raise InputError(f"integrators must be an integer 0-{MAX_INTEGRATORS}, got {k!r}")
         object.__setattr__(self, "integrators", int(k))
 

@@ -169,3 +169,12 @@ def test_numpy_numbers_are_numbers():
     m = ResonantModel(np.float32(2.0), np.float64(1e-5), real_poles_hz=np.array([500.0]),
                       pole_pairs=[(np.float64(3000.0), np.float32(0.05))])
     assert m.dc_gain == 2.0 and m.real_poles_hz == (500.0,) and m.pole_pairs[0].hz == 3000.0
+
+
+def test_the_kind_predicates():
+    """stmid.validate.is_integer / is_real: numpy's numbers count, bools and strings do not."""
+    from stmid.validate import is_integer, is_real
+
+    assert [is_integer(v) for v in (3, np.int64(3), True, 3.0, "3", None)] == [True, True, False, False, False, False]
+    assert [is_real(v) for v in (3, 2.5, np.float32(2.5), np.int8(1), False, "2.5", None, 1j)] == [
+        True, True, True, True, False, False, False, False]

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from typing import Literal
 
 from ..errors import InputError
+from ..validate import is_real
 from .delay import default_max_delay_s
 from .structured import ResidualKind
 
@@ -49,8 +49,7 @@ class FitOptions:
     ) -> FitOptions:
         """The options of a fit whose data end at ``f_top_hz``: ``max_delay_s``
         None is :func:`~stmid.fit.delay.default_max_delay_s` of it."""
-        if max_delay_s is not None and (isinstance(max_delay_s, bool) or not isinstance(max_delay_s, numbers.Real)
-                                        or not 0 <= max_delay_s < float("inf")):
+        if max_delay_s is not None and (not is_real(max_delay_s) or not 0 <= max_delay_s < float("inf")):
             raise InputError(f"max_delay_s must be a number >= 0 s (0: a model without delay), got {max_delay_s!r}")
         t_max = default_max_delay_s(float(f_top_hz)) if max_delay_s is None else float(max_delay_s)
         return cls(t_max, residual, method, int(max_iterations), float(alpha))

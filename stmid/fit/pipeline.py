@@ -41,6 +41,7 @@ from ..model import MAX_INTEGRATORS, ResonantModel
 from ..noise import NoiseEstimate, clip_relative_variance, local_noise
 from ..threads import single_blas_thread
 from ..units import TWO_PI
+from ..validate import is_integer
 from .advice import advice_for
 from .delay import default_weights
 from .guard import (
@@ -286,14 +287,14 @@ def _check_options(method, residual, modes, max_modes, max_iterations, integrato
         raise InputError(f"unknown fit method {method!r}", expected="structured | vectfit")
     if residual not in ("log", "complex"):
         raise InputError(f"unknown residual {residual!r}", expected="log | complex")
-    if modes != "auto" and (not isinstance(modes, (int, np.integer)) or isinstance(modes, bool) or modes < 0):
+    if modes != "auto" and (not is_integer(modes) or modes < 0):
         raise InputError(f"modes must be 'auto' or an integer >= 0, got {modes!r}")
     if max_modes < 0:
         raise InputError(f"max_modes must be >= 0, got {max_modes}")
     if max_iterations < 1:
         raise InputError(f"max_iterations must be >= 1, got {max_iterations}")
     if integrators != "auto" and (
-        isinstance(integrators, bool) or not isinstance(integrators, (int, np.integer)) or not 0 <= integrators <= MAX_INTEGRATORS
+        not is_integer(integrators) or not 0 <= integrators <= MAX_INTEGRATORS
     ):
         raise InputError(f"integrators must be 'auto' or an integer 0-{MAX_INTEGRATORS}, got {integrators!r}")
 

@@ -13,6 +13,7 @@ from ..errors import InputError
 from ..frd import FrequencyResponse
 from ..model import Pair, ResonantModel
 from ..units import TWO_PI, mag_from_db
+from ..validate import is_real
 from .controller import ControllerShape
 from .curves import map_rows
 from .plant import DEFAULT_POINTS_PER_BANDWIDTH, PlantGrid, plant_grid
@@ -135,7 +136,7 @@ def map_curves(
 def gain_list(dc_gain_db: float | Sequence[float]) -> list[float]:
     """DC gains in dB as a list: one number or a non-empty sequence of them
     (a number was "not iterable"; an empty list gave a map of no curves)."""
-    if isinstance(dc_gain_db, (int, float, np.integer, np.floating)) and not isinstance(dc_gain_db, bool):
+    if is_real(dc_gain_db):
         return [float(dc_gain_db)]
     try:
         gains = [float(g) for g in dc_gain_db]

@@ -38,6 +38,7 @@ from ..errors import InputError
 from ..model import ResonantModel
 from ..physics import DEFAULT_FS_HZ, K_TUNNEL
 from ..units import TWO_PI
+from ..validate import is_integer
 from .controller import DigitalPI
 from .crash import TipCrash
 from .junction import Adc, Junction, PreAmp
@@ -633,7 +634,7 @@ def simulate(
             raise InputError(f"r and u have shapes {arrays[0].shape} and {arrays[1].shape}",
                              expected="one shape, (steps,) or (steps, lanes)") from None
     elif n_steps is not None:
-        if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+        if not is_integer(n_steps) or n_steps < 1:
             raise InputError(f"n_steps must be an integer >= 1, got {n_steps!r}")
         shape = (int(n_steps),)
     else:
