@@ -72,7 +72,7 @@ from .pimap.family import (
     wc_grid,
 )
 from .pimap.plant import PlantGrid, plant_grid
-from .pimap.result import PIMap
+from .pimap.result import PICurves, PIMap
 from .units import TWO_PI, mag_from_db
 
 __all__ = ["robust_pi_design", "RobustDesign", "PlantCheck", "DesignError", "DesignWarning", "loop_figures"]
@@ -285,14 +285,15 @@ def loop_figures(
 def _check(
     plant: PlantGrid, shape: ControllerShape, ki: float, wc: float, *,
     ringing_db: float, bandwidth_hz: float, s_max_db: float,
-) -> PlantCheck:
+) -> tuple[PlantCheck, PICurves]:
+    """The exact verification of ``ki``, ``wc`` on ``plant``, and the curves it rests on."""
     curves = map_curves(
         plant, shape, np.array([wc]), bandwidth_hz=bandwidth_hz, ringing_db=ringing_db,
         tuning_db=ringing_db, back_off=1.0, stacklevel=4,
     )
     pm = PIMap(np.array([wc]), bandwidth_hz, ringing_db, ringing_db, 1.0, shape, (curves,))
     fig = loop_figures(plant, shape, ki, wc)
-    return PlantCheck(
+    check = PlantCheck(
         plant=plant.name,
         dc_gain_db=plant.dc_gain_db,
         ki_stability=float(curves.ki_stability[0]),
@@ -306,6 +307,7 @@ def _check(
         phase_margin_deg=fig["phase_margin_deg"],
         max_sensitivity_db=fig["max_sensitivity_db"],
     )
+    return check, curves
 
 
 # ---------------------------------------------------------------- convex core
@@ -540,21 +542,21 @@ def robust_pi_design(
         if x[1] <= 0:
             raise DesignError("design converged to kp = 0 (a pure integrator); wc = ki/kp is undefined")
         wc_d = float(x[0] / x[1])
-        checks = [
+        verified = [
             _check(g, shape, float(x[0]), wc_d, ringing_db=ringing_db, bandwidth_hz=bandwidth_hz, s_max_db=s_max_db)
             for g in full
         ]
+        checks = [c for c, _ in verified]
         bad = [i for i, c in enumerate(checks) if not (c.ki_ringing > x[0] and c.ki_stability > x[0] and c.sensitivity_ok)]
         if not bad:
             break
         if rnd == max_rounds:
             break
         coarse = [_refined(coarse[i], full[i], shape, x, wc_d) if i in bad else coarse[i] for i in range(len(coarse))]
-    if shape.analysis == "sampled":  # the sampled loop's images (stmid.pimap.aliasing), once per model
-        for g in {id(g.model): g for g in full if g.model is not None}.values():
-            curves = map_curves(g, shape, np.array([wc_d]), bandwidth_hz=bandwidth_hz, ringing_db=ringing_db,
-                                tuning_db=ringing_db, back_off=1.0, stacklevel=3)
-            check_sampled_curves(g.model, shape, [curves], bandwidth_hz, stacklevel=2)
+    if shape.analysis == "sampled":  # the sampled loop's images (stmid.pimap.aliasing), on the final curves
+        for g, (_, curves) in zip(full, verified):
+            if g.model is not None:
+                check_sampled_curves(g.model, shape, [curves], bandwidth_hz, stacklevel=2)
     result = RobustDesign(
         ki=float(x[0]), kp=float(x[1]), wc_rad_s=float(x[0] / x[1]), controller=shape,
         checks=tuple(checks), iterations=iterations, converged=converged, history_ki=tuple(history),

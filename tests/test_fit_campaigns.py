@@ -6,6 +6,7 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 
+import numpy as np
 import pytest
 from _fit_data import assert_recovers
 
@@ -30,11 +31,14 @@ def test_campaign_fit_matches_generating_model(name):
     # Omicron its 4.24 kHz point, where the division's first-order variance understates the
     # error (|G - G_true|^2 / variance = 46 at r2y's 0 dB SNR dip, see test_fit_cli): named as
     # an isolated point far off the model
+    # (the truth for that point: where |G - G_true|^2 / variance is largest, from the generating model)
+    truth_h = scanner(name).response(est.g.f_hz).h
+    worst = est.g.f_hz[int(np.argmax(np.abs(est.g.h - truth_h) ** 2 / est.g.variance))]
     for w in rec:
         text = str(w.message)
         known = "G1 and G2 disagree" in text or (
-            name == "omicron" and text.startswith("isolated point(s) far off the model while their neighbours are "
-                                                  "not: 4242.05 Hz (")
+            name == "omicron" and text.startswith(f"isolated point(s) far off the model while their neighbours are "
+                                                  f"not: {worst:.6g} Hz (")
         )
         assert issubclass(w.category, FitWarning) and known, text
     truth = scanner(name)

@@ -164,7 +164,7 @@ def test_servo_pairs_on_the_first_point_are_named():
     half-power bands hold only the file's first point (30 Hz, 26 deg off the
     next one): supported by the edge rule, and now named in a warning. The
     truth: the pairs' bands f(1 +- zeta) and the file's grid."""
-    from stmid.fit.support import MIN_POINTS_IN_BAND, edge_pairs
+    from stmid.fit.support import MIN_POINTS_IN_BAND, edge_pairs, half_power_band
 
     r = _fit("sr785_servo")
     f = r.data.f_hz
@@ -175,7 +175,11 @@ def test_servo_pairs_on_the_first_point_are_named():
             lo, hi = p.hz * (1 - abs(p.damping)), p.hz * (1 + abs(p.damping))
             if (lo < f[0] or hi > f[-1]) and np.count_nonzero((f >= lo) & (f <= hi)) < MIN_POINTS_IN_BAND:
                 by_hand.append(f"{kind} pair at {p.hz:.4g} Hz")
-    assert named == by_hand and len(named) == 2 and all(n.endswith(("30.23 Hz", "30.5 Hz")) for n in named)
+    assert named == by_hand and len(named) == 2
+    # the truth of "rests on the first point": each named pair's band holds the file's first point, and no other
+    pairs = [p for p in r.model.pole_pairs + r.model.zero_pairs if f"pair at {p.hz:.4g} Hz" in " ".join(named)]
+    for lo, hi in (half_power_band(p) for p in pairs):
+        assert lo < f[0] <= hi and np.count_nonzero((f >= lo) & (f <= hi)) == 1
     assert any(w.startswith(", ".join(named) + ": at an edge of the band") for w in r.warnings)
     # the other real exports have none
     for name in ("lc_filter", "converter", "loudspeaker"):

@@ -158,9 +158,10 @@ def _join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> l
     from decimal import Decimal
 
     options = _single_value_options(parser)
+    cut = argv.index("--") if "--" in argv else len(argv)
     out: list[str] = []
     for k, arg in enumerate(argv):
-        if "--" in argv[:k]:
+        if k > cut:
             out.append(arg)
         elif out and out[-1] in options and _NEGATIVE_VALUE.fullmatch(arg):
             out[-1] = f"{out[-1]}={arg}"

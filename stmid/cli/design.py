@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..physics import DEFAULT_FS_HZ
-from .pimap import add_plant_options, controller_shape, load_plant, parse_range
+from .pimap import add_plant_options, controller_shape, dc_gains, load_plant
 
 __all__ = ["register", "run"]
 
@@ -57,15 +57,8 @@ def run(args: argparse.Namespace) -> int:
     from ..design import robust_pi_design
     from ..io.atomic import atomic_outputs
     from ..io.jsontext import json_text
-    from ..pimap import dc_gain_grid
 
-    gains = list(args.dc_gain_db or [])
-    if args.n_dc_gains is not None and not args.dc_gain_range:
-        raise InputError("--n-dc-gains applies to --dc-gain-range")
-    if args.dc_gain_range:
-        lo, hi = parse_range(args.dc_gain_range, what="--dc-gain-range")
-        gains += [float(g) for g in dc_gain_grid(lo, hi, n=3 if args.n_dc_gains is None else args.n_dc_gains)]
-    gains = sorted(set(gains)) or None
+    gains = dc_gains(args, default_n=3)
     if args.out and Path(args.out).suffix.lower() not in (".png", ".pdf", ".svg"):
         raise InputError(f"plot file {args.out!r} must end in .png, .pdf or .svg")
     plants = [

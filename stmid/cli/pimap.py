@@ -82,7 +82,9 @@ def load_plant(path: str, *, frf: bool, columns: list[str] | None, channel: str 
     return read_model(path)
 
 
-def dc_gains(args: argparse.Namespace) -> list[float] | None:
+def dc_gains(args: argparse.Namespace, *, default_n: int = 5) -> list[float] | None:
+    """The DC gains of ``--dc-gain-db`` and ``--dc-gain-range`` (``--n-dc-gains``
+    of them, ``default_n`` when not given), sorted, or None for the plant's own."""
     from ..pimap import dc_gain_grid
 
     gains: list[float] = list(args.dc_gain_db or [])
@@ -90,7 +92,7 @@ def dc_gains(args: argparse.Namespace) -> list[float] | None:
         raise InputError("--n-dc-gains applies to --dc-gain-range")
     if args.dc_gain_range:
         lo, hi = parse_range(args.dc_gain_range, what="--dc-gain-range")
-        gains += [float(g) for g in dc_gain_grid(lo, hi, n=5 if args.n_dc_gains is None else args.n_dc_gains)]
+        gains += [float(g) for g in dc_gain_grid(lo, hi, n=default_n if args.n_dc_gains is None else args.n_dc_gains)]
     return sorted(set(gains)) if gains else None
 
 

@@ -452,14 +452,15 @@ def _result(
         if not vf.converged:
             found.append(f"vector fitting did not converge in {vf.iterations} iterations")
     model = replace(chosen.model, integrators=n_int, name=g.name or chosen.model.name)
-    figs = fit_figures(data, model.response(data.f_hz).h, chi2=chi2, dof=dof)
+    model_h = model.response(data.f_hz).h
+    figs = fit_figures(data, model_h, chi2=chi2, dof=dof)
     found.extend(_residual_warnings(figs, noise))
     poles, zeros = unsupported_pairs(model, data)
     if poles or zeros:
         where = [f"{model.pole_pairs[k].hz:.4g} Hz (pole)" for k in poles]
         where += [f"{model.zero_pairs[k].hz:.4g} Hz (zero)" for k in zeros]
         found.append("pair(s) without support in the data (between grid points): " + ", ".join(where))
-    far = isolated_outliers(model.response(data.f_hz).h, data)
+    far = isolated_outliers(model_h, data)
     if far:
         shown = ", ".join(f"{f:.6g} Hz ({z:.3g} sigma; neighbours {nb:.2g})" for f, z, nb in far[:3])
         more = f" and {len(far) - 3} more" if len(far) > 3 else ""

@@ -54,11 +54,16 @@ SPIKE_FACTOR = 10.0
 OVERDAMPED = 0.98
 
 
+def half_power_band(pair: Pair) -> tuple[float, float]:
+    """``f_n (1 -+ |zeta|)`` in Hz, ``|zeta|`` capped at 1."""
+    zeta = min(abs(pair.damping), 1.0)
+    return pair.hz * (1.0 - zeta), pair.hz * (1.0 + zeta)
+
+
 def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
     """True when ``pair`` has support in ``g`` (see module docstring)."""
     f = g.f_hz
-    zeta = min(abs(pair.damping), 1.0)
-    lo, hi = pair.hz * (1.0 - zeta), pair.hz * (1.0 + zeta)
+    lo, hi = half_power_band(pair)
     if hi < f[0]:
         # entirely below the band: the points see only its asymptote, which
         # two integrators or real poles give as well
@@ -90,8 +95,7 @@ def pair_is_supported(pair: Pair, g: FrequencyResponse) -> bool:
 def _on_edge(pair: Pair, f: np.ndarray) -> bool:
     """Half-power band across the first or last point, fewer than
     :data:`MIN_POINTS_IN_BAND` points inside it."""
-    zeta = min(abs(pair.damping), 1.0)
-    lo, hi = pair.hz * (1.0 - zeta), pair.hz * (1.0 + zeta)
+    lo, hi = half_power_band(pair)
     across = lo < f[0] <= hi or lo <= f[-1] < hi
     return across and int(np.count_nonzero((f >= lo) & (f <= hi))) < MIN_POINTS_IN_BAND
 

@@ -29,6 +29,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..loop import Hold
 from ..model import ResonantModel
 from ..units import TWO_PI
 from .plant import PIMapWarning
@@ -52,11 +53,10 @@ class AliasingWarning(PIMapWarning):
     """The plant has not rolled off by fs/2: the sampled maps leave out its aliased images."""
 
 
-def _held(model: ResonantModel, f_hz: NDArray[np.float64], ts_s: float) -> NDArray[np.complex128]:
-    """``G(j 2 pi f) z(j 2 pi f)`` (any real ``f``, negative ones included)."""
-    s = 1j * TWO_PI * f_hz
-    x = np.pi * f_hz * ts_s
-    return model.evaluate_s(s) * np.sinc(x / np.pi) * np.exp(-1j * x)
+def _held(model: ResonantModel, f_hz: NDArray[np.float64], hold: Hold) -> NDArray[np.complex128]:
+    """``G(j 2 pi f) z(j 2 pi f)`` (any real ``f``, negative ones included), with
+    the campaign's hold model (:meth:`stmid.loop.Hold.response`)."""
+    return model.evaluate_s(1j * TWO_PI * f_hz) * hold.response(f_hz)
 
 
 def feedthrough(model: ResonantModel) -> float:
@@ -87,13 +87,14 @@ def alias_ratio(model: ResonantModel, fs_hz: float, f_hz: ArrayLike) -> NDArray[
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
     ts = 1.0 / float(fs_hz)
     k = np.concatenate([np.arange(-N_IMAGES, 0), np.arange(1, N_IMAGES + 1)]).astype(float)
-    images = _held(model, f[:, None] + k[None, :] * fs_hz, ts).sum(axis=1)
+    hold = Hold(float(fs_hz))
+    images = _held(model, f[:, None] + k[None, :] * fs_hz, hold).sum(axis=1)
     d = feedthrough(model)
     m = model.delay_s / ts
     if d != 0.0 and abs(m - round(m)) <= WHOLE_SAMPLE_TOL:  # the jumps on the samples (module docstring)
         x = np.pi * f * ts
         images = images + d * np.exp(-2j * np.pi * f * round(m) * ts) * 1j * np.sin(x) * np.exp(-1j * x)
-    return np.abs(images) / np.abs(_held(model, f, ts))
+    return np.abs(images) / np.abs(_held(model, f, hold))
 
 
 def warn_aliasing(model: ResonantModel, fs_hz: float, f_check_hz: ArrayLike, *, stacklevel: int = 2) -> None:
